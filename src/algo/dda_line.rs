@@ -1,0 +1,298 @@
+//! DDA line drawing, §1.4.1, Algorithm 1.1.
+//!
+//! Draws one pixel per column for mostly horizontal lines and one per row for mostly vertical
+//! ones: the pixel nearest the ideal line at each whole `i` in `[p1_i, p2_i)`.
+//!
+//! - The end with the larger `i` is excluded (listing line 14 tests `q_i < p2_i`), so two lines
+//!   that meet at a vertex write it once — when the vertex is the high-`i` end of one line and the
+//!   low-`i` end of the other (ERRATA row 4c).
+//! - A zero-length line writes nothing: line 11 would divide by zero (ERRATA row 4a).
+//! - Rounding is `⌊v + ½⌋` (ERRATA row 4b).
+//! - §1.8: `dp0` steps straight to the first on-screen column and the loop stops at the screen's
+//!   edge, so the work is bounded by the screen, however long the line. Pixels whose `j` falls
+//!   off the screen are not written (ERRATA row 21).
+//!
+//! ```text
+//! (0, 0) → (6, 3): dp = (1, ½), q_y = 0, ½, 1, 1½, 2, 2½ rounds to 0, 1, 1, 2, 2, 3
+//!
+//!   3 . . . . . # .
+//!   2 . . . # # . .
+//!   1 . # # . . . .
+//!   0 # . . . . . .      (6, 3) itself is the excluded end
+//!     0 1 2 3 4 5 6
+//! ```
+
+use super::{round_half_up, to_pixel, PVec, Screen};
+use crate::trace::{Fragment, Recorder, Value, Var};
+
+/// The names of a line point's components: position, then colour.
+pub const LABELS: &[&str] = &["x", "y", "r", "g", "b"];
+
+/// A point on a line: `(x, y, r, g, b)`, the booklet's big vector cut down to what a line needs.
+pub type LinePoint = PVec<5>;
+
+/// A line point at `(x, y)` with colour `rgb` (each in `[0, 1]`).
+pub fn line_point(x: f64, y: f64, rgb: [f64; 3]) -> LinePoint {
+    PVec([x, y, rgb[0], rgb[1], rgb[2]])
+}
+
+/// The axis names, for the `i` and `j` variables.
+const AXES: [&str; 2] = ["x", "y"];
+
+/// What lines 1–11 establish, shared by the DDA line and the grid walk.
+pub(crate) struct Axes {
+    /// The end with the smaller `i` (after the swap).
+    pub p1: LinePoint,
+    /// The end with the larger `i`.
+    pub p2: LinePoint,
+    /// The stepping axis.
+    pub i: usize,
+    /// The other axis.
+    pub j: usize,
+    /// The increment: one whole unit along `i`.
+    pub dp: LinePoint,
+}
+
+/// Every variable a DDA-family listing can show; each step snapshots the ones set so far.
+#[derive(Clone, Default)]
+pub(crate) struct LineState {
+    pub p1: Option<LinePoint>,
+    pub p2: Option<LinePoint>,
+    pub delta: Option<LinePoint>,
+    pub steps_in_x: Option<bool>,
+    pub i: Option<usize>,
+    pub j: Option<usize>,
+    pub swap: Option<bool>,
+    pub dp: Option<LinePoint>,
+    pub dp0: Option<LinePoint>,
+    pub q: Option<LinePoint>,
+    /// The loop condition's value at line 14.
+    pub looping: Option<bool>,
+    /// Grid walk: the booklet's crossing offset along `i`.
+    pub offset: Option<f64>,
+    /// Grid walk: the booklet's own test, `|offset| < ½`.
+    pub booklet_two: Option<bool>,
+    /// Grid walk: the segment's part `[lo, hi)` of the current column, along `i`.
+    pub lo_hi: Option<(f64, f64)>,
+    /// Grid walk: which rows were plotted, in words.
+    pub rows: Option<&'static str>,
+    /// The pixels written by the latest plot line.
+    pub pixels: Option<Vec<(i64, i64)>>,
+    /// Whether those pixels were on the screen.
+    pub written: Option<&'static str>,
+    /// Why the algorithm stopped early, if it did.
+    pub stop: Option<&'static str>,
+}
+
+fn vector(p: &LinePoint) -> Value {
+    Value::Vector {
+        labels: LABELS,
+        values: p.to_vec(),
+    }
+}
+
+impl LineState {
+    /// The snapshot: every variable with a value, in listing order.
+    pub fn vars(&self) -> Vec<Var> {
+        let mut v: Vec<Var> = Vec::with_capacity(16);
+        if let Some(p) = &self.p1 {
+            v.push(("p1", vector(p)));
+        }
+        if let Some(p) = &self.p2 {
+            v.push(("p2", vector(p)));
+        }
+        if let Some(p) = &self.delta {
+            v.push(("Δp", vector(p)));
+        }
+        if let Some(b) = self.steps_in_x {
+            v.push(("|Δp_x| > |Δp_y|", Value::Bool(b)));
+        }
+        if let Some(i) = self.i {
+            v.push(("i", Value::Text(AXES[i])));
+        }
+        if let Some(j) = self.j {
+            v.push(("j", Value::Text(AXES[j])));
+        }
+        if let Some(b) = self.swap {
+            v.push(("Δp_i < 0", Value::Bool(b)));
+        }
+        if let Some(p) = &self.dp {
+            v.push(("dp", vector(p)));
+        }
+        if let Some(p) = &self.dp0 {
+            v.push(("dp0", vector(p)));
+        }
+        if let Some(p) = &self.q {
+            v.push(("q", vector(p)));
+        }
+        if let Some(b) = self.looping {
+            v.push(("loop goes on", Value::Bool(b)));
+        }
+        if let Some(o) = self.offset {
+            v.push(("offset", Value::Num(o)));
+        }
+        if let Some(b) = self.booklet_two {
+            v.push(("booklet: |offset| < ½", Value::Bool(b)));
+        }
+        if let Some((lo, hi)) = self.lo_hi {
+            v.push(("lo", Value::Num(lo)));
+            v.push(("hi", Value::Num(hi)));
+        }
+        if let Some(r) = self.rows {
+            v.push(("plotted", Value::Text(r)));
+        }
+        if let Some(px) = &self.pixels {
+            v.push(match px.as_slice() {
+                [(x, y)] => ("pixel", Value::Pixel(*x, *y)),
+                _ => ("pixels", Value::Pixels(px.clone())),
+            });
+        }
+        if let Some(w) = self.written {
+            v.push(("written", Value::Text(w)));
+        }
+        if let Some(s) = self.stop {
+            v.push(("stopped", Value::Text(s)));
+        }
+        v
+    }
+}
+
+/// The fragment for pixel `(x, y)` with `q`'s colour (clamped to `[0, 1]`), opaque.
+pub(crate) fn fragment(x: i64, y: i64, q: &LinePoint) -> Fragment {
+    let c = |k: usize| {
+        let v = q.get(k);
+        if v.is_nan() {
+            0.0
+        } else {
+            v.clamp(0.0, 1.0)
+        }
+    };
+    Fragment {
+        x,
+        y,
+        rgba: [c(2), c(3), c(4), 1.0],
+    }
+}
+
+/// Lines 1–11 of Algorithm 1.1: pick the axes, order the ends, find `dp`.
+///
+/// Returns `None` (after recording why) when there is nothing to draw: an end point that is not
+/// finite, a zero-length line, or a line so long that `Δp` overflows.
+pub(crate) fn setup<R: Recorder>(
+    p1: LinePoint,
+    p2: LinePoint,
+    st: &mut LineState,
+    rec: &mut R,
+) -> Option<Axes> {
+    let (mut p1, mut p2) = (p1, p2);
+    st.p1 = Some(p1);
+    st.p2 = Some(p2);
+    let mut delta = p2 - p1;
+    st.delta = Some(delta);
+    rec.step(1, || st.vars());
+    if !(p1.is_finite() && p2.is_finite()) {
+        st.stop = Some("an end point is not a finite number: nothing to draw");
+        rec.step(1, || st.vars());
+        return None;
+    }
+
+    let steps_in_x = delta[0].abs() > delta[1].abs();
+    st.steps_in_x = Some(steps_in_x);
+    rec.step(2, || st.vars());
+    let (i, j) = if steps_in_x {
+        st.i = Some(0);
+        rec.step(3, || st.vars());
+        st.j = Some(1);
+        rec.step(4, || st.vars());
+        (0, 1)
+    } else {
+        rec.step(5, || st.vars());
+        st.i = Some(1);
+        rec.step(6, || st.vars());
+        st.j = Some(0);
+        rec.step(7, || st.vars());
+        (1, 0)
+    };
+
+    let swap = delta[i] < 0.0;
+    st.swap = Some(swap);
+    rec.step(8, || st.vars());
+    if swap {
+        std::mem::swap(&mut p1, &mut p2);
+        st.p1 = Some(p1);
+        st.p2 = Some(p2);
+        rec.step(9, || st.vars());
+        delta = -delta;
+        st.delta = Some(delta);
+        rec.step(10, || st.vars());
+    }
+
+    if delta[i] == 0.0 {
+        st.stop = Some("Δp_i = 0: a zero-length line has no pixels (ERRATA 4a)");
+        rec.step(11, || st.vars());
+        return None;
+    }
+    let dp = delta / delta[i];
+    st.dp = Some(dp);
+    if !dp.is_finite() {
+        st.stop = Some("Δp overflows: the line is too long for f64 arithmetic");
+        rec.step(11, || st.vars());
+        return None;
+    }
+    rec.step(11, || st.vars());
+    Some(Axes { p1, p2, i, j, dp })
+}
+
+/// Draws the line from `p1` to `p2` by Algorithm 1.1 (with §1.8's clipping to `screen`).
+///
+/// Writes one pixel per whole `i` in `[max(⌈p1_i⌉, 0), min(p2_i, size_i))`, at
+/// `(⌊q_x + ½⌋, ⌊q_y + ½⌋)`, skipping those whose `j` is off the screen.
+pub fn dda_line<R: Recorder>(p1: LinePoint, p2: LinePoint, screen: Screen, rec: &mut R) {
+    let mut st = LineState::default();
+    let Some(ax) = setup(p1, p2, &mut st, rec) else {
+        return;
+    };
+    let (i, j) = (ax.i, ax.j);
+
+    // Line 12, with §1.8: step to the first column on the screen, not just the first column.
+    let start = ax.p1[i].ceil().max(0.0);
+    let dp0 = ax.dp * (start - ax.p1[i]);
+    st.dp0 = Some(dp0);
+    rec.step(12, || st.vars());
+
+    // Line 13. q_i is the whole number `start`; store it exactly so round-off cannot creep in.
+    let mut q = ax.p1 + dp0;
+    q.set(i, start);
+    st.q = Some(q);
+    rec.step(13, || st.vars());
+
+    let end = ax.p2[i].min(screen.size(i) as f64);
+    loop {
+        let looping = q[i] < end;
+        st.looping = Some(looping);
+        rec.step(14, || st.vars());
+        if !looping || rec.is_full() {
+            break;
+        }
+        // Line 16 (line 15 is a comment: q_i is already whole, only q_j needs rounding).
+        let x = to_pixel(round_half_up(q[0]));
+        let y = to_pixel(round_half_up(q[1]));
+        let on_screen = screen.contains(x, y);
+        st.pixels = Some(vec![(x, y)]);
+        st.written = Some(if on_screen {
+            "yes"
+        } else {
+            "no: off the screen (§1.8)"
+        });
+        rec.step(16, || st.vars());
+        if on_screen {
+            rec.plot(fragment(x, y, &q));
+        }
+        debug_assert!(q[j].is_nan() || (round_half_up(q[j]) - q[j]).abs() <= 0.5);
+
+        // Line 17: q_i stays a whole number, since dp_i = 1 exactly.
+        q = q + ax.dp;
+        st.q = Some(q);
+        rec.step(17, || st.vars());
+    }
+}

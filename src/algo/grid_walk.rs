@@ -1,0 +1,149 @@
+//! DDA grid walking, §1.4.2: every pixel the segment passes through.
+//!
+//! The booklet replaces line 16 of Algorithm 1.1: at each column it finds where the line crosses
+//! the row boundary `⌊q_j⌋ + ½`, `offset = (½ − q_j + ⌊q_j⌋) / dq_j` from the column centre, and
+//! plots both `⌊q_j⌋` and `⌈q_j⌉` when `|offset| < ½`, else `round(q_j)`.
+//!
+//! As printed that is right for the *infinite* line in the columns it visits, and wrong for the
+//! segment (ERRATA row 5):
+//! - it visits the columns `⌈p1_i⌉ … < p2_i`, so the part columns at either end, which hold the
+//!   end points, are never visited;
+//! - in the first and last visited column the crossing can lie beyond the end point, so it
+//!   reports a pixel that only the line's extension enters.
+//!
+//! This version is corrected: it starts in the column holding `p1` (`round(p1_i)`), runs while
+//! `q_i < p2_i + ½`, and in each column looks only at the segment's part `[lo, hi)` of it, writing
+//! the rows that part passes through. The result is exactly the set of pixels whose half-open
+//! square holds a point of the half-open segment `[p1, p2)` — the larger-`i` end excluded, as in
+//! §1.4.1 — clipped to the screen.
+//!
+//! ```text
+//! (0, 0) → (4, 1): the corrected walk      the booklet's walk misses column 4
+//!   1 . . # # #                              1 . . # # .
+//!   0 # # # . .                              0 # # # . .
+//!     0 1 2 3 4                                0 1 2 3 4
+//! ```
+
+use super::dda_line::{fragment, setup, LinePoint, LineState};
+use super::{round_half_up, to_pixel, Screen};
+use crate::trace::Recorder;
+
+/// Words for which rows a column's plot line wrote.
+const BOTH: &str = "⌊q_j⌋ and ⌈q_j⌉";
+const ROUND: &str = "round(q_j)";
+const OTHER: &str = "the segment's one row here (q_j itself is on the extension)";
+
+/// The rows, first to last, that the values `j_lo + s·dq_j` for `s` in `[0, hi − lo)` fall in,
+/// with half-open rows `[Y − ½, Y + ½)`.
+fn rows_covered(j_lo: f64, j_hi: f64, dq_j: f64) -> (f64, f64) {
+    if dq_j >= 0.0 {
+        // [j_lo, j_hi): from the row holding j_lo to the row holding values just below j_hi.
+        let first = round_half_up(j_lo);
+        (first, ((j_hi + 0.5).ceil() - 1.0).max(first))
+    } else {
+        // (j_hi, j_lo]: from the row holding values just above j_hi to the row holding j_lo.
+        (round_half_up(j_hi), round_half_up(j_lo))
+    }
+}
+
+/// Walks the grid along the segment `p1 → p2`: §1.4.2, corrected, with §1.8's clipping.
+pub fn grid_walk<R: Recorder>(p1: LinePoint, p2: LinePoint, screen: Screen, rec: &mut R) {
+    let mut st = LineState::default();
+    let Some(ax) = setup(p1, p2, &mut st, rec) else {
+        return;
+    };
+    let (i, j) = (ax.i, ax.j);
+    let (p1_i, p2_i) = (ax.p1[i], ax.p2[i]);
+
+    // Line 12, corrected: start in the column that holds p1 (the booklet starts at ⌈p1_i⌉),
+    // and per §1.8 no further left than the screen's first column.
+    let start = round_half_up(p1_i).max(0.0);
+    let dp0 = ax.dp * (start - p1_i);
+    st.dp0 = Some(dp0);
+    rec.step(12, || st.vars());
+
+    let mut q = ax.p1 + dp0;
+    q.set(i, start);
+    st.q = Some(q);
+    rec.step(13, || st.vars());
+
+    // Line 14, corrected: also visit the column that holds p2 (the booklet stops at p2_i).
+    let end = (p2_i + 0.5).min(screen.size(i) as f64);
+    let dq_j = ax.dp[j];
+    loop {
+        let looping = q[i] < end;
+        st.looping = Some(looping);
+        st.pixels = None;
+        st.written = None;
+        rec.step(14, || st.vars());
+        if !looping || rec.is_full() {
+            break;
+        }
+
+        // Line 15: the booklet's crossing offset (infinite when dq_j = 0: no crossing).
+        let q_i = q[i];
+        let offset = (0.5 - q[j] + q[j].floor()) / dq_j;
+        st.offset = Some(offset);
+        st.booklet_two = Some(offset.abs() < 0.5);
+        st.rows = None;
+        rec.step(15, || st.vars());
+
+        // Line 16, corrected: the part of this column the segment covers.
+        let lo = (q_i - 0.5).max(p1_i);
+        let hi = (q_i + 0.5).min(p2_i);
+        st.lo_hi = Some((lo, hi));
+        rec.step(16, || st.vars());
+
+        // Line 17: does that part reach two rows?
+        let j_lo = q[j] + (lo - q_i) * dq_j;
+        let j_hi = q[j] + (hi - q_i) * dq_j;
+        let (first, last) = rows_covered(j_lo, j_hi, dq_j);
+        let two = last > first;
+        rec.step(17, || st.vars());
+
+        let column = to_pixel(q_i);
+        let mut written = Vec::with_capacity(2);
+        let mut row = first;
+        while row <= last && written.len() < 3 {
+            let r = to_pixel(row);
+            written.push(if i == 0 { (column, r) } else { (r, column) });
+            row += 1.0;
+        }
+        let on_screen: Vec<bool> = written
+            .iter()
+            .map(|&(x, y)| screen.contains(x, y))
+            .collect();
+        let rows = if two {
+            BOTH
+        } else if first == round_half_up(q[j]) {
+            ROUND
+        } else {
+            OTHER
+        };
+        let written_words = match (on_screen.iter().all(|&b| b), on_screen.iter().any(|&b| b)) {
+            (true, _) => "yes",
+            (false, true) => "partly: one pixel is off the screen (§1.8)",
+            (false, false) => "no: off the screen (§1.8)",
+        };
+        if !two {
+            rec.step(19, || st.vars());
+        }
+        st.rows = Some(rows);
+        st.written = Some(written_words);
+        st.pixels = Some(written.clone());
+        rec.step(if two { 18 } else { 20 }, || st.vars());
+        for (&(x, y), on) in written.iter().zip(on_screen) {
+            if on {
+                rec.plot(fragment(x, y, &q));
+            }
+        }
+
+        // Line 21.
+        q = q + ax.dp;
+        st.q = Some(q);
+        st.offset = None;
+        st.booklet_two = None;
+        st.lo_hi = None;
+        rec.step(21, || st.vars());
+    }
+}

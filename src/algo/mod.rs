@@ -1,0 +1,78 @@
+//! The booklet's algorithms: pure Rust, no egui, one file per algorithm.
+//!
+//! Every algorithm is written once, generic over a [`Recorder`](crate::trace::Recorder), and
+//! follows the numbering of its listing so that a recorded step names the line a student reads.
+//!
+//! | module | booklet | what it draws |
+//! |---|---|---|
+//! | [`dda_line`] | §1.4.1, Algorithm 1.1 | one pixel per column (or row) nearest the line |
+//! | [`grid_walk`] | §1.4.2 | every pixel the segment passes through |
+//!
+//! Conventions shared by all of them:
+//! - Device coordinates: pixel `(x, y)` is the unit square centred on the integer point `(x, y)`,
+//!   y up. A screen of `width × height` pixels holds the centres `0..width × 0..height`.
+//! - Rounding is [`round_half_up`], `⌊v + ½⌋`, never banker's rounding.
+//! - Pixel squares are half-open, `[x − ½, x + ½) × [y − ½, y + ½)`, so that every point of the
+//!   plane lies in exactly one pixel.
+
+pub mod dda_line;
+pub mod grid_walk;
+pub mod pvec;
+
+pub use pvec::PVec;
+
+/// The pixel grid an algorithm may write to: centres `0..width` by `0..height`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Screen {
+    /// Number of columns.
+    pub width: i64,
+    /// Number of rows.
+    pub height: i64,
+}
+
+impl Screen {
+    /// The largest screen side a lesson accepts; it bounds every loop (§1.8).
+    pub const MAX_SIDE: i64 = 1024;
+
+    /// A screen of `width × height` pixels, each side clamped to `1..=MAX_SIDE`.
+    pub fn new(width: i64, height: i64) -> Self {
+        Self {
+            width: width.clamp(1, Self::MAX_SIDE),
+            height: height.clamp(1, Self::MAX_SIDE),
+        }
+    }
+
+    /// The screen's size along axis `axis` (0 = x, 1 = y).
+    pub fn size(self, axis: usize) -> i64 {
+        if axis == 0 {
+            self.width
+        } else {
+            self.height
+        }
+    }
+
+    /// True when pixel `(x, y)` is on the screen.
+    pub fn contains(self, x: i64, y: i64) -> bool {
+        (0..self.width).contains(&x) && (0..self.height).contains(&y)
+    }
+}
+
+/// Rounds to the nearest integer with halves going up: `⌊v + ½⌋`.
+///
+/// The booklet never says which rounding its `round` is; this is the one that keeps the
+/// half-open pixel squares consistent (ERRATA row 4b). `f64::round` would send −0.5 to −1.
+#[inline]
+pub fn round_half_up(v: f64) -> f64 {
+    (v + 0.5).floor()
+}
+
+/// The integer pixel coordinate for a value already rounded to a whole number. Non-finite and
+/// out-of-range values saturate (`as` never panics), and such pixels fall off the screen.
+#[inline]
+pub fn to_pixel(v: f64) -> i64 {
+    if v.is_nan() {
+        i64::MIN
+    } else {
+        v as i64
+    }
+}

@@ -1,0 +1,92 @@
+//! The command line: `pixelstep list` and `pixelstep trace <lesson-id> [--set name=value]...`.
+//!
+//! [`run`] does the work and returns what to print, so it is tested in-process; `main` prints
+//! it and exits with status 2 and one line on stderr when it fails.
+
+use crate::lessons;
+
+/// What `pixelstep --help` prints.
+pub const USAGE: &str = "\
+pixelstep — step through the booklet's rasterization and ray-tracing algorithms
+
+usage:
+  pixelstep                                   open the app in a window
+  pixelstep list                              the lesson ids with their booklet sections
+  pixelstep trace <lesson-id> [--set name=value]...
+                                              the whole trace of one run, as JSON on stdout
+  pixelstep --help                            this text
+
+example:
+  pixelstep trace dda-line --set x0=0 --set y0=0 --set x1=6 --set y1=3 --set c0=1,0,0
+";
+
+/// What the command line was asked to do.
+#[derive(Debug, PartialEq)]
+pub enum Command {
+    /// Open the app.
+    Window,
+    /// Print `text` and exit 0.
+    Print(String),
+}
+
+/// Runs the command line `args` (without the program name).
+pub fn run(args: &[String]) -> Result<Command, String> {
+    let Some(first) = args.first() else {
+        return Ok(Command::Window);
+    };
+    match first.as_str() {
+        "-h" | "--help" | "help" => Ok(Command::Print(USAGE.to_owned())),
+        "list" => {
+            if let Some(extra) = args.get(1) {
+                return Err(format!("list takes no arguments (got '{extra}')"));
+            }
+            Ok(Command::Print(list()))
+        }
+        "trace" => trace(&args[1..]).map(Command::Print),
+        other => Err(format!(
+            "unknown command '{other}' (try: pixelstep list, pixelstep trace <lesson-id>, pixelstep --help)"
+        )),
+    }
+}
+
+fn list() -> String {
+    let mut out = String::new();
+    for lesson in lessons::all() {
+        out.push_str(&format!(
+            "{:<12} §{:<7} {}\n",
+            lesson.id(),
+            lesson.section(),
+            lesson.title()
+        ));
+    }
+    out
+}
+
+fn trace(args: &[String]) -> Result<String, String> {
+    let Some(id) = args.first() else {
+        return Err("trace needs a lesson id (see: pixelstep list)".to_owned());
+    };
+    let mut lesson =
+        lessons::by_id(id).ok_or_else(|| format!("unknown lesson '{id}' (see: pixelstep list)"))?;
+    let mut rest = args[1..].iter();
+    while let Some(arg) = rest.next() {
+        let assignment = if arg == "--set" {
+            rest.next()
+                .ok_or_else(|| "--set needs name=value".to_owned())?
+                .as_str()
+        } else if let Some(a) = arg.strip_prefix("--set=") {
+            a
+        } else {
+            return Err(format!(
+                "unexpected argument '{arg}' (expected --set name=value)"
+            ));
+        };
+        let (name, value) = assignment
+            .split_once('=')
+            .ok_or_else(|| format!("--set {assignment}: expected name=value"))?;
+        lesson.set_param(name.trim(), value)?;
+    }
+    let trace = lesson.trace();
+    let json = lessons::trace_json(lesson.as_ref(), &trace);
+    Ok(format!("{json}\n"))
+}

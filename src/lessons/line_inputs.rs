@@ -1,0 +1,182 @@
+//! The inputs the line lessons share: two end points with colours, on a screen.
+
+use super::params::{parse_color, parse_int, parse_num};
+use super::{Handle, Mark, Param, ParamValue, Role};
+use crate::algo::dda_line::{line_point, LinePoint};
+use crate::algo::Screen;
+use crate::trace::{Step, Value};
+
+/// The largest screen side a line lesson offers (the canvas draws every pixel).
+pub const MAX_SIDE: i64 = 256;
+
+/// Two end points with colours, on a `width × height` screen.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LineInputs {
+    /// The first end point, device coordinates.
+    pub p0: [f64; 2],
+    /// The second end point, device coordinates.
+    pub p1: [f64; 2],
+    /// The first end point's colour.
+    pub c0: [f64; 3],
+    /// The second end point's colour.
+    pub c1: [f64; 3],
+    /// Screen columns.
+    pub width: i64,
+    /// Screen rows.
+    pub height: i64,
+}
+
+impl Default for LineInputs {
+    fn default() -> Self {
+        Self {
+            p0: [1.5, 2.25],
+            p1: [17.5, 9.0],
+            c0: [0.9, 0.15, 0.1],
+            c1: [0.1, 0.3, 0.95],
+            width: 24,
+            height: 16,
+        }
+    }
+}
+
+impl LineInputs {
+    /// The inputs in their fixed order: `x0 y0 x1 y1 c0 c1 width height`.
+    pub fn params(&self) -> Vec<Param> {
+        let num = |name, v| Param {
+            name,
+            value: ParamValue::Num(v),
+        };
+        vec![
+            num("x0", self.p0[0]),
+            num("y0", self.p0[1]),
+            num("x1", self.p1[0]),
+            num("y1", self.p1[1]),
+            Param {
+                name: "c0",
+                value: ParamValue::Color(self.c0),
+            },
+            Param {
+                name: "c1",
+                value: ParamValue::Color(self.c1),
+            },
+            Param {
+                name: "width",
+                value: ParamValue::Int(self.width),
+            },
+            Param {
+                name: "height",
+                value: ParamValue::Int(self.height),
+            },
+        ]
+    }
+
+    /// Sets one input from its text; unknown names and bad values are errors.
+    pub fn set(&mut self, name: &str, text: &str) -> Result<(), String> {
+        match name {
+            "x0" => self.p0[0] = parse_num(name, text)?,
+            "y0" => self.p0[1] = parse_num(name, text)?,
+            "x1" => self.p1[0] = parse_num(name, text)?,
+            "y1" => self.p1[1] = parse_num(name, text)?,
+            "c0" => self.c0 = parse_color(name, text)?,
+            "c1" => self.c1 = parse_color(name, text)?,
+            "width" => self.width = parse_int(name, text, 1..=MAX_SIDE)?,
+            "height" => self.height = parse_int(name, text, 1..=MAX_SIDE)?,
+            _ => {
+                return Err(format!(
+                    "unknown parameter '{name}' (this lesson takes x0 y0 x1 y1 c0 c1 width height)"
+                ))
+            }
+        }
+        Ok(())
+    }
+
+    /// The screen.
+    pub fn screen(&self) -> Screen {
+        Screen::new(self.width, self.height)
+    }
+
+    /// The end points as the algorithm's big vectors, in input order.
+    pub fn points(&self) -> (LinePoint, LinePoint) {
+        (
+            line_point(self.p0[0], self.p0[1], self.c0),
+            line_point(self.p1[0], self.p1[1], self.c1),
+        )
+    }
+
+    /// The two end-point handles.
+    pub fn handles(&self) -> Vec<Handle> {
+        vec![
+            Handle {
+                name: "p0",
+                at: self.p0,
+                rgb: self.c0,
+            },
+            Handle {
+                name: "p1",
+                at: self.p1,
+                rgb: self.c1,
+            },
+        ]
+    }
+
+    /// Moves end point `index` (0 or 1) to `to`; non-finite positions are ignored.
+    pub fn drag(&mut self, index: usize, to: [f64; 2]) {
+        if !(to[0].is_finite() && to[1].is_finite()) {
+            return;
+        }
+        match index {
+            0 => self.p0 = to,
+            1 => self.p1 = to,
+            _ => {}
+        }
+    }
+}
+
+/// The `(x, y)` of a vector-valued variable of `step`.
+pub fn xy(step: &Step, name: &str) -> Option<[f64; 2]> {
+    match step.var(name)? {
+        Value::Vector { values, .. } if values.len() >= 2 => Some([values[0], values[1]]),
+        _ => None,
+    }
+}
+
+/// The marks every DDA-family lesson shows: the segment, `dp0` from `p1`, `q` and `dp`, and
+/// the pixels the step wrote.
+pub fn dda_marks(inputs: &LineInputs, step: &Step) -> Vec<Mark> {
+    let mut marks = vec![Mark::Segment {
+        from: inputs.p0,
+        to: inputs.p1,
+        role: Role::Ideal,
+    }];
+    if let (Some(p1), Some(dp0)) = (xy(step, "p1"), xy(step, "dp0")) {
+        marks.push(Mark::Arrow {
+            from: p1,
+            to: [p1[0] + dp0[0], p1[1] + dp0[1]],
+            label: "dp0",
+            role: Role::StartOffset,
+        });
+    }
+    if let Some(q) = xy(step, "q") {
+        if let Some(dp) = xy(step, "dp") {
+            marks.push(Mark::Arrow {
+                from: q,
+                to: [q[0] + dp[0], q[1] + dp[1]],
+                label: "dp",
+                role: Role::Increment,
+            });
+        }
+        marks.push(Mark::Point {
+            at: q,
+            label: "q",
+            role: Role::Current,
+        });
+    }
+    match step.var("pixel").or(step.var("pixels")) {
+        Some(Value::Pixel(x, y)) => marks.push(Mark::PixelOutline { x: *x, y: *y }),
+        Some(Value::Pixels(list)) => {
+            marks.extend(list.iter().map(|&(x, y)| Mark::PixelOutline { x, y }));
+        }
+        _ => {}
+    }
+    marks
+}

@@ -1,0 +1,197 @@
+//! Lessons: one booklet section each, with its inputs, listing, trace and canvas marks.
+//!
+//! A lesson is UI-free on purpose: it describes what the canvas shows as plain [`Mark`]s in
+//! device coordinates, so the egui canvas, the command line and the tests all see the same
+//! lesson. The registry [`all`] is sorted by booklet section; a lesson's id is its permalink
+//! anchor and its test name.
+
+pub mod dda_line;
+pub mod grid_walk;
+pub mod line_inputs;
+pub mod params;
+
+use crate::trace::{Step, Trace};
+pub use params::{Param, ParamValue};
+
+/// One line of a lesson's listing.
+#[derive(Clone, Copy, Debug)]
+pub struct ListingLine {
+    /// The line number a step reports, or 0 for a comment line no step stops at.
+    pub number: u32,
+    /// Indentation depth.
+    pub indent: u8,
+    /// The line, in the listing's notation.
+    pub text: &'static str,
+    /// Where this line differs from (or adds to) the booklet, what changed and why.
+    pub fix: Option<&'static str>,
+}
+
+/// Shorthand for a listing line without a fix.
+pub const fn line(number: u32, indent: u8, text: &'static str) -> ListingLine {
+    ListingLine {
+        number,
+        indent,
+        text,
+        fix: None,
+    }
+}
+
+/// Shorthand for a listing line that corrects or extends the booklet.
+pub const fn fixed(number: u32, indent: u8, text: &'static str, fix: &'static str) -> ListingLine {
+    ListingLine {
+        number,
+        indent,
+        text,
+        fix: Some(fix),
+    }
+}
+
+/// What a mark on the canvas stands for; the UI picks its colour and weight from this.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Role {
+    /// The ideal geometry (the true segment).
+    Ideal,
+    /// Where the ideal geometry goes on beyond the input (the line's extension).
+    Extension,
+    /// The start offset `dp0`.
+    StartOffset,
+    /// The current point `q`.
+    Current,
+    /// The step `dp`.
+    Increment,
+    /// A part of the geometry the current step looks at (such as a column's `[lo, hi)`).
+    Focus,
+    /// A crossing or boundary the current step tests against.
+    Boundary,
+}
+
+/// A mark on the canvas, in device coordinates.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Mark {
+    /// A straight segment.
+    Segment {
+        /// One end.
+        from: [f64; 2],
+        /// The other end.
+        to: [f64; 2],
+        /// What it stands for.
+        role: Role,
+    },
+    /// An arrow with a label at its middle.
+    Arrow {
+        /// The tail.
+        from: [f64; 2],
+        /// The head.
+        to: [f64; 2],
+        /// Its name (`dp`, `dp0`).
+        label: &'static str,
+        /// What it stands for.
+        role: Role,
+    },
+    /// A point with a label.
+    Point {
+        /// Where.
+        at: [f64; 2],
+        /// Its name (`q`).
+        label: &'static str,
+        /// What it stands for.
+        role: Role,
+    },
+    /// A pixel outlined because the current step wrote (or tried to write) it.
+    PixelOutline {
+        /// Column.
+        x: i64,
+        /// Row.
+        y: i64,
+    },
+}
+
+/// A draggable input on the canvas.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Handle {
+    /// Its name, shown beside it (`p0`).
+    pub name: &'static str,
+    /// Where it is, in device coordinates.
+    pub at: [f64; 2],
+    /// Its colour (an end point's colour), each channel in `[0, 1]`.
+    pub rgb: [f64; 3],
+}
+
+/// A lesson: a booklet section the student can step through.
+pub trait Lesson {
+    /// The id used on the command line and in permalinks (`dda-line`).
+    fn id(&self) -> &'static str;
+    /// The booklet section (`1.4.1`).
+    fn section(&self) -> &'static str;
+    /// The title shown in the lesson picker.
+    fn title(&self) -> &'static str;
+    /// The listing's caption (`Algorithm 1.1 — basic DDA`).
+    fn caption(&self) -> &'static str;
+    /// The listing, lines in order.
+    fn listing(&self) -> &'static [ListingLine];
+    /// Short notes on the conventions and corrections this lesson follows, in order.
+    fn notes(&self) -> &'static [&'static str];
+
+    /// The inputs, in a fixed order, with their current values.
+    fn params(&self) -> Vec<Param>;
+    /// Sets input `name` from its text form; on error the lesson is unchanged.
+    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String>;
+    /// Puts every input back to its default.
+    fn reset(&mut self);
+
+    /// The size of the pixel grid.
+    fn screen(&self) -> crate::algo::Screen;
+    /// Runs the algorithm on the current inputs, recording every step.
+    fn trace(&self) -> Trace;
+
+    /// The draggable inputs.
+    fn handles(&self) -> Vec<Handle>;
+    /// Moves handle `index` to `to` (device coordinates); out-of-range indices are ignored.
+    fn drag(&mut self, index: usize, to: [f64; 2]);
+    /// The marks to draw over the grid at `step`.
+    fn marks(&self, step: &Step) -> Vec<Mark>;
+}
+
+/// Every lesson, sorted by booklet section, each with its default inputs.
+pub fn all() -> Vec<Box<dyn Lesson>> {
+    vec![
+        Box::new(dda_line::DdaLine::default()),
+        Box::new(grid_walk::GridWalk::default()),
+    ]
+}
+
+/// The lesson with id `id`, with its default inputs.
+pub fn by_id(id: &str) -> Option<Box<dyn Lesson>> {
+    all().into_iter().find(|l| l.id() == id)
+}
+
+/// The chapters and sections of the booklet, for the lesson picker's headings.
+pub const SECTIONS: &[(&str, &str)] = &[
+    ("1", "Rasterization"),
+    ("1.4", "Rasterizing a line segment"),
+    ("1.5", "Polygon contents"),
+    ("1.6", "Extensions of DDA"),
+    ("1.7", "Fragment shading"),
+    ("1.8", "Rasterization-time clipping"),
+    ("2", "Ray tracing"),
+];
+
+/// The trace of `lesson` as the command line's JSON document.
+pub fn trace_json(lesson: &dyn Lesson, trace: &Trace) -> serde_json::Value {
+    let params: serde_json::Map<String, serde_json::Value> = lesson
+        .params()
+        .iter()
+        .map(|p| (p.name.to_owned(), p.value.to_json()))
+        .collect();
+    let (steps, pixels) = trace.to_json();
+    serde_json::json!({
+        "lesson": lesson.id(),
+        "section": lesson.section(),
+        "title": lesson.title(),
+        "params": params,
+        "step_cap": trace.step_cap,
+        "capped": trace.capped,
+        "steps": steps,
+        "pixels": pixels,
+    })
+}

@@ -1,0 +1,96 @@
+//! Lesson inputs: typed values with a text form for the command line and the permalink.
+
+use crate::trace::num_json;
+
+/// The value of one input.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ParamValue {
+    /// A real number (a coordinate).
+    Num(f64),
+    /// A whole number (a screen size).
+    Int(i64),
+    /// A colour, `r, g, b` each in `[0, 1]`.
+    Color([f64; 3]),
+}
+
+/// One named input of a lesson.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Param {
+    /// Its name, as in `--set name=value` and the permalink.
+    pub name: &'static str,
+    /// Its value.
+    pub value: ParamValue,
+}
+
+impl ParamValue {
+    /// The value as JSON: a number, or `[r, g, b]`.
+    pub fn to_json(&self) -> serde_json::Value {
+        match self {
+            Self::Num(v) => num_json(*v),
+            Self::Int(v) => serde_json::json!(v),
+            Self::Color(c) => serde_json::Value::Array(c.iter().map(|v| num_json(*v)).collect()),
+        }
+    }
+
+    /// The value's text form, which [`parse_num`] or [`parse_color`] read back exactly.
+    pub fn to_text(&self) -> String {
+        match self {
+            Self::Num(v) => format!("{v}"),
+            Self::Int(v) => format!("{v}"),
+            Self::Color([r, g, b]) => format!("{r},{g},{b}"),
+        }
+    }
+}
+
+/// Reads a finite real number; NaN and infinities are refused.
+pub fn parse_num(name: &str, text: &str) -> Result<f64, String> {
+    let v: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("{name}: '{text}' is not a number"))?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("{name}: '{text}' is not a finite number"))
+    }
+}
+
+/// Reads a whole number in `range`.
+pub fn parse_int(
+    name: &str,
+    text: &str,
+    range: std::ops::RangeInclusive<i64>,
+) -> Result<i64, String> {
+    let v: i64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("{name}: '{text}' is not a whole number"))?;
+    if range.contains(&v) {
+        Ok(v)
+    } else {
+        Err(format!(
+            "{name}: {v} is outside {}..={}",
+            range.start(),
+            range.end()
+        ))
+    }
+}
+
+/// Reads a colour `r,g,b`, each a number in `[0, 1]`.
+pub fn parse_color(name: &str, text: &str) -> Result<[f64; 3], String> {
+    let parts: Vec<&str> = text.split(',').collect();
+    let [r, g, b] = parts.as_slice() else {
+        return Err(format!("{name}: '{text}' is not a colour r,g,b"));
+    };
+    let mut rgb = [0.0; 3];
+    for (slot, part) in rgb.iter_mut().zip([r, g, b]) {
+        let v = parse_num(name, part)?;
+        if !(0.0..=1.0).contains(&v) {
+            return Err(format!(
+                "{name}: {v} is outside 0..1 (colours are r,g,b in 0..1)"
+            ));
+        }
+        *slot = v;
+    }
+    Ok(rgb)
+}

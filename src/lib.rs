@@ -1,0 +1,15 @@
+//! pixelstep: the classic rasterization and ray-tracing algorithms of Tychonievich's booklet,
+//! run step by step so that every intermediate value can be seen.
+//!
+//! - [`trace`]: the trace model (recorders, steps, variables, fragments).
+//! - [`algo`]: the algorithms themselves, free of any UI; they build with
+//!   `--no-default-features`.
+//! - [`lessons`]: one lesson per booklet section — inputs, listing, trace, canvas marks.
+//! - `ui` (feature `app`): the egui app that draws and steps a lesson.
+
+pub mod algo;
+pub mod cli;
+pub mod lessons;
+pub mod trace;
+#[cfg(feature = "app")]
+pub mod ui;

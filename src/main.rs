@@ -1,0 +1,92 @@
+//! pixelstep's entry points: the native window and command line, and the web app.
+
+#[cfg(not(target_arch = "wasm32"))]
+fn main() -> std::process::ExitCode {
+    use pixelstep::cli::{run, Command};
+    use std::io::Write as _;
+    use std::process::ExitCode;
+
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match run(&args) {
+        Ok(Command::Print(text)) => {
+            // A closed pipe (`pixelstep trace … | head`) is not an error worth a panic.
+            let _ = std::io::stdout().lock().write_all(text.as_bytes());
+            ExitCode::SUCCESS
+        }
+        Ok(Command::Window) => window(),
+        Err(message) => {
+            eprintln!("pixelstep: {}", message.replace('\n', " "));
+            ExitCode::from(2)
+        }
+    }
+}
+
+/// Opens the app in a native window.
+#[cfg(all(not(target_arch = "wasm32"), feature = "app"))]
+fn window() -> std::process::ExitCode {
+    let options = eframe::NativeOptions {
+        viewport: egui::ViewportBuilder::default()
+            .with_title("pixelstep")
+            .with_inner_size([1280.0, 800.0])
+            .with_min_inner_size([640.0, 420.0]),
+        ..Default::default()
+    };
+    let result = eframe::run_native(
+        "pixelstep",
+        options,
+        Box::new(|_cc| Ok(Box::new(pixelstep::ui::PixelstepApp::new(None)))),
+    );
+    match result {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("pixelstep: could not open a window: {e}");
+            std::process::ExitCode::from(1)
+        }
+    }
+}
+
+/// Without the `app` feature there is no window, only the command line.
+#[cfg(all(not(target_arch = "wasm32"), not(feature = "app")))]
+fn window() -> std::process::ExitCode {
+    eprintln!("pixelstep: built without the app feature; try: pixelstep --help");
+    std::process::ExitCode::from(2)
+}
+
+/// Starts the web app on the page's canvas `pixelstep_canvas`.
+#[cfg(target_arch = "wasm32")]
+fn main() {
+    use eframe::wasm_bindgen::JsCast as _;
+
+    // Log warnings and errors to the browser console.
+    eframe::WebLogger::init(log::LevelFilter::Warn).ok();
+
+    wasm_bindgen_futures::spawn_local(async {
+        let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+            return;
+        };
+        let Some(canvas) = document
+            .get_element_by_id("pixelstep_canvas")
+            .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+        else {
+            log::error!("pixelstep: the page has no canvas with id pixelstep_canvas");
+            return;
+        };
+        let hash = pixelstep::ui::web::hash();
+        let result = eframe::WebRunner::new()
+            .start(
+                canvas,
+                eframe::WebOptions::default(),
+                Box::new(move |cc| {
+                    pixelstep::ui::web::repaint_on_hash_change(&cc.egui_ctx);
+                    Ok(Box::new(pixelstep::ui::PixelstepApp::new(hash.as_deref())))
+                }),
+            )
+            .await;
+        if let Err(e) = result {
+            log::error!("pixelstep failed to start: {e:?}");
+            if let Some(loading) = document.get_element_by_id("loading") {
+                loading.set_text_content(Some(&format!("pixelstep failed to start: {e:?}")));
+            }
+        }
+    });
+}

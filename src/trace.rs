@@ -1,0 +1,245 @@
+//! The trace model: one implementation of each algorithm, three uses.
+//!
+//! An algorithm is straight-line Rust that reads like its listing and is generic over a
+//! [`Recorder`]. At each listing line it calls [`Recorder::step`] with a closure that builds the
+//! step's snapshot of variables, and it writes every pixel through [`Recorder::plot`].
+//!
+//! - `()` records nothing: the closures are never called, so the fast path is the plain loop.
+//! - `Vec<Fragment>` keeps the pixels only (the "untraced" run the tests compare against).
+//! - [`Trace`] keeps both, bounded by a step cap; the UI scrubs it and the command line prints it.
+//!
+//! The view of step `k` is `steps[k]` plus `pixels[..steps[k].pixels]`, so scrubbing in either
+//! direction never re-runs the algorithm.
+
+use serde_json::{json, Map, Value as Json};
+
+/// The default bound on the number of steps a [`Trace`] records.
+pub const DEFAULT_STEP_CAP: usize = 100_000;
+
+/// One pixel written by an algorithm: its device coordinates and its colour.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Fragment {
+    /// Column, device coordinates (pixel centres at integers).
+    pub x: i64,
+    /// Row, device coordinates, y up.
+    pub y: i64,
+    /// Colour and opacity, each in `[0, 1]`.
+    pub rgba: [f64; 4],
+}
+
+/// The value of one variable at one step.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    /// A whole number (a loop counter, a pixel coordinate).
+    Int(i64),
+    /// A real number.
+    Num(f64),
+    /// A truth value (a branch's condition).
+    Bool(bool),
+    /// A word or short phrase (which axis `i` is, which pixels were plotted).
+    Text(&'static str),
+    /// A vector with named components, such as the booklet's `p = (x, y, r, g, b)`.
+    Vector {
+        /// The components' names, in order.
+        labels: &'static [&'static str],
+        /// The components' values, one per label.
+        values: Vec<f64>,
+    },
+    /// A pixel's device coordinates.
+    Pixel(i64, i64),
+    /// A list of pixels (several written by one line).
+    Pixels(Vec<(i64, i64)>),
+}
+
+impl Value {
+    /// The value as JSON: numbers, strings, `[x, y]` for pixels, an object for vectors.
+    pub fn to_json(&self) -> Json {
+        match self {
+            Self::Int(v) => json!(v),
+            Self::Num(v) => num_json(*v),
+            Self::Bool(v) => json!(v),
+            Self::Text(v) => json!(v),
+            Self::Vector { labels, values } => {
+                let map: Map<String, Json> = labels
+                    .iter()
+                    .zip(values)
+                    .map(|(label, v)| ((*label).to_owned(), num_json(*v)))
+                    .collect();
+                Json::Object(map)
+            }
+            Self::Pixel(x, y) => json!([x, y]),
+            Self::Pixels(list) => Json::Array(list.iter().map(|(x, y)| json!([x, y])).collect()),
+        }
+    }
+}
+
+/// A real number as JSON; JSON has no NaN or infinity, so those become strings.
+pub fn num_json(v: f64) -> Json {
+    if v.is_finite() {
+        json!(v)
+    } else {
+        json!(v.to_string())
+    }
+}
+
+/// One named variable of a step.
+pub type Var = (&'static str, Value);
+
+/// One step of a trace: a listing line reached, the variables then, and the pixels so far.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Step {
+    /// The listing line reached (1-based, as numbered in the lesson's listing).
+    pub line: u32,
+    /// Every variable that has a value at this point, in listing order.
+    pub vars: Vec<Var>,
+    /// How many fragments had been written when this step was recorded (after its own).
+    pub pixels: usize,
+}
+
+impl Step {
+    /// The value of variable `name`, if it has one at this step.
+    pub fn var(&self, name: &str) -> Option<&Value> {
+        self.vars.iter().find(|(n, _)| *n == name).map(|(_, v)| v)
+    }
+}
+
+/// Where an algorithm reports its steps and writes its pixels.
+pub trait Recorder {
+    /// Records that the algorithm reached listing `line`; `vars` builds the snapshot and is only
+    /// called by recorders that keep steps.
+    fn step(&mut self, line: u32, vars: impl FnOnce() -> Vec<Var>);
+
+    /// Writes one pixel.
+    fn plot(&mut self, fragment: Fragment);
+
+    /// True once the recorder has refused a step (its cap is reached); algorithms stop their
+    /// loops then, so a capped run ends soon after the cap.
+    fn is_full(&self) -> bool {
+        false
+    }
+}
+
+/// The fast path: records nothing.
+impl Recorder for () {
+    #[inline(always)]
+    fn step(&mut self, _line: u32, _vars: impl FnOnce() -> Vec<Var>) {}
+
+    #[inline(always)]
+    fn plot(&mut self, _fragment: Fragment) {}
+}
+
+/// Keeps the pixels, in the order they are written, and no steps.
+impl Recorder for Vec<Fragment> {
+    #[inline(always)]
+    fn step(&mut self, _line: u32, _vars: impl FnOnce() -> Vec<Var>) {}
+
+    #[inline(always)]
+    fn plot(&mut self, fragment: Fragment) {
+        self.push(fragment);
+    }
+}
+
+/// A finished (or capped) recording of one run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Trace {
+    /// The steps in order.
+    pub steps: Vec<Step>,
+    /// Every fragment written, in the order written (append-only).
+    pub pixels: Vec<Fragment>,
+    /// The most steps this trace keeps.
+    pub step_cap: usize,
+    /// True when the algorithm was stopped because the step cap was reached.
+    pub capped: bool,
+}
+
+impl Default for Trace {
+    fn default() -> Self {
+        Self::with_cap(DEFAULT_STEP_CAP)
+    }
+}
+
+impl Trace {
+    /// An empty trace that keeps at most `step_cap` steps (at least one).
+    pub fn with_cap(step_cap: usize) -> Self {
+        Self {
+            steps: Vec::new(),
+            pixels: Vec::new(),
+            step_cap: step_cap.max(1),
+            capped: false,
+        }
+    }
+
+    /// The number of steps; the timeline runs over `0..len()`.
+    pub fn len(&self) -> usize {
+        self.steps.len()
+    }
+
+    /// True when no step was recorded.
+    pub fn is_empty(&self) -> bool {
+        self.steps.is_empty()
+    }
+
+    /// The fragments visible at step `k`: those written up to and including that step.
+    pub fn pixels_at(&self, k: usize) -> &[Fragment] {
+        let n = self.steps.get(k).map_or(0, |s| s.pixels);
+        &self.pixels[..n.min(self.pixels.len())]
+    }
+
+    /// The steps and pixels as JSON (`steps[s].pixels` counts the fragments written by step s).
+    pub fn to_json(&self) -> (Json, Json) {
+        let steps = self
+            .steps
+            .iter()
+            .map(|s| {
+                let vars: Map<String, Json> = s
+                    .vars
+                    .iter()
+                    .map(|(n, v)| ((*n).to_owned(), v.to_json()))
+                    .collect();
+                json!({ "line": s.line, "vars": vars, "pixels": s.pixels })
+            })
+            .collect();
+        let pixels = self
+            .pixels
+            .iter()
+            .map(|f| {
+                json!({
+                    "x": f.x,
+                    "y": f.y,
+                    "rgba": f.rgba.iter().map(|c| num_json(*c)).collect::<Vec<_>>(),
+                })
+            })
+            .collect();
+        (Json::Array(steps), Json::Array(pixels))
+    }
+}
+
+impl Recorder for Trace {
+    fn step(&mut self, line: u32, vars: impl FnOnce() -> Vec<Var>) {
+        if self.steps.len() >= self.step_cap {
+            self.capped = true;
+            return;
+        }
+        let pixels = self.pixels.len();
+        self.steps.push(Step {
+            line,
+            vars: vars(),
+            pixels,
+        });
+    }
+
+    fn plot(&mut self, fragment: Fragment) {
+        if self.capped {
+            return;
+        }
+        self.pixels.push(fragment);
+        // The step that wrote this pixel is the latest one: its view includes it.
+        if let Some(last) = self.steps.last_mut() {
+            last.pixels = self.pixels.len();
+        }
+    }
+
+    fn is_full(&self) -> bool {
+        self.capped
+    }
+}

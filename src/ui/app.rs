@@ -1,0 +1,296 @@
+//! The app shell: the lesson picker, the canvas, the listing and variables, the timeline.
+
+use egui::{RichText, Ui};
+
+use super::canvas::canvas_ui;
+use super::panels::{listing_ui, vars_ui};
+use super::permalink;
+use super::timeline::Timeline;
+use crate::lessons::{self, Lesson, SECTIONS};
+use crate::trace::Trace;
+
+/// The whole app's state.
+pub struct PixelstepApp {
+    /// Every lesson, each keeping its own inputs while another is shown.
+    lessons: Vec<Box<dyn Lesson>>,
+    /// The index of the lesson shown.
+    current: usize,
+    /// The current lesson's trace; rebuilt only when an input changes.
+    trace: Trace,
+    /// Which step is shown, and playback.
+    timeline: Timeline,
+    /// When true, dragged handles snap to pixel centres (Shift does the same while held).
+    snap: bool,
+    /// A message for the user (such as the permalink fields that were ignored).
+    message: Option<String>,
+    /// The hash last written or read, to notice when the page's hash changes.
+    hash: String,
+}
+
+impl Default for PixelstepApp {
+    fn default() -> Self {
+        Self::new(None)
+    }
+}
+
+impl PixelstepApp {
+    /// The app, opened on the permalink `hash` if one is given (else the first lesson).
+    pub fn new(hash: Option<&str>) -> Self {
+        let lessons = lessons::all();
+        let trace = lessons[0].trace();
+        let mut app = Self {
+            lessons,
+            current: 0,
+            trace,
+            timeline: Timeline::default(),
+            snap: false,
+            message: None,
+            hash: String::new(),
+        };
+        if let Some(hash) = hash.filter(|h| !h.trim_start_matches('#').is_empty()) {
+            app.open_link(hash);
+        }
+        app.hash = app.permalink();
+        app
+    }
+
+    /// The lesson shown.
+    pub fn lesson(&self) -> &dyn Lesson {
+        self.lessons[self.current].as_ref()
+    }
+
+    /// The lesson shown, to change its inputs (call [`Self::rerun`] after).
+    pub fn lesson_mut(&mut self) -> &mut dyn Lesson {
+        self.lessons[self.current].as_mut()
+    }
+
+    /// The current trace.
+    pub fn trace(&self) -> &Trace {
+        &self.trace
+    }
+
+    /// The step shown.
+    pub fn step(&self) -> usize {
+        self.timeline.step
+    }
+
+    /// The message shown to the user, if any.
+    pub fn message(&self) -> Option<&str> {
+        self.message.as_deref()
+    }
+
+    /// Shows lesson `index` (its inputs as it last had them), from its first step.
+    pub fn select(&mut self, index: usize) {
+        if index >= self.lessons.len() {
+            return;
+        }
+        self.current = index;
+        self.trace = self.lesson().trace();
+        let speed = self.timeline.speed;
+        self.timeline = Timeline::default();
+        self.timeline.speed = speed;
+    }
+
+    /// Re-runs the algorithm after an input changed, keeping the step position sensible.
+    pub fn rerun(&mut self) {
+        let old_len = self.trace.len();
+        self.trace = self.lesson().trace();
+        self.timeline.rerun(old_len, self.trace.len());
+    }
+
+    /// The permalink of what is shown (without `#`).
+    pub fn permalink(&self) -> String {
+        permalink::format(self.lesson(), self.timeline.step)
+    }
+
+    /// Opens a permalink: lesson, inputs, step. What cannot be used is named in the message and
+    /// left at its default.
+    pub fn open_link(&mut self, hash: &str) {
+        let link = permalink::parse(hash);
+        let mut problems = link.ignored.clone();
+        let index = match &link.lesson {
+            Some(id) => match self.lessons.iter().position(|l| l.id() == id) {
+                Some(k) => k,
+                None => {
+                    problems.push(format!("unknown lesson '{id}'"));
+                    self.current
+                }
+            },
+            None => self.current,
+        };
+        self.current = index;
+        self.lesson_mut().reset();
+        problems.extend(permalink::apply_params(&link, self.lesson_mut()));
+        self.select(index);
+        if let Some(step) = link.step {
+            let last = self.trace.len().saturating_sub(1);
+            if step > last {
+                problems.push(format!("step {step} is past the last step, {last}"));
+            }
+            self.timeline.step = step.min(last);
+        }
+        self.message = if problems.is_empty() {
+            None
+        } else {
+            Some(format!("Ignored in the link: {}", problems.join("; ")))
+        };
+    }
+
+    fn picker_ui(&mut self, ui: &mut Ui) {
+        let current = self.lesson();
+        let title = format!("§{} {}", current.section(), current.title());
+        let mut chosen = None;
+        egui::ComboBox::from_id_salt("lesson")
+            .selected_text(RichText::new(title).strong())
+            .width(280.0)
+            .show_ui(ui, |ui| {
+                let mut heading = "";
+                for (k, lesson) in self.lessons.iter().enumerate() {
+                    // The deepest booklet section that holds this lesson is its heading.
+                    let heading_here = SECTIONS
+                        .iter()
+                        .filter(|(s, _)| {
+                            lesson.section() == *s || lesson.section().starts_with(&format!("{s}."))
+                        })
+                        .max_by_key(|(s, _)| s.len())
+                        .map_or(("", ""), |&(s, name)| (s, name));
+                    if heading_here.0 != heading {
+                        heading = heading_here.0;
+                        let (number, name) = heading_here;
+                        ui.label(RichText::new(format!("§{number} {name}")).weak());
+                    }
+                    let text = format!("§{} {}", lesson.section(), lesson.title());
+                    if ui.selectable_label(k == self.current, text).clicked() {
+                        chosen = Some(k);
+                    }
+                }
+            });
+        if let Some(k) = chosen {
+            if k != self.current {
+                self.select(k);
+            }
+        }
+    }
+
+    fn top_bar_ui(&mut self, ui: &mut Ui) {
+        ui.horizontal_wrapped(|ui| {
+            ui.label(RichText::new("pixelstep").strong().size(18.0));
+            ui.separator();
+            self.picker_ui(ui);
+            ui.separator();
+            ui.checkbox(&mut self.snap, "Snap to pixel centres")
+                .on_hover_text(
+                    "Dragged end points land on whole coordinates. Holding Shift does the same.",
+                );
+            if ui
+                .button("Reset inputs")
+                .on_hover_text("Put the end points and colours back to the lesson's defaults")
+                .clicked()
+            {
+                self.lesson_mut().reset();
+                self.rerun();
+            }
+            ui.separator();
+            egui::widgets::global_theme_preference_buttons(ui);
+        });
+        if let Some(message) = self.message.clone() {
+            ui.horizontal_wrapped(|ui| {
+                ui.colored_label(ui.visuals().warn_fg_color, format!("⚠ {message}"));
+                if ui.small_button("Dismiss").clicked() {
+                    self.message = None;
+                }
+            });
+        }
+    }
+
+    fn side_ui(&mut self, ui: &mut Ui) {
+        let step = self.trace.steps.get(self.timeline.step);
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            let lesson = self.lessons[self.current].as_ref();
+            ui.heading(format!("§{} {}", lesson.section(), lesson.title()));
+            listing_ui(ui, lesson, step);
+            ui.add_space(8.0);
+            ui.label(RichText::new("Variables").strong());
+            vars_ui(ui, step);
+            if self.trace.capped {
+                ui.colored_label(
+                    ui.visuals().warn_fg_color,
+                    format!(
+                        "⚠ The trace stopped at its cap of {} steps; the rest is not shown.",
+                        self.trace.step_cap
+                    ),
+                );
+            }
+            ui.add_space(8.0);
+            ui.label(RichText::new("Notes").strong());
+            for note in lesson.notes() {
+                ui.label(format!("• {note}"));
+            }
+        });
+    }
+
+    /// The whole app in `ui` (the native window, the web page and the UI tests all call this).
+    pub fn ui(&mut self, ui: &mut Ui) {
+        let len = self.trace.len();
+        self.timeline.keys(ui, len);
+        self.timeline.tick(ui, len);
+
+        egui::Panel::top("top").show(ui, |ui| {
+            ui.add_space(4.0);
+            self.top_bar_ui(ui);
+            ui.add_space(2.0);
+        });
+        egui::Panel::bottom("timeline").show(ui, |ui| {
+            ui.add_space(4.0);
+            let line = self.trace.steps.get(self.timeline.step).map(|s| s.line);
+            self.timeline.ui(ui, self.trace.len(), line);
+            ui.label(
+                RichText::new(
+                    "Keys: → or PageDown next · ← or PageUp back · Space play · Home · End",
+                )
+                .weak()
+                .small(),
+            );
+            ui.add_space(2.0);
+        });
+        egui::Panel::right("side")
+            .resizable(true)
+            .default_size(430.0)
+            .min_size(300.0)
+            .show(ui, |ui| self.side_ui(ui));
+        egui::CentralPanel::default().show(ui, |ui| {
+            let step = self.trace.steps.get(self.timeline.step);
+            let pixels = self.trace.pixels_at(self.timeline.step);
+            let lesson = self.lessons[self.current].as_mut();
+            if canvas_ui(ui, lesson, pixels, step, self.snap) {
+                self.rerun();
+            }
+        });
+
+        self.sync_hash();
+    }
+
+    /// Keeps the page's hash and the app in step: opens a hash the user changed, and writes the
+    /// current view back (web only; natively this just remembers it).
+    fn sync_hash(&mut self) {
+        #[cfg(target_arch = "wasm32")]
+        if let Some(page) = super::web::hash() {
+            let page = page.trim_start_matches('#').to_owned();
+            if !page.is_empty() && page != self.hash {
+                self.open_link(&page);
+            }
+        }
+        let hash = self.permalink();
+        if hash != self.hash {
+            #[cfg(target_arch = "wasm32")]
+            super::web::replace_hash(&hash);
+            self.hash = hash;
+        }
+    }
+}
+
+impl eframe::App for PixelstepApp {
+    fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
+        PixelstepApp::ui(self, ui);
+    }
+}

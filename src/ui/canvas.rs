@@ -1,0 +1,441 @@
+//! The canvas: the enlarged pixel grid, the pixels written so far, the lesson's marks, and the
+//! draggable handles.
+
+use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Shape, Stroke, StrokeKind, Ui, Vec2};
+
+use crate::lessons::{Lesson, Mark, Role};
+use crate::trace::{Fragment, Step};
+
+/// Maps device coordinates (pixel centres at integers, y up) to screen points and back.
+#[derive(Clone, Copy, Debug)]
+pub struct View {
+    /// The screen point of the grid's bottom-left corner, device `(−½, −½)`.
+    pub origin: Pos2,
+    /// Screen points per device unit.
+    pub scale: f32,
+    /// Grid columns.
+    pub width: i64,
+    /// Grid rows.
+    pub height: i64,
+}
+
+impl View {
+    /// Fits a `width × height` grid into `rect`, leaving room for the axis labels.
+    pub fn fit(rect: Rect, width: i64, height: i64) -> Self {
+        let (left, bottom, other) = (34.0, 26.0, 10.0);
+        let avail = Vec2::new(rect.width() - left - other, rect.height() - bottom - other);
+        let scale = (avail.x / width as f32)
+            .min(avail.y / height as f32)
+            .max(1.0);
+        let grid = Vec2::new(scale * width as f32, scale * height as f32);
+        let slack = (avail - grid).max(Vec2::ZERO) * 0.5;
+        let origin = Pos2::new(
+            rect.left() + left + slack.x,
+            rect.bottom() - bottom - slack.y,
+        );
+        Self {
+            origin,
+            scale,
+            width,
+            height,
+        }
+    }
+
+    /// The screen point of device point `p_device`.
+    pub fn to_screen(&self, p_device: [f64; 2]) -> Pos2 {
+        Pos2::new(
+            self.origin.x + ((p_device[0] + 0.5) as f32) * self.scale,
+            self.origin.y - ((p_device[1] + 0.5) as f32) * self.scale,
+        )
+    }
+
+    /// The device point under screen point `p_screen`.
+    pub fn to_device(&self, p_screen: Pos2) -> [f64; 2] {
+        [
+            f64::from((p_screen.x - self.origin.x) / self.scale) - 0.5,
+            f64::from((self.origin.y - p_screen.y) / self.scale) - 0.5,
+        ]
+    }
+
+    /// The device box the grid covers, `[−½, W − ½] × [−½, H − ½]`.
+    pub fn device_box(&self) -> ([f64; 2], [f64; 2]) {
+        (
+            [-0.5, -0.5],
+            [self.width as f64 - 0.5, self.height as f64 - 0.5],
+        )
+    }
+
+    /// The screen rectangle of pixel `(x, y)`.
+    pub fn pixel_rect(&self, x: i64, y: i64) -> Rect {
+        let c = self.to_screen([x as f64, y as f64]);
+        Rect::from_center_size(c, Vec2::splat(self.scale))
+    }
+}
+
+/// Clips the segment `a → b` to the box `lo..hi` (Liang–Barsky), in f64 so that far-away end
+/// points never reach f32 drawing code.
+pub fn clip_segment(
+    a: [f64; 2],
+    b: [f64; 2],
+    lo: [f64; 2],
+    hi: [f64; 2],
+) -> Option<([f64; 2], [f64; 2])> {
+    let d = [b[0] - a[0], b[1] - a[1]];
+    let (mut t0, mut t1) = (0.0_f64, 1.0_f64);
+    for k in 0..2 {
+        for (p, q) in [(-d[k], a[k] - lo[k]), (d[k], hi[k] - a[k])] {
+            if p == 0.0 {
+                if q < 0.0 {
+                    return None;
+                }
+            } else {
+                let r = q / p;
+                if p < 0.0 {
+                    t0 = t0.max(r);
+                } else {
+                    t1 = t1.min(r);
+                }
+            }
+        }
+    }
+    if !(t0 <= t1) {
+        return None;
+    }
+    let at = |t: f64| [a[0] + t * d[0], a[1] + t * d[1]];
+    Some((at(t0), at(t1)))
+}
+
+/// Colours for the marks, chosen from the Okabe–Ito palette (safe for colour-blind viewers).
+struct Palette {
+    ink: Color32,
+    faint: Color32,
+    grid_fill: Color32,
+    dot: Color32,
+    start_offset: Color32,
+    increment: Color32,
+    current: Color32,
+    focus: Color32,
+    boundary: Color32,
+    outline: Color32,
+}
+
+impl Palette {
+    fn new(dark: bool) -> Self {
+        if dark {
+            Self {
+                ink: Color32::from_gray(235),
+                faint: Color32::from_gray(80),
+                grid_fill: Color32::from_gray(28),
+                dot: Color32::from_gray(140),
+                start_offset: Color32::from_rgb(0, 200, 150),
+                increment: Color32::from_rgb(230, 140, 200),
+                current: Color32::from_rgb(240, 170, 0),
+                focus: Color32::from_rgba_unmultiplied(240, 170, 0, 150),
+                boundary: Color32::from_rgb(86, 180, 233),
+                outline: Color32::from_rgb(255, 220, 0),
+            }
+        } else {
+            Self {
+                ink: Color32::from_gray(20),
+                faint: Color32::from_gray(205),
+                grid_fill: Color32::from_gray(250),
+                dot: Color32::from_gray(120),
+                start_offset: Color32::from_rgb(0, 158, 115),
+                increment: Color32::from_rgb(204, 121, 167),
+                current: Color32::from_rgb(213, 94, 0),
+                focus: Color32::from_rgba_unmultiplied(230, 159, 0, 170),
+                boundary: Color32::from_rgb(0, 114, 178),
+                outline: Color32::from_rgb(20, 20, 20),
+            }
+        }
+    }
+}
+
+fn fragment_color(f: &Fragment) -> Color32 {
+    let c = |v: f64| (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+    Color32::from_rgba_unmultiplied(c(f.rgba[0]), c(f.rgba[1]), c(f.rgba[2]), c(f.rgba[3]))
+}
+
+/// Spacing of axis labels: every `n` pixels so that labels stay at least `min_px` apart.
+fn label_every(scale: f32, min_px: f32) -> i64 {
+    [1, 2, 5, 10, 20, 50, 100, 200]
+        .into_iter()
+        .find(|&n| n as f32 * scale >= min_px)
+        .unwrap_or(500)
+}
+
+/// Draws the grid, the pixels visible at `step`, the marks and the handles; lets the user drag
+/// the handles. Returns true when an input moved (the caller re-runs the algorithm).
+pub fn canvas_ui(
+    ui: &mut Ui,
+    lesson: &mut dyn Lesson,
+    pixels: &[Fragment],
+    step: Option<&Step>,
+    snap: bool,
+) -> bool {
+    let screen = lesson.screen();
+    let (response, painter) = ui.allocate_painter(ui.available_size(), Sense::hover());
+    let view = View::fit(response.rect, screen.width, screen.height);
+    let pal = Palette::new(ui.visuals().dark_mode);
+    let (lo, hi) = view.device_box();
+    let grid_rect = Rect::from_two_pos(view.to_screen(lo), view.to_screen(hi));
+
+    painter.rect_filled(grid_rect, 0.0, pal.grid_fill);
+    for f in pixels {
+        painter.rect_filled(view.pixel_rect(f.x, f.y), 0.0, fragment_color(f));
+    }
+    // Pixel borders at half-integers, centres as dots, integer coordinates on the axes.
+    let thin = Stroke::new(1.0, pal.faint);
+    for x in 0..=screen.width {
+        let a = view.to_screen([x as f64 - 0.5, -0.5]);
+        let b = view.to_screen([x as f64 - 0.5, screen.height as f64 - 0.5]);
+        painter.line_segment([a, b], thin);
+    }
+    for y in 0..=screen.height {
+        let a = view.to_screen([-0.5, y as f64 - 0.5]);
+        let b = view.to_screen([screen.width as f64 - 0.5, y as f64 - 0.5]);
+        painter.line_segment([a, b], thin);
+    }
+    let dot_radius = (view.scale * 0.06).clamp(1.0, 3.0);
+    if view.scale >= 6.0 {
+        for y in 0..screen.height {
+            for x in 0..screen.width {
+                painter.circle_filled(view.to_screen([x as f64, y as f64]), dot_radius, pal.dot);
+            }
+        }
+    }
+    let font = FontId::proportional(13.0);
+    let every = label_every(view.scale, 26.0);
+    for x in (0..screen.width).filter(|x| x % every == 0) {
+        let p = view.to_screen([x as f64, -0.5]) + Vec2::new(0.0, 4.0);
+        painter.text(p, Align2::CENTER_TOP, x, font.clone(), pal.ink);
+    }
+    for y in (0..screen.height).filter(|y| y % every == 0) {
+        let p = view.to_screen([-0.5, y as f64]) - Vec2::new(5.0, 0.0);
+        painter.text(p, Align2::RIGHT_CENTER, y, font.clone(), pal.ink);
+    }
+
+    // The lesson's marks, clipped to the grid.
+    let clipped = painter.with_clip_rect(grid_rect.expand(2.0));
+    let wide = (view.scale * 0.08).clamp(2.0, 4.0);
+    if let Some(step) = step {
+        for mark in lesson.marks(step) {
+            draw_mark(&clipped, &view, &pal, wide, &mark);
+        }
+    } else {
+        let h = lesson.handles();
+        if let [a, b, ..] = h.as_slice() {
+            let mark = Mark::Segment {
+                from: a.at,
+                to: b.at,
+                role: Role::Ideal,
+            };
+            draw_mark(&clipped, &view, &pal, wide, &mark);
+        }
+    }
+
+    // Handles last, so they sit on top and win the pointer.
+    let mut changed = false;
+    let radius = (view.scale * 0.28).clamp(7.0, 14.0);
+    for (k, handle) in lesson.handles().into_iter().enumerate() {
+        let [x, y] = handle.at;
+        let inside =
+            (lo[0] - 1.0..=hi[0] + 1.0).contains(&x) && (lo[1] - 1.0..=hi[1] + 1.0).contains(&y);
+        if !inside {
+            continue;
+        }
+        let center = view.to_screen(handle.at);
+        let id = response.id.with(("handle", k));
+        let hit = ui.interact(
+            Rect::from_center_size(center, Vec2::splat(radius * 2.0 + 8.0)),
+            id,
+            Sense::drag(),
+        );
+        let hot = hit.hovered() || hit.dragged();
+        if hot {
+            ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
+        }
+        if hit.dragged() {
+            if let Some(pointer) = hit.interact_pointer_pos() {
+                let mut p = view.to_device(pointer);
+                if snap || ui.input(|i| i.modifiers.shift) {
+                    p = [p[0].round(), p[1].round()];
+                }
+                let p = [p[0].clamp(lo[0], hi[0]), p[1].clamp(lo[1], hi[1])];
+                if p != handle.at {
+                    lesson.drag(k, p);
+                    changed = true;
+                }
+            }
+        }
+        let c = |v: f64| (v.clamp(0.0, 1.0) * 255.0) as u8;
+        let fill = Color32::from_rgb(c(handle.rgb[0]), c(handle.rgb[1]), c(handle.rgb[2]));
+        painter.circle_filled(center, radius, fill);
+        painter.circle_stroke(
+            center,
+            radius,
+            Stroke::new(if hot { 3.5 } else { 2.0 }, pal.ink),
+        );
+        painter.text(
+            center + Vec2::new(radius + 3.0, -radius - 2.0),
+            Align2::LEFT_BOTTOM,
+            handle.name,
+            FontId::proportional(15.0),
+            pal.ink,
+        );
+    }
+
+    // Where the pointer is, in device coordinates and as a pixel.
+    if let Some(pointer) = response.hover_pos() {
+        let [x, y] = view.to_device(pointer);
+        if (lo[0]..hi[0]).contains(&x) && (lo[1]..hi[1]).contains(&y) {
+            let text = format!(
+                "({x:.2}, {y:.2}) · pixel ({}, {})",
+                (x + 0.5).floor(),
+                (y + 0.5).floor()
+            );
+            painter.text(
+                grid_rect.left_top() + Vec2::new(0.0, -4.0),
+                Align2::LEFT_BOTTOM,
+                text,
+                FontId::monospace(13.0),
+                pal.ink,
+            );
+        }
+    }
+    changed
+}
+
+fn draw_mark(painter: &egui::Painter, view: &View, pal: &Palette, wide: f32, mark: &Mark) {
+    let (lo, hi) = view.device_box();
+    let (lo, hi) = ([lo[0] - 1.0, lo[1] - 1.0], [hi[0] + 1.0, hi[1] + 1.0]);
+    let inside = |p: [f64; 2]| (lo[0]..=hi[0]).contains(&p[0]) && (lo[1]..=hi[1]).contains(&p[1]);
+    match *mark {
+        Mark::Segment { from, to, role } => {
+            let Some((a, b)) = clip_segment(from, to, lo, hi) else {
+                return;
+            };
+            let (a, b) = (view.to_screen(a), view.to_screen(b));
+            match role {
+                Role::Extension => {
+                    painter.extend(Shape::dashed_line(
+                        &[a, b],
+                        Stroke::new(1.0, pal.dot),
+                        6.0,
+                        5.0,
+                    ));
+                }
+                Role::Boundary => {
+                    painter.extend(Shape::dashed_line(
+                        &[a, b],
+                        Stroke::new(2.0, pal.boundary),
+                        5.0,
+                        4.0,
+                    ));
+                }
+                Role::Focus => {
+                    painter.line_segment([a, b], Stroke::new(wide * 3.0, pal.focus));
+                }
+                _ => {
+                    painter.line_segment([a, b], Stroke::new(wide, pal.ink));
+                }
+            }
+        }
+        Mark::Arrow {
+            from,
+            to,
+            label,
+            role,
+        } => {
+            if !(inside(from) && inside(to)) {
+                return;
+            }
+            let color = match role {
+                Role::StartOffset => pal.start_offset,
+                Role::Increment => pal.increment,
+                _ => pal.ink,
+            };
+            let (a, b) = (view.to_screen(from), view.to_screen(to));
+            if (b - a).length() < 1.0 {
+                return;
+            }
+            painter.arrow(a, b - a, Stroke::new(wide, color));
+            let mid = a + (b - a) * 0.5;
+            let normal = (b - a).normalized().rot90() * 14.0;
+            painter.text(
+                mid + normal,
+                Align2::CENTER_CENTER,
+                label,
+                FontId::proportional(15.0),
+                color,
+            );
+        }
+        Mark::Point { at, label, role } => {
+            if !inside(at) {
+                return;
+            }
+            let p = view.to_screen(at);
+            let color = if role == Role::Boundary {
+                pal.boundary
+            } else {
+                pal.current
+            };
+            let r = (view.scale * 0.14).clamp(4.0, 8.0);
+            if role == Role::Boundary {
+                let s = Stroke::new(2.5, color);
+                painter.line_segment([p - Vec2::splat(r), p + Vec2::splat(r)], s);
+                painter.line_segment([p + Vec2::new(-r, r), p + Vec2::new(r, -r)], s);
+            } else {
+                painter.circle_filled(p, r, color);
+                painter.circle_stroke(p, r, Stroke::new(1.5, pal.ink));
+            }
+            painter.text(
+                p + Vec2::new(r + 2.0, r + 2.0),
+                Align2::LEFT_TOP,
+                label,
+                FontId::proportional(15.0),
+                color,
+            );
+        }
+        Mark::PixelOutline { x, y } => {
+            if !(inside([x as f64, y as f64])) {
+                return;
+            }
+            painter.rect_stroke(
+                view.pixel_rect(x, y),
+                0.0,
+                Stroke::new(wide, pal.outline),
+                StrokeKind::Inside,
+            );
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn view_round_trips_and_puts_y_up() {
+        let view = View::fit(
+            Rect::from_min_size(Pos2::ZERO, Vec2::new(800.0, 600.0)),
+            20,
+            10,
+        );
+        let p = view.to_screen([3.0, 2.0]);
+        let back = view.to_device(p);
+        assert!((back[0] - 3.0).abs() < 1e-4 && (back[1] - 2.0).abs() < 1e-4);
+        assert!(
+            view.to_screen([0.0, 5.0]).y < view.to_screen([0.0, 1.0]).y,
+            "y points up"
+        );
+    }
+
+    #[test]
+    fn clipping_keeps_far_points_out_of_f32() {
+        let (a, b) =
+            clip_segment([-1e300, 0.0], [1e300, 0.0], [-0.5, -0.5], [9.5, 9.5]).expect("crosses");
+        assert_eq!((a, b), ([-0.5, 0.0], [9.5, 0.0]));
+        assert!(clip_segment([20.0, 20.0], [30.0, 40.0], [-0.5, -0.5], [9.5, 9.5]).is_none());
+    }
+}

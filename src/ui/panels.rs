@@ -1,0 +1,139 @@
+//! The side panels: the listing with the current line lit, and the variables.
+
+use egui::{Color32, RichText, Ui};
+
+use crate::lessons::Lesson;
+use crate::trace::{Step, Value};
+
+/// A number as a student wants to read it: whole numbers plain, others to four places.
+pub fn fmt_num(v: f64) -> String {
+    if v.is_nan() {
+        return "NaN".to_owned();
+    }
+    if v.is_infinite() {
+        return if v > 0.0 { "∞" } else { "−∞" }.to_owned();
+    }
+    if v != 0.0 && (v.abs() >= 1e7 || v.abs() < 1e-4) {
+        return format!("{v:.4e}");
+    }
+    let s = format!("{v:.4}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".to_owned()
+    } else {
+        s.replace('-', "−")
+    }
+}
+
+/// A variable's value as text.
+pub fn fmt_value(value: &Value) -> String {
+    match value {
+        Value::Int(v) => v.to_string(),
+        Value::Num(v) => fmt_num(*v),
+        Value::Bool(b) => if *b { "true" } else { "false" }.to_owned(),
+        Value::Text(t) => (*t).to_owned(),
+        Value::Vector { labels, values } => {
+            let pos: Vec<String> = values.iter().take(2).map(|v| fmt_num(*v)).collect();
+            let mut s = format!("({})", pos.join(", "));
+            let rest: Vec<String> = labels
+                .iter()
+                .zip(values)
+                .skip(2)
+                .map(|(l, v)| format!("{l} {}", fmt_num(*v)))
+                .collect();
+            if !rest.is_empty() {
+                s.push_str("  ");
+                s.push_str(&rest.join(" "));
+            }
+            s
+        }
+        Value::Pixel(x, y) => format!("({x}, {y})"),
+        Value::Pixels(list) => list
+            .iter()
+            .map(|(x, y)| format!("({x}, {y})"))
+            .collect::<Vec<_>>()
+            .join(" and "),
+    }
+}
+
+/// The listing, with the line of `step` lit and the booklet corrections flagged.
+pub fn listing_ui(ui: &mut Ui, lesson: &dyn Lesson, step: Option<&Step>) {
+    let current = step.map(|s| s.line);
+    ui.label(RichText::new(lesson.caption()).strong());
+    let lit = if ui.visuals().dark_mode {
+        Color32::from_rgb(90, 70, 0)
+    } else {
+        Color32::from_rgb(255, 226, 140)
+    };
+    for l in lesson.listing() {
+        let is_current = l.number != 0 && Some(l.number) == current;
+        let number = if l.number == 0 {
+            "   ".to_owned()
+        } else {
+            format!("{:>2}:", l.number)
+        };
+        let flag = if l.fix.is_some() { "⚑" } else { " " };
+        let text = format!(
+            "{number}{flag}{}{}",
+            "  ".repeat(usize::from(l.indent) + 1),
+            l.text
+        );
+        let mut rich = RichText::new(text).monospace();
+        if is_current {
+            rich = rich.background_color(lit).strong();
+        }
+        if l.number == 0 {
+            rich = rich.italics().weak();
+        }
+        let response = ui.label(rich);
+        if let Some(fix) = l.fix {
+            response.on_hover_text(fix);
+        }
+    }
+    let fix = lesson
+        .listing()
+        .iter()
+        .find(|l| l.number != 0 && Some(l.number) == current)
+        .and_then(|l| l.fix);
+    if let Some(fix) = fix {
+        ui.add_space(6.0);
+        egui::Frame::group(ui.style()).show(ui, |ui| {
+            ui.label(RichText::new("⚑ Where this line differs from the booklet").strong());
+            ui.label(fix);
+        });
+    }
+}
+
+/// The variables at `step`, one per row.
+pub fn vars_ui(ui: &mut Ui, step: Option<&Step>) {
+    let Some(step) = step else {
+        ui.label("Nothing has run yet.");
+        return;
+    };
+    egui::Grid::new("vars")
+        .num_columns(2)
+        .striped(true)
+        .spacing([12.0, 3.0])
+        .show(ui, |ui| {
+            for (name, value) in &step.vars {
+                ui.label(RichText::new(*name).monospace().strong());
+                ui.label(RichText::new(fmt_value(value)).monospace());
+                ui.end_row();
+            }
+        });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_read_as_a_student_writes_them() {
+        assert_eq!(fmt_num(3.0), "3");
+        assert_eq!(fmt_num(-0.0), "0");
+        assert_eq!(fmt_num(0.421875), "0.4219");
+        assert_eq!(fmt_num(-2.5), "−2.5");
+        assert_eq!(fmt_num(f64::INFINITY), "∞");
+        assert_eq!(fmt_num(1e30), "1.0000e30");
+    }
+}

@@ -1,0 +1,115 @@
+//! The URL hash: `lesson=dda-line&x0=1.5&y0=2.25&…&step=3`.
+//!
+//! The app writes it after every change, so a copied address reopens the same view, and reads
+//! it at start (and when it changes). Garbage falls back to defaults field by field, and the
+//! fields that were ignored are named in a message.
+
+use crate::lessons::Lesson;
+
+/// What a hash asks for.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Link {
+    /// The lesson id, if one was given.
+    pub lesson: Option<String>,
+    /// `name=value` pairs for the lesson's inputs, in order.
+    pub params: Vec<(String, String)>,
+    /// The step, if one was given and is a whole number.
+    pub step: Option<usize>,
+    /// Fields that could not be read at all (not `name=value`, or a bad step).
+    pub ignored: Vec<String>,
+}
+
+/// Reads a hash (with or without the leading `#`). Never fails: what it cannot read it lists in
+/// [`Link::ignored`].
+pub fn parse(hash: &str) -> Link {
+    let mut link = Link::default();
+    let body = hash.strip_prefix('#').unwrap_or(hash);
+    for field in body.split('&').filter(|f| !f.is_empty()) {
+        let field = decode(field);
+        let Some((name, value)) = field.split_once('=') else {
+            link.ignored.push(field);
+            continue;
+        };
+        match name {
+            "lesson" => link.lesson = Some(value.to_owned()),
+            "step" => match value.parse::<usize>() {
+                Ok(s) => link.step = Some(s),
+                Err(_) => link.ignored.push(format!("step={value}")),
+            },
+            _ => link.params.push((name.to_owned(), value.to_owned())),
+        }
+    }
+    link
+}
+
+/// The hash for `lesson` with its current inputs at `step` (without the leading `#`).
+pub fn format(lesson: &dyn Lesson, step: usize) -> String {
+    let mut out = format!("lesson={}", lesson.id());
+    for p in lesson.params() {
+        out.push('&');
+        out.push_str(p.name);
+        out.push('=');
+        out.push_str(&p.value.to_text());
+    }
+    out.push_str(&format!("&step={step}"));
+    out
+}
+
+/// Applies `link`'s inputs to `lesson`; returns a message for each one that was refused.
+pub fn apply_params(link: &Link, lesson: &mut dyn Lesson) -> Vec<String> {
+    link.params
+        .iter()
+        .filter_map(|(name, value)| lesson.set_param(name, value).err())
+        .collect()
+}
+
+/// Undoes percent-encoding (`%20`, `%2C`), which browsers may add; bad escapes stay as they are.
+fn decode(text: &str) -> String {
+    let bytes = text.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut k = 0;
+    while k < bytes.len() {
+        let hex = |b: u8| (b as char).to_digit(16);
+        if bytes[k] == b'%' && k + 2 < bytes.len() {
+            if let (Some(h), Some(l)) = (hex(bytes[k + 1]), hex(bytes[k + 2])) {
+                out.push((h * 16 + l) as u8);
+                k += 3;
+                continue;
+            }
+        }
+        out.push(bytes[k]);
+        k += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::lessons;
+
+    #[test]
+    fn round_trip_restores_lesson_inputs_and_step() {
+        let mut lesson = lessons::by_id("grid-walk").expect("registered");
+        lesson.set_param("x0", "3.25").expect("valid");
+        let hash = format(lesson.as_ref(), 7);
+        let link = parse(&format!("#{hash}"));
+        assert_eq!(link.lesson.as_deref(), Some("grid-walk"));
+        assert_eq!(link.step, Some(7));
+        let mut fresh = lessons::by_id("grid-walk").expect("registered");
+        assert!(apply_params(&link, fresh.as_mut()).is_empty());
+        assert_eq!(fresh.params(), lesson.params());
+    }
+
+    #[test]
+    fn garbage_is_listed_not_fatal() {
+        let link = parse("#lesson=dda-line&x0=NaN&&junk&step=-3&y0=%32");
+        assert_eq!(link.ignored, vec!["junk".to_owned(), "step=-3".to_owned()]);
+        let mut lesson = lessons::by_id("dda-line").expect("registered");
+        let errors = apply_params(&link, lesson.as_mut());
+        assert_eq!(errors.len(), 1, "{errors:?}");
+        assert!(errors[0].contains("x0"));
+        assert_eq!(lesson.params()[1].value.to_text(), "2");
+        assert_eq!(decode("%zz%4"), "%zz%4");
+    }
+}

@@ -1,0 +1,44 @@
+//! The page around the web app: its URL hash.
+
+use wasm_bindgen::JsValue;
+
+/// The page's hash, with its `#`, if there is a window.
+pub fn hash() -> Option<String> {
+    web_sys::window()?.location().hash().ok()
+}
+
+/// Replaces the page's hash without adding a history entry (so dragging does not fill the
+/// back button's list).
+pub fn replace_hash(hash: &str) {
+    let Some(window) = web_sys::window() else {
+        return;
+    };
+    let Ok(history) = window.history() else {
+        return;
+    };
+    let url = format!("#{hash}");
+    if history
+        .replace_state_with_url(&JsValue::NULL, "", Some(&url))
+        .is_err()
+    {
+        log::warn!("could not update the address bar's hash");
+    }
+}
+
+/// Asks `ctx` for a frame whenever the page's hash changes (a pasted or followed permalink).
+pub fn repaint_on_hash_change(ctx: &egui::Context) {
+    use wasm_bindgen::closure::Closure;
+    use wasm_bindgen::JsCast as _;
+    let Some(window) = web_sys::window() else {
+        return;
+    };
+    let ctx = ctx.clone();
+    let closure = Closure::<dyn FnMut()>::new(move || ctx.request_repaint());
+    if window
+        .add_event_listener_with_callback("hashchange", closure.as_ref().unchecked_ref())
+        .is_ok()
+    {
+        // The listener lives as long as the page.
+        closure.forget();
+    }
+}

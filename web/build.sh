@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Build the web bundle into dist/: release wasm -> wasm-bindgen -> wasm-opt -Oz -> index.html + assets.
+# Works from any directory. PIXELSTEP_ROOT: the Cargo project to build (default: this script's
+# parent directory); dist/ is created there. WASM_OPT=0 skips wasm-opt (quicker, bigger bundle).
+set -euo pipefail
+
+WEB_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+SITE_DIR="$(dirname "$WEB_DIR")"          # where index.html and web/*.css live
+ROOT="${PIXELSTEP_ROOT:-$SITE_DIR}"
+ROOT="$(cd "$ROOT" && pwd)"
+export PIXELSTEP_ROOT="$ROOT"
+cd "$ROOT"
+
+TARGET_DIR="${CARGO_TARGET_DIR:-$ROOT/target}"
+DIST="$ROOT/dist"
+BIN=pixelstep
+
+t0=$SECONDS
+step_start=$SECONDS
+timed() { echo "build: $1 took $((SECONDS - step_start)) s"; step_start=$SECONDS; }
+
+"$WEB_DIR/setup.sh"
+timed "setup"
+
+echo "build: cargo build --release --target wasm32-unknown-unknown --bin $BIN"
+cargo build --release --target wasm32-unknown-unknown --bin "$BIN"
+timed "cargo build"
+
+rm -rf "$DIST"
+mkdir -p "$DIST"
+wasm-bindgen --target web --no-typescript --out-dir "$DIST" --out-name "$BIN" \
+  "$TARGET_DIR/wasm32-unknown-unknown/release/$BIN.wasm"
+timed "wasm-bindgen"
+
+WASM="$DIST/${BIN}_bg.wasm"
+if [[ "${WASM_OPT:-1}" != 0 ]]; then
+  # binaryen 132 from npm (Debian's binaryen 108 produces a bundle that fails at run time).
+  WASM_OPT_BIN="$WEB_DIR/e2e/node_modules/.bin/wasm-opt"
+  # Features rustc 1.95 enables by default for wasm32-unknown-unknown (its "generic" CPU).
+  "$WASM_OPT_BIN" -Oz \
+    --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
+    --enable-mutable-globals --enable-reference-types --enable-multivalue \
+    "$WASM" -o "$WASM.opt"
+  mv "$WASM.opt" "$WASM"
+  timed "wasm-opt -Oz"
+fi
+
+cp "$SITE_DIR/index.html" "$DIST/"
+shopt -s nullglob
+for f in "$WEB_DIR"/*.css "$WEB_DIR"/*.png "$WEB_DIR"/*.ico "$WEB_DIR"/*.svg "$WEB_DIR"/*.webmanifest; do
+  cp "$f" "$DIST/"
+done
+shopt -u nullglob
+
+raw=$(stat -c %s "$WASM")
+gz=$(gzip -9 -c "$WASM" | wc -c)
+awk -v r="$raw" -v g="$gz" -v f="${WASM#"$ROOT"/}" \
+  'BEGIN { printf "build: %s: %d bytes raw (%.2f MB), %d bytes gzip -9 (%.2f MB)\n", f, r, r / 1e6, g, g / 1e6 }'
+echo "build: dist/ ready in $((SECONDS - t0)) s: $(cd "$DIST" && echo *)"

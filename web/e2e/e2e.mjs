@@ -1,0 +1,306 @@
+// End-to-end test of the web build (dist/) in headless Chromium, driven by playwright-core.
+//
+//   web/build.sh && node web/e2e/e2e.mjs
+//
+// Serves dist/ itself on 127.0.0.1 (a free port), loads the app, steps through a lesson with the
+// keyboard and checks the URL hash the app keeps up to date. Screenshots go to target/e2e/.
+// Env: PIXELSTEP_ROOT (project dir; default two levels up), PIXELSTEP_DIST (default $ROOT/dist),
+// CHROMIUM (default /usr/bin/chromium).
+// Last line: "e2e: N passed, M failed"; exit code 1 when M > 0.
+
+import http from 'node:http';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const HERE = path.dirname(fileURLToPath(import.meta.url));
+const ROOT = path.resolve(process.env.PIXELSTEP_ROOT || path.join(HERE, '..', '..'));
+const DIST = path.resolve(process.env.PIXELSTEP_DIST || path.join(ROOT, 'dist'));
+const SHOTS = path.join(ROOT, 'target', 'e2e');
+const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+const READY_TIMEOUT_MS = 60_000;
+const KEY_TIMEOUT_MS = 10_000;
+
+const CHROMIUM_ARGS = [
+  '--headless',
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-dev-shm-usage',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--use-angle=swiftshader',
+  '--enable-unsafe-swiftshader',
+  // Playwright itself passes a fresh temporary --user-data-dir (it refuses one in args).
+];
+
+const MIME = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.mjs': 'text/javascript; charset=utf-8',
+  '.wasm': 'application/wasm',
+  '.css': 'text/css; charset=utf-8',
+  '.png': 'image/png',
+  '.svg': 'image/svg+xml',
+  '.ico': 'image/x-icon',
+  '.json': 'application/json',
+  '.webmanifest': 'application/manifest+json',
+};
+
+// ---- assertions ---------------------------------------------------------------------------------
+let passed = 0;
+let failed = 0;
+function ok(name, cond, detail = '') {
+  if (cond) {
+    passed++;
+    console.log(`  ok    ${name}`);
+  } else {
+    failed++;
+    console.log(`  FAIL  ${name}${detail ? `: ${detail}` : ''}`);
+  }
+  return cond;
+}
+async function check(name, fn) {
+  try {
+    const res = await fn();
+    return ok(name, res === undefined || res === true, res === false ? 'condition false' : String(res ?? ''));
+  } catch (e) {
+    return ok(name, false, String(e?.message ?? e).split('\n')[0]);
+  }
+}
+
+// ---- static server ------------------------------------------------------------------------------
+function startServer() {
+  const server = http.createServer((req, res) => {
+    let rel;
+    try {
+      rel = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+    } catch {
+      res.writeHead(400).end('bad request');
+      return;
+    }
+    if (rel.endsWith('/')) rel += 'index.html';
+    const file = path.join(DIST, path.normalize(rel));
+    if (!file.startsWith(DIST + path.sep)) {
+      res.writeHead(403).end('forbidden');
+      return;
+    }
+    fs.readFile(file, (err, body) => {
+      if (err) {
+        res.writeHead(404, { 'Content-Type': 'text/plain' }).end('not found');
+        return;
+      }
+      res.writeHead(200, {
+        'Content-Type': MIME[path.extname(file).toLowerCase()] || 'application/octet-stream',
+        'Cache-Control': 'no-store',
+      });
+      res.end(body);
+    });
+  });
+  return new Promise((resolve, reject) => {
+    server.once('error', reject);
+    server.listen(0, '127.0.0.1', () => resolve(server));
+  });
+}
+
+// ---- page helpers -------------------------------------------------------------------------------
+const hashParam = (page, key) =>
+  page.evaluate((k) => new URLSearchParams(location.hash.slice(1)).get(k), key);
+const stepOf = async (page) => {
+  const s = await hashParam(page, 'step');
+  return s === null ? NaN : Number(s);
+};
+
+// Watch a page for console errors, uncaught exceptions and failed requests.
+function watch(page, label) {
+  const problems = { console: [], page: [], requests: [] };
+  // Rejects at the first problem, so that waiting for the app to start can stop early.
+  let fail;
+  problems.fatal = new Promise((_, reject) => {
+    fail = (what) => reject(new Error(what));
+  });
+  problems.fatal.catch(() => {});
+  page.on('console', (msg) => {
+    const t = msg.type();
+    if (t === 'error') {
+      problems.console.push(msg.text());
+      fail(`console error: ${msg.text()}`);
+    }
+    if (t === 'error' || t === 'warning') console.log(`  [${label} console.${t}] ${msg.text()}`);
+  });
+  page.on('pageerror', (err) => {
+    problems.page.push(String(err?.message ?? err));
+    fail(`page error: ${err?.message ?? err}`);
+    console.log(`  [${label} pageerror] ${err?.message ?? err}`);
+  });
+  page.on('requestfailed', (req) => {
+    const why = `${req.url()} (${req.failure()?.errorText ?? 'failed'})`;
+    problems.requests.push(why);
+    fail(`request failed: ${why}`);
+    console.log(`  [${label} requestfailed] ${why}`);
+  });
+  page.on('response', (res) => {
+    if (res.status() >= 400) {
+      const why = `${res.url()} (HTTP ${res.status()})`;
+      problems.requests.push(why);
+      fail(`request failed: ${why}`);
+      console.log(`  [${label} http error] ${why}`);
+    }
+  });
+  return problems;
+}
+
+function checkProblems(label, problems) {
+  ok(`${label}: no console errors`, problems.console.length === 0, problems.console.join(' | '));
+  ok(`${label}: no page errors`, problems.page.length === 0, problems.page.join(' | '));
+  ok(`${label}: no failed requests`, problems.requests.length === 0, problems.requests.join(' | '));
+}
+
+// The app runs when init() has resolved (index.html then removes the loading text), eframe has
+// sized the canvas's drawing buffer (from the default 300x150) and the hash has a step. The hash
+// alone is no signal: the URL we open may already have step= in it.
+async function waitReady(page, problems) {
+  await Promise.race([
+    page.waitForFunction(
+      () => {
+        const c = document.getElementById('pixelstep_canvas');
+        return (
+          location.hash.includes('step=') &&
+          !document.getElementById('pixelstep_status') &&
+          c !== null &&
+          !(c.width === 300 && c.height === 150)
+        );
+      },
+      null,
+      { timeout: READY_TIMEOUT_MS, polling: 100 },
+    ),
+    problems.fatal,
+  ]);
+}
+
+// Press a key and wait until the hash's step differs from the step before the press.
+async function pressAndWait(page, key) {
+  const before = await stepOf(page);
+  await page.keyboard.press(key);
+  await page.waitForFunction(
+    (b) => {
+      const s = new URLSearchParams(location.hash.slice(1)).get('step');
+      return s !== null && Number(s) !== b;
+    },
+    before,
+    { timeout: KEY_TIMEOUT_MS, polling: 50 },
+  );
+  return stepOf(page);
+}
+
+async function focusCanvas(page) {
+  const canvas = page.locator('#pixelstep_canvas');
+  await canvas.focus();
+  const active = await page.evaluate(() => document.activeElement?.id ?? null);
+  if (active !== 'pixelstep_canvas') throw new Error(`focused element is ${active}`);
+}
+
+// ---- the test -----------------------------------------------------------------------------------
+async function main() {
+  if (!fs.existsSync(path.join(DIST, 'index.html'))) {
+    ok('dist/index.html exists', false, `${DIST}/index.html missing: run web/build.sh first`);
+    return;
+  }
+  fs.mkdirSync(SHOTS, { recursive: true });
+  const server = await startServer();
+  const base = `http://127.0.0.1:${server.address().port}`;
+  console.log(`e2e: serving ${DIST} at ${base}`);
+
+  const t0 = Date.now();
+  const browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
+  console.log(`e2e: ${CHROMIUM} ${browser.version()}`);
+  try {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+
+    // -- dda-line: load, step with the keyboard --
+    {
+      const page = await context.newPage();
+      const problems = watch(page, 'dda-line');
+      const url = `${base}/#lesson=dda-line&x0=1.5&y0=2.25&x1=17.5&y1=9&step=0`;
+      await page.goto(url, { waitUntil: 'load' });
+      const ready = await check('dda-line: app starts (init done, canvas sized, hash has step=)', async () => {
+        await waitReady(page, problems);
+        const w = await page.evaluate(() => { const c = document.getElementById("pixelstep_canvas"); return `${c.width}x${c.height}`; });
+        console.log(`  e2e: ready after ${Date.now() - t0} ms, canvas buffer ${w}, hash ${await page.evaluate(() => location.hash)}`);
+      });
+      if (ready) {
+        await check('dda-line: hash keeps lesson=dda-line', async () => {
+          const l = await hashParam(page, 'lesson');
+          return l === 'dda-line' || `lesson=${l}`;
+        });
+        await check('dda-line: starts at step 0', async () => {
+          const s = await stepOf(page);
+          return s === 0 || `step=${s}`;
+        });
+        await check('dda-line: canvas fills the window', async () => {
+          const r = await page.locator('#pixelstep_canvas').boundingBox();
+          return (r && r.width === 1280 && r.height === 800) || `canvas box ${JSON.stringify(r)}`;
+        });
+        await check('dda-line: canvas focused', () => focusCanvas(page));
+        for (let i = 1; i <= 3; i++) {
+          await check(`dda-line: ArrowRight #${i} -> step ${i}`, async () => {
+            const s = await pressAndWait(page, 'ArrowRight');
+            return s === i || `step=${s}`;
+          });
+        }
+        await check('dda-line: step == 3 after 3 x ArrowRight', async () => {
+          const s = await stepOf(page);
+          return s === 3 || `step=${s}`;
+        });
+        await check('dda-line: ArrowLeft -> step 2', async () => {
+          const s = await pressAndWait(page, 'ArrowLeft');
+          return s === 2 || `step=${s}`;
+        });
+        await check('dda-line: End -> last step (> 3)', async () => {
+          const s = await pressAndWait(page, 'End');
+          return s > 3 || `step=${s}`;
+        });
+        await check('dda-line: Home -> step 0', async () => {
+          const s = await pressAndWait(page, 'Home');
+          return s === 0 || `step=${s}`;
+        });
+      }
+      await page.screenshot({ path: path.join(SHOTS, 'dda-line.png') });
+      checkProblems('dda-line', problems);
+      await page.close();
+    }
+
+    // -- grid-walk: the hash chooses the lesson at start --
+    {
+      const page = await context.newPage();
+      const problems = watch(page, 'grid-walk');
+      await page.goto(`${base}/#lesson=grid-walk`, { waitUntil: 'load' });
+      const ready = await check('grid-walk: app starts (init done, canvas sized, hash has step=)', () => waitReady(page, problems));
+      if (ready) {
+        await check('grid-walk: hash says lesson=grid-walk', async () => {
+          const l = await hashParam(page, 'lesson');
+          return l === 'grid-walk' || `hash ${await page.evaluate(() => location.hash)}`;
+        });
+      }
+      await page.screenshot({ path: path.join(SHOTS, 'grid-walk.png') });
+      checkProblems('grid-walk', problems);
+      await page.close();
+    }
+    await context.close();
+  } finally {
+    await browser.close();
+    server.close();
+  }
+  console.log(`e2e: screenshots in ${SHOTS}, ${((Date.now() - t0) / 1000).toFixed(1)} s in the browser`);
+}
+
+try {
+  await main();
+} catch (e) {
+  ok('e2e run', false, String(e?.stack ?? e));
+}
+console.log(`e2e: ${passed} passed, ${failed} failed`);
+process.exit(failed > 0 ? 1 : 0);
