@@ -84,9 +84,22 @@ fn main() {
             .await;
         if let Err(e) = result {
             log::error!("pixelstep failed to start: {e:?}");
-            if let Some(loading) = document.get_element_by_id("loading") {
-                loading.set_text_content(Some(&format!("pixelstep failed to start: {e:?}")));
-            }
+            show_failure(&document, &format!("pixelstep failed to start: {e:?}"));
         }
     });
+}
+
+/// Puts `text` on the page where the loading message was, so a failed start is never a blank
+/// page.
+#[cfg(target_arch = "wasm32")]
+fn show_failure(document: &web_sys::Document, text: &str) {
+    let status = document.get_element_by_id("pixelstep_status").or_else(|| {
+        let div = document.create_element("div").ok()?;
+        document.body()?.append_child(&div).ok()?;
+        Some(div)
+    });
+    if let Some(status) = status {
+        status.set_class_name("status error");
+        status.set_text_content(Some(text));
+    }
 }

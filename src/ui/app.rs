@@ -23,7 +23,9 @@ pub struct PixelstepApp {
     snap: bool,
     /// A message for the user (such as the permalink fields that were ignored).
     message: Option<String>,
-    /// The hash last written or read, to notice when the page's hash changes.
+    /// True once the app's fonts are installed (they apply from the frame after).
+    fonts_ready: bool,
+    /// The hash the page shows (as last written or opened), to notice when the user changes it.
     hash: String,
 }
 
@@ -45,12 +47,14 @@ impl PixelstepApp {
             timeline: Timeline::default(),
             snap: false,
             message: None,
+            fonts_ready: false,
             hash: String::new(),
         };
         if let Some(hash) = hash.filter(|h| !h.trim_start_matches('#').is_empty()) {
             app.open_link(hash);
+            // The page still shows the link as given; the first frame rewrites it in full.
+            app.hash = hash.trim_start_matches('#').to_owned();
         }
-        app.hash = app.permalink();
         app
     }
 
@@ -140,7 +144,7 @@ impl PixelstepApp {
         let current = self.lesson();
         let title = format!("§{} {}", current.section(), current.title());
         let mut chosen = None;
-        egui::ComboBox::from_id_salt("lesson")
+        egui::ComboBox::new("lesson", "Lesson")
             .selected_text(RichText::new(title).strong())
             .width(280.0)
             .show_ui(ui, |ui| {
@@ -191,11 +195,17 @@ impl PixelstepApp {
                 self.rerun();
             }
             ui.separator();
-            egui::widgets::global_theme_preference_buttons(ui);
+            let dark = ui.visuals().dark_mode;
+            if ui.selectable_label(!dark, "Light").clicked() {
+                ui.ctx().set_theme(egui::Theme::Light);
+            }
+            if ui.selectable_label(dark, "Dark").clicked() {
+                ui.ctx().set_theme(egui::Theme::Dark);
+            }
         });
         if let Some(message) = self.message.clone() {
             ui.horizontal_wrapped(|ui| {
-                ui.colored_label(ui.visuals().warn_fg_color, format!("⚠ {message}"));
+                ui.colored_label(ui.visuals().warn_fg_color, format!("▲ {message}"));
                 if ui.small_button("Dismiss").clicked() {
                     self.message = None;
                 }
@@ -216,7 +226,7 @@ impl PixelstepApp {
                 ui.colored_label(
                     ui.visuals().warn_fg_color,
                     format!(
-                        "⚠ The trace stopped at its cap of {} steps; the rest is not shown.",
+                        "▲ The trace stopped at its cap of {} steps; the rest is not shown.",
                         self.trace.step_cap
                     ),
                 );
@@ -231,6 +241,13 @@ impl PixelstepApp {
 
     /// The whole app in `ui` (the native window, the web page and the UI tests all call this).
     pub fn ui(&mut self, ui: &mut Ui) {
+        if !self.fonts_ready {
+            // One empty frame, so that no text is laid out before the fonts that can draw it.
+            super::fonts::install(ui.ctx());
+            self.fonts_ready = true;
+            ui.ctx().request_repaint();
+            return;
+        }
         let len = self.trace.len();
         self.timeline.keys(ui, len);
         self.timeline.tick(ui, len);

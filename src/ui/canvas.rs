@@ -81,19 +81,21 @@ pub fn clip_segment(
     hi: [f64; 2],
 ) -> Option<([f64; 2], [f64; 2])> {
     let d = [b[0] - a[0], b[1] - a[1]];
-    let (mut t0, mut t1) = (0.0_f64, 1.0_f64);
+    // Each end: its parameter t, and the box side (axis, value) that cut it, if one did.
+    let (mut t0, mut cut0) = (0.0_f64, None);
+    let (mut t1, mut cut1) = (1.0_f64, None);
     for k in 0..2 {
-        for (p, q) in [(-d[k], a[k] - lo[k]), (d[k], hi[k] - a[k])] {
+        for (p, q, side) in [(-d[k], a[k] - lo[k], lo[k]), (d[k], hi[k] - a[k], hi[k])] {
             if p == 0.0 {
                 if q < 0.0 {
                     return None;
                 }
             } else {
                 let r = q / p;
-                if p < 0.0 {
-                    t0 = t0.max(r);
-                } else {
-                    t1 = t1.min(r);
+                if p < 0.0 && r > t0 {
+                    (t0, cut0) = (r, Some((k, side)));
+                } else if p > 0.0 && r < t1 {
+                    (t1, cut1) = (r, Some((k, side)));
                 }
             }
         }
@@ -101,8 +103,15 @@ pub fn clip_segment(
     if !(t0 <= t1) {
         return None;
     }
-    let at = |t: f64| [a[0] + t * d[0], a[1] + t * d[1]];
-    Some((at(t0), at(t1)))
+    // Put the cut coordinate exactly on the box side: a + t·d loses it for far-away ends.
+    let at = |t: f64, cut: Option<(usize, f64)>| {
+        let mut p = [a[0] + t * d[0], a[1] + t * d[1]];
+        if let Some((k, side)) = cut {
+            p[k] = side;
+        }
+        p
+    };
+    Some((at(t0, cut0), at(t1, cut1)))
 }
 
 /// Colours for the marks, chosen from the Okabe–Ito palette (safe for colour-blind viewers).
@@ -251,6 +260,13 @@ pub fn canvas_ui(
             id,
             Sense::drag(),
         );
+        hit.widget_info(|| {
+            egui::WidgetInfo::labeled(
+                egui::Role::Button,
+                true,
+                format!("Drag end point {}", handle.name),
+            )
+        });
         let hot = hit.hovered() || hit.dragged();
         if hot {
             ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);

@@ -2,6 +2,7 @@
 
 pub mod app;
 pub mod canvas;
+pub mod fonts;
 pub mod panels;
 pub mod permalink;
 pub mod timeline;

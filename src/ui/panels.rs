@@ -72,7 +72,7 @@ pub fn listing_ui(ui: &mut Ui, lesson: &dyn Lesson, step: Option<&Step>) {
         } else {
             format!("{:>2}:", l.number)
         };
-        let flag = if l.fix.is_some() { "⚑" } else { " " };
+        let flag = if l.fix.is_some() { "◆" } else { " " };
         let text = format!(
             "{number}{flag}{}{}",
             "  ".repeat(usize::from(l.indent) + 1),
@@ -98,7 +98,7 @@ pub fn listing_ui(ui: &mut Ui, lesson: &dyn Lesson, step: Option<&Step>) {
     if let Some(fix) = fix {
         ui.add_space(6.0);
         egui::Frame::group(ui.style()).show(ui, |ui| {
-            ui.label(RichText::new("⚑ Where this line differs from the booklet").strong());
+            ui.label(RichText::new("◆ Where this line differs from the booklet").strong());
             ui.label(fix);
         });
     }

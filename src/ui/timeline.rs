@@ -132,7 +132,7 @@ impl Timeline {
             let at_start = self.step == 0;
             let at_end = self.step >= last;
             if ui
-                .add_enabled(!at_start, egui::Button::new("⏮ Start"))
+                .add_enabled(!at_start, egui::Button::new("|◀ Start"))
                 .on_hover_text("First step (Home)")
                 .clicked()
             {
@@ -146,11 +146,7 @@ impl Timeline {
                 self.playing = false;
                 self.step_by(-1, len);
             }
-            let play = if self.playing {
-                "⏸ Pause"
-            } else {
-                "▶ Play"
-            };
+            let play = if self.playing { "|| Pause" } else { "▶ Play" };
             if ui
                 .add_enabled(len > 1, egui::Button::new(play))
                 .on_hover_text("Play or pause (Space)")
@@ -167,7 +163,7 @@ impl Timeline {
                 self.step_by(1, len);
             }
             if ui
-                .add_enabled(!at_end, egui::Button::new("End ⏭"))
+                .add_enabled(!at_end, egui::Button::new("End ▶|"))
                 .on_hover_text("Last step (End)")
                 .clicked()
             {
@@ -180,7 +176,7 @@ impl Timeline {
             };
             ui.label(egui::RichText::new(label).strong().monospace());
             ui.separator();
-            egui::ComboBox::from_id_salt("speed")
+            egui::ComboBox::new("speed", "Speed")
                 .selected_text(format!("{} steps/s", self.speed))
                 .show_ui(ui, |ui| {
                     for &s in SPEEDS {

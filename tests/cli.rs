@@ -1,0 +1,143 @@
+//! The command line, run as a user runs it: the real binary, its stdout, stderr and status.
+
+use std::process::{Command, Output};
+
+fn pixelstep(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_pixelstep"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn json(out: &Output) -> serde_json::Value {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("stdout is JSON")
+}
+
+#[test]
+fn list_names_every_lesson_with_its_section() {
+    let out = pixelstep(&["list"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).expect("utf-8");
+    assert!(
+        text.contains("dda-line") && text.contains("§1.4.1"),
+        "{text}"
+    );
+    assert!(
+        text.contains("grid-walk") && text.contains("§1.4.2"),
+        "{text}"
+    );
+}
+
+#[test]
+fn trace_prints_the_documented_shape() {
+    let out = pixelstep(&[
+        "trace",
+        "dda-line",
+        "--set",
+        "x0=0",
+        "--set",
+        "y0=0",
+        "--set",
+        "x1=6",
+        "--set=y1=3",
+        "--set",
+        "c0=1,0,0",
+        "--set",
+        "c1=0,0,1",
+    ]);
+    let v = json(&out);
+    assert_eq!(v["lesson"], "dda-line");
+    assert_eq!(v["section"], "1.4.1");
+    assert_eq!(v["params"]["x1"], 6.0);
+    assert_eq!(v["params"]["c0"], serde_json::json!([1.0, 0.0, 0.0]));
+    assert_eq!(v["capped"], false);
+    let pixels: Vec<(i64, i64)> = v["pixels"]
+        .as_array()
+        .expect("pixels")
+        .iter()
+        .map(|p| (p["x"].as_i64().expect("x"), p["y"].as_i64().expect("y")))
+        .collect();
+    assert_eq!(pixels, [(0, 0), (1, 1), (2, 1), (3, 2), (4, 2), (5, 3)]);
+    assert_eq!(
+        v["pixels"][0]["rgba"],
+        serde_json::json!([1.0, 0.0, 0.0, 1.0])
+    );
+    let steps = v["steps"].as_array().expect("steps");
+    assert_eq!(steps[0]["line"], 1);
+    assert!(steps[0]["vars"]["Δp"].is_object());
+    let counts: Vec<u64> = steps
+        .iter()
+        .map(|s| s["pixels"].as_u64().expect("count"))
+        .collect();
+    assert!(counts.windows(2).all(|w| w[0] <= w[1]));
+    assert_eq!(*counts.last().expect("a step") as usize, pixels.len());
+    // Variables keep listing order, as the app shows them.
+    let names: Vec<&String> = steps[12]["vars"]
+        .as_object()
+        .expect("vars")
+        .keys()
+        .collect();
+    assert_eq!(names[..3], ["p1", "p2", "Δp"]);
+}
+
+#[test]
+fn grid_walk_trace_runs_with_defaults() {
+    let v = json(&pixelstep(&["trace", "grid-walk"]));
+    assert_eq!(v["section"], "1.4.2");
+    assert!(!v["pixels"].as_array().expect("pixels").is_empty());
+}
+
+#[test]
+fn bad_input_exits_2_with_one_line_on_stderr() {
+    let cases: &[&[&str]] = &[
+        &["trace", "no-such-lesson"],
+        &["trace"],
+        &["trace", "dda-line", "--set", "z=1"],
+        &["trace", "dda-line", "--set", "x0=abc"],
+        &["trace", "dda-line", "--set", "x0"],
+        &["trace", "dda-line", "--set"],
+        &["trace", "dda-line", "--set", "x0=NaN"],
+        &["trace", "dda-line", "--set", "y1=inf"],
+        &["trace", "dda-line", "--set", "y1=-infinity"],
+        &["trace", "grid-walk", "--set", "c0=1,0"],
+        &["trace", "grid-walk", "--set", "c1=2,0,0"],
+        &["trace", "grid-walk", "--set", "width=0"],
+        &["trace", "grid-walk", "--set", "height=99999999999999999999"],
+        &["trace", "dda-line", "stray"],
+        &["list", "extra"],
+        &["frobnicate"],
+    ];
+    for args in cases {
+        let out = pixelstep(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        assert!(out.stdout.is_empty(), "{args:?}");
+        let err = String::from_utf8(out.stderr).expect("utf-8");
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+        assert!(err.starts_with("pixelstep: "), "{err}");
+    }
+}
+
+#[test]
+fn huge_coordinates_are_clipped_not_refused() {
+    let v = json(&pixelstep(&[
+        "trace", "dda-line", "--set", "x0=-1e30", "--set", "y0=3", "--set", "x1=1e30", "--set",
+        "y1=3",
+    ]));
+    assert_eq!(
+        v["pixels"].as_array().expect("pixels").len(),
+        24,
+        "one per screen column"
+    );
+}
+
+#[test]
+fn help_is_printed() {
+    let out = pixelstep(&["--help"]);
+    assert!(out.status.success());
+    assert!(String::from_utf8_lossy(&out.stdout).contains("pixelstep trace"));
+}

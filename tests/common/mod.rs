@@ -1,0 +1,63 @@
+//! Helpers shared by the integration tests.
+#![allow(dead_code)]
+
+use pixelstep::algo::dda_line::{dda_line, line_point};
+use pixelstep::algo::grid_walk::grid_walk;
+use pixelstep::algo::Screen;
+use pixelstep::trace::{Fragment, Trace};
+
+/// A screen big enough that the golden cases are never clipped.
+pub const BIG: Screen = Screen {
+    width: 64,
+    height: 64,
+};
+
+const GREY: [f64; 3] = [0.5, 0.5, 0.5];
+
+/// The pixels the DDA writes for `a → b`, untraced, in order.
+pub fn dda(a: [f64; 2], b: [f64; 2], screen: Screen) -> Vec<(i64, i64)> {
+    let mut out: Vec<Fragment> = Vec::new();
+    dda_line(
+        line_point(a[0], a[1], GREY),
+        line_point(b[0], b[1], GREY),
+        screen,
+        &mut out,
+    );
+    out.iter().map(|f| (f.x, f.y)).collect()
+}
+
+/// The pixels the grid walk writes for `a → b`, untraced, in order.
+pub fn walk(a: [f64; 2], b: [f64; 2], screen: Screen) -> Vec<(i64, i64)> {
+    let mut out: Vec<Fragment> = Vec::new();
+    grid_walk(
+        line_point(a[0], a[1], GREY),
+        line_point(b[0], b[1], GREY),
+        screen,
+        &mut out,
+    );
+    out.iter().map(|f| (f.x, f.y)).collect()
+}
+
+/// The DDA's full trace for `a → b`.
+pub fn dda_trace(a: [f64; 2], b: [f64; 2], screen: Screen) -> Trace {
+    let mut t = Trace::default();
+    dda_line(
+        line_point(a[0], a[1], GREY),
+        line_point(b[0], b[1], GREY),
+        screen,
+        &mut t,
+    );
+    t
+}
+
+/// The grid walk's full trace for `a → b`.
+pub fn walk_trace(a: [f64; 2], b: [f64; 2], screen: Screen) -> Trace {
+    let mut t = Trace::default();
+    grid_walk(
+        line_point(a[0], a[1], GREY),
+        line_point(b[0], b[1], GREY),
+        screen,
+        &mut t,
+    );
+    t
+}

@@ -1,0 +1,131 @@
+//! The app driven as a user drives it, with egui_kittest: keys, clicks and drags, then a look
+//! at what the labels say.
+
+use egui::Key;
+use egui_kittest::kittest::{NodeT as _, Queryable as _};
+use egui_kittest::Harness;
+use pixelstep::ui::PixelstepApp;
+
+fn harness(app: PixelstepApp) -> Harness<'static, PixelstepApp> {
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .build_ui_state(|ui, app: &mut PixelstepApp| app.ui(ui), app);
+    h.run();
+    h
+}
+
+fn step_label(h: &Harness<'_, PixelstepApp>) -> String {
+    let node = h.get_by_label_contains("Step ");
+    // A label's text is its accessible value.
+    node.value()
+        .or_else(|| node.accesskit_node().label())
+        .unwrap_or_default()
+}
+
+#[test]
+fn every_lesson_steps_with_the_keys_and_reruns_on_drag() {
+    let count = pixelstep::lessons::all().len();
+    for k in 0..count {
+        let mut h = harness(PixelstepApp::default());
+        h.state_mut().select(k);
+        h.run();
+        let id = h.state().lesson().id();
+        assert!(
+            step_label(&h).starts_with("Step 1 of"),
+            "{id}: {}",
+            step_label(&h)
+        );
+        assert!(
+            h.query_by_label("|Δp_x| > |Δp_y|").is_none(),
+            "{id}: line 2 not reached yet"
+        );
+
+        h.key_press(Key::ArrowRight);
+        h.run();
+        assert_eq!(h.state().step(), 1, "{id}");
+        assert!(
+            step_label(&h).starts_with("Step 2 of"),
+            "{id}: {}",
+            step_label(&h)
+        );
+        assert!(
+            h.query_by_label("|Δp_x| > |Δp_y|").is_some(),
+            "{id}: the variable appears"
+        );
+
+        // Two presses in one frame are two steps (clickers send bursts).
+        h.key_press(Key::PageDown);
+        h.key_press(Key::PageDown);
+        h.run();
+        assert_eq!(h.state().step(), 3, "{id}");
+        h.key_press(Key::ArrowLeft);
+        h.run();
+        assert_eq!(h.state().step(), 2, "{id}");
+        h.key_press(Key::End);
+        h.run();
+        let last = h.state().trace().len() - 1;
+        assert_eq!(h.state().step(), last, "{id}");
+        h.key_press(Key::Home);
+        h.run();
+        assert_eq!(h.state().step(), 0, "{id}");
+
+        // Drag p1 and check that the algorithm ran again on the new input.
+        let before = h.state().lesson().params();
+        let pixels_before = h.state().trace().pixels.clone();
+        let handle = h.get_by_label("Drag end point p1").rect().center();
+        h.drag_at(handle);
+        h.run();
+        h.hover_at(handle + egui::vec2(-120.0, 90.0));
+        h.run();
+        h.drop_at(handle + egui::vec2(-120.0, 90.0));
+        h.run();
+        let after = h.state().lesson().params();
+        assert_ne!(before, after, "{id}: the drag moved p1");
+        assert_ne!(pixels_before, h.state().trace().pixels, "{id}: new pixels");
+        assert!(h.state().lesson().params()[2].value.to_text() != before[2].value.to_text());
+    }
+}
+
+#[test]
+fn the_buttons_step_and_the_listing_lights_the_line() {
+    let mut h = harness(PixelstepApp::default());
+    h.get_by_label("Next ▶").click();
+    h.run();
+    h.get_by_label("Next ▶").click();
+    h.run();
+    assert_eq!(h.state().step(), 2);
+    let line = h.state().trace().steps[2].line;
+    assert!(
+        step_label(&h).ends_with(&format!("line {line}")),
+        "{}",
+        step_label(&h)
+    );
+    h.get_by_label("◀ Back").click();
+    h.run();
+    assert_eq!(h.state().step(), 1);
+    h.get_by_label("End ▶|").click();
+    h.run();
+    assert_eq!(h.state().step(), h.state().trace().len() - 1);
+}
+
+#[test]
+fn a_garbled_permalink_opens_with_defaults_and_a_message() {
+    let mut h = harness(PixelstepApp::new(Some(
+        "#lesson=grid-walk&x0=NaN&step=zzz&bogus",
+    )));
+    h.run();
+    assert_eq!(h.state().lesson().id(), "grid-walk");
+    let message = h.state().message().expect("a message").to_owned();
+    assert!(
+        message.contains("x0") && message.contains("step=zzz") && message.contains("bogus"),
+        "{message}"
+    );
+    assert!(h.query_by_label_contains("Ignored in the link").is_some());
+    let mut h = harness(PixelstepApp::new(Some("#lesson=dda-line&x1=20&step=9999")));
+    h.run();
+    assert_eq!(
+        h.state().step(),
+        h.state().trace().len() - 1,
+        "clamped to the last step"
+    );
+}
