@@ -1,3 +1,4 @@
+#![cfg(feature = "app")]
 //! The app driven as a user drives it, with egui_kittest: keys, clicks and drags, then a look
 //! at what the labels say.
 

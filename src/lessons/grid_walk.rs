@@ -43,9 +43,10 @@ pub const LISTING: &[ListingLine] = &[
     fixed(
         15,
         1,
-        "offset ⇐ (½ − q_j + ⌊q_j⌋) ÷ dq_j   — where the line crosses ⌊q_j⌋ + ½",
-        "The booklet's crossing offset, measured along i from the column's centre q_i. \
-         It is infinite for an axis-parallel line (dq_j = 0), which never crosses.",
+        "offset ⇐ (½ − q_j + ⌊q_j⌋) ÷ dq_j",
+        "The booklet's crossing offset: where the line crosses the row boundary ⌊q_j⌋ + ½, \
+         measured along i from the column's centre q_i. It is infinite for an axis-parallel \
+         line (dq_j = 0), which never crosses.",
     ),
     fixed(
         16,
@@ -58,16 +59,17 @@ pub const LISTING: &[ListingLine] = &[
     fixed(
         17,
         1,
-        "if the segment's part [lo, hi) reaches two rows then",
+        "if [lo, hi) reaches two rows then",
         "The booklet tests |offset| < ½: the crossing q_i + offset lies in the whole column. \
          Corrected: it must lie in [lo, hi), the segment's part of the column.",
     ),
     fixed(
         18,
         2,
-        "plotPixel(⌊q_x⌋, ⌊q_y⌋, q colour);  plotPixel(⌈q_x⌉, ⌈q_y⌉, q colour)",
+        "plotPixel(⌊q_x⌋, ⌊q_y⌋, q colour)",
         "The booklet prints a stray ')' after ⌊q_x⌋ (ERRATA 5).",
     ),
+    line(18, 2, "plotPixel(⌈q_x⌉, ⌈q_y⌉, q colour)"),
     line(19, 1, "else"),
     fixed(
         20,

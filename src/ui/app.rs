@@ -272,7 +272,7 @@ impl PixelstepApp {
         });
         egui::Panel::right("side")
             .resizable(true)
-            .default_size(430.0)
+            .default_size(480.0)
             .min_size(300.0)
             .show(ui, |ui| self.side_ui(ui));
         egui::CentralPanel::default().show(ui, |ui| {

@@ -274,9 +274,15 @@ pub fn canvas_ui(
         if hit.dragged() {
             if let Some(pointer) = hit.interact_pointer_pos() {
                 let mut p = view.to_device(pointer);
-                if snap || ui.input(|i| i.modifiers.shift) {
-                    p = [p[0].round(), p[1].round()];
-                }
+                p = if snap || ui.input(|i| i.modifiers.shift) {
+                    [p[0].round(), p[1].round()]
+                } else {
+                    // Hundredths: fractional, but readable in the variables and the link.
+                    [
+                        (p[0] * 100.0).round() / 100.0,
+                        (p[1] * 100.0).round() / 100.0,
+                    ]
+                };
                 let p = [p[0].clamp(lo[0], hi[0]), p[1].clamp(lo[1], hi[1])];
                 if p != handle.at {
                     lesson.drag(k, p);
@@ -293,8 +299,8 @@ pub fn canvas_ui(
             Stroke::new(if hot { 3.5 } else { 2.0 }, pal.ink),
         );
         painter.text(
-            center + Vec2::new(radius + 3.0, -radius - 2.0),
-            Align2::LEFT_BOTTOM,
+            center + Vec2::new(radius + 2.0, radius + 2.0),
+            Align2::LEFT_TOP,
             handle.name,
             FontId::proportional(15.0),
             pal.ink,

@@ -93,8 +93,8 @@ pub fn listing_ui(ui: &mut Ui, lesson: &dyn Lesson, step: Option<&Step>) {
     let fix = lesson
         .listing()
         .iter()
-        .find(|l| l.number != 0 && Some(l.number) == current)
-        .and_then(|l| l.fix);
+        .filter(|l| l.number != 0 && Some(l.number) == current)
+        .find_map(|l| l.fix);
     if let Some(fix) = fix {
         ui.add_space(6.0);
         egui::Frame::group(ui.style()).show(ui, |ui| {

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Every test pixelstep has, as CI runs them (`.ci/run` calls exactly this). On a fresh machine
+# it first installs what it needs: the wasm32 target, wasm-bindgen-cli (= Cargo.lock's version),
+# binaryen and playwright-core from npm, and Debian's chromium.
+#
+#   bash tests/run.sh
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/pixelstep-runtime}"
+mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
+start=$SECONDS
+phase() { echo; echo "=== $* ($((SECONDS - start)) s so far)"; }
+
+phase "set-up"
+bash web/setup.sh --browser
+
+phase "format"
+cargo fmt --all -- --check
+
+phase "clippy: native, all targets"
+cargo clippy --all-targets --locked -- -D warnings
+phase "clippy: the core without the app feature"
+cargo clippy --lib --no-default-features --locked -- -D warnings
+phase "clippy: the web build"
+cargo clippy --target wasm32-unknown-unknown --bin pixelstep --locked -- -D warnings
+
+phase "cargo test (core, lessons, command line, UI)"
+cargo test --locked
+phase "cargo test: the core without the app feature"
+cargo test --no-default-features --locked --lib --test golden --test properties --test cli
+
+phase "web bundle"
+bash web/build.sh
+
+phase "browser end-to-end test (headless Chromium)"
+node web/e2e/e2e.mjs
+
+phase "all tests passed"
