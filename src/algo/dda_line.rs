@@ -243,6 +243,24 @@ pub(crate) fn setup<R: Recorder>(
     Some(Axes { p1, p2, i, j, dp })
 }
 
+/// Lines 12 and 13: `dp0` moves `p1` along the line to the whole number `start` on axis `i`,
+/// and `q` starts there. `q_i` is stored as `start` exactly, so round-off cannot creep in.
+pub(crate) fn start_at<R: Recorder>(
+    ax: &Axes,
+    start: f64,
+    st: &mut LineState,
+    rec: &mut R,
+) -> LinePoint {
+    let dp0 = ax.dp * (start - ax.p1[ax.i]);
+    st.dp0 = Some(dp0);
+    rec.step(12, || st.vars());
+    let mut q = ax.p1 + dp0;
+    q.set(ax.i, start);
+    st.q = Some(q);
+    rec.step(13, || st.vars());
+    q
+}
+
 /// Draws the line from `p1` to `p2` by Algorithm 1.1 (with §1.8's clipping to `screen`).
 ///
 /// Writes one pixel per whole `i` in `[max(⌈p1_i⌉, 0), min(p2_i, size_i))`, at
@@ -254,17 +272,8 @@ pub fn dda_line<R: Recorder>(p1: LinePoint, p2: LinePoint, screen: Screen, rec: 
     };
     let (i, j) = (ax.i, ax.j);
 
-    // Line 12, with §1.8: step to the first column on the screen, not just the first column.
-    let start = ax.p1[i].ceil().max(0.0);
-    let dp0 = ax.dp * (start - ax.p1[i]);
-    st.dp0 = Some(dp0);
-    rec.step(12, || st.vars());
-
-    // Line 13. q_i is the whole number `start`; store it exactly so round-off cannot creep in.
-    let mut q = ax.p1 + dp0;
-    q.set(i, start);
-    st.q = Some(q);
-    rec.step(13, || st.vars());
+    // Lines 12–13, with §1.8: step to the first column on the screen, not just the first column.
+    let mut q = start_at(&ax, ax.p1[i].ceil().max(0.0), &mut st, rec);
 
     let end = ax.p2[i].min(screen.size(i) as f64);
     loop {

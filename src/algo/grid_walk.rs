@@ -24,7 +24,7 @@
 //!     0 1 2 3 4                                0 1 2 3 4
 //! ```
 
-use super::dda_line::{fragment, setup, LinePoint, LineState};
+use super::dda_line::{fragment, setup, start_at, LinePoint, LineState};
 use super::{round_half_up, to_pixel, Screen};
 use crate::trace::Recorder;
 
@@ -57,15 +57,7 @@ pub fn grid_walk<R: Recorder>(p1: LinePoint, p2: LinePoint, screen: Screen, rec:
 
     // Line 12, corrected: start in the column that holds p1 (the booklet starts at ⌈p1_i⌉),
     // and per §1.8 no further left than the screen's first column.
-    let start = round_half_up(p1_i).max(0.0);
-    let dp0 = ax.dp * (start - p1_i);
-    st.dp0 = Some(dp0);
-    rec.step(12, || st.vars());
-
-    let mut q = ax.p1 + dp0;
-    q.set(i, start);
-    st.q = Some(q);
-    rec.step(13, || st.vars());
+    let mut q = start_at(&ax, round_half_up(p1_i).max(0.0), &mut st, rec);
 
     // Line 14, corrected: also visit the column that holds p2 (the booklet stops at p2_i).
     let end = (p2_i + 0.5).min(screen.size(i) as f64);

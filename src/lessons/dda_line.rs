@@ -1,12 +1,12 @@
 //! Lesson `dda-line`: §1.4.1, Algorithm 1.1, the basic DDA.
 
-use super::line_inputs::{dda_marks, LineInputs};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param};
-use crate::algo::{dda_line::dda_line, Screen};
+use super::line_inputs::{dda_marks, delegate_to_line_inputs, LineInputs};
+use super::{fixed, join, line, Lesson, ListingLine, Mark};
+use crate::algo::dda_line::dda_line;
 use crate::trace::{Step, Trace};
 
-/// Algorithm 1.1 as the app shows it; numbers match the booklet's.
-pub const LISTING: &[ListingLine] = &[
+/// Lines 1–11 of Algorithm 1.1, which the grid walk (§1.4.2) shares.
+pub const SETUP: [ListingLine; 11] = [
     line(1, 0, "Δp ⇐ p2 − p1"),
     line(2, 0, "if |Δp_x| > |Δp_y| then      — step in columns"),
     line(3, 1, "i ⇐ x"),
@@ -24,31 +24,38 @@ pub const LISTING: &[ListingLine] = &[
         "Added: when Δp_i = 0 the line has zero length and this division is 0 ÷ 0; \
          the booklet does not say, so the app stops and draws nothing (ERRATA 4a).",
     ),
-    fixed(
-        12,
-        0,
-        "dp0 ⇐ (max(⌈p1_i⌉, 0) − p1_i) dp",
-        "§1.8's version of this line: the booklet's §1.4.1 form is (⌈p1_i⌉ − p1_i) dp. \
-         Starting at the first column on the screen keeps the work bounded by the screen.",
-    ),
-    line(13, 0, "q ⇐ p1 + dp0"),
-    fixed(
-        14,
-        0,
-        "while q_i < min(p2_i, size_i) do   — “<”, not “≤”",
-        "§1.8: the loop also ends at the screen's edge. The excluded end is the one with \
-         the larger i, whichever end was given first (ERRATA 4c).",
-    ),
-    line(0, 1, "— q_i is already whole; only q_j is rounded"),
-    fixed(
-        16,
-        1,
-        "plotPixel(round(q_x), round(q_y), q colour)",
-        "round(v) is ⌊v + ½⌋ here: the booklet does not say, and banker's rounding would \
-         change which pixels are drawn (ERRATA 4b). Pixels off the screen in j are skipped.",
-    ),
-    line(17, 1, "q ⇐ q + dp"),
 ];
+
+/// Algorithm 1.1 as the app shows it; numbers match the booklet's.
+pub const LISTING: [ListingLine; 17] = join(
+    SETUP,
+    [
+        fixed(
+            12,
+            0,
+            "dp0 ⇐ (max(⌈p1_i⌉, 0) − p1_i) dp",
+            "§1.8's version of this line: the booklet's §1.4.1 form is (⌈p1_i⌉ − p1_i) dp. \
+         Starting at the first column on the screen keeps the work bounded by the screen.",
+        ),
+        line(13, 0, "q ⇐ p1 + dp0"),
+        fixed(
+            14,
+            0,
+            "while q_i < min(p2_i, size_i) do   — “<”, not “≤”",
+            "§1.8: the loop also ends at the screen's edge. The excluded end is the one with \
+         the larger i, whichever end was given first (ERRATA 4c).",
+        ),
+        line(0, 1, "— q_i is already whole; only q_j is rounded"),
+        fixed(
+            16,
+            1,
+            "plotPixel(round(q_x), round(q_y), q colour)",
+            "round(v) is ⌊v + ½⌋ here: the booklet does not say, and banker's rounding would \
+         change which pixels are drawn (ERRATA 4b). Pixels off the screen in j are skipped.",
+        ),
+        line(17, 1, "q ⇐ q + dp"),
+    ],
+);
 
 /// The DDA line lesson: two draggable end points and Algorithm 1.1.
 #[derive(Clone, Debug, Default)]
@@ -71,7 +78,7 @@ impl Lesson for DdaLine {
         "Algorithm 1.1 — basic DDA"
     }
     fn listing(&self) -> &'static [ListingLine] {
-        LISTING
+        &LISTING
     }
     fn notes(&self) -> &'static [&'static str] {
         &[
@@ -82,29 +89,12 @@ impl Lesson for DdaLine {
             "The point carries its colour (r, g, b), so q ⇐ q + dp steps the colour too.",
         ]
     }
-    fn params(&self) -> Vec<Param> {
-        self.inputs.params()
-    }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        self.inputs.set(name, text)
-    }
-    fn reset(&mut self) {
-        self.inputs = LineInputs::default();
-    }
-    fn screen(&self) -> Screen {
-        self.inputs.screen()
-    }
+    delegate_to_line_inputs!();
     fn trace(&self) -> Trace {
         let (p1, p2) = self.inputs.points();
         let mut trace = Trace::default();
         dda_line(p1, p2, self.screen(), &mut trace);
         trace
-    }
-    fn handles(&self) -> Vec<Handle> {
-        self.inputs.handles()
-    }
-    fn drag(&mut self, index: usize, to: [f64; 2]) {
-        self.inputs.drag(index, to);
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         dda_marks(&self.inputs, step)

@@ -1,85 +1,73 @@
 //! Lesson `grid-walk`: §1.4.2, DDA grid walking, corrected.
 
-use super::line_inputs::{dda_marks, xy, LineInputs};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
-use crate::algo::{grid_walk::grid_walk, Screen};
+use super::dda_line::SETUP;
+use super::line_inputs::{dda_marks, delegate_to_line_inputs, xy, LineInputs};
+use super::{fixed, join, line, Lesson, ListingLine, Mark, Role};
+use crate::algo::grid_walk::grid_walk;
 use crate::trace::{Step, Trace, Value};
 
 /// Algorithm 1.1 with line 16 replaced as §1.4.2 describes, corrected. Lines 1–11 are
 /// Algorithm 1.1's; the numbers after them are the app's own.
-pub const LISTING: &[ListingLine] = &[
-    line(1, 0, "Δp ⇐ p2 − p1"),
-    line(2, 0, "if |Δp_x| > |Δp_y| then      — step in columns"),
-    line(3, 1, "i ⇐ x"),
-    line(4, 1, "j ⇐ y"),
-    line(5, 0, "else                          — step in rows"),
-    line(6, 1, "i ⇐ y"),
-    line(7, 1, "j ⇐ x"),
-    line(8, 0, "if Δp_i < 0 then"),
-    line(9, 1, "swap p1 and p2"),
-    line(10, 1, "Δp ⇐ −Δp"),
-    fixed(
-        11,
-        0,
-        "dp ⇐ Δp ÷ Δp_i   (stop if Δp_i = 0)",
-        "Added: a zero-length line has no pixels, and this would be 0 ÷ 0 (ERRATA 4a).",
-    ),
-    fixed(
-        12,
-        0,
-        "dp0 ⇐ (max(round(p1_i), 0) − p1_i) dp",
-        "Corrected: the booklet starts at ⌈p1_i⌉, which skips the column holding p1 \
+pub const LISTING: [ListingLine; 22] = join(
+    SETUP,
+    [
+        fixed(
+            12,
+            0,
+            "dp0 ⇐ (max(round(p1_i), 0) − p1_i) dp",
+            "Corrected: the booklet starts at ⌈p1_i⌉, which skips the column holding p1 \
          whenever p1_i lies in its left half, so a pixel holding the end point is missed \
          (ERRATA 5). max(…, 0) is §1.8's clipping.",
-    ),
-    line(13, 0, "q ⇐ p1 + dp0"),
-    fixed(
-        14,
-        0,
-        "while q_i < min(p2_i + ½, size_i) do",
-        "Corrected: the booklet stops at q_i < p2_i and so never visits the column holding \
+        ),
+        line(13, 0, "q ⇐ p1 + dp0"),
+        fixed(
+            14,
+            0,
+            "while q_i < min(p2_i + ½, size_i) do",
+            "Corrected: the booklet stops at q_i < p2_i and so never visits the column holding \
          p2 when p2_i is past its centre (ERRATA 5).",
-    ),
-    fixed(
-        15,
-        1,
-        "offset ⇐ (½ − q_j + ⌊q_j⌋) ÷ dq_j",
-        "The booklet's crossing offset: where the line crosses the row boundary ⌊q_j⌋ + ½, \
+        ),
+        fixed(
+            15,
+            1,
+            "offset ⇐ (½ − q_j + ⌊q_j⌋) ÷ dq_j",
+            "The booklet's crossing offset: where the line crosses the row boundary ⌊q_j⌋ + ½, \
          measured along i from the column's centre q_i. It is infinite for an axis-parallel \
          line (dq_j = 0), which never crosses.",
-    ),
-    fixed(
-        16,
-        1,
-        "lo ⇐ max(q_i − ½, p1_i);  hi ⇐ min(q_i + ½, p2_i)",
-        "Added: [lo, hi) is the part of this column the segment covers. The booklet tests \
+        ),
+        fixed(
+            16,
+            1,
+            "lo ⇐ max(q_i − ½, p1_i);  hi ⇐ min(q_i + ½, p2_i)",
+            "Added: [lo, hi) is the part of this column the segment covers. The booklet tests \
          the infinite line, so in an end column it can report a pixel that only the line's \
          extension enters (ERRATA 5).",
-    ),
-    fixed(
-        17,
-        1,
-        "if [lo, hi) reaches two rows then",
-        "The booklet tests |offset| < ½: the crossing q_i + offset lies in the whole column. \
+        ),
+        fixed(
+            17,
+            1,
+            "if [lo, hi) reaches two rows then",
+            "The booklet tests |offset| < ½: the crossing q_i + offset lies in the whole column. \
          Corrected: it must lie in [lo, hi), the segment's part of the column.",
-    ),
-    fixed(
-        18,
-        2,
-        "plotPixel(⌊q_x⌋, ⌊q_y⌋, q colour)",
-        "The booklet prints a stray ')' after ⌊q_x⌋ (ERRATA 5).",
-    ),
-    line(18, 2, "plotPixel(⌈q_x⌉, ⌈q_y⌉, q colour)"),
-    line(19, 1, "else"),
-    fixed(
-        20,
-        2,
-        "plotPixel(the row [lo, hi) lies in, q colour)",
-        "That row is round(q_j), except in an end column where q_j, at the column's centre, \
+        ),
+        fixed(
+            18,
+            2,
+            "plotPixel(⌊q_x⌋, ⌊q_y⌋, q colour)",
+            "The booklet prints a stray ')' after ⌊q_x⌋ (ERRATA 5).",
+        ),
+        line(18, 2, "plotPixel(⌈q_x⌉, ⌈q_y⌉, q colour)"),
+        line(19, 1, "else"),
+        fixed(
+            20,
+            2,
+            "plotPixel(the row [lo, hi) lies in, q colour)",
+            "That row is round(q_j), except in an end column where q_j, at the column's centre, \
          is on the line's extension and the segment stays in the other row.",
-    ),
-    line(21, 1, "q ⇐ q + dp"),
-];
+        ),
+        line(21, 1, "q ⇐ q + dp"),
+    ],
+);
 
 /// The grid-walk lesson: two draggable end points, every pixel the segment passes through.
 #[derive(Clone, Debug, Default)]
@@ -102,7 +90,7 @@ impl Lesson for GridWalk {
         "Algorithm 1.1 with line 16 replaced (§1.4.2), corrected"
     }
     fn listing(&self) -> &'static [ListingLine] {
-        LISTING
+        &LISTING
     }
     fn notes(&self) -> &'static [&'static str] {
         &[
@@ -114,29 +102,12 @@ impl Lesson for GridWalk {
              pixel corner enters just one of the four pixels there.",
         ]
     }
-    fn params(&self) -> Vec<Param> {
-        self.inputs.params()
-    }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        self.inputs.set(name, text)
-    }
-    fn reset(&mut self) {
-        self.inputs = LineInputs::default();
-    }
-    fn screen(&self) -> Screen {
-        self.inputs.screen()
-    }
+    delegate_to_line_inputs!();
     fn trace(&self) -> Trace {
         let (p1, p2) = self.inputs.points();
         let mut trace = Trace::default();
         grid_walk(p1, p2, self.screen(), &mut trace);
         trace
-    }
-    fn handles(&self) -> Vec<Handle> {
-        self.inputs.handles()
-    }
-    fn drag(&mut self, index: usize, to: [f64; 2]) {
-        self.inputs.drag(index, to);
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let mut marks = dda_marks(&self.inputs, step);

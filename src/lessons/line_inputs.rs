@@ -180,3 +180,28 @@ pub fn dda_marks(inputs: &LineInputs, step: &Step) -> Vec<Mark> {
     }
     marks
 }
+
+/// The [`Lesson`](super::Lesson) methods that a line lesson hands to its `inputs: LineInputs`.
+macro_rules! delegate_to_line_inputs {
+    () => {
+        fn params(&self) -> Vec<$crate::lessons::Param> {
+            self.inputs.params()
+        }
+        fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+            self.inputs.set(name, text)
+        }
+        fn reset(&mut self) {
+            self.inputs = $crate::lessons::line_inputs::LineInputs::default();
+        }
+        fn screen(&self) -> $crate::algo::Screen {
+            self.inputs.screen()
+        }
+        fn handles(&self) -> Vec<$crate::lessons::Handle> {
+            self.inputs.handles()
+        }
+        fn drag(&mut self, index: usize, to: [f64; 2]) {
+            self.inputs.drag(index, to);
+        }
+    };
+}
+pub(crate) use delegate_to_line_inputs;

@@ -46,6 +46,21 @@ pub const fn fixed(number: u32, indent: u8, text: &'static str, fix: &'static st
     }
 }
 
+/// `a` followed by `b`, for listings that share their first lines (`C` must be `A + B`).
+pub const fn join<const A: usize, const B: usize, const C: usize>(
+    a: [ListingLine; A],
+    b: [ListingLine; B],
+) -> [ListingLine; C] {
+    assert!(A + B == C, "join: C must be A + B");
+    let mut out = [line(0, 0, ""); C];
+    let mut k = 0;
+    while k < C {
+        out[k] = if k < A { a[k] } else { b[k - A] };
+        k += 1;
+    }
+    out
+}
+
 /// What a mark on the canvas stands for; the UI picks its colour and weight from this.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Role {

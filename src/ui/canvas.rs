@@ -101,7 +101,10 @@ pub fn clip_segment(
         }
     }
     // Empty, or NaN from a non-finite end point: nothing to draw.
-    if t0.partial_cmp(&t1).is_none_or(|o| o == std::cmp::Ordering::Greater) {
+    if t0
+        .partial_cmp(&t1)
+        .is_none_or(|o| o == std::cmp::Ordering::Greater)
+    {
         return None;
     }
     // Put the cut coordinate exactly on the box side: a + t·d loses it for far-away ends.
