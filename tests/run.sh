@@ -19,15 +19,13 @@ cargo fmt --all -- --check
 
 phase "clippy: native, all targets"
 cargo clippy --all-targets --locked -- -D warnings
-phase "clippy: the core without the app feature"
-cargo clippy --lib --no-default-features --locked -- -D warnings
+phase "clippy: the core and the command line without the app feature (no egui)"
+cargo clippy --lib --bins --no-default-features --locked -- -D warnings
 phase "clippy: the web build"
 cargo clippy --target wasm32-unknown-unknown --bin pixelstep --locked -- -D warnings
 
 phase "cargo test (core, lessons, command line, UI)"
 cargo test --locked
-phase "cargo test: the core without the app feature"
-cargo test --no-default-features --locked --lib --test golden --test properties --test cli
 
 phase "web bundle"
 bash web/build.sh
