@@ -109,6 +109,9 @@ fn bad_input_exits_2_with_one_line_on_stderr() {
         &["trace", "grid-walk", "--set", "width=0"],
         &["trace", "grid-walk", "--set", "height=99999999999999999999"],
         &["trace", "dda-line", "stray"],
+        &["trace", "circle", "--set", "variant=fancy"],
+        &["trace", "circle", "--set", "r=-1"],
+        &["trace", "circle", "--set", "r=1e9"],
         &["list", "extra"],
         &["frobnicate"],
     ];
@@ -140,4 +143,32 @@ fn help_is_printed() {
     let out = pixelstep(&["--help"]);
     assert!(out.status.success());
     assert!(String::from_utf8_lossy(&out.stdout).contains("pixelstep trace"));
+}
+
+#[test]
+fn circle_trace_names_its_variant_and_octant_pixels() {
+    let v = json(&pixelstep(&[
+        "trace",
+        "circle",
+        "--set",
+        "r=2",
+        "--set",
+        "variant=interior",
+        "--set",
+        "cx=5",
+        "--set",
+        "cy=5",
+    ]));
+    assert_eq!(v["section"], "1.6.6");
+    assert_eq!(v["params"]["variant"], "interior");
+    // Two loop turns of eight writes each (the axis and diagonal pixels more than once).
+    assert_eq!(v["pixels"].as_array().expect("pixels").len(), 16);
+    let first = &v["steps"][1]["vars"];
+    assert_eq!(first["P"], 0);
+    let v = json(&pixelstep(&["trace", "circle", "--set", "r=2"]));
+    assert_eq!(
+        v["steps"][1]["vars"]["P"],
+        1 - 4 * 2,
+        "the corrected midpoint start"
+    );
 }

@@ -36,9 +36,17 @@ fn every_lesson_steps_with_the_keys_and_reruns_on_drag() {
             "{id}: {}",
             step_label(&h)
         );
+        // A variable that step 2 has and step 1 does not: its row appears after one step.
+        let steps = &h.state().trace().steps;
+        let new_var = steps[1]
+            .vars
+            .iter()
+            .map(|(name, _)| *name)
+            .find(|name| steps[0].var(name).is_none())
+            .expect("step 2 sets a variable");
         assert!(
-            h.query_by_label("|Δp_x| > |Δp_y|").is_none(),
-            "{id}: line 2 not reached yet"
+            h.query_by_label(new_var).is_none(),
+            "{id}: {new_var} not set yet"
         );
 
         h.key_press(Key::ArrowRight);
@@ -50,8 +58,8 @@ fn every_lesson_steps_with_the_keys_and_reruns_on_drag() {
             step_label(&h)
         );
         assert!(
-            h.query_by_label("|Δp_x| > |Δp_y|").is_some(),
-            "{id}: the variable appears"
+            h.query_by_label(new_var).is_some(),
+            "{id}: {new_var} appears"
         );
 
         // Two presses in one frame are two steps (clickers send bursts).
@@ -70,10 +78,11 @@ fn every_lesson_steps_with_the_keys_and_reruns_on_drag() {
         h.run();
         assert_eq!(h.state().step(), 0, "{id}");
 
-        // Drag p1 and check that the algorithm ran again on the new input.
+        // Drag the last handle and check that the algorithm ran again on the new input.
         let before = h.state().lesson().params();
         let pixels_before = h.state().trace().pixels.clone();
-        let handle = h.get_by_label("Drag end point p1").rect().center();
+        let name = h.state().lesson().handles().last().expect("a handle").name;
+        let handle = h.get_by_label(&format!("Drag {name}")).rect().center();
         h.drag_at(handle);
         h.run();
         h.hover_at(handle + egui::vec2(-120.0, 90.0));
@@ -81,9 +90,8 @@ fn every_lesson_steps_with_the_keys_and_reruns_on_drag() {
         h.drop_at(handle + egui::vec2(-120.0, 90.0));
         h.run();
         let after = h.state().lesson().params();
-        assert_ne!(before, after, "{id}: the drag moved p1");
+        assert_ne!(before, after, "{id}: the drag moved {name}");
         assert_ne!(pixels_before, h.state().trace().pixels, "{id}: new pixels");
-        assert!(h.state().lesson().params()[2].value.to_text() != before[2].value.to_text());
     }
 }
 
@@ -129,4 +137,17 @@ fn a_garbled_permalink_opens_with_defaults_and_a_message() {
         h.state().trace().len() - 1,
         "clamped to the last step"
     );
+}
+
+#[test]
+fn the_variant_drop_down_switches_the_circle_listing() {
+    let mut h = harness(PixelstepApp::new(Some("#lesson=circle&variant=midpoint")));
+    h.run();
+    assert!(h.query_by_label_contains("P ⇐ 1 − 4r").is_some());
+    h.get_by_label("variant").click();
+    h.run();
+    h.get_by_label("interior").click();
+    h.run();
+    assert_eq!(h.state().lesson().params()[1].value.to_text(), "interior");
+    assert!(h.query_by_label_contains("P ⇐ 0").is_some());
 }

@@ -5,6 +5,7 @@
 //! lesson. The registry [`all`] is sorted by booklet section; a lesson's id is its permalink
 //! anchor and its test name.
 
+pub mod circle;
 pub mod dda_line;
 pub mod grid_walk;
 pub mod line_inputs;
@@ -112,6 +113,15 @@ pub enum Mark {
         /// What it stands for.
         role: Role,
     },
+    /// A circle.
+    Circle {
+        /// Its centre.
+        center: [f64; 2],
+        /// Its radius.
+        radius: f64,
+        /// What it stands for.
+        role: Role,
+    },
     /// A pixel outlined because the current step wrote (or tried to write) it.
     PixelOutline {
         /// Column.
@@ -172,6 +182,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
     vec![
         Box::new(dda_line::DdaLine::default()),
         Box::new(grid_walk::GridWalk::default()),
+        Box::new(circle::Circle::default()),
     ]
 }
 

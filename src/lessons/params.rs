@@ -11,6 +11,13 @@ pub enum ParamValue {
     Int(i64),
     /// A colour, `r, g, b` each in `[0, 1]`.
     Color([f64; 3]),
+    /// One word out of a fixed list (a variant of the algorithm).
+    Choice {
+        /// The word chosen.
+        value: &'static str,
+        /// Every word allowed, in the order the UI offers them.
+        options: &'static [&'static str],
+    },
 }
 
 /// One named input of a lesson.
@@ -29,6 +36,7 @@ impl ParamValue {
             Self::Num(v) => num_json(*v),
             Self::Int(v) => serde_json::json!(v),
             Self::Color(c) => serde_json::Value::Array(c.iter().map(|v| num_json(*v)).collect()),
+            Self::Choice { value, .. } => serde_json::json!(value),
         }
     }
 
@@ -38,6 +46,7 @@ impl ParamValue {
             Self::Num(v) => format!("{v}"),
             Self::Int(v) => format!("{v}"),
             Self::Color([r, g, b]) => format!("{r},{g},{b}"),
+            Self::Choice { value, .. } => (*value).to_owned(),
         }
     }
 }
@@ -93,4 +102,17 @@ pub fn parse_color(name: &str, text: &str) -> Result<[f64; 3], String> {
         *slot = v;
     }
     Ok(rgb)
+}
+
+/// Reads one word out of `options`.
+pub fn parse_choice(
+    name: &str,
+    text: &str,
+    options: &'static [&'static str],
+) -> Result<&'static str, String> {
+    options
+        .iter()
+        .find(|o| **o == text.trim())
+        .copied()
+        .ok_or_else(|| format!("{name}: '{text}' is not one of {}", options.join(", ")))
 }

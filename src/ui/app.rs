@@ -6,7 +6,7 @@ use super::canvas::canvas_ui;
 use super::panels::{listing_ui, vars_ui};
 use super::permalink;
 use super::timeline::Timeline;
-use crate::lessons::{self, Lesson, SECTIONS};
+use crate::lessons::{self, Lesson, ParamValue, SECTIONS};
 use crate::trace::Trace;
 
 /// The whole app's state.
@@ -176,11 +176,39 @@ impl PixelstepApp {
         }
     }
 
+    /// A drop-down for each of the lesson's variant-like inputs.
+    fn choices_ui(&mut self, ui: &mut Ui) {
+        let mut chosen = None;
+        for param in self.lesson().params() {
+            let ParamValue::Choice { value, options } = param.value else {
+                continue;
+            };
+            ui.separator();
+            egui::ComboBox::new(("choice", param.name), param.name)
+                .selected_text(value)
+                .show_ui(ui, |ui| {
+                    for &option in options {
+                        if ui.selectable_label(option == value, option).clicked() && option != value
+                        {
+                            chosen = Some((param.name, option));
+                        }
+                    }
+                });
+        }
+        if let Some((name, option)) = chosen {
+            if let Err(e) = self.lesson_mut().set_param(name, option) {
+                self.message = Some(e);
+            }
+            self.rerun();
+        }
+    }
+
     fn top_bar_ui(&mut self, ui: &mut Ui) {
         ui.horizontal_wrapped(|ui| {
             ui.label(RichText::new("pixelstep").strong().size(18.0));
             ui.separator();
             self.picker_ui(ui);
+            self.choices_ui(ui);
             ui.separator();
             ui.checkbox(&mut self.snap, "Snap to pixel centres")
                 .on_hover_text(

@@ -265,11 +265,7 @@ pub fn canvas_ui(
             Sense::drag(),
         );
         hit.widget_info(|| {
-            egui::WidgetInfo::labeled(
-                egui::Role::Button,
-                true,
-                format!("Drag end point {}", handle.name),
-            )
+            egui::WidgetInfo::labeled(egui::Role::Button, true, format!("Drag {}", handle.name))
         });
         let hot = hit.hovered() || hit.dragged();
         if hot {
@@ -422,6 +418,22 @@ fn draw_mark(painter: &egui::Painter, view: &View, pal: &Palette, wide: f32, mar
                 FontId::proportional(15.0),
                 color,
             );
+        }
+        Mark::Circle {
+            center,
+            radius,
+            role,
+        } => {
+            let r = radius as f32 * view.scale;
+            if !(r.is_finite() && r > 0.0 && r < 1e6) {
+                return;
+            }
+            let color = if role == Role::Ideal {
+                pal.ink
+            } else {
+                pal.dot
+            };
+            painter.circle_stroke(view.to_screen(center), r, Stroke::new(wide * 0.75, color));
         }
         Mark::PixelOutline { x, y } => {
             if !(inside([x as f64, y as f64])) {

@@ -1,0 +1,275 @@
+//! Lesson `circle`: §1.6.6, Algorithm 1.3, the midpoint circle, in both variants.
+
+use super::params::{parse_choice, parse_int};
+use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use crate::algo::circle::{circle, Variant, MAX_RADIUS};
+use crate::algo::Screen;
+use crate::trace::{Step, Trace, Value};
+
+/// The variants' names, in the order the UI offers them.
+const VARIANTS: &[&str] = &["midpoint", "interior"];
+
+/// The loop line, shared by both variants.
+const LOOP: ListingLine = fixed(
+    5,
+    0,
+    "while y ≤ −x do",
+    "Corrected: the booklet prints y < −x, which stops before the diagonal pixel, draws only \
+     (±2, 0), (0, ±2) for r = 2 and nothing at all for r = 0 (ERRATA 18).",
+);
+
+/// Lines 6–13, shared by both variants.
+const WALK: [ListingLine; 8] = [
+    fixed(
+        6,
+        1,
+        "plot the eight points (±x, ±y), (±y, ±x)",
+        "Points on the axes and the diagonals are their own mirror images, so they are \
+         written two to four times (ERRATA 18): mind it when blending or XOR-drawing.",
+    ),
+    line(7, 1, "increment y"),
+    line(8, 1, "add Py to P"),
+    line(9, 1, "add Pyy to Py"),
+    line(10, 1, "if P > 0 then             — outside: step inward"),
+    line(11, 2, "increment x"),
+    line(12, 2, "add Px to P"),
+    line(13, 2, "add Pxx to Px"),
+];
+
+/// Algorithm 1.3 as printed (with the loop bound corrected): `P` at the pixel itself.
+pub const INTERIOR: [ListingLine; 13] = super::join(
+    [
+        line(1, 0, "(x, y) ⇐ (−r, 0)"),
+        line(
+            2,
+            0,
+            "P ⇐ 0                     — P = x² + y² − r² at (−r, 0)",
+        ),
+        line(3, 0, "(Px, Py) ⇐ (−2r + 1, 1)"),
+        line(4, 0, "(Pxx, Pxy, Pyy) ⇐ (2, 0, 2)"),
+        LOOP,
+    ],
+    WALK,
+);
+
+/// The midpoint variant: `4P` at the inward midpoint `(x + ½, y)`, with corrected start values.
+pub const MIDPOINT: [ListingLine; 13] = super::join(
+    [
+        line(1, 0, "(x, y) ⇐ (−r, 0)"),
+        fixed(
+            2,
+            0,
+            "P ⇐ 1 − 4r                — 4·P(−r + ½, 0)",
+            "Corrected: the booklet starts from P(−r − ½, 0) = −r − ¼ and gives P = −r − 1. \
+             But P(−r − ½, 0) is +r + ¼, 4·(−r − ¼) would be −4r − 1, and the midpoint the \
+             test `P > 0` needs is the inward one, (x + ½, y): P(−r + ½, 0) = ¼ − r, so \
+             4P = 1 − 4r (ERRATA 19).",
+        ),
+        fixed(
+            3,
+            0,
+            "(Px, Py) ⇐ (8 − 8r, 4)",
+            "Corrected: the booklet gives Px = −8r. At the midpoint Px = 2(x + ½) + 1 = 2 − 2r, \
+             times 4 is 8 − 8r (ERRATA 19).",
+        ),
+        line(4, 0, "(Pxx, Pxy, Pyy) ⇐ (8, 0, 8)"),
+        LOOP,
+    ],
+    WALK,
+);
+
+/// The circle lesson: a draggable centre and radius, Algorithm 1.3 in either variant.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Circle {
+    /// The radius, a whole number of pixels.
+    pub r: i64,
+    /// The centre, a pixel.
+    pub centre: (i64, i64),
+    /// Which decision variable the walk keeps.
+    pub variant: Variant,
+    /// Screen columns.
+    pub width: i64,
+    /// Screen rows.
+    pub height: i64,
+}
+
+impl Default for Circle {
+    fn default() -> Self {
+        Self {
+            r: 7,
+            centre: (12, 8),
+            variant: Variant::Midpoint,
+            width: 25,
+            height: 17,
+        }
+    }
+}
+
+/// A device point as the nearest pixel, for handles (which must sit on whole coordinates).
+fn nearest(p: [f64; 2]) -> (i64, i64) {
+    let c = |v: f64| (v + 0.5).floor().clamp(-1e9, 1e9) as i64;
+    (c(p[0]), c(p[1]))
+}
+
+impl Lesson for Circle {
+    fn id(&self) -> &'static str {
+        "circle"
+    }
+    fn section(&self) -> &'static str {
+        "1.6.6"
+    }
+    fn title(&self) -> &'static str {
+        "Midpoint circle"
+    }
+    fn caption(&self) -> &'static str {
+        match self.variant {
+            Variant::Midpoint => "Algorithm 1.3, midpoint variant (corrected)",
+            Variant::Interior => "Algorithm 1.3, interior border",
+        }
+    }
+    fn listing(&self) -> &'static [ListingLine] {
+        match self.variant {
+            Variant::Midpoint => &MIDPOINT,
+            Variant::Interior => &INTERIOR,
+        }
+    }
+    fn notes(&self) -> &'static [&'static str] {
+        &[
+            "The walk covers one eighth of the circle, 0 ≤ y ≤ −x (from (−r, 0) up to the \
+             diagonal); each pixel is plotted with its seven mirror images, coloured here by \
+             octant.",
+            "Only integers: P and its differences are updated by adding, never by squaring.",
+            "interior: P is the circle's x² + y² − r² at the pixel, so pixels inside or on the \
+             circle are kept. midpoint: 4P at (x + ½, y), halfway to the next pixel inward, so \
+             each row gets the pixel nearest the circle.",
+        ]
+    }
+    fn params(&self) -> Vec<Param> {
+        let int = |name, v| Param {
+            name,
+            value: ParamValue::Int(v),
+        };
+        vec![
+            int("r", self.r),
+            Param {
+                name: "variant",
+                value: ParamValue::Choice {
+                    value: self.variant.name(),
+                    options: VARIANTS,
+                },
+            },
+            int("cx", self.centre.0),
+            int("cy", self.centre.1),
+            int("width", self.width),
+            int("height", self.height),
+        ]
+    }
+    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+        let side = 1..=super::line_inputs::MAX_SIDE;
+        match name {
+            "r" => self.r = parse_int(name, text, 0..=MAX_RADIUS)?,
+            "variant" => {
+                self.variant = match parse_choice(name, text, VARIANTS)? {
+                    "interior" => Variant::Interior,
+                    _ => Variant::Midpoint,
+                }
+            }
+            "cx" => self.centre.0 = parse_int(name, text, -100_000..=100_000)?,
+            "cy" => self.centre.1 = parse_int(name, text, -100_000..=100_000)?,
+            "width" => self.width = parse_int(name, text, side)?,
+            "height" => self.height = parse_int(name, text, side)?,
+            _ => {
+                return Err(format!(
+                    "unknown parameter '{name}' (this lesson takes r variant cx cy width height)"
+                ))
+            }
+        }
+        Ok(())
+    }
+    fn reset(&mut self) {
+        *self = Self::default();
+    }
+    fn screen(&self) -> Screen {
+        Screen::new(self.width, self.height)
+    }
+    fn trace(&self) -> Trace {
+        let mut trace = Trace::default();
+        circle(self.r, self.centre, self.variant, self.screen(), &mut trace);
+        trace
+    }
+    fn handles(&self) -> Vec<Handle> {
+        let (cx, cy) = (self.centre.0 as f64, self.centre.1 as f64);
+        vec![
+            Handle {
+                name: "centre",
+                at: [cx, cy],
+                rgb: [0.6, 0.6, 0.6],
+            },
+            Handle {
+                name: "(−r, 0)",
+                at: [cx - self.r as f64, cy],
+                rgb: [0.902, 0.624, 0.0],
+            },
+        ]
+    }
+    fn drag(&mut self, index: usize, to: [f64; 2]) {
+        if !(to[0].is_finite() && to[1].is_finite()) {
+            return;
+        }
+        match index {
+            0 => self.centre = nearest(to),
+            1 => {
+                let d = (to[0] - self.centre.0 as f64).hypot(to[1] - self.centre.1 as f64);
+                self.r = ((d + 0.5).floor() as i64).clamp(0, MAX_RADIUS);
+            }
+            _ => {}
+        }
+    }
+    fn marks(&self, step: &Step) -> Vec<Mark> {
+        let c = [self.centre.0 as f64, self.centre.1 as f64];
+        let r = self.r as f64;
+        let reach = r + 1.5;
+        let mut marks = vec![
+            // The octant the walk covers: from the negative x axis to the diagonal y = −x.
+            Mark::Segment {
+                from: c,
+                to: [c[0] - reach, c[1]],
+                role: Role::Extension,
+            },
+            Mark::Segment {
+                from: c,
+                to: [c[0] - reach / 2_f64.sqrt(), c[1] + reach / 2_f64.sqrt()],
+                role: Role::Extension,
+            },
+            Mark::Circle {
+                center: c,
+                radius: r,
+                role: Role::Ideal,
+            },
+        ];
+        let int = |name| match step.var(name) {
+            Some(Value::Int(v)) => Some(*v as f64),
+            _ => None,
+        };
+        if let (Some(x), Some(y)) = (int("x"), int("y")) {
+            if self.variant == Variant::Midpoint {
+                marks.push(Mark::Point {
+                    at: [c[0] + x + 0.5, c[1] + y],
+                    label: "midpoint",
+                    role: Role::Boundary,
+                });
+            }
+            marks.push(Mark::Point {
+                at: [c[0] + x, c[1] + y],
+                label: "(x, y)",
+                role: Role::Current,
+            });
+        }
+        if step.line == 6 {
+            if let Some(Value::Pixels(list)) = step.var("pixels") {
+                marks.extend(list.iter().map(|&(x, y)| Mark::PixelOutline { x, y }));
+            }
+        }
+        marks
+    }
+}
