@@ -302,6 +302,7 @@ impl PixelstepApp {
             .resizable(true)
             .default_size(480.0)
             .min_size(300.0)
+            .max_size(620.0)
             .show(ui, |ui| self.side_ui(ui));
         egui::CentralPanel::default().show(ui, |ui| {
             let step = self.trace.steps.get(self.timeline.step);

@@ -411,13 +411,14 @@ fn draw_mark(painter: &egui::Painter, view: &View, pal: &Palette, wide: f32, mar
                 painter.circle_filled(p, r, color);
                 painter.circle_stroke(p, r, Stroke::new(1.5, pal.ink));
             }
-            painter.text(
-                p + Vec2::new(r + 2.0, r + 2.0),
-                Align2::LEFT_TOP,
-                label,
-                FontId::proportional(15.0),
-                color,
-            );
+            // Boundary labels above the point, others below, so that two near points' labels
+            // do not overlap.
+            let (offset, anchor) = if role == Role::Boundary {
+                (Vec2::new(r + 2.0, -r - 2.0), Align2::LEFT_BOTTOM)
+            } else {
+                (Vec2::new(r + 2.0, r + 2.0), Align2::LEFT_TOP)
+            };
+            painter.text(p + offset, anchor, label, FontId::proportional(15.0), color);
         }
         Mark::Circle {
             center,

@@ -48,11 +48,18 @@ pub fn fmt_value(value: &Value) -> String {
             s
         }
         Value::Pixel(x, y) => format!("({x}, {y})"),
+        // Four to a line, so that eight mirror images do not widen the panel.
         Value::Pixels(list) => list
-            .iter()
-            .map(|(x, y)| format!("({x}, {y})"))
+            .chunks(4)
+            .map(|chunk| {
+                chunk
+                    .iter()
+                    .map(|(x, y)| format!("({x}, {y})"))
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            })
             .collect::<Vec<_>>()
-            .join(" and "),
+            .join("\n"),
     }
 }
 
