@@ -112,6 +112,8 @@ fn bad_input_exits_2_with_one_line_on_stderr() {
         &["trace", "circle", "--set", "variant=fancy"],
         &["trace", "circle", "--set", "r=-1"],
         &["trace", "circle", "--set", "r=1e9"],
+        &["trace", "bresenham", "--set", "x0=1.5"],
+        &["trace", "bresenham", "--set", "variant=c"],
         &["list", "extra"],
         &["frobnicate"],
     ];
@@ -171,4 +173,26 @@ fn circle_trace_names_its_variant_and_octant_pixels() {
         1 - 4 * 2,
         "the corrected midpoint start"
     );
+}
+
+#[test]
+fn bresenham_trace_matches_the_dda_on_integer_input() {
+    let args = [
+        "--set", "x0=0", "--set", "y0=3", "--set", "x1=6", "--set", "y1=0",
+    ];
+    let pixels = |lesson: &str, extra: &[&str]| -> Vec<(i64, i64)> {
+        let mut all = vec!["trace", lesson];
+        all.extend_from_slice(&args);
+        all.extend_from_slice(extra);
+        let v = json(&pixelstep(&all));
+        v["pixels"]
+            .as_array()
+            .expect("pixels")
+            .iter()
+            .map(|p| (p["x"].as_i64().expect("x"), p["y"].as_i64().expect("y")))
+            .collect()
+    };
+    let dda = pixels("dda-line", &[]);
+    assert_eq!(pixels("bresenham", &[]), dda);
+    assert_eq!(pixels("bresenham", &["--set", "variant=no-divide"]), dda);
 }

@@ -7,6 +7,7 @@
 //! |---|---|---|
 //! | [`dda_line`] | §1.4.1, Algorithm 1.1 | one pixel per column (or row) nearest the line |
 //! | [`grid_walk`] | §1.4.2 | every pixel the segment passes through |
+//! | [`bresenham`] | §1.6.4 | the DDA with integers only, in both of the booklet's forms |
 //! | [`circle`] | §1.6.6, Algorithm 1.3 | the midpoint circle: one octant by forward differences, mirrored |
 //!
 //! Conventions shared by all of them:
@@ -16,6 +17,7 @@
 //! - Pixel squares are half-open, `[x − ½, x + ½) × [y − ½, y + ½)`, so that every point of the
 //!   plane lies in exactly one pixel.
 
+pub mod bresenham;
 pub mod circle;
 pub mod dda_line;
 pub mod grid_walk;

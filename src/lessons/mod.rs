@@ -5,6 +5,7 @@
 //! lesson. The registry [`all`] is sorted by booklet section; a lesson's id is its permalink
 //! anchor and its test name.
 
+pub mod bresenham;
 pub mod circle;
 pub mod dda_line;
 pub mod grid_walk;
@@ -182,6 +183,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
     vec![
         Box::new(dda_line::DdaLine::default()),
         Box::new(grid_walk::GridWalk::default()),
+        Box::new(bresenham::Bresenham::default()),
         Box::new(circle::Circle::default()),
     ]
 }

@@ -1,0 +1,285 @@
+//! Lesson `bresenham`: §1.6.4, the DDA with integers only, in both of the booklet's forms.
+
+use super::params::{parse_choice, parse_int};
+use super::{fixed, join, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use crate::algo::bresenham::{bresenham, Variant, MAX_COORD};
+use crate::algo::Screen;
+use crate::trace::{Step, Trace, Value};
+
+/// The variants' names, in the order the UI offers them.
+const VARIANTS: &[&str] = &["divide", "no-divide"];
+
+const START: [ListingLine; 2] = [
+    line(1, 0, "pick the major axis as Algorithm 1.1 does; call it y"),
+    line(
+        2,
+        0,
+        "order the ends so Δy = p2_y − p1_y > 0; Δx ⇐ p2_x − p1_x",
+    ),
+];
+
+const WALK: [ListingLine; 3] = [
+    fixed(
+        4,
+        0,
+        "(y, a, b) ⇐ (p1_y, p1_x, 0)      — x = a + b/Δy, 0 ≤ b < Δy",
+        "The booklet's \"x = a b/Δy\" lost a '+' in extraction: x = a + b/Δy with a = ⌊x⌋ \
+         (ERRATA 14). With §1.8, a line starting below the screen starts at row 0 instead: \
+         one division gives a and b there.",
+    ),
+    fixed(
+        5,
+        0,
+        "while y < min(p2_y, height) do",
+        "As in Algorithm 1.1 the end with the larger y is left out; §1.8 adds the stop at \
+         the screen's edge.",
+    ),
+    fixed(
+        6,
+        1,
+        "plotPixel(a + [2b ≥ Δy], y)       — round(a + b/Δy)",
+        "round(a + b/Δy) is a + 1 exactly when b/Δy ≥ ½, i.e. 2b ≥ Δy: halves round up, \
+         as ⌊v + ½⌋ does in the float DDA.",
+    ),
+];
+
+/// Listing 1: quotient and remainder once, then one carry per row.
+pub const DIVIDE: [ListingLine; 12] = join(
+    join::<2, 1, 3>(
+        START,
+        [fixed(
+            3,
+            0,
+            "(i, r) ⇐ (Δx div Δy, Δx mod Δy)",
+            "Floor division, so that 0 ≤ r < Δy even when Δx < 0. C's `/` and `%` truncate \
+             toward zero and give r < 0 for a falling line, and the listing then goes wrong \
+             (ERRATA 15).",
+        )],
+    ),
+    join::<3, 6, 9>(
+        WALK,
+        [
+            line(7, 1, "y ⇐ y + 1"),
+            line(8, 1, "b ⇐ b + r"),
+            line(9, 1, "a ⇐ a + i"),
+            line(10, 1, "if b ≥ Δy then"),
+            line(11, 2, "a ⇐ a + 1"),
+            line(12, 2, "b ⇐ b − Δy"),
+        ],
+    ),
+);
+
+/// Listing 2, corrected: add Δx and carry or borrow until `0 ≤ b < Δy`.
+pub const NO_DIVIDE: [ListingLine; 11] = join(
+    START,
+    join::<3, 6, 9>(
+        WALK,
+        [
+            line(7, 1, "y ⇐ y + 1"),
+            fixed(
+                8,
+                1,
+                "b ⇐ b + Δx",
+                "Corrected: the booklet prints \"a = a + Δx\", which moves x by a whole Δx \
+                 each row; in a test of 1800 lines it drew 1512 wrong (ERRATA 16).",
+            ),
+            line(9, 1, "while b ≥ Δy do"),
+            line(10, 2, "a ⇐ a + 1;  b ⇐ b − Δy"),
+            fixed(
+                11,
+                1,
+                "while b < 0 do",
+                "Added: for a falling line Δx < 0, so b can drop below 0 and must borrow \
+                 (ERRATA 16).",
+            ),
+            line(12, 2, "a ⇐ a − 1;  b ⇐ b + Δy"),
+        ],
+    ),
+);
+
+/// The integer-DDA lesson: integer end points, either listing.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Bresenham {
+    /// The first end point (whole numbers).
+    pub p0: (i64, i64),
+    /// The second end point (whole numbers).
+    pub p1: (i64, i64),
+    /// Which of the booklet's listings runs.
+    pub variant: Variant,
+    /// Screen columns.
+    pub width: i64,
+    /// Screen rows.
+    pub height: i64,
+}
+
+impl Default for Bresenham {
+    fn default() -> Self {
+        Self {
+            p0: (2, 3),
+            p1: (19, 10),
+            variant: Variant::Divide,
+            width: 24,
+            height: 16,
+        }
+    }
+}
+
+fn nearest(p: [f64; 2]) -> (i64, i64) {
+    let c = |v: f64| {
+        ((v + 0.5)
+            .floor()
+            .clamp(-(MAX_COORD as f64), MAX_COORD as f64)) as i64
+    };
+    (c(p[0]), c(p[1]))
+}
+
+impl Lesson for Bresenham {
+    fn id(&self) -> &'static str {
+        "bresenham"
+    }
+    fn section(&self) -> &'static str {
+        "1.6.4"
+    }
+    fn title(&self) -> &'static str {
+        "Integer-only DDA (Bresenham)"
+    }
+    fn caption(&self) -> &'static str {
+        match self.variant {
+            Variant::Divide => "§1.6.4, first listing: divide once",
+            Variant::NoDivide => "§1.6.4, second listing: no division (corrected)",
+        }
+    }
+    fn listing(&self) -> &'static [ListingLine] {
+        match self.variant {
+            Variant::Divide => &DIVIDE,
+            Variant::NoDivide => &NO_DIVIDE,
+        }
+    }
+    fn notes(&self) -> &'static [&'static str] {
+        &[
+            "On integer end points every q_j of the DDA is a fraction over Δy, kept exactly as \
+             a + b/Δy: no floating point, so no round-off.",
+            "The variables show the float DDA of Algorithm 1.1 on the same input beside it; \
+             the two agree except where round-off nudges the float q_j across a half.",
+            "End points snap to pixel centres: this algorithm takes whole numbers only.",
+        ]
+    }
+    fn params(&self) -> Vec<Param> {
+        let int = |name, v| Param {
+            name,
+            value: ParamValue::Int(v),
+        };
+        vec![
+            int("x0", self.p0.0),
+            int("y0", self.p0.1),
+            int("x1", self.p1.0),
+            int("y1", self.p1.1),
+            Param {
+                name: "variant",
+                value: ParamValue::Choice {
+                    value: self.variant.name(),
+                    options: VARIANTS,
+                },
+            },
+            int("width", self.width),
+            int("height", self.height),
+        ]
+    }
+    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+        let coord = -MAX_COORD..=MAX_COORD;
+        let side = 1..=super::line_inputs::MAX_SIDE;
+        match name {
+            "x0" => self.p0.0 = parse_int(name, text, coord)?,
+            "y0" => self.p0.1 = parse_int(name, text, coord)?,
+            "x1" => self.p1.0 = parse_int(name, text, coord)?,
+            "y1" => self.p1.1 = parse_int(name, text, coord)?,
+            "variant" => {
+                self.variant = match parse_choice(name, text, VARIANTS)? {
+                    "no-divide" => Variant::NoDivide,
+                    _ => Variant::Divide,
+                }
+            }
+            "width" => self.width = parse_int(name, text, side)?,
+            "height" => self.height = parse_int(name, text, side)?,
+            _ => {
+                return Err(format!(
+                "unknown parameter '{name}' (this lesson takes x0 y0 x1 y1 variant width height)"
+            ))
+            }
+        }
+        Ok(())
+    }
+    fn reset(&mut self) {
+        *self = Self::default();
+    }
+    fn screen(&self) -> Screen {
+        Screen::new(self.width, self.height)
+    }
+    fn trace(&self) -> Trace {
+        let mut trace = Trace::default();
+        bresenham(self.p0, self.p1, self.variant, self.screen(), &mut trace);
+        trace
+    }
+    fn handles(&self) -> Vec<Handle> {
+        let at = |p: (i64, i64)| [p.0 as f64, p.1 as f64];
+        vec![
+            Handle {
+                name: "p0",
+                at: at(self.p0),
+                rgb: [0.9, 0.15, 0.1],
+            },
+            Handle {
+                name: "p1",
+                at: at(self.p1),
+                rgb: [0.1, 0.3, 0.95],
+            },
+        ]
+    }
+    fn drag(&mut self, index: usize, to: [f64; 2]) {
+        if !(to[0].is_finite() && to[1].is_finite()) {
+            return;
+        }
+        match index {
+            0 => self.p0 = nearest(to),
+            1 => self.p1 = nearest(to),
+            _ => {}
+        }
+    }
+    fn marks(&self, step: &Step) -> Vec<Mark> {
+        let at = |p: (i64, i64)| [p.0 as f64, p.1 as f64];
+        let mut marks = vec![Mark::Segment {
+            from: at(self.p0),
+            to: at(self.p1),
+            role: Role::Ideal,
+        }];
+        let steps_in_x = (self.p1.0 - self.p0.0).abs() > (self.p1.1 - self.p0.1).abs();
+        if let (
+            Some(Value::Int(major)),
+            Some(Value::Int(a)),
+            Some(Value::Int(b)),
+            Some(Value::Int(d)),
+        ) = (
+            step.var("y (major)"),
+            step.var("a"),
+            step.var("b"),
+            step.var("Δy (major)"),
+        ) {
+            // The exact point a + b/Δy on the current row.
+            let minor = *a as f64 + *b as f64 / *d as f64;
+            let q = if steps_in_x {
+                [*major as f64, minor]
+            } else {
+                [minor, *major as f64]
+            };
+            marks.push(Mark::Point {
+                at: q,
+                label: "a + b/Δy",
+                role: Role::Current,
+            });
+        }
+        if let Some(Value::Pixel(x, y)) = step.var("pixel") {
+            marks.push(Mark::PixelOutline { x: *x, y: *y });
+        }
+        marks
+    }
+}
