@@ -114,6 +114,9 @@ fn bad_input_exits_2_with_one_line_on_stderr() {
         &["trace", "circle", "--set", "r=1e9"],
         &["trace", "bresenham", "--set", "x0=1.5"],
         &["trace", "bresenham", "--set", "variant=c"],
+        &["trace", "triangle-fill", "--set", "y2=nan"],
+        &["trace", "triangle-fill", "--set", "second=maybe"],
+        &["trace", "triangle-fill", "--set", "c3=0,0"],
         &["list", "extra"],
         &["frobnicate"],
     ];
@@ -195,4 +198,30 @@ fn bresenham_trace_matches_the_dda_on_integer_input() {
     let dda = pixels("dda-line", &[]);
     assert_eq!(pixels("bresenham", &[]), dda);
     assert_eq!(pixels("bresenham", &["--set", "variant=no-divide"]), dda);
+}
+
+#[test]
+fn triangle_pair_shares_its_edge_without_overlap() {
+    let v = json(&pixelstep(&[
+        "trace",
+        "triangle-fill",
+        "--set",
+        "second=on",
+    ]));
+    assert_eq!(v["section"], "1.5");
+    let pixels: Vec<(i64, i64)> = v["pixels"]
+        .as_array()
+        .expect("pixels")
+        .iter()
+        .map(|p| (p["x"].as_i64().expect("x"), p["y"].as_i64().expect("y")))
+        .collect();
+    let distinct: std::collections::BTreeSet<_> = pixels.iter().collect();
+    assert_eq!(distinct.len(), pixels.len(), "no pixel written twice");
+    let second = v["steps"]
+        .as_array()
+        .expect("steps")
+        .iter()
+        .filter(|s| s["vars"]["triangle"] == 2)
+        .count();
+    assert!(second > 0, "the second triangle is traced too");
 }

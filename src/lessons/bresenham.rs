@@ -22,9 +22,9 @@ const WALK: [ListingLine; 3] = [
     fixed(
         4,
         0,
-        "(y, a, b) ⇐ (p1_y, p1_x, 0)      — x = a + b/Δy, 0 ≤ b < Δy",
-        "The booklet's \"x = a b/Δy\" lost a '+' in extraction: x = a + b/Δy with a = ⌊x⌋ \
-         (ERRATA 14). With §1.8, a line starting below the screen starts at row 0 instead: \
+        "(y, a, b) ⇐ (p1_y, p1_x, 0)      — x = a + b/Δy",
+        "x is kept as a + b/Δy with whole a and 0 ≤ b < Δy. The booklet's \"x = a b/Δy\" \
+         lost a '+' in extraction: x = a + b/Δy with a = ⌊x⌋ (ERRATA 14). With §1.8, a line starting below the screen starts at row 0 instead: \
          one division gives a and b there.",
     ),
     fixed(

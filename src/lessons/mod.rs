@@ -11,6 +11,7 @@ pub mod dda_line;
 pub mod grid_walk;
 pub mod line_inputs;
 pub mod params;
+pub mod triangle_fill;
 
 use crate::trace::{Step, Trace};
 pub use params::{Param, ParamValue};
@@ -183,6 +184,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
     vec![
         Box::new(dda_line::DdaLine::default()),
         Box::new(grid_walk::GridWalk::default()),
+        Box::new(triangle_fill::TriangleFill::default()),
         Box::new(bresenham::Bresenham::default()),
         Box::new(circle::Circle::default()),
     ]

@@ -194,8 +194,10 @@ pub fn canvas_ui(
     let grid_rect = Rect::from_two_pos(view.to_screen(lo), view.to_screen(hi));
 
     painter.rect_filled(grid_rect, 0.0, pal.grid_fill);
+    let mut writes: std::collections::HashMap<(i64, i64), u32> = std::collections::HashMap::new();
     for f in pixels {
         painter.rect_filled(view.pixel_rect(f.x, f.y), 0.0, fragment_color(f));
+        *writes.entry((f.x, f.y)).or_default() += 1;
     }
     // Pixel borders at half-integers, centres as dots, integer coordinates on the axes.
     let thin = Stroke::new(1.0, pal.faint);
@@ -226,6 +228,38 @@ pub fn canvas_ui(
     for y in (0..screen.height).filter(|y| y % every == 0) {
         let p = view.to_screen([-0.5, y as f64]) - Vec2::new(5.0, 0.0);
         painter.text(p, Align2::RIGHT_CENTER, y, font.clone(), pal.ink);
+    }
+
+    // Pixels written more than once: outlined and counted, since overdraw is what the
+    // booklet's conventions exist to avoid (and what the circle's mirror images do on purpose).
+    let mut twice: Vec<((i64, i64), u32)> = writes.into_iter().filter(|(_, n)| *n > 1).collect();
+    twice.sort_unstable();
+    for &((x, y), n) in &twice {
+        let rect = view.pixel_rect(x, y);
+        painter.rect_stroke(
+            rect.shrink(1.0),
+            0.0,
+            Stroke::new(2.0, pal.boundary),
+            StrokeKind::Inside,
+        );
+        if view.scale >= 20.0 {
+            painter.text(
+                rect.right_top() + Vec2::new(-2.0, 1.0),
+                Align2::RIGHT_TOP,
+                format!("×{n}"),
+                FontId::proportional(11.0),
+                pal.boundary,
+            );
+        }
+    }
+    if !twice.is_empty() {
+        painter.text(
+            grid_rect.right_top() + Vec2::new(0.0, -4.0),
+            Align2::RIGHT_BOTTOM,
+            format!("{} pixels written more than once (outlined)", twice.len()),
+            FontId::proportional(13.0),
+            pal.boundary,
+        );
     }
 
     // The lesson's marks, clipped to the grid.

@@ -1,0 +1,244 @@
+//! The double-DDA triangle fill, §1.5, Algorithm 1.2: DDA up the edges in y, then along each
+//! row in x.
+//!
+//! Corrections and choices (ERRATA 6):
+//! - "Find dp and initial q" steps the edges in **y** and the spans in **x**, whatever the
+//!   slope: Algorithm 1.1's slope test would step a shallow edge in x.
+//! - A flat bottom (`pb_y = pm_y`) or flat top (`pm_y = pt_y`) has no edge there to step; the
+//!   listing's division by zero is skipped with its loop.
+//! - The result is the half-open rule of DESIGN.md: the pixel centre `(X, Y)` is filled when
+//!   `ymin ≤ Y < ymax` and `x_left(Y) ≤ X < x_right(Y)`. Triangles that share an edge step it
+//!   from the same end (its lower one) with the same arithmetic, so no pixel is written twice and
+//!   none is missed.
+//! - §1.8: edges start at the first on-screen row, spans at the first on-screen column, and both
+//!   stop at the screen's edge.
+//!
+//! ```text
+//! (0, 0), (4, 0), (0, 4): rows 0..3, spans [0, 4 − Y)
+//!   3 # . . . .
+//!   2 # # . . .
+//!   1 # # # . .
+//!   0 # # # # .     (centres on the hypotenuse, a right edge, are left out)
+//! ```
+
+use super::dda_line::{fragment, LinePoint, LABELS};
+use super::{PVec, Screen};
+use crate::trace::{Recorder, Value, Var};
+
+/// Every variable Algorithm 1.2 and its span DDA show.
+#[derive(Clone, Default)]
+struct State {
+    triangle: Option<i64>,
+    sorted: Option<[LinePoint; 3]>,
+    edges: [Option<(LinePoint, LinePoint)>; 3],
+    looping: Option<bool>,
+    span: Option<(LinePoint, LinePoint)>,
+    span_dp: Option<LinePoint>,
+    span_dp0: Option<LinePoint>,
+    q: Option<LinePoint>,
+    pixel: Option<(i64, i64)>,
+    note: Option<&'static str>,
+}
+
+const EDGE_NAMES: [(&str, &str); 3] = [("dqa", "qa"), ("dqc", "qc"), ("dqe", "qe")];
+
+fn vector(p: &LinePoint) -> Value {
+    Value::Vector {
+        labels: LABELS,
+        values: p.to_vec(),
+    }
+}
+
+impl State {
+    fn vars(&self) -> Vec<Var> {
+        let mut v = Vec::with_capacity(20);
+        if let Some(t) = self.triangle {
+            v.push(("triangle", Value::Int(t)));
+        }
+        if let Some([pb, pm, pt]) = &self.sorted {
+            v.push(("pb", vector(pb)));
+            v.push(("pm", vector(pm)));
+            v.push(("pt", vector(pt)));
+        }
+        for (edge, (dname, qname)) in self.edges.iter().zip(EDGE_NAMES) {
+            if let Some((dq, q)) = edge {
+                v.push((dname, vector(dq)));
+                v.push((qname, vector(q)));
+            }
+        }
+        if let Some(b) = self.looping {
+            v.push(("loop goes on", Value::Bool(b)));
+        }
+        if let Some((l, r)) = &self.span {
+            v.push(("span l", vector(l)));
+            v.push(("span r", vector(r)));
+        }
+        if let Some(p) = &self.span_dp {
+            v.push(("dp", vector(p)));
+        }
+        if let Some(p) = &self.span_dp0 {
+            v.push(("dp0", vector(p)));
+        }
+        if let Some(p) = &self.q {
+            v.push(("q", vector(p)));
+        }
+        if let Some((x, y)) = self.pixel {
+            v.push(("pixel", Value::Pixel(x, y)));
+        }
+        if let Some(n) = self.note {
+            v.push(("note", Value::Text(n)));
+        }
+        v
+    }
+}
+
+/// "Find dp and initial q" for the edge `a → b` (a the lower end), stepping in y, starting at
+/// the first whole row at or above `a_y` that is on the screen. `None` for a flat edge.
+fn edge_start(a: &LinePoint, b: &LinePoint) -> Option<(LinePoint, LinePoint)> {
+    let dy = b[1] - a[1];
+    if dy == 0.0 {
+        return None;
+    }
+    let dp = (*b - *a) / dy;
+    let start = a[1].ceil().max(0.0);
+    let mut q = *a + dp * (start - a[1]);
+    q.set(1, start);
+    Some((dp, q))
+}
+
+/// DDA-Line between the edge points `e1` and `e2` on one row: the pixels with
+/// `x_left ≤ X < x_right`, colours interpolated (lines 11–16).
+fn span<R: Recorder>(e1: LinePoint, e2: LinePoint, screen: Screen, st: &mut State, rec: &mut R) {
+    let (l, r) = if e2[0] < e1[0] { (e2, e1) } else { (e1, e2) };
+    st.span = Some((l, r));
+    st.span_dp = None;
+    st.span_dp0 = None;
+    st.q = None;
+    st.pixel = None;
+    let dx = r[0] - l[0];
+    if dx == 0.0 {
+        st.note = Some("an empty span: l_x = r_x");
+        rec.step(11, || st.vars());
+        st.note = None;
+        return;
+    }
+    let dp = (r - l) / dx;
+    st.span_dp = Some(dp);
+    rec.step(11, || st.vars());
+    let start = l[0].ceil().max(0.0);
+    let dp0 = dp * (start - l[0]);
+    st.span_dp0 = Some(dp0);
+    rec.step(12, || st.vars());
+    let mut q = l + dp0;
+    q.set(0, start);
+    q.set(1, l[1]);
+    st.q = Some(q);
+    rec.step(13, || st.vars());
+    let end = r[0].min(screen.width as f64);
+    let y = l[1] as i64;
+    loop {
+        let looping = q[0] < end;
+        st.looping = Some(looping);
+        rec.step(14, || st.vars());
+        if !looping || rec.is_full() {
+            break;
+        }
+        let x = q[0] as i64;
+        st.pixel = Some((x, y));
+        rec.step(15, || st.vars());
+        if screen.contains(x, y) {
+            rec.plot(fragment(x, y, &q));
+        }
+        q = q + dp;
+        st.q = Some(q);
+        rec.step(16, || st.vars());
+    }
+    st.looping = None;
+}
+
+/// Fills the triangle `p` by Algorithm 1.2 (corrected, with §1.8's clipping). `tag` numbers the
+/// triangle in the trace when a lesson draws more than one.
+pub fn triangle<R: Recorder>(p: [LinePoint; 3], tag: i64, screen: Screen, rec: &mut R) {
+    let mut st = State {
+        triangle: Some(tag),
+        ..State::default()
+    };
+    // Line 1: sort by y (the booklet only asserts the order).
+    let mut sorted = p;
+    sorted.sort_by(|a, b| a[1].total_cmp(&b[1]));
+    st.sorted = Some(sorted);
+    if !sorted.iter().all(PVec::is_finite) {
+        st.note = Some("a vertex is not a finite number: nothing to draw");
+        rec.step(1, || st.vars());
+        return;
+    }
+    rec.step(1, || st.vars());
+    let [pb, pm, pt] = sorted;
+    let height = screen.height as f64;
+
+    // Lines 2–3: the lower edge (pb, pm) and the long edge (pb, pt).
+    let lower = edge_start(&pb, &pm);
+    st.edges[0] = lower;
+    if lower.is_none() {
+        st.note = Some("flat bottom: pb_y = pm_y, no (pb, pm) edge; lines 4–6 are skipped");
+    }
+    rec.step(2, || st.vars());
+    let Some((dqc, mut qc)) = edge_start(&pb, &pt) else {
+        st.note = Some("pb_y = pt_y: a triangle with no height has no pixels");
+        rec.step(3, || st.vars());
+        return;
+    };
+    st.edges[1] = Some((dqc, qc));
+    rec.step(3, || st.vars());
+    st.note = None;
+
+    if let Some((dqa, mut qa)) = lower {
+        let end = pm[1].min(height);
+        loop {
+            let looping = qa[1] < end;
+            st.looping = Some(looping);
+            rec.step(4, || st.vars());
+            if !looping || rec.is_full() {
+                break;
+            }
+            rec.step(5, || st.vars());
+            span(qa, qc, screen, &mut st, rec);
+            st.span = None;
+            qa = qa + dqa;
+            qc = qc + dqc;
+            st.edges[0] = Some((dqa, qa));
+            st.edges[1] = Some((dqc, qc));
+            st.pixel = None;
+            rec.step(6, || st.vars());
+        }
+    }
+
+    // Line 7: the upper edge (pm, pt).
+    let Some((dqe, mut qe)) = edge_start(&pm, &pt) else {
+        st.note = Some("flat top: pm_y = pt_y, no (pm, pt) edge; lines 8–10 are skipped");
+        st.looping = None;
+        rec.step(7, || st.vars());
+        return;
+    };
+    st.edges[2] = Some((dqe, qe));
+    st.looping = None;
+    rec.step(7, || st.vars());
+    let end = pt[1].min(height);
+    loop {
+        let looping = qe[1] < end;
+        st.looping = Some(looping);
+        rec.step(8, || st.vars());
+        if !looping || rec.is_full() {
+            break;
+        }
+        rec.step(9, || st.vars());
+        span(qe, qc, screen, &mut st, rec);
+        st.span = None;
+        qe = qe + dqe;
+        qc = qc + dqc;
+        st.edges[2] = Some((dqe, qe));
+        st.edges[1] = Some((dqc, qc));
+        st.pixel = None;
+        rec.step(10, || st.vars());
+    }
+}

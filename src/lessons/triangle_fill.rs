@@ -1,0 +1,295 @@
+//! Lesson `triangle-fill`: §1.5, Algorithm 1.2, the double-DDA triangle fill.
+
+use super::line_inputs::{xy, MAX_SIDE};
+use super::params::{parse_choice, parse_color, parse_int, parse_num};
+use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use crate::algo::dda_line::line_point;
+use crate::algo::triangle::triangle;
+use crate::algo::Screen;
+use crate::trace::{Step, Trace, Value};
+
+/// Algorithm 1.2 (lines 1–10) and the span DDA it calls (lines 11–16).
+pub const LISTING: [ListingLine; 18] = [
+    fixed(
+        1,
+        0,
+        "sort the vertices so that pb_y ≤ pm_y ≤ pt_y",
+        "The booklet asserts this order; the app sorts instead.",
+    ),
+    fixed(
+        2,
+        0,
+        "find dp and initial q for (pb, pm): dqa, qa",
+        "Stepping in y, whatever the edge's slope: Algorithm 1.1's slope test would step a \
+         shallow edge in x (ERRATA 6a). dp = Δp ÷ Δp_y, dp0 = (max(⌈pb_y⌉, 0) − pb_y) dp. A \
+         flat bottom (pb_y = pm_y) has no such edge: this line would divide by zero, so lines \
+         4–6 are skipped (ERRATA 6b).",
+    ),
+    line(3, 0, "find dp and initial q for (pb, pt): dqc, qc"),
+    fixed(
+        4,
+        0,
+        "while qa_y < min(pm_y, height) do",
+        "“<”: the row through pm belongs to the upper half. §1.8 adds the stop at the \
+         screen's top.",
+    ),
+    line(5, 1, "DDA-Line(qa, qc)"),
+    line(6, 1, "(qa, qc) ⇐ (qa + dqa, qc + dqc)"),
+    fixed(
+        7,
+        0,
+        "find dp and initial q for (pm, pt): dqe, qe",
+        "A flat top (pm_y = pt_y) has no such edge: lines 8–10 are skipped (ERRATA 6b).",
+    ),
+    line(8, 0, "while qe_y < min(pt_y, height) do"),
+    line(9, 1, "DDA-Line(qe, qc)"),
+    line(10, 1, "(qe, qc) ⇐ (qe + dqe, qc + dqc)"),
+    line(0, 0, "DDA-Line(e1, e2), stepping in x along one row:"),
+    fixed(
+        11,
+        1,
+        "(l, r) ⇐ the ends ordered by x;  dp ⇐ (r − l) ÷ (r_x − l_x)",
+        "Spans always step in x (ERRATA 6a); an empty span (l_x = r_x) writes nothing.",
+    ),
+    fixed(
+        12,
+        1,
+        "dp0 ⇐ (max(⌈l_x⌉, 0) − l_x) dp",
+        "§1.8: start at the first on-screen column.",
+    ),
+    line(13, 1, "q ⇐ l + dp0"),
+    fixed(
+        14,
+        1,
+        "while q_x < min(r_x, width) do",
+        "Together with line 4's “<”: left and bottom edges are in, right and top edges out \
+         (ERRATA 6c). Triangles sharing an edge step it from the same end with the same \
+         arithmetic, so they never write a pixel twice nor leave a gap.",
+    ),
+    line(15, 2, "plotPixel(q_x, q_y, q colour)"),
+    line(16, 2, "q ⇐ q + dp"),
+    line(0, 1, "— q_x and q_y are whole here: no rounding at all"),
+];
+
+const SECOND: &[&str] = &["off", "on"];
+
+/// The triangle lesson: three draggable vertices with colours, and a neighbour to toggle.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TriangleFill {
+    /// The vertices, device coordinates.
+    pub p: [[f64; 2]; 4],
+    /// Their colours; the fourth belongs to the neighbour's own vertex.
+    pub c: [[f64; 3]; 4],
+    /// When true, the neighbour (p1, p2, p3) is filled too; it shares the edge p1–p2.
+    pub second: bool,
+    /// Screen columns.
+    pub width: i64,
+    /// Screen rows.
+    pub height: i64,
+}
+
+impl Default for TriangleFill {
+    fn default() -> Self {
+        Self {
+            p: [[2.5, 1.5], [14.2, 4.6], [6.4, 13.7], [21.3, 12.2]],
+            c: [
+                [0.9, 0.15, 0.1],
+                [0.1, 0.7, 0.2],
+                [0.1, 0.3, 0.95],
+                [0.95, 0.8, 0.1],
+            ],
+            second: false,
+            width: 24,
+            height: 16,
+        }
+    }
+}
+
+const NAMES: [(&str, &str, &str); 4] = [
+    ("x0", "y0", "c0"),
+    ("x1", "y1", "c1"),
+    ("x2", "y2", "c2"),
+    ("x3", "y3", "c3"),
+];
+
+impl TriangleFill {
+    fn point(&self, k: usize) -> crate::algo::dda_line::LinePoint {
+        line_point(self.p[k][0], self.p[k][1], self.c[k])
+    }
+}
+
+impl Lesson for TriangleFill {
+    fn id(&self) -> &'static str {
+        "triangle-fill"
+    }
+    fn section(&self) -> &'static str {
+        "1.5"
+    }
+    fn title(&self) -> &'static str {
+        "Triangle fill (double DDA)"
+    }
+    fn caption(&self) -> &'static str {
+        "Algorithm 1.2 — double-DDA triangle fill"
+    }
+    fn listing(&self) -> &'static [ListingLine] {
+        &LISTING
+    }
+    fn notes(&self) -> &'static [&'static str] {
+        &[
+            "A pixel is filled when its centre is inside: ymin ≤ Y < ymax and \
+             x_left(Y) ≤ X < x_right(Y). Left and bottom edges are in, right and top out.",
+            "Turn on the second triangle: it shares the edge p1–p2, and no pixel along it is \
+             written twice (a pixel written twice would be outlined) nor left out.",
+            "Every attribute rides along in the vector: the colour of each fragment is \
+             interpolated up the edges and then along the span.",
+        ]
+    }
+    fn params(&self) -> Vec<Param> {
+        let mut out = Vec::with_capacity(16);
+        for (k, (xn, yn, cn)) in NAMES.iter().enumerate() {
+            out.push(Param {
+                name: xn,
+                value: ParamValue::Num(self.p[k][0]),
+            });
+            out.push(Param {
+                name: yn,
+                value: ParamValue::Num(self.p[k][1]),
+            });
+            out.push(Param {
+                name: cn,
+                value: ParamValue::Color(self.c[k]),
+            });
+        }
+        out.push(Param {
+            name: "second",
+            value: ParamValue::Choice {
+                value: SECOND[usize::from(self.second)],
+                options: SECOND,
+            },
+        });
+        out.push(Param {
+            name: "width",
+            value: ParamValue::Int(self.width),
+        });
+        out.push(Param {
+            name: "height",
+            value: ParamValue::Int(self.height),
+        });
+        out
+    }
+    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+        for (k, (xn, yn, cn)) in NAMES.iter().enumerate() {
+            if name == *xn {
+                self.p[k][0] = parse_num(name, text)?;
+                return Ok(());
+            }
+            if name == *yn {
+                self.p[k][1] = parse_num(name, text)?;
+                return Ok(());
+            }
+            if name == *cn {
+                self.c[k] = parse_color(name, text)?;
+                return Ok(());
+            }
+        }
+        match name {
+            "second" => self.second = parse_choice(name, text, SECOND)? == "on",
+            "width" => self.width = parse_int(name, text, 1..=MAX_SIDE)?,
+            "height" => self.height = parse_int(name, text, 1..=MAX_SIDE)?,
+            _ => {
+                return Err(format!(
+                    "unknown parameter '{name}' (this lesson takes x0 y0 c0 … x3 y3 c3, second, width, height)"
+                ))
+            }
+        }
+        Ok(())
+    }
+    fn reset(&mut self) {
+        *self = Self::default();
+    }
+    fn screen(&self) -> Screen {
+        Screen::new(self.width, self.height)
+    }
+    fn trace(&self) -> Trace {
+        let mut trace = Trace::default();
+        let screen = self.screen();
+        triangle(
+            [self.point(0), self.point(1), self.point(2)],
+            1,
+            screen,
+            &mut trace,
+        );
+        if self.second {
+            triangle(
+                [self.point(1), self.point(2), self.point(3)],
+                2,
+                screen,
+                &mut trace,
+            );
+        }
+        trace
+    }
+    fn handles(&self) -> Vec<Handle> {
+        let names = ["p0", "p1", "p2", "p3"];
+        let count = if self.second { 4 } else { 3 };
+        (0..count)
+            .map(|k| Handle {
+                name: names[k],
+                at: self.p[k],
+                rgb: self.c[k],
+            })
+            .collect()
+    }
+    fn drag(&mut self, index: usize, to: [f64; 2]) {
+        if to[0].is_finite() && to[1].is_finite() && index < 4 {
+            self.p[index] = to;
+        }
+    }
+    fn marks(&self, step: &Step) -> Vec<Mark> {
+        let outline = |a: usize, b: usize| Mark::Segment {
+            from: self.p[a],
+            to: self.p[b],
+            role: Role::Ideal,
+        };
+        let mut marks = vec![outline(0, 1), outline(1, 2), outline(2, 0)];
+        if self.second {
+            marks.push(outline(2, 3));
+            marks.push(outline(3, 1));
+        }
+        if let (Some(l), Some(r)) = (xy(step, "span l"), xy(step, "span r")) {
+            marks.push(Mark::Segment {
+                from: l,
+                to: r,
+                role: Role::Focus,
+            });
+        }
+        for (name, label) in [("qa", "qa"), ("qc", "qc"), ("qe", "qe")] {
+            if let Some(p) = xy(step, name) {
+                marks.push(Mark::Point {
+                    at: p,
+                    label,
+                    role: Role::Boundary,
+                });
+            }
+        }
+        if let Some(q) = xy(step, "q") {
+            if let Some(dp) = xy(step, "dp") {
+                marks.push(Mark::Arrow {
+                    from: q,
+                    to: [q[0] + dp[0], q[1] + dp[1]],
+                    label: "dp",
+                    role: Role::Increment,
+                });
+            }
+            marks.push(Mark::Point {
+                at: q,
+                label: "q",
+                role: Role::Current,
+            });
+        }
+        if let Some(Value::Pixel(x, y)) = step.var("pixel") {
+            marks.push(Mark::PixelOutline { x: *x, y: *y });
+        }
+        marks
+    }
+}
