@@ -213,7 +213,8 @@ pub fn triangle<R: Recorder>(p: [LinePoint; 3], tag: i64, screen: Screen, rec: &
         }
     }
 
-    // Line 7: the upper edge (pm, pt).
+    // Line 7: the upper edge (pm, pt). The lower edge's qa and dqa are done with.
+    st.edges[0] = None;
     let Some((dqe, mut qe)) = edge_start(&pm, &pt) else {
         st.note = Some("flat top: pm_y = pt_y, no (pm, pt) edge; lines 8–10 are skipped");
         st.looping = None;

@@ -22,8 +22,9 @@ pub struct View {
 impl View {
     /// Fits a `width × height` grid into `rect`, leaving room for the axis labels.
     pub fn fit(rect: Rect, width: i64, height: i64) -> Self {
-        let (left, bottom, other) = (34.0, 26.0, 10.0);
-        let avail = Vec2::new(rect.width() - left - other, rect.height() - bottom - other);
+        // Room for the axis labels (left, bottom) and a line of text above the grid.
+        let (left, bottom, top, right) = (34.0, 26.0, 22.0, 10.0);
+        let avail = Vec2::new(rect.width() - left - right, rect.height() - bottom - top);
         let scale = (avail.x / width as f32)
             .min(avail.y / height as f32)
             .max(1.0);
