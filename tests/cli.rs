@@ -117,6 +117,8 @@ fn bad_input_exits_2_with_one_line_on_stderr() {
         &["trace", "triangle-fill", "--set", "y2=nan"],
         &["trace", "triangle-fill", "--set", "second=maybe"],
         &["trace", "triangle-fill", "--set", "c3=0,0"],
+        &["trace", "forward-diff", "--set", "a=1e9"],
+        &["trace", "forward-diff", "--set", "xs=0.5"],
         &["list", "extra"],
         &["frobnicate"],
     ];

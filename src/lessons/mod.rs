@@ -8,6 +8,7 @@
 pub mod bresenham;
 pub mod circle;
 pub mod dda_line;
+pub mod forward_diff;
 pub mod grid_walk;
 pub mod line_inputs;
 pub mod params;
@@ -115,6 +116,13 @@ pub enum Mark {
         /// What it stands for.
         role: Role,
     },
+    /// A curve through points, in order.
+    Polyline {
+        /// The points.
+        points: Vec<[f64; 2]>,
+        /// What it stands for.
+        role: Role,
+    },
     /// A circle.
     Circle {
         /// Its centre.
@@ -185,6 +193,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(dda_line::DdaLine::default()),
         Box::new(grid_walk::GridWalk::default()),
         Box::new(triangle_fill::TriangleFill::default()),
+        Box::new(forward_diff::ForwardDiff::default()),
         Box::new(bresenham::Bresenham::default()),
         Box::new(circle::Circle::default()),
     ]

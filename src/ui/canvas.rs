@@ -455,6 +455,16 @@ fn draw_mark(painter: &egui::Painter, view: &View, pal: &Palette, wide: f32, mar
             };
             painter.text(p + offset, anchor, label, FontId::proportional(15.0), color);
         }
+        Mark::Polyline { ref points, role } => {
+            for pair in points.windows(2) {
+                let segment = Mark::Segment {
+                    from: pair[0],
+                    to: pair[1],
+                    role,
+                };
+                draw_mark(painter, view, pal, wide, &segment);
+            }
+        }
         Mark::Circle {
             center,
             radius,
