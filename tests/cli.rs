@@ -119,6 +119,8 @@ fn bad_input_exits_2_with_one_line_on_stderr() {
         &["trace", "triangle-fill", "--set", "c3=0,0"],
         &["trace", "forward-diff", "--set", "a=1e9"],
         &["trace", "forward-diff", "--set", "xs=0.5"],
+        &["trace", "perspective", "--set", "w0=0"],
+        &["trace", "perspective", "--set", "w1=-2"],
         &["list", "extra"],
         &["frobnicate"],
     ];

@@ -12,6 +12,7 @@ pub mod forward_diff;
 pub mod grid_walk;
 pub mod line_inputs;
 pub mod params;
+pub mod perspective;
 pub mod triangle_fill;
 
 use crate::trace::{Step, Trace};
@@ -132,6 +133,22 @@ pub enum Mark {
         /// What it stands for.
         role: Role,
     },
+    /// A pixel painted for comparison only (not written by the algorithm).
+    PixelFill {
+        /// Column.
+        x: i64,
+        /// Row.
+        y: i64,
+        /// Its colour, each channel in `[0, 1]`.
+        rgb: [f64; 3],
+    },
+    /// A caption on the canvas, left-aligned at `at`.
+    Label {
+        /// Where, device coordinates.
+        at: [f64; 2],
+        /// The words.
+        text: &'static str,
+    },
     /// A pixel outlined because the current step wrote (or tried to write) it.
     PixelOutline {
         /// Column.
@@ -193,6 +210,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(dda_line::DdaLine::default()),
         Box::new(grid_walk::GridWalk::default()),
         Box::new(triangle_fill::TriangleFill::default()),
+        Box::new(perspective::Perspective::default()),
         Box::new(forward_diff::ForwardDiff::default()),
         Box::new(bresenham::Bresenham::default()),
         Box::new(circle::Circle::default()),

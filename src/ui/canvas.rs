@@ -481,6 +481,26 @@ fn draw_mark(painter: &egui::Painter, view: &View, pal: &Palette, wide: f32, mar
             };
             painter.circle_stroke(view.to_screen(center), r, Stroke::new(wide * 0.75, color));
         }
+        Mark::PixelFill { x, y, rgb } => {
+            if !(inside([x as f64, y as f64])) {
+                return;
+            }
+            let c = |v: f64| (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+            let fill = Color32::from_rgb(c(rgb[0]), c(rgb[1]), c(rgb[2]));
+            painter.rect_filled(view.pixel_rect(x, y), 0.0, fill);
+        }
+        Mark::Label { at, text } => {
+            if !inside(at) {
+                return;
+            }
+            painter.text(
+                view.to_screen(at),
+                Align2::LEFT_CENTER,
+                text,
+                FontId::proportional(14.0),
+                pal.ink,
+            );
+        }
         Mark::PixelOutline { x, y } => {
             if !(inside([x as f64, y as f64])) {
                 return;

@@ -1,0 +1,231 @@
+//! Lesson `perspective`: §1.6.1, perspective-correct (hyperbolic) interpolation.
+
+use super::line_inputs::MAX_SIDE;
+use super::params::{parse_color, parse_int, parse_num};
+use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use crate::algo::perspective::{perspective_line, HPoint};
+use crate::algo::{PVec, Screen};
+use crate::trace::{Step, Trace, Value};
+
+/// The listing: map to hyperbolic space, Algorithm 1.1 on p′, divide back at each pixel.
+pub const LISTING: [ListingLine; 9] = [
+    line(1, 0, "p′ ⇐ (x/w, y/w, 1/w, r/w, g/w, b/w) for both ends"),
+    line(
+        2,
+        0,
+        "pick i and order the ends as Algorithm 1.1 (lines 1–10)",
+    ),
+    line(3, 0, "dp ⇐ Δp′ ÷ Δp′_i"),
+    fixed(
+        4,
+        0,
+        "dp0 ⇐ (max(⌈p1′_i⌉, 0) − p1′_i) dp",
+        "§1.8's clipped start.",
+    ),
+    line(5, 0, "q ⇐ p1′ + dp0"),
+    line(6, 0, "while q_i < min(p2′_i, size_i) do"),
+    fixed(
+        7,
+        1,
+        "w ⇐ 1 ÷ q_(1/w);  (r, g, b) ⇐ (q_(r/w), q_(g/w), q_(b/w)) · w",
+        "Only the attributes are divided back; the screen position x/w, y/w stays as it is \
+         (ERRATA 8). In the booklet's worked example this gives the middle pixel \
+         (0, 0, 3/2, 1, ¾, ¼); the booklet prints (0, 0, 1, ¾, 0, ¼), but r is 1 at both ends \
+         so it cannot be ¾, and g = 0 would be the far end's colour (ERRATA 9). The preset \
+         'booklet example' shows it at pixel 10.",
+    ),
+    line(8, 1, "plotPixel(round(q_x), round(q_y), (r, g, b))"),
+    line(9, 1, "q ⇐ q + dp"),
+];
+
+/// The lesson: two homogeneous end points with colours.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Perspective {
+    /// The ends as `(x, y, w)`, drawn at `(x/w, y/w)`.
+    pub p: [[f64; 3]; 2],
+    /// Their colours.
+    pub c: [[f64; 3]; 2],
+    /// Screen columns.
+    pub width: i64,
+    /// Screen rows.
+    pub height: i64,
+}
+
+impl Default for Perspective {
+    /// The booklet's worked example, `(−1, 0, 1 | 1, 1, 0) → (3, 0, 3 | 1, 0, 1)`, scaled by 8
+    /// and moved onto the screen (x/w + 10, y/w + 4): its middle pixel x = 0 is pixel 10 here.
+    fn default() -> Self {
+        Self {
+            p: [[2.0, 4.0, 1.0], [54.0, 12.0, 3.0]],
+            c: [[1.0, 1.0, 0.0], [1.0, 0.0, 1.0]],
+            width: 24,
+            height: 9,
+        }
+    }
+}
+
+const NAMES: [[&str; 4]; 2] = [["x0", "y0", "w0", "c0"], ["x1", "y1", "w1", "c1"]];
+
+impl Perspective {
+    fn point(&self, k: usize) -> HPoint {
+        let [x, y, w] = self.p[k];
+        let [r, g, b] = self.c[k];
+        PVec([x, y, w, r, g, b])
+    }
+
+    fn screen_at(&self, k: usize) -> [f64; 2] {
+        let [x, y, w] = self.p[k];
+        [x / w, y / w]
+    }
+}
+
+impl Lesson for Perspective {
+    fn id(&self) -> &'static str {
+        "perspective"
+    }
+    fn section(&self) -> &'static str {
+        "1.6.1"
+    }
+    fn title(&self) -> &'static str {
+        "Perspective-correct interpolation"
+    }
+    fn caption(&self) -> &'static str {
+        "§1.6.1 — hyperbolic interpolation along a line"
+    }
+    fn listing(&self) -> &'static [ListingLine] {
+        &LISTING
+    }
+    fn notes(&self) -> &'static [&'static str] {
+        &[
+            "Each end is (x, y, w) with a colour; it is drawn at (x/w, y/w). A larger w is \
+             farther away.",
+            "The pixels written carry the perspective-correct colour. The strip two rows below \
+             shows, for comparison, the colour plain linear interpolation across the screen \
+             would give: the far end's colour takes over too early.",
+            "The default is the booklet's worked example, scaled by 8 and moved onto the \
+             screen; its middle pixel is pixel 10.",
+        ]
+    }
+    fn params(&self) -> Vec<Param> {
+        let mut out = Vec::with_capacity(10);
+        for (k, names) in NAMES.iter().enumerate() {
+            for (n, name) in names.iter().take(3).enumerate() {
+                out.push(Param {
+                    name,
+                    value: ParamValue::Num(self.p[k][n]),
+                });
+            }
+            out.push(Param {
+                name: names[3],
+                value: ParamValue::Color(self.c[k]),
+            });
+        }
+        for (name, v) in [("width", self.width), ("height", self.height)] {
+            out.push(Param {
+                name,
+                value: ParamValue::Int(v),
+            });
+        }
+        out
+    }
+    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+        for (k, names) in NAMES.iter().enumerate() {
+            if let Some(n) = names.iter().position(|m| *m == name) {
+                if n == 3 {
+                    self.c[k] = parse_color(name, text)?;
+                } else {
+                    let v = parse_num(name, text)?;
+                    if n == 2 && v <= 0.0 {
+                        return Err(format!(
+                            "{name}: w must be > 0 (the point must be in front of the eye)"
+                        ));
+                    }
+                    self.p[k][n] = v;
+                }
+                return Ok(());
+            }
+        }
+        match name {
+            "width" => self.width = parse_int(name, text, 1..=MAX_SIDE)?,
+            "height" => self.height = parse_int(name, text, 1..=MAX_SIDE)?,
+            _ => {
+                return Err(format!(
+                    "unknown parameter '{name}' (this lesson takes x0 y0 w0 c0 x1 y1 w1 c1 width height)"
+                ))
+            }
+        }
+        Ok(())
+    }
+    fn reset(&mut self) {
+        *self = Self::default();
+    }
+    fn screen(&self) -> Screen {
+        Screen::new(self.width, self.height)
+    }
+    fn trace(&self) -> Trace {
+        let mut trace = Trace::default();
+        perspective_line(self.point(0), self.point(1), self.screen(), &mut trace);
+        trace
+    }
+    fn handles(&self) -> Vec<Handle> {
+        ["p0", "p1"]
+            .iter()
+            .enumerate()
+            .map(|(k, name)| Handle {
+                name,
+                at: self.screen_at(k),
+                rgb: self.c[k],
+            })
+            .collect()
+    }
+    fn drag(&mut self, index: usize, to: [f64; 2]) {
+        if index > 1 || !(to[0].is_finite() && to[1].is_finite()) {
+            return;
+        }
+        // Keep w: move the screen position by moving x and y.
+        let w = self.p[index][2];
+        let round = |v: f64| (v * 100.0).round() / 100.0;
+        self.p[index][0] = round(to[0]) * w;
+        self.p[index][1] = round(to[1]) * w;
+    }
+    fn marks(&self, step: &Step) -> Vec<Mark> {
+        let (a, b) = (self.screen_at(0), self.screen_at(1));
+        let mut marks = vec![Mark::Segment {
+            from: a,
+            to: b,
+            role: Role::Ideal,
+        }];
+        // The comparison strip: linear colours for the columns done so far, two rows below.
+        if let Some(Value::Pixel(px, py)) = step.var("pixel") {
+            let strip = if *py >= 2 { py - 2 } else { py + 2 };
+            let (lo, hi) = if a[0] <= b[0] { (a, b) } else { (b, a) };
+            let (c_lo, c_hi) = if a[0] <= b[0] {
+                (self.c[0], self.c[1])
+            } else {
+                (self.c[1], self.c[0])
+            };
+            let span = hi[0] - lo[0];
+            if span > 0.0 && (b[0] - a[0]).abs() > (b[1] - a[1]).abs() {
+                let first = lo[0].ceil().max(0.0) as i64;
+                for x in first..=*px {
+                    let t = (x as f64 - lo[0]) / span;
+                    let rgb = std::array::from_fn(|k| c_lo[k] + t * (c_hi[k] - c_lo[k]));
+                    marks.push(Mark::PixelFill { x, y: strip, rgb });
+                }
+                marks.push(Mark::Label {
+                    at: [first as f64 - 0.4, strip as f64 - 0.9],
+                    text: "linear interpolation (wrong in perspective), for comparison",
+                });
+            }
+            marks.push(Mark::PixelOutline { x: *px, y: *py });
+        }
+        if let Some(Value::Vector { values, .. }) = step.var("q") {
+            marks.push(Mark::Point {
+                at: [values[0], values[1]],
+                label: "q",
+                role: Role::Current,
+            });
+        }
+        marks
+    }
+}
