@@ -32,6 +32,15 @@ pub fn fmt_value(value: &Value) -> String {
         Value::Num(v) => fmt_num(*v),
         Value::Bool(b) => if *b { "true" } else { "false" }.to_owned(),
         Value::Text(t) => (*t).to_owned(),
+        Value::Vector { labels, values } if !labels.first().is_some_and(|l| l.starts_with('x')) => {
+            // Not a point (a colour, say): every component with its name.
+            labels
+                .iter()
+                .zip(values)
+                .map(|(l, v)| format!("{l} {}", fmt_num(*v)))
+                .collect::<Vec<_>>()
+                .join("  ")
+        }
         Value::Vector { labels, values } => {
             let pos: Vec<String> = values.iter().take(2).map(|v| fmt_num(*v)).collect();
             let mut s = format!("({})", pos.join(", "));
@@ -142,5 +151,19 @@ mod tests {
         assert_eq!(fmt_num(-2.5), "−2.5");
         assert_eq!(fmt_num(f64::INFINITY), "∞");
         assert_eq!(fmt_num(1e30), "1.0000e30");
+    }
+
+    #[test]
+    fn points_show_their_position_first_and_colours_their_names() {
+        let point = Value::Vector {
+            labels: &["x", "y", "r"],
+            values: vec![1.0, 2.5, 0.25],
+        };
+        assert_eq!(fmt_value(&point), "(1, 2.5)  r 0.25");
+        let colour = Value::Vector {
+            labels: &["r", "g", "b"],
+            values: vec![1.0, 0.5, 0.0],
+        };
+        assert_eq!(fmt_value(&colour), "r 1  g 0.5  b 0");
     }
 }
