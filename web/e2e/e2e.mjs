@@ -21,6 +21,8 @@ const SHOTS = path.join(ROOT, 'target', 'e2e');
 const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
 const READY_TIMEOUT_MS = 60_000;
 const KEY_TIMEOUT_MS = 10_000;
+// Every lesson id (`pixelstep list`); the first one gets the keyboard walk-through.
+const LESSONS = ['dda-line', 'grid-walk', 'triangle-fill', 'perspective', 'forward-diff', 'bresenham', 'circle'];
 
 const CHROMIUM_ARGS = [
   '--headless',
@@ -273,20 +275,26 @@ async function main() {
       await page.close();
     }
 
-    // -- grid-walk: the hash chooses the lesson at start --
-    {
+    // -- every other lesson: the hash chooses it at start; step once; no console errors --
+    for (const id of LESSONS.filter((l) => l !== 'dda-line')) {
       const page = await context.newPage();
-      const problems = watch(page, 'grid-walk');
-      await page.goto(`${base}/#lesson=grid-walk`, { waitUntil: 'load' });
-      const ready = await check('grid-walk: app starts (init done, canvas sized, hash has step=)', () => waitReady(page, problems));
+      const problems = watch(page, id);
+      await page.goto(`${base}/#lesson=${id}`, { waitUntil: 'load' });
+      const ready = await check(`${id}: app starts (init done, canvas sized, hash has step=)`, () => waitReady(page, problems));
       if (ready) {
-        await check('grid-walk: hash says lesson=grid-walk', async () => {
+        await check(`${id}: hash says lesson=${id}`, async () => {
           const l = await hashParam(page, 'lesson');
-          return l === 'grid-walk' || `hash ${await page.evaluate(() => location.hash)}`;
+          return l === id || `hash ${await page.evaluate(() => location.hash)}`;
+        });
+        await page.locator('#pixelstep_canvas').focus();
+        await page.keyboard.press('End');
+        await check(`${id}: End reaches a later step`, async () => {
+          await page.waitForFunction(() => /[#&]step=[1-9]/.test(location.hash), null, { timeout: KEY_TIMEOUT_MS });
+          return true;
         });
       }
-      await page.screenshot({ path: path.join(SHOTS, 'grid-walk.png') });
-      checkProblems('grid-walk', problems);
+      await page.screenshot({ path: path.join(SHOTS, `${id}.png`) });
+      checkProblems(id, problems);
       await page.close();
     }
     await context.close();
