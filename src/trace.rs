@@ -49,6 +49,15 @@ pub enum Value {
     Pixel(i64, i64),
     /// A list of pixels (several written by one line).
     Pixels(Vec<(i64, i64)>),
+    /// A list of numbers (sorted intersections, say).
+    Numbers(Vec<f64>),
+    /// A table with named columns (an edge table), one `Vec` per row.
+    Table {
+        /// The columns' names.
+        columns: &'static [&'static str],
+        /// The rows, each as long as `columns`.
+        rows: Vec<Vec<f64>>,
+    },
 }
 
 impl Value {
@@ -69,6 +78,19 @@ impl Value {
             }
             Self::Pixel(x, y) => json!([x, y]),
             Self::Pixels(list) => Json::Array(list.iter().map(|(x, y)| json!([x, y])).collect()),
+            Self::Numbers(list) => Json::Array(list.iter().map(|v| num_json(*v)).collect()),
+            Self::Table { columns, rows } => Json::Array(
+                rows.iter()
+                    .map(|row| {
+                        let map: Map<String, Json> = columns
+                            .iter()
+                            .zip(row)
+                            .map(|(c, v)| ((*c).to_owned(), num_json(*v)))
+                            .collect();
+                        Json::Object(map)
+                    })
+                    .collect(),
+            ),
         }
     }
 }

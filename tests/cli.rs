@@ -121,6 +121,9 @@ fn bad_input_exits_2_with_one_line_on_stderr() {
         &["trace", "forward-diff", "--set", "xs=0.5"],
         &["trace", "perspective", "--set", "w0=0"],
         &["trace", "perspective", "--set", "w1=-2"],
+        &["trace", "polygon-fill", "--set", "points=0,0;1,1"],
+        &["trace", "polygon-fill", "--set", "points=0,0;4,0;x,3"],
+        &["trace", "polygon-fill", "--set", "points=0,0;4,0;4"],
         &["list", "extra"],
         &["frobnicate"],
     ];
@@ -228,4 +231,26 @@ fn triangle_pair_shares_its_edge_without_overlap() {
         .filter(|s| s["vars"]["triangle"] == 2)
         .count();
     assert!(second > 0, "the second triangle is traced too");
+}
+
+#[test]
+fn polygon_trace_carries_its_points_and_edge_tables() {
+    let v = json(&pixelstep(&[
+        "trace",
+        "polygon-fill",
+        "--set",
+        "points=0,0;4,0;4,4;0,4",
+    ]));
+    assert_eq!(
+        v["params"]["points"],
+        serde_json::json!([[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]])
+    );
+    assert_eq!(v["pixels"].as_array().expect("pixels").len(), 16);
+    let get = &v["steps"][0]["vars"]["global edge table"];
+    assert_eq!(
+        get.as_array().expect("a table").len(),
+        2,
+        "the two vertical edges"
+    );
+    assert_eq!(get[0]["ylo"], 0.0);
 }

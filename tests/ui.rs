@@ -151,3 +151,20 @@ fn the_variant_drop_down_switches_the_circle_listing() {
     assert_eq!(h.state().lesson().params()[1].value.to_text(), "interior");
     assert!(h.query_by_label_contains("P ⇐ 0").is_some());
 }
+
+#[test]
+fn polygon_vertices_are_added_and_removed_with_buttons() {
+    let mut h = harness(PixelstepApp::new(Some("#lesson=polygon-fill")));
+    h.run();
+    let count = |h: &Harness<'_, PixelstepApp>| h.state().lesson().handles().len();
+    assert_eq!(count(&h), 5);
+    h.get_by_label("Add vertex").click();
+    h.run();
+    assert_eq!(count(&h), 6);
+    assert!(h.query_by_label("Drag v5").is_some());
+    for _ in 0..5 {
+        h.get_by_label("Remove vertex").click();
+        h.run();
+    }
+    assert_eq!(count(&h), 3, "never fewer than three");
+}

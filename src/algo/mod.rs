@@ -8,6 +8,7 @@
 //! | [`dda_line`] | §1.4.1, Algorithm 1.1 | one pixel per column (or row) nearest the line |
 //! | [`grid_walk`] | §1.4.2 | every pixel the segment passes through |
 //! | [`triangle`] | §1.5, Algorithm 1.2 | the double-DDA triangle fill |
+//! | [`polygon`] | §1.5 | polygon fill with the global and active edge tables, even-odd |
 //! | [`perspective`] | §1.6.1 | perspective-correct (hyperbolic) interpolation along a line |
 //! | [`forward_diff`] | §1.6.2 | a cubic plotted by forward differences |
 //! | [`bresenham`] | §1.6.4 | the DDA with integers only, in both of the booklet's forms |
@@ -26,6 +27,7 @@ pub mod dda_line;
 pub mod forward_diff;
 pub mod grid_walk;
 pub mod perspective;
+pub mod polygon;
 pub mod pvec;
 pub mod triangle;
 

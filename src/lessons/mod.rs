@@ -13,6 +13,7 @@ pub mod grid_walk;
 pub mod line_inputs;
 pub mod params;
 pub mod perspective;
+pub mod polygon_fill;
 pub mod triangle_fill;
 
 use crate::trace::{Step, Trace};
@@ -202,6 +203,16 @@ pub trait Lesson {
     fn drag(&mut self, index: usize, to: [f64; 2]);
     /// The marks to draw over the grid at `step`.
     fn marks(&self, step: &Step) -> Vec<Mark>;
+
+    /// Buttons the lesson offers beside its inputs (such as "Add vertex").
+    fn actions(&self) -> &'static [&'static str] {
+        &[]
+    }
+    /// Carries out action `name` (one of [`Self::actions`]); returns false when it cannot.
+    fn act(&mut self, name: &str) -> bool {
+        let _ = name;
+        false
+    }
 }
 
 /// Every lesson, sorted by booklet section, each with its default inputs.
@@ -210,6 +221,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(dda_line::DdaLine::default()),
         Box::new(grid_walk::GridWalk::default()),
         Box::new(triangle_fill::TriangleFill::default()),
+        Box::new(polygon_fill::PolygonFill::default()),
         Box::new(perspective::Perspective::default()),
         Box::new(forward_diff::ForwardDiff::default()),
         Box::new(bresenham::Bresenham::default()),

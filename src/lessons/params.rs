@@ -3,7 +3,7 @@
 use crate::trace::num_json;
 
 /// The value of one input.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum ParamValue {
     /// A real number (a coordinate).
     Num(f64),
@@ -11,6 +11,8 @@ pub enum ParamValue {
     Int(i64),
     /// A colour, `r, g, b` each in `[0, 1]`.
     Color([f64; 3]),
+    /// A list of points (a polygon's vertices), written `x,y;x,y;…`.
+    Points(Vec<[f64; 2]>),
     /// One word out of a fixed list (a variant of the algorithm).
     Choice {
         /// The word chosen.
@@ -21,7 +23,7 @@ pub enum ParamValue {
 }
 
 /// One named input of a lesson.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct Param {
     /// Its name, as in `--set name=value` and the permalink.
     pub name: &'static str,
@@ -37,6 +39,12 @@ impl ParamValue {
             Self::Int(v) => serde_json::json!(v),
             Self::Color(c) => serde_json::Value::Array(c.iter().map(|v| num_json(*v)).collect()),
             Self::Choice { value, .. } => serde_json::json!(value),
+            Self::Points(points) => serde_json::Value::Array(
+                points
+                    .iter()
+                    .map(|p| serde_json::json!([num_json(p[0]), num_json(p[1])]))
+                    .collect(),
+            ),
         }
     }
 
@@ -47,6 +55,11 @@ impl ParamValue {
             Self::Int(v) => format!("{v}"),
             Self::Color([r, g, b]) => format!("{r},{g},{b}"),
             Self::Choice { value, .. } => (*value).to_owned(),
+            Self::Points(points) => points
+                .iter()
+                .map(|p| format!("{},{}", p[0], p[1]))
+                .collect::<Vec<_>>()
+                .join(";"),
         }
     }
 }

@@ -195,6 +195,15 @@ impl PixelstepApp {
                     }
                 });
         }
+        let mut acted = false;
+        for &action in self.lesson().actions() {
+            if ui.button(action).clicked() {
+                acted |= self.lesson_mut().act(action);
+            }
+        }
+        if acted {
+            self.rerun();
+        }
         if let Some((name, option)) = chosen {
             if let Err(e) = self.lesson_mut().set_param(name, option) {
                 self.message = Some(e);

@@ -57,6 +57,24 @@ pub fn fmt_value(value: &Value) -> String {
             s
         }
         Value::Pixel(x, y) => format!("({x}, {y})"),
+        Value::Numbers(list) => list
+            .iter()
+            .map(|v| fmt_num(*v))
+            .collect::<Vec<_>>()
+            .join(", "),
+        Value::Table { columns, rows } => {
+            let mut lines = vec![columns.join(" │ ")];
+            lines.extend(rows.iter().map(|row| {
+                row.iter()
+                    .map(|v| fmt_num(*v))
+                    .collect::<Vec<_>>()
+                    .join(" │ ")
+            }));
+            if rows.is_empty() {
+                lines.push("(empty)".to_owned());
+            }
+            lines.join("\n")
+        }
         // Four to a line, so that eight mirror images do not widen the panel.
         Value::Pixels(list) => list
             .chunks(4)
@@ -120,6 +138,29 @@ pub fn listing_ui(ui: &mut Ui, lesson: &dyn Lesson, step: Option<&Step>) {
     }
 }
 
+/// A table variable (an edge table) as a small grid with a header row.
+fn table_ui(ui: &mut Ui, name: &str, columns: &[&str], rows: &[Vec<f64>]) {
+    if rows.is_empty() {
+        ui.label(RichText::new("(empty)").monospace().weak());
+        return;
+    }
+    egui::Grid::new(("table", name))
+        .striped(true)
+        .spacing([10.0, 1.0])
+        .show(ui, |ui| {
+            for c in columns {
+                ui.label(RichText::new(*c).monospace().weak());
+            }
+            ui.end_row();
+            for row in rows {
+                for v in row {
+                    ui.label(RichText::new(fmt_num(*v)).monospace());
+                }
+                ui.end_row();
+            }
+        });
+}
+
 /// The variables at `step`, one per row.
 pub fn vars_ui(ui: &mut Ui, step: Option<&Step>) {
     let Some(step) = step else {
@@ -133,7 +174,11 @@ pub fn vars_ui(ui: &mut Ui, step: Option<&Step>) {
         .show(ui, |ui| {
             for (name, value) in &step.vars {
                 ui.label(RichText::new(*name).monospace().strong());
-                ui.label(RichText::new(fmt_value(value)).monospace());
+                if let Value::Table { columns, rows } = value {
+                    table_ui(ui, name, columns, rows);
+                } else {
+                    ui.label(RichText::new(fmt_value(value)).monospace());
+                }
                 ui.end_row();
             }
         });

@@ -1,0 +1,240 @@
+//! Polygon fill with an edge table, §1.5: DDA up every active edge, fill between pairs.
+//!
+//! The booklet's outline, made precise (ERRATA 7):
+//! - An edge includes its bottom end's y and not its top's; horizontal edges are left out. Then
+//!   every scanline crosses an even number of edges, and filling between the 1st and 2nd, 3rd
+//!   and 4th … crossing is the even-odd rule (self-intersecting polygons get their holes).
+//! - "Begin at the smallest y" means the first whole row at or above it, `⌈ymin⌉` (§1.8: and no
+//!   lower than the screen's row 0).
+//! - At each row, edges whose bottom `ylo ≤ Y` enter the active edge table and edges whose top
+//!   `yhi ≤ Y` leave it; the crossings are sorted again every row (edges can cross).
+//! - Each pair fills `⌈xa⌉ ≤ X < xb`, the half-open rule of DESIGN.md.
+
+use super::Screen;
+use crate::trace::{Fragment, Recorder, Value, Var};
+
+/// The columns of an edge-table row: the edge's bottom and top y, its x at the current row
+/// (at `ylo` in the global table) and its slope `dx/dy`.
+pub const EDGE_COLUMNS: &[&str] = &["ylo", "yhi", "x", "dx/dy", "from", "to"];
+
+/// The largest number of vertices a polygon may have.
+pub const MAX_VERTICES: usize = 64;
+
+/// The colour of the filled pixels.
+pub const RGB: [f64; 3] = [0.0, 0.620, 0.451];
+
+/// One non-horizontal edge: `ylo < yhi`, its x where it starts and its slope; `from` and `to`
+/// are the vertex indices it joins (for the canvas).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Edge {
+    /// The bottom end's y (included).
+    pub ylo: f64,
+    /// The top end's y (excluded).
+    pub yhi: f64,
+    /// x at `ylo` in the global table; x at the current row in the active table.
+    pub x: f64,
+    /// The change in x per row.
+    pub dxdy: f64,
+    /// The vertex the edge starts at.
+    pub from: usize,
+    /// The vertex the edge ends at.
+    pub to: usize,
+}
+
+impl Edge {
+    fn row(&self) -> Vec<f64> {
+        vec![
+            self.ylo,
+            self.yhi,
+            self.x,
+            self.dxdy,
+            self.from as f64,
+            self.to as f64,
+        ]
+    }
+}
+
+fn table(edges: &[Edge]) -> Value {
+    Value::Table {
+        columns: EDGE_COLUMNS,
+        rows: edges.iter().map(Edge::row).collect(),
+    }
+}
+
+/// The global edge table of `points` (a closed polygon), sorted by `ylo`, then by x.
+pub fn global_edge_table(points: &[[f64; 2]]) -> Vec<Edge> {
+    let n = points.len();
+    let mut edges: Vec<Edge> = (0..n)
+        .filter_map(|k| {
+            let (a, b) = (points[k], points[(k + 1) % n]);
+            if a[1] == b[1]
+                || !(a[0].is_finite() && a[1].is_finite() && b[0].is_finite() && b[1].is_finite())
+            {
+                return None;
+            }
+            let (lo, hi) = if a[1] < b[1] { (a, b) } else { (b, a) };
+            Some(Edge {
+                ylo: lo[1],
+                yhi: hi[1],
+                x: lo[0],
+                dxdy: (hi[0] - lo[0]) / (hi[1] - lo[1]),
+                from: k,
+                to: (k + 1) % n,
+            })
+        })
+        .collect();
+    edges.sort_by(|a, b| a.ylo.total_cmp(&b.ylo).then(a.x.total_cmp(&b.x)));
+    edges
+}
+
+#[derive(Default)]
+struct State {
+    get: Option<Vec<Edge>>,
+    y: Option<i64>,
+    looping: Option<bool>,
+    aet: Option<Vec<Edge>>,
+    entered: Option<usize>,
+    left: Option<usize>,
+    crossings: Option<Vec<f64>>,
+    span: Option<(f64, f64)>,
+    pixel: Option<(i64, i64)>,
+    stop: Option<&'static str>,
+}
+
+impl State {
+    fn vars(&self) -> Vec<Var> {
+        let mut v = Vec::with_capacity(10);
+        if let Some(get) = &self.get {
+            v.push(("global edge table", table(get)));
+        }
+        if let Some(y) = self.y {
+            v.push(("Y", Value::Int(y)));
+        }
+        if let Some(l) = self.looping {
+            v.push(("loop goes on", Value::Bool(l)));
+        }
+        if let Some(aet) = &self.aet {
+            v.push(("active edge table", table(aet)));
+        }
+        if let Some(n) = self.entered {
+            v.push(("edges entering", Value::Int(n as i64)));
+        }
+        if let Some(n) = self.left {
+            v.push(("edges leaving", Value::Int(n as i64)));
+        }
+        if let Some(xs) = &self.crossings {
+            v.push(("crossings (sorted)", Value::Numbers(xs.clone())));
+        }
+        if let Some((a, b)) = self.span {
+            v.push(("span [xa, xb)", Value::Numbers(vec![a, b])));
+        }
+        if let Some((x, y)) = self.pixel {
+            v.push(("pixel", Value::Pixel(x, y)));
+        }
+        if let Some(s) = self.stop {
+            v.push(("stopped", Value::Text(s)));
+        }
+        v
+    }
+}
+
+/// Fills the polygon `points` (closed, any shape, self-intersections allowed) by the even-odd
+/// rule, scanline by scanline, clipped to `screen`.
+pub fn polygon_fill<R: Recorder>(points: &[[f64; 2]], screen: Screen, rec: &mut R) {
+    let mut st = State::default();
+    let points = &points[..points.len().min(MAX_VERTICES)];
+    // Line 1: the global edge table.
+    let mut get = global_edge_table(points);
+    st.get = Some(get.clone());
+    if points.len() < 3
+        || points
+            .iter()
+            .any(|p| !(p[0].is_finite() && p[1].is_finite()))
+    {
+        st.stop = Some("a polygon needs at least 3 vertices, all finite");
+        rec.step(1, || st.vars());
+        return;
+    }
+    rec.step(1, || st.vars());
+    let Some(ymin) = get.first().map(|e| e.ylo) else {
+        st.stop = Some("every edge is horizontal: the polygon has no area");
+        rec.step(1, || st.vars());
+        return;
+    };
+    let ymax = get.iter().map(|e| e.yhi).fold(f64::NEG_INFINITY, f64::max);
+
+    // Line 2: the first whole row at or above ymin, on the screen.
+    let mut y = ymin.ceil().max(0.0);
+    let mut aet: Vec<Edge> = Vec::new();
+    st.y = Some(y as i64);
+    st.aet = Some(aet.clone());
+    rec.step(2, || st.vars());
+    let end = ymax.min(screen.height as f64);
+    loop {
+        let looping = y < end;
+        st.looping = Some(looping);
+        rec.step(3, || st.vars());
+        if !looping || rec.is_full() {
+            break;
+        }
+        // Line 4: edges whose bottom is at or below this row enter, with x moved up to it.
+        let entering = get.iter().take_while(|e| e.ylo <= y).count();
+        for mut e in get.drain(..entering) {
+            e.x += (y - e.ylo) * e.dxdy;
+            aet.push(e);
+        }
+        st.entered = Some(entering);
+        st.aet = Some(aet.clone());
+        st.get = Some(get.clone());
+        rec.step(4, || st.vars());
+        // Line 5: edges whose top is at or below this row leave.
+        let before = aet.len();
+        aet.retain(|e| e.yhi > y);
+        st.left = Some(before - aet.len());
+        st.aet = Some(aet.clone());
+        rec.step(5, || st.vars());
+        // Line 6: the crossings, sorted: an even number of them.
+        let mut xs: Vec<f64> = aet.iter().map(|e| e.x).collect();
+        xs.sort_by(f64::total_cmp);
+        debug_assert!(xs.len().is_multiple_of(2), "an even number of active edges");
+        st.crossings = Some(xs.clone());
+        rec.step(6, || st.vars());
+        // Lines 7–9: fill between pairs.
+        let row = y as i64;
+        for pair in xs.chunks_exact(2) {
+            let (xa, xb) = (pair[0], pair[1]);
+            st.span = Some((xa, xb));
+            st.pixel = None;
+            rec.step(7, || st.vars());
+            let mut x = xa.ceil().max(0.0);
+            let stop = xb.min(screen.width as f64);
+            while x < stop {
+                if rec.is_full() {
+                    break;
+                }
+                let col = x as i64;
+                st.pixel = Some((col, row));
+                rec.step(8, || st.vars());
+                rec.plot(Fragment {
+                    x: col,
+                    y: row,
+                    rgba: [RGB[0], RGB[1], RGB[2], 1.0],
+                });
+                x += 1.0;
+            }
+        }
+        st.span = None;
+        st.pixel = None;
+        // Line 10: next row; every active edge's x steps by its slope.
+        y += 1.0;
+        for e in &mut aet {
+            e.x += e.dxdy;
+        }
+        st.y = Some(y as i64);
+        st.aet = Some(aet.clone());
+        st.entered = None;
+        st.left = None;
+        st.crossings = None;
+        rec.step(10, || st.vars());
+    }
+}
