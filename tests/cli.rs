@@ -124,6 +124,7 @@ fn bad_input_exits_2_with_one_line_on_stderr() {
         &["trace", "polygon-fill", "--set", "points=0,0;1,1"],
         &["trace", "polygon-fill", "--set", "points=0,0;4,0;x,3"],
         &["trace", "polygon-fill", "--set", "points=0,0;4,0;4"],
+        &["trace", "clipping", "--set", "variant=partly"],
         &["list", "extra"],
         &["frobnicate"],
     ];

@@ -82,6 +82,8 @@ pub(crate) struct LineState {
     pub written: Option<&'static str>,
     /// Why the algorithm stopped early, if it did.
     pub stop: Option<&'static str>,
+    /// The naive DDA's count of fragments made and of those thrown away off the screen.
+    pub counts: Option<(u64, u64)>,
 }
 
 fn vector(p: &LinePoint) -> Value {
@@ -149,6 +151,10 @@ impl LineState {
         }
         if let Some(w) = self.written {
             v.push(("written", Value::Text(w)));
+        }
+        if let Some((made, thrown)) = self.counts {
+            v.push(("fragments made", Value::Int(made as i64)));
+            v.push(("off the screen, thrown away", Value::Int(thrown as i64)));
         }
         if let Some(s) = self.stop {
             v.push(("stopped", Value::Text(s)));
@@ -261,21 +267,72 @@ pub(crate) fn start_at<R: Recorder>(
     q
 }
 
+/// How the DDA treats the screen's edges.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Clip {
+    /// §1.8: start at the first on-screen column, stop at the screen's edge.
+    Screen,
+    /// §1.4.1 as printed: every column from `⌈p1_i⌉` to `p2_i`, fragments off the screen made and
+    /// thrown away (counted), at most [`NAIVE_LIMIT`] of them.
+    Naive,
+}
+
+/// The most fragments the naive (unclipped) DDA makes before it gives up: a line can be
+/// far longer than any screen, and beyond 2⁵³ `q_i + 1 = q_i` would loop for ever.
+pub const NAIVE_LIMIT: u64 = 1_000_000;
+
 /// Draws the line from `p1` to `p2` by Algorithm 1.1 (with §1.8's clipping to `screen`).
 ///
 /// Writes one pixel per whole `i` in `[max(⌈p1_i⌉, 0), min(p2_i, size_i))`, at
 /// `(⌊q_x + ½⌋, ⌊q_y + ½⌋)`, skipping those whose `j` is off the screen.
 pub fn dda_line<R: Recorder>(p1: LinePoint, p2: LinePoint, screen: Screen, rec: &mut R) {
+    dda(p1, p2, screen, Clip::Screen, false, rec);
+}
+
+/// Algorithm 1.1 with either clipping, recording how many fragments it makes and how many of
+/// them it throws away off the screen.
+pub fn dda_line_with<R: Recorder>(
+    p1: LinePoint,
+    p2: LinePoint,
+    screen: Screen,
+    clip: Clip,
+    rec: &mut R,
+) {
+    dda(p1, p2, screen, clip, true, rec);
+}
+
+fn dda<R: Recorder>(
+    p1: LinePoint,
+    p2: LinePoint,
+    screen: Screen,
+    clip: Clip,
+    count: bool,
+    rec: &mut R,
+) {
     let mut st = LineState::default();
     let Some(ax) = setup(p1, p2, &mut st, rec) else {
         return;
     };
     let (i, j) = (ax.i, ax.j);
+    let naive = clip == Clip::Naive;
 
     // Lines 12–13, with §1.8: step to the first column on the screen, not just the first column.
-    let mut q = start_at(&ax, ax.p1[i].ceil().max(0.0), &mut st, rec);
+    let first = if naive {
+        ax.p1[i].ceil()
+    } else {
+        ax.p1[i].ceil().max(0.0)
+    };
+    let mut q = start_at(&ax, first, &mut st, rec);
 
-    let end = ax.p2[i].min(screen.size(i) as f64);
+    let end = if naive {
+        ax.p2[i]
+    } else {
+        ax.p2[i].min(screen.size(i) as f64)
+    };
+    let (mut made, mut thrown) = (0_u64, 0_u64);
+    if count {
+        st.counts = Some((made, thrown));
+    }
     loop {
         let looping = q[i] < end;
         st.looping = Some(looping);
@@ -283,10 +340,24 @@ pub fn dda_line<R: Recorder>(p1: LinePoint, p2: LinePoint, screen: Screen, rec: 
         if !looping || rec.is_full() {
             break;
         }
+        if naive && (made >= NAIVE_LIMIT || q[i] + ax.dp[i] == q[i]) {
+            st.stop = Some(if made >= NAIVE_LIMIT {
+                "gave up after a million fragments: the naive DDA is unbounded (§1.8)"
+            } else {
+                "q_i + 1 = q_i in f64 here: the naive loop would never end (§1.8)"
+            });
+            rec.step(14, || st.vars());
+            break;
+        }
         // Line 16 (line 15 is a comment: q_i is already whole, only q_j needs rounding).
         let x = to_pixel(round_half_up(q[0]));
         let y = to_pixel(round_half_up(q[1]));
         let on_screen = screen.contains(x, y);
+        made += 1;
+        thrown += u64::from(!on_screen);
+        if count {
+            st.counts = Some((made, thrown));
+        }
         st.pixels = Some(vec![(x, y)]);
         st.written = Some(if on_screen {
             "yes"

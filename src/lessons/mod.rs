@@ -7,6 +7,7 @@
 
 pub mod bresenham;
 pub mod circle;
+pub mod clipping;
 pub mod dda_line;
 pub mod forward_diff;
 pub mod grid_walk;
@@ -226,6 +227,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(forward_diff::ForwardDiff::default()),
         Box::new(bresenham::Bresenham::default()),
         Box::new(circle::Circle::default()),
+        Box::new(clipping::Clipping::default()),
     ]
 }
 
