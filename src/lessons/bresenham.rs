@@ -124,15 +124,6 @@ impl Default for Bresenham {
     }
 }
 
-fn nearest(p: [f64; 2]) -> (i64, i64) {
-    let c = |v: f64| {
-        ((v + 0.5)
-            .floor()
-            .clamp(-(MAX_COORD as f64), MAX_COORD as f64)) as i64
-    };
-    (c(p[0]), c(p[1]))
-}
-
 impl Lesson for Bresenham {
     fn id(&self) -> &'static str {
         "bresenham"
@@ -240,8 +231,8 @@ impl Lesson for Bresenham {
             return;
         }
         match index {
-            0 => self.p0 = nearest(to),
-            1 => self.p1 = nearest(to),
+            0 => self.p0 = super::nearest_pixel(to, MAX_COORD as f64),
+            1 => self.p1 = super::nearest_pixel(to, MAX_COORD as f64),
             _ => {}
         }
     }

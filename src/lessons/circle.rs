@@ -105,12 +105,6 @@ impl Default for Circle {
     }
 }
 
-/// A device point as the nearest pixel, for handles (which must sit on whole coordinates).
-fn nearest(p: [f64; 2]) -> (i64, i64) {
-    let c = |v: f64| (v + 0.5).floor().clamp(-1e9, 1e9) as i64;
-    (c(p[0]), c(p[1]))
-}
-
 impl Lesson for Circle {
     fn id(&self) -> &'static str {
         "circle"
@@ -217,7 +211,7 @@ impl Lesson for Circle {
             return;
         }
         match index {
-            0 => self.centre = nearest(to),
+            0 => self.centre = super::nearest_pixel(to, 100_000.0),
             1 => {
                 let d = (to[0] - self.centre.0 as f64).hypot(to[1] - self.centre.1 as f64);
                 self.r = ((d + 0.5).floor() as i64).clamp(0, MAX_RADIUS);

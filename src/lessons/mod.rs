@@ -68,6 +68,13 @@ pub const fn join<const A: usize, const B: usize, const C: usize>(
     out
 }
 
+/// The pixel nearest device point `p`, each coordinate clamped to `±limit`: where a handle that
+/// must sit on whole coordinates lands when dragged.
+pub fn nearest_pixel(p: [f64; 2], limit: f64) -> (i64, i64) {
+    let c = |v: f64| ((v + 0.5).floor().clamp(-limit, limit)) as i64;
+    (c(p[0]), c(p[1]))
+}
+
 /// What a mark on the canvas stands for; the UI picks its colour and weight from this.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Role {
