@@ -1,6 +1,6 @@
 //! Lesson `bresenham`: §1.6.4, the DDA with integers only, in both of the booklet's forms.
 
-use super::params::{parse_choice, parse_int};
+use super::params::{parse_choice, parse_int, screen_params, set_screen};
 use super::{fixed, join, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
 use crate::algo::bresenham::{bresenham, Variant, MAX_COORD};
 use crate::algo::Screen;
@@ -172,13 +172,17 @@ impl Lesson for Bresenham {
                     options: VARIANTS,
                 },
             },
-            int("width", self.width),
-            int("height", self.height),
         ]
+        .into_iter()
+        .chain(screen_params(self.width, self.height))
+        .collect()
     }
     fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
+            return done;
+        }
         let coord = -MAX_COORD..=MAX_COORD;
-        let side = 1..=super::line_inputs::MAX_SIDE;
+        let _side = 1..=super::line_inputs::MAX_SIDE;
         match name {
             "x0" => self.p0.0 = parse_int(name, text, coord)?,
             "y0" => self.p0.1 = parse_int(name, text, coord)?,
@@ -190,8 +194,6 @@ impl Lesson for Bresenham {
                     _ => Variant::Divide,
                 }
             }
-            "width" => self.width = parse_int(name, text, side)?,
-            "height" => self.height = parse_int(name, text, side)?,
             _ => {
                 return Err(format!(
                 "unknown parameter '{name}' (this lesson takes x0 y0 x1 y1 variant width height)"

@@ -1,6 +1,6 @@
 //! Lesson `circle`: §1.6.6, Algorithm 1.3, the midpoint circle, in both variants.
 
-use super::params::{parse_choice, parse_int};
+use super::params::{parse_choice, parse_int, screen_params, set_screen};
 use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
 use crate::algo::circle::{circle, Variant, MAX_RADIUS};
 use crate::algo::Screen;
@@ -154,12 +154,16 @@ impl Lesson for Circle {
             },
             int("cx", self.centre.0),
             int("cy", self.centre.1),
-            int("width", self.width),
-            int("height", self.height),
         ]
+        .into_iter()
+        .chain(screen_params(self.width, self.height))
+        .collect()
     }
     fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        let side = 1..=super::line_inputs::MAX_SIDE;
+        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
+            return done;
+        }
+        let _side = 1..=super::line_inputs::MAX_SIDE;
         match name {
             "r" => self.r = parse_int(name, text, 0..=MAX_RADIUS)?,
             "variant" => {
@@ -170,8 +174,6 @@ impl Lesson for Circle {
             }
             "cx" => self.centre.0 = parse_int(name, text, -100_000..=100_000)?,
             "cy" => self.centre.1 = parse_int(name, text, -100_000..=100_000)?,
-            "width" => self.width = parse_int(name, text, side)?,
-            "height" => self.height = parse_int(name, text, side)?,
             _ => {
                 return Err(format!(
                     "unknown parameter '{name}' (this lesson takes r variant cx cy width height)"

@@ -1,7 +1,6 @@
 //! Lesson `forward-diff`: §1.6.2, a cubic plotted by forward differences.
 
-use super::line_inputs::MAX_SIDE;
-use super::params::{parse_int, parse_num};
+use super::params::{parse_int, parse_num, screen_params, set_screen};
 use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
 use crate::algo::forward_diff::{forward_diff, Cubic};
 use crate::algo::Screen;
@@ -121,11 +120,15 @@ impl Lesson for ForwardDiff {
             num("d", self.cubic.d),
             int("xs", self.xs),
             int("xe", self.xe),
-            int("width", self.width),
-            int("height", self.height),
         ]
+        .into_iter()
+        .chain(screen_params(self.width, self.height))
+        .collect()
     }
     fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
+            return done;
+        }
         let coef = |t: &str| -> Result<f64, String> {
             let v = parse_num(name, t)?;
             if v.abs() > 1e6 {
@@ -142,8 +145,6 @@ impl Lesson for ForwardDiff {
             "d" => self.cubic.d = coef(text)?,
             "xs" => self.xs = parse_int(name, text, column)?,
             "xe" => self.xe = parse_int(name, text, column)?,
-            "width" => self.width = parse_int(name, text, 1..=MAX_SIDE)?,
-            "height" => self.height = parse_int(name, text, 1..=MAX_SIDE)?,
             _ => {
                 return Err(format!(
                     "unknown parameter '{name}' (this lesson takes a b c d xs xe width height)"

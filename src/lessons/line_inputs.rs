@@ -1,13 +1,12 @@
 //! The inputs the line lessons share: two end points with colours, on a screen.
 
-use super::params::{parse_color, parse_int, parse_num};
+use super::params::{parse_color, parse_num, screen_params, set_screen};
 use super::{Handle, Mark, Param, ParamValue, Role};
 use crate::algo::dda_line::{line_point, LinePoint};
 use crate::algo::Screen;
 use crate::trace::{Step, Value};
 
-/// The largest screen side a line lesson offers (the canvas draws every pixel).
-pub const MAX_SIDE: i64 = 256;
+pub use super::params::MAX_SIDE;
 
 /// Two end points with colours, on a `width × height` screen.
 #[derive(Clone, Debug, PartialEq)]
@@ -59,19 +58,17 @@ impl LineInputs {
                 name: "c1",
                 value: ParamValue::Color(self.c1),
             },
-            Param {
-                name: "width",
-                value: ParamValue::Int(self.width),
-            },
-            Param {
-                name: "height",
-                value: ParamValue::Int(self.height),
-            },
         ]
+        .into_iter()
+        .chain(screen_params(self.width, self.height))
+        .collect()
     }
 
     /// Sets one input from its text; unknown names and bad values are errors.
     pub fn set(&mut self, name: &str, text: &str) -> Result<(), String> {
+        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
+            return done;
+        }
         match name {
             "x0" => self.p0[0] = parse_num(name, text)?,
             "y0" => self.p0[1] = parse_num(name, text)?,
@@ -79,8 +76,6 @@ impl LineInputs {
             "y1" => self.p1[1] = parse_num(name, text)?,
             "c0" => self.c0 = parse_color(name, text)?,
             "c1" => self.c1 = parse_color(name, text)?,
-            "width" => self.width = parse_int(name, text, 1..=MAX_SIDE)?,
-            "height" => self.height = parse_int(name, text, 1..=MAX_SIDE)?,
             _ => {
                 return Err(format!(
                     "unknown parameter '{name}' (this lesson takes x0 y0 x1 y1 c0 c1 width height)"

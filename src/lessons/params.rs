@@ -129,3 +129,35 @@ pub fn parse_choice(
         .copied()
         .ok_or_else(|| format!("{name}: '{text}' is not one of {}", options.join(", ")))
 }
+
+/// The largest screen side a lesson offers (the canvas draws every pixel).
+pub const MAX_SIDE: i64 = 256;
+
+/// The screen-size inputs every lesson has, in the order they come last: `width`, `height`.
+pub fn screen_params(width: i64, height: i64) -> [Param; 2] {
+    [
+        Param {
+            name: "width",
+            value: ParamValue::Int(width),
+        },
+        Param {
+            name: "height",
+            value: ParamValue::Int(height),
+        },
+    ]
+}
+
+/// Sets `width` or `height` (each `1..=MAX_SIDE`) from `text`; `None` when `name` is neither.
+pub fn set_screen(
+    name: &str,
+    text: &str,
+    width: &mut i64,
+    height: &mut i64,
+) -> Option<Result<(), String>> {
+    let slot = match name {
+        "width" => width,
+        "height" => height,
+        _ => return None,
+    };
+    Some(parse_int(name, text, 1..=MAX_SIDE).map(|v| *slot = v))
+}

@@ -1,7 +1,6 @@
 //! Lesson `perspective`: §1.6.1, perspective-correct (hyperbolic) interpolation.
 
-use super::line_inputs::MAX_SIDE;
-use super::params::{parse_color, parse_int, parse_num};
+use super::params::{parse_color, parse_num, screen_params, set_screen};
 use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
 use crate::algo::perspective::{perspective_line, HPoint};
 use crate::algo::{PVec, Screen};
@@ -120,15 +119,13 @@ impl Lesson for Perspective {
                 value: ParamValue::Color(self.c[k]),
             });
         }
-        for (name, v) in [("width", self.width), ("height", self.height)] {
-            out.push(Param {
-                name,
-                value: ParamValue::Int(v),
-            });
-        }
+        out.extend(screen_params(self.width, self.height));
         out
     }
     fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
+            return done;
+        }
         for (k, names) in NAMES.iter().enumerate() {
             if let Some(n) = names.iter().position(|m| *m == name) {
                 if n == 3 {
@@ -145,16 +142,9 @@ impl Lesson for Perspective {
                 return Ok(());
             }
         }
-        match name {
-            "width" => self.width = parse_int(name, text, 1..=MAX_SIDE)?,
-            "height" => self.height = parse_int(name, text, 1..=MAX_SIDE)?,
-            _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes x0 y0 w0 c0 x1 y1 w1 c1 width height)"
-                ))
-            }
-        }
-        Ok(())
+        Err(format!(
+            "unknown parameter '{name}' (this lesson takes x0 y0 w0 c0 x1 y1 w1 c1 width height)"
+        ))
     }
     fn reset(&mut self) {
         *self = Self::default();

@@ -1,7 +1,6 @@
 //! Lesson `polygon-fill`: §1.5, the edge-table polygon fill (even-odd).
 
-use super::line_inputs::MAX_SIDE;
-use super::params::{parse_int, parse_num};
+use super::params::{parse_num, screen_params, set_screen};
 use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
 use crate::algo::polygon::{polygon_fill, MAX_VERTICES};
 use crate::algo::Screen;
@@ -133,26 +132,20 @@ impl Lesson for PolygonFill {
         ]
     }
     fn params(&self) -> Vec<Param> {
-        vec![
-            Param {
-                name: "points",
-                value: ParamValue::Points(self.points.clone()),
-            },
-            Param {
-                name: "width",
-                value: ParamValue::Int(self.width),
-            },
-            Param {
-                name: "height",
-                value: ParamValue::Int(self.height),
-            },
-        ]
+        vec![Param {
+            name: "points",
+            value: ParamValue::Points(self.points.clone()),
+        }]
+        .into_iter()
+        .chain(screen_params(self.width, self.height))
+        .collect()
     }
     fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
+            return done;
+        }
         match name {
             "points" => self.points = parse_points(text)?,
-            "width" => self.width = parse_int(name, text, 1..=MAX_SIDE)?,
-            "height" => self.height = parse_int(name, text, 1..=MAX_SIDE)?,
             _ => {
                 return Err(format!(
                     "unknown parameter '{name}' (this lesson takes points=x,y;x,y;… width height)"

@@ -1,7 +1,7 @@
 //! Lesson `triangle-fill`: §1.5, Algorithm 1.2, the double-DDA triangle fill.
 
-use super::line_inputs::{xy, MAX_SIDE};
-use super::params::{parse_choice, parse_color, parse_int, parse_num};
+use super::line_inputs::xy;
+use super::params::{parse_choice, parse_color, parse_num, screen_params, set_screen};
 use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
 use crate::algo::dda_line::line_point;
 use crate::algo::triangle::triangle;
@@ -167,17 +167,13 @@ impl Lesson for TriangleFill {
                 options: SECOND,
             },
         });
-        out.push(Param {
-            name: "width",
-            value: ParamValue::Int(self.width),
-        });
-        out.push(Param {
-            name: "height",
-            value: ParamValue::Int(self.height),
-        });
+        out.extend(screen_params(self.width, self.height));
         out
     }
     fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
+            return done;
+        }
         for (k, (xn, yn, cn)) in NAMES.iter().enumerate() {
             if name == *xn {
                 self.p[k][0] = parse_num(name, text)?;
@@ -194,8 +190,6 @@ impl Lesson for TriangleFill {
         }
         match name {
             "second" => self.second = parse_choice(name, text, SECOND)? == "on",
-            "width" => self.width = parse_int(name, text, 1..=MAX_SIDE)?,
-            "height" => self.height = parse_int(name, text, 1..=MAX_SIDE)?,
             _ => {
                 return Err(format!(
                     "unknown parameter '{name}' (this lesson takes x0 y0 c0 … x3 y3 c3, second, width, height)"
