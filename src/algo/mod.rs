@@ -11,6 +11,7 @@
 //! | [`polygon`] | §1.5 | polygon fill with the global and active edge tables, even-odd |
 //! | [`perspective`] | §1.6.1 | perspective-correct (hyperbolic) interpolation along a line |
 //! | [`forward_diff`] | §1.6.2 | a cubic plotted by forward differences |
+//! | [`implicit`] | §1.6.3 | an implicit curve followed by forward differences |
 //! | [`bresenham`] | §1.6.4 | the DDA with integers only, in both of the booklet's forms |
 //! | [`circle`] | §1.6.6, Algorithm 1.3 | the midpoint circle: one octant by forward differences, mirrored |
 //!
@@ -26,6 +27,7 @@ pub mod circle;
 pub mod dda_line;
 pub mod forward_diff;
 pub mod grid_walk;
+pub mod implicit;
 pub mod perspective;
 pub mod polygon;
 pub mod pvec;

@@ -11,6 +11,7 @@ pub mod clipping;
 pub mod dda_line;
 pub mod forward_diff;
 pub mod grid_walk;
+pub mod implicit_curve;
 pub mod line_inputs;
 pub mod params;
 pub mod perspective;
@@ -232,6 +233,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(polygon_fill::PolygonFill::default()),
         Box::new(perspective::Perspective::default()),
         Box::new(forward_diff::ForwardDiff::default()),
+        Box::new(implicit_curve::ImplicitCurve::default()),
         Box::new(bresenham::Bresenham::default()),
         Box::new(circle::Circle::default()),
         Box::new(clipping::Clipping::default()),

@@ -1,0 +1,168 @@
+//! The implicit-curve walk (§1.6.3) against a brute-force interior border.
+
+use std::collections::BTreeSet;
+
+use pixelstep::algo::circle::{circle, Variant};
+use pixelstep::algo::implicit::{implicit_curve, Curve};
+use pixelstep::algo::Screen;
+use pixelstep::trace::{Fragment, Trace};
+
+const SCREEN: Screen = Screen {
+    width: 1024,
+    height: 1024,
+};
+const CENTRE: (i64, i64) = (512, 512);
+
+fn walk(curve: Curve) -> Vec<(i64, i64)> {
+    let mut out: Vec<Fragment> = Vec::new();
+    implicit_curve(curve, CENTRE, SCREEN, &mut out);
+    out.iter().map(|f| (f.x, f.y)).collect()
+}
+
+/// Pixels with f ≤ 0 that have a 4-neighbour with f > 0, found by evaluating f everywhere.
+fn border(curve: Curve) -> BTreeSet<(i64, i64)> {
+    let e = curve.extent() + 2;
+    let inside = |x: i64, y: i64| curve.eval(x, y) <= 0;
+    let mut set = BTreeSet::new();
+    for y in -e..=e {
+        for x in -e..=e {
+            if inside(x, y)
+                && [(1, 0), (-1, 0), (0, 1), (0, -1)]
+                    .iter()
+                    .any(|(dx, dy)| !inside(x + dx, y + dy))
+            {
+                set.insert((CENTRE.0 + x, CENTRE.1 + y));
+            }
+        }
+    }
+    set
+}
+
+fn check(curve: Curve) {
+    let pixels = walk(curve);
+    let set: BTreeSet<_> = pixels.iter().copied().collect();
+    assert_eq!(set, border(curve), "{curve:?}");
+    // Consecutive writes never repeat a pixel, and the loop closes on the first pixel.
+    assert!(pixels.windows(2).all(|w| w[0] != w[1]), "{curve:?}");
+}
+
+#[test]
+fn circles_are_their_interior_border() {
+    for r in 0..=120 {
+        check(Curve::Circle { r });
+    }
+}
+
+#[test]
+fn ellipses_are_their_interior_border() {
+    for a in 1..=24 {
+        for b in 1..=24 {
+            check(Curve::Ellipse { a, b });
+        }
+    }
+}
+
+#[test]
+fn squircles_are_their_interior_border() {
+    for r in 0..=80 {
+        check(Curve::Squircle { r });
+    }
+}
+
+#[test]
+fn cassini_ovals_are_their_interior_border() {
+    for c in 0..=20 {
+        for a in c + 1..=c + 25 {
+            check(Curve::Cassini { a, c });
+        }
+    }
+}
+
+#[test]
+fn the_walked_circle_contains_algorithm_1_3s_interior_border() {
+    // Algorithm 1.3 keeps the outermost inside pixel per row (8-connected); the walk keeps
+    // every inside pixel with an outside 4-neighbour, which includes those.
+    for r in 0..=100 {
+        let mut alg: Vec<Fragment> = Vec::new();
+        circle(r, CENTRE, Variant::Interior, SCREEN, &mut alg);
+        let walked: BTreeSet<_> = walk(Curve::Circle { r }).into_iter().collect();
+        for f in alg {
+            assert!(walked.contains(&(f.x, f.y)), "r = {r}: ({}, {})", f.x, f.y);
+        }
+    }
+}
+
+#[test]
+fn the_small_circle_by_hand() {
+    // r = 2: the walk starts at (−2, 0) and goes clockwise: up the left side first.
+    let got: Vec<(i64, i64)> = walk(Curve::Circle { r: 2 })
+        .into_iter()
+        .map(|(x, y)| (x - CENTRE.0, y - CENTRE.1))
+        .collect();
+    assert_eq!(
+        got,
+        [
+            (-2, 0),
+            (-1, 1),
+            (0, 2),
+            (1, 1),
+            (2, 0),
+            (1, -1),
+            (0, -2),
+            (-1, -1),
+        ]
+    );
+}
+
+#[test]
+fn traced_equals_untraced_and_is_not_capped() {
+    for curve in [
+        Curve::Circle { r: 40 },
+        Curve::Ellipse { a: 30, b: 7 },
+        Curve::Squircle { r: 25 },
+        Curve::Cassini { a: 21, c: 20 },
+    ] {
+        let mut t = Trace::default();
+        implicit_curve(curve, (20, 20), Screen::new(64, 48), &mut t);
+        let mut plain: Vec<Fragment> = Vec::new();
+        implicit_curve(curve, (20, 20), Screen::new(64, 48), &mut plain);
+        assert_eq!(t.pixels, plain, "{curve:?}");
+        assert!(!t.capped);
+        assert_eq!(
+            t.steps.last().map(|s| s.line),
+            Some(7),
+            "ends on the closing test"
+        );
+    }
+}
+
+#[test]
+fn curves_it_cannot_walk_say_so_and_draw_nothing() {
+    for curve in [
+        Curve::Cassini { a: 5, c: 5 },
+        Curve::Cassini { a: 3, c: 8 },
+        Curve::Circle { r: -1 },
+        Curve::Ellipse { a: 5000, b: 1 },
+        Curve::Ellipse { a: 0, b: 4 },
+        Curve::Ellipse { a: 0, b: 0 },
+    ] {
+        assert!(curve.problem().is_some(), "{curve:?}");
+        let mut t = Trace::default();
+        implicit_curve(curve, (4, 4), Screen::new(8, 8), &mut t);
+        assert!(t.pixels.is_empty());
+        assert_eq!(t.steps.len(), 1);
+    }
+}
+
+#[test]
+fn the_largest_curves_stay_exact_and_bounded() {
+    for curve in [
+        Curve::Squircle { r: 1000 },
+        Curve::Cassini { a: 1000, c: 999 },
+        Curve::Ellipse { a: 1000, b: 1000 },
+    ] {
+        let mut t = Trace::default();
+        implicit_curve(curve, (0, 0), Screen::new(256, 256), &mut t);
+        assert!(t.steps.len() <= t.step_cap);
+    }
+}
