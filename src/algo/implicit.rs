@@ -551,7 +551,7 @@ mod tests {
                 let (i, j) = (0..=DEGREE)
                     .flat_map(|i| (0..=DEGREE - i).map(move |j| (i, j)))
                     .find(|&(i, j)| difference_name(i, j) == name)
-                    .unwrap();
+                    .expect("a difference of degree ≤ 4");
                 t.d[i][j]
             };
             assert_eq!(d("fx"), 4 * x * y + 2 * y);
