@@ -7,6 +7,7 @@
 //! |---|---|---|
 //! | [`dda_line`] | §1.4.1, Algorithm 1.1 | one pixel per column (or row) nearest the line |
 //! | [`grid_walk`] | §1.4.2 | every pixel the segment passes through |
+//! | [`aa_line`] | §1.4.2, exercise | an anti-aliased line, coverage from the grid walk's offsets |
 //! | [`triangle`] | §1.5, Algorithm 1.2 | the double-DDA triangle fill |
 //! | [`polygon`] | §1.5 | polygon fill with the global and active edge tables, even-odd |
 //! | [`perspective`] | §1.6.1 | perspective-correct (hyperbolic) interpolation along a line |
@@ -22,6 +23,7 @@
 //! - Pixel squares are half-open, `[x − ½, x + ½) × [y − ½, y + ½)`, so that every point of the
 //!   plane lies in exactly one pixel.
 
+pub mod aa_line;
 pub mod bresenham;
 pub mod circle;
 pub mod dda_line;

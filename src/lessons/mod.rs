@@ -5,6 +5,7 @@
 //! lesson. The registry [`all`] is sorted by booklet section; a lesson's id is its permalink
 //! anchor and its test name.
 
+pub mod aa_line;
 pub mod bresenham;
 pub mod circle;
 pub mod clipping;
@@ -229,6 +230,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
     vec![
         Box::new(dda_line::DdaLine::default()),
         Box::new(grid_walk::GridWalk::default()),
+        Box::new(aa_line::AaLine::default()),
         Box::new(triangle_fill::TriangleFill::default()),
         Box::new(polygon_fill::PolygonFill::default()),
         Box::new(perspective::Perspective::default()),
