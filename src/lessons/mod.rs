@@ -14,6 +14,7 @@ pub mod forward_diff;
 pub mod grid_walk;
 pub mod implicit_curve;
 pub mod line_inputs;
+pub mod ndc;
 pub mod params;
 pub mod perspective;
 pub mod polygon_fill;
@@ -214,6 +215,12 @@ pub trait Lesson {
     /// The marks to draw over the grid at `step`.
     fn marks(&self, step: &Step) -> Vec<Mark>;
 
+    /// Device units of room the canvas leaves around the grid for marks drawn outside it (such
+    /// as a second, linked axis).
+    fn margin(&self) -> f64 {
+        0.0
+    }
+
     /// Buttons the lesson offers beside its inputs (such as "Add vertex").
     fn actions(&self) -> &'static [&'static str] {
         &[]
@@ -228,6 +235,7 @@ pub trait Lesson {
 /// Every lesson, sorted by booklet section, each with its default inputs.
 pub fn all() -> Vec<Box<dyn Lesson>> {
     vec![
+        Box::new(ndc::Ndc::default()),
         Box::new(dda_line::DdaLine::default()),
         Box::new(grid_walk::GridWalk::default()),
         Box::new(aa_line::AaLine::default()),

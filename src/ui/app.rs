@@ -9,6 +9,10 @@ use super::timeline::Timeline;
 use crate::lessons::{self, Lesson, ParamValue, SECTIONS};
 use crate::trace::Trace;
 
+/// The lesson a bare URL opens: the first algorithm, Algorithm 1.1 (§1.2 before it is a
+/// mapping, not a rasterizer).
+pub const START_LESSON: &str = "dda-line";
+
 /// The whole app's state.
 pub struct PixelstepApp {
     /// Every lesson, each keeping its own inputs while another is shown.
@@ -36,13 +40,17 @@ impl Default for PixelstepApp {
 }
 
 impl PixelstepApp {
-    /// The app, opened on the permalink `hash` if one is given (else the first lesson).
+    /// The app, opened on the permalink `hash` if one is given (else on [`START_LESSON`]).
     pub fn new(hash: Option<&str>) -> Self {
         let lessons = lessons::all();
-        let trace = lessons[0].trace();
+        let current = lessons
+            .iter()
+            .position(|l| l.id() == START_LESSON)
+            .unwrap_or(0);
+        let trace = lessons[current].trace();
         let mut app = Self {
             lessons,
-            current: 0,
+            current,
             trace,
             timeline: Timeline::default(),
             snap: false,

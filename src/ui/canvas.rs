@@ -17,28 +17,32 @@ pub struct View {
     pub width: i64,
     /// Grid rows.
     pub height: i64,
+    /// Device units of room on every side of the grid for marks drawn outside it.
+    pub margin: f64,
 }
 
 impl View {
-    /// Fits a `width × height` grid into `rect`, leaving room for the axis labels.
-    pub fn fit(rect: Rect, width: i64, height: i64) -> Self {
+    /// Fits a `width × height` grid, with `margin` device units of room around it, into
+    /// `rect`, leaving room for the axis labels.
+    pub fn fit(rect: Rect, width: i64, height: i64, margin: f64) -> Self {
         // Room for the axis labels (left, bottom) and a line of text above the grid.
         let (left, bottom, top, right) = (34.0, 26.0, 22.0, 10.0);
+        let m = margin.clamp(0.0, 64.0) as f32;
         let avail = Vec2::new(rect.width() - left - right, rect.height() - bottom - top);
-        let scale = (avail.x / width as f32)
-            .min(avail.y / height as f32)
-            .max(1.0);
-        let grid = Vec2::new(scale * width as f32, scale * height as f32);
+        let (w, h) = (width as f32 + 2.0 * m, height as f32 + 2.0 * m);
+        let scale = (avail.x / w).min(avail.y / h).max(1.0);
+        let grid = Vec2::new(scale * w, scale * h);
         let slack = (avail - grid).max(Vec2::ZERO) * 0.5;
         let origin = Pos2::new(
-            rect.left() + left + slack.x,
-            rect.bottom() - bottom - slack.y,
+            rect.left() + left + slack.x + m * scale,
+            rect.bottom() - bottom - slack.y - m * scale,
         );
         Self {
             origin,
             scale,
             width,
             height,
+            margin: f64::from(m),
         }
     }
 
@@ -189,7 +193,7 @@ pub fn canvas_ui(
 ) -> bool {
     let screen = lesson.screen();
     let (response, painter) = ui.allocate_painter(ui.available_size(), Sense::hover());
-    let view = View::fit(response.rect, screen.width, screen.height);
+    let view = View::fit(response.rect, screen.width, screen.height, lesson.margin());
     let pal = Palette::new(ui.visuals().dark_mode);
     let (lo, hi) = view.device_box();
     let grid_rect = Rect::from_two_pos(view.to_screen(lo), view.to_screen(hi));
@@ -264,7 +268,7 @@ pub fn canvas_ui(
     }
 
     // The lesson's marks, clipped to the grid.
-    let clipped = painter.with_clip_rect(grid_rect.expand(2.0));
+    let clipped = painter.with_clip_rect(grid_rect.expand(2.0 + view.margin as f32 * view.scale));
     let wide = (view.scale * 0.08).clamp(2.0, 4.0);
     if let Some(step) = step {
         for mark in lesson.marks(step) {
@@ -365,7 +369,8 @@ pub fn canvas_ui(
 
 fn draw_mark(painter: &egui::Painter, view: &View, pal: &Palette, wide: f32, mark: &Mark) {
     let (lo, hi) = view.device_box();
-    let (lo, hi) = ([lo[0] - 1.0, lo[1] - 1.0], [hi[0] + 1.0, hi[1] + 1.0]);
+    let room = 1.0 + view.margin;
+    let (lo, hi) = ([lo[0] - room, lo[1] - room], [hi[0] + room, hi[1] + room]);
     let inside = |p: [f64; 2]| (lo[0]..=hi[0]).contains(&p[0]) && (lo[1]..=hi[1]).contains(&p[1]);
     match *mark {
         Mark::Segment { from, to, role } => {
@@ -525,6 +530,7 @@ mod tests {
             Rect::from_min_size(Pos2::ZERO, Vec2::new(800.0, 600.0)),
             20,
             10,
+            0.0,
         );
         let p = view.to_screen([3.0, 2.0]);
         let back = view.to_device(p);
