@@ -255,3 +255,31 @@ fn polygon_trace_carries_its_points_and_edge_tables() {
     );
     assert_eq!(get[0]["ylo"], 0.0);
 }
+
+#[test]
+fn every_lesson_is_listed_traced_and_toured_by_the_browser_test() {
+    let out = pixelstep(&["list"]);
+    let text = String::from_utf8(out.stdout).expect("utf-8");
+    let e2e = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/web/e2e/e2e.mjs"))
+        .expect("web/e2e/e2e.mjs");
+    let toured = e2e
+        .lines()
+        .find(|l| l.starts_with("const LESSONS"))
+        .expect("e2e.mjs keeps a LESSONS list");
+    for lesson in pixelstep::lessons::all() {
+        let id = lesson.id();
+        assert!(text.contains(id), "`pixelstep list` lacks {id}");
+        assert!(
+            toured.contains(&format!("'{id}'")),
+            "e2e.mjs's LESSONS lacks {id}"
+        );
+        let out = pixelstep(&["trace", id]);
+        assert!(out.status.success(), "trace {id} failed");
+        let doc = json(&out);
+        assert_eq!(doc["lesson"], id);
+        assert!(
+            doc["steps"].as_array().is_some_and(|s| !s.is_empty()),
+            "{id}: no steps"
+        );
+    }
+}
