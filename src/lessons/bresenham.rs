@@ -3,8 +3,9 @@
 use super::params::{parse_choice, parse_int, screen_params, set_screen};
 use super::{fixed, join, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
 use crate::algo::bresenham::{bresenham, Variant, MAX_COORD};
+use crate::algo::dda_line::{dda_line, line_point};
 use crate::algo::Screen;
-use crate::trace::{Step, Trace, Value};
+use crate::trace::{Fragment, Step, Trace, Value};
 
 /// The variants' names, in the order the UI offers them.
 const VARIANTS: &[&str] = &["divide", "no-divide"];
@@ -97,6 +98,9 @@ pub const NO_DIVIDE: [ListingLine; 11] = join(
     ),
 );
 
+/// The float toggle's options.
+const ON_OFF: &[&str] = &["on", "off"];
+
 /// The integer-DDA lesson: integer end points, either listing.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Bresenham {
@@ -106,6 +110,8 @@ pub struct Bresenham {
     pub p1: (i64, i64),
     /// Which of the booklet's listings runs.
     pub variant: Variant,
+    /// Whether the float DDA's pixels are drawn beside it, as rings.
+    pub float: bool,
     /// Screen columns.
     pub width: i64,
     /// Screen rows.
@@ -118,6 +124,7 @@ impl Default for Bresenham {
             p0: (2, 3),
             p1: (19, 10),
             variant: Variant::Divide,
+            float: true,
             width: 24,
             height: 16,
         }
@@ -150,8 +157,9 @@ impl Lesson for Bresenham {
         &[
             "On integer end points every q_j of the DDA is a fraction over Δy, kept exactly as \
              a + b/Δy: no floating point, so no round-off.",
-            "The variables show the float DDA of Algorithm 1.1 on the same input beside it; \
-             the two agree except where round-off nudges the float q_j across a half.",
+            "Rings (float = on) mark the pixels the float DDA of Algorithm 1.1 writes on the \
+             same input, and its q_j is in the variables; the two agree except where \
+             round-off nudges the float q_j across a half, and such a pixel is crossed out.",
             "End points snap to pixel centres: this algorithm takes whole numbers only.",
         ]
     }
@@ -170,6 +178,13 @@ impl Lesson for Bresenham {
                 value: ParamValue::Choice {
                     value: self.variant.name(),
                     options: VARIANTS,
+                },
+            },
+            Param {
+                name: "float",
+                value: ParamValue::Choice {
+                    value: if self.float { "on" } else { "off" },
+                    options: ON_OFF,
                 },
             },
         ]
@@ -194,9 +209,11 @@ impl Lesson for Bresenham {
                     _ => Variant::Divide,
                 }
             }
+            "float" => self.float = parse_choice(name, text, ON_OFF)? == "on",
             _ => {
                 return Err(format!(
-                "unknown parameter '{name}' (this lesson takes x0 y0 x1 y1 variant width height)"
+                "unknown parameter '{name}' (this lesson takes x0 y0 x1 y1 variant float width \
+                 height)"
             ))
             }
         }
@@ -270,8 +287,42 @@ impl Lesson for Bresenham {
                 role: Role::Current,
             });
         }
+        if self.float {
+            marks.extend(self.float_marks());
+        }
         if let Some(Value::Pixel(x, y)) = step.var("pixel") {
             marks.push(Mark::PixelOutline { x: *x, y: *y });
+        }
+        marks
+    }
+}
+
+impl Bresenham {
+    /// Rings at the float DDA's pixels on the same input; a cross where it writes a pixel the
+    /// integer version (run to the end) does not.
+    fn float_marks(&self) -> Vec<Mark> {
+        let point = |p: (i64, i64)| line_point(p.0 as f64, p.1 as f64, [0.5; 3]);
+        let mut float: Vec<Fragment> = Vec::new();
+        dda_line(point(self.p0), point(self.p1), self.screen(), &mut float);
+        let mut exact: Vec<Fragment> = Vec::new();
+        bresenham(self.p0, self.p1, self.variant, self.screen(), &mut exact);
+        let exact: std::collections::HashSet<(i64, i64)> =
+            exact.iter().map(|f| (f.x, f.y)).collect();
+        let mut marks = Vec::with_capacity(float.len());
+        for f in &float {
+            let at = [f.x as f64, f.y as f64];
+            marks.push(Mark::Circle {
+                center: at,
+                radius: 0.16,
+                role: Role::Ideal,
+            });
+            if !exact.contains(&(f.x, f.y)) {
+                marks.push(Mark::Point {
+                    at,
+                    label: "float differs",
+                    role: Role::Boundary,
+                });
+            }
         }
         marks
     }
