@@ -198,3 +198,26 @@ proptest! {
         prop_assert_eq!(&plain, &traced.pixels);
     }
 }
+
+proptest! {
+    /// The generic fill the fragment-shading lessons use makes exactly Algorithm 1.2's pixels,
+    /// in the same order, with the same interpolated vector.
+    #[test]
+    fn fragments_are_the_triangles_pixels(
+        p in prop::array::uniform3([-4.0..40.0_f64, -4.0..40.0_f64])
+    ) {
+        use pixelstep::algo::triangle::fragments;
+        use pixelstep::algo::PVec;
+        let screen = Screen::new(36, 36);
+        let colours = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let mut out: Vec<Fragment> = Vec::new();
+        let v: [_; 3] = std::array::from_fn(|k| line_point(p[k][0], p[k][1], colours[k]));
+        triangle(v, 1, screen, &mut out);
+        let f = fragments(v.map(|q| PVec(q.0)), screen);
+        prop_assert_eq!(out.len(), f.len());
+        for (a, (x, y, q)) in out.iter().zip(&f) {
+            prop_assert_eq!((a.x, a.y), (*x, *y));
+            prop_assert_eq!(a.rgba[0], q[2].clamp(0.0, 1.0));
+        }
+    }
+}

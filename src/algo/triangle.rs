@@ -26,31 +26,45 @@ use super::{PVec, Screen};
 use crate::trace::{Recorder, Value, Var};
 
 /// Every variable Algorithm 1.2 and its span DDA show.
-#[derive(Clone, Default)]
-struct State {
+#[derive(Clone)]
+struct State<const N: usize> {
+    labels: &'static [&'static str],
     triangle: Option<i64>,
-    sorted: Option<[LinePoint; 3]>,
-    edges: [Option<(LinePoint, LinePoint)>; 3],
+    sorted: Option<[PVec<N>; 3]>,
+    edges: [Option<(PVec<N>, PVec<N>)>; 3],
     looping: Option<bool>,
-    span: Option<(LinePoint, LinePoint)>,
-    span_dp: Option<LinePoint>,
-    span_dp0: Option<LinePoint>,
-    q: Option<LinePoint>,
+    span: Option<(PVec<N>, PVec<N>)>,
+    span_dp: Option<PVec<N>>,
+    span_dp0: Option<PVec<N>>,
+    q: Option<PVec<N>>,
     pixel: Option<(i64, i64)>,
     note: Option<&'static str>,
 }
 
 const EDGE_NAMES: [(&str, &str); 3] = [("dqa", "qa"), ("dqc", "qc"), ("dqe", "qe")];
 
-fn vector(p: &LinePoint) -> Value {
-    Value::Vector {
-        labels: LABELS,
-        values: p.to_vec(),
+impl<const N: usize> State<N> {
+    fn new(labels: &'static [&'static str], tag: i64) -> Self {
+        Self {
+            labels,
+            triangle: Some(tag),
+            sorted: None,
+            edges: [None; 3],
+            looping: None,
+            span: None,
+            span_dp: None,
+            span_dp0: None,
+            q: None,
+            pixel: None,
+            note: None,
+        }
     }
-}
 
-impl State {
     fn vars(&self) -> Vec<Var> {
+        let vector = |p: &PVec<N>| Value::Vector {
+            labels: self.labels,
+            values: p.to_vec(),
+        };
         let mut v = Vec::with_capacity(20);
         if let Some(t) = self.triangle {
             v.push(("triangle", Value::Int(t)));
@@ -94,7 +108,7 @@ impl State {
 
 /// "Find dp and initial q" for the edge `a → b` (a the lower end), stepping in y, starting at
 /// the first whole row at or above `a_y` that is on the screen. `None` for a flat edge.
-fn edge_start(a: &LinePoint, b: &LinePoint) -> Option<(LinePoint, LinePoint)> {
+fn edge_start<const N: usize>(a: &PVec<N>, b: &PVec<N>) -> Option<(PVec<N>, PVec<N>)> {
     let dy = b[1] - a[1];
     if dy == 0.0 {
         return None;
@@ -108,7 +122,14 @@ fn edge_start(a: &LinePoint, b: &LinePoint) -> Option<(LinePoint, LinePoint)> {
 
 /// DDA-Line between the edge points `e1` and `e2` on one row: the pixels with
 /// `x_left ≤ X < x_right`, colours interpolated (lines 11–16).
-fn span<R: Recorder>(e1: LinePoint, e2: LinePoint, screen: Screen, st: &mut State, rec: &mut R) {
+fn span<const N: usize, R: Recorder, E: FnMut(&mut R, i64, i64, &PVec<N>)>(
+    e1: PVec<N>,
+    e2: PVec<N>,
+    screen: Screen,
+    st: &mut State<N>,
+    rec: &mut R,
+    emit: &mut E,
+) {
     let (l, r) = if e2[0] < e1[0] { (e2, e1) } else { (e1, e2) };
     st.span = Some((l, r));
     st.span_dp = None;
@@ -147,7 +168,7 @@ fn span<R: Recorder>(e1: LinePoint, e2: LinePoint, screen: Screen, st: &mut Stat
         st.pixel = Some((x, y));
         rec.step(15, || st.vars());
         if screen.contains(x, y) {
-            rec.plot(fragment(x, y, &q));
+            emit(rec, x, y, &q);
         }
         q = q + dp;
         st.q = Some(q);
@@ -159,10 +180,32 @@ fn span<R: Recorder>(e1: LinePoint, e2: LinePoint, screen: Screen, st: &mut Stat
 /// Fills the triangle `p` by Algorithm 1.2 (corrected, with §1.8's clipping). `tag` numbers the
 /// triangle in the trace when a lesson draws more than one.
 pub fn triangle<R: Recorder>(p: [LinePoint; 3], tag: i64, screen: Screen, rec: &mut R) {
-    let mut st = State {
-        triangle: Some(tag),
-        ..State::default()
-    };
+    fill(p, tag, screen, LABELS, rec, &mut |rec: &mut R, x, y, q: &LinePoint| {
+        rec.plot(fragment(x, y, q));
+    });
+}
+
+/// The fragments of triangle `p`, each with its interpolated vector, in the order Algorithm 1.2
+/// makes them: exactly the pixels [`triangle`] writes for the same corners, untraced.
+pub fn fragments<const N: usize>(p: [PVec<N>; 3], screen: Screen) -> Vec<(i64, i64, PVec<N>)> {
+    let mut out = Vec::new();
+    fill(p, 0, screen, &[], &mut (), &mut |_: &mut (), x, y, q: &PVec<N>| {
+        out.push((x, y, *q));
+    });
+    out
+}
+
+/// Algorithm 1.2 over any vector whose first two components are x and y; `emit` receives
+/// each fragment on the screen, `labels` names the components in the trace.
+fn fill<const N: usize, R: Recorder, E: FnMut(&mut R, i64, i64, &PVec<N>)>(
+    p: [PVec<N>; 3],
+    tag: i64,
+    screen: Screen,
+    labels: &'static [&'static str],
+    rec: &mut R,
+    emit: &mut E,
+) {
+    let mut st = State::new(labels, tag);
     // Line 1: sort by y (the booklet only asserts the order).
     let mut sorted = p;
     sorted.sort_by(|a, b| a[1].total_cmp(&b[1]));
@@ -202,7 +245,7 @@ pub fn triangle<R: Recorder>(p: [LinePoint; 3], tag: i64, screen: Screen, rec: &
                 break;
             }
             rec.step(5, || st.vars());
-            span(qa, qc, screen, &mut st, rec);
+            span(qa, qc, screen, &mut st, rec, emit);
             st.span = None;
             qa = qa + dqa;
             qc = qc + dqc;
@@ -233,7 +276,7 @@ pub fn triangle<R: Recorder>(p: [LinePoint; 3], tag: i64, screen: Screen, rec: &
             break;
         }
         rec.step(9, || st.vars());
-        span(qe, qc, screen, &mut st, rec);
+        span(qe, qc, screen, &mut st, rec, emit);
         st.span = None;
         qe = qe + dqe;
         qc = qc + dqc;
