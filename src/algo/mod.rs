@@ -9,6 +9,7 @@
 //! | [`grid_walk`] | §1.4.2 | every pixel the segment passes through |
 //! | [`aa_line`] | §1.4.2, exercise | an anti-aliased line, coverage from the grid walk's offsets |
 //! | [`triangle`] | §1.5, Algorithm 1.2 | the double-DDA triangle fill |
+//! | [`zbuffer`] | §1.7 | depth buffering: the nearest fragment per pixel |
 //! | [`polygon`] | §1.5 | polygon fill with the global and active edge tables, even-odd |
 //! | [`perspective`] | §1.6.1 | perspective-correct (hyperbolic) interpolation along a line |
 //! | [`forward_diff`] | §1.6.2 | a cubic plotted by forward differences |
@@ -34,6 +35,7 @@ pub mod perspective;
 pub mod polygon;
 pub mod pvec;
 pub mod triangle;
+pub mod zbuffer;
 
 pub use pvec::PVec;
 

@@ -180,18 +180,32 @@ fn span<const N: usize, R: Recorder, E: FnMut(&mut R, i64, i64, &PVec<N>)>(
 /// Fills the triangle `p` by Algorithm 1.2 (corrected, with §1.8's clipping). `tag` numbers the
 /// triangle in the trace when a lesson draws more than one.
 pub fn triangle<R: Recorder>(p: [LinePoint; 3], tag: i64, screen: Screen, rec: &mut R) {
-    fill(p, tag, screen, LABELS, rec, &mut |rec: &mut R, x, y, q: &LinePoint| {
-        rec.plot(fragment(x, y, q));
-    });
+    fill(
+        p,
+        tag,
+        screen,
+        LABELS,
+        rec,
+        &mut |rec: &mut R, x, y, q: &LinePoint| {
+            rec.plot(fragment(x, y, q));
+        },
+    );
 }
 
 /// The fragments of triangle `p`, each with its interpolated vector, in the order Algorithm 1.2
 /// makes them: exactly the pixels [`triangle`] writes for the same corners, untraced.
 pub fn fragments<const N: usize>(p: [PVec<N>; 3], screen: Screen) -> Vec<(i64, i64, PVec<N>)> {
     let mut out = Vec::new();
-    fill(p, 0, screen, &[], &mut (), &mut |_: &mut (), x, y, q: &PVec<N>| {
-        out.push((x, y, *q));
-    });
+    fill(
+        p,
+        0,
+        screen,
+        &[],
+        &mut (),
+        &mut |_: &mut (), x, y, q: &PVec<N>| {
+            out.push((x, y, *q));
+        },
+    );
     out
 }
 

@@ -340,7 +340,7 @@ impl Lesson for ImplicitCurve {
                 ];
                 marks.push(Mark::Label {
                     at: [at[0] + off[0], at[1] + off[1]],
-                    text: sign_label(f),
+                    text: sign_label(f).into(),
                 });
             }
             let mid = |name: &str| match name {

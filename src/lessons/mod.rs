@@ -19,6 +19,7 @@ pub mod params;
 pub mod perspective;
 pub mod polygon_fill;
 pub mod triangle_fill;
+pub mod zbuffer;
 
 use crate::trace::{Step, Trace};
 pub use params::{Param, ParamValue};
@@ -158,8 +159,8 @@ pub enum Mark {
     Label {
         /// Where, device coordinates.
         at: [f64; 2],
-        /// The words.
-        text: &'static str,
+        /// The words (a value, such as a corner's depth, when formatted at run time).
+        text: std::borrow::Cow<'static, str>,
     },
     /// A pixel outlined because the current step wrote (or tried to write) it.
     PixelOutline {
@@ -246,6 +247,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(implicit_curve::ImplicitCurve::default()),
         Box::new(bresenham::Bresenham::default()),
         Box::new(circle::Circle::default()),
+        Box::new(zbuffer::ZBuffer::default()),
         Box::new(clipping::Clipping::default()),
     ]
 }

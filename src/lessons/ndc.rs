@@ -369,11 +369,11 @@ impl Lesson for Ndc {
             },
             Mark::Label {
                 at: [w - 0.4, ax_y],
-                text: "xn",
+                text: "xn".into(),
             },
             Mark::Label {
                 at: [ax_x - 0.2, h - 0.1],
-                text: "yn",
+                text: "yn".into(),
             },
         ];
         for (n, label) in self.ticks() {
@@ -386,7 +386,7 @@ impl Lesson for Ndc {
             });
             marks.push(Mark::Label {
                 at: [sx - 0.1, ax_y - 0.45],
-                text: label,
+                text: label.into(),
             });
             marks.push(Mark::Segment {
                 from: [sx, ax_y],
@@ -400,7 +400,7 @@ impl Lesson for Ndc {
             });
             marks.push(Mark::Label {
                 at: [ax_x - 0.85, sy],
-                text: label,
+                text: label.into(),
             });
             marks.push(Mark::Segment {
                 from: [ax_x, sy],

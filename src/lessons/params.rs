@@ -13,6 +13,8 @@ pub enum ParamValue {
     Color([f64; 3]),
     /// A list of points (a polygon's vertices), written `x,y;x,y;…`.
     Points(Vec<[f64; 2]>),
+    /// A list of numbers (one per vertex, such as depths), written `a,b,…`.
+    Numbers(Vec<f64>),
     /// One word out of a fixed list (a variant of the algorithm).
     Choice {
         /// The word chosen.
@@ -45,6 +47,9 @@ impl ParamValue {
                     .map(|p| serde_json::json!([num_json(p[0]), num_json(p[1])]))
                     .collect(),
             ),
+            Self::Numbers(list) => {
+                serde_json::Value::Array(list.iter().map(|v| num_json(*v)).collect())
+            }
         }
     }
 
@@ -60,6 +65,11 @@ impl ParamValue {
                 .map(|p| format!("{},{}", p[0], p[1]))
                 .collect::<Vec<_>>()
                 .join(";"),
+            Self::Numbers(list) => list
+                .iter()
+                .map(|v| format!("{v}"))
+                .collect::<Vec<_>>()
+                .join(","),
         }
     }
 }
@@ -96,6 +106,37 @@ pub fn parse_int(
             range.end()
         ))
     }
+}
+
+/// Reads exactly `n` comma-separated numbers, each in `range`.
+pub fn parse_numbers(
+    name: &str,
+    text: &str,
+    n: usize,
+    range: std::ops::RangeInclusive<f64>,
+) -> Result<Vec<f64>, String> {
+    let parts: Vec<&str> = text.split(',').collect();
+    if parts.len() != n {
+        return Err(format!(
+            "{name}: '{text}' has {} numbers, not {n}",
+            parts.len()
+        ));
+    }
+    parts
+        .iter()
+        .map(|t| {
+            let v = parse_num(name, t)?;
+            if range.contains(&v) {
+                Ok(v)
+            } else {
+                Err(format!(
+                    "{name}: {v} is outside {}..{}",
+                    range.start(),
+                    range.end()
+                ))
+            }
+        })
+        .collect()
 }
 
 /// Reads a colour `r,g,b`, each a number in `[0, 1]`.

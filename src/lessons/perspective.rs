@@ -204,7 +204,7 @@ impl Lesson for Perspective {
                 }
                 marks.push(Mark::Label {
                     at: [first as f64 - 0.4, strip as f64 - 0.9],
-                    text: "linear interpolation (wrong in perspective), for comparison",
+                    text: "linear interpolation (wrong in perspective), for comparison".into(),
                 });
             }
             marks.push(Mark::PixelOutline { x: *px, y: *py });

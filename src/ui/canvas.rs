@@ -494,7 +494,7 @@ fn draw_mark(painter: &egui::Painter, view: &View, pal: &Palette, wide: f32, mar
             let fill = Color32::from_rgb(c(rgb[0]), c(rgb[1]), c(rgb[2]));
             painter.rect_filled(view.pixel_rect(x, y), 0.0, fill);
         }
-        Mark::Label { at, text } => {
+        Mark::Label { at, ref text } => {
             if !inside(at) {
                 return;
             }
