@@ -10,6 +10,7 @@
 //! | [`aa_line`] | §1.4.2, exercise | an anti-aliased line, coverage from the grid walk's offsets |
 //! | [`triangle`] | §1.5, Algorithm 1.2 | the double-DDA triangle fill |
 //! | [`zbuffer`] | §1.7 | depth buffering: the nearest fragment per pixel |
+//! | [`fog`] | §1.7 | fragments blended toward a fog colour by depth |
 //! | [`polygon`] | §1.5 | polygon fill with the global and active edge tables, even-odd |
 //! | [`perspective`] | §1.6.1 | perspective-correct (hyperbolic) interpolation along a line |
 //! | [`forward_diff`] | §1.6.2 | a cubic plotted by forward differences |
@@ -28,6 +29,7 @@ pub mod aa_line;
 pub mod bresenham;
 pub mod circle;
 pub mod dda_line;
+pub mod fog;
 pub mod forward_diff;
 pub mod grid_walk;
 pub mod implicit;

@@ -10,6 +10,7 @@ pub mod bresenham;
 pub mod circle;
 pub mod clipping;
 pub mod dda_line;
+pub mod fog;
 pub mod forward_diff;
 pub mod grid_walk;
 pub mod implicit_curve;
@@ -248,6 +249,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(bresenham::Bresenham::default()),
         Box::new(circle::Circle::default()),
         Box::new(zbuffer::ZBuffer::default()),
+        Box::new(fog::Fog::default()),
         Box::new(clipping::Clipping::default()),
     ]
 }

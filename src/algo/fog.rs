@@ -1,0 +1,211 @@
+//! Fog, §1.7: each fragment that passes the depth test is blended toward a fog colour by a
+//! factor that depends on its depth alone.
+//!
+//! The factor `f` is the share of the fragment's own colour that survives, `1` near and `0`
+//! lost in fog: `colour = f·own + (1 − f)·fog`. Three of the usual laws (those of OpenGL's
+//! fixed pipeline), with `z` standing for the distance from the eye, `0..1`:
+//!
+//! - linear: `f = (end − z) / (end − start)`, so no fog before `start` and only fog past `end`;
+//! - exponential: `f = e^(−density·z)`;
+//! - squared exponential: `f = e^(−(density·z)²)`, clear near the eye and thick beyond.
+//!
+//! `f` is clamped to `[0, 1]`.
+
+use super::triangle::fragments;
+use super::zbuffer::DepthTriangle;
+use super::{PVec, Screen};
+use crate::trace::{Fragment, Recorder, Value, Var};
+
+/// How the fog thickens with depth.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FogLaw {
+    /// Linear between `start` (no fog) and `end` (only fog).
+    Linear {
+        /// Where the fog begins.
+        start: f64,
+        /// Where it hides everything.
+        end: f64,
+    },
+    /// `e^(−density·z)`.
+    Exp {
+        /// How thick.
+        density: f64,
+    },
+    /// `e^(−(density·z)²)`.
+    Exp2 {
+        /// How thick.
+        density: f64,
+    },
+}
+
+impl FogLaw {
+    /// The share `f` of a fragment's own colour left at depth `z`, in `[0, 1]`.
+    pub fn factor(self, z: f64) -> f64 {
+        let f = match self {
+            Self::Linear { start, end } => {
+                if end > start {
+                    (end - z) / (end - start)
+                } else if z < start {
+                    1.0
+                } else {
+                    0.0 // start = end: a wall of fog
+                }
+            }
+            Self::Exp { density } => (-density * z).exp(),
+            Self::Exp2 { density } => (-(density * z).powi(2)).exp(),
+        };
+        if f.is_nan() {
+            1.0
+        } else {
+            f.clamp(0.0, 1.0)
+        }
+    }
+}
+
+/// `f·own + (1 − f)·fog`.
+pub fn blend(f: f64, own: [f64; 3], fog: [f64; 3]) -> [f64; 3] {
+    std::array::from_fn(|k| f * own[k] + (1.0 - f) * fog[k])
+}
+
+const RGB: &[&str] = &["r", "g", "b"];
+
+#[derive(Default)]
+struct State {
+    triangle: Option<&'static str>,
+    pixel: Option<(i64, i64)>,
+    z: Option<f64>,
+    stored: Option<f64>,
+    nearer: Option<bool>,
+    f: Option<f64>,
+    own: Option<[f64; 3]>,
+    result: Option<[f64; 3]>,
+}
+
+impl State {
+    fn vars(&self, fog: [f64; 3]) -> Vec<Var> {
+        let vector = |c: [f64; 3]| Value::Vector {
+            labels: RGB,
+            values: c.to_vec(),
+        };
+        let mut v = Vec::with_capacity(10);
+        v.push(("fog colour", vector(fog)));
+        if let Some(t) = self.triangle {
+            v.push(("triangle", Value::Text(t)));
+        }
+        if let Some((x, y)) = self.pixel {
+            v.push(("pixel", Value::Pixel(x, y)));
+        }
+        if let Some(z) = self.z {
+            v.push(("z", Value::Num(z)));
+        }
+        if let Some(d) = self.stored {
+            v.push(("depth[x, y]", Value::Num(d)));
+        }
+        if let Some(b) = self.nearer {
+            v.push(("z < depth[x, y]", Value::Bool(b)));
+        }
+        if let Some(f) = self.f {
+            v.push(("f", Value::Num(f)));
+        }
+        if let Some(c) = self.own {
+            v.push(("own colour", vector(c)));
+        }
+        if let Some(c) = self.result {
+            v.push(("colour[x, y]", vector(c)));
+        }
+        v
+    }
+}
+
+/// Draws `triangles` with a depth buffer and fog of colour `fog` by `law`.
+pub fn fog<R: Recorder>(
+    triangles: &[DepthTriangle],
+    law: FogLaw,
+    fog: [f64; 3],
+    screen: Screen,
+    rec: &mut R,
+) {
+    let mut st = State::default();
+    let w = screen.width;
+    let mut depth = vec![f64::INFINITY; (w * screen.height) as usize];
+    rec.step(1, || st.vars(fog));
+    for t in triangles {
+        if rec.is_full() {
+            break;
+        }
+        st = State {
+            triangle: Some(t.name),
+            ..State::default()
+        };
+        rec.step(2, || st.vars(fog));
+        let corners = t.corners.map(|[x, y, z]| PVec([x, y, z]));
+        for (x, y, q) in fragments(corners, screen) {
+            if rec.is_full() {
+                break;
+            }
+            let z = q[2];
+            st = State {
+                triangle: Some(t.name),
+                pixel: Some((x, y)),
+                z: Some(z),
+                ..State::default()
+            };
+            rec.step(3, || st.vars(fog));
+            let slot = &mut depth[(y * w + x) as usize];
+            let nearer = z < *slot;
+            st.stored = Some(*slot);
+            st.nearer = Some(nearer);
+            rec.step(4, || st.vars(fog));
+            if !nearer {
+                rec.step(7, || st.vars(fog));
+                continue;
+            }
+            *slot = z;
+            let f = law.factor(z);
+            st.f = Some(f);
+            st.own = Some(t.rgb);
+            rec.step(5, || st.vars(fog));
+            let c = blend(f, t.rgb, fog);
+            st.result = Some(c);
+            rec.plot(Fragment {
+                x,
+                y,
+                rgba: [c[0], c[1], c[2], 1.0],
+            });
+            rec.step(6, || st.vars(fog));
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_laws_by_hand() {
+        let lin = FogLaw::Linear {
+            start: 0.25,
+            end: 0.75,
+        };
+        assert_eq!(lin.factor(0.0), 1.0);
+        assert_eq!(lin.factor(0.5), 0.5);
+        assert_eq!(lin.factor(1.0), 0.0);
+        let exp = FogLaw::Exp { density: 2.0 };
+        assert!((exp.factor(0.5) - (-1.0_f64).exp()).abs() < 1e-15);
+        let exp2 = FogLaw::Exp2 { density: 2.0 };
+        assert!((exp2.factor(0.5) - (-1.0_f64).exp()).abs() < 1e-15);
+        assert!(
+            exp2.factor(0.25) > exp.factor(0.25),
+            "exp2 is clearer near the eye"
+        );
+        let wall = FogLaw::Linear {
+            start: 0.5,
+            end: 0.5,
+        };
+        assert_eq!((wall.factor(0.4), wall.factor(0.6)), (1.0, 0.0));
+        assert_eq!(
+            blend(0.25, [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]),
+            [0.25, 0.0, 0.75]
+        );
+    }
+}
