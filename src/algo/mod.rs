@@ -11,6 +11,7 @@
 //! | [`triangle`] | §1.5, Algorithm 1.2 | the double-DDA triangle fill |
 //! | [`zbuffer`] | §1.7 | depth buffering: the nearest fragment per pixel |
 //! | [`fog`] | §1.7 | fragments blended toward a fog colour by depth |
+//! | [`transparency`] | §1.7 | blending, sorted by triangle or by per-pixel lists |
 //! | [`polygon`] | §1.5 | polygon fill with the global and active edge tables, even-odd |
 //! | [`perspective`] | §1.6.1 | perspective-correct (hyperbolic) interpolation along a line |
 //! | [`forward_diff`] | §1.6.2 | a cubic plotted by forward differences |
@@ -36,6 +37,7 @@ pub mod implicit;
 pub mod perspective;
 pub mod polygon;
 pub mod pvec;
+pub mod transparency;
 pub mod triangle;
 pub mod zbuffer;
 

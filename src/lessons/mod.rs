@@ -19,6 +19,7 @@ pub mod ndc;
 pub mod params;
 pub mod perspective;
 pub mod polygon_fill;
+pub mod transparency;
 pub mod triangle_fill;
 pub mod zbuffer;
 
@@ -223,6 +224,13 @@ pub trait Lesson {
         0.0
     }
 
+    /// Whether the canvas outlines and counts pixels written more than once. True for
+    /// rasterizers, where overdraw is what the conventions avoid; false where writing a pixel
+    /// again is the point (blending).
+    fn outline_overdraw(&self) -> bool {
+        true
+    }
+
     /// Buttons the lesson offers beside its inputs (such as "Add vertex").
     fn actions(&self) -> &'static [&'static str] {
         &[]
@@ -250,6 +258,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(circle::Circle::default()),
         Box::new(zbuffer::ZBuffer::default()),
         Box::new(fog::Fog::default()),
+        Box::new(transparency::Transparency::default()),
         Box::new(clipping::Clipping::default()),
     ]
 }

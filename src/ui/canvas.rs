@@ -237,7 +237,11 @@ pub fn canvas_ui(
 
     // Pixels written more than once: outlined and counted, since overdraw is what the
     // booklet's conventions exist to avoid (and what the circle's mirror images do on purpose).
-    let mut twice: Vec<((i64, i64), u32)> = writes.into_iter().filter(|(_, n)| *n > 1).collect();
+    let mut twice: Vec<((i64, i64), u32)> = if lesson.outline_overdraw() {
+        writes.into_iter().filter(|(_, n)| *n > 1).collect()
+    } else {
+        Vec::new()
+    };
     twice.sort_unstable();
     for &((x, y), n) in &twice {
         let rect = view.pixel_rect(x, y);

@@ -1,0 +1,282 @@
+//! Transparency, §1.7: blend each transparent fragment over what is already on the screen.
+//!
+//! Blending keeps part of the colour there: `colour ⇐ α·source + (1 − α)·destination`. That
+//! is only right if whatever lies behind is already drawn, so the order matters:
+//!
+//! - [`Method::Sorted`]: the opaque triangles first, with the depth buffer; then the
+//!   transparent ones sorted far to near by their mean depth, each fragment depth-tested
+//!   against the opaque ones but not writing depth (so transparent surfaces do not hide each
+//!   other). Right whenever the transparent triangles do not cut through each other.
+//! - [`Method::Unsorted`]: the same, in the order given: wrong where a nearer one is drawn
+//!   before a farther one over it.
+//! - [`Method::PerPixel`]: the booklet's alternative. Every transparent fragment in front of
+//!   the opaque picture is kept in its pixel's list; afterwards each list is sorted far to near
+//!   and blended in turn. Right even for triangles that cut through each other.
+//!
+//! The screen is cleared to white, so blending over empty pixels has a defined destination.
+
+use super::triangle::fragments;
+use super::{PVec, Screen};
+use crate::trace::{Fragment, Recorder, Value, Var};
+
+/// A triangle with a depth per corner, a colour and an opacity.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Surface {
+    /// Its name in the trace.
+    pub name: &'static str,
+    /// Corners: `x, y` device coordinates, `z` depth in `[0, 1]` (0 nearest).
+    pub corners: [[f64; 3]; 3],
+    /// Its colour.
+    pub rgb: [f64; 3],
+    /// Its opacity: 1 is opaque.
+    pub alpha: f64,
+}
+
+impl Surface {
+    /// True when it lets nothing through.
+    pub fn opaque(&self) -> bool {
+        self.alpha >= 1.0
+    }
+
+    /// The mean of its corners' depths, the key the sorted method orders by.
+    pub fn mean_depth(&self) -> f64 {
+        self.corners.iter().map(|c| c[2]).sum::<f64>() / 3.0
+    }
+}
+
+/// How the transparent triangles are ordered.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Method {
+    /// Whole triangles, far to near.
+    Sorted,
+    /// Whole triangles, in the order given.
+    Unsorted,
+    /// Per-pixel lists, sorted at the end.
+    PerPixel,
+}
+
+/// The colour the screen is cleared to.
+pub const BACKGROUND: [f64; 3] = [1.0, 1.0, 1.0];
+
+/// `α·src + (1 − α)·dst`.
+pub fn over(src: [f64; 3], alpha: f64, dst: [f64; 3]) -> [f64; 3] {
+    std::array::from_fn(|k| alpha * src[k] + (1.0 - alpha) * dst[k])
+}
+
+const RGB: &[&str] = &["r", "g", "b"];
+
+#[derive(Default, Clone)]
+struct State {
+    phase: Option<&'static str>,
+    order: Option<Vec<f64>>,
+    triangle: Option<&'static str>,
+    pixel: Option<(i64, i64)>,
+    z: Option<f64>,
+    stored: Option<f64>,
+    nearer: Option<bool>,
+    src: Option<[f64; 3]>,
+    alpha: Option<f64>,
+    dst: Option<[f64; 3]>,
+    result: Option<[f64; 3]>,
+    list: Option<Vec<f64>>,
+}
+
+impl State {
+    fn vars(&self) -> Vec<Var> {
+        let vector = |c: [f64; 3]| Value::Vector {
+            labels: RGB,
+            values: c.to_vec(),
+        };
+        let mut v = Vec::with_capacity(12);
+        if let Some(p) = self.phase {
+            v.push(("phase", Value::Text(p)));
+        }
+        if let Some(o) = &self.order {
+            v.push(("mean depths, in drawing order", Value::Numbers(o.clone())));
+        }
+        if let Some(t) = self.triangle {
+            v.push(("triangle", Value::Text(t)));
+        }
+        if let Some((x, y)) = self.pixel {
+            v.push(("pixel", Value::Pixel(x, y)));
+        }
+        if let Some(z) = self.z {
+            v.push(("z", Value::Num(z)));
+        }
+        if let Some(d) = self.stored {
+            v.push(("depth[x, y]", Value::Num(d)));
+        }
+        if let Some(b) = self.nearer {
+            v.push(("z < depth[x, y]", Value::Bool(b)));
+        }
+        if let Some(l) = &self.list {
+            v.push(("list[x, y] depths, far to near", Value::Numbers(l.clone())));
+        }
+        if let Some(c) = self.src {
+            v.push(("src", vector(c)));
+        }
+        if let Some(a) = self.alpha {
+            v.push(("α", Value::Num(a)));
+        }
+        if let Some(c) = self.dst {
+            v.push(("dst", vector(c)));
+        }
+        if let Some(c) = self.result {
+            v.push(("colour[x, y]", vector(c)));
+        }
+        v
+    }
+
+    fn fragment(&mut self, name: &'static str, x: i64, y: i64, z: f64) {
+        *self = Self {
+            phase: self.phase,
+            order: self.order.clone(),
+            triangle: Some(name),
+            pixel: Some((x, y)),
+            z: Some(z),
+            ..Self::default()
+        };
+    }
+}
+
+fn plot<R: Recorder>(rec: &mut R, x: i64, y: i64, c: [f64; 3]) {
+    rec.plot(Fragment {
+        x,
+        y,
+        rgba: [c[0], c[1], c[2], 1.0],
+    });
+}
+
+/// Draws `surfaces` (opaque and transparent, in the order given) by `method` on `screen`.
+pub fn transparency<R: Recorder>(
+    surfaces: &[Surface],
+    method: Method,
+    screen: Screen,
+    rec: &mut R,
+) {
+    let w = screen.width;
+    let n = (w * screen.height) as usize;
+    let mut depth = vec![f64::INFINITY; n];
+    let mut colour = vec![BACKGROUND; n];
+    let mut st = State::default();
+    rec.step(1, || st.vars());
+
+    // Lines 2–3: the opaque triangles with the depth buffer.
+    st.phase = Some("opaque");
+    for s in surfaces.iter().filter(|s| s.opaque()) {
+        let corners = s.corners.map(|[x, y, z]| PVec([x, y, z]));
+        for (x, y, q) in fragments(corners, screen) {
+            if rec.is_full() {
+                return;
+            }
+            let k = (y * w + x) as usize;
+            st.fragment(s.name, x, y, q[2]);
+            st.stored = Some(depth[k]);
+            rec.step(2, || st.vars());
+            let nearer = q[2] < depth[k];
+            st.nearer = Some(nearer);
+            if nearer {
+                depth[k] = q[2];
+                colour[k] = s.rgb;
+                st.result = Some(s.rgb);
+                plot(rec, x, y, s.rgb);
+            }
+            rec.step(3, || st.vars());
+        }
+    }
+
+    // Line 4: the transparent ones, in the order they will be drawn.
+    let mut clear: Vec<&Surface> = surfaces.iter().filter(|s| !s.opaque()).collect();
+    if method == Method::Sorted {
+        clear.sort_by(|a, b| b.mean_depth().total_cmp(&a.mean_depth()));
+    }
+    st = State {
+        phase: Some("transparent"),
+        order: Some(clear.iter().map(|s| s.mean_depth()).collect()),
+        ..State::default()
+    };
+    rec.step(4, || st.vars());
+
+    let mut lists: Vec<Vec<(f64, usize)>> = vec![Vec::new(); n];
+    for (index, s) in clear.iter().enumerate() {
+        let corners = s.corners.map(|[x, y, z]| PVec([x, y, z]));
+        for (x, y, q) in fragments(corners, screen) {
+            if rec.is_full() {
+                return;
+            }
+            let k = (y * w + x) as usize;
+            let z = q[2];
+            st.fragment(s.name, x, y, z);
+            st.stored = Some(depth[k]);
+            let nearer = z < depth[k];
+            st.nearer = Some(nearer);
+            rec.step(5, || st.vars());
+            if !nearer {
+                rec.step(7, || st.vars());
+                continue;
+            }
+            if method == Method::PerPixel {
+                lists[k].push((z, index));
+                let mut l: Vec<f64> = lists[k].iter().map(|e| e.0).collect();
+                l.sort_by(|a, b| b.total_cmp(a));
+                st.list = Some(l);
+                rec.step(6, || st.vars());
+                continue;
+            }
+            st.src = Some(s.rgb);
+            st.alpha = Some(s.alpha);
+            st.dst = Some(colour[k]);
+            let c = over(s.rgb, s.alpha, colour[k]);
+            colour[k] = c;
+            st.result = Some(c);
+            plot(rec, x, y, c);
+            rec.step(6, || st.vars());
+        }
+    }
+    if method != Method::PerPixel {
+        return;
+    }
+
+    // Lines 8–10: per pixel, sort the list far to near and blend in turn.
+    st = State {
+        phase: Some("resolve the lists"),
+        order: st.order.take(),
+        ..State::default()
+    };
+    for y in 0..screen.height {
+        for x in 0..w {
+            let k = (y * w + x) as usize;
+            if lists[k].is_empty() {
+                continue;
+            }
+            if rec.is_full() {
+                return;
+            }
+            let list = &mut lists[k];
+            list.sort_by(|a, b| b.0.total_cmp(&a.0));
+            st.pixel = Some((x, y));
+            st.list = Some(list.iter().map(|e| e.0).collect());
+            st.triangle = None;
+            st.src = None;
+            st.alpha = None;
+            st.dst = None;
+            st.result = None;
+            rec.step(8, || st.vars());
+            for &(z, index) in list.iter() {
+                let s = clear[index];
+                st.triangle = Some(s.name);
+                st.z = Some(z);
+                st.src = Some(s.rgb);
+                st.alpha = Some(s.alpha);
+                st.dst = Some(colour[k]);
+                let c = over(s.rgb, s.alpha, colour[k]);
+                colour[k] = c;
+                st.result = Some(c);
+                rec.step(9, || st.vars());
+            }
+            plot(rec, x, y, colour[k]);
+            rec.step(10, || st.vars());
+            st.z = None;
+        }
+    }
+}
