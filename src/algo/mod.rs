@@ -10,6 +10,7 @@
 //! | [`aa_line`] | §1.4.2, exercise | an anti-aliased line, coverage from the grid walk's offsets |
 //! | [`triangle`] | §1.5, Algorithm 1.2 | the double-DDA triangle fill |
 //! | [`zbuffer`] | §1.7 | depth buffering: the nearest fragment per pixel |
+//! | [`shading`] | §1.7 | Gouraud and Phong shading of a lit sphere mesh |
 //! | [`fog`] | §1.7 | fragments blended toward a fog colour by depth |
 //! | [`transparency`] | §1.7 | blending, sorted by triangle or by per-pixel lists |
 //! | [`polygon`] | §1.5 | polygon fill with the global and active edge tables, even-odd |
@@ -37,6 +38,7 @@ pub mod implicit;
 pub mod perspective;
 pub mod polygon;
 pub mod pvec;
+pub mod shading;
 pub mod transparency;
 pub mod triangle;
 pub mod zbuffer;

@@ -12,6 +12,7 @@ pub mod clipping;
 pub mod dda_line;
 pub mod fog;
 pub mod forward_diff;
+pub mod gouraud_phong;
 pub mod grid_walk;
 pub mod implicit_curve;
 pub mod line_inputs;
@@ -257,6 +258,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(bresenham::Bresenham::default()),
         Box::new(circle::Circle::default()),
         Box::new(zbuffer::ZBuffer::default()),
+        Box::new(gouraud_phong::GouraudPhong::default()),
         Box::new(fog::Fog::default()),
         Box::new(transparency::Transparency::default()),
         Box::new(clipping::Clipping::default()),

@@ -1,0 +1,348 @@
+//! Lesson `gouraud-phong`: §1.7, the same lit sphere shaded per vertex (Gouraud) and per
+//! fragment (Phong), side by side.
+
+use glam::DVec3;
+
+use super::params::{parse_choice, parse_color, parse_int, parse_num, screen_params, set_screen};
+use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use crate::algo::shading::{gouraud, phong, sphere_mesh, Lighting, Vertex};
+use crate::algo::Screen;
+use crate::trace::{Step, Trace, Value};
+
+const HEAD: [ListingLine; 3] = [
+    line(0, 0, "— left: Gouraud shading"),
+    line(1, 0, "for each vertex: colour ⇐ lighting at its normal n"),
+    line(
+        2,
+        0,
+        "for each fragment: colour ⇐ the corners' colours, blended",
+    ),
+];
+
+const TAIL: [ListingLine; 2] = [
+    line(4, 1, "r ⇐ 2(n·l)n − l           — l and e are constant"),
+    line(5, 1, "colour ⇐ ka·m + kd·⌊n·l⌋₊·m + ks·⌊r·e⌋₊^s"),
+];
+
+/// With the interpolated normal renormalised (right).
+pub const RENORMALISED: [ListingLine; 7] = super::join(
+    HEAD,
+    super::join::<2, 2, 4>(
+        [
+            line(0, 0, "— right: Phong shading"),
+            fixed(
+                3,
+                0,
+                "for each fragment: n ⇐ interpolated normal ÷ |n|",
+                "A blend of unit normals is shorter than one (|n| is in the variables), so it \
+                 must be renormalised before lighting (ERRATA 20); set renormalise = off to see \
+                 the triangles' middles go dark.",
+            ),
+        ],
+        TAIL,
+    ),
+);
+
+/// Without renormalising (wrong, to compare).
+pub const RAW: [ListingLine; 7] = super::join(
+    HEAD,
+    super::join::<2, 2, 4>(
+        [
+            line(0, 0, "— right: Phong shading"),
+            fixed(
+                3,
+                0,
+                "for each fragment: n ⇐ interpolated normal (|n| ≤ 1)",
+                "Not renormalised, as a careless shader does: n·l shrinks with |n| in the \
+                 middle of every triangle, so the mesh shows through (ERRATA 20).",
+            ),
+        ],
+        TAIL,
+    ),
+);
+
+const ON_OFF: &[&str] = &["on", "off"];
+
+/// The Gouraud-versus-Phong lesson.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GouraudPhong {
+    /// The light direction's x and y (its z is what makes it a unit vector toward the eye).
+    pub light: [f64; 2],
+    /// The material colour.
+    pub colour: [f64; 3],
+    /// Ambient, diffuse and specular weights.
+    pub k: [f64; 3],
+    /// The Phong exponent.
+    pub shininess: f64,
+    /// Rings of vertices from the pole to the silhouette.
+    pub rings: i64,
+    /// Vertices per ring.
+    pub segments: i64,
+    /// Whether Phong shading renormalises the interpolated normal.
+    pub renormalise: bool,
+    /// Screen columns.
+    pub width: i64,
+    /// Screen rows.
+    pub height: i64,
+}
+
+impl Default for GouraudPhong {
+    fn default() -> Self {
+        Self {
+            light: [-0.3, 0.4],
+            colour: [0.9, 0.45, 0.25],
+            k: [0.12, 0.8, 0.7],
+            shininess: 20.0,
+            rings: 3,
+            segments: 8,
+            renormalise: true,
+            width: 44,
+            height: 22,
+        }
+    }
+}
+
+impl GouraudPhong {
+    /// The two spheres' centres and their common radius.
+    fn spheres(&self) -> ([[f64; 2]; 2], f64) {
+        let (w, h) = (self.width as f64, self.height as f64);
+        let r = (w / 4.0).min(h / 2.0) - 1.5;
+        let y = (h - 1.0) / 2.0 - 0.5;
+        ([[w / 4.0 - 0.5, y], [3.0 * w / 4.0 - 0.5, y]], r.max(1.0))
+    }
+
+    /// The lighting inputs.
+    pub fn lighting(&self) -> Lighting {
+        let [x, y] = self.light;
+        let z = (1.0 - x * x - y * y).max(0.0).sqrt();
+        Lighting {
+            light: DVec3::new(x, y, z),
+            colour: self.colour,
+            ka: self.k[0],
+            kd: self.k[1],
+            ks: self.k[2],
+            shininess: self.shininess,
+        }
+    }
+
+    fn mesh(&self, which: usize) -> Vec<[Vertex; 3]> {
+        let (c, r) = self.spheres();
+        sphere_mesh(c[which], r, self.rings as usize, self.segments as usize)
+    }
+}
+
+impl Lesson for GouraudPhong {
+    fn id(&self) -> &'static str {
+        "gouraud-phong"
+    }
+    fn section(&self) -> &'static str {
+        "1.7"
+    }
+    fn title(&self) -> &'static str {
+        "Gouraud vs Phong shading"
+    }
+    fn caption(&self) -> &'static str {
+        "§1.7 — Gouraud (per vertex) and Phong (per fragment) shading"
+    }
+    fn listing(&self) -> &'static [ListingLine] {
+        if self.renormalise {
+            &RENORMALISED
+        } else {
+            &RAW
+        }
+    }
+    fn notes(&self) -> &'static [&'static str] {
+        &[
+            "The same coarse sphere twice, lit by the same directional light (drag either \
+             light handle). Left, Gouraud shading lights only the vertices; right, Phong \
+             shading lights every fragment with the interpolated normal.",
+            "Gouraud can only blend its corners' colours, so a highlight that falls inside a \
+             triangle is lost or smeared into a star along the edges. Phong finds it \
+             wherever it falls. Raise rings and segments and the two converge.",
+            "The lighting is Phong's model (§2.5) with white light and an orthographic eye, \
+             e = (0, 0, 1): ambient ka·m, diffuse kd·⌊n·l⌋₊·m, specular ks·⌊r·e⌋₊^s. Not \
+             to be confused: Phong shading is the interpolation, Phong lighting the model.",
+            "Arrows at the current fragment show n, l and r seen from the eye (their x and y).",
+        ]
+    }
+    fn params(&self) -> Vec<Param> {
+        let num = |name, v| Param {
+            name,
+            value: ParamValue::Num(v),
+        };
+        let int = |name, v| Param {
+            name,
+            value: ParamValue::Int(v),
+        };
+        vec![
+            num("lx", self.light[0]),
+            num("ly", self.light[1]),
+            Param {
+                name: "m",
+                value: ParamValue::Color(self.colour),
+            },
+            num("ka", self.k[0]),
+            num("kd", self.k[1]),
+            num("ks", self.k[2]),
+            num("s", self.shininess),
+            int("rings", self.rings),
+            int("segments", self.segments),
+            Param {
+                name: "renormalise",
+                value: ParamValue::Choice {
+                    value: if self.renormalise { "on" } else { "off" },
+                    options: ON_OFF,
+                },
+            },
+        ]
+        .into_iter()
+        .chain(screen_params(self.width, self.height))
+        .collect()
+    }
+    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
+            return done;
+        }
+        let within = |lo: f64, hi: f64| -> Result<f64, String> {
+            let v = parse_num(name, text)?;
+            if (lo..=hi).contains(&v) {
+                Ok(v)
+            } else {
+                Err(format!("{name}: {v} is outside {lo}..{hi}"))
+            }
+        };
+        match name {
+            "lx" | "ly" => {
+                let v = within(-1.0, 1.0)?;
+                let k = usize::from(name == "ly");
+                let mut l = self.light;
+                l[k] = v;
+                if l[0].hypot(l[1]) > 1.0 {
+                    return Err(format!(
+                        "{name}: the light's x and y must lie within the unit circle \
+                         (lx² + ly² ≤ 1)"
+                    ));
+                }
+                self.light = l;
+            }
+            "m" => self.colour = parse_color(name, text)?,
+            "ka" => self.k[0] = within(0.0, 1.0)?,
+            "kd" => self.k[1] = within(0.0, 1.0)?,
+            "ks" => self.k[2] = within(0.0, 1.0)?,
+            "s" => self.shininess = within(1.0, 500.0)?,
+            "rings" => self.rings = parse_int(name, text, 1..=12)?,
+            "segments" => self.segments = parse_int(name, text, 3..=48)?,
+            "renormalise" => self.renormalise = parse_choice(name, text, ON_OFF)? == "on",
+            _ => {
+                return Err(format!(
+                    "unknown parameter '{name}' (this lesson takes lx ly m ka kd ks s rings \
+                     segments renormalise width height)"
+                ))
+            }
+        }
+        Ok(())
+    }
+    fn reset(&mut self) {
+        *self = Self::default();
+    }
+    fn screen(&self) -> Screen {
+        Screen::new(self.width, self.height)
+    }
+    fn trace(&self) -> Trace {
+        let mut trace = Trace::default();
+        let light = self.lighting();
+        gouraud(&self.mesh(0), &light, self.screen(), &mut trace);
+        phong(
+            &self.mesh(1),
+            &light,
+            self.renormalise,
+            self.screen(),
+            &mut trace,
+        );
+        trace
+    }
+    fn handles(&self) -> Vec<Handle> {
+        let (c, r) = self.spheres();
+        c.iter()
+            .map(|c| Handle {
+                name: "light",
+                at: [c[0] + r * self.light[0], c[1] + r * self.light[1]],
+                rgb: [0.941, 0.894, 0.259],
+            })
+            .collect()
+    }
+    fn drag(&mut self, index: usize, to: [f64; 2]) {
+        if !(to[0].is_finite() && to[1].is_finite()) || index > 1 {
+            return;
+        }
+        let (c, r) = self.spheres();
+        let mut l = [(to[0] - c[index][0]) / r, (to[1] - c[index][1]) / r];
+        let len = l[0].hypot(l[1]);
+        if len > 0.98 {
+            l = [l[0] / len * 0.98, l[1] / len * 0.98];
+        }
+        let round = |v: f64| (v * 1000.0).round() / 1000.0;
+        self.light = [round(l[0]), round(l[1])];
+    }
+    fn marks(&self, step: &Step) -> Vec<Mark> {
+        let (centres, r) = self.spheres();
+        let mut marks = Vec::new();
+        let shading = match step.var("shading") {
+            Some(Value::Text(t)) => Some(*t),
+            _ => None,
+        };
+        let triangle = match step.var("triangle") {
+            Some(Value::Int(t)) => Some(*t as usize),
+            _ => None,
+        };
+        for (which, name) in [(0, "Gouraud"), (1, "Phong")] {
+            for (t, tri) in self.mesh(which).iter().enumerate() {
+                let pts: Vec<[f64; 2]> = [0, 1, 2, 0].iter().map(|&k| tri[k].at).collect();
+                let current = shading == Some(name) && triangle == Some(t);
+                marks.push(Mark::Polyline {
+                    points: pts,
+                    role: if current {
+                        Role::Focus
+                    } else {
+                        Role::Extension
+                    },
+                });
+            }
+            let c = centres[which];
+            marks.push(Mark::Label {
+                at: [c[0] - 2.0, c[1] + r + 0.7],
+                text: name.into(),
+            });
+        }
+        let vec2 = |name: &str| match step.var(name) {
+            Some(Value::Vector { values, .. }) if values.len() >= 2 => Some([values[0], values[1]]),
+            _ => None,
+        };
+        let at = match (step.var("pixel"), vec2("vertex")) {
+            (Some(Value::Pixel(x, y)), _) => Some([*x as f64, *y as f64]),
+            (_, Some(v)) => Some(v),
+            _ => None,
+        };
+        if let Some(p) = at {
+            let scale = (r / 2.5).max(1.5);
+            for (name, label, role) in [
+                ("n", "n", Role::Current),
+                ("l", "l", Role::Increment),
+                ("r = 2(n·l)n − l", "r", Role::StartOffset),
+            ] {
+                if let Some(v) = vec2(name) {
+                    marks.push(Mark::Arrow {
+                        from: p,
+                        to: [p[0] + scale * v[0], p[1] + scale * v[1]],
+                        label,
+                        role,
+                    });
+                }
+            }
+        }
+        if let Some(Value::Pixel(x, y)) = step.var("pixel") {
+            marks.push(Mark::PixelOutline { x: *x, y: *y });
+        }
+        marks
+    }
+}
