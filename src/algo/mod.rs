@@ -11,6 +11,7 @@
 //! | [`triangle`] | §1.5, Algorithm 1.2 | the double-DDA triangle fill |
 //! | [`zbuffer`] | §1.7 | depth buffering: the nearest fragment per pixel |
 //! | [`shading`] | §1.7 | Gouraud and Phong shading of a lit sphere mesh |
+//! | [`texture`] | §1.7 | texture mapping in perspective, filtering, mip-maps, bump maps |
 //! | [`fog`] | §1.7 | fragments blended toward a fog colour by depth |
 //! | [`transparency`] | §1.7 | blending, sorted by triangle or by per-pixel lists |
 //! | [`polygon`] | §1.5 | polygon fill with the global and active edge tables, even-odd |
@@ -39,6 +40,7 @@ pub mod perspective;
 pub mod polygon;
 pub mod pvec;
 pub mod shading;
+pub mod texture;
 pub mod transparency;
 pub mod triangle;
 pub mod zbuffer;

@@ -20,6 +20,7 @@ pub mod ndc;
 pub mod params;
 pub mod perspective;
 pub mod polygon_fill;
+pub mod texture;
 pub mod transparency;
 pub mod triangle_fill;
 pub mod zbuffer;
@@ -259,6 +260,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(circle::Circle::default()),
         Box::new(zbuffer::ZBuffer::default()),
         Box::new(gouraud_phong::GouraudPhong::default()),
+        Box::new(texture::Texture::default()),
         Box::new(fog::Fog::default()),
         Box::new(transparency::Transparency::default()),
         Box::new(clipping::Clipping::default()),
