@@ -36,14 +36,21 @@ fn every_lesson_steps_with_the_keys_and_reruns_on_drag() {
             "{id}: {}",
             step_label(&h)
         );
-        // A variable that step 2 has and step 1 does not: its row appears after one step.
+        // The first step with a variable that step 1 does not have: its row appears when the
+        // timeline reaches it.
         let steps = &h.state().trace().steps;
-        let new_var = steps[1]
-            .vars
+        let (first_new, new_var) = steps
             .iter()
-            .map(|(name, _)| *name)
-            .find(|name| steps[0].var(name).is_none())
-            .expect("step 2 sets a variable");
+            .enumerate()
+            .skip(1)
+            .find_map(|(k, s)| {
+                s.vars
+                    .iter()
+                    .map(|(name, _)| *name)
+                    .find(|name| steps[0].var(name).is_none())
+                    .map(|name| (k, name))
+            })
+            .expect("some step sets a new variable");
         assert!(
             h.query_by_label(new_var).is_none(),
             "{id}: {new_var} not set yet"
@@ -57,10 +64,20 @@ fn every_lesson_steps_with_the_keys_and_reruns_on_drag() {
             "{id}: {}",
             step_label(&h)
         );
+        for _ in 1..first_new {
+            h.key_press(Key::ArrowRight);
+        }
+        h.run();
+        assert_eq!(h.state().step(), first_new, "{id}");
         assert!(
             h.query_by_label(new_var).is_some(),
-            "{id}: {new_var} appears"
+            "{id}: {new_var} appears at step {}",
+            first_new + 1
         );
+        h.key_press(Key::Home);
+        h.key_press(Key::ArrowRight);
+        h.run();
+        assert_eq!(h.state().step(), 1, "{id}");
 
         // Two presses in one frame are two steps (clickers send bursts).
         h.key_press(Key::PageDown);

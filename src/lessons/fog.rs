@@ -3,11 +3,14 @@
 use super::params::{
     parse_choice, parse_color, parse_num, parse_numbers, screen_params, set_screen,
 };
-use super::{line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use super::{
+    full_view_factor, full_view_of, line, upscale, FullView, Handle, Lesson, ListingLine, Mark,
+    Param, ParamValue, Role,
+};
 use crate::algo::fog::{fog, FogLaw};
 use crate::algo::zbuffer::DepthTriangle;
 use crate::algo::Screen;
-use crate::trace::{Step, Trace, Value};
+use crate::trace::{Fragment, Step, Trace, Value};
 
 /// The listing, in the app's words (§1.7 describes fog in one sentence).
 pub const LISTING: [ListingLine; 7] = [
@@ -256,6 +259,24 @@ impl Lesson for Fog {
         let c = &mut self.corners[index / 3][index % 3];
         c[0] = to[0].clamp(-1e6, 1e6);
         c[1] = to[1].clamp(-1e6, 1e6);
+    }
+    fn full_view(&self) -> Option<FullView> {
+        let k = full_view_factor(self.screen());
+        let mut big = self.clone();
+        (big.width, big.height) = (self.width * k, self.height * k);
+        for c in big.corners.iter_mut().flatten() {
+            c[0] = upscale(c[0], k);
+            c[1] = upscale(c[1], k);
+        }
+        let mut out: Vec<Fragment> = Vec::new();
+        fog(
+            &big.scene(),
+            big.fog_law(),
+            big.colour,
+            big.screen(),
+            &mut out,
+        );
+        Some(full_view_of(big.screen(), &out, self.colour, k))
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let current = match step.var("triangle") {

@@ -4,10 +4,13 @@
 use glam::DVec3;
 
 use super::params::{parse_choice, parse_color, parse_int, parse_num, screen_params, set_screen};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use super::{
+    fixed, full_view_factor, full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark,
+    Param, ParamValue, Role,
+};
 use crate::algo::shading::{gouraud, phong, sphere_mesh, Lighting, Vertex};
 use crate::algo::Screen;
-use crate::trace::{Step, Trace, Value};
+use crate::trace::{Fragment, Step, Trace, Value};
 
 const HEAD: [ListingLine; 3] = [
     line(0, 0, "— left: Gouraud shading"),
@@ -264,8 +267,9 @@ impl Lesson for GouraudPhong {
     fn handles(&self) -> Vec<Handle> {
         let (c, r) = self.spheres();
         c.iter()
-            .map(|c| Handle {
-                name: "light",
+            .zip(["light (left)", "light (right)"])
+            .map(|(c, name)| Handle {
+                name,
                 at: [c[0] + r * self.light[0], c[1] + r * self.light[1]],
                 rgb: [0.941, 0.894, 0.259],
             })
@@ -283,6 +287,22 @@ impl Lesson for GouraudPhong {
         }
         let round = |v: f64| (v * 1000.0).round() / 1000.0;
         self.light = [round(l[0]), round(l[1])];
+    }
+    fn full_view(&self) -> Option<FullView> {
+        let k = full_view_factor(self.screen());
+        let mut big = self.clone();
+        (big.width, big.height) = (self.width * k, self.height * k);
+        let light = big.lighting();
+        let mut out: Vec<Fragment> = Vec::new();
+        gouraud(&big.mesh(0), &light, big.screen(), &mut out);
+        phong(
+            &big.mesh(1),
+            &light,
+            big.renormalise,
+            big.screen(),
+            &mut out,
+        );
+        Some(full_view_of(big.screen(), &out, [1.0, 1.0, 1.0], k))
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let (centres, r) = self.spheres();

@@ -83,6 +83,57 @@ pub fn nearest_pixel(p: [f64; 2], limit: f64) -> (i64, i64) {
     (c(p[0]), c(p[1]))
 }
 
+/// The lesson's final picture at a finer resolution, for the view beside the enlarged grid.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FullView {
+    /// Columns.
+    pub width: usize,
+    /// Rows.
+    pub height: usize,
+    /// The pixels, row by row from the top, each channel in `[0, 1]`.
+    pub rgb: Vec<[f64; 3]>,
+    /// How many of its pixels span one pixel of the grid, along each axis.
+    pub factor: i64,
+}
+
+/// How much finer the full view is than a `screen`: 8×, less for big screens (at most 512
+/// pixels a side).
+pub fn full_view_factor(screen: crate::algo::Screen) -> i64 {
+    (512 / screen.width.max(screen.height)).clamp(1, 8)
+}
+
+/// Where device coordinate `v` lands on a screen `k` times finer covering the same area
+/// (pixel edges at `−½` stay at `−½`).
+pub fn upscale(v: f64, k: i64) -> f64 {
+    (v + 0.5) * k as f64 - 0.5
+}
+
+/// The picture `fragments` leave on `screen` (the last write to a pixel wins), over
+/// `background`, as a [`FullView`] `factor` times finer than the grid.
+pub fn full_view_of(
+    screen: crate::algo::Screen,
+    fragments: &[crate::trace::Fragment],
+    background: [f64; 3],
+    factor: i64,
+) -> FullView {
+    let (w, h) = (screen.width as usize, screen.height as usize);
+    let mut rgb = vec![background; w * h];
+    for f in fragments {
+        if screen.contains(f.x, f.y) {
+            let row = h - 1 - f.y as usize;
+            let a = f.rgba[3].clamp(0.0, 1.0);
+            let slot = &mut rgb[row * w + f.x as usize];
+            *slot = std::array::from_fn(|k| a * f.rgba[k] + (1.0 - a) * slot[k]);
+        }
+    }
+    FullView {
+        width: w,
+        height: h,
+        rgb,
+        factor,
+    }
+}
+
 /// What a mark on the canvas stands for; the UI picks its colour and weight from this.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Role {
@@ -219,6 +270,12 @@ pub trait Lesson {
     fn drag(&mut self, index: usize, to: [f64; 2]);
     /// The marks to draw over the grid at `step`.
     fn marks(&self, step: &Step) -> Vec<Mark>;
+
+    /// The final picture at a finer resolution (the same scene, the same algorithm, untraced),
+    /// shown beside the grid; `None` where the grid itself is the picture.
+    fn full_view(&self) -> Option<FullView> {
+        None
+    }
 
     /// Device units of room the canvas leaves around the grid for marks drawn outside it (such
     /// as a second, linked axis).

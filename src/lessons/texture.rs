@@ -2,12 +2,15 @@
 //! the texel looked up, filtering and mip-mapping, procedural textures and bump mapping.
 
 use super::params::{parse_choice, parse_num, parse_numbers, screen_params, set_screen};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use super::{
+    fixed, full_view_factor, full_view_of, line, upscale, FullView, Handle, Lesson, ListingLine,
+    Mark, Param, ParamValue, Role,
+};
 use crate::algo::texture::{
     texture, Bump, Filter, Interp, MipChain, Options, Source, TexVertex, LEVEL_RGB, SIDE,
 };
 use crate::algo::Screen;
-use crate::trace::{Step, Trace, Value};
+use crate::trace::{Fragment, Step, Trace, Value};
 
 /// The listing, in the app's words.
 pub const LISTING: [ListingLine; 5] = [
@@ -276,6 +279,18 @@ impl Lesson for Texture {
         }
         self.corners[index][0] = to[0].clamp(-1e6, 1e6);
         self.corners[index][1] = to[1].clamp(-1e6, 1e6);
+    }
+    fn full_view(&self) -> Option<FullView> {
+        let k = full_view_factor(self.screen());
+        let mut big = self.clone();
+        (big.width, big.height) = (self.width * k, self.height * k);
+        for c in big.corners.iter_mut() {
+            c[0] = upscale(c[0], k);
+            c[1] = upscale(c[1], k);
+        }
+        let mut out: Vec<Fragment> = Vec::new();
+        texture(big.quad(), big.options, big.screen(), &mut out);
+        Some(full_view_of(big.screen(), &out, [1.0, 1.0, 1.0], k))
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let mut marks = vec![Mark::Polyline {

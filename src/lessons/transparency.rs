@@ -2,10 +2,13 @@
 //! per-pixel lists.
 
 use super::params::{parse_choice, parse_num, parse_numbers, screen_params, set_screen};
-use super::{fixed, join, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
-use crate::algo::transparency::{transparency, Method, Surface};
+use super::{
+    fixed, full_view_factor, full_view_of, join, line, upscale, FullView, Handle, Lesson,
+    ListingLine, Mark, Param, ParamValue, Role,
+};
+use crate::algo::transparency::{transparency, Method, Surface, BACKGROUND};
 use crate::algo::Screen;
-use crate::trace::{Step, Trace, Value};
+use crate::trace::{Fragment, Step, Trace, Value};
 
 const OPAQUE: [ListingLine; 3] = [
     line(1, 0, "every pixel: depth ⇐ ∞, colour ⇐ white"),
@@ -304,6 +307,18 @@ impl Lesson for Transparency {
             c[index % 3][0] = to[0].clamp(-1e6, 1e6);
             c[index % 3][1] = to[1].clamp(-1e6, 1e6);
         }
+    }
+    fn full_view(&self) -> Option<FullView> {
+        let k = full_view_factor(self.screen());
+        let mut big = self.clone();
+        (big.width, big.height) = (self.width * k, self.height * k);
+        for c in big.clear.iter_mut().flatten().chain(big.opaque.iter_mut()) {
+            c[0] = upscale(c[0], k);
+            c[1] = upscale(c[1], k);
+        }
+        let mut out: Vec<Fragment> = Vec::new();
+        transparency(&big.surfaces(), big.method, big.screen(), &mut out);
+        Some(full_view_of(big.screen(), &out, BACKGROUND, k))
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let current = match step.var("triangle") {

@@ -1,10 +1,13 @@
 //! Lesson `zbuffer`: §1.7, depth buffering, fragment by fragment.
 
 use super::params::{parse_choice, parse_numbers, screen_params, set_screen};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use super::{
+    fixed, full_view_factor, full_view_of, line, upscale, FullView, Handle, Lesson, ListingLine,
+    Mark, Param, ParamValue, Role,
+};
 use crate::algo::zbuffer::{zbuffer, DepthTriangle, Show};
 use crate::algo::Screen;
-use crate::trace::{Step, Trace, Value};
+use crate::trace::{Fragment, Step, Trace, Value};
 
 /// The listing, in the app's words (§1.7 describes it in prose).
 pub const LISTING: [ListingLine; 7] = [
@@ -232,6 +235,24 @@ impl Lesson for ZBuffer {
         let c = &mut self.corners[index / 3][index % 3];
         c[0] = to[0].clamp(-1e6, 1e6);
         c[1] = to[1].clamp(-1e6, 1e6);
+    }
+    fn full_view(&self) -> Option<FullView> {
+        let k = full_view_factor(self.screen());
+        let mut big = self.clone();
+        (big.width, big.height) = (self.width * k, self.height * k);
+        for c in big.corners.iter_mut().flatten() {
+            c[0] = upscale(c[0], k);
+            c[1] = upscale(c[1], k);
+        }
+        let mut out: Vec<Fragment> = Vec::new();
+        zbuffer(
+            &big.triangles(),
+            big.order_shown(),
+            big.show,
+            big.screen(),
+            &mut out,
+        );
+        Some(full_view_of(big.screen(), &out, [1.0, 1.0, 1.0], k))
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let current = match step.var("triangle") {

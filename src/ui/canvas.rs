@@ -169,6 +169,83 @@ impl Palette {
     }
 }
 
+/// The lesson's full view as a texture, made again only when the lesson's inputs change.
+fn full_view_texture(
+    ui: &Ui,
+    lesson: &dyn Lesson,
+) -> Option<(egui::TextureHandle, [usize; 2], i64)> {
+    let key: String = std::iter::once(lesson.id().to_owned())
+        .chain(
+            lesson
+                .params()
+                .iter()
+                .map(|p| format!("{}={}", p.name, p.value.to_text())),
+        )
+        .collect::<Vec<_>>()
+        .join("&");
+    let id = egui::Id::unique("pixelstep-full-view");
+    type Cached = (String, Option<(egui::TextureHandle, [usize; 2], i64)>);
+    if let Some((k, cached)) = ui.data(|d| d.get_temp::<Cached>(id)) {
+        if k == key {
+            return cached;
+        }
+    }
+    let made = lesson.full_view().and_then(|v| {
+        if v.width == 0 || v.height == 0 || v.rgb.len() != v.width * v.height {
+            return None;
+        }
+        let c = |x: f64| (x.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+        let bytes: Vec<u8> = v
+            .rgb
+            .iter()
+            .flat_map(|p| [c(p[0]), c(p[1]), c(p[2]), 255])
+            .collect();
+        let image = egui::ColorImage::from_rgba_unmultiplied([v.width, v.height], &bytes);
+        let texture = ui
+            .ctx()
+            .load_texture("full view", image, egui::TextureOptions::LINEAR);
+        Some((texture, [v.width, v.height], v.factor))
+    });
+    ui.data_mut(|d| d.insert_temp::<Cached>(id, (key, made.clone())));
+    made
+}
+
+/// The full view, fitted into `area` with its caption above.
+fn draw_full_view(
+    painter: &egui::Painter,
+    area: Rect,
+    texture: &egui::TextureHandle,
+    size: [usize; 2],
+    factor: i64,
+    visuals: &egui::Visuals,
+) {
+    let (w, h) = (size[0] as f32, size[1] as f32);
+    let scale = (area.width() / w).min((area.height() - 20.0) / h).max(0.05);
+    let rect = Rect::from_min_size(
+        area.min + Vec2::new(0.0, 20.0),
+        Vec2::new(w * scale, h * scale),
+    );
+    painter.text(
+        area.min,
+        Align2::LEFT_TOP,
+        format!("the same scene, {factor}× finer (the final picture)"),
+        FontId::proportional(13.0),
+        visuals.text_color(),
+    );
+    painter.image(
+        texture.id(),
+        rect,
+        Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
+        Color32::WHITE,
+    );
+    painter.rect_stroke(
+        rect,
+        0.0,
+        Stroke::new(1.0, visuals.weak_text_color()),
+        StrokeKind::Outside,
+    );
+}
+
 fn fragment_color(f: &Fragment) -> Color32 {
     let c = |v: f64| (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
     Color32::from_rgba_unmultiplied(c(f.rgba[0]), c(f.rgba[1]), c(f.rgba[2]), c(f.rgba[3]))
@@ -193,7 +270,36 @@ pub fn canvas_ui(
 ) -> bool {
     let screen = lesson.screen();
     let (response, painter) = ui.allocate_painter(ui.available_size(), Sense::hover());
-    let view = View::fit(response.rect, screen.width, screen.height, lesson.margin());
+    // A lesson with a full-resolution picture gets a column on the right or a strip on top
+    // for it, whichever leaves the grid bigger.
+    let mut grid_area = response.rect;
+    if let Some((texture, size, factor)) = full_view_texture(ui, lesson) {
+        let r = response.rect;
+        let m = 2.0 * lesson.margin().clamp(0.0, 64.0) as f32;
+        let grid_scale = |a: Rect| {
+            ((a.width() - 44.0) / (screen.width as f32 + m))
+                .min((a.height() - 48.0) / (screen.height as f32 + m))
+        };
+        let column = (r.width() * 0.34).min(480.0);
+        let strip = (r.height() * 0.3).min(320.0);
+        let beside = Rect::from_min_max(r.min, egui::pos2(r.max.x - column, r.max.y));
+        let below = Rect::from_min_max(egui::pos2(r.min.x, r.min.y + strip), r.max);
+        let area = if grid_scale(beside) >= grid_scale(below) {
+            grid_area = beside;
+            Rect::from_min_max(
+                egui::pos2(beside.max.x + 8.0, r.min.y + 30.0),
+                r.max - Vec2::new(6.0, 30.0),
+            )
+        } else {
+            grid_area = below;
+            Rect::from_min_max(
+                r.min + Vec2::new(40.0, 8.0),
+                egui::pos2(r.max.x - 10.0, below.min.y),
+            )
+        };
+        draw_full_view(&painter, area, &texture, size, factor, ui.visuals());
+    }
+    let view = View::fit(grid_area, screen.width, screen.height, lesson.margin());
     let pal = Palette::new(ui.visuals().dark_mode);
     let (lo, hi) = view.device_box();
     let grid_rect = Rect::from_two_pos(view.to_screen(lo), view.to_screen(hi));
