@@ -11,6 +11,8 @@ pixelstep — step through the booklet's rasterization and ray-tracing algorithm
 
 usage:
   pixelstep                                   open the app in a window
+  pixelstep open '<permalink>'                open the window on a permalink's view,
+                                              e.g. 'lesson=zbuffer&order=CBA&step=40'
   pixelstep list                              the lesson ids with their booklet sections
   pixelstep trace <lesson-id> [--set name=value]...
                                               the whole trace of one run, as JSON on stdout
@@ -23,8 +25,8 @@ example:
 /// What the command line was asked to do.
 #[derive(Debug, PartialEq)]
 pub enum Command {
-    /// Open the app.
-    Window,
+    /// Open the app, on a permalink's view when one is given (the part after `#`).
+    Window(Option<String>),
     /// Print `text` and exit 0.
     Print(String),
 }
@@ -32,7 +34,7 @@ pub enum Command {
 /// Runs the command line `args` (without the program name).
 pub fn run(args: &[String]) -> Result<Command, String> {
     let Some(first) = args.first() else {
-        return Ok(Command::Window);
+        return Ok(Command::Window(None));
     };
     match first.as_str() {
         "-h" | "--help" | "help" => Ok(Command::Print(USAGE.to_owned())),
@@ -43,6 +45,10 @@ pub fn run(args: &[String]) -> Result<Command, String> {
             Ok(Command::Print(list()))
         }
         "trace" => trace(&args[1..]).map(Command::Print),
+        "open" => match &args[1..] {
+            [link] => Ok(Command::Window(Some(link.trim_start_matches('#').to_owned()))),
+            _ => Err("open takes one permalink, such as 'lesson=circle&r=5'".to_owned()),
+        },
         other => Err(format!(
             "unknown command '{other}' (try: pixelstep list, pixelstep trace <lesson-id>, pixelstep --help)"
         )),

@@ -13,7 +13,7 @@ fn main() -> std::process::ExitCode {
             let _ = std::io::stdout().lock().write_all(text.as_bytes());
             ExitCode::SUCCESS
         }
-        Ok(Command::Window) => window(),
+        Ok(Command::Window(link)) => window(link),
         Err(message) => {
             eprintln!("pixelstep: {}", message.replace('\n', " "));
             ExitCode::from(2)
@@ -21,9 +21,9 @@ fn main() -> std::process::ExitCode {
     }
 }
 
-/// Opens the app in a native window.
+/// Opens the app in a native window, on permalink `link` if given.
 #[cfg(all(not(target_arch = "wasm32"), feature = "app"))]
-fn window() -> std::process::ExitCode {
+fn window(link: Option<String>) -> std::process::ExitCode {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("pixelstep")
@@ -34,7 +34,7 @@ fn window() -> std::process::ExitCode {
     let result = eframe::run_native(
         "pixelstep",
         options,
-        Box::new(|_cc| Ok(Box::new(pixelstep::ui::PixelstepApp::new(None)))),
+        Box::new(move |_cc| Ok(Box::new(pixelstep::ui::PixelstepApp::new(link.as_deref())))),
     );
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,
@@ -47,7 +47,7 @@ fn window() -> std::process::ExitCode {
 
 /// Without the `app` feature there is no window, only the command line.
 #[cfg(all(not(target_arch = "wasm32"), not(feature = "app")))]
-fn window() -> std::process::ExitCode {
+fn window(_link: Option<String>) -> std::process::ExitCode {
     eprintln!("pixelstep: built without the app feature; try: pixelstep --help");
     std::process::ExitCode::from(2)
 }

@@ -283,3 +283,17 @@ fn every_lesson_is_listed_traced_and_toured_by_the_browser_test() {
         );
     }
 }
+
+#[test]
+fn open_takes_exactly_one_permalink() {
+    use pixelstep::cli::{run, Command};
+    let args = |a: &[&str]| a.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+    assert_eq!(
+        run(&args(&["open", "#lesson=zbuffer&step=3"])),
+        Ok(Command::Window(Some("lesson=zbuffer&step=3".to_owned())))
+    );
+    assert!(run(&args(&["open"])).is_err());
+    assert!(run(&args(&["open", "a", "b"])).is_err());
+    let out = pixelstep(&["open"]);
+    assert_eq!(out.status.code(), Some(2));
+}
