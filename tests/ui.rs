@@ -97,7 +97,7 @@ fn every_lesson_steps_with_the_keys_and_reruns_on_drag() {
 
         // Drag the last handle and check that the algorithm ran again on the new input.
         let before = h.state().lesson().params();
-        let pixels_before = h.state().trace().pixels.clone();
+        let trace_before = h.state().trace().clone();
         let name = h.state().lesson().handles().last().expect("a handle").name;
         let handle = h.get_by_label(&format!("Drag {name}")).rect().center();
         h.drag_at(handle);
@@ -108,7 +108,12 @@ fn every_lesson_steps_with_the_keys_and_reruns_on_drag() {
         h.run();
         let after = h.state().lesson().params();
         assert_ne!(before, after, "{id}: the drag moved {name}");
-        assert_ne!(pixels_before, h.state().trace().pixels, "{id}: new pixels");
+        // A new run: new pixels, or (for the ray lessons, which write none) new steps.
+        assert_ne!(
+            &trace_before,
+            h.state().trace(),
+            "{id}: the trace ran again"
+        );
     }
 }
 

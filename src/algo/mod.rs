@@ -10,6 +10,7 @@
 //! | [`aa_line`] | §1.4.2, exercise | an anti-aliased line, coverage from the grid walk's offsets |
 //! | [`triangle`] | §1.5, Algorithm 1.2 | the double-DDA triangle fill |
 //! | [`zbuffer`] | §1.7 | depth buffering: the nearest fragment per pixel |
+//! | [`rays`] | §2.3, Algorithm 2.1 | ray–plane, ray–sphere and ray–box intersection |
 //! | [`shading`] | §1.7 | Gouraud and Phong shading of a lit sphere mesh |
 //! | [`texture`] | §1.7 | texture mapping in perspective, filtering, mip-maps, bump maps |
 //! | [`fog`] | §1.7 | fragments blended toward a fog colour by depth |
@@ -39,6 +40,7 @@ pub mod implicit;
 pub mod perspective;
 pub mod polygon;
 pub mod pvec;
+pub mod rays;
 pub mod shading;
 pub mod texture;
 pub mod transparency;

@@ -20,6 +20,10 @@ pub mod ndc;
 pub mod params;
 pub mod perspective;
 pub mod polygon_fill;
+pub mod ray_aabb;
+pub mod ray_inputs;
+pub mod ray_plane;
+pub mod ray_sphere;
 pub mod texture;
 pub mod transparency;
 pub mod triangle_fill;
@@ -271,6 +275,12 @@ pub trait Lesson {
     /// The marks to draw over the grid at `step`.
     fn marks(&self, step: &Step) -> Vec<Mark>;
 
+    /// What the run computes, for the command line's `"result"` (a ray's `{"t": …}`); `None`
+    /// where the pixels are the result.
+    fn result(&self) -> Option<serde_json::Value> {
+        None
+    }
+
     /// The final picture at a finer resolution (the same scene, the same algorithm, untraced),
     /// shown beside the grid; `None` where the grid itself is the picture.
     fn full_view(&self) -> Option<FullView> {
@@ -321,6 +331,9 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(fog::Fog::default()),
         Box::new(transparency::Transparency::default()),
         Box::new(clipping::Clipping::default()),
+        Box::new(ray_plane::RayPlane::default()),
+        Box::new(ray_sphere::RaySphere::default()),
+        Box::new(ray_aabb::RayAabb::default()),
     ]
 }
 
@@ -338,6 +351,7 @@ pub const SECTIONS: &[(&str, &str)] = &[
     ("1.7", "Fragment shading"),
     ("1.8", "Rasterization-time clipping"),
     ("2", "Ray tracing"),
+    ("2.3", "Rays and intersections"),
 ];
 
 /// The trace of `lesson` as the command line's JSON document.
@@ -348,7 +362,7 @@ pub fn trace_json(lesson: &dyn Lesson, trace: &Trace) -> serde_json::Value {
         .map(|p| (p.name.to_owned(), p.value.to_json()))
         .collect();
     let (steps, pixels) = trace.to_json();
-    serde_json::json!({
+    let mut doc = serde_json::json!({
         "lesson": lesson.id(),
         "section": lesson.section(),
         "title": lesson.title(),
@@ -357,5 +371,9 @@ pub fn trace_json(lesson: &dyn Lesson, trace: &Trace) -> serde_json::Value {
         "capped": trace.capped,
         "steps": steps,
         "pixels": pixels,
-    })
+    });
+    if let (Some(result), Some(map)) = (lesson.result(), doc.as_object_mut()) {
+        map.insert("result".to_owned(), result);
+    }
+    doc
 }

@@ -1,0 +1,260 @@
+//! Lesson `ray-plane`: §2.3.1, a ray and a plane (point and normal) drawn to scale.
+
+use glam::DVec3;
+
+use super::params::{screen_params, set_screen};
+use super::ray_inputs::{
+    drag_ray, dragged, num, ray_handles, ray_marks, set_vec3, t_result, vec3_params, xy,
+};
+use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
+use crate::algo::rays::{ray_plane, Ray};
+use crate::algo::Screen;
+use crate::trace::{Step, Trace};
+
+/// The ray–plane intersection, as §2.3.1 derives it, with its two misses named.
+pub const LISTING: [ListingLine; 7] = [
+    fixed(
+        1,
+        0,
+        "dist ⇐ (ro − p)·n ÷ ‖n‖;  speed ⇐ rd·n ÷ ‖n‖",
+        "dist is how far ro is from the plane (signed), speed how much nearer each unit of t \
+         brings the ray. §2.3.1 sets these two \"equal\"; dividing one by the other is what \
+         gives t = −dist ÷ speed (ERRATA 25).",
+    ),
+    line(2, 0, "if rd·n = 0 then"),
+    line(3, 1, "return no intersection          — parallel"),
+    line(4, 0, "t ⇐ (p − ro)·n ÷ (rd·n)"),
+    fixed(
+        5,
+        0,
+        "if t < 0 then",
+        "Added: the booklet stops at the formula, but a plane behind the origin is not hit \
+         (ERRATA 25).",
+    ),
+    line(6, 1, "return no intersection          — behind the origin"),
+    line(7, 0, "return t"),
+];
+
+const ORIGIN: [&str; 3] = ["ox", "oy", "oz"];
+const DIR: [&str; 3] = ["dx", "dy", "dz"];
+const POINT: [&str; 3] = ["px", "py", "pz"];
+const NORMAL: [&str; 3] = ["nx", "ny", "nz"];
+const PRESETS: &[&str] = &["Preset: hit", "Preset: parallel", "Preset: behind"];
+
+/// The ray–plane lesson.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RayPlane {
+    /// The ray.
+    pub ray: Ray,
+    /// A point on the plane.
+    pub p: DVec3,
+    /// The plane's normal (any length but zero).
+    pub n: DVec3,
+    /// Screen columns.
+    pub width: i64,
+    /// Screen rows.
+    pub height: i64,
+}
+
+impl Default for RayPlane {
+    fn default() -> Self {
+        Self {
+            ray: Ray {
+                origin: DVec3::new(3.0, 12.0, 0.0),
+                dir: DVec3::new(2.0, -1.0, 0.0),
+            },
+            p: DVec3::new(14.0, 4.0, 0.0),
+            n: DVec3::new(-1.0, 2.0, 0.0),
+            width: 24,
+            height: 16,
+        }
+    }
+}
+
+impl Lesson for RayPlane {
+    fn id(&self) -> &'static str {
+        "ray-plane"
+    }
+    fn section(&self) -> &'static str {
+        "2.3.1"
+    }
+    fn title(&self) -> &'static str {
+        "Ray–plane intersection"
+    }
+    fn caption(&self) -> &'static str {
+        "§2.3.1 — ray–plane intersection"
+    }
+    fn listing(&self) -> &'static [ListingLine] {
+        &LISTING
+    }
+    fn notes(&self) -> &'static [&'static str] {
+        &[
+            "Drawn to scale in the plane z = 0: the plane is the line through p across n. The \
+             dashed segment is ro's distance to the plane; each unit of t closes rd·n ÷ ‖n‖ of \
+             it, so t is their ratio.",
+            "Neither rd nor n needs unit length: their lengths cancel in t.",
+            "Buttons set the named cases: a hit, a parallel ray (rd·n = 0) and a plane behind \
+             the origin (t < 0).",
+        ]
+    }
+    fn params(&self) -> Vec<Param> {
+        let mut p: Vec<Param> = Vec::new();
+        p.extend(vec3_params(ORIGIN, self.ray.origin));
+        p.extend(vec3_params(DIR, self.ray.dir));
+        p.extend(vec3_params(POINT, self.p));
+        p.extend(vec3_params(NORMAL, self.n));
+        p.into_iter()
+            .chain(screen_params(self.width, self.height))
+            .collect()
+    }
+    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
+            return done;
+        }
+        for (names, v) in [
+            (ORIGIN, &mut self.ray.origin),
+            (DIR, &mut self.ray.dir),
+            (POINT, &mut self.p),
+            (NORMAL, &mut self.n),
+        ] {
+            if let Some(done) = set_vec3(name, text, names, v) {
+                return done;
+            }
+        }
+        Err(format!(
+            "unknown parameter '{name}' (this lesson takes ox oy oz dx dy dz px py pz nx ny nz \
+             width height)"
+        ))
+    }
+    fn reset(&mut self) {
+        *self = Self::default();
+    }
+    fn screen(&self) -> Screen {
+        Screen::new(self.width, self.height)
+    }
+    fn trace(&self) -> Trace {
+        let mut trace = Trace::default();
+        let _ = ray_plane(self.ray, self.p, self.n, &mut trace);
+        trace
+    }
+    fn result(&self) -> Option<serde_json::Value> {
+        Some(t_result(ray_plane(self.ray, self.p, self.n, &mut ())))
+    }
+    fn handles(&self) -> Vec<Handle> {
+        let mut h = ray_handles(&self.ray).to_vec();
+        h.push(Handle {
+            name: "p",
+            at: [self.p.x, self.p.y],
+            rgb: [0.0, 0.620, 0.451],
+        });
+        let len = self.n.truncate().length().max(1e-9);
+        let tip = [
+            self.p.x + 2.0 * self.n.x / len,
+            self.p.y + 2.0 * self.n.y / len,
+        ];
+        h.push(Handle {
+            name: "n",
+            at: tip,
+            rgb: [0.337, 0.706, 0.914],
+        });
+        h
+    }
+    fn drag(&mut self, index: usize, to: [f64; 2]) {
+        match index {
+            0 | 1 => drag_ray(&mut self.ray, index, to),
+            2 => {
+                if let Some(p) = dragged(to, self.p.z) {
+                    self.p = p;
+                }
+            }
+            3 => {
+                if let Some(tip) = dragged(to, self.p.z) {
+                    let n = tip - self.p;
+                    if n.truncate().length() > 1e-3 {
+                        self.n = DVec3::new(n.x, n.y, self.n.z);
+                    }
+                }
+            }
+            _ => {}
+        }
+    }
+    fn actions(&self) -> &'static [&'static str] {
+        PRESETS
+    }
+    fn act(&mut self, name: &str) -> bool {
+        let d = Self::default();
+        match name {
+            "Preset: hit" => {
+                *self = Self {
+                    width: self.width,
+                    height: self.height,
+                    ..d
+                }
+            }
+            "Preset: parallel" => {
+                *self = Self {
+                    width: self.width,
+                    height: self.height,
+                    ..d
+                };
+                self.ray.dir = DVec3::new(2.0, 1.0, 0.0);
+            }
+            "Preset: behind" => {
+                *self = Self {
+                    width: self.width,
+                    height: self.height,
+                    ..d
+                };
+                self.ray.dir = DVec3::new(-2.0, 1.0, 0.0);
+            }
+            _ => return false,
+        }
+        true
+    }
+    fn marks(&self, step: &Step) -> Vec<Mark> {
+        let reach = (self.width + self.height) as f64 * 2.0;
+        let mut marks = Vec::new();
+        // The plane's trace in z = 0: through p, across n.
+        let (nx, ny) = (self.n.x, self.n.y);
+        let len = nx.hypot(ny);
+        if len > 0.0 {
+            let along = [-ny / len * reach, nx / len * reach];
+            marks.push(Mark::Segment {
+                from: [self.p.x - along[0], self.p.y - along[1]],
+                to: [self.p.x + along[0], self.p.y + along[1]],
+                role: Role::Ideal,
+            });
+            marks.push(Mark::Arrow {
+                from: [self.p.x, self.p.y],
+                to: [self.p.x + 2.0 * nx / len, self.p.y + 2.0 * ny / len],
+                label: "n",
+                role: Role::StartOffset,
+            });
+            // ro's foot on the plane: its distance, drawn.
+            if let Some(dist) = num(step, "dist") {
+                let o = [self.ray.origin.x, self.ray.origin.y];
+                marks.push(Mark::Segment {
+                    from: o,
+                    to: [o[0] - dist * nx / len, o[1] - dist * ny / len],
+                    role: Role::Boundary,
+                });
+            }
+        }
+        marks.extend(ray_marks(&self.ray, reach));
+        if let Some(h) = xy(step, "hit") {
+            marks.push(Mark::Point {
+                at: h,
+                label: "hit",
+                role: Role::Current,
+            });
+        } else if let Some(t) = num(step, "t") {
+            let o = self.ray.origin;
+            marks.push(Mark::Point {
+                at: [o.x + t * self.ray.dir.x, o.y + t * self.ray.dir.y],
+                label: "ro + t·rd",
+                role: Role::Boundary,
+            });
+        }
+        marks
+    }
+}
