@@ -11,6 +11,7 @@
 //! | [`triangle`] | §1.5, Algorithm 1.2 | the double-DDA triangle fill |
 //! | [`zbuffer`] | §1.7 | depth buffering: the nearest fragment per pixel |
 //! | [`rays`] | §2.3, Algorithm 2.1 | ray–plane, ray–sphere and ray–box intersection |
+//! | [`refract`] | §2.6.3 | Snell's law and total internal reflection |
 //! | [`shading`] | §1.7 | Gouraud and Phong shading of a lit sphere mesh |
 //! | [`texture`] | §1.7 | texture mapping in perspective, filtering, mip-maps, bump maps |
 //! | [`fog`] | §1.7 | fragments blended toward a fog colour by depth |
@@ -41,6 +42,7 @@ pub mod perspective;
 pub mod polygon;
 pub mod pvec;
 pub mod rays;
+pub mod refract;
 pub mod shading;
 pub mod texture;
 pub mod transparency;

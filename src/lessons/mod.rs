@@ -24,6 +24,7 @@ pub mod ray_aabb;
 pub mod ray_inputs;
 pub mod ray_plane;
 pub mod ray_sphere;
+pub mod refract;
 pub mod texture;
 pub mod transparency;
 pub mod triangle_fill;
@@ -334,6 +335,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(ray_plane::RayPlane::default()),
         Box::new(ray_sphere::RaySphere::default()),
         Box::new(ray_aabb::RayAabb::default()),
+        Box::new(refract::Refract::default()),
     ]
 }
 
@@ -352,6 +354,7 @@ pub const SECTIONS: &[(&str, &str)] = &[
     ("1.8", "Rasterization-time clipping"),
     ("2", "Ray tracing"),
     ("2.3", "Rays and intersections"),
+    ("2.6", "Shadows, reflection, refraction"),
 ];
 
 /// The trace of `lesson` as the command line's JSON document.

@@ -1,0 +1,320 @@
+//! Lesson `refract`: §2.6.3, Snell's law at one surface, corrected, drawn to scale.
+
+use glam::DVec3;
+
+use super::params::{parse_num, screen_params, set_screen};
+use super::ray_inputs::{dragged, set_vec3, vec3_params, xy};
+use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use crate::algo::refract::{refract, Bent};
+use crate::algo::Screen;
+use crate::trace::{Step, Trace, Value};
+
+/// The listing of §2.6.3, corrected.
+pub const LISTING: [ListingLine; 7] = [
+    line(1, 0, "a ⇐ e·n"),
+    fixed(
+        2,
+        0,
+        "if a < 0 then n ⇐ −n, a ⇐ −a",
+        "Added: the formulas need e·n > 0. A ray leaving through the back of a surface flips \
+         n; n1 stays the index of the medium the ray is in (ERRATA 41f).",
+    ),
+    fixed(
+        3,
+        0,
+        "b ⇐ (n1/n2)·√(1 − a²)              — sin θ2",
+        "Corrected: the booklet prints √(1 − a), dropping the square; sin θ1 = √(1 − (e·n)²) = \
+         ‖e − (e·n)n‖ (the text's ‖−e − (e·n)n‖ has the wrong sign) (ERRATA 41a, b).",
+    ),
+    fixed(
+        4,
+        0,
+        "if b ≥ 1 then",
+        "This is total internal reflection; the booklet calls it refraction (ERRATA 41e).",
+    ),
+    line(5, 1, "return 2(n·e)n − e                 — reflect"),
+    fixed(
+        6,
+        0,
+        "c ⇐ √(1 − (n1/n2)²(1 − a²))        — cos θ2",
+        "Corrected: the square on a is missing in the booklet (ERRATA 41c).",
+    ),
+    fixed(
+        7,
+        0,
+        "return T = (n1/n2)(−e + a·n) − c·n",
+        "Corrected: the booklet prints −a·n. With it, 30° from air into glass gives ‖T‖ = \
+         2.15 and sin θ2 = 0.155 instead of Snell's 1 and 0.333 (ERRATA 41d); its T is kept \
+         in the variables and drawn dashed.",
+    ),
+];
+
+const EYE: [&str; 3] = ["ex", "ey", "ez"];
+const NORMAL: [&str; 3] = ["nx", "ny", "nz"];
+const PRESETS: &[&str] = &[
+    "Preset: air → glass 30°",
+    "Preset: glass → air 50°",
+    "Preset: leaving",
+];
+/// Where the surface point sits on the canvas, and how long the drawn rays are.
+const O: [f64; 2] = [12.0, 8.0];
+const LEN: f64 = 6.0;
+
+/// The refraction lesson.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Refract {
+    /// Toward where the ray came from (normalised before use).
+    pub e: DVec3,
+    /// The surface normal (normalised before use).
+    pub n: DVec3,
+    /// The index of the medium the ray is in.
+    pub n1: f64,
+    /// The index of the medium beyond the surface.
+    pub n2: f64,
+    /// Screen columns.
+    pub width: i64,
+    /// Screen rows.
+    pub height: i64,
+}
+
+impl Default for Refract {
+    fn default() -> Self {
+        let (s, c) = 30.0_f64.to_radians().sin_cos();
+        Self {
+            e: DVec3::new(-s, c, 0.0),
+            n: DVec3::Y,
+            n1: 1.0,
+            n2: 1.5,
+            width: 24,
+            height: 16,
+        }
+    }
+}
+
+impl Refract {
+    fn run(&self) -> Result<Bent, &'static str> {
+        refract(self.e, self.n, self.n1, self.n2, &mut ())
+    }
+}
+
+impl Lesson for Refract {
+    fn id(&self) -> &'static str {
+        "refract"
+    }
+    fn section(&self) -> &'static str {
+        "2.6.3"
+    }
+    fn title(&self) -> &'static str {
+        "Refraction (Snell's law)"
+    }
+    fn caption(&self) -> &'static str {
+        "§2.6.3 — the transmitted ray, corrected"
+    }
+    fn listing(&self) -> &'static [ListingLine] {
+        &LISTING
+    }
+    fn notes(&self) -> &'static [&'static str] {
+        &[
+            "The surface through the middle of the grid, n its normal, e the unit vector back \
+             toward where the ray came from: the ray arrives along −e, and leaves along T.",
+            "Snell's law: n1 sin θ1 = n2 sin θ2, both printed in the variables. From the denser \
+             medium past the critical angle (sin θ2 would exceed 1) all the light is \
+             reflected.",
+            "Drag the eye handle to change the angle of incidence, and the normal's tip to \
+             tilt the surface; the buttons set the named cases.",
+        ]
+    }
+    fn params(&self) -> Vec<Param> {
+        let mut p: Vec<Param> = Vec::new();
+        p.extend(vec3_params(EYE, self.e));
+        p.extend(vec3_params(NORMAL, self.n));
+        p.push(Param {
+            name: "n1",
+            value: ParamValue::Num(self.n1),
+        });
+        p.push(Param {
+            name: "n2",
+            value: ParamValue::Num(self.n2),
+        });
+        p.into_iter()
+            .chain(screen_params(self.width, self.height))
+            .collect()
+    }
+    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
+            return done;
+        }
+        if let Some(done) = set_vec3(name, text, EYE, &mut self.e) {
+            return done;
+        }
+        if let Some(done) = set_vec3(name, text, NORMAL, &mut self.n) {
+            return done;
+        }
+        let index = |t: &str| -> Result<f64, String> {
+            let v = parse_num(name, t)?;
+            if (0.01..=100.0).contains(&v) {
+                Ok(v)
+            } else {
+                Err(format!("{name}: {v} is outside 0.01..100"))
+            }
+        };
+        match name {
+            "n1" => self.n1 = index(text)?,
+            "n2" => self.n2 = index(text)?,
+            _ => {
+                return Err(format!(
+                    "unknown parameter '{name}' (this lesson takes ex ey ez nx ny nz n1 n2 width \
+                     height)"
+                ))
+            }
+        }
+        Ok(())
+    }
+    fn reset(&mut self) {
+        *self = Self::default();
+    }
+    fn screen(&self) -> Screen {
+        Screen::new(self.width, self.height)
+    }
+    fn trace(&self) -> Trace {
+        let mut trace = Trace::default();
+        let _ = refract(self.e, self.n, self.n1, self.n2, &mut trace);
+        trace
+    }
+    fn result(&self) -> Option<serde_json::Value> {
+        Some(match self.run() {
+            Ok(b) => serde_json::json!({
+                "direction": b.direction.to_array(),
+                "reflected": b.reflected,
+            }),
+            Err(why) => serde_json::json!({ "direction": null, "error": why }),
+        })
+    }
+    fn handles(&self) -> Vec<Handle> {
+        let unit = |v: DVec3| {
+            let l = v.truncate().length();
+            if l > 0.0 {
+                [v.x / l, v.y / l]
+            } else {
+                [0.0, 1.0]
+            }
+        };
+        let (e, n) = (unit(self.e), unit(self.n));
+        vec![
+            Handle {
+                name: "eye side (e)",
+                at: [O[0] + LEN * e[0], O[1] + LEN * e[1]],
+                rgb: [0.9, 0.15, 0.1],
+            },
+            Handle {
+                name: "normal (n)",
+                at: [O[0] + 3.0 * n[0], O[1] + 3.0 * n[1]],
+                rgb: [0.337, 0.706, 0.914],
+            },
+        ]
+    }
+    fn drag(&mut self, index: usize, to: [f64; 2]) {
+        let Some(p) = dragged(to, 0.0) else { return };
+        let d = DVec3::new(p.x - O[0], p.y - O[1], 0.0);
+        if d.length() < 0.2 {
+            return;
+        }
+        let d = d.normalize();
+        let r = |v: f64| (v * 10_000.0).round() / 10_000.0;
+        let d = DVec3::new(r(d.x), r(d.y), 0.0);
+        match index {
+            0 => self.e = d,
+            1 => self.n = d,
+            _ => {}
+        }
+    }
+    fn actions(&self) -> &'static [&'static str] {
+        PRESETS
+    }
+    fn act(&mut self, name: &str) -> bool {
+        let at = |deg: f64| {
+            let (s, c) = deg.to_radians().sin_cos();
+            DVec3::new(-s, c, 0.0)
+        };
+        let (e, n, n1, n2) = match name {
+            "Preset: air → glass 30°" => (at(30.0), DVec3::Y, 1.0, 1.5),
+            "Preset: glass → air 50°" => (at(50.0), DVec3::Y, 1.5, 1.0),
+            "Preset: leaving" => (at(20.0), -DVec3::Y, 1.5, 1.0),
+            _ => return false,
+        };
+        (self.e, self.n, self.n1, self.n2) = (e, n, n1, n2);
+        true
+    }
+    fn marks(&self, step: &Step) -> Vec<Mark> {
+        let reach = (self.width + self.height) as f64;
+        let nn = {
+            let l = self.n.truncate().length();
+            if l > 0.0 {
+                [self.n.x / l, self.n.y / l]
+            } else {
+                [0.0, 1.0]
+            }
+        };
+        let along = [-nn[1], nn[0]];
+        let at = |d: [f64; 2], k: f64| [O[0] + k * d[0], O[1] + k * d[1]];
+        let mut marks = vec![
+            Mark::Segment {
+                from: at(along, -reach),
+                to: at(along, reach),
+                role: Role::Ideal,
+            },
+            Mark::Arrow {
+                from: O,
+                to: at(nn, 3.0),
+                label: "n",
+                role: Role::StartOffset,
+            },
+            Mark::Label {
+                at: at([nn[0] + 0.7 * along[0], nn[1] + 0.7 * along[1]], 5.0),
+                text: format!("n1 = {}", self.n1).into(),
+            },
+            Mark::Label {
+                at: at([-nn[0] + 0.7 * along[0], -nn[1] + 0.7 * along[1]], 5.0),
+                text: format!("n2 = {}", self.n2).into(),
+            },
+        ];
+        let el = self.e.truncate().length();
+        if el > 0.0 {
+            let e = [self.e.x / el, self.e.y / el];
+            marks.push(Mark::Arrow {
+                from: at(e, LEN),
+                to: O,
+                label: "−e",
+                role: Role::Increment,
+            });
+        }
+        for (name, label) in [("T", "T"), ("reflected", "reflected")] {
+            if let Some(d) = xy(step, name) {
+                marks.push(Mark::Arrow {
+                    from: O,
+                    to: at(d, LEN),
+                    label,
+                    role: Role::Increment,
+                });
+            }
+        }
+        if let Some(d) = xy(step, "booklet's T") {
+            marks.push(Mark::Segment {
+                from: O,
+                to: at(d, LEN),
+                role: Role::Boundary,
+            });
+            marks.push(Mark::Label {
+                at: at(d, LEN + 0.3),
+                text: "booklet's T".into(),
+            });
+        }
+        if let Some(Value::Num(b)) = step.var("b = sin θ2") {
+            marks.push(Mark::Label {
+                at: [O[0] + 0.5, O[1] - 0.6],
+                text: format!("sin θ2 = {b:.3}").into(),
+            });
+        }
+        marks
+    }
+}
