@@ -41,7 +41,7 @@ fn the_picture_is_the_last_write_top_row_first() {
 }
 
 #[test]
-fn the_fragment_shading_lessons_show_a_finer_picture_that_matches_the_grid() {
+fn the_picture_lessons_show_a_finer_picture_that_matches_the_grid() {
     let mut with = Vec::new();
     for lesson in all() {
         let Some(v) = lesson.full_view() else {
@@ -76,6 +76,13 @@ fn the_fragment_shading_lessons_show_a_finer_picture_that_matches_the_grid() {
     with.sort_unstable();
     assert_eq!(
         with,
-        ["fog", "gouraud-phong", "texture", "transparency", "zbuffer"]
+        [
+            "fog",
+            "gouraud-phong",
+            "ray-generation",
+            "texture",
+            "transparency",
+            "zbuffer"
+        ]
     );
 }

@@ -10,6 +10,7 @@
 //! | [`aa_line`] | §1.4.2, exercise | an anti-aliased line, coverage from the grid walk's offsets |
 //! | [`triangle`] | §1.5, Algorithm 1.2 | the double-DDA triangle fill |
 //! | [`zbuffer`] | §1.7 | depth buffering: the nearest fragment per pixel |
+//! | [`camera`] | §2.2 | primary rays: perspective, fish-eye, cylindrical |
 //! | [`rays`] | §2.3, Algorithm 2.1 | ray–plane, ray–sphere and ray–box intersection |
 //! | [`refract`] | §2.6.3 | Snell's law and total internal reflection |
 //! | [`shading`] | §1.7 | Gouraud and Phong shading of a lit sphere mesh |
@@ -32,6 +33,7 @@
 
 pub mod aa_line;
 pub mod bresenham;
+pub mod camera;
 pub mod circle;
 pub mod dda_line;
 pub mod fog;

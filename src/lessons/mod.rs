@@ -21,6 +21,7 @@ pub mod params;
 pub mod perspective;
 pub mod polygon_fill;
 pub mod ray_aabb;
+pub mod ray_generation;
 pub mod ray_inputs;
 pub mod ray_plane;
 pub mod ray_sphere;
@@ -332,6 +333,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(fog::Fog::default()),
         Box::new(transparency::Transparency::default()),
         Box::new(clipping::Clipping::default()),
+        Box::new(ray_generation::RayGeneration::default()),
         Box::new(ray_plane::RayPlane::default()),
         Box::new(ray_sphere::RaySphere::default()),
         Box::new(ray_aabb::RayAabb::default()),
@@ -353,6 +355,7 @@ pub const SECTIONS: &[(&str, &str)] = &[
     ("1.7", "Fragment shading"),
     ("1.8", "Rasterization-time clipping"),
     ("2", "Ray tracing"),
+    ("2.2", "Primary rays"),
     ("2.3", "Rays and intersections"),
     ("2.6", "Shadows, reflection, refraction"),
 ];

@@ -1,0 +1,343 @@
+//! Lesson `ray-generation`: §2.2, primary rays for the perspective, fish-eye and cylindrical
+//! projections, and the image each makes of one scene.
+
+use glam::DVec3;
+
+use super::params::{parse_choice, parse_num, screen_params, set_screen};
+use super::{
+    fixed, full_view_factor, full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark,
+    Param, ParamValue,
+};
+use crate::algo::camera::{shade, Camera, Projection};
+use crate::algo::rays::Ray;
+use crate::algo::Screen;
+use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
+
+const HEAD: ListingLine = fixed(
+    1,
+    0,
+    "x, y ⇐ the pixel centre in NDC; x ⇐ x·W/H",
+    "x = (2X + 1)/W − 1 and y = (2Y + 1)/H − 1, pixel centres as in §1.2 (corrected). The \
+     booklet leaves out the aspect ratio; without it a wide image stretches (ERRATA 22).",
+);
+const TAIL: [ListingLine; 4] = [
+    line(4, 0, "ray ⇐ (e, d ÷ ‖d‖);  find its nearest hit"),
+    line(5, 0, "plot the hit's colour (the sky if none)"),
+    line(0, 0, ""),
+    line(6, 0, "every other pixel: the same"),
+];
+
+/// Perspective.
+pub const PERSPECTIVE: [ListingLine; 7] = super::join(
+    [
+        HEAD,
+        fixed(
+            2,
+            0,
+            "d ⇐ f cos θ + (x r + y u) sin θ",
+            "θ is half the field of view: at x = 1 the ray is θ from f. Scaled, this is \
+             f + tan θ (x r + y u), a pinhole camera (ERRATA 22).",
+        ),
+        line(3, 0, "— every pixel has a ray"),
+    ],
+    TAIL,
+);
+
+/// Fish-eye.
+pub const FISH_EYE: [ListingLine; 7] = super::join(
+    [
+        HEAD,
+        line(2, 0, "d ⇐ x r + y u + √(1 − x² − y²) f"),
+        fixed(
+            3,
+            0,
+            "if x² + y² > 1: no ray — undefined",
+            "Outside the unit disc the square root has no value; those pixels (dark grey) \
+             have no ray rather than a wrapped one (ERRATA 23).",
+        ),
+    ],
+    TAIL,
+);
+
+/// Cylindrical.
+pub const CYLINDRICAL: [ListingLine; 7] = super::join(
+    [
+        HEAD,
+        fixed(
+            2,
+            0,
+            "d ⇐ y tan θ u + cos(xθ) f + sin(xθ) r",
+            "The booklet uses x itself as the angle, fixing the view at 2 radians (about 115°) \
+             across; scaling by θ makes θ the half field of view, as for perspective (ERRATA \
+             24).",
+        ),
+        line(3, 0, "— every pixel has a ray"),
+    ],
+    TAIL,
+);
+
+const PROJECTIONS: &[&str] = &["perspective", "fisheye", "cylindrical"];
+const XYZ: &[&str] = &["x", "y", "z"];
+const UNDEFINED: [f64; 3] = [0.25, 0.25, 0.25];
+
+fn v3(v: DVec3) -> Value {
+    Value::Vector {
+        labels: XYZ,
+        values: v.to_array().to_vec(),
+    }
+}
+
+/// The ray-generation lesson.
+#[derive(Clone, Debug, PartialEq)]
+pub struct RayGeneration {
+    /// The projection.
+    pub projection: Projection,
+    /// Half the field of view, degrees.
+    pub theta: f64,
+    /// The pixel whose ray is followed first.
+    pub pixel: (i64, i64),
+    /// Image columns.
+    pub width: i64,
+    /// Image rows.
+    pub height: i64,
+}
+
+impl Default for RayGeneration {
+    fn default() -> Self {
+        Self {
+            projection: Projection::Perspective,
+            theta: 30.0,
+            pixel: (20, 9),
+            width: 32,
+            height: 24,
+        }
+    }
+}
+
+impl RayGeneration {
+    /// The camera: from above and behind the scene, looking at it.
+    pub fn camera(&self) -> Camera {
+        Camera::looking_at(
+            DVec3::new(0.0, 1.4, -5.0),
+            DVec3::new(0.0, 0.8, 1.0),
+            DVec3::Y,
+            self.theta.to_radians(),
+        )
+    }
+
+    fn name(&self) -> &'static str {
+        match self.projection {
+            Projection::Perspective => "perspective",
+            Projection::FishEye => "fisheye",
+            Projection::Cylindrical => "cylindrical",
+        }
+    }
+
+    /// Renders the image on `screen`, the chosen pixel `(px, py)` first in detail.
+    fn render<R: Recorder>(&self, screen: Screen, pixel: (i64, i64), rec: &mut R) {
+        let cam = self.camera();
+        let (w, h) = (screen.width, screen.height);
+        let pixel_at = |px: i64, py: i64, rec: &mut R, detail: bool| {
+            let [x, y] = Camera::ndc(px, py, w, h);
+            let mut v: Vec<Var> = vec![
+                ("pixel", Value::Pixel(px, py)),
+                ("x (times W/H)", Value::Num(x)),
+                ("y", Value::Num(y)),
+            ];
+            if detail {
+                let mut head = vec![
+                    ("e", v3(cam.eye)),
+                    ("f", v3(cam.f)),
+                    ("u", v3(cam.u)),
+                    ("r", v3(cam.r)),
+                    ("θ (half the field of view)", Value::Num(self.theta)),
+                ];
+                head.append(&mut v);
+                v = head;
+                rec.step(1, || v.clone());
+            }
+            let d = cam.direction(self.projection, x, y);
+            let colour = match d {
+                None => {
+                    v.push(("d", Value::Text("undefined: x² + y² > 1")));
+                    if detail {
+                        rec.step(3, || v.clone());
+                    }
+                    UNDEFINED
+                }
+                Some(d) => {
+                    v.push(("d", v3(d)));
+                    if detail {
+                        rec.step(2, || v.clone());
+                        rec.step(3, || v.clone());
+                    }
+                    let ray = Ray {
+                        origin: cam.eye,
+                        dir: d.normalize(),
+                    };
+                    let s = shade(ray);
+                    v.push(("hit", Value::Text(s.object)));
+                    v.push(("t", Value::Num(s.t)));
+                    if detail {
+                        rec.step(4, || v.clone());
+                    }
+                    s.rgb
+                }
+            };
+            rec.plot(Fragment {
+                x: px,
+                y: py,
+                rgba: [colour[0], colour[1], colour[2], 1.0],
+            });
+            rec.step(if detail { 5 } else { 6 }, || v.clone());
+        };
+        if screen.contains(pixel.0, pixel.1) {
+            pixel_at(pixel.0, pixel.1, rec, true);
+        }
+        for py in 0..h {
+            for px in 0..w {
+                if rec.is_full() {
+                    return;
+                }
+                if (px, py) != pixel {
+                    pixel_at(px, py, rec, false);
+                }
+            }
+        }
+    }
+}
+
+impl Lesson for RayGeneration {
+    fn id(&self) -> &'static str {
+        "ray-generation"
+    }
+    fn section(&self) -> &'static str {
+        "2.2"
+    }
+    fn title(&self) -> &'static str {
+        "Primary rays and projections"
+    }
+    fn caption(&self) -> &'static str {
+        match self.projection {
+            Projection::Perspective => "§2.2 — perspective rays",
+            Projection::FishEye => "§2.2 — fish-eye rays",
+            Projection::Cylindrical => "§2.2 — cylindrical rays",
+        }
+    }
+    fn listing(&self) -> &'static [ListingLine] {
+        match self.projection {
+            Projection::Perspective => &PERSPECTIVE,
+            Projection::FishEye => &FISH_EYE,
+            Projection::Cylindrical => &CYLINDRICAL,
+        }
+    }
+    fn notes(&self) -> &'static [&'static str] {
+        &[
+            "The image is the grid: each pixel is one ray from the eye, coloured by the \
+             nearest thing it hits (three spheres on a checkered ground, lit from above, or \
+             the sky). The first steps follow the chosen pixel (drag its handle); the \
+             rest fill in the image.",
+            "Perspective keeps straight lines straight; fish-eye fits 180° into the unit disc \
+             and bends them; cylindrical bends only horizontal lines, like a panorama.",
+            "θ is half the field of view, in degrees (fish-eye ignores it: it always sees \
+             180° across the disc).",
+        ]
+    }
+    fn params(&self) -> Vec<Param> {
+        let int = |name, v| Param {
+            name,
+            value: ParamValue::Int(v),
+        };
+        vec![
+            Param {
+                name: "projection",
+                value: ParamValue::Choice {
+                    value: self.name(),
+                    options: PROJECTIONS,
+                },
+            },
+            Param {
+                name: "theta",
+                value: ParamValue::Num(self.theta),
+            },
+            int("px", self.pixel.0),
+            int("py", self.pixel.1),
+        ]
+        .into_iter()
+        .chain(screen_params(self.width, self.height))
+        .collect()
+    }
+    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
+            return done;
+        }
+        match name {
+            "projection" => {
+                self.projection = match parse_choice(name, text, PROJECTIONS)? {
+                    "fisheye" => Projection::FishEye,
+                    "cylindrical" => Projection::Cylindrical,
+                    _ => Projection::Perspective,
+                }
+            }
+            "theta" => {
+                let v = parse_num(name, text)?;
+                if !(1.0..=85.0).contains(&v) {
+                    return Err(format!(
+                        "theta: {v} is outside 1..85 (degrees, half the view)"
+                    ));
+                }
+                self.theta = v;
+            }
+            "px" => self.pixel.0 = super::params::parse_int(name, text, 0..=1023)?,
+            "py" => self.pixel.1 = super::params::parse_int(name, text, 0..=1023)?,
+            _ => {
+                return Err(format!(
+                    "unknown parameter '{name}' (this lesson takes projection theta px py width \
+                     height)"
+                ))
+            }
+        }
+        Ok(())
+    }
+    fn reset(&mut self) {
+        *self = Self::default();
+    }
+    fn screen(&self) -> Screen {
+        Screen::new(self.width, self.height)
+    }
+    fn trace(&self) -> Trace {
+        let mut trace = Trace::default();
+        self.render(self.screen(), self.pixel, &mut trace);
+        trace
+    }
+    fn full_view(&self) -> Option<FullView> {
+        let k = full_view_factor(self.screen());
+        let big = Screen::new(self.width * k, self.height * k);
+        let mut out: Vec<Fragment> = Vec::new();
+        self.render(big, (-1, -1), &mut out);
+        Some(full_view_of(big, &out, UNDEFINED, k))
+    }
+    fn handles(&self) -> Vec<Handle> {
+        vec![Handle {
+            name: "pixel",
+            at: [self.pixel.0 as f64, self.pixel.1 as f64],
+            rgb: [0.941, 0.894, 0.259],
+        }]
+    }
+    fn drag(&mut self, index: usize, to: [f64; 2]) {
+        if index == 0 && to[0].is_finite() && to[1].is_finite() {
+            let (x, y) = super::nearest_pixel(to, 1023.0);
+            self.pixel = (x.clamp(0, self.width - 1), y.clamp(0, self.height - 1));
+        }
+    }
+    fn marks(&self, step: &Step) -> Vec<Mark> {
+        let mut marks = vec![Mark::PixelOutline {
+            x: self.pixel.0,
+            y: self.pixel.1,
+        }];
+        if let Some(Value::Pixel(x, y)) = step.var("pixel") {
+            marks.push(Mark::PixelOutline { x: *x, y: *y });
+        }
+        marks
+    }
+}
