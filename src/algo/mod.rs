@@ -11,6 +11,7 @@
 //! | [`triangle`] | §1.5, Algorithm 1.2 | the double-DDA triangle fill |
 //! | [`zbuffer`] | §1.7 | depth buffering: the nearest fragment per pixel |
 //! | [`camera`] | §2.2 | primary rays: perspective, fish-eye, cylindrical |
+//! | [`inverse`] | §2.4 | inverse mapping: sphere longitude/latitude, triangle barycentrics |
 //! | [`rays`] | §2.3, Algorithm 2.1 | ray–plane, ray–sphere and ray–box intersection |
 //! | [`refract`] | §2.6.3 | Snell's law and total internal reflection |
 //! | [`shading`] | §1.7 | Gouraud and Phong shading of a lit sphere mesh |
@@ -40,6 +41,7 @@ pub mod fog;
 pub mod forward_diff;
 pub mod grid_walk;
 pub mod implicit;
+pub mod inverse;
 pub mod perspective;
 pub mod polygon;
 pub mod pvec;

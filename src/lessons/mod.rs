@@ -15,6 +15,7 @@ pub mod forward_diff;
 pub mod gouraud_phong;
 pub mod grid_walk;
 pub mod implicit_curve;
+pub mod inverse_mapping;
 pub mod line_inputs;
 pub mod ndc;
 pub mod params;
@@ -337,6 +338,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(ray_plane::RayPlane::default()),
         Box::new(ray_sphere::RaySphere::default()),
         Box::new(ray_aabb::RayAabb::default()),
+        Box::new(inverse_mapping::InverseMapping::default()),
         Box::new(refract::Refract::default()),
     ]
 }
@@ -357,6 +359,7 @@ pub const SECTIONS: &[(&str, &str)] = &[
     ("2", "Ray tracing"),
     ("2.2", "Primary rays"),
     ("2.3", "Rays and intersections"),
+    ("2.4", "Inverse mapping"),
     ("2.6", "Shadows, reflection, refraction"),
 ];
 

@@ -1,0 +1,482 @@
+//! Lesson `inverse-mapping`: §2.4, where a hit lies on a sphere (longitude, latitude, the
+//! texel) or a triangle (barycentrics, and the colour they interpolate).
+
+use glam::DVec3;
+
+use super::params::{parse_choice, screen_params, set_screen};
+use super::ray_inputs::dragged;
+use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use crate::algo::inverse::{sphere_point, Barycentric};
+use crate::algo::Screen;
+use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
+
+/// §2.4.1.
+pub const SPHERE: [ListingLine; 6] = [
+    line(1, 0, "n ⇐ (p − c) ÷ r"),
+    line(2, 0, "lon ⇐ atan2(n_x, n_z)"),
+    fixed(
+        3,
+        0,
+        "lat ⇐ atan2(n_y, √(n_x² + n_z²))",
+        "y is up, so this is asin(n_y) (ERRATA 28: correct as printed).",
+    ),
+    line(4, 0, "u, v ⇐ lon ÷ 2π + ½, lat ÷ π + ½;  texel at (u, v)"),
+    line(5, 0, "plot the texel's colour"),
+    line(6, 0, "every other pixel of the sphere: the same"),
+];
+
+/// §2.4.2.
+pub const TRIANGLE: [ListingLine; 7] = [
+    line(1, 0, "n ⇐ (p1 − p0) × (p2 − p0)"),
+    line(2, 0, "a1 ⇐ (p2 − p0) × n;  e1 ⇐ a1 ÷ (a1·(p1 − p0))"),
+    line(3, 0, "a2 ⇐ (p1 − p0) × n;  e2 ⇐ a2 ÷ (a2·(p2 − p0))"),
+    fixed(
+        4,
+        0,
+        "b1 ⇐ e1·(p − p0);  b2 ⇐ e2·(p − p0);  b0 ⇐ 1 − b1 − b2",
+        "Six multiplies and nine adds once e1 and e2 are stored, as the booklet says (ERRATA \
+         29: checked on random triangles).",
+    ),
+    fixed(
+        5,
+        0,
+        "inside ⇐ b0 > 0 and b1 > 0 and b2 > 0",
+        "All positive means strictly inside; a zero puts p on an edge.",
+    ),
+    line(6, 0, "colour ⇐ b0 c0 + b1 c1 + b2 c2"),
+    line(7, 0, "every pixel of the triangle: the same"),
+];
+
+const SHAPES: &[&str] = &["triangle", "sphere"];
+const XYZ: &[&str] = &["x", "y", "z"];
+const RGB: &[&str] = &["r", "g", "b"];
+const CORNER_RGB: [[f64; 3]; 3] = [[0.9, 0.15, 0.1], [0.1, 0.75, 0.2], [0.1, 0.3, 0.95]];
+
+fn v3(v: DVec3) -> Value {
+    Value::Vector {
+        labels: XYZ,
+        values: v.to_array().to_vec(),
+    }
+}
+
+/// The texture on the sphere: a globe's grid, 12 × 6 cells, the prime meridian marked.
+pub fn globe(u: f64, v: f64) -> [f64; 3] {
+    let (i, j) = ((u * 12.0).floor() as i64, (v * 6.0).floor() as i64);
+    let meridian = (u * 12.0 - 6.0).abs() < 0.25;
+    if meridian {
+        [0.85, 0.2, 0.2]
+    } else if (i + j).rem_euclid(2) == 0 {
+        [0.2, 0.45, 0.75]
+    } else {
+        [0.35, 0.65, 0.4]
+    }
+}
+
+/// The inverse-mapping lesson.
+#[derive(Clone, Debug, PartialEq)]
+pub struct InverseMapping {
+    /// Which object.
+    pub shape: &'static str,
+    /// The triangle's corners (in z = 0).
+    pub corners: [DVec3; 3],
+    /// The hit point on the triangle's plane.
+    pub p: DVec3,
+    /// The sphere's centre.
+    pub centre: DVec3,
+    /// The sphere's radius.
+    pub radius: f64,
+    /// The hit on the sphere, as the point of the visible disc it is seen at.
+    pub seen: [f64; 2],
+    /// Screen columns.
+    pub width: i64,
+    /// Screen rows.
+    pub height: i64,
+}
+
+impl Default for InverseMapping {
+    fn default() -> Self {
+        Self {
+            shape: "triangle",
+            corners: [
+                DVec3::new(2.0, 2.0, 0.0),
+                DVec3::new(21.0, 4.0, 0.0),
+                DVec3::new(8.0, 14.0, 0.0),
+            ],
+            p: DVec3::new(11.0, 6.5, 0.0),
+            centre: DVec3::new(12.0, 8.0, 0.0),
+            radius: 7.0,
+            seen: [15.0, 10.0],
+            width: 24,
+            height: 16,
+        }
+    }
+}
+
+impl InverseMapping {
+    /// The sphere point seen at device point `at` (the visible hemisphere, facing +z), if on
+    /// the disc.
+    fn on_sphere(&self, at: [f64; 2]) -> Option<DVec3> {
+        let (dx, dy) = (at[0] - self.centre.x, at[1] - self.centre.y);
+        let s = self.radius * self.radius - dx * dx - dy * dy;
+        (s >= 0.0).then(|| self.centre + DVec3::new(dx, dy, s.sqrt()))
+    }
+
+    fn sphere_trace<R: Recorder>(&self, screen: Screen, rec: &mut R) {
+        let c = self.centre;
+        let one = |p: DVec3, px: i64, py: i64, rec: &mut R, detail: bool| {
+            let s = sphere_point(p, c, self.radius);
+            let mut v: Vec<Var> = vec![("pixel", Value::Pixel(px, py)), ("p", v3(p))];
+            v.push(("n", v3(s.n)));
+            if detail {
+                rec.step(1, || v.clone());
+            }
+            v.push(("lon (degrees)", Value::Num(s.lon.to_degrees())));
+            if detail {
+                rec.step(2, || v.clone());
+            }
+            v.push(("lat (degrees)", Value::Num(s.lat.to_degrees())));
+            if detail {
+                rec.step(3, || v.clone());
+            }
+            v.push(("u", Value::Num(s.u)));
+            v.push(("v", Value::Num(s.v)));
+            let rgb = globe(s.u, s.v);
+            v.push((
+                "texel colour",
+                Value::Vector {
+                    labels: RGB,
+                    values: rgb.to_vec(),
+                },
+            ));
+            if detail {
+                rec.step(4, || v.clone());
+            }
+            if screen.contains(px, py) {
+                rec.plot(Fragment {
+                    x: px,
+                    y: py,
+                    rgba: [rgb[0], rgb[1], rgb[2], 1.0],
+                });
+            }
+            rec.step(if detail { 5 } else { 6 }, || v.clone());
+        };
+        if let Some(p) = self.on_sphere(self.seen) {
+            let (px, py) = super::nearest_pixel(self.seen, 1e6);
+            one(p, px, py, rec, true);
+        }
+        for py in 0..screen.height {
+            for px in 0..screen.width {
+                if rec.is_full() {
+                    return;
+                }
+                if let Some(p) = self.on_sphere([px as f64, py as f64]) {
+                    one(p, px, py, rec, false);
+                }
+            }
+        }
+    }
+
+    fn triangle_trace<R: Recorder>(&self, screen: Screen, rec: &mut R) {
+        let [p0, p1, p2] = self.corners;
+        let mut v: Vec<Var> = vec![
+            ("p0", v3(p0)),
+            ("p1", v3(p1)),
+            ("p2", v3(p2)),
+            ("p", v3(self.p)),
+        ];
+        let n = (p1 - p0).cross(p2 - p0);
+        v.push(("n", v3(n)));
+        rec.step(1, || v.clone());
+        let Some(b) = Barycentric::new(p0, p1, p2) else {
+            v.push((
+                "problem",
+                Value::Text("the corners are in a line: no triangle"),
+            ));
+            rec.step(1, || v.clone());
+            return;
+        };
+        v.push(("e1", v3(b.e1)));
+        rec.step(2, || v.clone());
+        v.push(("e2", v3(b.e2)));
+        rec.step(3, || v.clone());
+        let bary = |q: DVec3| b.of(q);
+        let [b0, b1, b2] = bary(self.p);
+        v.push(("b0", Value::Num(b0)));
+        v.push(("b1", Value::Num(b1)));
+        v.push(("b2", Value::Num(b2)));
+        rec.step(4, || v.clone());
+        let inside = b0 > 0.0 && b1 > 0.0 && b2 > 0.0;
+        v.push(("inside", Value::Bool(inside)));
+        rec.step(5, || v.clone());
+        let mix = |w: [f64; 3]| -> [f64; 3] {
+            std::array::from_fn(|k| (0..3).map(|i| w[i] * CORNER_RGB[i][k]).sum::<f64>())
+        };
+        v.push((
+            "colour",
+            Value::Vector {
+                labels: RGB,
+                values: mix([b0, b1, b2]).map(|c| c.clamp(0.0, 1.0)).to_vec(),
+            },
+        ));
+        rec.step(6, || v.clone());
+        for py in 0..screen.height {
+            for px in 0..screen.width {
+                if rec.is_full() {
+                    return;
+                }
+                let w = bary(DVec3::new(px as f64, py as f64, 0.0));
+                // Half-open like the rasterizers would be overkill here: strictly inside.
+                if w.iter().all(|&x| x > 0.0) {
+                    let c = mix(w);
+                    rec.plot(Fragment {
+                        x: px,
+                        y: py,
+                        rgba: [c[0], c[1], c[2], 1.0],
+                    });
+                }
+            }
+        }
+        rec.step(7, || v.clone());
+    }
+}
+
+impl Lesson for InverseMapping {
+    fn id(&self) -> &'static str {
+        "inverse-mapping"
+    }
+    fn section(&self) -> &'static str {
+        "2.4"
+    }
+    fn title(&self) -> &'static str {
+        "Inverse mapping and barycentrics"
+    }
+    fn caption(&self) -> &'static str {
+        if self.shape == "sphere" {
+            "§2.4.1 — inverse sphere mapping"
+        } else {
+            "§2.4.2 — inverse triangle mapping (barycentrics)"
+        }
+    }
+    fn listing(&self) -> &'static [ListingLine] {
+        if self.shape == "sphere" {
+            &SPHERE
+        } else {
+            &TRIANGLE
+        }
+    }
+    fn notes(&self) -> &'static [&'static str] {
+        &[
+            "triangle: drag p and the corners. e1 (its direction drawn from p0) is \
+             perpendicular to the edge p0–p2 and scaled so that e1·(p1 − p0) = 1: b1 grows from 0 on that edge to 1 at p1 (the \
+             dashed lines are b1 = ½ and b2 = ½). The pixels are coloured by their own \
+             barycentrics, blending the corners' red, green and blue.",
+            "sphere: the disc is the sphere seen from +z; drag the point to choose the hit. \
+             Every pixel of the disc is mapped back to longitude and latitude and coloured \
+             by a globe texture (12 × 6 cells, the prime meridian red): the cells crowd \
+             toward the rim and the poles.",
+        ]
+    }
+    fn params(&self) -> Vec<Param> {
+        let num = |name, v| Param {
+            name,
+            value: ParamValue::Num(v),
+        };
+        let mut p = vec![Param {
+            name: "shape",
+            value: ParamValue::Choice {
+                value: self.shape,
+                options: SHAPES,
+            },
+        }];
+        if self.shape == "sphere" {
+            p.extend([
+                num("cx", self.centre.x),
+                num("cy", self.centre.y),
+                num("r", self.radius),
+                num("sx", self.seen[0]),
+                num("sy", self.seen[1]),
+            ]);
+        } else {
+            for (k, names) in [["x0", "y0"], ["x1", "y1"], ["x2", "y2"]]
+                .iter()
+                .enumerate()
+            {
+                p.push(num(names[0], self.corners[k].x));
+                p.push(num(names[1], self.corners[k].y));
+            }
+            p.push(num("px", self.p.x));
+            p.push(num("py", self.p.y));
+        }
+        p.into_iter()
+            .chain(screen_params(self.width, self.height))
+            .collect()
+    }
+    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
+            return done;
+        }
+        if name == "shape" {
+            self.shape = parse_choice(name, text, SHAPES)?;
+            return Ok(());
+        }
+        let v = super::params::parse_num(name, text)?;
+        if v.abs() > 1e6 {
+            return Err(format!("{name}: {v} is outside ±1e6"));
+        }
+        match name {
+            "x0" => self.corners[0].x = v,
+            "y0" => self.corners[0].y = v,
+            "x1" => self.corners[1].x = v,
+            "y1" => self.corners[1].y = v,
+            "x2" => self.corners[2].x = v,
+            "y2" => self.corners[2].y = v,
+            "px" => self.p.x = v,
+            "py" => self.p.y = v,
+            "cx" => self.centre.x = v,
+            "cy" => self.centre.y = v,
+            "r" if v > 0.0 => self.radius = v,
+            "r" => return Err(format!("r: {v} must be > 0")),
+            "sx" => self.seen[0] = v,
+            "sy" => self.seen[1] = v,
+            _ => {
+                return Err(format!(
+                    "unknown parameter '{name}' (this lesson takes shape x0 y0 x1 y1 x2 y2 px py \
+                     cx cy r sx sy width height)"
+                ))
+            }
+        }
+        Ok(())
+    }
+    fn reset(&mut self) {
+        *self = Self::default();
+    }
+    fn screen(&self) -> Screen {
+        Screen::new(self.width, self.height)
+    }
+    fn trace(&self) -> Trace {
+        let mut trace = Trace::default();
+        if self.shape == "sphere" {
+            self.sphere_trace(self.screen(), &mut trace);
+        } else {
+            self.triangle_trace(self.screen(), &mut trace);
+        }
+        trace
+    }
+    fn handles(&self) -> Vec<Handle> {
+        if self.shape == "sphere" {
+            return vec![
+                Handle {
+                    name: "hit",
+                    at: self.seen,
+                    rgb: [0.941, 0.894, 0.259],
+                },
+                Handle {
+                    name: "r",
+                    at: [self.centre.x + self.radius, self.centre.y],
+                    rgb: [0.337, 0.706, 0.914],
+                },
+            ];
+        }
+        let mut h: Vec<Handle> = ["p0", "p1", "p2"]
+            .iter()
+            .zip(self.corners)
+            .zip(CORNER_RGB)
+            .map(|((name, c), rgb)| Handle {
+                name,
+                at: [c.x, c.y],
+                rgb,
+            })
+            .collect();
+        h.push(Handle {
+            name: "p",
+            at: [self.p.x, self.p.y],
+            rgb: [0.941, 0.894, 0.259],
+        });
+        h
+    }
+    fn drag(&mut self, index: usize, to: [f64; 2]) {
+        let Some(q) = dragged(to, 0.0) else { return };
+        if self.shape == "sphere" {
+            match index {
+                0 => {
+                    // Keep the point on the disc.
+                    let d = [q.x - self.centre.x, q.y - self.centre.y];
+                    let len = d[0].hypot(d[1]);
+                    let k = if len > self.radius * 0.999 {
+                        self.radius * 0.999 / len
+                    } else {
+                        1.0
+                    };
+                    self.seen = [self.centre.x + k * d[0], self.centre.y + k * d[1]];
+                }
+                1 => {
+                    let r = (q.x - self.centre.x).hypot(q.y - self.centre.y);
+                    if r > 0.5 {
+                        self.radius = (r * 100.0).round() / 100.0;
+                    }
+                }
+                _ => {}
+            }
+            return;
+        }
+        match index {
+            0..=2 => self.corners[index] = q,
+            3 => self.p = q,
+            _ => {}
+        }
+    }
+    fn marks(&self, step: &Step) -> Vec<Mark> {
+        let mut marks = Vec::new();
+        if self.shape == "sphere" {
+            marks.push(Mark::Circle {
+                center: [self.centre.x, self.centre.y],
+                radius: self.radius,
+                role: Role::Ideal,
+            });
+            if let Some(Value::Pixel(x, y)) = step.var("pixel") {
+                marks.push(Mark::PixelOutline { x: *x, y: *y });
+            }
+            return marks;
+        }
+        let [p0, p1, p2] = self.corners;
+        marks.push(Mark::Polyline {
+            points: [p0, p1, p2, p0].iter().map(|c| [c.x, c.y]).collect(),
+            role: Role::Ideal,
+        });
+        // The lines b1 = ½ and b2 = ½: halfway between an edge and the opposite corner.
+        let mid = |a: DVec3, b: DVec3| (a + b) / 2.0;
+        marks.push(Mark::Segment {
+            from: [mid(p0, p1).x, mid(p0, p1).y],
+            to: [mid(p2, p1).x, mid(p2, p1).y],
+            role: Role::Extension,
+        });
+        marks.push(Mark::Segment {
+            from: [mid(p0, p2).x, mid(p0, p2).y],
+            to: [mid(p1, p2).x, mid(p1, p2).y],
+            role: Role::Extension,
+        });
+        for (name, label) in [("e1", "e1"), ("e2", "e2")] {
+            if let Some(Value::Vector { values, .. }) = step.var(name) {
+                // e is short (one over the corner's height above the edge): drawn here as
+                // its direction, three cells long; its length is in the variables.
+                let e = DVec3::new(values[0], values[1], values[2]);
+                let len = e.length();
+                if len > 0.0 {
+                    let d = e / len * 3.0;
+                    marks.push(Mark::Arrow {
+                        from: [p0.x, p0.y],
+                        to: [p0.x + d.x, p0.y + d.y],
+                        label,
+                        role: Role::Increment,
+                    });
+                }
+            }
+        }
+        marks.push(Mark::Point {
+            at: [self.p.x, self.p.y],
+            label: "p",
+            role: Role::Current,
+        });
+        marks
+    }
+}
