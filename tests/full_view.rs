@@ -79,6 +79,7 @@ fn the_picture_lessons_show_a_finer_picture_that_matches_the_grid() {
         [
             "fog",
             "gouraud-phong",
+            "lighting",
             "ray-generation",
             "texture",
             "transparency",

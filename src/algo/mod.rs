@@ -12,6 +12,7 @@
 //! | [`zbuffer`] | §1.7 | depth buffering: the nearest fragment per pixel |
 //! | [`camera`] | §2.2 | primary rays: perspective, fish-eye, cylindrical |
 //! | [`inverse`] | §2.4 | inverse mapping: sphere longitude/latitude, triangle barycentrics |
+//! | [`lighting`] | §2.5 | ambient, diffuse and specular models, corrected |
 //! | [`rays`] | §2.3, Algorithm 2.1 | ray–plane, ray–sphere and ray–box intersection |
 //! | [`refract`] | §2.6.3 | Snell's law and total internal reflection |
 //! | [`shading`] | §1.7 | Gouraud and Phong shading of a lit sphere mesh |
@@ -42,6 +43,7 @@ pub mod forward_diff;
 pub mod grid_walk;
 pub mod implicit;
 pub mod inverse;
+pub mod lighting;
 pub mod perspective;
 pub mod polygon;
 pub mod pvec;

@@ -16,6 +16,7 @@ pub mod gouraud_phong;
 pub mod grid_walk;
 pub mod implicit_curve;
 pub mod inverse_mapping;
+pub mod lighting;
 pub mod line_inputs;
 pub mod ndc;
 pub mod params;
@@ -339,6 +340,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(ray_sphere::RaySphere::default()),
         Box::new(ray_aabb::RayAabb::default()),
         Box::new(inverse_mapping::InverseMapping::default()),
+        Box::new(lighting::Lighting::default()),
         Box::new(refract::Refract::default()),
     ]
 }
@@ -360,6 +362,7 @@ pub const SECTIONS: &[(&str, &str)] = &[
     ("2.2", "Primary rays"),
     ("2.3", "Rays and intersections"),
     ("2.4", "Inverse mapping"),
+    ("2.5", "Direct illumination"),
     ("2.6", "Shadows, reflection, refraction"),
 ];
 

@@ -1,0 +1,560 @@
+//! Lesson `lighting`: §2.5, the lighting-model explorer: a lit sphere, every term at a chosen
+//! point, and each term plotted across the sphere.
+
+use glam::DVec3;
+
+use super::params::{parse_choice, parse_color, parse_num, screen_params, set_screen};
+use super::{
+    fixed, full_view_factor, full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark,
+    Param, ParamValue, Role,
+};
+use crate::algo::lighting::{
+    diffuse, gaussian_as_printed, minnaert_as_printed, specular, Diffuse, Geometry, Specular,
+};
+use crate::algo::Screen;
+use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
+
+/// The explorer's listing: one line per model, the chosen ones lit.
+pub const LISTING: [ListingLine; 14] = [
+    line(1, 0, "n ⇐ the sphere's normal at the pixel;  e ⇐ (0, 0, 1)"),
+    line(2, 0, "r ⇐ 2(n·l)n − l;  h ⇐ (l + e) ÷ ‖l + e‖"),
+    fixed(
+        3,
+        0,
+        "la ⇐ ambient",
+        "A constant stand-in for light bounced off other things; keep it small. It is not \
+         attenuated with distance (ERRATA 30).",
+    ),
+    line(4, 0, "Lambert:      ld ⇐ ⌊n·l⌋₊"),
+    fixed(
+        5,
+        0,
+        "Minnaert:     ld ⇐ ⌊n·l⌋₊^k · ⌊n·e⌋₊^(k−1)",
+        "Corrected: the booklet prints ⌊n·e⌋₊^(1−k), which darkens the rim as k falls and \
+         equals Lambert when l = e; the moon it models brightens at the rim (ERRATA 32). The \
+         printed value is in the variables.",
+    ),
+    fixed(
+        6,
+        0,
+        "Oren–Nayar:   ld ⇐ ⌊n·l⌋₊(A + B sin(max θ) tan(min θ) ⌊f_e·f_l⌋₊)",
+        "A = 1 − 0.5σ²/(σ² + 0.33), B = 0.45σ²/(σ² + 0.09); θ the angles of l and e from n, \
+         f_e and f_l their directions along the surface (the azimuth term is 0 when either \
+         lies along n). Spelled Oren–Nayar (ERRATA 33).",
+    ),
+    line(7, 0, "toon:         ld ⇐ 1 if ld > cutoff, else 0"),
+    line(8, 0, "Phong:        ls ⇐ ⌊r·e⌋₊^n"),
+    fixed(
+        9,
+        0,
+        "Blinn–Phong:  ls ⇐ ⌊h·n⌋₊^n",
+        "Needs a hardness about four times Phong's for a highlight of the same size (ERRATA \
+         35).",
+    ),
+    fixed(
+        10,
+        0,
+        "Gaussian:     ls ⇐ exp(−m (arccos ⌊n·h⌋₊)²)",
+        "Corrected reading: printed as e^(−m cos⁻²⌊n·h⌋₊), which taken literally peaks at \
+         e^(−m), not 1 (ERRATA 36); that value is in the variables.",
+    ),
+    fixed(
+        11,
+        0,
+        "Beckmann:     ls ⇐ m ÷ ⌊n·h⌋₊⁴ · exp(−m tan²(arccos ⌊n·h⌋₊))",
+        "As printed, which is π times the normalised distribution (ERRATA 37).",
+    ),
+    fixed(
+        12,
+        0,
+        "Cook–Torrance: ls ⇐ β F G ÷ (π (n·e))",
+        "Corrected: β the Beckmann term, F = F0 + (1 − F0)(1 − e·h)⁵ (Schlick), G = min(1, \
+         2(n·h)(n·e)/(e·h), 2(n·h)(n·l)/(e·h)). The booklet's (1 + e·n) factor has no \
+         counterpart and its masking terms carry an extra 2 (ERRATA 38).",
+    ),
+    line(13, 0, "colour ⇐ m·(la + ld) + ls         — white light"),
+    line(14, 0, "every other pixel of the sphere: the same"),
+];
+
+const DIFFUSES: &[&str] = &["lambert", "minnaert", "oren-nayar"];
+const SPECULARS: &[&str] = &[
+    "phong",
+    "blinn-phong",
+    "gaussian",
+    "beckmann",
+    "cook-torrance",
+    "none",
+];
+const ON_OFF: &[&str] = &["off", "on"];
+const XYZ: &[&str] = &["x", "y", "z"];
+const RGB: &[&str] = &["r", "g", "b"];
+
+fn v3(v: DVec3) -> Value {
+    Value::Vector {
+        labels: XYZ,
+        values: v.to_array().to_vec(),
+    }
+}
+
+/// The lighting explorer.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Lighting {
+    /// The diffuse model's name.
+    pub diffuse: &'static str,
+    /// The specular model's name.
+    pub specular: &'static str,
+    /// Toon-shade the diffuse term.
+    pub toon: bool,
+    /// Minnaert's k.
+    pub k: f64,
+    /// Oren–Nayar's σ.
+    pub sigma: f64,
+    /// Phong and Blinn–Phong hardness.
+    pub hardness: f64,
+    /// Gaussian, Beckmann and Cook–Torrance m.
+    pub m: f64,
+    /// Cook–Torrance F0.
+    pub f0: f64,
+    /// The toon cutoff.
+    pub cutoff: f64,
+    /// The ambient term.
+    pub ambient: f64,
+    /// The light direction's x and y.
+    pub light: [f64; 2],
+    /// The surface colour.
+    pub colour: [f64; 3],
+    /// The pixel examined first.
+    pub pixel: (i64, i64),
+    /// Screen columns.
+    pub width: i64,
+    /// Screen rows.
+    pub height: i64,
+}
+
+impl Default for Lighting {
+    fn default() -> Self {
+        Self {
+            diffuse: "lambert",
+            specular: "phong",
+            toon: false,
+            k: 0.7,
+            sigma: 0.5,
+            hardness: 20.0,
+            m: 20.0,
+            f0: 0.2,
+            cutoff: 0.5,
+            ambient: 0.1,
+            light: [-0.35, 0.45],
+            colour: [0.85, 0.4, 0.25],
+            pixel: (8, 12),
+            width: 44,
+            height: 22,
+        }
+    }
+}
+
+impl Lighting {
+    fn sphere(&self) -> ([f64; 2], f64) {
+        let h = self.height as f64;
+        let r = (h / 2.0 - 1.5).max(1.0);
+        ([r + 1.0, (h - 1.0) / 2.0], r)
+    }
+
+    fn models(&self) -> (Diffuse, Specular) {
+        let d = match self.diffuse {
+            "minnaert" => Diffuse::Minnaert { k: self.k },
+            "oren-nayar" => Diffuse::OrenNayar { sigma: self.sigma },
+            _ => Diffuse::Lambert,
+        };
+        let s = match self.specular {
+            "blinn-phong" => Specular::BlinnPhong { n: self.hardness },
+            "gaussian" => Specular::Gaussian { m: self.m },
+            "beckmann" => Specular::Beckmann { m: self.m },
+            "cook-torrance" => Specular::CookTorrance {
+                m: self.m,
+                f0: self.f0,
+            },
+            "none" => Specular::None,
+            _ => Specular::Phong { n: self.hardness },
+        };
+        (d, s)
+    }
+
+    fn l(&self) -> DVec3 {
+        let [x, y] = self.light;
+        DVec3::new(x, y, (1.0 - x * x - y * y).max(0.0).sqrt())
+    }
+
+    /// The normal where the sphere is seen at device point `p`, if on it.
+    fn normal_at(&self, p: [f64; 2], centre: [f64; 2], r: f64) -> Option<DVec3> {
+        let (x, y) = ((p[0] - centre[0]) / r, (p[1] - centre[1]) / r);
+        let s = 1.0 - x * x - y * y;
+        (s >= 0.0).then(|| DVec3::new(x, y, s.sqrt()))
+    }
+
+    /// Every term at normal `n`: (la, ld, ls, colour).
+    pub fn terms(&self, n: DVec3) -> (f64, f64, f64, [f64; 3]) {
+        let (dm, sm) = self.models();
+        let g = Geometry::new(n, self.l(), DVec3::Z);
+        let mut ld = diffuse(dm, &g);
+        if self.toon {
+            ld = if ld > self.cutoff { 1.0 } else { 0.0 };
+        }
+        let ls = specular(sm, &g);
+        let colour = self
+            .colour
+            .map(|c| (c * (self.ambient + ld) + ls).clamp(0.0, 1.0));
+        (self.ambient, ld, ls, colour)
+    }
+
+    fn render<R: Recorder>(
+        &self,
+        screen: Screen,
+        scale: f64,
+        detail: Option<(i64, i64)>,
+        rec: &mut R,
+    ) {
+        let (c, r) = self.sphere();
+        let (c, r) = (
+            [(c[0] + 0.5) * scale - 0.5, (c[1] + 0.5) * scale - 0.5],
+            r * scale,
+        );
+        let (dm, sm) = self.models();
+        let diffuse_line = match dm {
+            Diffuse::Lambert => 4,
+            Diffuse::Minnaert { .. } => 5,
+            Diffuse::OrenNayar { .. } => 6,
+        };
+        let specular_line = match sm {
+            Specular::Phong { .. } | Specular::None => 8,
+            Specular::BlinnPhong { .. } => 9,
+            Specular::Gaussian { .. } => 10,
+            Specular::Beckmann { .. } => 11,
+            Specular::CookTorrance { .. } => 12,
+        };
+        let one = |px: i64, py: i64, n: DVec3, rec: &mut R, detailed: bool| {
+            let g = Geometry::new(n, self.l(), DVec3::Z);
+            let (la, ld, ls, colour) = self.terms(n);
+            let mut v: Vec<Var> = vec![("pixel", Value::Pixel(px, py)), ("n", v3(n))];
+            if detailed {
+                v.push(("l", v3(g.l)));
+                v.push(("e", v3(g.e)));
+                rec.step(1, || v.clone());
+                v.push(("r", v3(g.r)));
+                v.push(("h", v3(g.h)));
+                v.push(("n·l", Value::Num(n.dot(g.l))));
+                v.push(("n·e", Value::Num(n.dot(g.e))));
+                v.push(("n·h", Value::Num(n.dot(g.h))));
+                rec.step(2, || v.clone());
+                v.push(("la", Value::Num(la)));
+                rec.step(3, || v.clone());
+                let raw = diffuse(dm, &g);
+                v.push(("ld", Value::Num(raw)));
+                if let Diffuse::Minnaert { k } = dm {
+                    v.push(("ld as printed", Value::Num(minnaert_as_printed(k, &g))));
+                }
+                rec.step(diffuse_line, || v.clone());
+                if self.toon {
+                    v.push(("ld (toon)", Value::Num(ld)));
+                    rec.step(7, || v.clone());
+                }
+                v.push(("ls", Value::Num(ls)));
+                if let Specular::Gaussian { m } = sm {
+                    v.push(("ls as printed", Value::Num(gaussian_as_printed(m, &g))));
+                }
+                rec.step(specular_line, || v.clone());
+            } else {
+                v.push(("la", Value::Num(la)));
+                v.push(("ld", Value::Num(ld)));
+                v.push(("ls", Value::Num(ls)));
+            }
+            v.push((
+                "colour",
+                Value::Vector {
+                    labels: RGB,
+                    values: colour.to_vec(),
+                },
+            ));
+            rec.plot(Fragment {
+                x: px,
+                y: py,
+                rgba: [colour[0], colour[1], colour[2], 1.0],
+            });
+            rec.step(if detailed { 13 } else { 14 }, || v.clone());
+        };
+        if let Some((px, py)) = detail {
+            if let Some(n) = self.normal_at([px as f64, py as f64], c, r) {
+                one(px, py, n, rec, true);
+            }
+        }
+        for py in 0..screen.height {
+            for px in 0..screen.width {
+                if rec.is_full() {
+                    return;
+                }
+                if Some((px, py)) == detail {
+                    continue;
+                }
+                if let Some(n) = self.normal_at([px as f64, py as f64], c, r) {
+                    one(px, py, n, rec, false);
+                }
+            }
+        }
+    }
+}
+
+impl Lesson for Lighting {
+    fn id(&self) -> &'static str {
+        "lighting"
+    }
+    fn section(&self) -> &'static str {
+        "2.5"
+    }
+    fn title(&self) -> &'static str {
+        "Lighting models"
+    }
+    fn caption(&self) -> &'static str {
+        "§2.5 — direct illumination: ambient, diffuse, specular"
+    }
+    fn listing(&self) -> &'static [ListingLine] {
+        &LISTING
+    }
+    fn notes(&self) -> &'static [&'static str] {
+        &[
+            "The sphere is lit by one directional light (drag it) and seen from +z. The first \
+             steps take the chosen pixel (drag its handle) through every term: n, l, e, r, h \
+             and the models chosen above; the listing lights the model's line.",
+            "Right: each term along the sphere's row through the chosen pixel, from its left \
+             rim to its right: ambient (blue, dashed), diffuse (black), specular (thick \
+             orange) and the resulting colour's red channel (grey, dashed); the dashed \
+             upright marks the chosen pixel.",
+            "Try minnaert with k = 0.3 (a bright rim, like the full moon), oren-nayar with σ \
+             = 1 (flatter, dusty), and the specular models at the same m or hardness: \
+             Gaussian and Beckmann narrow as m grows.",
+        ]
+    }
+    fn params(&self) -> Vec<Param> {
+        let num = |name, v| Param {
+            name,
+            value: ParamValue::Num(v),
+        };
+        let choice = |name, value, options| Param {
+            name,
+            value: ParamValue::Choice { value, options },
+        };
+        let mut p = vec![
+            choice("diffuse", self.diffuse, DIFFUSES),
+            choice("specular", self.specular, SPECULARS),
+            choice("toon", if self.toon { "on" } else { "off" }, ON_OFF),
+        ];
+        match self.diffuse {
+            "minnaert" => p.push(num("k", self.k)),
+            "oren-nayar" => p.push(num("sigma", self.sigma)),
+            _ => {}
+        }
+        if self.toon {
+            p.push(num("cutoff", self.cutoff));
+        }
+        match self.specular {
+            "phong" | "blinn-phong" => p.push(num("hardness", self.hardness)),
+            "gaussian" | "beckmann" => p.push(num("m", self.m)),
+            "cook-torrance" => {
+                p.push(num("m", self.m));
+                p.push(num("f0", self.f0));
+            }
+            _ => {}
+        }
+        p.extend([
+            num("ambient", self.ambient),
+            num("lx", self.light[0]),
+            num("ly", self.light[1]),
+            Param {
+                name: "colour",
+                value: ParamValue::Color(self.colour),
+            },
+            Param {
+                name: "px",
+                value: ParamValue::Int(self.pixel.0),
+            },
+            Param {
+                name: "py",
+                value: ParamValue::Int(self.pixel.1),
+            },
+        ]);
+        p.into_iter()
+            .chain(screen_params(self.width, self.height))
+            .collect()
+    }
+    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
+            return done;
+        }
+        let within = |lo: f64, hi: f64| -> Result<f64, String> {
+            let v = parse_num(name, text)?;
+            if (lo..=hi).contains(&v) {
+                Ok(v)
+            } else {
+                Err(format!("{name}: {v} is outside {lo}..{hi}"))
+            }
+        };
+        match name {
+            "diffuse" => self.diffuse = parse_choice(name, text, DIFFUSES)?,
+            "specular" => self.specular = parse_choice(name, text, SPECULARS)?,
+            "toon" => self.toon = parse_choice(name, text, ON_OFF)? == "on",
+            "k" => self.k = within(0.0, 1.0)?,
+            "sigma" => self.sigma = within(0.0, 1.0)?,
+            "hardness" => self.hardness = within(1.0, 1000.0)?,
+            "m" => self.m = within(0.01, 1000.0)?,
+            "f0" => self.f0 = within(0.0, 1.0)?,
+            "cutoff" => self.cutoff = within(0.0, 1.0)?,
+            "ambient" => self.ambient = within(0.0, 1.0)?,
+            "lx" | "ly" => {
+                let v = within(-1.0, 1.0)?;
+                let mut l = self.light;
+                l[usize::from(name == "ly")] = v;
+                if l[0].hypot(l[1]) > 1.0 {
+                    return Err(format!("{name}: lx² + ly² must be at most 1"));
+                }
+                self.light = l;
+            }
+            "colour" => self.colour = parse_color(name, text)?,
+            "px" => self.pixel.0 = super::params::parse_int(name, text, 0..=1023)?,
+            "py" => self.pixel.1 = super::params::parse_int(name, text, 0..=1023)?,
+            _ => {
+                return Err(format!(
+                    "unknown parameter '{name}' (this lesson takes diffuse specular toon k sigma \
+                     hardness m f0 cutoff ambient lx ly colour px py width height)"
+                ))
+            }
+        }
+        Ok(())
+    }
+    fn reset(&mut self) {
+        *self = Self::default();
+    }
+    fn screen(&self) -> Screen {
+        Screen::new(self.width, self.height)
+    }
+    fn trace(&self) -> Trace {
+        let mut trace = Trace::default();
+        self.render(self.screen(), 1.0, Some(self.pixel), &mut trace);
+        trace
+    }
+    fn full_view(&self) -> Option<FullView> {
+        let k = full_view_factor(self.screen());
+        let big = Screen::new(self.width * k, self.height * k);
+        let mut out: Vec<Fragment> = Vec::new();
+        self.render(big, k as f64, None, &mut out);
+        Some(full_view_of(big, &out, [1.0, 1.0, 1.0], k))
+    }
+    fn handles(&self) -> Vec<Handle> {
+        let (c, r) = self.sphere();
+        vec![
+            Handle {
+                name: "light",
+                at: [c[0] + r * self.light[0], c[1] + r * self.light[1]],
+                rgb: [0.941, 0.894, 0.259],
+            },
+            Handle {
+                name: "pixel",
+                at: [self.pixel.0 as f64, self.pixel.1 as f64],
+                rgb: [0.8, 0.475, 0.655],
+            },
+        ]
+    }
+    fn drag(&mut self, index: usize, to: [f64; 2]) {
+        if !(to[0].is_finite() && to[1].is_finite()) {
+            return;
+        }
+        let (c, r) = self.sphere();
+        match index {
+            0 => {
+                let mut l = [(to[0] - c[0]) / r, (to[1] - c[1]) / r];
+                let len = l[0].hypot(l[1]);
+                if len > 0.98 {
+                    l = [l[0] / len * 0.98, l[1] / len * 0.98];
+                }
+                let round = |v: f64| (v * 1000.0).round() / 1000.0;
+                self.light = [round(l[0]), round(l[1])];
+            }
+            1 => {
+                let (x, y) = super::nearest_pixel(to, 1023.0);
+                self.pixel = (x.clamp(0, self.width - 1), y.clamp(0, self.height - 1));
+            }
+            _ => {}
+        }
+    }
+    fn marks(&self, step: &Step) -> Vec<Mark> {
+        let (c, r) = self.sphere();
+        let mut marks = vec![
+            Mark::Circle {
+                center: c,
+                radius: r,
+                role: Role::Ideal,
+            },
+            Mark::PixelOutline {
+                x: self.pixel.0,
+                y: self.pixel.1,
+            },
+        ];
+        if let Some(Value::Pixel(x, y)) = step.var("pixel") {
+            marks.push(Mark::PixelOutline { x: *x, y: *y });
+        }
+        // The plot: each term along the chosen row, x from the left rim to the right.
+        let (x0, x1) = (c[0] + r + 2.5, self.width as f64 - 1.5);
+        let (y0, y1) = (1.0, self.height as f64 - 2.5);
+        if x1 - x0 < 4.0 {
+            return marks;
+        }
+        let row = (self.pixel.1 as f64 - c[1]) / r;
+        let half = (1.0 - row * row).max(0.0).sqrt();
+        let top = 1.5;
+        let to_plot = |s: f64, v: f64| {
+            [
+                x0 + (x1 - x0) * (s + 1.0) / 2.0,
+                y0 + (y1 - y0) * (v.clamp(0.0, top) / top),
+            ]
+        };
+        marks.push(Mark::Polyline {
+            points: vec![to_plot(-1.0, top), to_plot(-1.0, 0.0), to_plot(1.0, 0.0)],
+            role: Role::Ideal,
+        });
+        marks.push(Mark::Segment {
+            from: to_plot(-1.0, 1.0),
+            to: to_plot(1.0, 1.0),
+            role: Role::Extension,
+        });
+        marks.push(Mark::Label {
+            at: [x0 - 1.2, y0 + (y1 - y0) / top],
+            text: "1".into(),
+        });
+        marks.push(Mark::Label {
+            at: [x0, y1 + 1.0],
+            text: format!("terms along row {} (left rim → right rim)", self.pixel.1).into(),
+        });
+        if half > 0.0 {
+            let mut curves: [Vec<[f64; 2]>; 4] = Default::default();
+            for k in 0..=120 {
+                let s = -1.0 + 2.0 * f64::from(k) / 120.0;
+                let x = s * half;
+                let n = DVec3::new(x, row, (1.0 - x * x - row * row).max(0.0).sqrt());
+                let (la, ld, ls, colour) = self.terms(n);
+                for (curve, v) in curves.iter_mut().zip([la, ld, ls, colour[0]]) {
+                    curve.push(to_plot(s, v));
+                }
+            }
+            let roles = [Role::Boundary, Role::Ideal, Role::Focus, Role::Extension];
+            for (points, role) in curves.into_iter().zip(roles) {
+                marks.push(Mark::Polyline { points, role });
+            }
+            // Where the chosen pixel sits on the row.
+            let s = ((self.pixel.0 as f64 - c[0]) / r / half).clamp(-1.0, 1.0);
+            marks.push(Mark::Segment {
+                from: to_plot(s, 0.0),
+                to: to_plot(s, top),
+                role: Role::Extension,
+            });
+        }
+        marks
+    }
+}
