@@ -60,7 +60,33 @@ pub enum Value {
     },
 }
 
+/// The component names of a 3-vector.
+pub const XYZ: &[&str] = &["x", "y", "z"];
+/// The component names of a colour.
+pub const RGB: &[&str] = &["r", "g", "b"];
+
 impl Value {
+    /// A 3-vector, components named x, y, z.
+    pub fn xyz(v: [f64; 3]) -> Self {
+        Self::Vector {
+            labels: XYZ,
+            values: v.to_vec(),
+        }
+    }
+
+    /// A 3-vector from glam, components named x, y, z.
+    pub fn dvec3(v: glam::DVec3) -> Self {
+        Self::xyz(v.to_array())
+    }
+
+    /// A colour, components named r, g, b.
+    pub fn rgb(c: [f64; 3]) -> Self {
+        Self::Vector {
+            labels: RGB,
+            values: c.to_vec(),
+        }
+    }
+
     /// The value as JSON: numbers, strings, `[x, y]` for pixels, an object for vectors.
     pub fn to_json(&self) -> Json {
         match self {

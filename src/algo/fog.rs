@@ -67,8 +67,6 @@ pub fn blend(f: f64, own: [f64; 3], fog: [f64; 3]) -> [f64; 3] {
     std::array::from_fn(|k| f * own[k] + (1.0 - f) * fog[k])
 }
 
-const RGB: &[&str] = &["r", "g", "b"];
-
 #[derive(Default)]
 struct State {
     triangle: Option<&'static str>,
@@ -83,10 +81,7 @@ struct State {
 
 impl State {
     fn vars(&self, fog: [f64; 3]) -> Vec<Var> {
-        let vector = |c: [f64; 3]| Value::Vector {
-            labels: RGB,
-            values: c.to_vec(),
-        };
+        let vector = |c: [f64; 3]| Value::rgb(c);
         let mut v = Vec::with_capacity(10);
         v.push(("fog colour", vector(fog)));
         if let Some(t) = self.triangle {

@@ -18,15 +18,6 @@ use glam::DVec3;
 
 use crate::trace::{Recorder, Value, Var};
 
-const XYZ: &[&str] = &["x", "y", "z"];
-
-fn v3(v: DVec3) -> Value {
-    Value::Vector {
-        labels: XYZ,
-        values: v.to_array().to_vec(),
-    }
-}
-
 /// A ray: origin and direction.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Ray {
@@ -59,10 +50,10 @@ pub type Outcome = Result<f64, &'static str>;
 /// Ray–plane intersection with the plane through `p` with normal `n`.
 pub fn ray_plane<R: Recorder>(ray: Ray, p: DVec3, n: DVec3, rec: &mut R) -> Outcome {
     let mut v: Vec<Var> = vec![
-        ("ro", v3(ray.origin)),
-        ("rd", v3(ray.dir)),
-        ("p", v3(p)),
-        ("n", v3(n)),
+        ("ro", Value::dvec3(ray.origin)),
+        ("rd", Value::dvec3(ray.dir)),
+        ("p", Value::dvec3(p)),
+        ("n", Value::dvec3(n)),
     ];
     if let Some(why) = ray.problem() {
         v.push(("result", Value::Text(why)));
@@ -108,7 +99,7 @@ pub fn ray_plane<R: Recorder>(ray: Ray, p: DVec3, n: DVec3, rec: &mut R) -> Outc
         rec.step(6, || v.clone());
         return Err(why);
     }
-    v.push(("hit", v3(ray.at(t))));
+    v.push(("hit", Value::dvec3(ray.at(t))));
     rec.step(7, || v.clone());
     Ok(t)
 }
@@ -116,9 +107,9 @@ pub fn ray_plane<R: Recorder>(ray: Ray, p: DVec3, n: DVec3, rec: &mut R) -> Outc
 /// Ray–sphere intersection, Algorithm 2.1 corrected.
 pub fn ray_sphere<R: Recorder>(ray: Ray, c: DVec3, r: f64, rec: &mut R) -> Outcome {
     let mut v: Vec<Var> = vec![
-        ("ro", v3(ray.origin)),
-        ("rd", v3(ray.dir)),
-        ("c", v3(c)),
+        ("ro", Value::dvec3(ray.origin)),
+        ("rd", Value::dvec3(ray.dir)),
+        ("c", Value::dvec3(c)),
         ("r", Value::Num(r)),
     ];
     if let Some(why) = ray.problem() {
@@ -156,7 +147,7 @@ pub fn ray_sphere<R: Recorder>(ray: Ray, c: DVec3, r: f64, rec: &mut R) -> Outco
     }
     let closest = ray.at(tc);
     let d2 = (closest - c).length_squared();
-    v.push(("closest point", v3(closest)));
+    v.push(("closest point", Value::dvec3(closest)));
     v.push(("d²", Value::Num(d2)));
     rec.step(5, || v.clone());
     let wide = !inside && d2 > r * r;
@@ -182,7 +173,7 @@ pub fn ray_sphere<R: Recorder>(ray: Ray, c: DVec3, r: f64, rec: &mut R) -> Outco
         rec.step(11, || v.clone());
     }
     v.push(("t", Value::Num(t)));
-    v.push(("hit", v3(ray.at(t))));
+    v.push(("hit", Value::dvec3(ray.at(t))));
     rec.step(line, || v.clone());
     Ok(t)
 }
@@ -207,10 +198,10 @@ const AXIS_NAMES: [&str; 3] = ["x", "y", "z"];
 /// Ray–box intersection with the axis-aligned box `[min, max]`, slab by slab.
 pub fn ray_aabb<R: Recorder>(ray: Ray, min: DVec3, max: DVec3, rec: &mut R) -> Outcome {
     let mut v: Vec<Var> = vec![
-        ("ro", v3(ray.origin)),
-        ("rd", v3(ray.dir)),
-        ("min", v3(min)),
-        ("max", v3(max)),
+        ("ro", Value::dvec3(ray.origin)),
+        ("rd", Value::dvec3(ray.dir)),
+        ("min", Value::dvec3(min)),
+        ("max", Value::dvec3(max)),
     ];
     if let Some(why) = ray.problem() {
         v.push(("result", Value::Text(why)));
@@ -275,7 +266,7 @@ pub fn ray_aabb<R: Recorder>(ray: Ray, min: DVec3, max: DVec3, rec: &mut R) -> O
         out.extend(slabs.iter().cloned());
         out.push(("interval", interval(lo, hi)));
         out.push(("t", Value::Num(lo)));
-        out.push(("hit", v3(hit)));
+        out.push(("hit", Value::dvec3(hit)));
         out
     });
     Ok(lo)

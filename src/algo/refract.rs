@@ -18,15 +18,6 @@ use glam::DVec3;
 
 use crate::trace::{Recorder, Value, Var};
 
-const XYZ: &[&str] = &["x", "y", "z"];
-
-fn v3(v: DVec3) -> Value {
-    Value::Vector {
-        labels: XYZ,
-        values: v.to_array().to_vec(),
-    }
-}
-
 /// What refraction gives: the outgoing unit direction, and whether it is a reflection.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Bent {
@@ -63,8 +54,8 @@ pub fn refract<R: Recorder>(
     rec: &mut R,
 ) -> Result<Bent, &'static str> {
     let mut v: Vec<Var> = vec![
-        ("e", v3(e)),
-        ("n", v3(n)),
+        ("e", Value::dvec3(e)),
+        ("n", Value::dvec3(n)),
         ("n1", Value::Num(n1)),
         ("n2", Value::Num(n2)),
     ];
@@ -93,7 +84,7 @@ pub fn refract<R: Recorder>(
     if exiting {
         n = -n;
         a = -a;
-        v.push(("n (flipped)", v3(n)));
+        v.push(("n (flipped)", Value::dvec3(n)));
         v.push(("a (flipped)", Value::Num(a)));
     }
     rec.step(2, || v.clone());
@@ -108,7 +99,7 @@ pub fn refract<R: Recorder>(
     rec.step(4, || v.clone());
     if tir {
         let d = reflect(e, n);
-        v.push(("reflected", v3(d)));
+        v.push(("reflected", Value::dvec3(d)));
         rec.step(5, || v.clone());
         return Ok(Bent {
             direction: d,
@@ -119,12 +110,12 @@ pub fn refract<R: Recorder>(
     v.push(("c = cos θ2", Value::Num(c)));
     rec.step(6, || v.clone());
     let t = r * (-e + a * n) - c * n;
-    v.push(("T", v3(t)));
+    v.push(("T", Value::dvec3(t)));
     v.push(("‖T‖", Value::Num(t.length())));
     v.push(("n1 sin θ1", Value::Num(n1 * sin1)));
     v.push(("n2 sin θ2", Value::Num(n2 * b)));
     if let Some(bt) = booklet_refract(e, n, n1, n2) {
-        v.push(("booklet's T", v3(bt)));
+        v.push(("booklet's T", Value::dvec3(bt)));
         v.push(("‖booklet's T‖", Value::Num(bt.length())));
     }
     rec.step(7, || v.clone());

@@ -137,31 +137,14 @@ pub fn sphere_mesh(
     tris
 }
 
-const RGB: &[&str] = &["r", "g", "b"];
-const XYZ: &[&str] = &["x", "y", "z"];
-
-fn rgb(c: [f64; 3]) -> Value {
-    Value::Vector {
-        labels: RGB,
-        values: c.to_vec(),
-    }
-}
-
-fn xyz(v: DVec3) -> Value {
-    Value::Vector {
-        labels: XYZ,
-        values: v.to_array().to_vec(),
-    }
-}
-
 fn lit_vars(v: &mut Vec<Var>, lit: &Lit) {
     v.push(("n·l", Value::Num(lit.n_dot_l)));
-    v.push(("r = 2(n·l)n − l", xyz(lit.r)));
+    v.push(("r = 2(n·l)n − l", Value::dvec3(lit.r)));
     v.push(("r·e", Value::Num(lit.r_dot_e)));
-    v.push(("ambient", rgb(lit.ambient)));
-    v.push(("diffuse", rgb(lit.diffuse)));
+    v.push(("ambient", Value::rgb(lit.ambient)));
+    v.push(("diffuse", Value::rgb(lit.diffuse)));
     v.push(("specular", Value::Num(lit.specular)));
-    v.push(("colour", rgb(lit.colour)));
+    v.push(("colour", Value::rgb(lit.colour)));
 }
 
 fn plot<R: Recorder>(rec: &mut R, x: i64, y: i64, c: [f64; 3]) {
@@ -192,9 +175,9 @@ pub fn gouraud<R: Recorder>(mesh: &[[Vertex; 3]], light: &Lighting, screen: Scre
                             values: v.at.to_vec(),
                         },
                     ),
-                    ("n", xyz(v.n)),
-                    ("l", xyz(light.light)),
-                    ("e", xyz(EYE)),
+                    ("n", Value::dvec3(v.n)),
+                    ("l", Value::dvec3(light.light)),
+                    ("e", Value::dvec3(EYE)),
                 ];
                 lit_vars(&mut vars, &lit);
                 vars
@@ -213,7 +196,7 @@ pub fn gouraud<R: Recorder>(mesh: &[[Vertex; 3]], light: &Lighting, screen: Scre
                     ("shading", Value::Text("Gouraud")),
                     ("triangle", Value::Int(t as i64)),
                     ("pixel", Value::Pixel(x, y)),
-                    ("colour (interpolated)", rgb(c)),
+                    ("colour (interpolated)", Value::rgb(c)),
                 ]
             });
         }
@@ -246,33 +229,33 @@ pub fn phong<R: Recorder>(
                 v.push(("shading", Value::Text("Phong")));
                 v.push(("triangle", Value::Int(t as i64)));
                 v.push(("pixel", Value::Pixel(x, y)));
-                v.push(("n (interpolated)", xyz(raw)));
+                v.push(("n (interpolated)", Value::dvec3(raw)));
                 v.push(("|n|", Value::Num(len)));
             };
             rec.step(3, || {
                 let mut v = Vec::with_capacity(16);
                 head(&mut v);
-                v.push(("n", xyz(n)));
+                v.push(("n", Value::dvec3(n)));
                 v
             });
             let lit = light.at(n);
             rec.step(4, || {
                 let mut v = Vec::with_capacity(16);
                 head(&mut v);
-                v.push(("n", xyz(n)));
-                v.push(("l", xyz(light.light)));
-                v.push(("e", xyz(EYE)));
+                v.push(("n", Value::dvec3(n)));
+                v.push(("l", Value::dvec3(light.light)));
+                v.push(("e", Value::dvec3(EYE)));
                 v.push(("n·l", Value::Num(lit.n_dot_l)));
-                v.push(("r = 2(n·l)n − l", xyz(lit.r)));
+                v.push(("r = 2(n·l)n − l", Value::dvec3(lit.r)));
                 v
             });
             plot(rec, x, y, lit.colour);
             rec.step(5, || {
                 let mut v = Vec::with_capacity(16);
                 head(&mut v);
-                v.push(("n", xyz(n)));
-                v.push(("l", xyz(light.light)));
-                v.push(("e", xyz(EYE)));
+                v.push(("n", Value::dvec3(n)));
+                v.push(("l", Value::dvec3(light.light)));
+                v.push(("e", Value::dvec3(EYE)));
                 lit_vars(&mut v, &lit);
                 v
             });

@@ -262,7 +262,6 @@ pub const LEVEL_RGB: [[f64; 3]; 5] = [
 ];
 
 const P_LABELS: &[&str] = &["x", "y", "1/w", "u/w", "v/w"];
-const RGB: &[&str] = &["r", "g", "b"];
 const UV: &[&str] = &["∂/∂x", "∂/∂y"];
 
 /// Textures the quad `corners` (in order around it) by `opt` on `screen`.
@@ -367,13 +366,7 @@ pub fn texture<R: Recorder>(corners: [TexVertex; 4], opt: Options, screen: Scree
                 vars.push(("level", Value::Int(level as i64)));
                 vars.push(("texel", Value::Pixel(t[0], t[1])));
             }
-            vars.push((
-                "texture colour",
-                Value::Vector {
-                    labels: RGB,
-                    values: colour.to_vec(),
-                },
-            ));
+            vars.push(("texture colour", Value::rgb(colour)));
             rec.step(4, || vars.clone());
 
             let shaded = match opt.bump {
@@ -388,13 +381,7 @@ pub fn texture<R: Recorder>(corners: [TexVertex; 4], opt: Options, screen: Scree
                         DVec3::new(-BUMP_SCALE * slope[0], -BUMP_SCALE * slope[1], 1.0).normalize();
                     let (c, d) = lit(colour, n);
                     vars.push(("h(u, v)", Value::Num(h)));
-                    vars.push((
-                        "n (bumped)",
-                        Value::Vector {
-                            labels: &["x", "y", "z"],
-                            values: n.to_array().to_vec(),
-                        },
-                    ));
+                    vars.push(("n (bumped)", Value::xyz(n.to_array())));
                     vars.push(("n·l", Value::Num(d)));
                     c
                 }
@@ -404,13 +391,7 @@ pub fn texture<R: Recorder>(corners: [TexVertex; 4], opt: Options, screen: Scree
             } else {
                 shaded
             };
-            vars.push((
-                "colour",
-                Value::Vector {
-                    labels: RGB,
-                    values: shown.to_vec(),
-                },
-            ));
+            vars.push(("colour", Value::rgb(shown)));
             rec.plot(Fragment {
                 x,
                 y,

@@ -63,8 +63,6 @@ pub fn over(src: [f64; 3], alpha: f64, dst: [f64; 3]) -> [f64; 3] {
     std::array::from_fn(|k| alpha * src[k] + (1.0 - alpha) * dst[k])
 }
 
-const RGB: &[&str] = &["r", "g", "b"];
-
 #[derive(Default, Clone)]
 struct State {
     phase: Option<&'static str>,
@@ -83,10 +81,7 @@ struct State {
 
 impl State {
     fn vars(&self) -> Vec<Var> {
-        let vector = |c: [f64; 3]| Value::Vector {
-            labels: RGB,
-            values: c.to_vec(),
-        };
+        let vector = |c: [f64; 3]| Value::rgb(c);
         let mut v = Vec::with_capacity(12);
         if let Some(p) = self.phase {
             v.push(("phase", Value::Text(p)));

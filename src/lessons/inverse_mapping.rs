@@ -48,16 +48,7 @@ pub const TRIANGLE: [ListingLine; 7] = [
 ];
 
 const SHAPES: &[&str] = &["triangle", "sphere"];
-const XYZ: &[&str] = &["x", "y", "z"];
-const RGB: &[&str] = &["r", "g", "b"];
 const CORNER_RGB: [[f64; 3]; 3] = [[0.9, 0.15, 0.1], [0.1, 0.75, 0.2], [0.1, 0.3, 0.95]];
-
-fn v3(v: DVec3) -> Value {
-    Value::Vector {
-        labels: XYZ,
-        values: v.to_array().to_vec(),
-    }
-}
 
 /// The texture on the sphere: a globe's grid, 12 × 6 cells, the prime meridian marked.
 pub fn globe(u: f64, v: f64) -> [f64; 3] {
@@ -125,8 +116,8 @@ impl InverseMapping {
         let c = self.centre;
         let one = |p: DVec3, px: i64, py: i64, rec: &mut R, detail: bool| {
             let s = sphere_point(p, c, self.radius);
-            let mut v: Vec<Var> = vec![("pixel", Value::Pixel(px, py)), ("p", v3(p))];
-            v.push(("n", v3(s.n)));
+            let mut v: Vec<Var> = vec![("pixel", Value::Pixel(px, py)), ("p", Value::dvec3(p))];
+            v.push(("n", Value::dvec3(s.n)));
             if detail {
                 rec.step(1, || v.clone());
             }
@@ -141,13 +132,7 @@ impl InverseMapping {
             v.push(("u", Value::Num(s.u)));
             v.push(("v", Value::Num(s.v)));
             let rgb = globe(s.u, s.v);
-            v.push((
-                "texel colour",
-                Value::Vector {
-                    labels: RGB,
-                    values: rgb.to_vec(),
-                },
-            ));
+            v.push(("texel colour", Value::rgb(rgb)));
             if detail {
                 rec.step(4, || v.clone());
             }
@@ -179,13 +164,13 @@ impl InverseMapping {
     fn triangle_trace<R: Recorder>(&self, screen: Screen, rec: &mut R) {
         let [p0, p1, p2] = self.corners;
         let mut v: Vec<Var> = vec![
-            ("p0", v3(p0)),
-            ("p1", v3(p1)),
-            ("p2", v3(p2)),
-            ("p", v3(self.p)),
+            ("p0", Value::dvec3(p0)),
+            ("p1", Value::dvec3(p1)),
+            ("p2", Value::dvec3(p2)),
+            ("p", Value::dvec3(self.p)),
         ];
         let n = (p1 - p0).cross(p2 - p0);
-        v.push(("n", v3(n)));
+        v.push(("n", Value::dvec3(n)));
         rec.step(1, || v.clone());
         let Some(b) = Barycentric::new(p0, p1, p2) else {
             v.push((
@@ -195,9 +180,9 @@ impl InverseMapping {
             rec.step(1, || v.clone());
             return;
         };
-        v.push(("e1", v3(b.e1)));
+        v.push(("e1", Value::dvec3(b.e1)));
         rec.step(2, || v.clone());
-        v.push(("e2", v3(b.e2)));
+        v.push(("e2", Value::dvec3(b.e2)));
         rec.step(3, || v.clone());
         let bary = |q: DVec3| b.of(q);
         let [b0, b1, b2] = bary(self.p);
@@ -213,10 +198,7 @@ impl InverseMapping {
         };
         v.push((
             "colour",
-            Value::Vector {
-                labels: RGB,
-                values: mix([b0, b1, b2]).map(|c| c.clamp(0.0, 1.0)).to_vec(),
-            },
+            Value::rgb(mix([b0, b1, b2]).map(|c| c.clamp(0.0, 1.0))),
         ));
         rec.step(6, || v.clone());
         for py in 0..screen.height {

@@ -86,15 +86,6 @@ const SPECULARS: &[&str] = &[
     "none",
 ];
 const ON_OFF: &[&str] = &["off", "on"];
-const XYZ: &[&str] = &["x", "y", "z"];
-const RGB: &[&str] = &["r", "g", "b"];
-
-fn v3(v: DVec3) -> Value {
-    Value::Vector {
-        labels: XYZ,
-        values: v.to_array().to_vec(),
-    }
-}
 
 /// The lighting explorer.
 #[derive(Clone, Debug, PartialEq)]
@@ -235,13 +226,13 @@ impl Lighting {
         let one = |px: i64, py: i64, n: DVec3, rec: &mut R, detailed: bool| {
             let g = Geometry::new(n, self.l(), DVec3::Z);
             let (la, ld, ls, colour) = self.terms(n);
-            let mut v: Vec<Var> = vec![("pixel", Value::Pixel(px, py)), ("n", v3(n))];
+            let mut v: Vec<Var> = vec![("pixel", Value::Pixel(px, py)), ("n", Value::dvec3(n))];
             if detailed {
-                v.push(("l", v3(g.l)));
-                v.push(("e", v3(g.e)));
+                v.push(("l", Value::dvec3(g.l)));
+                v.push(("e", Value::dvec3(g.e)));
                 rec.step(1, || v.clone());
-                v.push(("r", v3(g.r)));
-                v.push(("h", v3(g.h)));
+                v.push(("r", Value::dvec3(g.r)));
+                v.push(("h", Value::dvec3(g.h)));
                 v.push(("n·l", Value::Num(n.dot(g.l))));
                 v.push(("n·e", Value::Num(n.dot(g.e))));
                 v.push(("n·h", Value::Num(n.dot(g.h))));
@@ -268,13 +259,7 @@ impl Lighting {
                 v.push(("ld", Value::Num(ld)));
                 v.push(("ls", Value::Num(ls)));
             }
-            v.push((
-                "colour",
-                Value::Vector {
-                    labels: RGB,
-                    values: colour.to_vec(),
-                },
-            ));
+            v.push(("colour", Value::rgb(colour)));
             rec.plot(Fragment {
                 x: px,
                 y: py,

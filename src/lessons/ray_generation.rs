@@ -77,15 +77,7 @@ pub const CYLINDRICAL: [ListingLine; 7] = super::join(
 );
 
 const PROJECTIONS: &[&str] = &["perspective", "fisheye", "cylindrical"];
-const XYZ: &[&str] = &["x", "y", "z"];
 const UNDEFINED: [f64; 3] = [0.25, 0.25, 0.25];
-
-fn v3(v: DVec3) -> Value {
-    Value::Vector {
-        labels: XYZ,
-        values: v.to_array().to_vec(),
-    }
-}
 
 /// The ray-generation lesson.
 #[derive(Clone, Debug, PartialEq)]
@@ -146,10 +138,10 @@ impl RayGeneration {
             ];
             if detail {
                 let mut head = vec![
-                    ("e", v3(cam.eye)),
-                    ("f", v3(cam.f)),
-                    ("u", v3(cam.u)),
-                    ("r", v3(cam.r)),
+                    ("e", Value::dvec3(cam.eye)),
+                    ("f", Value::dvec3(cam.f)),
+                    ("u", Value::dvec3(cam.u)),
+                    ("r", Value::dvec3(cam.r)),
                     ("θ (half the field of view)", Value::Num(self.theta)),
                 ];
                 head.append(&mut v);
@@ -166,7 +158,7 @@ impl RayGeneration {
                     UNDEFINED
                 }
                 Some(d) => {
-                    v.push(("d", v3(d)));
+                    v.push(("d", Value::dvec3(d)));
                     if detail {
                         rec.step(2, || v.clone());
                         rec.step(3, || v.clone());
