@@ -49,7 +49,10 @@ fn the_picture_lessons_show_a_finer_picture_that_matches_the_grid() {
         };
         with.push(lesson.id());
         let s = lesson.screen();
-        assert_eq!(v.width as i64, s.width * v.factor, "{}", lesson.id());
+        // The picture covers the grid, or (raytrace, whose right part is a map) its left
+        // part, in whole blocks of factor × factor.
+        assert_eq!(v.width as i64 % v.factor, 0, "{}", lesson.id());
+        assert!(v.width as i64 <= s.width * v.factor, "{}", lesson.id());
         assert_eq!(v.height as i64, s.height * v.factor, "{}", lesson.id());
         // Each grid pixel the lesson writes is, at its centre, about the colour the finer
         // picture has at the centre of that pixel's block (the same scene, the same shader).
@@ -58,7 +61,7 @@ fn the_picture_lessons_show_a_finer_picture_that_matches_the_grid() {
         let mut close = 0;
         let mut total = 0;
         for row in 0..grid.height {
-            for col in 0..grid.width {
+            for col in 0..v.width / k {
                 let g = grid.rgb[row * grid.width + col];
                 let fine = v.rgb[(row * k + k / 2) * v.width + col * k + k / 2];
                 total += 1;
@@ -81,6 +84,7 @@ fn the_picture_lessons_show_a_finer_picture_that_matches_the_grid() {
             "gouraud-phong",
             "lighting",
             "ray-generation",
+            "raytrace",
             "texture",
             "transparency",
             "zbuffer"

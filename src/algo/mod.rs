@@ -14,6 +14,7 @@
 //! | [`inverse`] | §2.4 | inverse mapping: sphere longitude/latitude, triangle barycentrics |
 //! | [`lighting`] | §2.5 | ambient, diffuse and specular models, corrected |
 //! | [`rays`] | §2.3, Algorithm 2.1 | ray–plane, ray–sphere and ray–box intersection |
+//! | [`raytrace`] | §2.6 | a recursive ray tracer: shadow, reflection and refraction rays |
 //! | [`refract`] | §2.6.3 | Snell's law and total internal reflection |
 //! | [`shading`] | §1.7 | Gouraud and Phong shading of a lit sphere mesh |
 //! | [`texture`] | §1.7 | texture mapping in perspective, filtering, mip-maps, bump maps |
@@ -48,6 +49,7 @@ pub mod perspective;
 pub mod polygon;
 pub mod pvec;
 pub mod rays;
+pub mod raytrace;
 pub mod refract;
 pub mod shading;
 pub mod texture;

@@ -27,6 +27,7 @@ pub mod ray_generation;
 pub mod ray_inputs;
 pub mod ray_plane;
 pub mod ray_sphere;
+pub mod raytrace;
 pub mod refract;
 pub mod texture;
 pub mod transparency;
@@ -342,6 +343,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(inverse_mapping::InverseMapping::default()),
         Box::new(lighting::Lighting::default()),
         Box::new(refract::Refract::default()),
+        Box::new(raytrace::Raytrace::default()),
     ]
 }
 

@@ -1,0 +1,428 @@
+//! Lesson `raytrace`: §2.6, a small scene ray traced pixel by pixel; the chosen pixel's ray
+//! tree (primary, shadow, reflection and refraction rays) stepped through and drawn on a top
+//! view of the scene beside the image.
+
+use glam::DVec3;
+
+use super::params::{parse_choice, parse_int};
+use super::{
+    fixed, full_view_factor, full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark,
+    Param, ParamValue, Role,
+};
+use crate::algo::camera::{Camera, Projection};
+use crate::algo::rays::Ray;
+use crate::algo::raytrace::{demo_scene, trace, Kind, Node, Scene, Shape};
+use crate::algo::Screen;
+use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
+
+/// The listing, in the app's words.
+pub const LISTING: [ListingLine; 7] = [
+    line(
+        1,
+        0,
+        "primary ray ⇐ (eye, through the pixel); nearest hit p, n",
+    ),
+    fixed(
+        2,
+        1,
+        "shadow ray ⇐ (p + εn, toward the light): blocked?",
+        "Start ε off the surface and count only hits nearer than the light (ERRATA 39). \
+         offset = off starts exactly on the surface: round-off lets the ray hit its own \
+         surface at t ≈ 0, speckling lit areas with shadow (acne).",
+    ),
+    line(3, 1, "local ⇐ ambient + (unblocked) diffuse + specular"),
+    fixed(
+        4,
+        1,
+        "mirror: reflection ray ⇐ (p + εn, 2(n·e)n − e)",
+        "The booklet's formula is right; it has a stray ')' (ERRATA 40).",
+    ),
+    fixed(
+        5,
+        1,
+        "glass: refraction ray ⇐ (p − εn, T), or reflect if b ≥ 1",
+        "T by the corrected §2.6.3 listing (see the refract lesson): n faces the incoming ray, \
+         n1 is the medium the ray is in, and past the critical angle the ray reflects \
+         (ERRATA 41).",
+    ),
+    line(6, 0, "colour ⇐ local, mixed with what the child rays bring"),
+    line(7, 0, "every other pixel: the same"),
+];
+
+const OFFSETS: &[&str] = &["on", "off"];
+const SCENES: &[&str] = &["demo"];
+/// The image's columns; the rest of the screen is the top view.
+const IMAGE_W: i64 = 24;
+const SCREEN_W: i64 = 44;
+const SCREEN_H: i64 = 18;
+/// The top view: world x from −4 and z from −5.5, `MAP_SCALE` cells per unit.
+const MAP_X0: f64 = (IMAGE_W + 3) as f64;
+const MAP_SCALE: f64 = 1.6;
+
+/// The ray-tracing lesson.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Raytrace {
+    /// The preset scene's name.
+    pub scene: &'static str,
+    /// The pixel whose ray tree is shown.
+    pub pixel: (i64, i64),
+    /// Whether secondary rays start ε off the surface.
+    pub offset: bool,
+}
+
+impl Default for Raytrace {
+    fn default() -> Self {
+        Self {
+            scene: "demo",
+            pixel: (14, 8),
+            offset: true,
+        }
+    }
+}
+
+/// Where world point `p` lands on the top view. Seen from above (looking down −y) with z up
+/// the page, x runs to the left, as it does in the image: the camera looks along +z.
+fn map(p: DVec3) -> [f64; 2] {
+    [MAP_X0 + (4.0 - p.x) * MAP_SCALE, (p.z + 5.5) * MAP_SCALE]
+}
+
+impl Raytrace {
+    fn world(&self) -> Scene {
+        demo_scene()
+    }
+
+    fn camera() -> Camera {
+        Camera::looking_at(
+            DVec3::new(0.0, 1.6, -5.0),
+            DVec3::new(0.0, 0.8, 1.5),
+            DVec3::Y,
+            30_f64.to_radians(),
+        )
+    }
+
+    /// The ray tree of image pixel `(px, py)` on an image `w × h`.
+    pub fn tree(&self, px: i64, py: i64, w: i64, h: i64) -> (Vec<Node>, [f64; 3]) {
+        let cam = Self::camera();
+        let [x, y] = Camera::ndc(px, py, w, h);
+        let dir = cam
+            .direction(Projection::Perspective, x, y)
+            .unwrap_or(cam.f)
+            .normalize();
+        let mut nodes = Vec::new();
+        let colour = trace(
+            &self.world(),
+            Ray {
+                origin: cam.eye,
+                dir,
+            },
+            Kind::Primary,
+            0,
+            self.offset,
+            &mut Some(&mut nodes),
+        );
+        (nodes, colour)
+    }
+
+    fn render<R: Recorder>(&self, w: i64, h: i64, detail: Option<(i64, i64)>, rec: &mut R) {
+        let scene = self.world();
+        let cam = Self::camera();
+        let plot = |rec: &mut R, px: i64, py: i64, c: [f64; 3]| {
+            rec.plot(Fragment {
+                x: px,
+                y: py,
+                rgba: [c[0], c[1], c[2], 1.0],
+            });
+        };
+        if let Some((px, py)) = detail {
+            let (nodes, colour) = self.tree(px, py, w, h);
+            for (k, node) in nodes.iter().enumerate() {
+                let line = match node.kind {
+                    Kind::Primary => 1,
+                    Kind::Shadow => 2,
+                    Kind::Reflection => 4,
+                    Kind::Refraction => 5,
+                };
+                let vars = node_vars(k, node);
+                rec.step(line, || vars.clone());
+                if node.kind == Kind::Shadow {
+                    if let Some(parent) = nodes[..k].iter().rev().find(|n| n.kind != Kind::Shadow) {
+                        if let Some(([a, d, s], blocked)) = parent.terms {
+                            let mut v = vars.clone();
+                            v.push(("ambient", Value::Num(a)));
+                            v.push(("diffuse", Value::Num(d)));
+                            v.push(("specular", Value::Num(s)));
+                            v.push(("in shadow", Value::Bool(blocked)));
+                            rec.step(3, || v);
+                        }
+                    }
+                }
+            }
+            plot(rec, px, py, colour);
+            rec.step(6, || {
+                vec![
+                    ("pixel", Value::Pixel(px, py)),
+                    ("rays in its tree", Value::Int(nodes.len() as i64)),
+                    ("colour", Value::rgb(colour)),
+                ]
+            });
+        }
+        for py in 0..h {
+            for px in 0..w {
+                if rec.is_full() {
+                    return;
+                }
+                if Some((px, py)) == detail {
+                    continue;
+                }
+                let [x, y] = Camera::ndc(px, py, w, h);
+                let dir = cam
+                    .direction(Projection::Perspective, x, y)
+                    .unwrap_or(cam.f)
+                    .normalize();
+                let c = trace(
+                    &scene,
+                    Ray {
+                        origin: cam.eye,
+                        dir,
+                    },
+                    Kind::Primary,
+                    0,
+                    self.offset,
+                    &mut None,
+                );
+                plot(rec, px, py, c);
+                rec.step(7, || {
+                    vec![("pixel", Value::Pixel(px, py)), ("colour", Value::rgb(c))]
+                });
+            }
+        }
+    }
+}
+
+fn node_vars(k: usize, node: &Node) -> Vec<Var> {
+    let mut v: Vec<Var> = vec![
+        ("ray #", Value::Int(k as i64 + 1)),
+        ("kind", Value::Text(node.kind.name())),
+        ("depth", Value::Int(node.depth as i64)),
+        ("ro", Value::dvec3(node.ray.origin)),
+        ("rd", Value::dvec3(node.ray.dir)),
+        ("hit", Value::Text(node.object)),
+    ];
+    if let Some(h) = node.hit {
+        v.push(("t", Value::Num(h.t)));
+        v.push(("p", Value::dvec3(h.point)));
+        v.push(("n", Value::dvec3(h.normal)));
+    }
+    if node.kind != Kind::Shadow {
+        v.push(("colour back", Value::rgb(node.colour)));
+    }
+    v
+}
+
+impl Lesson for Raytrace {
+    fn id(&self) -> &'static str {
+        "raytrace"
+    }
+    fn section(&self) -> &'static str {
+        "2.6"
+    }
+    fn title(&self) -> &'static str {
+        "Ray tracing: shadows, mirrors, glass"
+    }
+    fn caption(&self) -> &'static str {
+        "§2.6 — recursive ray tracing"
+    }
+    fn listing(&self) -> &'static [ListingLine] {
+        &LISTING
+    }
+    fn notes(&self) -> &'static [&'static str] {
+        &[
+            "Left, the image (one ray tree per pixel); right, the scene seen from above (z \
+             up the page, away from the eye; x to the left, as in the image): spheres, the box, the triangle, the eye and the light. \
+             The chosen pixel's rays are drawn there, the current one thick: primary (black), \
+             shadow (dashed), reflection (pink) and refraction (green).",
+            "Drag the pixel handle onto the mirror or the glass sphere to follow the tree \
+             further (to depth 4). The variables give each ray's origin, direction, t, hit \
+             point and normal and the lighting terms at its hit.",
+            "offset = off starts secondary rays on the surface itself: the ground and spheres \
+             catch their own shadow rays and speckle.",
+        ]
+    }
+    fn params(&self) -> Vec<Param> {
+        vec![
+            Param {
+                name: "scene",
+                value: ParamValue::Choice {
+                    value: self.scene,
+                    options: SCENES,
+                },
+            },
+            Param {
+                name: "px",
+                value: ParamValue::Int(self.pixel.0),
+            },
+            Param {
+                name: "py",
+                value: ParamValue::Int(self.pixel.1),
+            },
+            Param {
+                name: "offset",
+                value: ParamValue::Choice {
+                    value: if self.offset { "on" } else { "off" },
+                    options: OFFSETS,
+                },
+            },
+        ]
+    }
+    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+        match name {
+            "scene" => self.scene = parse_choice(name, text, SCENES)?,
+            "px" => self.pixel.0 = parse_int(name, text, 0..=IMAGE_W - 1)?,
+            "py" => self.pixel.1 = parse_int(name, text, 0..=SCREEN_H - 1)?,
+            "offset" => self.offset = parse_choice(name, text, OFFSETS)? == "on",
+            _ => {
+                return Err(format!(
+                    "unknown parameter '{name}' (this lesson takes scene px py offset)"
+                ))
+            }
+        }
+        Ok(())
+    }
+    fn reset(&mut self) {
+        *self = Self::default();
+    }
+    fn screen(&self) -> Screen {
+        Screen::new(SCREEN_W, SCREEN_H)
+    }
+    fn trace(&self) -> Trace {
+        let mut trace = Trace::default();
+        self.render(IMAGE_W, SCREEN_H, Some(self.pixel), &mut trace);
+        trace
+    }
+    fn result(&self) -> Option<serde_json::Value> {
+        let (nodes, colour) = self.tree(self.pixel.0, self.pixel.1, IMAGE_W, SCREEN_H);
+        let rays: Vec<serde_json::Value> = nodes
+            .iter()
+            .map(|n| {
+                serde_json::json!({
+                    "kind": n.kind.name(),
+                    "depth": n.depth,
+                    "origin": n.ray.origin.to_array(),
+                    "direction": n.ray.dir.to_array(),
+                    "t": n.hit.map(|h| h.t),
+                    "object": n.object,
+                    "point": n.hit.map(|h| h.point.to_array()),
+                    "normal": n.hit.map(|h| h.normal.to_array()),
+                })
+            })
+            .collect();
+        Some(serde_json::json!({
+            "pixel": [self.pixel.0, self.pixel.1],
+            "colour": colour,
+            "rays": rays,
+        }))
+    }
+    fn full_view(&self) -> Option<FullView> {
+        let k = full_view_factor(Screen::new(IMAGE_W, SCREEN_H));
+        let (w, h) = (IMAGE_W * k, SCREEN_H * k);
+        let mut out: Vec<Fragment> = Vec::new();
+        self.render(w, h, None, &mut out);
+        Some(full_view_of(Screen::new(w, h), &out, [1.0, 1.0, 1.0], k))
+    }
+    fn handles(&self) -> Vec<Handle> {
+        vec![Handle {
+            name: "pixel",
+            at: [self.pixel.0 as f64, self.pixel.1 as f64],
+            rgb: [0.941, 0.894, 0.259],
+        }]
+    }
+    fn drag(&mut self, index: usize, to: [f64; 2]) {
+        if index == 0 && to[0].is_finite() && to[1].is_finite() {
+            let (x, y) = super::nearest_pixel(to, 1023.0);
+            self.pixel = (x.clamp(0, IMAGE_W - 1), y.clamp(0, SCREEN_H - 1));
+        }
+    }
+    fn marks(&self, step: &Step) -> Vec<Mark> {
+        let mut marks = vec![
+            Mark::PixelOutline {
+                x: self.pixel.0,
+                y: self.pixel.1,
+            },
+            Mark::Segment {
+                from: [IMAGE_W as f64 + 0.5, -0.5],
+                to: [IMAGE_W as f64 + 0.5, SCREEN_H as f64 - 0.5],
+                role: Role::Ideal,
+            },
+            Mark::Label {
+                at: [MAP_X0, SCREEN_H as f64 - 1.0],
+                text: "seen from above (x ←, z ↑)".into(),
+            },
+        ];
+        let scene = self.world();
+        for o in &scene.objects {
+            match o.shape {
+                Shape::Sphere { c, r } => marks.push(Mark::Circle {
+                    center: map(c),
+                    radius: r * MAP_SCALE,
+                    role: Role::Ideal,
+                }),
+                Shape::Box { min, max } => {
+                    let (a, b) = (map(min), map(max));
+                    marks.push(Mark::Polyline {
+                        points: vec![a, [b[0], a[1]], b, [a[0], b[1]], a],
+                        role: Role::Ideal,
+                    });
+                }
+                Shape::Triangle { p } => marks.push(Mark::Polyline {
+                    points: [p[0], p[1], p[2], p[0]].iter().map(|q| map(*q)).collect(),
+                    role: Role::Ideal,
+                }),
+                Shape::Plane { .. } => {}
+            }
+        }
+        let eye = Self::camera().eye;
+        marks.push(Mark::Point {
+            at: map(eye),
+            label: "eye",
+            role: Role::Current,
+        });
+        marks.push(Mark::Point {
+            at: map(scene.light),
+            label: "light",
+            role: Role::Boundary,
+        });
+        let current = match step.var("ray #") {
+            Some(Value::Int(k)) => Some(*k as usize - 1),
+            _ => None,
+        };
+        let (nodes, _) = self.tree(self.pixel.0, self.pixel.1, IMAGE_W, SCREEN_H);
+        for (k, n) in nodes.iter().enumerate() {
+            if current.is_some_and(|c| k > c) {
+                break;
+            }
+            let end = n.hit.map_or(n.ray.at(4.0), |h| h.point);
+            let (from, to) = (map(n.ray.origin), map(end));
+            let role = if current == Some(k) {
+                Role::Focus
+            } else {
+                match n.kind {
+                    Kind::Primary => Role::Ideal,
+                    Kind::Shadow => Role::Extension,
+                    Kind::Reflection => Role::Increment,
+                    Kind::Refraction => Role::StartOffset,
+                }
+            };
+            if matches!(n.kind, Kind::Reflection | Kind::Refraction) && current != Some(k) {
+                marks.push(Mark::Arrow {
+                    from,
+                    to,
+                    label: "",
+                    role,
+                });
+            } else {
+                marks.push(Mark::Segment { from, to, role });
+            }
+        }
+        marks
+    }
+}
