@@ -85,6 +85,7 @@ fn the_picture_lessons_show_a_finer_picture_that_matches_the_grid() {
             "lighting",
             "ray-generation",
             "raytrace",
+            "sampling",
             "texture",
             "transparency",
             "zbuffer"

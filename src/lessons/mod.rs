@@ -29,6 +29,7 @@ pub mod ray_plane;
 pub mod ray_sphere;
 pub mod raytrace;
 pub mod refract;
+pub mod sampling;
 pub mod texture;
 pub mod transparency;
 pub mod triangle_fill;
@@ -344,6 +345,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(lighting::Lighting::default()),
         Box::new(refract::Refract::default()),
         Box::new(raytrace::Raytrace::default()),
+        Box::new(sampling::Sampling::default()),
     ]
 }
 
@@ -366,6 +368,7 @@ pub const SECTIONS: &[(&str, &str)] = &[
     ("2.4", "Inverse mapping"),
     ("2.5", "Direct illumination"),
     ("2.6", "Shadows, reflection, refraction"),
+    ("2.8", "Sampling"),
 ];
 
 /// The trace of `lesson` as the command line's JSON document.

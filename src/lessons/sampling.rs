@@ -1,0 +1,586 @@
+//! Lesson `sampling`: §2.8, sub-sampling, super-sampling and image-space importance sampling
+//! of the ray-traced scene, with the rays spent per pixel.
+
+use glam::DVec3;
+
+use super::params::{parse_choice, parse_int, parse_num};
+use super::{
+    full_view_factor, full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark, Param,
+    ParamValue, Role,
+};
+use crate::algo::camera::{Camera, Projection};
+use crate::algo::rays::Ray;
+use crate::algo::raytrace::{demo_scene, trace, Kind, Scene};
+use crate::algo::Screen;
+use crate::trace::{Fragment, Recorder, Step, Trace, Value};
+
+/// The first steps, shared: the chosen pixel's own rays.
+const FIRST: ListingLine = line(8, 0, "the chosen pixel first: each of its rays, one by one");
+
+/// One ray per pixel.
+pub const ONE: [ListingLine; 3] = [
+    FIRST,
+    line(1, 0, "for each pixel: one ray through its centre"),
+    line(9, 0, "rays spent ⇐ W·H"),
+];
+
+/// Sub-sampling.
+pub const SUB: [ListingLine; 5] = [
+    FIRST,
+    line(
+        2,
+        0,
+        "for every k-th pixel in x and y: one ray through its centre",
+    ),
+    line(
+        3,
+        0,
+        "for each other pixel: blend its four traced neighbours",
+    ),
+    line(0, 1, "— bilinearly, by its distance to each"),
+    line(9, 0, "rays spent ⇐ (⌈W/k⌉ + 1)(⌈H/k⌉ + 1) or fewer"),
+];
+
+/// Super-sampling.
+pub const SUPER: [ListingLine; 4] = [
+    FIRST,
+    line(
+        4,
+        0,
+        "for each pixel: n × n rays, one jittered in each cell",
+    ),
+    line(5, 1, "colour ⇐ their average"),
+    line(9, 0, "rays spent ⇐ n²·W·H"),
+];
+
+/// Image-space importance sampling.
+pub const ADAPTIVE: [ListingLine; 6] = [
+    FIRST,
+    line(1, 0, "for each pixel: one ray through its centre"),
+    line(
+        6,
+        0,
+        "for each pixel: does it differ from a neighbour by > threshold?",
+    ),
+    line(
+        7,
+        1,
+        "if so: n × n jittered rays more, colour ⇐ the average of all",
+    ),
+    line(0, 1, "— boring areas keep their one ray"),
+    line(9, 0, "rays spent ⇐ W·H + n²·(pixels that differ)"),
+];
+
+const METHODS: &[&str] = &["one", "sub", "super", "adaptive"];
+const SHOWS: &[&str] = &["image", "rays"];
+const W: i64 = 24;
+const H: i64 = 18;
+
+/// The sampling lesson.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Sampling {
+    /// The method's name (one of [`METHODS`]).
+    pub method: &'static str,
+    /// Sub-sampling's step k.
+    pub k: i64,
+    /// Rays per side of a super-sampled pixel.
+    pub n: i64,
+    /// How different (summed over r, g, b) a neighbour must be to earn more rays.
+    pub threshold: f64,
+    /// The jitter's seed.
+    pub seed: i64,
+    /// Show the image, or the rays spent per pixel.
+    pub show: &'static str,
+    /// The pixel whose sample positions are drawn.
+    pub pixel: (i64, i64),
+}
+
+impl Default for Sampling {
+    fn default() -> Self {
+        Self {
+            method: "adaptive",
+            k: 2,
+            n: 3,
+            threshold: 0.3,
+            seed: 1,
+            show: "image",
+            pixel: (12, 9),
+        }
+    }
+}
+
+/// A number in `[0, 1)` from `(a, b, c, seed)`, the same every run.
+fn jitter(a: i64, b: i64, c: i64, seed: i64) -> f64 {
+    let mut h = (a as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+        ^ (b as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
+        ^ (c as u64).wrapping_mul(0x1656_67B1_9E37_79F9)
+        ^ (seed as u64).wrapping_mul(0x27D4_EB2F_1656_67C5);
+    h ^= h >> 31;
+    h = h.wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    h ^= h >> 29;
+    (h >> 11) as f64 / (1u64 << 53) as f64
+}
+
+/// The colour seen through device point `(x, y)` of a `w × h` image.
+fn sample(scene: &Scene, cam: &Camera, x: f64, y: f64, w: i64, h: i64) -> [f64; 3] {
+    let aspect = w as f64 / h as f64;
+    let nx = ((2.0 * x + 1.0) / w as f64 - 1.0) * aspect;
+    let ny = (2.0 * y + 1.0) / h as f64 - 1.0;
+    let dir = cam
+        .direction(Projection::Perspective, nx, ny)
+        .unwrap_or(cam.f)
+        .normalize();
+    trace(
+        scene,
+        Ray {
+            origin: cam.eye,
+            dir,
+        },
+        Kind::Primary,
+        0,
+        true,
+        &mut None,
+    )
+}
+
+fn average(list: &[[f64; 3]]) -> [f64; 3] {
+    let n = list.len().max(1) as f64;
+    std::array::from_fn(|k| list.iter().map(|c| c[k]).sum::<f64>() / n)
+}
+
+/// The heat map's colour for `rays` out of at most `most`.
+fn heat(rays: i64, most: i64) -> [f64; 3] {
+    let t = (rays as f64 / most.max(1) as f64).clamp(0.0, 1.0);
+    [
+        0.1 + 0.9 * t,
+        0.15 + 0.5 * (1.0 - (2.0 * t - 1.0).abs()),
+        0.5 * (1.0 - t),
+    ]
+}
+
+impl Sampling {
+    fn camera() -> Camera {
+        Camera::looking_at(
+            DVec3::new(0.0, 1.6, -5.0),
+            DVec3::new(0.0, 0.8, 1.5),
+            DVec3::Y,
+            30_f64.to_radians(),
+        )
+    }
+
+    /// Each pixel's colour and rays spent, row-major, for a `w × h` image.
+    pub fn image(&self, w: i64, h: i64) -> Vec<([f64; 3], i64)> {
+        let scene = demo_scene();
+        let cam = Self::camera();
+        let at = |x: f64, y: f64| sample(&scene, &cam, x, y, w, h);
+        let idx = |x: i64, y: i64| (y * w + x) as usize;
+        let n = self.n.max(1);
+        let jittered = |px: i64, py: i64| -> Vec<[f64; 3]> {
+            self.jittered_points(px, py)
+                .into_iter()
+                .map(|[x, y]| at(x, y))
+                .collect()
+        };
+        let mut img = vec![([0.0; 3], 0_i64); (w * h) as usize];
+        match self.method {
+            "sub" => {
+                let k = self.k.max(1);
+                let traced = |x: i64, y: i64| x % k == 0 && y % k == 0;
+                for y in 0..h {
+                    for x in 0..w {
+                        if traced(x, y) {
+                            img[idx(x, y)] = (at(x as f64, y as f64), 1);
+                        }
+                    }
+                }
+                for y in 0..h {
+                    for x in 0..w {
+                        if traced(x, y) {
+                            continue;
+                        }
+                        // The traced lattice points around (x, y), clamped to the image.
+                        let (x0, y0) = ((x / k) * k, (y / k) * k);
+                        let x1 = if x0 + k < w { x0 + k } else { x0 };
+                        let y1 = if y0 + k < h { y0 + k } else { y0 };
+                        let (fx, fy) = ((x - x0) as f64 / k as f64, (y - y0) as f64 / k as f64);
+                        let (fx, fy) = (
+                            if x1 == x0 { 0.0 } else { fx },
+                            if y1 == y0 { 0.0 } else { fy },
+                        );
+                        let c = |a: i64, b: i64| img[idx(a, b)].0;
+                        let mix: [f64; 3] = std::array::from_fn(|ch| {
+                            let bottom = c(x0, y0)[ch] * (1.0 - fx) + c(x1, y0)[ch] * fx;
+                            let top = c(x0, y1)[ch] * (1.0 - fx) + c(x1, y1)[ch] * fx;
+                            bottom * (1.0 - fy) + top * fy
+                        });
+                        img[idx(x, y)] = (mix, 0);
+                    }
+                }
+            }
+            "super" => {
+                for y in 0..h {
+                    for x in 0..w {
+                        img[idx(x, y)] = (average(&jittered(x, y)), n * n);
+                    }
+                }
+            }
+            _ => {
+                for y in 0..h {
+                    for x in 0..w {
+                        img[idx(x, y)] = (at(x as f64, y as f64), 1);
+                    }
+                }
+                if self.method == "adaptive" {
+                    let first: Vec<[f64; 3]> = img.iter().map(|p| p.0).collect();
+                    let differs = |x: i64, y: i64| {
+                        let c = first[idx(x, y)];
+                        [(1, 0), (-1, 0), (0, 1), (0, -1)].iter().any(|(dx, dy)| {
+                            let (a, b) = (x + dx, y + dy);
+                            (0..w).contains(&a)
+                                && (0..h).contains(&b)
+                                && (0..3)
+                                    .map(|k| (first[idx(a, b)][k] - c[k]).abs())
+                                    .sum::<f64>()
+                                    > self.threshold
+                        })
+                    };
+                    for y in 0..h {
+                        for x in 0..w {
+                            if differs(x, y) {
+                                let mut all = jittered(x, y);
+                                all.push(first[idx(x, y)]);
+                                img[idx(x, y)] = (average(&all), 1 + n * n);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        img
+    }
+
+    /// How many rays pixel `(px, py)` of the lesson's image costs, found without rendering
+    /// the whole image (the canvas asks every frame).
+    fn rays_at(&self, px: i64, py: i64) -> i64 {
+        let n = self.n.max(1);
+        match self.method {
+            "super" => n * n,
+            "sub" => {
+                let k = self.k.max(1);
+                i64::from(px % k == 0 && py % k == 0)
+            }
+            "adaptive" => {
+                let scene = demo_scene();
+                let cam = Self::camera();
+                let at = |x: i64, y: i64| sample(&scene, &cam, x as f64, y as f64, W, H);
+                let c = at(px, py);
+                let differs = [(1, 0), (-1, 0), (0, 1), (0, -1)].iter().any(|(dx, dy)| {
+                    let (a, b) = (px + dx, py + dy);
+                    (0..W).contains(&a)
+                        && (0..H).contains(&b)
+                        && (0..3).map(|k| (at(a, b)[k] - c[k]).abs()).sum::<f64>() > self.threshold
+                });
+                if differs {
+                    1 + n * n
+                } else {
+                    1
+                }
+            }
+            _ => 1,
+        }
+    }
+
+    /// Where pixel `(px, py)`'s n × n jittered rays go, device coordinates.
+    fn jittered_points(&self, px: i64, py: i64) -> Vec<[f64; 2]> {
+        let n = self.n.max(1);
+        let mut out = Vec::with_capacity((n * n) as usize);
+        for j in 0..n {
+            for i in 0..n {
+                let (a, b) = if n == 1 {
+                    (0.5, 0.5)
+                } else {
+                    (
+                        jitter(px, py, j * n + i, self.seed),
+                        jitter(py, px, j * n + i + 7, self.seed),
+                    )
+                };
+                out.push([
+                    px as f64 - 0.5 + (i as f64 + a) / n as f64,
+                    py as f64 - 0.5 + (j as f64 + b) / n as f64,
+                ]);
+            }
+        }
+        out
+    }
+
+    /// The chosen pixel's own rays (where each goes and what it sees) as the first steps.
+    fn chosen_pixel_steps<R: Recorder>(&self, rec: &mut R) {
+        let (px, py) = self.pixel;
+        let rays = self.rays_at(px, py);
+        let centre = [px as f64, py as f64];
+        let points: Vec<[f64; 2]> = match self.method {
+            "super" => self.jittered_points(px, py),
+            "adaptive" if rays > 1 => {
+                let mut p = vec![centre];
+                p.extend(self.jittered_points(px, py));
+                p
+            }
+            "sub" if rays == 0 => Vec::new(),
+            _ => vec![centre],
+        };
+        let scene = demo_scene();
+        let cam = Self::camera();
+        for (k, [x, y]) in points.iter().enumerate() {
+            let c = sample(&scene, &cam, *x, *y, W, H);
+            rec.step(8, || {
+                vec![
+                    ("chosen pixel", Value::Pixel(px, py)),
+                    ("its rays", Value::Int(rays)),
+                    ("ray", Value::Int(k as i64 + 1)),
+                    ("through", Value::Numbers(vec![*x, *y])),
+                    ("it sees", Value::rgb(c)),
+                ]
+            });
+        }
+        if points.is_empty() {
+            rec.step(8, || {
+                vec![
+                    ("chosen pixel", Value::Pixel(px, py)),
+                    ("its rays", Value::Int(0)),
+                    (
+                        "note",
+                        Value::Text("not traced: blended from its traced neighbours"),
+                    ),
+                ]
+            });
+        }
+    }
+
+    fn render<R: Recorder>(&self, w: i64, h: i64, heat_map: bool, rec: &mut R) {
+        let img = self.image(w, h);
+        let most = img.iter().map(|p| p.1).max().unwrap_or(1);
+        let line = match self.method {
+            "sub" => 2,
+            "super" => 4,
+            "adaptive" => 6,
+            _ => 1,
+        };
+        let mut spent = 0;
+        for y in 0..h {
+            for x in 0..w {
+                if rec.is_full() {
+                    return;
+                }
+                let (c, rays) = img[(y * w + x) as usize];
+                spent += rays;
+                let shown = if heat_map { heat(rays, most) } else { c };
+                rec.plot(Fragment {
+                    x,
+                    y,
+                    rgba: [shown[0], shown[1], shown[2], 1.0],
+                });
+                let l = match (self.method, rays) {
+                    ("sub", 0) => 3,
+                    ("super", _) => 5,
+                    ("adaptive", r) if r > 1 => 7,
+                    _ => line,
+                };
+                rec.step(l, || {
+                    vec![
+                        ("pixel", Value::Pixel(x, y)),
+                        ("rays here", Value::Int(rays)),
+                        ("colour", Value::rgb(c)),
+                        ("rays so far", Value::Int(spent)),
+                    ]
+                });
+            }
+        }
+        rec.step(9, || {
+            vec![
+                ("rays spent", Value::Int(spent)),
+                ("one ray per pixel would spend", Value::Int(w * h)),
+                ("ratio", Value::Num(spent as f64 / (w * h) as f64)),
+            ]
+        });
+    }
+}
+
+impl Lesson for Sampling {
+    fn id(&self) -> &'static str {
+        "sampling"
+    }
+    fn section(&self) -> &'static str {
+        "2.8"
+    }
+    fn title(&self) -> &'static str {
+        "Sub-, super- and importance sampling"
+    }
+    fn caption(&self) -> &'static str {
+        match self.method {
+            "sub" => "§2.8 — sub-sampling: fewer rays, interpolated",
+            "super" => "§2.8 — super-sampling: n × n jittered rays per pixel",
+            "adaptive" => "§2.8 — image-space importance sampling",
+            _ => "§2.8 — one ray per pixel",
+        }
+    }
+    fn listing(&self) -> &'static [ListingLine] {
+        match self.method {
+            "sub" => &SUB,
+            "super" => &SUPER,
+            "adaptive" => &ADAPTIVE,
+            _ => &ONE,
+        }
+    }
+    fn notes(&self) -> &'static [&'static str] {
+        &[
+            "The scene is the raytrace lesson's. Beside the grid is the same image with one \
+             ray per pixel at 8× the resolution, the reference the samplings approximate.",
+            "show = rays draws how many rays each pixel cost as a heat map (dark few, bright \
+             many); the last step compares the total with one ray per pixel.",
+            "adaptive spends its extra rays only where a pixel differs from a neighbour: the \
+             edges, the checks and the reflections. Jitter is from a fixed hash of the pixel \
+             and the seed, so a permalink gives the same image.",
+        ]
+    }
+    fn params(&self) -> Vec<Param> {
+        let int = |name, v| Param {
+            name,
+            value: ParamValue::Int(v),
+        };
+        let mut p = vec![Param {
+            name: "method",
+            value: ParamValue::Choice {
+                value: self.method,
+                options: METHODS,
+            },
+        }];
+        match self.method {
+            "sub" => p.push(int("k", self.k)),
+            "super" => p.push(int("n", self.n)),
+            "adaptive" => {
+                p.push(int("n", self.n));
+                p.push(Param {
+                    name: "threshold",
+                    value: ParamValue::Num(self.threshold),
+                });
+            }
+            _ => {}
+        }
+        if matches!(self.method, "super" | "adaptive") {
+            p.push(int("seed", self.seed));
+        }
+        p.push(Param {
+            name: "show",
+            value: ParamValue::Choice {
+                value: self.show,
+                options: SHOWS,
+            },
+        });
+        p.push(int("px", self.pixel.0));
+        p.push(int("py", self.pixel.1));
+        p
+    }
+    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+        match name {
+            "method" => self.method = parse_choice(name, text, METHODS)?,
+            "k" => self.k = parse_int(name, text, 1..=8)?,
+            "n" => self.n = parse_int(name, text, 1..=8)?,
+            "seed" => self.seed = parse_int(name, text, 0..=1_000_000)?,
+            "threshold" => {
+                let v = parse_num(name, text)?;
+                if !(0.0..=3.0).contains(&v) {
+                    return Err(format!("threshold: {v} is outside 0..3"));
+                }
+                self.threshold = v;
+            }
+            "show" => self.show = parse_choice(name, text, SHOWS)?,
+            "px" => self.pixel.0 = parse_int(name, text, 0..=W - 1)?,
+            "py" => self.pixel.1 = parse_int(name, text, 0..=H - 1)?,
+            _ => {
+                return Err(format!(
+                    "unknown parameter '{name}' (this lesson takes method k n threshold seed show \
+                     px py)"
+                ))
+            }
+        }
+        Ok(())
+    }
+    fn reset(&mut self) {
+        *self = Self::default();
+    }
+    fn screen(&self) -> Screen {
+        Screen::new(W, H)
+    }
+    fn trace(&self) -> Trace {
+        let mut trace = Trace::default();
+        self.chosen_pixel_steps(&mut trace);
+        self.render(W, H, self.show == "rays", &mut trace);
+        trace
+    }
+    fn outline_overdraw(&self) -> bool {
+        false
+    }
+    fn full_view(&self) -> Option<FullView> {
+        let k = full_view_factor(self.screen());
+        let one = Self {
+            method: "one",
+            ..self.clone()
+        };
+        let mut out: Vec<Fragment> = Vec::new();
+        one.render(W * k, H * k, false, &mut out);
+        Some(full_view_of(Screen::new(W * k, H * k), &out, [1.0; 3], k))
+    }
+    fn handles(&self) -> Vec<Handle> {
+        vec![Handle {
+            name: "pixel",
+            at: [self.pixel.0 as f64, self.pixel.1 as f64],
+            rgb: [0.941, 0.894, 0.259],
+        }]
+    }
+    fn drag(&mut self, index: usize, to: [f64; 2]) {
+        if index == 0 && to[0].is_finite() && to[1].is_finite() {
+            let (x, y) = super::nearest_pixel(to, 1023.0);
+            self.pixel = (x.clamp(0, W - 1), y.clamp(0, H - 1));
+        }
+    }
+    fn marks(&self, step: &Step) -> Vec<Mark> {
+        let mut marks = vec![Mark::PixelOutline {
+            x: self.pixel.0,
+            y: self.pixel.1,
+        }];
+        if let Some(Value::Pixel(x, y)) = step.var("pixel") {
+            marks.push(Mark::PixelOutline { x: *x, y: *y });
+        }
+        // Where the chosen pixel's rays go.
+        let (px, py) = self.pixel;
+        let rays = self.rays_at(px, py);
+        let centre = [px as f64, py as f64];
+        let dot = |at: [f64; 2]| Mark::Circle {
+            center: at,
+            radius: 0.06,
+            role: Role::Ideal,
+        };
+        match self.method {
+            "super" => marks.extend(self.jittered_points(px, py).into_iter().map(dot)),
+            "adaptive" if rays > 1 => {
+                marks.push(dot(centre));
+                marks.extend(self.jittered_points(px, py).into_iter().map(dot));
+            }
+            "sub" if rays == 0 => {
+                let k = self.k.max(1);
+                let (x0, y0) = ((px / k) * k, (py / k) * k);
+                for (a, b) in [(x0, y0), (x0 + k, y0), (x0, y0 + k), (x0 + k, y0 + k)] {
+                    if a < W && b < H {
+                        marks.push(Mark::Segment {
+                            from: centre,
+                            to: [a as f64, b as f64],
+                            role: Role::Extension,
+                        });
+                    }
+                }
+            }
+            _ => marks.push(dot(centre)),
+        }
+        marks
+    }
+}
