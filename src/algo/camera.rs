@@ -62,10 +62,29 @@ impl Camera {
 
     /// The normalized coordinates of pixel `(px, py)`'s centre, `x` already times the aspect.
     pub fn ndc(px: i64, py: i64, width: i64, height: i64) -> [f64; 2] {
+        Self::ndc_at(px as f64, py as f64, width, height)
+    }
+
+    /// The normalized coordinates of device point `(x, y)`, `x` already times the aspect.
+    pub fn ndc_at(x: f64, y: f64, width: i64, height: i64) -> [f64; 2] {
         let aspect = width as f64 / height as f64;
-        let x = (2.0 * px as f64 + 1.0) / width as f64 - 1.0;
-        let y = (2.0 * py as f64 + 1.0) / height as f64 - 1.0;
-        [x * aspect, y]
+        let nx = (2.0 * x + 1.0) / width as f64 - 1.0;
+        let ny = (2.0 * y + 1.0) / height as f64 - 1.0;
+        [nx * aspect, ny]
+    }
+
+    /// The perspective primary ray (unit direction) through device point `(x, y)` of a
+    /// `width × height` image.
+    pub fn ray_through(&self, x: f64, y: f64, width: i64, height: i64) -> Ray {
+        let [nx, ny] = Self::ndc_at(x, y, width, height);
+        let dir = self
+            .direction(Projection::Perspective, nx, ny)
+            .unwrap_or(self.f)
+            .normalize();
+        Ray {
+            origin: self.eye,
+            dir,
+        }
     }
 
     /// The ray direction for normalized `(x, y)`, or `None` where the projection has none.

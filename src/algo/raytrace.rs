@@ -12,6 +12,7 @@
 
 use glam::DVec3;
 
+use super::camera::Camera;
 use super::inverse::Barycentric;
 use super::rays::{ray_aabb, ray_plane, ray_sphere, Ray};
 use super::refract::{reflect, refract};
@@ -349,6 +350,16 @@ pub fn trace(
         node.colour = colour;
     }
     colour
+}
+
+/// The camera the demo scene is seen through.
+pub fn demo_camera() -> Camera {
+    Camera::looking_at(
+        DVec3::new(0.0, 1.6, -5.0),
+        DVec3::new(0.0, 0.8, 1.5),
+        DVec3::Y,
+        30_f64.to_radians(),
+    )
 }
 
 /// The demo scene: a checkered ground, a mirror sphere, a glass sphere, a matte sphere, a box

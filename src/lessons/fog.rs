@@ -4,8 +4,8 @@ use super::params::{
     parse_choice, parse_color, parse_num, parse_numbers, screen_params, set_screen,
 };
 use super::{
-    full_view_factor, full_view_of, line, upscale, FullView, Handle, Lesson, ListingLine, Mark,
-    Param, ParamValue, Role,
+    depth_triangle_marks, full_view_factor, full_view_of, line, upscale_corners, FullView, Handle,
+    Lesson, ListingLine, Mark, Param, ParamValue,
 };
 use crate::algo::fog::{fog, FogLaw};
 use crate::algo::zbuffer::DepthTriangle;
@@ -264,10 +264,7 @@ impl Lesson for Fog {
         let k = full_view_factor(self.screen());
         let mut big = self.clone();
         (big.width, big.height) = (self.width * k, self.height * k);
-        for c in big.corners.iter_mut().flatten() {
-            c[0] = upscale(c[0], k);
-            c[1] = upscale(c[1], k);
-        }
+        upscale_corners(big.corners.iter_mut().flatten(), k);
         let mut out: Vec<Fragment> = Vec::new();
         fog(
             &big.scene(),
@@ -285,21 +282,7 @@ impl Lesson for Fog {
         };
         let mut marks = Vec::new();
         for (&c, name) in self.corners.iter().zip(NAMES) {
-            let role = if current == Some(name) {
-                Role::Focus
-            } else {
-                Role::Ideal
-            };
-            marks.push(Mark::Polyline {
-                points: [0, 1, 2, 0].iter().map(|&i| [c[i][0], c[i][1]]).collect(),
-                role,
-            });
-            for corner in c {
-                marks.push(Mark::Label {
-                    at: [corner[0] + 0.45, corner[1] + 0.45],
-                    text: format!("z {}", corner[2]).into(),
-                });
-            }
+            marks.extend(depth_triangle_marks(&c, current == Some(name)));
         }
         if let Some(Value::Pixel(x, y)) = step.var("pixel") {
             marks.push(Mark::PixelOutline { x: *x, y: *y });

@@ -118,6 +118,28 @@ pub fn upscale(v: f64, k: i64) -> f64 {
     (v + 0.5) * k as f64 - 0.5
 }
 
+/// [`upscale`]s the x and y of corners `x, y, z` (or `x, y, w`), leaving the third as it is.
+pub fn upscale_corners<'a>(corners: impl IntoIterator<Item = &'a mut [f64; 3]>, k: i64) {
+    for c in corners {
+        c[0] = upscale(c[0], k);
+        c[1] = upscale(c[1], k);
+    }
+}
+
+/// A depth-tested triangle's marks: its outline (lit while `current`) and each corner's
+/// depth beside the corner.
+pub fn depth_triangle_marks(c: &[[f64; 3]; 3], current: bool) -> Vec<Mark> {
+    let mut marks = vec![Mark::Polyline {
+        points: [0, 1, 2, 0].iter().map(|&i| [c[i][0], c[i][1]]).collect(),
+        role: if current { Role::Focus } else { Role::Ideal },
+    }];
+    marks.extend(c.iter().map(|corner| Mark::Label {
+        at: [corner[0] + 0.45, corner[1] + 0.45],
+        text: format!("z {}", corner[2]).into(),
+    }));
+    marks
+}
+
 /// The picture `fragments` leave on `screen` (the last write to a pixel wins), over
 /// `background`, as a [`FullView`] `factor` times finer than the grid.
 pub fn full_view_of(

@@ -9,9 +9,7 @@ use super::{
     fixed, full_view_factor, full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark,
     Param, ParamValue, Role,
 };
-use crate::algo::camera::{Camera, Projection};
-use crate::algo::rays::Ray;
-use crate::algo::raytrace::{demo_scene, trace, Kind, Node, Scene, Shape};
+use crate::algo::raytrace::{demo_camera, demo_scene, trace, Kind, Node, Scene, Shape};
 use crate::algo::Screen;
 use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
 
@@ -91,30 +89,13 @@ impl Raytrace {
         demo_scene()
     }
 
-    fn camera() -> Camera {
-        Camera::looking_at(
-            DVec3::new(0.0, 1.6, -5.0),
-            DVec3::new(0.0, 0.8, 1.5),
-            DVec3::Y,
-            30_f64.to_radians(),
-        )
-    }
-
     /// The ray tree of image pixel `(px, py)` on an image `w × h`.
     pub fn tree(&self, px: i64, py: i64, w: i64, h: i64) -> (Vec<Node>, [f64; 3]) {
-        let cam = Self::camera();
-        let [x, y] = Camera::ndc(px, py, w, h);
-        let dir = cam
-            .direction(Projection::Perspective, x, y)
-            .unwrap_or(cam.f)
-            .normalize();
+        let ray = demo_camera().ray_through(px as f64, py as f64, w, h);
         let mut nodes = Vec::new();
         let colour = trace(
             &self.world(),
-            Ray {
-                origin: cam.eye,
-                dir,
-            },
+            ray,
             Kind::Primary,
             0,
             self.offset,
@@ -125,7 +106,7 @@ impl Raytrace {
 
     fn render<R: Recorder>(&self, w: i64, h: i64, detail: Option<(i64, i64)>, rec: &mut R) {
         let scene = self.world();
-        let cam = Self::camera();
+        let cam = demo_camera();
         let plot = |rec: &mut R, px: i64, py: i64, c: [f64; 3]| {
             rec.plot(Fragment {
                 x: px,
@@ -174,17 +155,9 @@ impl Raytrace {
                 if Some((px, py)) == detail {
                     continue;
                 }
-                let [x, y] = Camera::ndc(px, py, w, h);
-                let dir = cam
-                    .direction(Projection::Perspective, x, y)
-                    .unwrap_or(cam.f)
-                    .normalize();
                 let c = trace(
                     &scene,
-                    Ray {
-                        origin: cam.eye,
-                        dir,
-                    },
+                    cam.ray_through(px as f64, py as f64, w, h),
                     Kind::Primary,
                     0,
                     self.offset,
@@ -380,7 +353,7 @@ impl Lesson for Raytrace {
                 Shape::Plane { .. } => {}
             }
         }
-        let eye = Self::camera().eye;
+        let eye = demo_camera().eye;
         marks.push(Mark::Point {
             at: map(eye),
             label: "eye",

@@ -1,16 +1,13 @@
 //! Lesson `sampling`: §2.8, sub-sampling, super-sampling and image-space importance sampling
 //! of the ray-traced scene, with the rays spent per pixel.
 
-use glam::DVec3;
-
 use super::params::{parse_choice, parse_int, parse_num};
 use super::{
     full_view_factor, full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark, Param,
     ParamValue, Role,
 };
-use crate::algo::camera::{Camera, Projection};
-use crate::algo::rays::Ray;
-use crate::algo::raytrace::{demo_scene, trace, Kind, Scene};
+use crate::algo::camera::Camera;
+use crate::algo::raytrace::{demo_camera, demo_scene, trace, Kind, Scene};
 use crate::algo::Screen;
 use crate::trace::{Fragment, Recorder, Step, Trace, Value};
 
@@ -123,24 +120,35 @@ fn jitter(a: i64, b: i64, c: i64, seed: i64) -> f64 {
 
 /// The colour seen through device point `(x, y)` of a `w × h` image.
 fn sample(scene: &Scene, cam: &Camera, x: f64, y: f64, w: i64, h: i64) -> [f64; 3] {
-    let aspect = w as f64 / h as f64;
-    let nx = ((2.0 * x + 1.0) / w as f64 - 1.0) * aspect;
-    let ny = (2.0 * y + 1.0) / h as f64 - 1.0;
-    let dir = cam
-        .direction(Projection::Perspective, nx, ny)
-        .unwrap_or(cam.f)
-        .normalize();
     trace(
         scene,
-        Ray {
-            origin: cam.eye,
-            dir,
-        },
+        cam.ray_through(x, y, w, h),
         Kind::Primary,
         0,
         true,
         &mut None,
     )
+}
+
+/// Whether pixel `(x, y)` of a `w × h` image differs from a 4-neighbour by more than
+/// `threshold`, summed over r, g, b; `colour(a, b)` gives a pixel's one-ray colour.
+fn differs_from_a_neighbour(
+    x: i64,
+    y: i64,
+    w: i64,
+    h: i64,
+    threshold: f64,
+    colour: impl Fn(i64, i64) -> [f64; 3],
+) -> bool {
+    let c = colour(x, y);
+    [(1, 0), (-1, 0), (0, 1), (0, -1)].iter().any(|(dx, dy)| {
+        let (a, b) = (x + dx, y + dy);
+        if !((0..w).contains(&a) && (0..h).contains(&b)) {
+            return false;
+        }
+        let d = colour(a, b);
+        (0..3).map(|k| (d[k] - c[k]).abs()).sum::<f64>() > threshold
+    })
 }
 
 fn average(list: &[[f64; 3]]) -> [f64; 3] {
@@ -159,19 +167,10 @@ fn heat(rays: i64, most: i64) -> [f64; 3] {
 }
 
 impl Sampling {
-    fn camera() -> Camera {
-        Camera::looking_at(
-            DVec3::new(0.0, 1.6, -5.0),
-            DVec3::new(0.0, 0.8, 1.5),
-            DVec3::Y,
-            30_f64.to_radians(),
-        )
-    }
-
     /// Each pixel's colour and rays spent, row-major, for a `w × h` image.
     pub fn image(&self, w: i64, h: i64) -> Vec<([f64; 3], i64)> {
         let scene = demo_scene();
-        let cam = Self::camera();
+        let cam = demo_camera();
         let at = |x: f64, y: f64| sample(&scene, &cam, x, y, w, h);
         let idx = |x: i64, y: i64| (y * w + x) as usize;
         let n = self.n.max(1);
@@ -232,21 +231,11 @@ impl Sampling {
                 }
                 if self.method == "adaptive" {
                     let first: Vec<[f64; 3]> = img.iter().map(|p| p.0).collect();
-                    let differs = |x: i64, y: i64| {
-                        let c = first[idx(x, y)];
-                        [(1, 0), (-1, 0), (0, 1), (0, -1)].iter().any(|(dx, dy)| {
-                            let (a, b) = (x + dx, y + dy);
-                            (0..w).contains(&a)
-                                && (0..h).contains(&b)
-                                && (0..3)
-                                    .map(|k| (first[idx(a, b)][k] - c[k]).abs())
-                                    .sum::<f64>()
-                                    > self.threshold
-                        })
-                    };
                     for y in 0..h {
                         for x in 0..w {
-                            if differs(x, y) {
+                            if differs_from_a_neighbour(x, y, w, h, self.threshold, |a, b| {
+                                first[idx(a, b)]
+                            }) {
                                 let mut all = jittered(x, y);
                                 all.push(first[idx(x, y)]);
                                 img[idx(x, y)] = (average(&all), 1 + n * n);
@@ -271,16 +260,9 @@ impl Sampling {
             }
             "adaptive" => {
                 let scene = demo_scene();
-                let cam = Self::camera();
+                let cam = demo_camera();
                 let at = |x: i64, y: i64| sample(&scene, &cam, x as f64, y as f64, W, H);
-                let c = at(px, py);
-                let differs = [(1, 0), (-1, 0), (0, 1), (0, -1)].iter().any(|(dx, dy)| {
-                    let (a, b) = (px + dx, py + dy);
-                    (0..W).contains(&a)
-                        && (0..H).contains(&b)
-                        && (0..3).map(|k| (at(a, b)[k] - c[k]).abs()).sum::<f64>() > self.threshold
-                });
-                if differs {
+                if differs_from_a_neighbour(px, py, W, H, self.threshold, at) {
                     1 + n * n
                 } else {
                     1
@@ -329,7 +311,7 @@ impl Sampling {
             _ => vec![centre],
         };
         let scene = demo_scene();
-        let cam = Self::camera();
+        let cam = demo_camera();
         for (k, [x, y]) in points.iter().enumerate() {
             let c = sample(&scene, &cam, *x, *y, W, H);
             rec.step(8, || {

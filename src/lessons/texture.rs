@@ -3,8 +3,8 @@
 
 use super::params::{parse_choice, parse_num, parse_numbers, screen_params, set_screen};
 use super::{
-    fixed, full_view_factor, full_view_of, line, upscale, FullView, Handle, Lesson, ListingLine,
-    Mark, Param, ParamValue, Role,
+    fixed, full_view_factor, full_view_of, line, upscale_corners, FullView, Handle, Lesson,
+    ListingLine, Mark, Param, ParamValue, Role,
 };
 use crate::algo::texture::{
     texture, Bump, Filter, Interp, MipChain, Options, Source, TexVertex, LEVEL_RGB, SIDE,
@@ -284,10 +284,7 @@ impl Lesson for Texture {
         let k = full_view_factor(self.screen());
         let mut big = self.clone();
         (big.width, big.height) = (self.width * k, self.height * k);
-        for c in big.corners.iter_mut() {
-            c[0] = upscale(c[0], k);
-            c[1] = upscale(c[1], k);
-        }
+        upscale_corners(big.corners.iter_mut(), k);
         let mut out: Vec<Fragment> = Vec::new();
         texture(big.quad(), big.options, big.screen(), &mut out);
         Some(full_view_of(big.screen(), &out, [1.0, 1.0, 1.0], k))

@@ -3,7 +3,7 @@
 
 use super::params::{parse_choice, parse_num, parse_numbers, screen_params, set_screen};
 use super::{
-    fixed, full_view_factor, full_view_of, join, line, upscale, FullView, Handle, Lesson,
+    fixed, full_view_factor, full_view_of, join, line, upscale_corners, FullView, Handle, Lesson,
     ListingLine, Mark, Param, ParamValue, Role,
 };
 use crate::algo::transparency::{transparency, Method, Surface, BACKGROUND};
@@ -312,10 +312,10 @@ impl Lesson for Transparency {
         let k = full_view_factor(self.screen());
         let mut big = self.clone();
         (big.width, big.height) = (self.width * k, self.height * k);
-        for c in big.clear.iter_mut().flatten().chain(big.opaque.iter_mut()) {
-            c[0] = upscale(c[0], k);
-            c[1] = upscale(c[1], k);
-        }
+        upscale_corners(
+            big.clear.iter_mut().flatten().chain(big.opaque.iter_mut()),
+            k,
+        );
         let mut out: Vec<Fragment> = Vec::new();
         transparency(&big.surfaces(), big.method, big.screen(), &mut out);
         Some(full_view_of(big.screen(), &out, BACKGROUND, k))

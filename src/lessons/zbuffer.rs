@@ -2,8 +2,8 @@
 
 use super::params::{parse_choice, parse_numbers, screen_params, set_screen};
 use super::{
-    fixed, full_view_factor, full_view_of, line, upscale, FullView, Handle, Lesson, ListingLine,
-    Mark, Param, ParamValue, Role,
+    depth_triangle_marks, fixed, full_view_factor, full_view_of, line, upscale_corners, FullView,
+    Handle, Lesson, ListingLine, Mark, Param, ParamValue,
 };
 use crate::algo::zbuffer::{zbuffer, DepthTriangle, Show};
 use crate::algo::Screen;
@@ -240,10 +240,7 @@ impl Lesson for ZBuffer {
         let k = full_view_factor(self.screen());
         let mut big = self.clone();
         (big.width, big.height) = (self.width * k, self.height * k);
-        for c in big.corners.iter_mut().flatten() {
-            c[0] = upscale(c[0], k);
-            c[1] = upscale(c[1], k);
-        }
+        upscale_corners(big.corners.iter_mut().flatten(), k);
         let mut out: Vec<Fragment> = Vec::new();
         zbuffer(
             &big.triangles(),
@@ -261,22 +258,7 @@ impl Lesson for ZBuffer {
         };
         let mut marks = Vec::new();
         for (&c, name) in self.corners.iter().zip(NAMES).take(self.count) {
-            let outline: Vec<[f64; 2]> = [0, 1, 2, 0].iter().map(|&i| [c[i][0], c[i][1]]).collect();
-            let role = if current == Some(name) {
-                Role::Focus
-            } else {
-                Role::Ideal
-            };
-            marks.push(Mark::Polyline {
-                points: outline,
-                role,
-            });
-            for corner in c {
-                marks.push(Mark::Label {
-                    at: [corner[0] + 0.45, corner[1] + 0.45],
-                    text: format!("z {}", corner[2]).into(),
-                });
-            }
+            marks.extend(depth_triangle_marks(&c, current == Some(name)));
             let centroid = [
                 (c[0][0] + c[1][0] + c[2][0]) / 3.0,
                 (c[0][1] + c[1][1] + c[2][1]) / 3.0,
