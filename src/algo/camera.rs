@@ -87,6 +87,24 @@ impl Camera {
         }
     }
 
+    /// Where world point `p` appears on a `width × height` perspective image, in device
+    /// coordinates (the inverse of [`Camera::ray_through`]), or `None` if it is not in front
+    /// of the eye.
+    pub fn project(&self, p: DVec3, width: i64, height: i64) -> Option<[f64; 2]> {
+        let v = p - self.eye;
+        let z = v.dot(self.f);
+        let tan = self.theta.tan();
+        if !(z > 1e-9 && tan > 0.0) || !z.is_finite() {
+            return None;
+        }
+        let aspect = width as f64 / height as f64;
+        let nx = v.dot(self.r) / (z * tan) / aspect;
+        let ny = v.dot(self.u) / (z * tan);
+        let x = ((nx + 1.0) * width as f64 - 1.0) / 2.0;
+        let y = ((ny + 1.0) * height as f64 - 1.0) / 2.0;
+        (x.is_finite() && y.is_finite()).then_some([x, y])
+    }
+
     /// The ray direction for normalized `(x, y)`, or `None` where the projection has none.
     pub fn direction(&self, p: Projection, x: f64, y: f64) -> Option<DVec3> {
         let t = self.theta;
@@ -199,5 +217,24 @@ mod tests {
         assert_eq!(Camera::ndc(0, 0, 4, 4), [-0.75, -0.75]);
         assert_eq!(Camera::ndc(3, 3, 4, 4), [0.75, 0.75]);
         assert_eq!(Camera::ndc(0, 0, 8, 4), [-1.75, -0.75]);
+    }
+
+    #[test]
+    fn project_inverts_ray_through() {
+        let cam = Camera::looking_at(
+            DVec3::new(0.3, 2.0, -4.0),
+            DVec3::new(0.0, 1.0, 2.0),
+            DVec3::Y,
+            0.45,
+        );
+        for (x, y) in [(0.0, 0.0), (23.0, 17.0), (7.25, 11.5), (-3.0, 40.0)] {
+            let ray = cam.ray_through(x, y, 24, 18);
+            for t in [0.5, 3.0, 40.0] {
+                let p = cam.project(ray.at(t), 24, 18).expect("in front");
+                assert!((p[0] - x).abs() < 1e-9 && (p[1] - y).abs() < 1e-9, "{p:?}");
+            }
+        }
+        assert_eq!(cam.project(cam.eye - cam.f, 24, 18), None);
+        assert_eq!(cam.project(DVec3::splat(f64::NAN), 24, 18), None);
     }
 }

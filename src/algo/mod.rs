@@ -16,6 +16,8 @@
 //! | [`rays`] | §2.3, Algorithm 2.1 | ray–plane, ray–sphere and ray–box intersection |
 //! | [`raytrace`] | §2.6 | a recursive ray tracer: shadow, reflection and refraction rays |
 //! | [`refract`] | §2.6.3 | Snell's law and total internal reflection |
+//! | [`global`] | §2.6.4 | global illumination: diffuse bounces sampled by Lambert's cosine |
+//! | [`photon`] | §2.7 | photon mapping: caustics from photons shot through glass |
 //! | [`shading`] | §1.7 | Gouraud and Phong shading of a lit sphere mesh |
 //! | [`texture`] | §1.7 | texture mapping in perspective, filtering, mip-maps, bump maps |
 //! | [`fog`] | §1.7 | fragments blended toward a fog colour by depth |
@@ -41,11 +43,13 @@ pub mod circle;
 pub mod dda_line;
 pub mod fog;
 pub mod forward_diff;
+pub mod global;
 pub mod grid_walk;
 pub mod implicit;
 pub mod inverse;
 pub mod lighting;
 pub mod perspective;
+pub mod photon;
 pub mod polygon;
 pub mod pvec;
 pub mod rays;
@@ -93,6 +97,19 @@ impl Screen {
     pub fn contains(self, x: i64, y: i64) -> bool {
         (0..self.width).contains(&x) && (0..self.height).contains(&y)
     }
+}
+
+/// A number in `[0, 1)` from `(a, b, c, seed)`: a fixed hash, so every run (and every
+/// machine) draws the same "random" samples and a trace is reproducible.
+pub fn hash01(a: i64, b: i64, c: i64, seed: i64) -> f64 {
+    let mut h = (a as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
+        ^ (b as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
+        ^ (c as u64).wrapping_mul(0x1656_67B1_9E37_79F9)
+        ^ (seed as u64).wrapping_mul(0x27D4_EB2F_1656_67C5);
+    h ^= h >> 31;
+    h = h.wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    h ^= h >> 29;
+    (h >> 11) as f64 / (1u64 << 53) as f64
 }
 
 /// Rounds to the nearest integer with halves going up: `⌊v + ½⌋`.

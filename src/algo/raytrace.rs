@@ -424,6 +424,69 @@ pub fn demo_scene() -> Scene {
     }
 }
 
+/// A wall of the room: a thin box whose inner face is at the room's side.
+fn slab(name: &'static str, min: [f64; 3], max: [f64; 3], rgb: [f64; 3]) -> Object {
+    Object {
+        name,
+        shape: Shape::Box {
+            min: DVec3::from_array(min),
+            max: DVec3::from_array(max),
+        },
+        material: Material::Diffuse(rgb),
+    }
+}
+
+/// The camera the room is seen through: from outside its open front.
+pub fn room_camera() -> Camera {
+    Camera::looking_at(
+        DVec3::new(0.0, 2.0, -4.2),
+        DVec3::new(0.0, 2.0, 2.0),
+        DVec3::Y,
+        26_f64.to_radians(),
+    )
+}
+
+/// The room: a box 4 wide, 4 high and 4 deep, open at the front (z = 0), with a red left
+/// wall (x = 2) and a green right wall (x = −2) as the camera sees them, white floor, ceiling and back, a tall white block and a pale
+/// sphere, lit by a point light under a black lamp shade. The shade keeps direct light off
+/// the ceiling: seen by direct light only the ceiling is black, so the room shows what light
+/// bouncing off the floor and walls adds (§2.6.4).
+pub fn room_scene() -> Scene {
+    let white = [0.75, 0.75, 0.72];
+    Scene {
+        objects: vec![
+            slab("floor", [-2.1, -0.1, 0.0], [2.1, 0.0, 4.1], white),
+            slab("ceiling", [-2.1, 4.0, 0.0], [2.1, 4.1, 4.1], white),
+            slab("back wall", [-2.1, 0.0, 4.0], [2.1, 4.0, 4.1], white),
+            // x runs to the left in the image (the camera looks along +z, y up).
+            slab(
+                "left wall",
+                [2.0, 0.0, 0.0],
+                [2.1, 4.0, 4.0],
+                [0.75, 0.15, 0.12],
+            ),
+            slab(
+                "right wall",
+                [-2.1, 0.0, 0.0],
+                [-2.0, 4.0, 4.0],
+                [0.15, 0.6, 0.15],
+            ),
+            slab("block", [-1.3, 0.0, 2.0], [-0.3, 2.2, 3.0], white),
+            Object {
+                name: "sphere",
+                shape: Shape::Sphere {
+                    c: DVec3::new(0.9, 0.8, 1.5),
+                    r: 0.8,
+                },
+                material: Material::Diffuse([0.8, 0.78, 0.6]),
+            },
+            slab("lamp shade", [-0.5, 3.5, 1.5], [0.5, 3.55, 2.5], [0.0; 3]),
+        ],
+        light: DVec3::new(0.0, 3.4, 2.0),
+        sky: [0.0; 3],
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

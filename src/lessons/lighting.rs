@@ -432,6 +432,9 @@ impl Lesson for Lighting {
         self.render(big, k as f64, None, &mut out);
         Some(full_view_of(big, &out, [1.0, 1.0, 1.0], k))
     }
+    fn pick(&self) -> Option<usize> {
+        Some(1)
+    }
     fn handles(&self) -> Vec<Handle> {
         let (c, r) = self.sphere();
         vec![

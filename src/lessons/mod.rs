@@ -12,6 +12,7 @@ pub mod clipping;
 pub mod dda_line;
 pub mod fog;
 pub mod forward_diff;
+pub mod global_illumination;
 pub mod gouraud_phong;
 pub mod grid_walk;
 pub mod implicit_curve;
@@ -249,6 +250,15 @@ pub enum Mark {
         /// The words (a value, such as a corner's depth, when formatted at run time).
         text: std::borrow::Cow<'static, str>,
     },
+    /// A filled dot of a given colour (a sample and the light it brought back).
+    Dot {
+        /// Its centre.
+        at: [f64; 2],
+        /// Its radius, device units.
+        radius: f64,
+        /// Its colour, each channel in `[0, 1]`.
+        rgb: [f64; 3],
+    },
     /// A pixel outlined because the current step wrote (or tried to write) it.
     PixelOutline {
         /// Column.
@@ -315,6 +325,33 @@ pub trait Lesson {
         None
     }
 
+    /// What the full view depends on: it is made again only when this changes. By default
+    /// every input but the chosen pixel (`px`, `py`), which a lesson only inspects and never
+    /// draws into its full view, so that picking a pixel does not render the picture again.
+    fn full_view_key(&self) -> String {
+        std::iter::once(self.id().to_owned())
+            .chain(
+                self.params()
+                    .iter()
+                    .filter(|p| !matches!(p.name, "px" | "py"))
+                    .map(|p| format!("{}={}", p.name, p.value.to_text())),
+            )
+            .collect::<Vec<_>>()
+            .join("&")
+    }
+
+    /// Whether the canvas shows the finished picture faintly under the pixels written so far
+    /// (where the steps of one pixel come before the rest of the image).
+    fn backdrop(&self) -> bool {
+        false
+    }
+
+    /// The handle a click on the canvas moves (the chosen pixel), if any: a click is quicker
+    /// than a drag when the pixel to inspect is far away.
+    fn pick(&self) -> Option<usize> {
+        None
+    }
+
     /// Device units of room the canvas leaves around the grid for marks drawn outside it (such
     /// as a second, linked axis).
     fn margin(&self) -> f64 {
@@ -367,6 +404,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(lighting::Lighting::default()),
         Box::new(refract::Refract::default()),
         Box::new(raytrace::Raytrace::default()),
+        Box::new(global_illumination::GlobalIllumination::default()),
         Box::new(sampling::Sampling::default()),
     ]
 }

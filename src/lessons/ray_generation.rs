@@ -309,6 +309,9 @@ impl Lesson for RayGeneration {
         self.render(big, (-1, -1), &mut out);
         Some(full_view_of(big, &out, UNDEFINED, k))
     }
+    fn pick(&self) -> Option<usize> {
+        Some(0)
+    }
     fn handles(&self) -> Vec<Handle> {
         vec![Handle {
             name: "pixel",

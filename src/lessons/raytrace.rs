@@ -302,6 +302,12 @@ impl Lesson for Raytrace {
         self.render(w, h, None, &mut out);
         Some(full_view_of(Screen::new(w, h), &out, [1.0, 1.0, 1.0], k))
     }
+    fn pick(&self) -> Option<usize> {
+        Some(0)
+    }
+    fn backdrop(&self) -> bool {
+        true
+    }
     fn handles(&self) -> Vec<Handle> {
         vec![Handle {
             name: "pixel",

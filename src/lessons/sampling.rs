@@ -8,7 +8,7 @@ use super::{
 };
 use crate::algo::camera::Camera;
 use crate::algo::raytrace::{demo_camera, demo_scene, trace, Kind, Scene};
-use crate::algo::Screen;
+use crate::algo::{hash01, Screen};
 use crate::trace::{Fragment, Recorder, Step, Trace, Value};
 
 /// The first steps, shared: the chosen pixel's own rays.
@@ -104,18 +104,6 @@ impl Default for Sampling {
             pixel: (12, 9),
         }
     }
-}
-
-/// A number in `[0, 1)` from `(a, b, c, seed)`, the same every run.
-fn jitter(a: i64, b: i64, c: i64, seed: i64) -> f64 {
-    let mut h = (a as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15)
-        ^ (b as u64).wrapping_mul(0xC2B2_AE3D_27D4_EB4F)
-        ^ (c as u64).wrapping_mul(0x1656_67B1_9E37_79F9)
-        ^ (seed as u64).wrapping_mul(0x27D4_EB2F_1656_67C5);
-    h ^= h >> 31;
-    h = h.wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    h ^= h >> 29;
-    (h >> 11) as f64 / (1u64 << 53) as f64
 }
 
 /// The colour seen through device point `(x, y)` of a `w × h` image.
@@ -282,8 +270,8 @@ impl Sampling {
                     (0.5, 0.5)
                 } else {
                     (
-                        jitter(px, py, j * n + i, self.seed),
-                        jitter(py, px, j * n + i + 7, self.seed),
+                        hash01(px, py, j * n + i, self.seed),
+                        hash01(py, px, j * n + i + 7, self.seed),
                     )
                 };
                 out.push([
@@ -511,6 +499,12 @@ impl Lesson for Sampling {
         let mut out: Vec<Fragment> = Vec::new();
         one.render(W * k, H * k, false, &mut out);
         Some(full_view_of(Screen::new(W * k, H * k), &out, [1.0; 3], k))
+    }
+    fn pick(&self) -> Option<usize> {
+        Some(0)
+    }
+    fn backdrop(&self) -> bool {
+        true
     }
     fn handles(&self) -> Vec<Handle> {
         vec![Handle {

@@ -6,7 +6,7 @@ use super::canvas::canvas_ui;
 use super::panels::{listing_ui, vars_ui};
 use super::permalink;
 use super::timeline::Timeline;
-use crate::lessons::{self, Lesson, ParamValue, SECTIONS};
+use crate::lessons::{self, Lesson, Param, ParamValue, SECTIONS};
 use crate::trace::Trace;
 
 /// The lesson a bare URL opens: the first algorithm, Algorithm 1.1 (§1.2 before it is a
@@ -31,6 +31,8 @@ pub struct PixelstepApp {
     fonts_ready: bool,
     /// The hash the page shows (as last written or opened), to notice when the user changes it.
     hash: String,
+    /// The text being typed into an input's field, by input name, while it has the focus.
+    edits: std::collections::HashMap<&'static str, String>,
 }
 
 impl Default for PixelstepApp {
@@ -57,6 +59,7 @@ impl PixelstepApp {
             message: None,
             fonts_ready: false,
             hash: String::new(),
+            edits: std::collections::HashMap::new(),
         };
         if let Some(hash) = hash.filter(|h| !h.trim_start_matches('#').is_empty()) {
             app.open_link(hash);
@@ -258,11 +261,76 @@ impl PixelstepApp {
         }
     }
 
+    /// A field for each input that is not a drop-down: numbers drag (or take typing), other
+    /// values (colours, point lists) are typed and taken when the field loses the focus.
+    fn inputs_ui(&mut self, ui: &mut Ui) {
+        let params: Vec<Param> = self
+            .lesson()
+            .params()
+            .into_iter()
+            .filter(|p| !matches!(p.value, ParamValue::Choice { .. }))
+            .collect();
+        if params.is_empty() {
+            return;
+        }
+        let mut change: Option<(&'static str, String)> = None;
+        egui::CollapsingHeader::new(RichText::new("Inputs").strong())
+            .default_open(false)
+            .show(ui, |ui| {
+                egui::Grid::new("inputs").num_columns(2).show(ui, |ui| {
+                    for p in &params {
+                        ui.label(p.name);
+                        match p.value {
+                            ParamValue::Int(v) => {
+                                let mut x = v;
+                                let r = ui.add(egui::DragValue::new(&mut x).speed(0.2));
+                                if r.changed() && x != v {
+                                    change = Some((p.name, x.to_string()));
+                                }
+                            }
+                            ParamValue::Num(v) => {
+                                let mut x = v;
+                                let r = ui
+                                    .add(egui::DragValue::new(&mut x).speed(0.02).max_decimals(3));
+                                if r.changed() && x != v {
+                                    change = Some((p.name, format!("{x}")));
+                                }
+                            }
+                            _ => {
+                                let now = p.value.to_text();
+                                let text = self.edits.entry(p.name).or_insert_with(|| now.clone());
+                                let r =
+                                    ui.add(egui::TextEdit::singleline(text).desired_width(220.0));
+                                if r.lost_focus() {
+                                    if *text != now {
+                                        change = Some((p.name, text.clone()));
+                                    }
+                                    self.edits.remove(p.name);
+                                } else if !r.has_focus() {
+                                    *text = now;
+                                }
+                            }
+                        }
+                        ui.end_row();
+                    }
+                });
+            });
+        if let Some((name, text)) = change {
+            match self.lesson_mut().set_param(name, &text) {
+                Ok(()) => self.message = None,
+                Err(e) => self.message = Some(e),
+            }
+            self.rerun();
+        }
+    }
+
     fn side_ui(&mut self, ui: &mut Ui) {
-        let step = self.trace.steps.get(self.timeline.step);
         egui::ScrollArea::vertical().show(ui, |ui| {
             let lesson = self.lessons[self.current].as_ref();
             ui.heading(format!("§{} {}", lesson.section(), lesson.title()));
+            self.inputs_ui(ui);
+            let step = self.trace.steps.get(self.timeline.step);
+            let lesson = self.lessons[self.current].as_ref();
             listing_ui(ui, lesson, step);
             ui.add_space(8.0);
             ui.label(RichText::new("Variables").strong());
@@ -324,8 +392,9 @@ impl PixelstepApp {
         egui::CentralPanel::default().show(ui, |ui| {
             let step = self.trace.steps.get(self.timeline.step);
             let pixels = self.trace.pixels_at(self.timeline.step);
+            let last = self.trace.pixels_at(self.trace.len().saturating_sub(1));
             let lesson = self.lessons[self.current].as_mut();
-            if canvas_ui(ui, lesson, pixels, step, self.snap) {
+            if canvas_ui(ui, lesson, pixels, last, step, self.snap) {
                 self.rerun();
             }
         });

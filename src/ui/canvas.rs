@@ -174,15 +174,7 @@ fn full_view_texture(
     ui: &Ui,
     lesson: &dyn Lesson,
 ) -> Option<(egui::TextureHandle, [usize; 2], i64)> {
-    let key: String = std::iter::once(lesson.id().to_owned())
-        .chain(
-            lesson
-                .params()
-                .iter()
-                .map(|p| format!("{}={}", p.name, p.value.to_text())),
-        )
-        .collect::<Vec<_>>()
-        .join("&");
+    let key = lesson.full_view_key();
     let id = egui::Id::unique("pixelstep-full-view");
     type Cached = (String, Option<(egui::TextureHandle, [usize; 2], i64)>);
     if let Some((k, cached)) = ui.data(|d| d.get_temp::<Cached>(id)) {
@@ -265,11 +257,17 @@ pub fn canvas_ui(
     ui: &mut Ui,
     lesson: &mut dyn Lesson,
     pixels: &[Fragment],
+    last: &[Fragment],
     step: Option<&Step>,
     snap: bool,
 ) -> bool {
     let screen = lesson.screen();
-    let (response, painter) = ui.allocate_painter(ui.available_size(), Sense::hover());
+    let sense = if lesson.pick().is_some() {
+        Sense::click()
+    } else {
+        Sense::hover()
+    };
+    let (response, painter) = ui.allocate_painter(ui.available_size(), sense);
     // A lesson with a full-resolution picture gets a column on the right or a strip on top
     // for it, whichever leaves the grid bigger.
     let mut grid_area = response.rect;
@@ -306,6 +304,16 @@ pub fn canvas_ui(
 
     painter.rect_filled(grid_rect, 0.0, pal.grid_fill);
     let mut writes: std::collections::HashMap<(i64, i64), u32> = std::collections::HashMap::new();
+    if lesson.backdrop() {
+        // The finished picture, faint, under what is written so far.
+        for f in &last[pixels.len().min(last.len())..] {
+            painter.rect_filled(
+                view.pixel_rect(f.x, f.y),
+                0.0,
+                fragment_color(f).gamma_multiply(0.5),
+            );
+        }
+    }
     for f in pixels {
         painter.rect_filled(view.pixel_rect(f.x, f.y), 0.0, fragment_color(f));
         *writes.entry((f.x, f.y)).or_default() += 1;
@@ -456,6 +464,17 @@ pub fn canvas_ui(
         );
     }
 
+    // A click away from the handles moves the lesson's pick handle there.
+    if let (Some(k), true) = (lesson.pick(), response.clicked()) {
+        if let Some(pointer) = response.interact_pointer_pos() {
+            let p = view.to_device(pointer);
+            if (lo[0]..=hi[0]).contains(&p[0]) && (lo[1]..=hi[1]).contains(&p[1]) {
+                lesson.drag(k, p);
+                changed = true;
+            }
+        }
+    }
+
     // Where the pointer is, in device coordinates and as a pixel.
     if let Some(pointer) = response.hover_pos() {
         let [x, y] = view.to_device(pointer);
@@ -603,6 +622,18 @@ fn draw_mark(painter: &egui::Painter, view: &View, pal: &Palette, wide: f32, mar
             let c = |v: f64| (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
             let fill = Color32::from_rgb(c(rgb[0]), c(rgb[1]), c(rgb[2]));
             painter.rect_filled(view.pixel_rect(x, y), 0.0, fill);
+        }
+        Mark::Dot { at, radius, rgb } => {
+            let r = radius as f32 * view.scale;
+            if !(inside(at) && r.is_finite() && r > 0.0) {
+                return;
+            }
+            let c = |v: f64| (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+            let fill = Color32::from_rgb(c(rgb[0]), c(rgb[1]), c(rgb[2]));
+            let p = view.to_screen(at);
+            let r = r.max(2.0);
+            painter.circle_filled(p, r, fill);
+            painter.circle_stroke(p, r, Stroke::new(1.0, pal.faint));
         }
         Mark::Label { at, ref text } => {
             if !inside(at) {

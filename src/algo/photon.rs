@@ -1,0 +1,1 @@
+//! Photon mapping, §2.7.

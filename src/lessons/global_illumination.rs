@@ -1,0 +1,724 @@
+//! Lesson `global-illumination`: §2.6.4, the light a diffuse point gets from the rest of the
+//! room, estimated ray by ray with secondary rays drawn in proportion to Lambert's cosine.
+//!
+//! The canvas has three parts: the room's image (one estimate per pixel, N rays each), the
+//! hemisphere over the chosen pixel's point seen along its normal (each secondary ray a dot
+//! where it leaves the disc, coloured by the light it brought back), and the running estimate
+//! against the number of rays, with its standard error and a reference from many more rays.
+
+use super::params::{parse_choice, parse_int};
+use super::{
+    full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role,
+};
+use crate::algo::global::{
+    direct, display, estimate, luminance, samples, surface, Distribution, Sample, Settings, Surface,
+};
+use crate::algo::raytrace::{room_camera, room_scene, Scene};
+use crate::algo::Screen;
+use crate::trace::{Fragment, Recorder, Step, Trace, Value};
+
+/// The listing with cosine-weighted directions.
+pub const COSINE: [ListingLine; 9] = [
+    line(
+        1,
+        0,
+        "primary ray ⇐ (eye, through the pixel): hit p, normal n, albedo ρ",
+    ),
+    line(
+        2,
+        0,
+        "direct ⇐ ρ/π · I cos θl / d², or 0 if the shadow ray is blocked",
+    ),
+    line(3, 0, "for i = 1, …, N:"),
+    line(
+        4,
+        1,
+        "(x, y) ⇐ a random point of the unit disc: r = √u1, φ = 2π·u2",
+    ),
+    line(
+        5,
+        1,
+        "di ⇐ x·t + y·b + √(1 − x² − y²)·n   (density cos θ / π)",
+    ),
+    line(
+        6,
+        1,
+        "Li ⇐ light back along (p + εn, di): direct at its hit q (+ q's own bounce)",
+    ),
+    line(
+        7,
+        1,
+        "indirect ⇐ ρ · mean(L1 … Li); standard error ⇐ s / √i",
+    ),
+    line(8, 0, "colour ⇐ direct + indirect"),
+    line(9, 0, "every other pixel: the same, with N rays of its own"),
+];
+
+/// The listing with uniformly drawn directions.
+pub const UNIFORM: [ListingLine; 9] = [
+    COSINE[0],
+    COSINE[1],
+    COSINE[2],
+    line(
+        4,
+        1,
+        "cos θ ⇐ u1, φ ⇐ 2π·u2: a uniform direction, r = √(1 − cos² θ)",
+    ),
+    line(
+        5,
+        1,
+        "di ⇐ r cos φ·t + r sin φ·b + cos θ·n   (density 1 / 2π)",
+    ),
+    COSINE[5],
+    line(
+        7,
+        1,
+        "indirect ⇐ mean(2 cos θi · ρ · Li); standard error ⇐ s / √i",
+    ),
+    COSINE[7],
+    COSINE[8],
+];
+
+const W: i64 = 24;
+const H: i64 = 18;
+const SCREEN_W: i64 = 50;
+/// The hemisphere disc: centre and radius, device units.
+const DISC: [f64; 2] = [30.5, 9.0];
+const DISC_R: f64 = 5.0;
+/// The plot's box, device units.
+const PLOT_X: [f64; 2] = [38.0, 49.0];
+const PLOT_Y: [f64; 2] = [3.0, 15.0];
+const BOUNCES: &[&str] = &["0", "1", "2"];
+const DISTRIBUTIONS: &[&str] = &["cosine", "uniform"];
+/// Rays behind the reference line on the plot.
+const REFERENCE_RAYS: usize = 4096;
+/// The full view is this much finer than the grid.
+const FULL_VIEW_FACTOR: i64 = 4;
+
+/// The global-illumination lesson.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GlobalIllumination {
+    /// The pixel whose estimate is stepped through.
+    pub pixel: (i64, i64),
+    /// Secondary rays per pixel, N.
+    pub samples: i64,
+    /// Bounces of indirect light: 0 is direct light only.
+    pub bounces: u32,
+    /// How directions are drawn.
+    pub dist: Distribution,
+    /// The random numbers' seed.
+    pub seed: i64,
+}
+
+impl Default for GlobalIllumination {
+    fn default() -> Self {
+        Self {
+            // On the floor in the sphere's shadow: all its light is indirect.
+            pixel: (7, 2),
+            samples: 64,
+            bounces: 1,
+            dist: Distribution::Cosine,
+            seed: 1,
+        }
+    }
+}
+
+/// One number per pixel for the random numbers, distinct for every pixel of a `w`-wide image.
+fn key(px: i64, py: i64, w: i64) -> i64 {
+    py * w + px
+}
+
+/// The running estimate after each sample: the luminance of `ρ · mean`, and its standard
+/// error (`None` until there are two samples).
+fn running(all: &[Sample]) -> Vec<(f64, Option<f64>)> {
+    let (mut sum, mut sum2) = (0.0, 0.0);
+    all.iter()
+        .enumerate()
+        .map(|(k, s)| {
+            let y = luminance(s.value);
+            sum += y;
+            sum2 += y * y;
+            let n = (k + 1) as f64;
+            let mean = sum / n;
+            let err = (k > 0).then(|| {
+                let var = ((sum2 - n * mean * mean) / (n - 1.0)).max(0.0);
+                (var / n).sqrt()
+            });
+            (mean, err)
+        })
+        .collect()
+}
+
+/// Clips segment `a`–`b` to the image's pixels, `[−½, W − ½] × [−½, H − ½]`.
+fn clip_to_image(a: [f64; 2], b: [f64; 2]) -> Option<([f64; 2], [f64; 2])> {
+    let (mut t0, mut t1) = (0.0_f64, 1.0_f64);
+    let d = [b[0] - a[0], b[1] - a[1]];
+    let bounds = [(-0.5, W as f64 - 0.5), (-0.5, H as f64 - 0.5)];
+    for axis in 0..2 {
+        let (lo, hi) = bounds[axis];
+        if d[axis] == 0.0 {
+            if a[axis] < lo || a[axis] > hi {
+                return None;
+            }
+            continue;
+        }
+        let (mut s0, mut s1) = ((lo - a[axis]) / d[axis], (hi - a[axis]) / d[axis]);
+        if s0 > s1 {
+            std::mem::swap(&mut s0, &mut s1);
+        }
+        t0 = t0.max(s0);
+        t1 = t1.min(s1);
+    }
+    let at = |t: f64| [a[0] + t * d[0], a[1] + t * d[1]];
+    (t0 <= t1 && t0.is_finite() && t1.is_finite()).then(|| (at(t0), at(t1)))
+}
+
+impl GlobalIllumination {
+    fn settings(&self) -> Settings {
+        Settings {
+            bounces: self.bounces,
+            dist: self.dist,
+            seed: self.seed,
+        }
+    }
+
+    fn count(&self) -> usize {
+        if self.bounces == 0 {
+            0
+        } else {
+            self.samples as usize
+        }
+    }
+
+    /// The surface seen through image pixel `(px, py)` of a `w × h` image.
+    fn seen(scene: &Scene, px: i64, py: i64, w: i64, h: i64) -> Option<Surface> {
+        surface(scene, room_camera().ray_through(px as f64, py as f64, w, h))
+    }
+
+    /// The chosen pixel's point and its secondary rays.
+    fn chosen(&self, scene: &Scene) -> Option<(Surface, Vec<Sample>)> {
+        let (px, py) = self.pixel;
+        let s = Self::seen(scene, px, py, W, H)?;
+        let all = samples(scene, &s, self.count(), self.settings(), key(px, py, W));
+        Some((s, all))
+    }
+
+    /// Every pixel of a `w × h` image, untraced.
+    fn image(&self, w: i64, h: i64, skip: Option<(i64, i64)>, rec: &mut impl Recorder) {
+        let scene = room_scene();
+        for py in 0..h {
+            for px in 0..w {
+                if rec.is_full() {
+                    return;
+                }
+                if Some((px, py)) == skip {
+                    continue;
+                }
+                let c = Self::seen(&scene, px, py, w, h).map_or(scene.sky, |s| {
+                    estimate(&scene, &s, self.count(), self.settings(), key(px, py, w))
+                });
+                let shown = display(c);
+                rec.plot(Fragment {
+                    x: px,
+                    y: py,
+                    rgba: [shown[0], shown[1], shown[2], 1.0],
+                });
+                rec.step(9, || {
+                    vec![("pixel", Value::Pixel(px, py)), ("colour", Value::rgb(c))]
+                });
+            }
+        }
+    }
+
+    /// The indirect light's luminance at `s` by [`REFERENCE_RAYS`] other rays.
+    fn reference(&self, scene: &Scene, s: &Surface) -> Option<f64> {
+        (self.count() > 0).then(|| {
+            let set = Settings {
+                seed: self.seed.wrapping_add(7919),
+                ..self.settings()
+            };
+            let (px, py) = self.pixel;
+            let many = samples(scene, s, REFERENCE_RAYS, set, key(px, py, W));
+            many.iter().map(|x| luminance(x.value)).sum::<f64>() / REFERENCE_RAYS as f64
+        })
+    }
+
+    fn chosen_steps(&self, rec: &mut impl Recorder) {
+        let scene = room_scene();
+        let (px, py) = self.pixel;
+        let ray = room_camera().ray_through(px as f64, py as f64, W, H);
+        let mut v = vec![
+            ("pixel", Value::Pixel(px, py)),
+            ("ro", Value::dvec3(ray.origin)),
+            ("rd", Value::dvec3(ray.dir)),
+        ];
+        let Some((s, all)) = self.chosen(&scene) else {
+            v.push(("hit", Value::Text("nothing: out of the room")));
+            rec.step(1, || v);
+            rec.plot(Fragment {
+                x: px,
+                y: py,
+                rgba: [scene.sky[0], scene.sky[1], scene.sky[2], 1.0],
+            });
+            rec.step(8, || vec![("colour", Value::rgb(scene.sky))]);
+            return;
+        };
+        v.push(("hit", Value::Text(s.object)));
+        v.push(("p", Value::dvec3(s.hit.point)));
+        v.push(("n", Value::dvec3(s.n)));
+        v.push(("ρ", Value::rgb(s.albedo)));
+        rec.step(1, || v);
+        let (dir, blocked) = direct(&scene, &s);
+        let to_light = scene.light - s.hit.point;
+        rec.step(2, || {
+            vec![
+                ("l", Value::dvec3(to_light.normalize())),
+                ("d", Value::Num(to_light.length())),
+                ("cos θl", Value::Num(s.n.dot(to_light.normalize()))),
+                ("shadow ray blocked", Value::Bool(blocked)),
+                ("direct", Value::rgb(dir)),
+            ]
+        });
+        let reference = self.reference(&scene, &s);
+        let run = running(&all);
+        let mut sum = [0.0; 3];
+        for (k, (smp, (mean, err))) in all.iter().zip(&run).enumerate() {
+            if rec.is_full() {
+                break;
+            }
+            let i = Value::Int(k as i64 + 1);
+            rec.step(4, || {
+                vec![
+                    ("i", i.clone()),
+                    ("u1, u2", Value::Numbers(smp.u.to_vec())),
+                    ("(x, y)", Value::Numbers(smp.disc.to_vec())),
+                ]
+            });
+            let cos = smp.ray.dir.dot(s.n);
+            rec.step(5, || {
+                vec![
+                    ("i", i.clone()),
+                    ("di", Value::dvec3(smp.ray.dir)),
+                    ("cos θi", Value::Num(cos)),
+                    (
+                        "weight",
+                        Value::Num(match self.dist {
+                            Distribution::Cosine => 1.0,
+                            Distribution::Uniform => 2.0 * cos,
+                        }),
+                    ),
+                ]
+            });
+            rec.step(6, || {
+                let mut v = vec![("i", i.clone())];
+                match smp.hit {
+                    Some(h) => {
+                        v.push(("hit", Value::Text(h.object)));
+                        v.push(("q", Value::dvec3(h.hit.point)));
+                    }
+                    None => v.push(("hit", Value::Text("nothing: out of the room"))),
+                }
+                v.push(("Li", Value::rgb(smp.light)));
+                v
+            });
+            for c in 0..3 {
+                sum[c] += smp.value[c];
+            }
+            let n = (k + 1) as f64;
+            rec.step(7, || {
+                vec![
+                    ("i", i.clone()),
+                    ("indirect", Value::rgb(sum.map(|x| x / n))),
+                    ("its luminance", Value::Num(*mean)),
+                    (
+                        "standard error",
+                        err.map_or(Value::Text("needs two rays"), Value::Num),
+                    ),
+                    ("reference", reference.map_or(Value::Text("—"), Value::Num)),
+                ]
+            });
+        }
+        let colour = estimate(&scene, &s, self.count(), self.settings(), key(px, py, W));
+        let shown = display(colour);
+        rec.plot(Fragment {
+            x: px,
+            y: py,
+            rgba: [shown[0], shown[1], shown[2], 1.0],
+        });
+        rec.step(8, || {
+            vec![
+                ("direct", Value::rgb(dir)),
+                ("colour", Value::rgb(colour)),
+                ("shown (γ 2.2)", Value::rgb(shown)),
+            ]
+        });
+    }
+
+    fn plot_marks(
+        &self,
+        run: &[(f64, Option<f64>)],
+        upto: usize,
+        reference: Option<f64>,
+    ) -> Vec<Mark> {
+        let n = run.len();
+        let mut marks = vec![
+            Mark::Polyline {
+                points: vec![
+                    [PLOT_X[0], PLOT_Y[1]],
+                    [PLOT_X[0], PLOT_Y[0]],
+                    [PLOT_X[1], PLOT_Y[0]],
+                ],
+                role: Role::Ideal,
+            },
+            Mark::Label {
+                at: [PLOT_X[0], PLOT_Y[1] + 1.7],
+                text: "indirect vs rays (log)".into(),
+            },
+            Mark::Label {
+                at: [PLOT_X[0] - 0.2, PLOT_Y[0] - 0.8],
+                text: "1".into(),
+            },
+            Mark::Label {
+                at: [PLOT_X[1] - 1.2, PLOT_Y[0] - 0.8],
+                text: format!("{n}").into(),
+            },
+        ];
+        if n == 0 {
+            marks.push(Mark::Label {
+                at: [PLOT_X[0] + 0.5, (PLOT_Y[0] + PLOT_Y[1]) / 2.0],
+                text: "bounces = 0: no secondary rays".into(),
+            });
+            return marks;
+        }
+        let top = run
+            .iter()
+            .map(|(m, e)| m + e.unwrap_or(0.0))
+            .chain(reference)
+            .fold(1e-9_f64, f64::max)
+            * 1.15;
+        let x = |i: usize| {
+            if n <= 1 {
+                PLOT_X[0]
+            } else {
+                PLOT_X[0] + (PLOT_X[1] - PLOT_X[0]) * ((i + 1) as f64).log2() / (n as f64).log2()
+            }
+        };
+        let y = |v: f64| PLOT_Y[0] + (PLOT_Y[1] - PLOT_Y[0]) * (v / top).clamp(0.0, 1.0);
+        marks.push(Mark::Label {
+            at: [PLOT_X[0] - 1.6, PLOT_Y[1]],
+            text: format!("{top:.2}").into(),
+        });
+        if let Some(r) = reference {
+            marks.push(Mark::Segment {
+                from: [PLOT_X[0], y(r)],
+                to: [PLOT_X[1], y(r)],
+                role: Role::Extension,
+            });
+            marks.push(Mark::Label {
+                at: [PLOT_X[1] - 4.2, y(r) + 0.5],
+                text: format!("{REFERENCE_RAYS} rays").into(),
+            });
+        }
+        let shown = &run[..upto.min(n)];
+        marks.push(Mark::Polyline {
+            points: shown
+                .iter()
+                .enumerate()
+                .map(|(i, (m, _))| [x(i), y(*m)])
+                .collect(),
+            role: Role::Ideal,
+        });
+        for sign in [1.0, -1.0] {
+            marks.push(Mark::Polyline {
+                points: shown
+                    .iter()
+                    .enumerate()
+                    .filter_map(|(i, (m, e))| e.map(|e| [x(i), y(m + sign * e)]))
+                    .collect(),
+                role: Role::Boundary,
+            });
+        }
+        if let Some((m, _)) = shown.last() {
+            marks.push(Mark::Point {
+                at: [x(shown.len() - 1), y(*m)],
+                label: "",
+                role: Role::Current,
+            });
+        }
+        marks
+    }
+}
+
+impl Lesson for GlobalIllumination {
+    fn id(&self) -> &'static str {
+        "global-illumination"
+    }
+    fn section(&self) -> &'static str {
+        "2.6.4"
+    }
+    fn title(&self) -> &'static str {
+        "Global illumination: diffuse bounces"
+    }
+    fn caption(&self) -> &'static str {
+        "§2.6.4 — the light from other surfaces, by secondary rays"
+    }
+    fn listing(&self) -> &'static [ListingLine] {
+        match self.dist {
+            Distribution::Cosine => &COSINE,
+            Distribution::Uniform => &UNIFORM,
+        }
+    }
+    fn notes(&self) -> &'static [&'static str] {
+        &[
+            "The booklet gives no listing for §2.6.4; this one is the Monte Carlo estimate it \
+             describes. A Lambertian point sends ρ/π ∫ L cos θ dω toward the eye. Drawing \
+             directions with density cos θ / π, the diffuse model's own shape, makes each \
+             ray weigh exactly ρ.",
+            "Left, the room (an open-fronted box: red left wall, green right wall, a block, \
+             a sphere and a point light under a black lamp shade), every pixel estimated with \
+             N rays. With bounces = 0 (direct light only) the ceiling and the shadows are \
+             black; one bounce lights them and the walls tint the floor.",
+            "Middle, the hemisphere over the chosen point seen along n: each ray is a dot \
+             where its direction crosses the disc, coloured by the light it brought back. \
+             Cosine-weighted rays fill the disc evenly; uniform ones crowd its rim.",
+            "Right, the estimate as rays are added (log scale), ± one standard error, and a \
+             reference from 4096 other rays. The error falls as 1/√N: four times the rays \
+             for half the noise. Compare samples = 4, 16 and 64 in the image.",
+            "Colours are linear in the variables and gamma-encoded (1/2.2) on the canvas. \
+             Click a pixel, or drag its handle, to step through its estimate.",
+        ]
+    }
+    fn params(&self) -> Vec<Param> {
+        let int = |name, v| Param {
+            name,
+            value: ParamValue::Int(v),
+        };
+        vec![
+            int("samples", self.samples),
+            Param {
+                name: "bounces",
+                value: ParamValue::Choice {
+                    value: BOUNCES[self.bounces.min(2) as usize],
+                    options: BOUNCES,
+                },
+            },
+            Param {
+                name: "distribution",
+                value: ParamValue::Choice {
+                    value: match self.dist {
+                        Distribution::Cosine => "cosine",
+                        Distribution::Uniform => "uniform",
+                    },
+                    options: DISTRIBUTIONS,
+                },
+            },
+            int("seed", self.seed),
+            int("px", self.pixel.0),
+            int("py", self.pixel.1),
+        ]
+    }
+    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+        match name {
+            "samples" => self.samples = parse_int(name, text, 1..=256)?,
+            "bounces" => {
+                self.bounces = match parse_choice(name, text, BOUNCES)? {
+                    "0" => 0,
+                    "1" => 1,
+                    _ => 2,
+                }
+            }
+            "distribution" => {
+                self.dist = if parse_choice(name, text, DISTRIBUTIONS)? == "uniform" {
+                    Distribution::Uniform
+                } else {
+                    Distribution::Cosine
+                }
+            }
+            "seed" => self.seed = parse_int(name, text, 0..=1_000_000)?,
+            "px" => self.pixel.0 = parse_int(name, text, 0..=W - 1)?,
+            "py" => self.pixel.1 = parse_int(name, text, 0..=H - 1)?,
+            _ => {
+                return Err(format!(
+                    "unknown parameter '{name}' (this lesson takes samples bounces \
+                     distribution seed px py)"
+                ))
+            }
+        }
+        Ok(())
+    }
+    fn reset(&mut self) {
+        *self = Self::default();
+    }
+    fn screen(&self) -> Screen {
+        Screen::new(SCREEN_W, H)
+    }
+    fn trace(&self) -> Trace {
+        let mut trace = Trace::default();
+        self.chosen_steps(&mut trace);
+        self.image(W, H, Some(self.pixel), &mut trace);
+        trace
+    }
+    fn result(&self) -> Option<serde_json::Value> {
+        let scene = room_scene();
+        let (s, all) = self.chosen(&scene)?;
+        let (dir, blocked) = direct(&scene, &s);
+        let colour = estimate(
+            &scene,
+            &s,
+            self.count(),
+            self.settings(),
+            key(self.pixel.0, self.pixel.1, W),
+        );
+        let last = running(&all).last().copied();
+        Some(serde_json::json!({
+            "pixel": [self.pixel.0, self.pixel.1],
+            "object": s.object,
+            "point": s.hit.point.to_array(),
+            "normal": s.n.to_array(),
+            "direct": dir,
+            "in_shadow": blocked,
+            "colour": colour,
+            "rays": all.len(),
+            "indirect_luminance": last.map(|l| l.0),
+            "standard_error": last.and_then(|l| l.1),
+        }))
+    }
+    fn full_view(&self) -> Option<FullView> {
+        let k = FULL_VIEW_FACTOR;
+        let (w, h) = (W * k, H * k);
+        let mut out: Vec<Fragment> = Vec::new();
+        self.image(w, h, None, &mut out);
+        Some(full_view_of(Screen::new(w, h), &out, [0.0; 3], k))
+    }
+    fn pick(&self) -> Option<usize> {
+        Some(0)
+    }
+    fn backdrop(&self) -> bool {
+        true
+    }
+    fn outline_overdraw(&self) -> bool {
+        false
+    }
+    fn handles(&self) -> Vec<Handle> {
+        vec![Handle {
+            name: "pixel",
+            at: [self.pixel.0 as f64, self.pixel.1 as f64],
+            rgb: [0.941, 0.894, 0.259],
+        }]
+    }
+    fn drag(&mut self, index: usize, to: [f64; 2]) {
+        if index == 0 && to[0].is_finite() && to[1].is_finite() {
+            let (x, y) = super::nearest_pixel(to, 1023.0);
+            if (0..W).contains(&x) && (0..H).contains(&y) {
+                self.pixel = (x, y);
+            }
+        }
+    }
+    fn marks(&self, step: &Step) -> Vec<Mark> {
+        let mut marks = vec![
+            Mark::PixelOutline {
+                x: self.pixel.0,
+                y: self.pixel.1,
+            },
+            Mark::Segment {
+                from: [W as f64 + 0.5, -0.5],
+                to: [W as f64 + 0.5, H as f64 - 0.5],
+                role: Role::Ideal,
+            },
+            Mark::Circle {
+                center: DISC,
+                radius: DISC_R,
+                role: Role::Ideal,
+            },
+            Mark::Label {
+                at: [DISC[0] - DISC_R, H as f64 - 1.3],
+                text: "hemisphere over p, along n".into(),
+            },
+            Mark::Label {
+                at: [DISC[0] + DISC_R + 0.2, DISC[1]],
+                text: "t".into(),
+            },
+            Mark::Label {
+                at: [DISC[0] - 0.2, DISC[1] + DISC_R + 0.6],
+                text: "b".into(),
+            },
+        ];
+        let scene = room_scene();
+        let Some((s, all)) = self.chosen(&scene) else {
+            return marks;
+        };
+        // Which sample the step is at: all of them once past the loop.
+        let current = match step.var("i") {
+            Some(Value::Int(i)) => Some(*i as usize),
+            _ => None,
+        };
+        let upto = match (current, step.line) {
+            (Some(i), _) => i,
+            (None, 1 | 2) => 0,
+            (None, _) => all.len(),
+        };
+        let cam = room_camera();
+        for (k, smp) in all.iter().enumerate().take(upto) {
+            let rgb = display(smp.light);
+            let focus = current == Some(k + 1);
+            let at = [
+                DISC[0] + DISC_R * smp.disc[0],
+                DISC[1] + DISC_R * smp.disc[1],
+            ];
+            if focus {
+                marks.push(Mark::Segment {
+                    from: DISC,
+                    to: at,
+                    role: Role::Focus,
+                });
+            }
+            marks.push(Mark::Dot {
+                at,
+                radius: if focus { 0.45 } else { 0.22 },
+                rgb,
+            });
+            // Where the ray landed, seen in the image.
+            let end = smp.hit.map_or(smp.ray.at(3.0), |h| h.hit.point);
+            let Some(q) = cam.project(end, W, H) else {
+                continue;
+            };
+            if focus {
+                let p = [self.pixel.0 as f64, self.pixel.1 as f64];
+                if let Some((a, b)) = clip_to_image(p, q) {
+                    marks.push(Mark::Segment {
+                        from: a,
+                        to: b,
+                        role: Role::Focus,
+                    });
+                }
+            }
+            if smp.hit.is_some() && clip_to_image(q, q).is_some() {
+                marks.push(Mark::Dot {
+                    at: q,
+                    radius: if focus { 0.3 } else { 0.12 },
+                    rgb,
+                });
+            }
+        }
+        if step.line == 2 {
+            if let Some(l) = cam.project(scene.light, W, H) {
+                let p = [self.pixel.0 as f64, self.pixel.1 as f64];
+                if let Some((a, b)) = clip_to_image(p, l) {
+                    marks.push(Mark::Segment {
+                        from: a,
+                        to: b,
+                        role: Role::Extension,
+                    });
+                }
+                marks.push(Mark::Point {
+                    at: l,
+                    label: "light",
+                    role: Role::Boundary,
+                });
+            }
+        }
+        let reference = self.reference(&scene, &s);
+        marks.extend(self.plot_marks(&running(&all), upto, reference));
+        marks
+    }
+}
