@@ -57,9 +57,11 @@ pub fn run(args: &[String]) -> Result<Command, String> {
 
 fn list() -> String {
     let mut out = String::new();
-    for lesson in lessons::all() {
+    let all = lessons::all();
+    let wide = all.iter().map(|l| l.id().len()).max().unwrap_or(0);
+    for lesson in all {
         out.push_str(&format!(
-            "{:<12} §{:<7} {}\n",
+            "{:<wide$} §{:<7} {}\n",
             lesson.id(),
             lesson.section(),
             lesson.title()

@@ -81,8 +81,10 @@ fn the_picture_lessons_show_a_finer_picture_that_matches_the_grid() {
         with,
         [
             "fog",
+            "global-illumination",
             "gouraud-phong",
             "lighting",
+            "photon-map",
             "ray-generation",
             "raytrace",
             "sampling",

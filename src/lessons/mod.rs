@@ -22,6 +22,7 @@ pub mod line_inputs;
 pub mod ndc;
 pub mod params;
 pub mod perspective;
+pub mod photon_map;
 pub mod polygon_fill;
 pub mod ray_aabb;
 pub mod ray_generation;
@@ -405,6 +406,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(refract::Refract::default()),
         Box::new(raytrace::Raytrace::default()),
         Box::new(global_illumination::GlobalIllumination::default()),
+        Box::new(photon_map::PhotonMapLesson::default()),
         Box::new(sampling::Sampling::default()),
     ]
 }
@@ -428,6 +430,7 @@ pub const SECTIONS: &[(&str, &str)] = &[
     ("2.4", "Inverse mapping"),
     ("2.5", "Direct illumination"),
     ("2.6", "Shadows, reflection, refraction"),
+    ("2.7", "Photon mapping"),
     ("2.8", "Sampling"),
 ];
 

@@ -1,0 +1,646 @@
+//! Lesson `photon-map`: §2.7, photons shot from a light through a glass sphere onto the
+//! floor, stored where they land, and gathered into the caustic.
+//!
+//! Left, the floor seen from above, one pixel per 0.2 × 0.2 of floor; right, the side view
+//! (the plane z = 0) with the light, the sphere and the photons' paths drawn to scale.
+
+use glam::DVec3;
+
+use super::params::{parse_choice, parse_int, parse_num};
+use super::{
+    full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role,
+};
+use crate::algo::photon::{direct, problem, shoot, solid_angle, Flight, PhotonMap, Setup};
+use crate::algo::Screen;
+use crate::trace::{Fragment, Recorder, Step, Trace, Value};
+
+/// The listing, in the app's words.
+pub const LISTING: [ListingLine; 9] = [
+    line(
+        1,
+        0,
+        "for each of N photons: a direction in the cone toward the sphere; Φ ⇐ I·Ω / N",
+    ),
+    line(
+        2,
+        1,
+        "into the glass at p1: bend by Snell's law (n1 = 1, n2 = index)",
+    ),
+    line(3, 1, "out at p2: bend back (or reflect inside and go on)"),
+    line(
+        4,
+        1,
+        "onto the floor: store (x, z, Φ) in the photon map; a photon that misses is lost",
+    ),
+    line(
+        5,
+        0,
+        "for each floor pixel: find the photons within R of its centre",
+    ),
+    line(6, 1, "caustic ⇐ Σ Φ / (π R²)"),
+    line(
+        7,
+        1,
+        "direct ⇐ I cos θ / d², or 0 in the sphere's shadow (a shadow ray)",
+    ),
+    line(8, 1, "colour ⇐ ρ/π · (direct + caustic)"),
+    line(9, 0, "every other photon, every other pixel: the same"),
+];
+
+/// The floor's pixels: `SIDE` × `SIDE`, each `CELL` wide, centred on the origin.
+const SIDE: i64 = 24;
+const CELL: f64 = 0.2;
+const HALF: f64 = SIDE as f64 * CELL / 2.0;
+/// The side view: device x of world x = −`HALF`, and cells per world unit.
+const SIDE_X0: f64 = SIDE as f64 + 1.5;
+const SIDE_SCALE: f64 = 4.0;
+const SCREEN_W: i64 = 46;
+/// Photons stepped line by line before the rest go one step each.
+const DETAIL: usize = 3;
+/// Paths drawn in the side view: the most recent ones.
+const PATHS: usize = 40;
+const RADII: &[&str] = &["0.1", "0.2", "0.4"];
+const INDICES: &[&str] = &["1.0", "1.33", "1.5", "1.9"];
+const SHOWS: &[&str] = &["both", "caustic", "direct"];
+/// The floor's albedo and the light's intensity.
+const ALBEDO: f64 = 0.75;
+const INTENSITY: f64 = 40.0;
+const PHOTON_RGB: [f64; 3] = [0.95, 0.7, 0.05];
+
+/// The photon-mapping lesson.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PhotonMapLesson {
+    /// Photons shot, N.
+    pub photons: i64,
+    /// The gather radius R (one of [`RADII`]).
+    pub radius: &'static str,
+    /// The glass's index (one of [`INDICES`]).
+    pub ior: &'static str,
+    /// What the floor shows (one of [`SHOWS`]).
+    pub show: &'static str,
+    /// The random numbers' seed.
+    pub seed: i64,
+    /// The light, in the plane z = 0: `x`, `y`.
+    pub light: [f64; 2],
+    /// The sphere's centre, in the plane z = 0: `x`, `y`.
+    pub centre: [f64; 2],
+    /// The floor pixel gathered in detail.
+    pub pixel: (i64, i64),
+}
+
+impl Default for PhotonMapLesson {
+    fn default() -> Self {
+        Self {
+            photons: 2000,
+            radius: "0.2",
+            ior: "1.5",
+            show: "both",
+            seed: 1,
+            light: [0.8, 5.0],
+            centre: [0.0, 1.6],
+            pixel: (11, 12),
+        }
+    }
+}
+
+const SPHERE_R: f64 = 0.8;
+
+/// Floor pixel `(px, py)`'s centre on the floor (`x`, `z`), on a grid `k` times finer.
+fn floor_at(px: i64, py: i64, k: i64) -> [f64; 2] {
+    let cell = CELL / k as f64;
+    [
+        -HALF + (px as f64 + 0.5) * cell,
+        -HALF + (py as f64 + 0.5) * cell,
+    ]
+}
+
+/// Where floor point (`x`, `z`) is on the top view, device coordinates.
+fn top(at: [f64; 2]) -> [f64; 2] {
+    [(at[0] + HALF) / CELL - 0.5, (at[1] + HALF) / CELL - 0.5]
+}
+
+/// Where world point `p` is on the side view (its `x`, `y`), device coordinates.
+fn side(p: DVec3) -> [f64; 2] {
+    [SIDE_X0 + (p.x + HALF) * SIDE_SCALE, -0.5 + p.y * SIDE_SCALE]
+}
+
+/// The world (`x`, `y`) of side-view device point `d`.
+fn side_inverse(d: [f64; 2]) -> [f64; 2] {
+    [
+        (d[0] - SIDE_X0) / SIDE_SCALE - HALF,
+        (d[1] + 0.5) / SIDE_SCALE,
+    ]
+}
+
+fn display(l: f64) -> [f64; 3] {
+    let v = l.clamp(0.0, 1.0).powf(1.0 / 2.2);
+    [v, v * 0.97, v * 0.9]
+}
+
+impl PhotonMapLesson {
+    fn setup(&self) -> Setup {
+        Setup {
+            light: DVec3::new(self.light[0], self.light[1], 0.0),
+            intensity: INTENSITY,
+            centre: DVec3::new(self.centre[0], self.centre[1], 0.0),
+            radius: SPHERE_R,
+            ior: self.ior.parse().unwrap_or(1.5),
+        }
+    }
+
+    fn r(&self) -> f64 {
+        self.radius.parse().unwrap_or(0.2)
+    }
+
+    fn map(&self) -> (PhotonMap, Vec<Flight>) {
+        let (photons, flights) = shoot(&self.setup(), self.photons as usize, self.seed);
+        (PhotonMap::new(photons, self.r()), flights)
+    }
+
+    /// A floor point's caustic and direct irradiance, whether it is in shadow, and the
+    /// colour shown.
+    fn shade(&self, map: &PhotonMap, at: [f64; 2]) -> (f64, f64, bool, [f64; 3]) {
+        let caustic = map.irradiance(at, self.r());
+        let (dir, blocked) = direct(&self.setup(), at);
+        let e = match self.show {
+            "caustic" => caustic,
+            "direct" => dir,
+            _ => dir + caustic,
+        };
+        (
+            caustic,
+            dir,
+            blocked,
+            display(ALBEDO / std::f64::consts::PI * e),
+        )
+    }
+
+    fn floor<R: Recorder>(&self, map: &PhotonMap, k: i64, skip: Option<(i64, i64)>, rec: &mut R) {
+        let n = SIDE * k;
+        for py in 0..n {
+            for px in 0..n {
+                if rec.is_full() {
+                    return;
+                }
+                if Some((px, py)) == skip {
+                    continue;
+                }
+                let (c, d, _, rgb) = self.shade(map, floor_at(px, py, k));
+                rec.plot(Fragment {
+                    x: px,
+                    y: py,
+                    rgba: [rgb[0], rgb[1], rgb[2], 1.0],
+                });
+                rec.step(9, || {
+                    vec![
+                        ("pixel", Value::Pixel(px, py)),
+                        ("caustic", Value::Num(c)),
+                        ("direct", Value::Num(d)),
+                    ]
+                });
+            }
+        }
+    }
+
+    fn photon_steps<R: Recorder>(&self, flights: &[Flight], rec: &mut R) {
+        let s = self.setup();
+        let omega = solid_angle(&s);
+        let power = s.intensity * omega / self.photons.max(1) as f64;
+        let mut stored = 0_i64;
+        for (k, f) in flights.iter().enumerate() {
+            if rec.is_full() {
+                return;
+            }
+            let number = Value::Int(k as i64 + 1);
+            stored += i64::from(f.landed.is_some());
+            let landed = match f.landed {
+                Some(at) => Value::Numbers(at.to_vec()),
+                None => Value::Text("lost: it never reaches the floor"),
+            };
+            if k >= DETAIL {
+                rec.step(4, || {
+                    vec![
+                        ("photon", number),
+                        ("lands at (x, z)", landed),
+                        ("stored so far", Value::Int(stored)),
+                    ]
+                });
+                continue;
+            }
+            rec.step(1, || {
+                vec![
+                    ("photon", number.clone()),
+                    ("direction", Value::dvec3(f.dir)),
+                    ("Ω", Value::Num(omega)),
+                    ("Φ", Value::Num(power)),
+                ]
+            });
+            let angle =
+                |d: DVec3, n: DVec3| d.normalize().dot(n).abs().min(1.0).acos().to_degrees();
+            if let (Some(&p1), Some(&inside)) = (f.path.get(1), f.bends.first()) {
+                let n = (p1 - s.centre) / s.radius;
+                rec.step(2, || {
+                    vec![
+                        ("photon", number.clone()),
+                        ("p1", Value::dvec3(p1)),
+                        ("n", Value::dvec3(n)),
+                        ("θ1 (°)", Value::Num(angle(f.dir, n))),
+                        ("θ2 (°)", Value::Num(angle(inside, n))),
+                        ("inside", Value::dvec3(inside)),
+                    ]
+                });
+                if let (Some(&p2), Some(&out)) = (f.path.get(2), f.bends.get(1)) {
+                    let n = (p2 - s.centre) / s.radius;
+                    rec.step(3, || {
+                        vec![
+                            ("photon", number.clone()),
+                            ("p2", Value::dvec3(p2)),
+                            ("θ1 (°)", Value::Num(angle(inside, n))),
+                            ("θ2 (°)", Value::Num(angle(out, n))),
+                            ("out", Value::dvec3(out)),
+                        ]
+                    });
+                }
+            }
+            rec.step(4, || {
+                vec![
+                    ("photon", number),
+                    ("lands at (x, z)", landed),
+                    ("stored so far", Value::Int(stored)),
+                ]
+            });
+        }
+    }
+
+    fn gather_steps<R: Recorder>(&self, map: &PhotonMap, rec: &mut R) {
+        let (px, py) = self.pixel;
+        let at = floor_at(px, py, 1);
+        let near = map.within(at, self.r());
+        let sum: f64 = near.iter().map(|p| p.power).sum();
+        let (caustic, dir, blocked, rgb) = self.shade(map, at);
+        rec.step(5, || {
+            vec![
+                ("pixel", Value::Pixel(px, py)),
+                ("centre (x, z)", Value::Numbers(at.to_vec())),
+                ("R", Value::Num(self.r())),
+                ("photons within R", Value::Int(near.len() as i64)),
+            ]
+        });
+        rec.step(6, || {
+            vec![
+                ("ΣΦ", Value::Num(sum)),
+                (
+                    "π R²",
+                    Value::Num(std::f64::consts::PI * self.r() * self.r()),
+                ),
+                ("caustic", Value::Num(caustic)),
+            ]
+        });
+        rec.step(7, || {
+            vec![
+                ("in the sphere's shadow", Value::Bool(blocked)),
+                ("direct", Value::Num(dir)),
+            ]
+        });
+        rec.plot(Fragment {
+            x: px,
+            y: py,
+            rgba: [rgb[0], rgb[1], rgb[2], 1.0],
+        });
+        rec.step(8, || {
+            vec![
+                ("ρ", Value::Num(ALBEDO)),
+                ("shows", Value::Text(self.show)),
+                ("colour", Value::rgb(rgb)),
+            ]
+        });
+    }
+
+    /// How many photons the step has shot.
+    fn shot_at(&self, step: &Step) -> usize {
+        match step.var("photon") {
+            Some(Value::Int(k)) => *k as usize,
+            _ if step.line >= 5 => self.photons as usize,
+            _ => 0,
+        }
+    }
+}
+
+impl Lesson for PhotonMapLesson {
+    fn id(&self) -> &'static str {
+        "photon-map"
+    }
+    fn section(&self) -> &'static str {
+        "2.7"
+    }
+    fn title(&self) -> &'static str {
+        "Photon mapping and caustics"
+    }
+    fn caption(&self) -> &'static str {
+        "§2.7 — photons from the light, through glass, onto the floor"
+    }
+    fn listing(&self) -> &'static [ListingLine] {
+        &LISTING
+    }
+    fn notes(&self) -> &'static [&'static str] {
+        &[
+            "The booklet gives no listing for §2.7; this one shoots caustic photons only: \
+             every photon aims at the glass sphere, so none is wasted on the open floor, \
+             which the direct light (a shadow ray per point) already handles.",
+            "Left, the floor from above (x →, z ↑), each pixel 0.2 wide, with every stored \
+             photon as a dot. Right, the side view: drag the light or the sphere. The first \
+             three photons are followed line by line; after them one step per photon.",
+            "The direct light alone leaves a plain shadow (show = direct); the photons fill \
+             it with the focused caustic (show = caustic). A bigger R is smoother but blurs \
+             the caustic; fewer photons make it noisy. Index 1.0 bends nothing: the photons \
+             then give back exactly the light the shadow removed.",
+            "Glass here transmits every photon (no Fresnel reflection). The light shines \
+             with intensity I = 40 in every direction; each photon carries I·Ω / N.",
+        ]
+    }
+    fn params(&self) -> Vec<Param> {
+        let choice = |name, value, options| Param {
+            name,
+            value: ParamValue::Choice { value, options },
+        };
+        let num = |name, v| Param {
+            name,
+            value: ParamValue::Num(v),
+        };
+        let int = |name, v| Param {
+            name,
+            value: ParamValue::Int(v),
+        };
+        vec![
+            int("photons", self.photons),
+            choice("radius", self.radius, RADII),
+            choice("index", self.ior, INDICES),
+            choice("show", self.show, SHOWS),
+            int("seed", self.seed),
+            num("lx", self.light[0]),
+            num("ly", self.light[1]),
+            num("cx", self.centre[0]),
+            num("cy", self.centre[1]),
+            int("px", self.pixel.0),
+            int("py", self.pixel.1),
+        ]
+    }
+    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+        let mut next = self.clone();
+        let within = |v: f64, lo: f64, hi: f64| {
+            if (lo..=hi).contains(&v) {
+                Ok(v)
+            } else {
+                Err(format!("{name}: {v} is outside {lo}..{hi}"))
+            }
+        };
+        match name {
+            "photons" => next.photons = parse_int(name, text, 1..=20_000)?,
+            "radius" => next.radius = parse_choice(name, text, RADII)?,
+            "index" => next.ior = parse_choice(name, text, INDICES)?,
+            "show" => next.show = parse_choice(name, text, SHOWS)?,
+            "seed" => next.seed = parse_int(name, text, 0..=1_000_000)?,
+            "lx" => next.light[0] = within(parse_num(name, text)?, -HALF, HALF)?,
+            "ly" => next.light[1] = within(parse_num(name, text)?, 0.1, 6.0)?,
+            "cx" => next.centre[0] = within(parse_num(name, text)?, -HALF, HALF)?,
+            "cy" => next.centre[1] = within(parse_num(name, text)?, SPHERE_R, 5.0)?,
+            "px" => next.pixel.0 = parse_int(name, text, 0..=SIDE - 1)?,
+            "py" => next.pixel.1 = parse_int(name, text, 0..=SIDE - 1)?,
+            _ => {
+                return Err(format!(
+                    "unknown parameter '{name}' (this lesson takes photons radius index show \
+                     seed lx ly cx cy px py)"
+                ))
+            }
+        }
+        if let Some(why) = problem(&next.setup()) {
+            return Err(format!("{name}: {why}"));
+        }
+        *self = next;
+        Ok(())
+    }
+    fn reset(&mut self) {
+        *self = Self::default();
+    }
+    fn screen(&self) -> Screen {
+        Screen::new(SCREEN_W, SIDE)
+    }
+    fn trace(&self) -> Trace {
+        let mut trace = Trace::default();
+        let (map, flights) = self.map();
+        self.photon_steps(&flights, &mut trace);
+        self.gather_steps(&map, &mut trace);
+        self.floor(&map, 1, Some(self.pixel), &mut trace);
+        trace
+    }
+    fn result(&self) -> Option<serde_json::Value> {
+        let (map, flights) = self.map();
+        let at = floor_at(self.pixel.0, self.pixel.1, 1);
+        let (caustic, dir, blocked, _) = self.shade(&map, at);
+        Some(serde_json::json!({
+            "photons_shot": flights.len(),
+            "photons_stored": map.photons().len(),
+            "pixel": [self.pixel.0, self.pixel.1],
+            "floor_point": at,
+            "photons_within_r": map.within(at, self.r()).len(),
+            "caustic_irradiance": caustic,
+            "direct_irradiance": dir,
+            "in_shadow": blocked,
+        }))
+    }
+    fn full_view(&self) -> Option<FullView> {
+        let k = 8;
+        let (map, _) = self.map();
+        let mut out: Vec<Fragment> = Vec::new();
+        self.floor(&map, k, None, &mut out);
+        Some(full_view_of(
+            Screen::new(SIDE * k, SIDE * k),
+            &out,
+            [0.0; 3],
+            k,
+        ))
+    }
+    fn pick(&self) -> Option<usize> {
+        Some(2)
+    }
+    fn backdrop(&self) -> bool {
+        true
+    }
+    fn outline_overdraw(&self) -> bool {
+        false
+    }
+    fn handles(&self) -> Vec<Handle> {
+        let s = self.setup();
+        vec![
+            Handle {
+                name: "light",
+                at: side(s.light),
+                rgb: [1.0, 0.85, 0.3],
+            },
+            Handle {
+                name: "sphere",
+                at: side(s.centre),
+                rgb: [0.6, 0.85, 0.95],
+            },
+            Handle {
+                name: "pixel",
+                at: [self.pixel.0 as f64, self.pixel.1 as f64],
+                rgb: [0.941, 0.894, 0.259],
+            },
+        ]
+    }
+    fn drag(&mut self, index: usize, to: [f64; 2]) {
+        if !(to[0].is_finite() && to[1].is_finite()) {
+            return;
+        }
+        let mut next = self.clone();
+        let w = side_inverse(to);
+        let round = |v: f64| (v * 100.0).round() / 100.0;
+        match index {
+            0 => next.light = [round(w[0].clamp(-HALF, HALF)), round(w[1].clamp(0.1, 6.0))],
+            1 => {
+                next.centre = [
+                    round(w[0].clamp(-HALF, HALF)),
+                    round(w[1].clamp(SPHERE_R, 5.0)),
+                ];
+            }
+            2 => {
+                let (x, y) = super::nearest_pixel(to, 1023.0);
+                if !((0..SIDE).contains(&x) && (0..SIDE).contains(&y)) {
+                    return;
+                }
+                next.pixel = (x, y);
+            }
+            _ => return,
+        }
+        // The light must stay clear of the sphere.
+        if problem(&next.setup()).is_none() {
+            *self = next;
+        }
+    }
+    fn marks(&self, step: &Step) -> Vec<Mark> {
+        let s = self.setup();
+        let r_px = s.radius / CELL;
+        let mut marks = vec![
+            Mark::Segment {
+                from: [SIDE as f64 + 0.5, -0.5],
+                to: [SIDE as f64 + 0.5, SIDE as f64 - 0.5],
+                role: Role::Ideal,
+            },
+            Mark::Circle {
+                center: top([s.centre.x, s.centre.z]),
+                radius: r_px,
+                role: Role::Boundary,
+            },
+            Mark::Point {
+                at: top([s.light.x, s.light.z]),
+                label: "under the light",
+                role: Role::Boundary,
+            },
+            // The side view.
+            Mark::Segment {
+                from: side(DVec3::new(-HALF, 0.0, 0.0)),
+                to: side(DVec3::new(HALF, 0.0, 0.0)),
+                role: Role::Ideal,
+            },
+            Mark::Circle {
+                center: side(s.centre),
+                radius: s.radius * SIDE_SCALE,
+                role: Role::Ideal,
+            },
+            Mark::Label {
+                at: [SIDE_X0, SIDE as f64 - 1.0],
+                text: "side view (x →, y ↑)".into(),
+            },
+            Mark::Label {
+                at: [SIDE_X0 + 0.3, 0.6],
+                text: "floor".into(),
+            },
+        ];
+        let (map, flights) = self.map();
+        let shot = self.shot_at(step).min(flights.len());
+        for f in &flights[..shot] {
+            if let Some(at) = f.landed {
+                marks.push(Mark::Dot {
+                    at: top(at),
+                    radius: 0.07,
+                    rgb: PHOTON_RGB,
+                });
+            }
+        }
+        // The latest paths, the current photon's up to the line reached.
+        let from = shot.saturating_sub(PATHS);
+        for (k, f) in flights.iter().enumerate().take(shot).skip(from) {
+            let current = k + 1 == shot && step.line <= 4;
+            let upto = if current && k < DETAIL {
+                match step.line {
+                    1 => 1,
+                    2 => 2,
+                    3 => 3,
+                    _ => f.path.len(),
+                }
+            } else {
+                f.path.len()
+            };
+            let mut points: Vec<[f64; 2]> = f.path[..upto.min(f.path.len())]
+                .iter()
+                .map(|p| side(*p))
+                .collect();
+            if points.len() == 1 || f.landed.is_none() {
+                // Show where it heads: along its first or last direction.
+                let last = *f.path.last().unwrap_or(&s.light);
+                let d = if points.len() == 1 {
+                    f.dir
+                } else {
+                    *f.bends.last().unwrap_or(&f.dir)
+                };
+                points.push(side(last + 1.5 * d));
+            }
+            marks.push(Mark::Polyline {
+                points,
+                role: if current {
+                    Role::Focus
+                } else {
+                    Role::Extension
+                },
+            });
+            if current {
+                if let Some(at) = f.landed {
+                    marks.push(Mark::Dot {
+                        at: top(at),
+                        radius: 0.25,
+                        rgb: PHOTON_RGB,
+                    });
+                }
+            }
+        }
+        // Gathering: the chosen pixel's circle of radius R and the photons in it.
+        if (5..=8).contains(&step.line) {
+            let at = floor_at(self.pixel.0, self.pixel.1, 1);
+            marks.push(Mark::Circle {
+                center: [self.pixel.0 as f64, self.pixel.1 as f64],
+                radius: self.r() / CELL,
+                role: Role::Ideal,
+            });
+            for p in map.within(at, self.r()) {
+                marks.push(Mark::Dot {
+                    at: top(p.at),
+                    radius: 0.14,
+                    rgb: [0.85, 0.2, 0.1],
+                });
+            }
+            if step.line == 7 {
+                marks.push(Mark::Segment {
+                    from: side(DVec3::new(at[0], 0.0, 0.0)),
+                    to: side(s.light),
+                    role: Role::Boundary,
+                });
+            }
+        }
+        marks.push(Mark::PixelOutline {
+            x: self.pixel.0,
+            y: self.pixel.1,
+        });
+        marks
+    }
+}

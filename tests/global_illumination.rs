@@ -1,0 +1,124 @@
+//! The global-illumination lesson (§2.6.4): what its steps and image claim, checked against
+//! the estimator run directly.
+
+use pixelstep::algo::global::luminance;
+use pixelstep::lessons::global_illumination::GlobalIllumination;
+use pixelstep::lessons::Lesson;
+use pixelstep::trace::Value;
+
+fn rgb(v: &Value) -> [f64; 3] {
+    match v {
+        Value::Vector { values: c, .. } if c.len() == 3 => [c[0], c[1], c[2]],
+        other => panic!("not a colour: {other:?}"),
+    }
+}
+
+#[test]
+fn the_chosen_pixel_takes_n_rays_and_ends_with_the_result_colour() {
+    for (samples, bounces) in [("1", "1"), ("16", "1"), ("64", "2"), ("64", "0")] {
+        let mut l = GlobalIllumination::default();
+        l.set_param("samples", samples).expect("samples");
+        l.set_param("bounces", bounces).expect("bounces");
+        let t = l.trace();
+        let rays = t.steps.iter().filter(|s| s.line == 6).count();
+        let want = if bounces == "0" {
+            0
+        } else {
+            samples.parse().unwrap()
+        };
+        assert_eq!(rays, want, "samples {samples}, bounces {bounces}");
+        let last = t.steps.iter().find(|s| s.line == 8).expect("line 8");
+        let colour = rgb(last.var("colour").expect("colour"));
+        let result = l.result().expect("result");
+        let want: Vec<f64> = serde_json::from_value(result["colour"].clone()).unwrap();
+        assert_eq!(colour.to_vec(), want);
+        if bounces == "0" {
+            assert_eq!(colour, rgb(last.var("direct").expect("direct")));
+        }
+        // One pixel for the chosen one and one for every other: the whole image once.
+        assert_eq!(t.pixels.len(), 24 * 18);
+    }
+}
+
+/// The default point is in the sphere's shadow: no direct light, yet lit by the bounce.
+#[test]
+fn the_shadowed_default_point_is_lit_only_by_the_bounce() {
+    let l = GlobalIllumination::default();
+    let r = l.result().expect("a hit");
+    assert_eq!(r["in_shadow"], true);
+    assert_eq!(r["direct"], serde_json::json!([0.0, 0.0, 0.0]));
+    assert!(r["indirect_luminance"].as_f64().unwrap() > 0.0);
+    // Its light comes off the red wall beside it: red leads.
+    let c: Vec<f64> = serde_json::from_value(r["colour"].clone()).unwrap();
+    assert!(c[0] > c[1] && c[0] > c[2], "{c:?}");
+}
+
+/// Direct light only leaves the shaded ceiling black; one bounce lights it.
+#[test]
+fn the_ceiling_is_black_until_light_bounces() {
+    let ceiling = |bounces: &str| {
+        let mut l = GlobalIllumination::default();
+        l.set_param("bounces", bounces).unwrap();
+        let mut sum = 0.0;
+        let mut n = 0;
+        for py in 14..18 {
+            for px in 4..20 {
+                l.set_param("px", &px.to_string()).unwrap();
+                l.set_param("py", &py.to_string()).unwrap();
+                if let Some(r) = l.result() {
+                    if r["object"] == "ceiling" {
+                        let c: Vec<f64> = serde_json::from_value(r["colour"].clone()).unwrap();
+                        sum += luminance([c[0], c[1], c[2]]);
+                        n += 1;
+                    }
+                }
+            }
+        }
+        assert!(n > 10, "{n} ceiling pixels");
+        sum / f64::from(n)
+    };
+    assert_eq!(ceiling("0"), 0.0);
+    assert!(ceiling("1") > 0.01);
+}
+
+#[test]
+fn the_standard_error_falls_like_one_over_root_n() {
+    let err = |n: &str| {
+        let mut l = GlobalIllumination::default();
+        l.set_param("samples", n).unwrap();
+        l.result().unwrap()["standard_error"].as_f64().unwrap()
+    };
+    let (a, b) = (err("16"), err("256"));
+    // Sixteen times the rays: a quarter of the error, give or take the noise in s itself.
+    assert!(b < a / 2.5 && b > a / 6.0, "{a} then {b}");
+}
+
+#[test]
+fn bad_inputs_are_refused_and_picks_stay_on_the_image() {
+    let mut l = GlobalIllumination::default();
+    for (name, text) in [
+        ("samples", "0"),
+        ("samples", "1e9"),
+        ("samples", "NaN"),
+        ("bounces", "7"),
+        ("distribution", "gaussian"),
+        ("px", "24"),
+        ("py", "-1"),
+        ("colour", "red"),
+    ] {
+        assert!(l.set_param(name, text).is_err(), "{name}={text}");
+    }
+    assert_eq!(l, GlobalIllumination::default());
+    let pick = l.pick().expect("a click picks the pixel");
+    l.drag(pick, [3.2, 9.7]);
+    assert_eq!(l.pixel, (3, 10));
+    for bad in [
+        [f64::NAN, 1.0],
+        [30.0, 5.0],
+        [f64::INFINITY, 0.0],
+        [-4.0, 2.0],
+    ] {
+        l.drag(pick, bad);
+        assert_eq!(l.pixel, (3, 10), "{bad:?}");
+    }
+}
