@@ -165,12 +165,60 @@ pub trait Recorder {
     fn is_full(&self) -> bool {
         false
     }
+
+    /// False for recorders that never call `step`'s closure: algorithms then skip building
+    /// their variables at all (see [`Vars`]).
+    fn keeps_steps(&self) -> bool {
+        true
+    }
+}
+
+/// A growing list of a step's variables that is built only for a recorder that keeps steps,
+/// so that the untraced fast path (an intersection test inside a ray tracer) allocates
+/// nothing.
+#[derive(Clone, Debug, Default)]
+pub struct Vars {
+    keep: bool,
+    list: Vec<Var>,
+}
+
+impl Vars {
+    /// An empty list for `rec`.
+    pub fn new<R: Recorder + ?Sized>(rec: &R) -> Self {
+        Self {
+            keep: rec.keeps_steps(),
+            list: Vec::new(),
+        }
+    }
+
+    /// Appends `name`, computing its value only if the list is kept.
+    #[inline]
+    pub fn add(&mut self, name: &'static str, value: impl FnOnce() -> Value) {
+        if self.keep {
+            self.list.push((name, value()));
+        }
+    }
+
+    /// Whether the list is kept.
+    pub fn kept(&self) -> bool {
+        self.keep
+    }
+
+    /// A copy of the list, for one step.
+    pub fn get(&self) -> Vec<Var> {
+        self.list.clone()
+    }
 }
 
 /// The fast path: records nothing.
 impl Recorder for () {
     #[inline(always)]
     fn step(&mut self, _line: u32, _vars: impl FnOnce() -> Vec<Var>) {}
+
+    #[inline(always)]
+    fn keeps_steps(&self) -> bool {
+        false
+    }
 
     #[inline(always)]
     fn plot(&mut self, _fragment: Fragment) {}
@@ -180,6 +228,11 @@ impl Recorder for () {
 impl Recorder for Vec<Fragment> {
     #[inline(always)]
     fn step(&mut self, _line: u32, _vars: impl FnOnce() -> Vec<Var>) {}
+
+    #[inline(always)]
+    fn keeps_steps(&self) -> bool {
+        false
+    }
 
     #[inline(always)]
     fn plot(&mut self, fragment: Fragment) {

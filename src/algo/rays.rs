@@ -16,7 +16,7 @@
 
 use glam::DVec3;
 
-use crate::trace::{Recorder, Value, Var};
+use crate::trace::{Recorder, Value, Var, Vars};
 
 /// A ray: origin and direction.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -49,132 +49,127 @@ pub type Outcome = Result<f64, &'static str>;
 
 /// Ray–plane intersection with the plane through `p` with normal `n`.
 pub fn ray_plane<R: Recorder>(ray: Ray, p: DVec3, n: DVec3, rec: &mut R) -> Outcome {
-    let mut v: Vec<Var> = vec![
-        ("ro", Value::dvec3(ray.origin)),
-        ("rd", Value::dvec3(ray.dir)),
-        ("p", Value::dvec3(p)),
-        ("n", Value::dvec3(n)),
-    ];
+    let mut v = Vars::new(rec);
+    v.add("ro", || Value::dvec3(ray.origin));
+    v.add("rd", || Value::dvec3(ray.dir));
+    v.add("p", || Value::dvec3(p));
+    v.add("n", || Value::dvec3(n));
     if let Some(why) = ray.problem() {
-        v.push(("result", Value::Text(why)));
-        rec.step(1, || v.clone());
+        v.add("result", || Value::Text(why));
+        rec.step(1, || v.get());
         return Err(why);
     }
     if !(p.is_finite() && n.is_finite()) || n.length_squared() == 0.0 {
         let why = "the plane needs a finite point and a non-zero normal";
-        v.push(("result", Value::Text(why)));
-        rec.step(1, || v.clone());
+        v.add("result", || Value::Text(why));
+        rec.step(1, || v.get());
         return Err(why);
     }
     let len = n.length();
     let denom = ray.dir.dot(n);
     let num = (p - ray.origin).dot(n);
-    v.push(("rd·n", Value::Num(denom)));
-    v.push(("dist", Value::Num(-num / len)));
-    v.push(("speed", Value::Num(denom / len)));
-    rec.step(1, || v.clone());
+    v.add("rd·n", || Value::Num(denom));
+    v.add("dist", || Value::Num(-num / len));
+    v.add("speed", || Value::Num(denom / len));
+    rec.step(1, || v.get());
     let parallel = denom == 0.0;
-    v.push(("rd·n = 0", Value::Bool(parallel)));
-    rec.step(2, || v.clone());
+    v.add("rd·n = 0", || Value::Bool(parallel));
+    rec.step(2, || v.get());
     if parallel {
         let why = if num == 0.0 {
             "parallel, in the plane: every t touches it, no single hit"
         } else {
             "parallel: the ray never meets the plane"
         };
-        v.push(("result", Value::Text(why)));
-        rec.step(3, || v.clone());
+        v.add("result", || Value::Text(why));
+        rec.step(3, || v.get());
         return Err(why);
     }
-    v.push(("(p − ro)·n", Value::Num(num)));
+    v.add("(p − ro)·n", || Value::Num(num));
     let t = num / denom;
-    v.push(("t", Value::Num(t)));
-    rec.step(4, || v.clone());
+    v.add("t", || Value::Num(t));
+    rec.step(4, || v.get());
     let behind = t < 0.0;
-    v.push(("t < 0", Value::Bool(behind)));
-    rec.step(5, || v.clone());
+    v.add("t < 0", || Value::Bool(behind));
+    rec.step(5, || v.get());
     if behind {
         let why = "behind the origin: the line meets the plane at t < 0";
-        v.push(("result", Value::Text(why)));
-        rec.step(6, || v.clone());
+        v.add("result", || Value::Text(why));
+        rec.step(6, || v.get());
         return Err(why);
     }
-    v.push(("hit", Value::dvec3(ray.at(t))));
-    rec.step(7, || v.clone());
+    v.add("hit", || Value::dvec3(ray.at(t)));
+    rec.step(7, || v.get());
     Ok(t)
 }
 
 /// Ray–sphere intersection, Algorithm 2.1 corrected.
 pub fn ray_sphere<R: Recorder>(ray: Ray, c: DVec3, r: f64, rec: &mut R) -> Outcome {
-    let mut v: Vec<Var> = vec![
-        ("ro", Value::dvec3(ray.origin)),
-        ("rd", Value::dvec3(ray.dir)),
-        ("c", Value::dvec3(c)),
-        ("r", Value::Num(r)),
-    ];
+    let mut v = Vars::new(rec);
+    v.add("ro", || Value::dvec3(ray.origin));
+    v.add("rd", || Value::dvec3(ray.dir));
+    v.add("c", || Value::dvec3(c));
+    v.add("r", || Value::Num(r));
     if let Some(why) = ray.problem() {
-        v.push(("result", Value::Text(why)));
-        rec.step(1, || v.clone());
+        v.add("result", || Value::Text(why));
+        rec.step(1, || v.get());
         return Err(why);
     }
     if !(c.is_finite() && r.is_finite() && r >= 0.0) {
         let why = "the sphere needs a finite centre and a radius ≥ 0";
-        v.push(("result", Value::Text(why)));
-        rec.step(1, || v.clone());
+        v.add("result", || Value::Text(why));
+        rec.step(1, || v.get());
         return Err(why);
     }
     let oc = c - ray.origin;
     let inside = oc.length_squared() < r * r;
-    v.push(("‖c − ro‖²", Value::Num(oc.length_squared())));
-    v.push(("inside", Value::Bool(inside)));
-    rec.step(1, || v.clone());
+    v.add("‖c − ro‖²", || Value::Num(oc.length_squared()));
+    v.add("inside", || Value::Bool(inside));
+    rec.step(1, || v.get());
     let len2 = ray.dir.length_squared();
     let tc = oc.dot(ray.dir) / len2;
-    v.push(("tc", Value::Num(tc)));
-    v.push((
-        "booklet's tc, ÷ ‖rd‖",
-        Value::Num(oc.dot(ray.dir) / len2.sqrt()),
-    ));
-    rec.step(2, || v.clone());
+    v.add("tc", || Value::Num(tc));
+    v.add("booklet's tc, ÷ ‖rd‖", || Value::Num(oc.dot(ray.dir) / len2.sqrt()));
+    rec.step(2, || v.get());
     let behind = !inside && tc < 0.0;
-    v.push(("not inside and tc < 0", Value::Bool(behind)));
-    rec.step(3, || v.clone());
+    v.add("not inside and tc < 0", || Value::Bool(behind));
+    rec.step(3, || v.get());
     if behind {
         let why = "the sphere is behind the origin";
-        v.push(("result", Value::Text(why)));
-        rec.step(4, || v.clone());
+        v.add("result", || Value::Text(why));
+        rec.step(4, || v.get());
         return Err(why);
     }
     let closest = ray.at(tc);
     let d2 = (closest - c).length_squared();
-    v.push(("closest point", Value::dvec3(closest)));
-    v.push(("d²", Value::Num(d2)));
-    rec.step(5, || v.clone());
+    v.add("closest point", || Value::dvec3(closest));
+    v.add("d²", || Value::Num(d2));
+    rec.step(5, || v.get());
     let wide = !inside && d2 > r * r;
-    v.push(("not inside and d² > r²", Value::Bool(wide)));
-    rec.step(6, || v.clone());
+    v.add("not inside and d² > r²", || Value::Bool(wide));
+    rec.step(6, || v.get());
     if wide {
         let why = "the ray passes the sphere by: d² > r²";
-        v.push(("result", Value::Text(why)));
-        rec.step(7, || v.clone());
+        v.add("result", || Value::Text(why));
+        rec.step(7, || v.get());
         return Err(why);
     }
     // Inside, d² ≤ r² holds in exact arithmetic; round-off can push it a hair over.
     let toffset = (r * r - d2).max(0.0).sqrt() / len2.sqrt();
-    v.push(("toffset", Value::Num(toffset)));
-    rec.step(8, || v.clone());
-    rec.step(9, || v.clone());
+    v.add("toffset", || Value::Num(toffset));
+    rec.step(8, || v.get());
+    rec.step(9, || v.get());
     let (t, line) = if inside {
         (tc + toffset, 10)
     } else {
         (tc - toffset, 12)
     };
     if !inside {
-        rec.step(11, || v.clone());
+        rec.step(11, || v.get());
     }
-    v.push(("t", Value::Num(t)));
-    v.push(("hit", Value::dvec3(ray.at(t))));
-    rec.step(line, || v.clone());
+    v.add("t", || Value::Num(t));
+    v.add("hit", || Value::dvec3(ray.at(t)));
+    rec.step(line, || v.get());
     Ok(t)
 }
 
@@ -197,32 +192,33 @@ const AXIS_NAMES: [&str; 3] = ["x", "y", "z"];
 
 /// Ray–box intersection with the axis-aligned box `[min, max]`, slab by slab.
 pub fn ray_aabb<R: Recorder>(ray: Ray, min: DVec3, max: DVec3, rec: &mut R) -> Outcome {
-    let mut v: Vec<Var> = vec![
-        ("ro", Value::dvec3(ray.origin)),
-        ("rd", Value::dvec3(ray.dir)),
-        ("min", Value::dvec3(min)),
-        ("max", Value::dvec3(max)),
-    ];
+    let mut v = Vars::new(rec);
+    v.add("ro", || Value::dvec3(ray.origin));
+    v.add("rd", || Value::dvec3(ray.dir));
+    v.add("min", || Value::dvec3(min));
+    v.add("max", || Value::dvec3(max));
     if let Some(why) = ray.problem() {
-        v.push(("result", Value::Text(why)));
-        rec.step(1, || v.clone());
+        v.add("result", || Value::Text(why));
+        rec.step(1, || v.get());
         return Err(why);
     }
     if !(min.is_finite() && max.is_finite()) || min.cmpgt(max).any() {
         let why = "the box needs finite corners with min ≤ max on every axis";
-        v.push(("result", Value::Text(why)));
-        rec.step(1, || v.clone());
+        v.add("result", || Value::Text(why));
+        rec.step(1, || v.get());
         return Err(why);
     }
     let (mut lo, mut hi) = (0.0_f64, f64::INFINITY);
     let interval = |lo: f64, hi: f64| Value::Numbers(vec![lo, hi]);
-    let mut base = v.clone();
-    base.push(("interval", interval(lo, hi)));
-    rec.step(1, || base.clone());
+    rec.step(1, || {
+        let mut base = v.get();
+        base.push(("interval", interval(lo, hi)));
+        base
+    });
     let mut slabs: Vec<Var> = Vec::new();
     for k in 0..3 {
         let current = |slabs: &[Var], lo: f64, hi: f64, extra: &[Var]| {
-            let mut out = v.clone();
+            let mut out = v.get();
             out.push(("axis", Value::Text(AXIS_NAMES[k])));
             out.extend(slabs.iter().cloned());
             out.push(("interval", interval(lo, hi)));
@@ -234,7 +230,9 @@ pub fn ray_aabb<R: Recorder>(ray: Ray, min: DVec3, max: DVec3, rec: &mut R) -> O
         let s = slab(o, d, a, b);
         match s {
             Ok((s0, s1)) => {
-                slabs.push((SLAB_NAMES[k], interval(s0, s1)));
+                if v.kept() {
+                    slabs.push((SLAB_NAMES[k], interval(s0, s1)));
+                }
                 let line = if d == 0.0 { 3 } else { 4 };
                 rec.step(line, || current(&slabs, lo, hi, &[]));
                 lo = lo.max(s0);
@@ -262,7 +260,7 @@ pub fn ray_aabb<R: Recorder>(ray: Ray, min: DVec3, max: DVec3, rec: &mut R) -> O
     }
     let hit = ray.at(lo);
     rec.step(7, || {
-        let mut out = v.clone();
+        let mut out = v.get();
         out.extend(slabs.iter().cloned());
         out.push(("interval", interval(lo, hi)));
         out.push(("t", Value::Num(lo)));

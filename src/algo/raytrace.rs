@@ -352,6 +352,19 @@ pub fn trace(
     colour
 }
 
+/// A whole `w × h` image, one ray tree per pixel (untraced), rows from the bottom: the work
+/// the lesson does for its picture, and what the speed figures measure.
+pub fn render_frame(scene: &Scene, cam: &Camera, w: i64, h: i64, offset: bool) -> Vec<[f64; 3]> {
+    let mut out = Vec::with_capacity((w.max(0) * h.max(0)) as usize);
+    for py in 0..h {
+        for px in 0..w {
+            let ray = cam.ray_through(px as f64, py as f64, w, h);
+            out.push(trace(scene, ray, Kind::Primary, 0, offset, &mut None));
+        }
+    }
+    out
+}
+
 /// The camera the demo scene is seen through.
 pub fn demo_camera() -> Camera {
     Camera::looking_at(

@@ -16,7 +16,7 @@
 
 use glam::DVec3;
 
-use crate::trace::{Recorder, Value, Var};
+use crate::trace::{Recorder, Value, Vars};
 
 /// What refraction gives: the outgoing unit direction, and whether it is a reflection.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -53,12 +53,11 @@ pub fn refract<R: Recorder>(
     n2: f64,
     rec: &mut R,
 ) -> Result<Bent, &'static str> {
-    let mut v: Vec<Var> = vec![
-        ("e", Value::dvec3(e)),
-        ("n", Value::dvec3(n)),
-        ("n1", Value::Num(n1)),
-        ("n2", Value::Num(n2)),
-    ];
+    let mut v = Vars::new(rec);
+    v.add("e", || Value::dvec3(e));
+    v.add("n", || Value::dvec3(n));
+    v.add("n1", || Value::Num(n1));
+    v.add("n2", || Value::Num(n2));
     let problem = if !(e.is_finite() && n.is_finite() && n1.is_finite() && n2.is_finite()) {
         Some("the inputs must be finite")
     } else if e.length_squared() == 0.0 || n.length_squared() == 0.0 {
@@ -69,56 +68,56 @@ pub fn refract<R: Recorder>(
         None
     };
     if let Some(why) = problem {
-        v.push(("result", Value::Text(why)));
-        rec.step(1, || v.clone());
+        v.add("result", || Value::Text(why));
+        rec.step(1, || v.get());
         return Err(why);
     }
     // Unit lengths are assumed by the formulas; normalise what was given.
     let e = e.normalize();
     let mut n = n.normalize();
     let mut a = e.dot(n);
-    v.push(("a = e·n", Value::Num(a)));
-    rec.step(1, || v.clone());
+    v.add("a = e·n", || Value::Num(a));
+    rec.step(1, || v.get());
     let exiting = a < 0.0;
-    v.push(("leaving (a < 0)", Value::Bool(exiting)));
+    v.add("leaving (a < 0)", || Value::Bool(exiting));
     if exiting {
         n = -n;
         a = -a;
-        v.push(("n (flipped)", Value::dvec3(n)));
-        v.push(("a (flipped)", Value::Num(a)));
+        v.add("n (flipped)", || Value::dvec3(n));
+        v.add("a (flipped)", || Value::Num(a));
     }
-    rec.step(2, || v.clone());
+    rec.step(2, || v.get());
     let r = n1 / n2;
     let sin1 = (1.0 - a * a).max(0.0).sqrt();
     let b = r * sin1;
-    v.push(("sin θ1 = √(1 − a²)", Value::Num(sin1)));
-    v.push(("b = sin θ2", Value::Num(b)));
-    rec.step(3, || v.clone());
+    v.add("sin θ1 = √(1 − a²)", || Value::Num(sin1));
+    v.add("b = sin θ2", || Value::Num(b));
+    rec.step(3, || v.get());
     let tir = b >= 1.0;
-    v.push(("b ≥ 1", Value::Bool(tir)));
-    rec.step(4, || v.clone());
+    v.add("b ≥ 1", || Value::Bool(tir));
+    rec.step(4, || v.get());
     if tir {
         let d = reflect(e, n);
-        v.push(("reflected", Value::dvec3(d)));
-        rec.step(5, || v.clone());
+        v.add("reflected", || Value::dvec3(d));
+        rec.step(5, || v.get());
         return Ok(Bent {
             direction: d,
             reflected: true,
         });
     }
     let c = (1.0 - r * r * (1.0 - a * a)).max(0.0).sqrt();
-    v.push(("c = cos θ2", Value::Num(c)));
-    rec.step(6, || v.clone());
+    v.add("c = cos θ2", || Value::Num(c));
+    rec.step(6, || v.get());
     let t = r * (-e + a * n) - c * n;
-    v.push(("T", Value::dvec3(t)));
-    v.push(("‖T‖", Value::Num(t.length())));
-    v.push(("n1 sin θ1", Value::Num(n1 * sin1)));
-    v.push(("n2 sin θ2", Value::Num(n2 * b)));
+    v.add("T", || Value::dvec3(t));
+    v.add("‖T‖", || Value::Num(t.length()));
+    v.add("n1 sin θ1", || Value::Num(n1 * sin1));
+    v.add("n2 sin θ2", || Value::Num(n2 * b));
     if let Some(bt) = booklet_refract(e, n, n1, n2) {
-        v.push(("booklet's T", Value::dvec3(bt)));
-        v.push(("‖booklet's T‖", Value::Num(bt.length())));
+        v.add("booklet's T", || Value::dvec3(bt));
+        v.add("‖booklet's T‖", || Value::Num(bt.length()));
     }
-    rec.step(7, || v.clone());
+    rec.step(7, || v.get());
     Ok(Bent {
         direction: t,
         reflected: false,

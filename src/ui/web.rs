@@ -42,3 +42,21 @@ pub fn repaint_on_hash_change(ctx: &egui::Context) {
         closure.forget();
     }
 }
+
+/// Milliseconds to ray trace one `width × height` frame of the `raytrace` lesson's demo scene
+/// (shadows, reflection, refraction; untraced), for the speed figures in the README. The
+/// browser test calls it from the page.
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub fn pixelstep_frame_ms(width: u32, height: u32) -> f64 {
+    use crate::algo::raytrace::{demo_camera, demo_scene, render_frame};
+    let (w, h) = (i64::from(width.min(4096)), i64::from(height.min(4096)));
+    let (scene, cam) = (demo_scene(), demo_camera());
+    let start = js_sys::Date::now();
+    let frame = render_frame(&scene, &cam, w, h, true);
+    let ms = js_sys::Date::now() - start;
+    // Keep the frame alive so that no optimiser can skip the work.
+    if frame.len() != (w * h) as usize {
+        log::warn!("frame has {} pixels", frame.len());
+    }
+    ms
+}
