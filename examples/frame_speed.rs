@@ -1,6 +1,7 @@
 //! How long one 320 × 240 frame of the `raytrace` lesson's scene takes natively (shadow rays,
 //! mirror and glass to depth 4): `cargo run --release --example frame_speed`. The browser
-//! figure comes from the same function compiled to wasm (`web/e2e/e2e.mjs` prints it).
+//! figure comes from the same function compiled to wasm (`web/e2e/e2e.mjs` prints it). Then,
+//! for every lesson with a full view, what one change of input costs.
 
 use pixelstep::algo::raytrace::{demo_camera, demo_scene, render_frame};
 
@@ -22,4 +23,22 @@ fn main() {
         1e3 / times[3],
         times[0]
     );
+    // What a change of input costs in each lesson with a full view: the trace (the grid)
+    // and the finer picture beside it.
+    for lesson in pixelstep::lessons::all() {
+        let start = std::time::Instant::now();
+        let Some(view) = lesson.full_view() else {
+            continue;
+        };
+        let picture = start.elapsed().as_secs_f64() * 1e3;
+        let start = std::time::Instant::now();
+        let steps = lesson.trace().len();
+        let trace = start.elapsed().as_secs_f64() * 1e3;
+        println!(
+            "{:<20} full view {}×{} in {picture:.1} ms; trace of {steps} steps in {trace:.1} ms",
+            lesson.id(),
+            view.width,
+            view.height
+        );
+    }
 }

@@ -105,3 +105,17 @@ fn without_the_offset_more_of_the_image_is_in_shadow() {
     };
     assert!(dark(&off) > dark(&Raytrace::default()));
 }
+
+#[test]
+fn the_room_preset_traces_its_own_scene() {
+    let mut l = Raytrace::default();
+    l.set_param("scene", "room").expect("a preset");
+    l.set_param("px", "6").unwrap();
+    l.set_param("py", "2").unwrap();
+    let r = l.result().expect("a tree");
+    assert_eq!(r["rays"][0]["object"], "floor");
+    // In the sphere's shadow: the shadow ray stops at the sphere, only ambient is left.
+    assert_eq!(r["rays"][1]["kind"], "shadow");
+    assert_eq!(r["rays"][1]["object"], "sphere");
+    assert!(l.set_param("scene", "cornell").is_err());
+}

@@ -9,7 +9,10 @@ use super::{
     fixed, full_view_factor, full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark,
     Param, ParamValue, Role,
 };
-use crate::algo::raytrace::{demo_camera, demo_scene, trace, Kind, Node, Scene, Shape};
+use crate::algo::camera::Camera;
+use crate::algo::raytrace::{
+    demo_camera, demo_scene, room_camera, room_scene, trace, Kind, Node, Scene, Shape,
+};
 use crate::algo::Screen;
 use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
 
@@ -48,7 +51,7 @@ pub const LISTING: [ListingLine; 7] = [
 ];
 
 const OFFSETS: &[&str] = &["on", "off"];
-const SCENES: &[&str] = &["demo"];
+const SCENES: &[&str] = &["demo", "room"];
 /// The image's columns; the rest of the screen is the top view.
 const IMAGE_W: i64 = 24;
 const SCREEN_W: i64 = 44;
@@ -86,12 +89,22 @@ fn map(p: DVec3) -> [f64; 2] {
 
 impl Raytrace {
     fn world(&self) -> Scene {
-        demo_scene()
+        match self.scene {
+            "room" => room_scene(),
+            _ => demo_scene(),
+        }
+    }
+
+    fn camera(&self) -> Camera {
+        match self.scene {
+            "room" => room_camera(),
+            _ => demo_camera(),
+        }
     }
 
     /// The ray tree of image pixel `(px, py)` on an image `w × h`.
     pub fn tree(&self, px: i64, py: i64, w: i64, h: i64) -> (Vec<Node>, [f64; 3]) {
-        let ray = demo_camera().ray_through(px as f64, py as f64, w, h);
+        let ray = self.camera().ray_through(px as f64, py as f64, w, h);
         let mut nodes = Vec::new();
         let colour = trace(
             &self.world(),
@@ -106,7 +119,7 @@ impl Raytrace {
 
     fn render<R: Recorder>(&self, w: i64, h: i64, detail: Option<(i64, i64)>, rec: &mut R) {
         let scene = self.world();
-        let cam = demo_camera();
+        let cam = self.camera();
         let plot = |rec: &mut R, px: i64, py: i64, c: [f64; 3]| {
             rec.plot(Fragment {
                 x: px,
@@ -219,6 +232,9 @@ impl Lesson for Raytrace {
              point and normal and the lighting terms at its hit.",
             "offset = off starts secondary rays on the surface itself: the ground and spheres \
              catch their own shadow rays and speckle.",
+            "scene = room is the global-illumination lesson's room, all matte: here a flat \
+             ambient term stands in for the light the walls bounce, which that lesson \
+             traces.",
         ]
     }
     fn params(&self) -> Vec<Param> {
@@ -359,7 +375,7 @@ impl Lesson for Raytrace {
                 Shape::Plane { .. } => {}
             }
         }
-        let eye = demo_camera().eye;
+        let eye = self.camera().eye;
         marks.push(Mark::Point {
             at: map(eye),
             label: "eye",

@@ -269,6 +269,18 @@ async function main() {
           const s = await pressAndWait(page, 'Home');
           return s === 0 || `step=${s}`;
         });
+        // The ray tracer's speed in wasm, for the README (a figure, never a pass/fail).
+        await check('raytrace: a 320x240 frame renders in wasm', async () => {
+          const ms = await page.evaluate(async () => {
+            const m = await import('./pixelstep.js');
+            const t = [];
+            for (let i = 0; i < 5; i++) t.push(m.pixelstep_frame_ms(320, 240));
+            t.sort((a, b) => a - b);
+            return t[2];
+          });
+          console.log(`  e2e: speed: raytrace 320x240 frame in wasm, median of 5: ${ms.toFixed(1)} ms (${(1000 / ms).toFixed(0)} frames/s)`);
+          return Number.isFinite(ms) || `got ${ms}`;
+        });
       }
       await page.screenshot({ path: path.join(SHOTS, 'dda-line.png') });
       checkProblems('dda-line', problems);
