@@ -129,7 +129,9 @@ pub fn ray_sphere<R: Recorder>(ray: Ray, c: DVec3, r: f64, rec: &mut R) -> Outco
     let len2 = ray.dir.length_squared();
     let tc = oc.dot(ray.dir) / len2;
     v.add("tc", || Value::Num(tc));
-    v.add("booklet's tc, ÷ ‖rd‖", || Value::Num(oc.dot(ray.dir) / len2.sqrt()));
+    v.add("booklet's tc, ÷ ‖rd‖", || {
+        Value::Num(oc.dot(ray.dir) / len2.sqrt())
+    });
     rec.step(2, || v.get());
     let behind = !inside && tc < 0.0;
     v.add("not inside and tc < 0", || Value::Bool(behind));

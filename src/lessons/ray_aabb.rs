@@ -262,6 +262,10 @@ impl Lesson for RayAabb {
                 role: Role::Current,
             });
         }
+        let off = self.ray.origin.z != 0.0
+            || self.ray.dir.z != 0.0
+            || !(self.min.z <= 0.0 && 0.0 <= self.max.z);
+        marks.extend(super::ray_inputs::off_plane_note(off, self.height));
         marks
     }
 }

@@ -106,6 +106,18 @@ pub fn ray_marks(ray: &Ray, reach: f64) -> Vec<Mark> {
     marks
 }
 
+/// A caption for the canvas when some input leaves the plane z = 0 (`off`): the drawing is
+/// then the inputs' projection onto it, and lengths with a z part are foreshortened, while
+/// the variables stay exact.
+pub fn off_plane_note(off: bool, height: i64) -> Option<Mark> {
+    off.then(|| Mark::Label {
+        at: [0.0, height as f64 - 1.0],
+        text: "z ≠ 0: drawn projected onto z = 0 (lengths with a z part look shorter); \
+               the variables are exact"
+            .into(),
+    })
+}
+
 /// The `(x, y)` of a vector variable of `step`.
 pub fn xy(step: &Step, name: &str) -> Option<[f64; 2]> {
     match step.var(name)? {

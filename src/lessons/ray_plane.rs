@@ -255,6 +255,9 @@ impl Lesson for RayPlane {
                 role: Role::Boundary,
             });
         }
+        let off =
+            self.ray.origin.z != 0.0 || self.ray.dir.z != 0.0 || self.p.z != 0.0 || self.n.z != 0.0;
+        marks.extend(super::ray_inputs::off_plane_note(off, self.height));
         marks
     }
 }

@@ -289,6 +289,8 @@ impl Lesson for RaySphere {
                 role: Role::Current,
             });
         }
+        let off = self.ray.origin.z != 0.0 || self.ray.dir.z != 0.0 || self.c.z != 0.0;
+        marks.extend(super::ray_inputs::off_plane_note(off, self.height));
         marks
     }
 }
