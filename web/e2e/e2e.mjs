@@ -24,6 +24,9 @@ const KEY_TIMEOUT_MS = 10_000;
 // Every lesson id (`pixelstep list`); the first one gets the keyboard walk-through.
 const LESSONS = ['ndc', 'dda-line', 'grid-walk', 'aa-line', 'triangle-fill', 'polygon-fill', 'perspective', 'forward-diff', 'implicit-curve', 'bresenham', 'circle', 'zbuffer', 'gouraud-phong', 'texture', 'fog', 'transparency', 'clipping', 'ray-generation', 'ray-plane', 'ray-sphere', 'ray-aabb', 'inverse-mapping', 'lighting', 'refract', 'raytrace', 'global-illumination', 'photon-map', 'sampling'];
 
+// Lessons where a click picks the pixel to follow (the grid's left part is their image there).
+const PICKS = ['raytrace', 'global-illumination', 'photon-map'];
+
 const CHROMIUM_ARGS = [
   '--headless',
   '--no-sandbox',
@@ -304,6 +307,22 @@ async function main() {
           await page.waitForFunction(() => /[#&]step=[1-9]/.test(location.hash), null, { timeout: KEY_TIMEOUT_MS });
           return true;
         });
+        if (PICKS.includes(id)) {
+          // A click on the image (left part of the grid) picks the pixel to follow.
+          await check(`${id}: a click on the image picks another pixel`, async () => {
+            const before = `${await hashParam(page, 'px')},${await hashParam(page, 'py')}`;
+            await page.mouse.click(300, 500);
+            await page.waitForFunction(
+              (b) => {
+                const q = new URLSearchParams(location.hash.slice(1));
+                return `${q.get('px')},${q.get('py')}` !== b;
+              },
+              before,
+              { timeout: KEY_TIMEOUT_MS },
+            );
+            return true;
+          });
+        }
       }
       await page.screenshot({ path: path.join(SHOTS, `${id}.png`) });
       checkProblems(id, problems);
