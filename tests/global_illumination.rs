@@ -24,13 +24,13 @@ fn the_chosen_pixel_takes_n_rays_and_ends_with_the_result_colour() {
         let want = if bounces == "0" {
             0
         } else {
-            samples.parse().unwrap()
+            samples.parse().expect("present")
         };
         assert_eq!(rays, want, "samples {samples}, bounces {bounces}");
         let last = t.steps.iter().find(|s| s.line == 8).expect("line 8");
         let colour = rgb(last.var("colour").expect("colour"));
         let result = l.result().expect("result");
-        let want: Vec<f64> = serde_json::from_value(result["colour"].clone()).unwrap();
+        let want: Vec<f64> = serde_json::from_value(result["colour"].clone()).expect("present");
         assert_eq!(colour.to_vec(), want);
         if bounces == "0" {
             assert_eq!(colour, rgb(last.var("direct").expect("direct")));
@@ -47,9 +47,9 @@ fn the_shadowed_default_point_is_lit_only_by_the_bounce() {
     let r = l.result().expect("a hit");
     assert_eq!(r["in_shadow"], true);
     assert_eq!(r["direct"], serde_json::json!([0.0, 0.0, 0.0]));
-    assert!(r["indirect_luminance"].as_f64().unwrap() > 0.0);
+    assert!(r["indirect_luminance"].as_f64().expect("present") > 0.0);
     // Its light comes off the red wall beside it: red leads.
-    let c: Vec<f64> = serde_json::from_value(r["colour"].clone()).unwrap();
+    let c: Vec<f64> = serde_json::from_value(r["colour"].clone()).expect("present");
     assert!(c[0] > c[1] && c[0] > c[2], "{c:?}");
 }
 
@@ -58,16 +58,17 @@ fn the_shadowed_default_point_is_lit_only_by_the_bounce() {
 fn the_ceiling_is_black_until_light_bounces() {
     let ceiling = |bounces: &str| {
         let mut l = GlobalIllumination::default();
-        l.set_param("bounces", bounces).unwrap();
+        l.set_param("bounces", bounces).expect("a valid input");
         let mut sum = 0.0;
         let mut n = 0;
         for py in 14..18 {
             for px in 4..20 {
-                l.set_param("px", &px.to_string()).unwrap();
-                l.set_param("py", &py.to_string()).unwrap();
+                l.set_param("px", &px.to_string()).expect("a valid input");
+                l.set_param("py", &py.to_string()).expect("a valid input");
                 if let Some(r) = l.result() {
                     if r["object"] == "ceiling" {
-                        let c: Vec<f64> = serde_json::from_value(r["colour"].clone()).unwrap();
+                        let c: Vec<f64> =
+                            serde_json::from_value(r["colour"].clone()).expect("present");
                         sum += luminance([c[0], c[1], c[2]]);
                         n += 1;
                     }
@@ -85,8 +86,10 @@ fn the_ceiling_is_black_until_light_bounces() {
 fn the_standard_error_falls_like_one_over_root_n() {
     let err = |n: &str| {
         let mut l = GlobalIllumination::default();
-        l.set_param("samples", n).unwrap();
-        l.result().unwrap()["standard_error"].as_f64().unwrap()
+        l.set_param("samples", n).expect("a valid input");
+        l.result().expect("present")["standard_error"]
+            .as_f64()
+            .expect("present")
     };
     let (a, b) = (err("16"), err("256"));
     // Sixteen times the rays: a quarter of the error, give or take the noise in s itself.

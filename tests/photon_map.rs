@@ -13,7 +13,7 @@ fn setup(l: &PhotonMapLesson) -> Setup {
         intensity: 40.0,
         centre: DVec3::new(l.centre[0], l.centre[1], 0.0),
         radius: 0.8,
-        ior: l.ior.parse().unwrap(),
+        ior: l.ior.parse().expect("present"),
     }
 }
 
@@ -21,23 +21,23 @@ fn setup(l: &PhotonMapLesson) -> Setup {
 fn the_gathered_pixel_counts_the_photons_within_r() {
     for (radius, px, py) in [("0.2", 11, 12), ("0.1", 12, 12), ("0.4", 5, 18)] {
         let mut l = PhotonMapLesson::default();
-        l.set_param("radius", radius).unwrap();
-        l.set_param("px", &px.to_string()).unwrap();
-        l.set_param("py", &py.to_string()).unwrap();
-        let r = l.result().unwrap();
+        l.set_param("radius", radius).expect("a valid input");
+        l.set_param("px", &px.to_string()).expect("a valid input");
+        l.set_param("py", &py.to_string()).expect("a valid input");
+        let r = l.result().expect("present");
         let (photons, _) = shoot(&setup(&l), 2000, 1);
         let at = [
             -2.4 + (f64::from(px) + 0.5) * 0.2,
             -2.4 + (f64::from(py) + 0.5) * 0.2,
         ];
-        let rr: f64 = radius.parse().unwrap();
+        let rr: f64 = radius.parse().expect("present");
         let near: Vec<_> = photons
             .iter()
             .filter(|p| (p.at[0] - at[0]).hypot(p.at[1] - at[1]) <= rr)
             .collect();
         assert_eq!(r["photons_within_r"], near.len());
         let want = near.iter().map(|p| p.power).sum::<f64>() / (std::f64::consts::PI * rr * rr);
-        let got = r["caustic_irradiance"].as_f64().unwrap();
+        let got = r["caustic_irradiance"].as_f64().expect("present");
         assert!(
             (got - want).abs() <= 1e-12 * want.max(1.0),
             "{got} vs {want}"
@@ -49,16 +49,16 @@ fn the_gathered_pixel_counts_the_photons_within_r() {
 fn the_shadow_is_dark_by_direct_light_and_filled_by_photons() {
     let mut l = PhotonMapLesson::default();
     // Pixel (11, 12) is under the sphere, in its shadow.
-    let r = l.result().unwrap();
+    let r = l.result().expect("present");
     assert_eq!(r["in_shadow"], true);
     assert_eq!(r["direct_irradiance"], 0.0);
-    assert!(r["caustic_irradiance"].as_f64().unwrap() > 1.0);
+    assert!(r["caustic_irradiance"].as_f64().expect("present") > 1.0);
     // The shown colour follows `show`.
     for (show, dark) in [("direct", true), ("caustic", false), ("both", false)] {
-        l.set_param("show", show).unwrap();
+        l.set_param("show", show).expect("a valid input");
         let t = l.trace();
-        let step = t.steps.iter().find(|s| s.line == 8).unwrap();
-        let c = match step.var("colour").unwrap() {
+        let step = t.steps.iter().find(|s| s.line == 8).expect("present");
+        let c = match step.var("colour").expect("present") {
             pixelstep::trace::Value::Vector { values, .. } => values.clone(),
             v => panic!("{v:?}"),
         };
@@ -91,7 +91,7 @@ fn every_photon_is_a_step_and_every_floor_pixel_a_pixel() {
 #[test]
 fn the_light_cannot_enter_the_sphere() {
     let mut l = PhotonMapLesson::default();
-    l.set_param("lx", "0").unwrap();
+    l.set_param("lx", "0").expect("a valid input");
     let before = l.clone();
     assert!(l.set_param("ly", "1.7").is_err(), "inside the sphere");
     assert_eq!(l, before, "a refused input changes nothing");
@@ -115,7 +115,7 @@ fn the_light_cannot_enter_the_sphere() {
     l.drag(0, [f64::NAN, 3.0]);
     assert_eq!(l.light, at);
     // A click picks a floor pixel, not a point of the side view.
-    let pick = l.pick().unwrap();
+    let pick = l.pick().expect("present");
     l.drag(pick, [3.4, 20.6]);
     assert_eq!(l.pixel, (3, 21));
     l.drag(pick, [30.0, 5.0]);

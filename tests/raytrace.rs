@@ -110,8 +110,8 @@ fn without_the_offset_more_of_the_image_is_in_shadow() {
 fn the_room_preset_traces_its_own_scene() {
     let mut l = Raytrace::default();
     l.set_param("scene", "room").expect("a preset");
-    l.set_param("px", "6").unwrap();
-    l.set_param("py", "2").unwrap();
+    l.set_param("px", "6").expect("a valid input");
+    l.set_param("py", "2").expect("a valid input");
     let r = l.result().expect("a tree");
     assert_eq!(r["rays"][0]["object"], "floor");
     // In the sphere's shadow: the shadow ray stops at the sphere, only ambient is left.

@@ -94,7 +94,7 @@ impl Camera {
         let v = p - self.eye;
         let z = v.dot(self.f);
         let tan = self.theta.tan();
-        if !(z > 1e-9 && tan > 0.0) || !z.is_finite() {
+        if !(z > 1e-9 && tan > 0.0 && z.is_finite()) {
             return None;
         }
         let aspect = width as f64 / height as f64;

@@ -211,8 +211,8 @@ pub fn estimate(scene: &Scene, s: &Surface, count: usize, set: Settings, pixel: 
     let (mut c, _) = direct(scene, s);
     if set.bounces > 0 && count > 0 {
         let all = samples(scene, s, count, set, pixel);
-        for k in 0..3 {
-            c[k] += all.iter().map(|x| x.value[k]).sum::<f64>() / count as f64;
+        for (k, ck) in c.iter_mut().enumerate() {
+            *ck += all.iter().map(|x| x.value[k]).sum::<f64>() / count as f64;
         }
     }
     c

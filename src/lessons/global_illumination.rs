@@ -321,8 +321,8 @@ impl GlobalIllumination {
                 v.push(("Li", Value::rgb(smp.light)));
                 v
             });
-            for c in 0..3 {
-                sum[c] += smp.value[c];
+            for (total, v) in sum.iter_mut().zip(smp.value) {
+                *total += v;
             }
             let n = (k + 1) as f64;
             rec.step(7, || {
