@@ -344,3 +344,88 @@ impl Recorder for Trace {
         self.capped
     }
 }
+
+/// A number as a student wants to read it: whole numbers plain, others to four places.
+pub fn fmt_num(v: f64) -> String {
+    if v.is_nan() {
+        return "NaN".to_owned();
+    }
+    if v.is_infinite() {
+        return if v > 0.0 { "∞" } else { "−∞" }.to_owned();
+    }
+    if v != 0.0 && (v.abs() >= 1e7 || v.abs() < 1e-4) {
+        return format!("{v:.4e}");
+    }
+    let s = format!("{v:.4}");
+    let s = s.trim_end_matches('0').trim_end_matches('.');
+    if s == "-0" {
+        "0".to_owned()
+    } else {
+        s.replace('-', "−")
+    }
+}
+
+/// A variable's value as text.
+pub fn fmt_value(value: &Value) -> String {
+    match value {
+        Value::Int(v) => v.to_string(),
+        Value::Num(v) => fmt_num(*v),
+        Value::Bool(b) => if *b { "true" } else { "false" }.to_owned(),
+        Value::Text(t) => (*t).to_owned(),
+        Value::Vector { labels, values } if !labels.first().is_some_and(|l| l.starts_with('x')) => {
+            // Not a point (a colour, say): every component with its name.
+            labels
+                .iter()
+                .zip(values)
+                .map(|(l, v)| format!("{l} {}", fmt_num(*v)))
+                .collect::<Vec<_>>()
+                .join("  ")
+        }
+        Value::Vector { labels, values } => {
+            let pos: Vec<String> = values.iter().take(2).map(|v| fmt_num(*v)).collect();
+            let mut s = format!("({})", pos.join(", "));
+            let rest: Vec<String> = labels
+                .iter()
+                .zip(values)
+                .skip(2)
+                .map(|(l, v)| format!("{l} {}", fmt_num(*v)))
+                .collect();
+            if !rest.is_empty() {
+                s.push_str("  ");
+                s.push_str(&rest.join(" "));
+            }
+            s
+        }
+        Value::Pixel(x, y) => format!("({x}, {y})"),
+        Value::Numbers(list) => list
+            .iter()
+            .map(|v| fmt_num(*v))
+            .collect::<Vec<_>>()
+            .join(", "),
+        Value::Table { columns, rows } => {
+            let mut lines = vec![columns.join(" │ ")];
+            lines.extend(rows.iter().map(|row| {
+                row.iter()
+                    .map(|v| fmt_num(*v))
+                    .collect::<Vec<_>>()
+                    .join(" │ ")
+            }));
+            if rows.is_empty() {
+                lines.push("(empty)".to_owned());
+            }
+            lines.join("\n")
+        }
+        // Four to a line, so that eight mirror images do not widen the panel.
+        Value::Pixels(list) => list
+            .chunks(4)
+            .map(|chunk| {
+                chunk
+                    .iter()
+                    .map(|(x, y)| format!("({x}, {y})"))
+                    .collect::<Vec<_>>()
+                    .join(" ")
+            })
+            .collect::<Vec<_>>()
+            .join("\n"),
+    }
+}

@@ -15,12 +15,34 @@ fn harness(app: PixelstepApp) -> Harness<'static, PixelstepApp> {
     h
 }
 
+/// The timeline's "Step k of n · line l" (the sentence under the canvas starts with "Step "
+/// too, but has no "·").
 fn step_label(h: &Harness<'_, PixelstepApp>) -> String {
-    let node = h.get_by_label_contains("Step ");
-    // A label's text is its accessible value.
-    node.value()
-        .or_else(|| node.accesskit_node().label())
+    let texts: Vec<String> = h
+        .query_all_by_label_contains("Step ")
+        .map(|node| {
+            // A label's text is its accessible value.
+            node.value()
+                .or_else(|| node.accesskit_node().label())
+                .unwrap_or_default()
+        })
+        .collect();
+    texts
+        .iter()
+        .find(|t| t.contains(" · line"))
+        .or(texts.first())
+        .cloned()
         .unwrap_or_default()
+}
+
+#[test]
+fn the_sentence_under_the_canvas_says_the_step() {
+    let mut h = harness(PixelstepApp::default());
+    h.key_press(Key::ArrowRight);
+    h.run();
+    let said = h.state().description();
+    assert!(said.starts_with("Step 2 of "), "{said}");
+    assert!(h.query_by_label(&said).is_some(), "the sentence is shown: {said}");
 }
 
 #[test]

@@ -457,3 +457,52 @@ pub fn trace_json(lesson: &dyn Lesson, trace: &Trace) -> serde_json::Value {
     }
     doc
 }
+
+/// One plain-language sentence or three for step `k` of `trace` (for the line under the
+/// canvas and for screen readers): where the listing is, the step's first variables, and the
+/// pixels it wrote.
+pub fn describe(lesson: &dyn Lesson, trace: &crate::trace::Trace, k: usize) -> String {
+    let Some(step) = trace.steps.get(k) else {
+        return "Nothing to step through: this run recorded no steps.".to_owned();
+    };
+    let text = lesson
+        .listing()
+        .iter()
+        .find(|l| l.number == step.line)
+        .map_or("", |l| l.text)
+        .trim_end_matches([':', '.'])
+        .trim();
+    let mut out = format!("Step {} of {}, line {}", k + 1, trace.len(), step.line);
+    if !text.is_empty() {
+        out.push_str(": ");
+        out.push_str(text);
+    }
+    out.push('.');
+    let vars: Vec<String> = step
+        .vars
+        .iter()
+        .filter(|(_, v)| !matches!(v, crate::trace::Value::Table { .. }))
+        .take(4)
+        .map(|(name, v)| {
+            let v = crate::trace::fmt_value(v).replace('\n', " ");
+            format!("{name} = {v}")
+        })
+        .collect();
+    if !vars.is_empty() {
+        out.push(' ');
+        out.push_str(&vars.join("; "));
+        out.push('.');
+    }
+    let before = k
+        .checked_sub(1)
+        .and_then(|j| trace.steps.get(j))
+        .map_or(0, |s| s.pixels);
+    let written = &trace.pixels
+        [before.min(step.pixels).min(trace.pixels.len())..step.pixels.min(trace.pixels.len())];
+    match written {
+        [] => {}
+        [f] => out.push_str(&format!(" Writes pixel ({}, {}).", f.x, f.y)),
+        many => out.push_str(&format!(" Writes {} pixels.", many.len())),
+    }
+    out
+}

@@ -5,7 +5,7 @@ use egui::{RichText, Ui};
 use super::canvas::canvas_ui;
 use super::panels::{listing_ui, vars_ui};
 use super::permalink;
-use super::timeline::Timeline;
+use super::timeline::{Timeline, SPEEDS};
 use crate::lessons::{self, Lesson, Param, ParamValue, SECTIONS};
 use crate::trace::Trace;
 
@@ -33,6 +33,10 @@ pub struct PixelstepApp {
     hash: String,
     /// The text being typed into an input's field, by input name, while it has the focus.
     edits: std::collections::HashMap<&'static str, String>,
+    /// The theme chosen (by the buttons or a link), or `None` to follow the system.
+    theme: Option<egui::Theme>,
+    /// Embedded in another page: only the canvas and the timeline.
+    embed: bool,
 }
 
 impl Default for PixelstepApp {
@@ -60,6 +64,8 @@ impl PixelstepApp {
             fonts_ready: false,
             hash: String::new(),
             edits: std::collections::HashMap::new(),
+            theme: None,
+            embed: false,
         };
         if let Some(hash) = hash.filter(|h| !h.trim_start_matches('#').is_empty()) {
             app.open_link(hash);
@@ -113,9 +119,92 @@ impl PixelstepApp {
         self.timeline.rerun(old_len, self.trace.len());
     }
 
-    /// The permalink of what is shown (without `#`).
+    /// The permalink of what is shown (without `#`): the lesson's inputs and step, then the
+    /// view's own fields where they differ from the defaults.
     pub fn permalink(&self) -> String {
-        permalink::format(self.lesson(), self.timeline.step)
+        let mut out = permalink::format(self.lesson(), self.timeline.step);
+        match self.theme {
+            Some(egui::Theme::Light) => out.push_str("&theme=light"),
+            Some(egui::Theme::Dark) => out.push_str("&theme=dark"),
+            None => {}
+        }
+        if self.snap {
+            out.push_str("&snap=1");
+        }
+        if self.timeline.speed != Timeline::default().speed {
+            out.push_str(&format!("&speed={}", self.timeline.speed));
+        }
+        if self.embed {
+            out.push_str("&embed=1");
+        }
+        out
+    }
+
+    /// The address to share: the page's own address with this view's hash (natively, the
+    /// hash alone, which `pixelstep open` takes).
+    pub fn share_url(&self) -> String {
+        #[cfg(target_arch = "wasm32")]
+        if let Some(page) = super::web::page_url() {
+            return format!("{page}#{}", self.permalink());
+        }
+        format!("#{}", self.permalink())
+    }
+
+    /// The current step in words (shown under the canvas and read by screen readers).
+    pub fn description(&self) -> String {
+        lessons::describe(self.lesson(), &self.trace, self.timeline.step)
+    }
+
+    /// Whether the app is embedded (only the canvas and the timeline).
+    pub fn embedded(&self) -> bool {
+        self.embed
+    }
+
+    /// The theme the link or the buttons chose, if any.
+    pub fn theme(&self) -> Option<egui::Theme> {
+        self.theme
+    }
+
+    /// Applies a link's view fields; returns what it could not use.
+    fn apply_view(&mut self, view: &[(String, String)]) -> Vec<String> {
+        let mut problems = Vec::new();
+        // Absent fields mean the defaults.
+        self.theme = None;
+        self.snap = false;
+        self.embed = false;
+        self.timeline.speed = Timeline::default().speed;
+        for (name, value) in view {
+            let flag = match value.as_str() {
+                "1" | "on" | "true" => Some(true),
+                "0" | "off" | "false" => Some(false),
+                _ => None,
+            };
+            let ok = match (name.as_str(), value.as_str()) {
+                ("theme", "light") => {
+                    self.theme = Some(egui::Theme::Light);
+                    true
+                }
+                ("theme", "dark") => {
+                    self.theme = Some(egui::Theme::Dark);
+                    true
+                }
+                ("theme", "system") => true,
+                ("snap", _) => flag.map(|on| self.snap = on).is_some(),
+                ("embed", _) => flag.map(|on| self.embed = on).is_some(),
+                ("speed", v) => match v.parse::<f32>() {
+                    Ok(speed) if SPEEDS.contains(&speed) => {
+                        self.timeline.speed = speed;
+                        true
+                    }
+                    _ => false,
+                },
+                _ => false,
+            };
+            if !ok {
+                problems.push(format!("{name}={value}"));
+            }
+        }
+        problems
     }
 
     /// Opens a permalink: lesson, inputs, step. What cannot be used is named in the message and
@@ -137,6 +226,7 @@ impl PixelstepApp {
         self.lesson_mut().reset();
         problems.extend(permalink::apply_params(&link, self.lesson_mut()));
         self.select(index);
+        problems.extend(self.apply_view(&link.view));
         if let Some(step) = link.step {
             let last = self.trace.len().saturating_sub(1);
             if step > last {
@@ -245,10 +335,20 @@ impl PixelstepApp {
             ui.separator();
             let dark = ui.visuals().dark_mode;
             if ui.selectable_label(!dark, "Light").clicked() {
-                ui.ctx().set_theme(egui::Theme::Light);
+                self.theme = Some(egui::Theme::Light);
             }
             if ui.selectable_label(dark, "Dark").clicked() {
-                ui.ctx().set_theme(egui::Theme::Dark);
+                self.theme = Some(egui::Theme::Dark);
+            }
+            ui.separator();
+            if ui
+                .button("Copy link")
+                .on_hover_text("Copy the address of this view: lesson, inputs, step and theme")
+                .clicked()
+            {
+                let link = self.share_url();
+                ui.ctx().copy_text(link);
+                self.message = Some("Link copied.".to_owned());
             }
         });
         if let Some(message) = self.message.clone() {
@@ -364,14 +464,31 @@ impl PixelstepApp {
         let len = self.trace.len();
         self.timeline.keys(ui, len);
         self.timeline.tick(ui, len);
+        let want = self
+            .theme
+            .map_or(egui::ThemePreference::System, egui::ThemePreference::from);
+        if ui.ctx().options(|o| o.theme_preference) != want {
+            ui.ctx().set_theme(want);
+        }
 
-        egui::Panel::top("top").show(ui, |ui| {
-            ui.add_space(4.0);
-            self.top_bar_ui(ui);
-            ui.add_space(2.0);
-        });
+        if !self.embed {
+            egui::Panel::top("top").show(ui, |ui| {
+                ui.add_space(4.0);
+                self.top_bar_ui(ui);
+                ui.add_space(2.0);
+            });
+        }
+        let description = self.description();
+        #[cfg(target_arch = "wasm32")]
+        super::web::announce(&description);
         egui::Panel::bottom("timeline").show(ui, |ui| {
             ui.add_space(4.0);
+            ui.label(RichText::new(description).size(15.0));
+            if self.embed {
+                if let Some(message) = &self.message {
+                    ui.colored_label(ui.visuals().warn_fg_color, format!("▲ {message}"));
+                }
+            }
             let line = self.trace.steps.get(self.timeline.step).map(|s| s.line);
             self.timeline.ui(ui, self.trace.len(), line);
             ui.label(
@@ -383,12 +500,14 @@ impl PixelstepApp {
             );
             ui.add_space(2.0);
         });
-        egui::Panel::right("side")
-            .resizable(true)
-            .default_size(480.0)
-            .min_size(300.0)
-            .max_size(620.0)
-            .show(ui, |ui| self.side_ui(ui));
+        if !self.embed {
+            egui::Panel::right("side")
+                .resizable(true)
+                .default_size(480.0)
+                .min_size(300.0)
+                .max_size(620.0)
+                .show(ui, |ui| self.side_ui(ui));
+        }
         egui::CentralPanel::default().show(ui, |ui| {
             let step = self.trace.steps.get(self.timeline.step);
             let pixels = self.trace.pixels_at(self.timeline.step);

@@ -17,7 +17,12 @@ pub struct Link {
     pub step: Option<usize>,
     /// Fields that could not be read at all (not `name=value`, or a bad step).
     pub ignored: Vec<String>,
+    /// The view's own fields ([`VIEW_FIELDS`]: theme, snapping, speed, embedding), as given.
+    pub view: Vec<(String, String)>,
 }
+
+/// Field names that belong to the view, not to a lesson's inputs.
+pub const VIEW_FIELDS: &[&str] = &["theme", "snap", "speed", "embed"];
 
 /// Reads a hash (with or without the leading `#`). Never fails: what it cannot read it lists in
 /// [`Link::ignored`].
@@ -36,6 +41,7 @@ pub fn parse(hash: &str) -> Link {
                 Ok(s) => link.step = Some(s),
                 Err(_) => link.ignored.push(format!("step={value}")),
             },
+            _ if VIEW_FIELDS.contains(&name) => link.view.push((name.to_owned(), value.to_owned())),
             _ => link.params.push((name.to_owned(), value.to_owned())),
         }
     }

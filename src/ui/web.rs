@@ -7,6 +7,27 @@ pub fn hash() -> Option<String> {
     web_sys::window()?.location().hash().ok()
 }
 
+/// The page's address without its hash.
+pub fn page_url() -> Option<String> {
+    let location = web_sys::window()?.location();
+    let href = location.href().ok()?;
+    Some(href.split('#').next().unwrap_or(&href).to_owned())
+}
+
+/// Puts `text` into the page's live region (`#pixelstep_live`), which screen readers read out
+/// when it changes; does nothing when the text is already there.
+pub fn announce(text: &str) {
+    let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+        return;
+    };
+    let Some(live) = document.get_element_by_id("pixelstep_live") else {
+        return;
+    };
+    if live.text_content().as_deref() != Some(text) {
+        live.set_text_content(Some(text));
+    }
+}
+
 /// Replaces the page's hash without adding a history entry (so dragging does not fill the
 /// back button's list).
 pub fn replace_hash(hash: &str) {

@@ -272,6 +272,10 @@ async function main() {
           const s = await pressAndWait(page, 'Home');
           return s === 0 || `step=${s}`;
         });
+        await check('dda-line: the live region reads the step out', async () => {
+          const text = await page.evaluate(() => document.getElementById('pixelstep_live')?.textContent ?? '');
+          return /^Step 1 of \d+, line \d+/.test(text) || `live region: "${text}"`;
+        });
         // The ray tracer's speed in wasm, for the README (a figure, never a pass/fail).
         await check('raytrace: a 320x240 frame renders in wasm', async () => {
           const ms = await page.evaluate(async () => {
@@ -287,6 +291,22 @@ async function main() {
       }
       await page.screenshot({ path: path.join(SHOTS, 'dda-line.png') });
       checkProblems('dda-line', problems);
+      await page.close();
+    }
+
+    // -- embed mode: only the canvas and the timeline, and the link keeps embed=1 --
+    {
+      const page = await context.newPage();
+      const problems = watch(page, 'embed');
+      await page.goto(`${base}/#lesson=circle&embed=1&theme=dark&step=5`, { waitUntil: 'load' });
+      if (await check('embed: app starts', () => waitReady(page, problems))) {
+        await check('embed: the link keeps embed=1, theme=dark and step 5', async () => {
+          const h = await page.evaluate(() => location.hash);
+          return (/[#&]embed=1/.test(h) && /[#&]theme=dark/.test(h) && /[#&]step=5(&|$)/.test(h)) || h;
+        });
+      }
+      await page.screenshot({ path: path.join(SHOTS, 'embed.png') });
+      checkProblems('embed', problems);
       await page.close();
     }
 

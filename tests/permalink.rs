@@ -1,0 +1,193 @@
+//! Permalinks: every lesson's view survives the trip through its hash, and no hash, however
+//! mangled, makes the app panic or lose its defaults.
+
+use pixelstep::lessons::{self, Lesson};
+use pixelstep::ui::permalink;
+use pixelstep::ui::PixelstepApp;
+
+/// A small, fixed random source (xorshift), so that a failure repeats.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+    fn below(&mut self, n: usize) -> usize {
+        (self.next() % n.max(1) as u64) as usize
+    }
+}
+
+/// Every lesson with its first handle moved, so that the link carries inputs that are not the
+/// defaults.
+fn moved_lessons() -> Vec<Box<dyn Lesson>> {
+    let mut out = lessons::all();
+    for l in &mut out {
+        if let Some(h) = l.handles().first().copied() {
+            let to = [h.at[0] + 1.0, h.at[1] + 1.0];
+            l.drag(0, to);
+        }
+    }
+    out
+}
+
+#[test]
+fn every_lesson_round_trips_through_its_link() {
+    for lesson in moved_lessons() {
+        let id = lesson.id();
+        let len = lesson.trace().len();
+        let step = len / 2;
+        let hash = format!(
+            "{}&theme=dark&snap=1&speed=8",
+            permalink::format(lesson.as_ref(), step)
+        );
+        let app = PixelstepApp::new(Some(&hash));
+        assert_eq!(app.message(), None, "{id}: {hash}");
+        assert_eq!(app.permalink(), hash, "{id}");
+        let again = PixelstepApp::new(Some(&app.permalink()));
+        assert_eq!(again.permalink(), hash, "{id}: the second trip");
+        assert_eq!(again.theme(), Some(egui::Theme::Dark));
+    }
+}
+
+#[test]
+fn a_link_without_view_fields_resets_them() {
+    let mut app = PixelstepApp::new(Some("lesson=circle&theme=light&snap=1&embed=1"));
+    assert!(app.embedded());
+    app.open_link("lesson=circle");
+    assert!(!app.embedded());
+    assert_eq!(app.theme(), None);
+    assert!(!app.permalink().contains("snap"));
+}
+
+#[test]
+fn bad_view_fields_are_named_and_ignored() {
+    let app = PixelstepApp::new(Some(
+        "lesson=dda-line&theme=purple&snap=maybe&speed=3&embed=2&step=1",
+    ));
+    let m = app.message().expect("a message");
+    for bad in ["theme=purple", "snap=maybe", "speed=3", "embed=2"] {
+        assert!(m.contains(bad), "{m}");
+    }
+    assert_eq!(app.theme(), None);
+    assert!(app.permalink().ends_with("&step=1"), "{}", app.permalink());
+}
+
+/// A valid link, then mangled: characters dropped, doubled, swapped for troublesome ones,
+/// the whole cut short.
+fn mangle(rng: &mut Rng, hash: &str) -> String {
+    const NASTY: &[&str] = &[
+        "&",
+        "=",
+        "%",
+        "%zz",
+        "%00",
+        "NaN",
+        "-inf",
+        "1e308",
+        "-0",
+        "",
+        ";",
+        ",",
+        "é",
+        "∞",
+        "step=",
+        "lesson=",
+        "&&",
+        "==",
+        "99999999999999999999",
+        "0x10",
+        " ",
+    ];
+    let mut chars: Vec<String> = hash.chars().map(String::from).collect();
+    for _ in 0..=rng.below(4) {
+        if chars.is_empty() {
+            break;
+        }
+        let at = rng.below(chars.len());
+        match rng.below(4) {
+            0 => {
+                chars.remove(at);
+            }
+            1 => chars.insert(at, NASTY[rng.below(NASTY.len())].to_owned()),
+            2 => chars[at] = NASTY[rng.below(NASTY.len())].to_owned(),
+            _ => chars.truncate(at),
+        }
+    }
+    chars.concat()
+}
+
+#[test]
+fn a_hundred_thousand_mangled_links_never_panic() {
+    let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
+    let originals: Vec<String> = moved_lessons()
+        .iter()
+        .map(|l| format!("{}&theme=dark", permalink::format(l.as_ref(), 3)))
+        .collect();
+    let mut fresh = lessons::all();
+    for n in 0..100_000 {
+        let hash = mangle(&mut rng, &originals[n % originals.len()]);
+        let link = permalink::parse(&hash);
+        // What the app does with a link, short of tracing: pick the lesson, apply the inputs.
+        if let Some(lesson) = link
+            .lesson
+            .as_deref()
+            .and_then(|id| fresh.iter_mut().find(|l| l.id() == id))
+        {
+            lesson.reset();
+            let _ = permalink::apply_params(&link, lesson.as_mut());
+            // Whatever was refused, the inputs left are ones the lesson accepts again.
+            let again = lesson.params();
+            for p in &again {
+                let text = p.value.to_text();
+                assert!(
+                    lesson.set_param(p.name, &text).is_ok(),
+                    "{hash}: {}={text} is shown but refused",
+                    p.name
+                );
+            }
+        }
+    }
+    // And the whole app, tracing included, on a share of them.
+    let mut app = PixelstepApp::new(None);
+    for _ in 0..300 {
+        let k = rng.below(originals.len());
+        let hash = mangle(&mut rng, &originals[k]);
+        app.open_link(&hash);
+        let link = app.permalink();
+        assert!(link.starts_with("lesson="), "{hash} gave {link}");
+        assert!(!app.description().is_empty());
+    }
+}
+
+#[test]
+fn every_step_of_every_lesson_has_a_sentence() {
+    for lesson in lessons::all() {
+        let trace = lesson.trace();
+        for k in [0, trace.len() / 2, trace.len().saturating_sub(1)] {
+            let s = lessons::describe(lesson.as_ref(), &trace, k);
+            assert!(
+                s.starts_with(&format!("Step {} of {}, line ", k + 1, trace.len())),
+                "{}: {s}",
+                lesson.id()
+            );
+            assert!(!s.contains('\n'), "{}: {s}", lesson.id());
+        }
+    }
+    // The DDA's first plotting step names its pixel.
+    let dda = lessons::by_id("dda-line").expect("registered");
+    let trace = dda.trace();
+    let k = trace
+        .steps
+        .iter()
+        .position(|s| s.pixels == 1)
+        .expect("a first pixel");
+    let p = trace.pixels[0];
+    let s = lessons::describe(dda.as_ref(), &trace, k);
+    assert!(
+        s.ends_with(&format!("Writes pixel ({}, {}).", p.x, p.y)),
+        "{s}"
+    );
+}
