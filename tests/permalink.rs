@@ -40,7 +40,7 @@ fn every_lesson_round_trips_through_its_link() {
         let len = lesson.trace().len();
         let step = len / 2;
         let hash = format!(
-            "{}&theme=dark&snap=1&speed=8",
+            "{}&theme=dark&snap=1&speed=8&lecture=1",
             permalink::format(lesson.as_ref(), step)
         );
         let app = PixelstepApp::new(Some(&hash));
@@ -49,6 +49,7 @@ fn every_lesson_round_trips_through_its_link() {
         let again = PixelstepApp::new(Some(&app.permalink()));
         assert_eq!(again.permalink(), hash, "{id}: the second trip");
         assert_eq!(again.theme(), Some(egui::Theme::Dark));
+        assert!(again.lecture());
     }
 }
 

@@ -42,7 +42,10 @@ fn the_sentence_under_the_canvas_says_the_step() {
     h.run();
     let said = h.state().description();
     assert!(said.starts_with("Step 2 of "), "{said}");
-    assert!(h.query_by_label(&said).is_some(), "the sentence is shown: {said}");
+    assert!(
+        h.query_by_label(&said).is_some(),
+        "the sentence is shown: {said}"
+    );
 }
 
 #[test]
@@ -211,4 +214,40 @@ fn polygon_vertices_are_added_and_removed_with_buttons() {
         h.run();
     }
     assert_eq!(count(&h), 3, "never fewer than three");
+}
+
+#[test]
+fn lecture_keys_blank_hide_and_enlarge() {
+    let mut h = harness(PixelstepApp::default());
+    assert!(h.query_by_label("Variables").is_some());
+    h.key_press(Key::L);
+    h.run();
+    assert!(h.state().lecture());
+    assert!(h.state().permalink().ends_with("&lecture=1"));
+    assert!((h.ctx.zoom_factor() - pixelstep::ui::app::LECTURE_ZOOM).abs() < 1e-6);
+    // H hides the side panel (the listing and the variables), H again brings it back.
+    h.key_press(Key::H);
+    h.run();
+    assert!(h.query_by_label("Variables").is_none());
+    h.key_press(Key::H);
+    h.run();
+    assert!(h.query_by_label("Variables").is_some());
+    // B blanks everything but a hint; B again restores the lesson at the same step.
+    h.key_press(Key::ArrowRight);
+    h.run();
+    h.key_press(Key::B);
+    h.run();
+    assert!(h.query_by_label_contains("Step ").is_none());
+    assert!(h.query_by_label("B: back to the lesson").is_some());
+    h.key_press(Key::B);
+    h.run();
+    assert!(
+        step_label(&h).starts_with("Step 2 of"),
+        "{}",
+        step_label(&h)
+    );
+    h.key_press(Key::L);
+    h.run();
+    assert!(!h.state().lecture());
+    assert!((h.ctx.zoom_factor() - 1.0).abs() < 1e-6);
 }

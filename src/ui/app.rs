@@ -37,7 +37,18 @@ pub struct PixelstepApp {
     theme: Option<egui::Theme>,
     /// Embedded in another page: only the canvas and the timeline.
     embed: bool,
+    /// Lecture (projector) mode: large type, thick lines.
+    lecture: bool,
+    /// The zoom lecture mode last applied, to leave the user's own zoom alone otherwise.
+    applied_lecture: Option<bool>,
+    /// The side panel hidden (key H).
+    panels_hidden: bool,
+    /// The screen blanked (key B), as a slide show does.
+    blank: bool,
 }
+
+/// How much bigger everything is in lecture mode.
+pub const LECTURE_ZOOM: f32 = 1.4;
 
 impl Default for PixelstepApp {
     fn default() -> Self {
@@ -66,6 +77,10 @@ impl PixelstepApp {
             edits: std::collections::HashMap::new(),
             theme: None,
             embed: false,
+            lecture: false,
+            applied_lecture: None,
+            panels_hidden: false,
+            blank: false,
         };
         if let Some(hash) = hash.filter(|h| !h.trim_start_matches('#').is_empty()) {
             app.open_link(hash);
@@ -137,7 +152,46 @@ impl PixelstepApp {
         if self.embed {
             out.push_str("&embed=1");
         }
+        if self.lecture {
+            out.push_str("&lecture=1");
+        }
         out
+    }
+
+    /// Whether lecture mode is on.
+    pub fn lecture(&self) -> bool {
+        self.lecture
+    }
+
+    /// Turns lecture mode on or off.
+    pub fn set_lecture(&mut self, on: bool) {
+        self.lecture = on;
+    }
+
+    /// The keys that act on the whole view: L lecture mode, H the side panel, B blank, F full
+    /// screen (not while typing into a field).
+    fn view_keys(&mut self, ui: &mut Ui) {
+        if ui.ctx().egui_wants_keyboard_input() {
+            return;
+        }
+        let pressed = |ui: &mut Ui, key| {
+            ui.input_mut(|i| i.count_and_consume_key(egui::Modifiers::NONE, key)) % 2 == 1
+        };
+        if pressed(ui, egui::Key::B) {
+            self.blank = !self.blank;
+        }
+        if self.blank {
+            return;
+        }
+        if pressed(ui, egui::Key::L) {
+            self.lecture = !self.lecture;
+        }
+        if pressed(ui, egui::Key::H) {
+            self.panels_hidden = !self.panels_hidden;
+        }
+        if pressed(ui, egui::Key::F) {
+            toggle_fullscreen(ui);
+        }
     }
 
     /// The address to share: the page's own address with this view's hash (natively, the
@@ -172,6 +226,7 @@ impl PixelstepApp {
         self.theme = None;
         self.snap = false;
         self.embed = false;
+        self.lecture = false;
         self.timeline.speed = Timeline::default().speed;
         for (name, value) in view {
             let flag = match value.as_str() {
@@ -191,6 +246,7 @@ impl PixelstepApp {
                 ("theme", "system") => true,
                 ("snap", _) => flag.map(|on| self.snap = on).is_some(),
                 ("embed", _) => flag.map(|on| self.embed = on).is_some(),
+                ("lecture", _) => flag.map(|on| self.lecture = on).is_some(),
                 ("speed", v) => match v.parse::<f32>() {
                     Ok(speed) if SPEEDS.contains(&speed) => {
                         self.timeline.speed = speed;
@@ -342,6 +398,13 @@ impl PixelstepApp {
             }
             ui.separator();
             if ui
+                .selectable_label(self.lecture, "Lecture")
+                .on_hover_text("Projector mode: large type and thick lines (key L)")
+                .clicked()
+            {
+                self.lecture = !self.lecture;
+            }
+            if ui
                 .button("Copy link")
                 .on_hover_text("Copy the address of this view: lesson, inputs, step and theme")
                 .clicked()
@@ -461,6 +524,24 @@ impl PixelstepApp {
             ui.ctx().request_repaint();
             return;
         }
+        self.view_keys(ui);
+        if self.blank {
+            egui::CentralPanel::default()
+                .frame(egui::Frame::NONE.fill(egui::Color32::BLACK))
+                .show(ui, |ui| {
+                    ui.label(
+                        RichText::new("B: back to the lesson")
+                            .color(egui::Color32::from_gray(40))
+                            .small(),
+                    );
+                });
+            return;
+        }
+        if self.applied_lecture != Some(self.lecture) {
+            ui.ctx()
+                .set_zoom_factor(if self.lecture { LECTURE_ZOOM } else { 1.0 });
+            self.applied_lecture = Some(self.lecture);
+        }
         let len = self.trace.len();
         self.timeline.keys(ui, len);
         self.timeline.tick(ui, len);
@@ -493,14 +574,15 @@ impl PixelstepApp {
             self.timeline.ui(ui, self.trace.len(), line);
             ui.label(
                 RichText::new(
-                    "Keys: → or PageDown next · ← or PageUp back · Space play · Home · End",
+                    "Keys: → or PageDown next · ← or PageUp back · Space play · Home · End · \
+                     L lecture mode · H hide panels · B blank · F full screen",
                 )
                 .weak()
                 .small(),
             );
             ui.add_space(2.0);
         });
-        if !self.embed {
+        if !(self.embed || self.panels_hidden) {
             egui::Panel::right("side")
                 .resizable(true)
                 .default_size(480.0)
@@ -513,7 +595,8 @@ impl PixelstepApp {
             let pixels = self.trace.pixels_at(self.timeline.step);
             let last = self.trace.pixels_at(self.trace.len().saturating_sub(1));
             let lesson = self.lessons[self.current].as_mut();
-            if canvas_ui(ui, lesson, pixels, last, step, self.snap) {
+            let thick = if self.lecture { 1.8 } else { 1.0 };
+            if canvas_ui(ui, lesson, pixels, last, step, self.snap, thick) {
                 self.rerun();
             }
         });
@@ -544,4 +627,18 @@ impl eframe::App for PixelstepApp {
     fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
         PixelstepApp::ui(self, ui);
     }
+}
+
+/// Full screen on or off: the window natively, the page on the web.
+fn toggle_fullscreen(ui: &Ui) {
+    #[cfg(target_arch = "wasm32")]
+    super::web::toggle_fullscreen();
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let on = ui.ctx().input(|i| i.viewport().fullscreen.unwrap_or(false));
+        ui.ctx()
+            .send_viewport_cmd(egui::ViewportCommand::Fullscreen(!on));
+    }
+    #[cfg(target_arch = "wasm32")]
+    let _ = ui;
 }

@@ -260,6 +260,7 @@ pub fn canvas_ui(
     last: &[Fragment],
     step: Option<&Step>,
     snap: bool,
+    thick: f32,
 ) -> bool {
     let screen = lesson.screen();
     let sense = if lesson.pick().is_some() {
@@ -319,7 +320,7 @@ pub fn canvas_ui(
         *writes.entry((f.x, f.y)).or_default() += 1;
     }
     // Pixel borders at half-integers, centres as dots, integer coordinates on the axes.
-    let thin = Stroke::new(1.0, pal.faint);
+    let thin = Stroke::new(thick, pal.faint);
     for x in 0..=screen.width {
         let a = view.to_screen([x as f64 - 0.5, -0.5]);
         let b = view.to_screen([x as f64 - 0.5, screen.height as f64 - 0.5]);
@@ -387,7 +388,7 @@ pub fn canvas_ui(
 
     // The lesson's marks, clipped to the grid.
     let clipped = painter.with_clip_rect(grid_rect.expand(2.0 + view.margin as f32 * view.scale));
-    let wide = (view.scale * 0.08).clamp(2.0, 4.0);
+    let wide = (view.scale * 0.08).clamp(2.0, 4.0) * thick;
     if let Some(step) = step {
         for mark in lesson.marks(step) {
             draw_mark(&clipped, &view, &pal, wide, &mark);

@@ -22,7 +22,7 @@ pub struct Link {
 }
 
 /// Field names that belong to the view, not to a lesson's inputs.
-pub const VIEW_FIELDS: &[&str] = &["theme", "snap", "speed", "embed"];
+pub const VIEW_FIELDS: &[&str] = &["theme", "snap", "speed", "embed", "lecture"];
 
 /// Reads a hash (with or without the leading `#`). Never fails: what it cannot read it lists in
 /// [`Link::ignored`].

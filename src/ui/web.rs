@@ -28,6 +28,20 @@ pub fn announce(text: &str) {
     }
 }
 
+/// Puts the page in full screen, or takes it out (browsers allow it after a key press).
+pub fn toggle_fullscreen() {
+    let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+        return;
+    };
+    if document.fullscreen_element().is_some() {
+        document.exit_fullscreen();
+    } else if let Some(root) = document.document_element() {
+        if root.request_fullscreen().is_err() {
+            log::warn!("the browser refused full screen");
+        }
+    }
+}
+
 /// Replaces the page's hash without adding a history entry (so dragging does not fill the
 /// back button's list).
 pub fn replace_hash(hash: &str) {
