@@ -51,6 +51,9 @@ for f in "$WEB_DIR"/*.css "$WEB_DIR"/*.png "$WEB_DIR"/*.ico "$WEB_DIR"/*.svg "$W
   cp "$f" "$DIST/"
 done
 shopt -u nullglob
+# The service worker, its cache named after this bundle so that a new build replaces it.
+stamp=$(cat "$DIST/pixelstep.js" "$WASM" "$DIST/index.html" "$DIST"/*.css | sha256sum | cut -c1-12)
+sed "s/const VERSION = 'pixelstep-dev';/const VERSION = 'pixelstep-$stamp';/" "$WEB_DIR/sw.js" > "$DIST/sw.js"
 
 raw=$(stat -c %s "$WASM")
 gz=$(gzip -9 -c "$WASM" | wc -c)

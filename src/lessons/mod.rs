@@ -471,17 +471,26 @@ pub fn describe(lesson: &dyn Lesson, trace: &crate::trace::Trace, k: usize) -> S
         .find(|l| l.number == step.line)
         .map_or("", |l| l.text)
         .trim_end_matches([':', '.'])
-        .trim();
+        .split_whitespace()
+        .collect::<Vec<_>>()
+        .join(" ");
     let mut out = format!("Step {} of {}, line {}", k + 1, trace.len(), step.line);
     if !text.is_empty() {
         out.push_str(": ");
-        out.push_str(text);
+        out.push_str(&text);
     }
     out.push('.');
-    let vars: Vec<String> = step
+    // What this step changed comes first (q moving, P updated), then the rest in order.
+    let prev = k.checked_sub(1).and_then(|j| trace.steps.get(j));
+    let changed = |name: &str, v: &crate::trace::Value| prev.is_none_or(|p| p.var(name) != Some(v));
+    let mut order: Vec<&crate::trace::Var> = step
         .vars
         .iter()
         .filter(|(_, v)| !matches!(v, crate::trace::Value::Table { .. }))
+        .collect();
+    order.sort_by_key(|(name, v)| !changed(name, v));
+    let vars: Vec<String> = order
+        .into_iter()
         .take(4)
         .map(|(name, v)| {
             let v = crate::trace::fmt_value(v).replace('\n', " ");

@@ -349,6 +349,36 @@ async function main() {
       await page.close();
     }
     await context.close();
+
+    // -- offline: after one visit the service worker serves the app with the network off --
+    {
+      const offline = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+      const page = await offline.newPage();
+      const problems = watch(page, 'offline');
+      await page.goto(`${base}/#lesson=triangle-fill&step=4`, { waitUntil: 'load' });
+      if (await check('offline: app starts online', () => waitReady(page, problems))) {
+        await check('offline: the service worker takes control', async () => {
+          await page.evaluate(async () => {
+            await navigator.serviceWorker.ready;
+            if (!navigator.serviceWorker.controller) {
+              await new Promise((r) => navigator.serviceWorker.addEventListener('controllerchange', r, { once: true }));
+            }
+          });
+          return true;
+        });
+        await offline.setOffline(true);
+        await page.reload({ waitUntil: 'load' });
+        await check('offline: the app starts again with the network off', () => waitReady(page, problems));
+        await check('offline: the link still says step 4', async () => {
+          const s = await stepOf(page);
+          return s === 4 || `step=${s}`;
+        });
+        await offline.setOffline(false);
+      }
+      await page.screenshot({ path: path.join(SHOTS, 'offline.png') });
+      checkProblems('offline', problems);
+      await offline.close();
+    }
   } finally {
     await browser.close();
     server.close();
