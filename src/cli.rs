@@ -16,6 +16,9 @@ usage:
   pixelstep list                              the lesson ids with their booklet sections
   pixelstep trace <lesson-id> [--set name=value]...
                                               the whole trace of one run, as JSON on stdout
+  pixelstep render <lesson-id> [--set name=value]... [--step N] [--cell PX] --out FILE.svg
+                                              one step as an SVG figure (PX units per pixel,
+                                              default 24; N past the end is the last step)
   pixelstep --help                            this text
 
 example:
@@ -29,6 +32,15 @@ pub enum Command {
     Window(Option<String>),
     /// Print `text` and exit 0.
     Print(String),
+    /// Write `contents` to the file `path`, then print `note`.
+    Write {
+        /// Where.
+        path: String,
+        /// What.
+        contents: String,
+        /// What to print once it is written.
+        note: String,
+    },
 }
 
 /// Runs the command line `args` (without the program name).
@@ -45,6 +57,7 @@ pub fn run(args: &[String]) -> Result<Command, String> {
             Ok(Command::Print(list()))
         }
         "trace" => trace(&args[1..]).map(Command::Print),
+        "render" => render(&args[1..]),
         "open" => match &args[1..] {
             [link] => Ok(Command::Window(Some(link.trim_start_matches('#').to_owned()))),
             _ => Err("open takes one permalink, such as 'lesson=circle&r=5'".to_owned()),
@@ -70,14 +83,30 @@ fn list() -> String {
     out
 }
 
-fn trace(args: &[String]) -> Result<String, String> {
+/// Named options of a command (`--step 3`), in the order given.
+type Options = Vec<(String, String)>;
+
+/// The lesson `args[0]` with the `--set` assignments among `args` applied; the other options
+/// (`--name value`, for the names in `options`) are returned by name.
+fn lesson_from(
+    args: &[String],
+    options: &[&str],
+) -> Result<(Box<dyn lessons::Lesson>, Options), String> {
     let Some(id) = args.first() else {
-        return Err("trace needs a lesson id (see: pixelstep list)".to_owned());
+        return Err("a lesson id is needed (see: pixelstep list)".to_owned());
     };
     let mut lesson =
         lessons::by_id(id).ok_or_else(|| format!("unknown lesson '{id}' (see: pixelstep list)"))?;
+    let mut taken = Vec::new();
     let mut rest = args[1..].iter();
     while let Some(arg) = rest.next() {
+        if let Some(name) = arg.strip_prefix("--").filter(|n| options.contains(n)) {
+            let value = rest
+                .next()
+                .ok_or_else(|| format!("--{name} needs a value"))?;
+            taken.push((name.to_owned(), value.clone()));
+            continue;
+        }
         let assignment = if arg == "--set" {
             rest.next()
                 .ok_or_else(|| "--set needs name=value".to_owned())?
@@ -85,15 +114,64 @@ fn trace(args: &[String]) -> Result<String, String> {
         } else if let Some(a) = arg.strip_prefix("--set=") {
             a
         } else {
-            return Err(format!(
-                "unexpected argument '{arg}' (expected --set name=value)"
-            ));
+            let expected = std::iter::once("--set name=value".to_owned())
+                .chain(options.iter().map(|o| format!("--{o}")))
+                .collect::<Vec<_>>()
+                .join(", ");
+            return Err(format!("unexpected argument '{arg}' (expected {expected})"));
         };
         let (name, value) = assignment
             .split_once('=')
             .ok_or_else(|| format!("--set {assignment}: expected name=value"))?;
         lesson.set_param(name.trim(), value)?;
     }
+    Ok((lesson, taken))
+}
+
+fn render(args: &[String]) -> Result<Command, String> {
+    let (lesson, options) = lesson_from(args, &["step", "cell", "out"])?;
+    let (mut step, mut cell, mut out) = (None, 24.0, None);
+    for (name, value) in options {
+        match name.as_str() {
+            "step" => {
+                step = Some(
+                    value
+                        .parse::<usize>()
+                        .map_err(|_| format!("--step {value}: expected a whole number ≥ 0"))?,
+                )
+            }
+            "cell" => {
+                cell = value
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|c| (2.0..=200.0).contains(c))
+                    .ok_or_else(|| format!("--cell {value}: expected a number in 2..200"))?
+            }
+            _ => out = Some(value),
+        }
+    }
+    let path = out.ok_or_else(|| "render needs --out FILE.svg".to_owned())?;
+    if !path.to_ascii_lowercase().ends_with(".svg") {
+        return Err(format!("--out {path}: only .svg figures are written"));
+    }
+    let trace = lesson.trace();
+    let last = trace.len().saturating_sub(1);
+    let step = step.unwrap_or(last).min(last);
+    let contents = crate::export::svg(lesson.as_ref(), &trace, step, cell);
+    Ok(Command::Write {
+        note: format!(
+            "wrote {path}: {} step {} of {}\n",
+            lesson.id(),
+            step + 1,
+            trace.len()
+        ),
+        path,
+        contents,
+    })
+}
+
+fn trace(args: &[String]) -> Result<String, String> {
+    let (lesson, _) = lesson_from(args, &[])?;
     let trace = lesson.trace();
     let json = lessons::trace_json(lesson.as_ref(), &trace);
     Ok(format!("{json}\n"))

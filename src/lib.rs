@@ -2,6 +2,7 @@
 //! run step by step so that every intermediate value can be seen.
 //!
 //! - [`trace`]: the trace model (recorders, steps, variables, fragments).
+//! - [`export`]: a step as an SVG figure.
 //! - [`algo`]: the algorithms themselves, free of any UI; they build with
 //!   `--no-default-features`.
 //! - [`lessons`]: one lesson per booklet section — inputs, listing, trace, canvas marks.
@@ -9,6 +10,7 @@
 
 pub mod algo;
 pub mod cli;
+pub mod export;
 pub mod lessons;
 pub mod trace;
 #[cfg(feature = "app")]

@@ -14,6 +14,20 @@ fn main() -> std::process::ExitCode {
             ExitCode::SUCCESS
         }
         Ok(Command::Window(link)) => window(link),
+        Ok(Command::Write {
+            path,
+            contents,
+            note,
+        }) => match std::fs::write(&path, contents) {
+            Ok(()) => {
+                let _ = std::io::stdout().lock().write_all(note.as_bytes());
+                ExitCode::SUCCESS
+            }
+            Err(e) => {
+                eprintln!("pixelstep: could not write {path}: {e}");
+                ExitCode::from(2)
+            }
+        },
         Err(message) => {
             eprintln!("pixelstep: {}", message.replace('\n', " "));
             ExitCode::from(2)

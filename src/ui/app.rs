@@ -158,6 +158,21 @@ impl PixelstepApp {
         out
     }
 
+    /// Saves an exported file: a download on the web, a file in the working directory
+    /// natively. Says where in the message line.
+    fn save(&mut self, name: &str, mime: &str, text: &str) {
+        #[cfg(target_arch = "wasm32")]
+        let done = super::web::download(name, mime, text).map(|()| format!("Saved {name}."));
+        #[cfg(not(target_arch = "wasm32"))]
+        let done = {
+            let _ = mime;
+            std::fs::write(name, text)
+                .map(|()| format!("Saved {name} in the working directory."))
+                .map_err(|e| format!("could not save {name}: {e}"))
+        };
+        self.message = Some(done.unwrap_or_else(|e| e));
+    }
+
     /// Whether lecture mode is on.
     pub fn lecture(&self) -> bool {
         self.lecture
@@ -404,6 +419,33 @@ impl PixelstepApp {
             {
                 self.lecture = !self.lecture;
             }
+            ui.menu_button("Export", |ui| {
+                if ui
+                    .button("This step as SVG")
+                    .on_hover_text("The grid, the pixels so far, the marks and the step's sentence")
+                    .clicked()
+                {
+                    let doc =
+                        crate::export::svg(self.lesson(), &self.trace, self.timeline.step, 24.0);
+                    let name = format!(
+                        "pixelstep-{}-step{}.svg",
+                        self.lesson().id(),
+                        self.timeline.step + 1
+                    );
+                    self.save(&name, "image/svg+xml", &doc);
+                    ui.close();
+                }
+                if ui
+                    .button("The trace as JSON")
+                    .on_hover_text("Every step, as pixelstep trace prints it")
+                    .clicked()
+                {
+                    let json = lessons::trace_json(self.lesson(), &self.trace);
+                    let name = format!("pixelstep-{}-trace.json", self.lesson().id());
+                    self.save(&name, "application/json", &format!("{json}\n"));
+                    ui.close();
+                }
+            });
             if ui
                 .button("Copy link")
                 .on_hover_text("Copy the address of this view: lesson, inputs, step and theme")
