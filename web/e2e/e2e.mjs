@@ -276,6 +276,19 @@ async function main() {
           const text = await page.evaluate(() => document.getElementById('pixelstep_live')?.textContent ?? '');
           return /^Step 1 of \d+, line \d+/.test(text) || `live region: "${text}"`;
         });
+        await check('dda-line: Export > This step as SVG downloads the figure', async () => {
+          // The top bar's Export menu, where it sits for this lesson at 1280 px.
+          await page.mouse.click(922, 16);
+          await page.waitForTimeout(300);
+          const [download] = await Promise.all([
+            page.waitForEvent('download', { timeout: KEY_TIMEOUT_MS }),
+            page.mouse.click(950, 45),
+          ]);
+          const name = download.suggestedFilename();
+          const text = fs.readFileSync(await download.path(), 'utf8');
+          return (name === 'pixelstep-dda-line-step1.svg' && text.startsWith('<svg') && text.includes('Step 1 of')) ||
+            `${name}: ${text.slice(0, 80)}`;
+        });
         // The ray tracer's speed in wasm, for the README (a figure, never a pass/fail).
         await check('raytrace: a 320x240 frame renders in wasm', async () => {
           const ms = await page.evaluate(async () => {
