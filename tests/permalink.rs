@@ -192,3 +192,39 @@ fn every_step_of_every_lesson_has_a_sentence() {
         "{s}"
     );
 }
+
+#[test]
+fn a_deck_steps_from_one_view_to_the_next_with_the_clicker_keys() {
+    let mut app = PixelstepApp::new(Some("lesson=circle&r=4&step=2&lecture=1"));
+    app.add_to_deck();
+    app.open_link("lesson=dda-line&x1=9&y1=4&step=0&lecture=1");
+    // Opening a link without a deck clears it; build it again from here.
+    assert!(app.deck().0.is_empty());
+    let first = "lesson=circle&r=4&step=2";
+    app.open_link(&format!(
+        "lesson=circle&r=4&step=2&lecture=1&deck={}%7C{}&slide=1",
+        permalink::encode(first),
+        permalink::encode("lesson=dda-line&x1=9&y1=4&step=0")
+    ));
+    assert_eq!(app.message(), None);
+    assert_eq!(app.deck().0.len(), 2);
+    assert_eq!(app.deck().1, 0);
+    // The link carries the deck, and reopening it gives the same view.
+    let link = app.permalink();
+    assert!(
+        link.contains("&deck=") && link.ends_with("&slide=1"),
+        "{link}"
+    );
+    let again = PixelstepApp::new(Some(&link));
+    assert_eq!(again.permalink(), link);
+    // Slide 2 keeps lecture mode and the deck.
+    app.go_to_slide(1);
+    assert_eq!(app.lesson().id(), "dda-line");
+    assert!(app.lecture());
+    assert_eq!(app.deck(), (again.deck().0, 1));
+    assert!(app.permalink().ends_with("&slide=2"));
+    // Bad decks and slides are named.
+    let bad = PixelstepApp::new(Some("lesson=circle&deck=junk&slide=9"));
+    let m = bad.message().expect("a message");
+    assert!(m.contains("deck=junk") && m.contains("slide=9"), "{m}");
+}

@@ -251,3 +251,29 @@ fn lecture_keys_blank_hide_and_enlarge() {
     assert!(!h.state().lecture());
     assert!((h.ctx.zoom_factor() - 1.0).abs() < 1e-6);
 }
+
+#[test]
+fn the_clicker_goes_on_to_the_next_view_of_the_deck() {
+    use pixelstep::ui::permalink::encode;
+    let link = format!(
+        "lesson=circle&r=3&step=0&deck={}%7C{}&slide=1",
+        encode("lesson=circle&r=3&step=0"),
+        encode("lesson=dda-line&step=0")
+    );
+    let mut h = harness(PixelstepApp::new(Some(&link)));
+    h.key_press(Key::End);
+    h.run();
+    h.key_press(Key::PageDown);
+    h.run();
+    assert_eq!(h.state().lesson().id(), "dda-line");
+    assert!(
+        step_label(&h).starts_with("Step 1 of"),
+        "{}",
+        step_label(&h)
+    );
+    // Back before the first step: the previous view, at the step its link gives.
+    h.key_press(Key::PageUp);
+    h.run();
+    assert_eq!(h.state().lesson().id(), "circle");
+    assert_eq!(h.state().deck().1, 0);
+}

@@ -45,6 +45,10 @@ pub struct PixelstepApp {
     panels_hidden: bool,
     /// The screen blanked (key B), as a slide show does.
     blank: bool,
+    /// A lecture's deck: links (without the view's fields) to step through in order.
+    deck: Vec<String>,
+    /// Which of the deck's links is shown.
+    slide: usize,
 }
 
 /// How much bigger everything is in lecture mode.
@@ -81,6 +85,8 @@ impl PixelstepApp {
             applied_lecture: None,
             panels_hidden: false,
             blank: false,
+            deck: Vec::new(),
+            slide: 0,
         };
         if let Some(hash) = hash.filter(|h| !h.trim_start_matches('#').is_empty()) {
             app.open_link(hash);
@@ -155,7 +161,80 @@ impl PixelstepApp {
         if self.lecture {
             out.push_str("&lecture=1");
         }
+        if !self.deck.is_empty() {
+            let entries: Vec<String> = self.deck.iter().map(|l| permalink::encode(l)).collect();
+            out.push_str(&format!(
+                "&deck={}&slide={}",
+                entries.join("%7C"),
+                self.slide + 1
+            ));
+        }
         out
+    }
+
+    /// The deck's links and which one is shown.
+    pub fn deck(&self) -> (&[String], usize) {
+        (&self.deck, self.slide)
+    }
+
+    /// Adds the current view (lesson, inputs, step) to the end of the deck and shows it there.
+    pub fn add_to_deck(&mut self) {
+        self.deck
+            .push(permalink::format(self.lesson(), self.timeline.step));
+        self.slide = self.deck.len() - 1;
+    }
+
+    /// Opens deck entry `k`, keeping the view (lecture mode, theme, the deck itself).
+    pub fn go_to_slide(&mut self, k: usize) {
+        let Some(link) = self.deck.get(k).cloned() else {
+            return;
+        };
+        let keep = (
+            self.theme,
+            self.snap,
+            self.timeline.speed,
+            self.embed,
+            self.lecture,
+            std::mem::take(&mut self.deck),
+        );
+        self.open_link(&link);
+        (
+            self.theme,
+            self.snap,
+            self.timeline.speed,
+            self.embed,
+            self.lecture,
+            self.deck,
+        ) = keep;
+        self.slide = k;
+    }
+
+    /// In a deck, the clicker's keys go on to the next link past a lesson's last step and back
+    /// to the previous one before its first.
+    fn deck_keys(&mut self, ui: &mut Ui) {
+        if self.deck.is_empty() || ui.ctx().egui_wants_keyboard_input() {
+            return;
+        }
+        let last = self.trace.len().saturating_sub(1);
+        let pressed = |ui: &mut Ui, keys: [egui::Key; 2]| {
+            ui.input(|i| keys.iter().any(|&k| i.key_pressed(k)))
+        };
+        let consume = |ui: &mut Ui, keys: [egui::Key; 2]| {
+            ui.input_mut(|i| {
+                for k in keys {
+                    i.consume_key(egui::Modifiers::NONE, k);
+                }
+            });
+        };
+        let forward = [egui::Key::ArrowRight, egui::Key::PageDown];
+        let back = [egui::Key::ArrowLeft, egui::Key::PageUp];
+        if self.timeline.step >= last && pressed(ui, forward) && self.slide + 1 < self.deck.len() {
+            consume(ui, forward);
+            self.go_to_slide(self.slide + 1);
+        } else if self.timeline.step == 0 && pressed(ui, back) && self.slide > 0 {
+            consume(ui, back);
+            self.go_to_slide(self.slide - 1);
+        }
     }
 
     /// Saves an exported file: a download on the web, a file in the working directory
@@ -242,7 +321,10 @@ impl PixelstepApp {
         self.snap = false;
         self.embed = false;
         self.lecture = false;
+        self.deck.clear();
+        self.slide = 0;
         self.timeline.speed = Timeline::default().speed;
+        let mut slide = None;
         for (name, value) in view {
             let flag = match value.as_str() {
                 "1" | "on" | "true" => Some(true),
@@ -262,6 +344,21 @@ impl PixelstepApp {
                 ("snap", _) => flag.map(|on| self.snap = on).is_some(),
                 ("embed", _) => flag.map(|on| self.embed = on).is_some(),
                 ("lecture", _) => flag.map(|on| self.lecture = on).is_some(),
+                ("deck", links) => {
+                    self.deck = links
+                        .split('|')
+                        .filter(|l| l.starts_with("lesson="))
+                        .map(str::to_owned)
+                        .collect();
+                    !self.deck.is_empty()
+                }
+                ("slide", k) => match k.parse::<usize>() {
+                    Ok(k) if k >= 1 => {
+                        slide = Some(k - 1);
+                        true
+                    }
+                    _ => false,
+                },
                 ("speed", v) => match v.parse::<f32>() {
                     Ok(speed) if SPEEDS.contains(&speed) => {
                         self.timeline.speed = speed;
@@ -273,6 +370,17 @@ impl PixelstepApp {
             };
             if !ok {
                 problems.push(format!("{name}={value}"));
+            }
+        }
+        if let Some(k) = slide {
+            if k < self.deck.len() {
+                self.slide = k;
+            } else {
+                problems.push(format!(
+                    "slide={} (the deck has {})",
+                    k + 1,
+                    self.deck.len()
+                ));
             }
         }
         problems
@@ -446,6 +554,51 @@ impl PixelstepApp {
                     ui.close();
                 }
             });
+            ui.menu_button(
+                if self.deck.is_empty() {
+                    "Deck".to_owned()
+                } else {
+                    format!("Deck: {} of {}", self.slide + 1, self.deck.len())
+                },
+                |ui| {
+                    ui.label(
+                        RichText::new(
+                            "Views to step through in a lecture: past a view's last step, → or \
+                             PageDown opens the next; before its first, ← or PageUp the one \
+                             before. The link carries the deck.",
+                        )
+                        .small(),
+                    );
+                    if ui.button("Add this view").clicked() {
+                        self.add_to_deck();
+                        ui.close();
+                    }
+                    let titles: Vec<String> = self
+                        .deck
+                        .iter()
+                        .map(|l| {
+                            let link = permalink::parse(l);
+                            let id = link.lesson.unwrap_or_default();
+                            let step = link.step.map_or(0, |s| s + 1);
+                            format!("{id}, step {step}")
+                        })
+                        .collect();
+                    for (k, title) in titles.iter().enumerate() {
+                        if ui
+                            .selectable_label(k == self.slide, format!("{}. {title}", k + 1))
+                            .clicked()
+                        {
+                            self.go_to_slide(k);
+                            ui.close();
+                        }
+                    }
+                    if !self.deck.is_empty() && ui.button("Clear the deck").clicked() {
+                        self.deck.clear();
+                        self.slide = 0;
+                        ui.close();
+                    }
+                },
+            );
             if ui
                 .button("Copy link")
                 .on_hover_text("Copy the address of this view: lesson, inputs, step and theme")
@@ -584,6 +737,7 @@ impl PixelstepApp {
                 .set_zoom_factor(if self.lecture { LECTURE_ZOOM } else { 1.0 });
             self.applied_lecture = Some(self.lecture);
         }
+        self.deck_keys(ui);
         let len = self.trace.len();
         self.timeline.keys(ui, len);
         self.timeline.tick(ui, len);

@@ -22,7 +22,9 @@ pub struct Link {
 }
 
 /// Field names that belong to the view, not to a lesson's inputs.
-pub const VIEW_FIELDS: &[&str] = &["theme", "snap", "speed", "embed", "lecture"];
+pub const VIEW_FIELDS: &[&str] = &[
+    "theme", "snap", "speed", "embed", "lecture", "deck", "slide",
+];
 
 /// Reads a hash (with or without the leading `#`). Never fails: what it cannot read it lists in
 /// [`Link::ignored`].
@@ -67,6 +69,23 @@ pub fn apply_params(link: &Link, lesson: &mut dyn Lesson) -> Vec<String> {
         .iter()
         .filter_map(|(name, value)| lesson.set_param(name, value).err())
         .collect()
+}
+
+/// Percent-encodes the characters that would end a field or a deck entry (`%`, `&`, `=`, `#`,
+/// `|`), so that a whole link can be one field's value.
+pub fn encode(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in text.chars() {
+        match c {
+            '%' => out.push_str("%25"),
+            '&' => out.push_str("%26"),
+            '=' => out.push_str("%3D"),
+            '#' => out.push_str("%23"),
+            '|' => out.push_str("%7C"),
+            _ => out.push(c),
+        }
+    }
+    out
 }
 
 /// Undoes percent-encoding (`%20`, `%2C`), which browsers may add; bad escapes stay as they are.

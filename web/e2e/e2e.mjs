@@ -323,6 +323,35 @@ async function main() {
       await page.close();
     }
 
+    // -- a lecture deck: past the last step PageDown opens the next view --
+    {
+      const page = await context.newPage();
+      const problems = watch(page, 'deck');
+      const enc = (l) => l.replace(/%/g, '%25').replace(/&/g, '%26').replace(/=/g, '%3D');
+      const deck = `${enc('lesson=circle&r=3&step=0')}%7C${enc('lesson=dda-line&step=0')}`;
+      await page.goto(`${base}/#lesson=circle&r=3&step=0&lecture=1&deck=${deck}&slide=1`, { waitUntil: 'load' });
+      if (await check('deck: app starts in lecture mode on slide 1', () => waitReady(page, problems))) {
+        await check('deck: End, then PageDown opens slide 2 (dda-line), still in lecture mode', async () => {
+          await focusCanvas(page);
+          await page.keyboard.press('End');
+          await page.waitForTimeout(300);
+          await page.keyboard.press('PageDown');
+          await page.waitForFunction(() => /[#&]slide=2(&|$)/.test(location.hash), null, { timeout: KEY_TIMEOUT_MS });
+          const h = await page.evaluate(() => location.hash);
+          return (h.startsWith('#lesson=dda-line') && /[#&]lecture=1/.test(h)) || h;
+        });
+        await check('deck: the link stays put (no reload loop)', async () => {
+          const a = await page.evaluate(() => location.hash);
+          await page.waitForTimeout(500);
+          const b = await page.evaluate(() => location.hash);
+          return a === b || `${a} then ${b}`;
+        });
+      }
+      await page.screenshot({ path: path.join(SHOTS, 'deck.png') });
+      checkProblems('deck', problems);
+      await page.close();
+    }
+
     // -- every other lesson: the hash chooses it at start; step once; no console errors --
     for (const id of LESSONS.filter((l) => l !== 'dda-line')) {
       const page = await context.newPage();
