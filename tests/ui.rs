@@ -277,3 +277,71 @@ fn the_clicker_goes_on_to_the_next_view_of_the_deck() {
     assert_eq!(h.state().lesson().id(), "circle");
     assert_eq!(h.state().deck().1, 0);
 }
+
+#[test]
+fn the_quiz_stops_before_each_pixel_and_checks_the_click() {
+    let mut h = harness(PixelstepApp::new(Some("lesson=dda-line&step=0")));
+    h.key_press(Key::Q);
+    h.run();
+    assert!(h.state().quiz().on);
+    // Step on until the app holds before the first pixel-writing step.
+    for _ in 0..40 {
+        if h.state().quiz().awaiting.is_some() {
+            break;
+        }
+        h.key_press(Key::ArrowRight);
+        h.run();
+    }
+    let k = h
+        .state()
+        .quiz()
+        .awaiting
+        .expect("a question before the first pixel");
+    let steps = h.state().trace().steps.clone();
+    assert!(steps[k].pixels > steps[k - 1].pixels);
+    assert_eq!(h.state().timeline().step, k - 1, "held before the step");
+    // Pressing on does not get past the question.
+    h.key_press(Key::ArrowRight);
+    h.run();
+    assert_eq!(h.state().timeline().step, k - 1);
+    assert!(h
+        .query_by_label_contains("Predict: click the pixel")
+        .is_some());
+    // The right pixel is accepted and the step taken.
+    let p = h.state().trace().pixels[steps[k - 1].pixels];
+    h.state_mut().answer([p.x as f64 + 0.2, p.y as f64 - 0.3]);
+    h.run();
+    let q = h.state().quiz();
+    assert_eq!((q.right, q.asked), (1, 1));
+    assert!(q
+        .feedback
+        .as_ref()
+        .is_some_and(|(ok, t)| *ok && t.starts_with("Right")));
+    assert_eq!(h.state().timeline().step, k);
+    // The next question: a wrong pixel is refused, with the right one named.
+    for _ in 0..40 {
+        if h.state().quiz().awaiting.is_some() {
+            break;
+        }
+        h.key_press(Key::ArrowRight);
+        h.run();
+    }
+    let k2 = h.state().quiz().awaiting.expect("a second question");
+    let steps = h.state().trace().steps.clone();
+    let truth = h.state().trace().pixels[steps[k2 - 1].pixels];
+    h.state_mut()
+        .answer([truth.x as f64 + 5.0, truth.y as f64 + 5.0]);
+    h.run();
+    let q = h.state().quiz();
+    assert_eq!((q.right, q.asked), (1, 2));
+    let (ok, text) = q.feedback.clone().expect("feedback");
+    assert!(
+        !ok && text.contains(&format!("({}, {})", truth.x, truth.y)),
+        "{text}"
+    );
+    assert!(h.query_by_label_contains("Quiz: 1 right of 2").is_some());
+    // Q again ends it.
+    h.key_press(Key::Q);
+    h.run();
+    assert!(!h.state().quiz().on);
+}

@@ -2,7 +2,7 @@
 
 use egui::{RichText, Ui};
 
-use super::canvas::canvas_ui;
+use super::canvas::{canvas_ui, CanvasOptions};
 use super::panels::{listing_ui, vars_ui};
 use super::permalink;
 use super::timeline::{Timeline, SPEEDS};
@@ -45,10 +45,28 @@ pub struct PixelstepApp {
     panels_hidden: bool,
     /// The screen blanked (key B), as a slide show does.
     blank: bool,
+    /// Predict-the-next-pixel practice.
+    quiz: Quiz,
     /// A lecture's deck: links (without the view's fields) to step through in order.
     deck: Vec<String>,
     /// Which of the deck's links is shown.
     slide: usize,
+}
+
+/// Predict the next step: before a step that writes pixels the app stops and the student
+/// clicks the pixel they expect; the trace says whether it is right.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Quiz {
+    /// Whether the quiz is on.
+    pub on: bool,
+    /// Questions answered, and how many of them right.
+    pub asked: u32,
+    /// Right answers.
+    pub right: u32,
+    /// The step whose pixel is being asked for, while the app waits for a click.
+    pub awaiting: Option<usize>,
+    /// What the last answer was told: right or not, and why.
+    pub feedback: Option<(bool, String)>,
 }
 
 /// How much bigger everything is in lecture mode.
@@ -87,6 +105,7 @@ impl PixelstepApp {
             blank: false,
             deck: Vec::new(),
             slide: 0,
+            quiz: Quiz::default(),
         };
         if let Some(hash) = hash.filter(|h| !h.trim_start_matches('#').is_empty()) {
             app.open_link(hash);
@@ -135,6 +154,7 @@ impl PixelstepApp {
 
     /// Re-runs the algorithm after an input changed, keeping the step position sensible.
     pub fn rerun(&mut self) {
+        self.quiz.awaiting = None;
         let old_len = self.trace.len();
         self.trace = self.lesson().trace();
         self.timeline.rerun(old_len, self.trace.len());
@@ -252,6 +272,92 @@ impl PixelstepApp {
         self.message = Some(done.unwrap_or_else(|e| e));
     }
 
+    /// The timeline (which step is shown).
+    pub fn timeline(&self) -> &Timeline {
+        &self.timeline
+    }
+
+    /// The quiz's state.
+    pub fn quiz(&self) -> &Quiz {
+        &self.quiz
+    }
+
+    /// Turns the quiz on (with a fresh score) or off.
+    pub fn set_quiz(&mut self, on: bool) {
+        self.quiz = Quiz {
+            on,
+            ..Quiz::default()
+        };
+    }
+
+    /// The first step after `from` (up to `to`) that writes a pixel.
+    fn first_writing_step(&self, from: usize, to: usize) -> Option<usize> {
+        let steps = &self.trace.steps;
+        (from + 1..=to.min(steps.len().saturating_sub(1)))
+            .find(|&k| steps[k].pixels > steps[k - 1].pixels)
+    }
+
+    /// Holds the timeline before the next pixel-writing step while the quiz waits for an answer.
+    fn quiz_gate(&mut self, before: usize) {
+        if !self.quiz.on {
+            return;
+        }
+        let now = self.timeline.step;
+        if let Some(k) = self.quiz.awaiting {
+            if now >= k {
+                self.timeline.step = k - 1;
+                self.timeline.playing = false;
+                return;
+            }
+            if now + 1 == k {
+                return;
+            }
+            // Stepped back: the question no longer stands.
+            self.quiz.awaiting = None;
+            return;
+        }
+        if now > before {
+            if let Some(k) = self.first_writing_step(before, now) {
+                self.timeline.step = k - 1;
+                self.timeline.playing = false;
+                self.quiz.awaiting = Some(k);
+            }
+        }
+    }
+
+    /// Takes a click at device point `at` as the answer to the waiting question.
+    pub fn answer(&mut self, at: [f64; 2]) {
+        let Some(k) = self.quiz.awaiting.take() else {
+            return;
+        };
+        let steps = &self.trace.steps;
+        let (from, to) = (
+            steps[k - 1].pixels,
+            steps[k].pixels.min(self.trace.pixels.len()),
+        );
+        let written = &self.trace.pixels[from.min(to)..to];
+        let (x, y) = lessons::nearest_pixel(at, 1e6);
+        let right = written.iter().any(|f| (f.x, f.y) == (x, y));
+        let truth = written
+            .iter()
+            .map(|f| format!("({}, {})", f.x, f.y))
+            .collect::<Vec<_>>()
+            .join(", ");
+        self.quiz.asked += 1;
+        let text = if right {
+            self.quiz.right += 1;
+            format!("Right: step {} writes {truth}.", k + 1)
+        } else {
+            format!(
+                "Not ({x}, {y}): step {} writes {truth}. {}",
+                k + 1,
+                lessons::describe(self.lesson(), &self.trace, k)
+            )
+        };
+        self.quiz.feedback = Some((right, text));
+        self.timeline.step = k;
+    }
+
     /// Whether lecture mode is on.
     pub fn lecture(&self) -> bool {
         self.lecture
@@ -282,6 +388,9 @@ impl PixelstepApp {
         }
         if pressed(ui, egui::Key::H) {
             self.panels_hidden = !self.panels_hidden;
+        }
+        if pressed(ui, egui::Key::Q) {
+            self.set_quiz(!self.quiz.on);
         }
         if pressed(ui, egui::Key::F) {
             toggle_fullscreen(ui);
@@ -420,6 +529,33 @@ impl PixelstepApp {
         };
     }
 
+    /// The quiz's line: the question, or what the last answer was told, and the score.
+    fn quiz_ui(&mut self, ui: &mut Ui) {
+        ui.horizontal_wrapped(|ui| {
+            let score = format!("Quiz: {} right of {}", self.quiz.right, self.quiz.asked);
+            ui.label(RichText::new(score).strong());
+            match (&self.quiz.awaiting, &self.quiz.feedback) {
+                (Some(k), _) => {
+                    ui.label(
+                        RichText::new(format!("Predict: click the pixel step {} writes.", k + 1))
+                            .color(ui.visuals().warn_fg_color),
+                    );
+                }
+                (None, Some((right, text))) => {
+                    let colour = if *right {
+                        egui::Color32::from_rgb(0, 158, 115)
+                    } else {
+                        egui::Color32::from_rgb(213, 94, 0)
+                    };
+                    ui.label(RichText::new(text).color(colour));
+                }
+                (None, None) => {
+                    ui.label("Step on: before each pixel is written you are asked where.");
+                }
+            }
+        });
+    }
+
     fn picker_ui(&mut self, ui: &mut Ui) {
         let current = self.lesson();
         let title = format!("§{} {}", current.section(), current.title());
@@ -554,6 +690,13 @@ impl PixelstepApp {
                     ui.close();
                 }
             });
+            if ui
+                .selectable_label(self.quiz.on, "Quiz")
+                .on_hover_text("Predict each pixel before it is written (key Q)")
+                .clicked()
+            {
+                self.set_quiz(!self.quiz.on);
+            }
             ui.menu_button(
                 if self.deck.is_empty() {
                     "Deck".to_owned()
@@ -738,6 +881,7 @@ impl PixelstepApp {
             self.applied_lecture = Some(self.lecture);
         }
         self.deck_keys(ui);
+        let before = self.timeline.step;
         let len = self.trace.len();
         self.timeline.keys(ui, len);
         self.timeline.tick(ui, len);
@@ -761,6 +905,9 @@ impl PixelstepApp {
         egui::Panel::bottom("timeline").show(ui, |ui| {
             ui.add_space(4.0);
             ui.label(RichText::new(description).size(15.0));
+            if self.quiz.on {
+                self.quiz_ui(ui);
+            }
             if self.embed {
                 if let Some(message) = &self.message {
                     ui.colored_label(ui.visuals().warn_fg_color, format!("▲ {message}"));
@@ -771,13 +918,14 @@ impl PixelstepApp {
             ui.label(
                 RichText::new(
                     "Keys: → or PageDown next · ← or PageUp back · Space play · Home · End · \
-                     L lecture mode · H hide panels · B blank · F full screen",
+                     L lecture mode · H hide panels · B blank · F full screen · Q quiz",
                 )
                 .weak()
                 .small(),
             );
             ui.add_space(2.0);
         });
+        self.quiz_gate(before);
         if !(self.embed || self.panels_hidden) {
             egui::Panel::right("side")
                 .resizable(true)
@@ -792,8 +940,19 @@ impl PixelstepApp {
             let last = self.trace.pixels_at(self.trace.len().saturating_sub(1));
             let lesson = self.lessons[self.current].as_mut();
             let thick = if self.lecture { 1.8 } else { 1.0 };
-            if canvas_ui(ui, lesson, pixels, last, step, self.snap, thick) {
+            let answering = self.quiz.awaiting.is_some();
+            let options = CanvasOptions {
+                snap: self.snap,
+                thick,
+                answering,
+            };
+            let events = canvas_ui(ui, lesson, pixels, last, step, options);
+            if events.changed {
                 self.rerun();
+                self.quiz.awaiting = None;
+            }
+            if let Some(at) = events.clicked {
+                self.answer(at);
             }
         });
 

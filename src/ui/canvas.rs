@@ -251,19 +251,44 @@ fn label_every(scale: f32, min_px: f32) -> i64 {
         .unwrap_or(500)
 }
 
+/// How the canvas draws and what a click does.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CanvasOptions {
+    /// Dragged handles land on pixel centres.
+    pub snap: bool,
+    /// Line widths times this (thicker in lecture mode).
+    pub thick: f32,
+    /// A click on the grid is a quiz answer, reported back, not a pick.
+    pub answering: bool,
+}
+
+/// What the user did on the canvas this frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CanvasEvents {
+    /// An input moved (the caller re-runs the algorithm).
+    pub changed: bool,
+    /// Where a click landed on the grid, device coordinates, when the caller asked for clicks
+    /// (a quiz answer) instead of the lesson's pick.
+    pub clicked: Option<[f64; 2]>,
+}
+
 /// Draws the grid, the pixels visible at `step`, the marks and the handles; lets the user drag
-/// the handles. Returns true when an input moved (the caller re-runs the algorithm).
+/// the handles. With `answering`, a click on the grid is reported instead of picking a pixel.
 pub fn canvas_ui(
     ui: &mut Ui,
     lesson: &mut dyn Lesson,
     pixels: &[Fragment],
     last: &[Fragment],
     step: Option<&Step>,
-    snap: bool,
-    thick: f32,
-) -> bool {
+    options: CanvasOptions,
+) -> CanvasEvents {
+    let CanvasOptions {
+        snap,
+        thick,
+        answering,
+    } = options;
     let screen = lesson.screen();
-    let sense = if lesson.pick().is_some() {
+    let sense = if lesson.pick().is_some() || answering {
         Sense::click()
     } else {
         Sense::hover()
@@ -465,13 +490,18 @@ pub fn canvas_ui(
         );
     }
 
-    // A click away from the handles moves the lesson's pick handle there.
-    if let (Some(k), true) = (lesson.pick(), response.clicked()) {
+    // A click away from the handles answers the quiz, or moves the lesson's pick handle.
+    let mut clicked = None;
+    if response.clicked() {
         if let Some(pointer) = response.interact_pointer_pos() {
             let p = view.to_device(pointer);
             if (lo[0]..=hi[0]).contains(&p[0]) && (lo[1]..=hi[1]).contains(&p[1]) {
-                lesson.drag(k, p);
-                changed = true;
+                if answering {
+                    clicked = Some(p);
+                } else if let Some(k) = lesson.pick() {
+                    lesson.drag(k, p);
+                    changed = true;
+                }
             }
         }
     }
@@ -494,7 +524,7 @@ pub fn canvas_ui(
             );
         }
     }
-    changed
+    CanvasEvents { changed, clicked }
 }
 
 fn draw_mark(painter: &egui::Painter, view: &View, pal: &Palette, wide: f32, mark: &Mark) {
