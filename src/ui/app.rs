@@ -349,9 +349,9 @@ impl PixelstepApp {
             format!("Right: step {} writes {truth}.", k + 1)
         } else {
             format!(
-                "Not ({x}, {y}): step {} writes {truth}. {}",
+                "Not ({x}, {y}): step {} (line {}) writes {truth}; the sentence above says why.",
                 k + 1,
-                lessons::describe(self.lesson(), &self.trace, k)
+                steps[k].line
             )
         };
         self.quiz.feedback = Some((right, text));
