@@ -151,26 +151,7 @@ fn running(all: &[Sample]) -> Vec<(f64, Option<f64>)> {
 
 /// Clips segment `a`–`b` to the image's pixels, `[−½, W − ½] × [−½, H − ½]`.
 fn clip_to_image(a: [f64; 2], b: [f64; 2]) -> Option<([f64; 2], [f64; 2])> {
-    let (mut t0, mut t1) = (0.0_f64, 1.0_f64);
-    let d = [b[0] - a[0], b[1] - a[1]];
-    let bounds = [(-0.5, W as f64 - 0.5), (-0.5, H as f64 - 0.5)];
-    for axis in 0..2 {
-        let (lo, hi) = bounds[axis];
-        if d[axis] == 0.0 {
-            if a[axis] < lo || a[axis] > hi {
-                return None;
-            }
-            continue;
-        }
-        let (mut s0, mut s1) = ((lo - a[axis]) / d[axis], (hi - a[axis]) / d[axis]);
-        if s0 > s1 {
-            std::mem::swap(&mut s0, &mut s1);
-        }
-        t0 = t0.max(s0);
-        t1 = t1.min(s1);
-    }
-    let at = |t: f64| [a[0] + t * d[0], a[1] + t * d[1]];
-    (t0 <= t1 && t0.is_finite() && t1.is_finite()).then(|| (at(t0), at(t1)))
+    crate::algo::clip_segment(a, b, [-0.5, -0.5], [W as f64 - 0.5, H as f64 - 0.5])
 }
 
 impl GlobalIllumination {
@@ -600,18 +581,11 @@ impl Lesson for GlobalIllumination {
         false
     }
     fn handles(&self) -> Vec<Handle> {
-        vec![Handle {
-            name: "pixel",
-            at: [self.pixel.0 as f64, self.pixel.1 as f64],
-            rgb: [0.941, 0.894, 0.259],
-        }]
+        vec![super::pixel_handle(self.pixel)]
     }
     fn drag(&mut self, index: usize, to: [f64; 2]) {
-        if index == 0 && to[0].is_finite() && to[1].is_finite() {
-            let (x, y) = super::nearest_pixel(to, 1023.0);
-            if (0..W).contains(&x) && (0..H).contains(&y) {
-                self.pixel = (x, y);
-            }
+        if let (0, Some(p)) = (index, super::pixel_within(to, W, H)) {
+            self.pixel = p;
         }
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {

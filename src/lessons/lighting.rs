@@ -466,8 +466,9 @@ impl Lesson for Lighting {
                 self.light = [round(l[0]), round(l[1])];
             }
             1 => {
-                let (x, y) = super::nearest_pixel(to, 1023.0);
-                self.pixel = (x.clamp(0, self.width - 1), y.clamp(0, self.height - 1));
+                if let Some(p) = super::clamped_pixel(to, self.width, self.height) {
+                    self.pixel = p;
+                }
             }
             _ => {}
         }

@@ -108,6 +108,34 @@ pub struct FullView {
     pub factor: i64,
 }
 
+/// The handle of a lesson's chosen pixel (the one whose rays or estimate are stepped first).
+pub fn pixel_handle(pixel: (i64, i64)) -> Handle {
+    Handle {
+        name: "pixel",
+        at: [pixel.0 as f64, pixel.1 as f64],
+        rgb: [0.941, 0.894, 0.259],
+    }
+}
+
+/// The pixel of a `w × h` image nearest device point `to`, clamped onto the image; `None` for a
+/// point that is not finite.
+pub fn clamped_pixel(to: [f64; 2], w: i64, h: i64) -> Option<(i64, i64)> {
+    (to[0].is_finite() && to[1].is_finite()).then(|| {
+        let (x, y) = nearest_pixel(to, 1023.0);
+        (x.clamp(0, w - 1), y.clamp(0, h - 1))
+    })
+}
+
+/// The pixel of a `w × h` image nearest device point `to`, or `None` when that is off the image
+/// (a click on another part of the canvas) or the point is not finite.
+pub fn pixel_within(to: [f64; 2], w: i64, h: i64) -> Option<(i64, i64)> {
+    if !(to[0].is_finite() && to[1].is_finite()) {
+        return None;
+    }
+    let (x, y) = nearest_pixel(to, 1023.0);
+    ((0..w).contains(&x) && (0..h).contains(&y)).then_some((x, y))
+}
+
 /// How much finer the full view is than a `screen`: 8×, less for big screens (at most 512
 /// pixels a side).
 pub fn full_view_factor(screen: crate::algo::Screen) -> i64 {

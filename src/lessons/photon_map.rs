@@ -482,11 +482,7 @@ impl Lesson for PhotonMapLesson {
                 at: side(s.centre),
                 rgb: [0.6, 0.85, 0.95],
             },
-            Handle {
-                name: "pixel",
-                at: [self.pixel.0 as f64, self.pixel.1 as f64],
-                rgb: [0.941, 0.894, 0.259],
-            },
+            super::pixel_handle(self.pixel),
         ]
     }
     fn drag(&mut self, index: usize, to: [f64; 2]) {
@@ -504,13 +500,10 @@ impl Lesson for PhotonMapLesson {
                     round(w[1].clamp(SPHERE_R, 5.0)),
                 ];
             }
-            2 => {
-                let (x, y) = super::nearest_pixel(to, 1023.0);
-                if !((0..SIDE).contains(&x) && (0..SIDE).contains(&y)) {
-                    return;
-                }
-                next.pixel = (x, y);
-            }
+            2 => match super::pixel_within(to, SIDE, SIDE) {
+                Some(p) => next.pixel = p,
+                None => return,
+            },
             _ => return,
         }
         // The light must stay clear of the sphere.

@@ -325,16 +325,11 @@ impl Lesson for Raytrace {
         true
     }
     fn handles(&self) -> Vec<Handle> {
-        vec![Handle {
-            name: "pixel",
-            at: [self.pixel.0 as f64, self.pixel.1 as f64],
-            rgb: [0.941, 0.894, 0.259],
-        }]
+        vec![super::pixel_handle(self.pixel)]
     }
     fn drag(&mut self, index: usize, to: [f64; 2]) {
-        if index == 0 && to[0].is_finite() && to[1].is_finite() {
-            let (x, y) = super::nearest_pixel(to, 1023.0);
-            self.pixel = (x.clamp(0, IMAGE_W - 1), y.clamp(0, SCREEN_H - 1));
+        if let (0, Some(p)) = (index, super::clamped_pixel(to, IMAGE_W, SCREEN_H)) {
+            self.pixel = p;
         }
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {

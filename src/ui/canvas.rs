@@ -77,51 +77,7 @@ impl View {
     }
 }
 
-/// Clips the segment `a → b` to the box `lo..hi` (Liang–Barsky), in f64 so that far-away end
-/// points never reach f32 drawing code.
-pub fn clip_segment(
-    a: [f64; 2],
-    b: [f64; 2],
-    lo: [f64; 2],
-    hi: [f64; 2],
-) -> Option<([f64; 2], [f64; 2])> {
-    let d = [b[0] - a[0], b[1] - a[1]];
-    // Each end: its parameter t, and the box side (axis, value) that cut it, if one did.
-    let (mut t0, mut cut0) = (0.0_f64, None);
-    let (mut t1, mut cut1) = (1.0_f64, None);
-    for k in 0..2 {
-        for (p, q, side) in [(-d[k], a[k] - lo[k], lo[k]), (d[k], hi[k] - a[k], hi[k])] {
-            if p == 0.0 {
-                if q < 0.0 {
-                    return None;
-                }
-            } else {
-                let r = q / p;
-                if p < 0.0 && r > t0 {
-                    (t0, cut0) = (r, Some((k, side)));
-                } else if p > 0.0 && r < t1 {
-                    (t1, cut1) = (r, Some((k, side)));
-                }
-            }
-        }
-    }
-    // Empty, or NaN from a non-finite end point: nothing to draw.
-    if t0
-        .partial_cmp(&t1)
-        .is_none_or(|o| o == std::cmp::Ordering::Greater)
-    {
-        return None;
-    }
-    // Put the cut coordinate exactly on the box side: a + t·d loses it for far-away ends.
-    let at = |t: f64, cut: Option<(usize, f64)>| {
-        let mut p = [a[0] + t * d[0], a[1] + t * d[1]];
-        if let Some((k, side)) = cut {
-            p[k] = side;
-        }
-        p
-    };
-    Some((at(t0, cut0), at(t1, cut1)))
-}
+pub use crate::algo::clip_segment;
 
 /// Colours for the marks, chosen from the Okabe–Ito palette (safe for colour-blind viewers).
 struct Palette {
