@@ -1,6 +1,6 @@
 //! The midpoint circle (§1.6.6, Algorithm 1.3): hand-worked cases and exhaustive checks.
 
-use pixelstep::algo::circle::{circle, mirrors, Variant, MAX_RADIUS};
+use pixelstep::algo::circle::{circle, circle_read, mirrors, Reading, Variant, MAX_RADIUS};
 use pixelstep::algo::Screen;
 use pixelstep::trace::{Fragment, Trace};
 use std::collections::BTreeSet;
@@ -51,6 +51,52 @@ fn mirrored_octant(column: impl Fn(i64) -> i64) -> BTreeSet<(i64, i64)> {
 
 fn set(points: &[(i64, i64)]) -> BTreeSet<(i64, i64)> {
     points.iter().copied().collect()
+}
+
+/// The distinct pixels the listing as printed plots, relative to the centre.
+fn walk_printed(r: i64, variant: Variant) -> BTreeSet<(i64, i64)> {
+    let mut out: Vec<Fragment> = Vec::new();
+    circle_read(r, C, variant, Reading::Printed, BIG, &mut out);
+    out.iter().map(|f| (f.x - C.0, f.y - C.1)).collect()
+}
+
+/// The pixel nearest the circle in row `y`: the nearest integer to √(r² − y²).
+fn nearest_column(r: i64, y: i64) -> i64 {
+    let n = r * r - y * y;
+    let s = isqrt(n);
+    // s + 1 is nearer when n > (s + ½)², i.e. 4n > 4s² + 4s + 1 (never a tie).
+    if 4 * n > 4 * s * s + 4 * s + 1 {
+        s + 1
+    } else {
+        s
+    }
+}
+
+#[test]
+fn the_listing_as_printed_shows_errata_18_and_19() {
+    // ERRATA 18: with `y < −x` r = 0 draws nothing and r = 2 only the four axis pixels.
+    assert!(walk_printed(0, Variant::Interior).is_empty());
+    assert_eq!(
+        walk_printed(2, Variant::Interior),
+        set(&[(-2, 0), (2, 0), (0, -2), (0, 2)])
+    );
+    // ERRATA 18 counts 201 of r = 0..399 wrong as printed, against the exact interior border.
+    // ERRATA 19 counts 396 of r = 1..399 wrong with the printed midpoint start values alone
+    // (loop test corrected); with the printed loop test as well, as here, two more are wrong
+    // (r = 3 and r = 4, right with `≤`, lose their diagonal pixels): 398, against the nearest
+    // pixel per row.
+    let wrong_interior = (0..400)
+        .filter(|&r| {
+            walk_printed(r, Variant::Interior) != mirrored_octant(|y| isqrt(r * r - y * y))
+        })
+        .count();
+    let wrong_midpoint = (1..400)
+        .filter(|&r| {
+            walk_printed(r, Variant::Midpoint) != mirrored_octant(|y| nearest_column(r, y))
+        })
+        .count();
+    assert_eq!((wrong_interior, wrong_midpoint), (201, 398));
+    // Corrected, none is wrong (checked in full below up to r = 300).
 }
 
 #[test]

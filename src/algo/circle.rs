@@ -51,6 +51,26 @@ impl Variant {
     }
 }
 
+/// Which reading of the listing the walk follows.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Reading {
+    /// The corrected listing: `while y ≤ −x`, and the midpoint variant's right start values.
+    Corrected,
+    /// The booklet's listing as printed, to see its errors: `while y < −x` (ERRATA 18) and,
+    /// for the midpoint variant, `P = −r − 1`, `Px = −8r` (ERRATA 19).
+    Printed,
+}
+
+impl Reading {
+    /// The reading's name, as in `--set listing=…`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Corrected => "corrected",
+            Self::Printed => "printed",
+        }
+    }
+}
+
 /// The largest radius the walk accepts: it bounds the loop (about `r / √2` rows).
 pub const MAX_RADIUS: i64 = 4096;
 
@@ -87,7 +107,7 @@ struct State {
     p: Option<i64>,
     pxy: Option<(i64, i64)>,
     second: Option<(i64, i64, i64)>,
-    looping: Option<bool>,
+    looping: Option<(bool, &'static str)>,
     outside: Option<bool>,
     plotted: Option<Vec<(i64, i64)>>,
 }
@@ -111,8 +131,8 @@ impl State {
             v.push(("Pxy", Value::Int(pxy)));
             v.push(("Pyy", Value::Int(pyy)));
         }
-        if let Some(b) = self.looping {
-            v.push(("y ≤ −x", Value::Bool(b)));
+        if let Some((b, name)) = self.looping {
+            v.push((name, Value::Bool(b)));
         }
         if let Some(b) = self.outside {
             v.push(("P > 0", Value::Bool(b)));
@@ -133,14 +153,28 @@ pub fn circle<R: Recorder>(
     screen: Screen,
     rec: &mut R,
 ) {
+    circle_read(r, centre, variant, Reading::Corrected, screen, rec);
+}
+
+/// [`circle`], following the listing as `reading` has it: [`Reading::Printed`] runs the
+/// booklet's errors (it still ends, since `y` grows every row).
+pub fn circle_read<R: Recorder>(
+    r: i64,
+    centre: (i64, i64),
+    variant: Variant,
+    reading: Reading,
+    screen: Screen,
+    rec: &mut R,
+) {
     let r = r.clamp(0, MAX_RADIUS);
     let mut st = State::default();
     let (mut x, mut y) = (-r, 0_i64);
     st.xy = Some((x, y));
     rec.step(1, || st.vars());
-    let (mut p, mut px, mut py, pxx, pxy, pyy) = match variant {
-        Variant::Interior => (0, 1 - 2 * r, 1, 2, 0, 2),
-        Variant::Midpoint => (1 - 4 * r, 8 - 8 * r, 4, 8, 0, 8),
+    let (mut p, mut px, mut py, pxx, pxy, pyy) = match (variant, reading) {
+        (Variant::Interior, _) => (0, 1 - 2 * r, 1, 2, 0, 2),
+        (Variant::Midpoint, Reading::Corrected) => (1 - 4 * r, 8 - 8 * r, 4, 8, 0, 8),
+        (Variant::Midpoint, Reading::Printed) => (-r - 1, -8 * r, 4, 8, 0, 8),
     };
     st.p = Some(p);
     rec.step(2, || st.vars());
@@ -150,8 +184,17 @@ pub fn circle<R: Recorder>(
     rec.step(4, || st.vars());
 
     loop {
-        let looping = y <= -x;
-        st.looping = Some(looping);
+        let looping = match reading {
+            Reading::Corrected => y <= -x,
+            Reading::Printed => y < -x,
+        };
+        st.looping = Some((
+            looping,
+            match reading {
+                Reading::Corrected => "y ≤ −x",
+                Reading::Printed => "y < −x",
+            },
+        ));
         rec.step(5, || st.vars());
         if !looping || rec.is_full() {
             break;

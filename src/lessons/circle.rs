@@ -2,12 +2,23 @@
 
 use super::params::{parse_choice, parse_int, screen_params, set_screen};
 use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
-use crate::algo::circle::{circle, Variant, MAX_RADIUS};
+use crate::algo::circle::{circle_read, Reading, Variant, MAX_RADIUS};
 use crate::algo::Screen;
 use crate::trace::{Step, Trace, Value};
 
 /// The variants' names, in the order the UI offers them.
 const VARIANTS: &[&str] = &["midpoint", "interior"];
+/// The readings of the listing: the corrected one, or the booklet's as printed.
+const READINGS: &[&str] = &["corrected", "printed"];
+
+/// The loop line as printed (ERRATA 18), for `listing=printed`.
+const LOOP_PRINTED: ListingLine = fixed(
+    5,
+    0,
+    "while y < −x do",
+    "As printed, and wrong: the walk stops before the diagonal pixel, so r = 2 draws only \
+     (±2, 0), (0, ±2) and r = 0 nothing (ERRATA 18). Compare with listing = corrected.",
+);
 
 /// The loop line, shared by both variants.
 const LOOP: ListingLine = fixed(
@@ -78,6 +89,41 @@ pub const MIDPOINT: [ListingLine; 13] = super::join(
     WALK,
 );
 
+/// Algorithm 1.3 exactly as printed: the interior border with the loop test `y < −x`.
+pub const INTERIOR_PRINTED: [ListingLine; 13] = super::join(
+    [
+        INTERIOR[0],
+        INTERIOR[1],
+        INTERIOR[2],
+        INTERIOR[3],
+        LOOP_PRINTED,
+    ],
+    WALK,
+);
+
+/// The midpoint variant with the booklet's start values and loop test, as printed.
+pub const MIDPOINT_PRINTED: [ListingLine; 13] = super::join(
+    [
+        MIDPOINT[0],
+        fixed(
+            2,
+            0,
+            "P ⇐ −r − 1",
+            "As printed, and wrong: P(−r − ½, 0) is +r + ¼ (not −r − ¼), 4·(−r − ¼) would be \
+             −4r − 1, and the test needs the inward midpoint, giving 1 − 4r (ERRATA 19).",
+        ),
+        fixed(
+            3,
+            0,
+            "(Px, Py) ⇐ (−8r, 4)",
+            "As printed, and wrong: 4·Px at the inward midpoint is 8 − 8r (ERRATA 19).",
+        ),
+        MIDPOINT[3],
+        LOOP_PRINTED,
+    ],
+    WALK,
+);
+
 /// The circle lesson: a draggable centre and radius, Algorithm 1.3 in either variant.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Circle {
@@ -87,6 +133,8 @@ pub struct Circle {
     pub centre: (i64, i64),
     /// Which decision variable the walk keeps.
     pub variant: Variant,
+    /// The corrected listing, or the booklet's as printed.
+    pub reading: Reading,
     /// Screen columns.
     pub width: i64,
     /// Screen rows.
@@ -99,6 +147,7 @@ impl Default for Circle {
             r: 7,
             centre: (12, 8),
             variant: Variant::Midpoint,
+            reading: Reading::Corrected,
             width: 25,
             height: 17,
         }
@@ -116,15 +165,21 @@ impl Lesson for Circle {
         "Midpoint circle"
     }
     fn caption(&self) -> &'static str {
-        match self.variant {
-            Variant::Midpoint => "Algorithm 1.3, midpoint variant (corrected)",
-            Variant::Interior => "Algorithm 1.3, interior border",
+        match (self.variant, self.reading) {
+            (Variant::Midpoint, Reading::Corrected) => {
+                "Algorithm 1.3, midpoint variant (corrected)"
+            }
+            (Variant::Interior, Reading::Corrected) => "Algorithm 1.3, interior border (corrected)",
+            (Variant::Midpoint, Reading::Printed) => "Algorithm 1.3, midpoint variant as printed",
+            (Variant::Interior, Reading::Printed) => "Algorithm 1.3, interior border as printed",
         }
     }
     fn listing(&self) -> &'static [ListingLine] {
-        match self.variant {
-            Variant::Midpoint => &MIDPOINT,
-            Variant::Interior => &INTERIOR,
+        match (self.variant, self.reading) {
+            (Variant::Midpoint, Reading::Corrected) => &MIDPOINT,
+            (Variant::Interior, Reading::Corrected) => &INTERIOR,
+            (Variant::Midpoint, Reading::Printed) => &MIDPOINT_PRINTED,
+            (Variant::Interior, Reading::Printed) => &INTERIOR_PRINTED,
         }
     }
     fn notes(&self) -> &'static [&'static str] {
@@ -136,6 +191,9 @@ impl Lesson for Circle {
             "interior: P is the circle's x² + y² − r² at the pixel, so pixels inside or on the \
              circle are kept. midpoint: 4P at (x + ½, y), halfway to the next pixel inward, so \
              each row gets the pixel nearest the circle.",
+            "listing = printed runs the booklet's listing as printed (loop test y < −x; for \
+             midpoint, P = −r − 1 and Px = −8r) so that its errors can be seen; Compare › \
+             listing = corrected puts the two side by side.",
         ]
     }
     fn params(&self) -> Vec<Param> {
@@ -150,6 +208,13 @@ impl Lesson for Circle {
                 value: ParamValue::Choice {
                     value: self.variant.name(),
                     options: VARIANTS,
+                },
+            },
+            Param {
+                name: "listing",
+                value: ParamValue::Choice {
+                    value: self.reading.name(),
+                    options: READINGS,
                 },
             },
             int("cx", self.centre.0),
@@ -172,11 +237,17 @@ impl Lesson for Circle {
                     _ => Variant::Midpoint,
                 }
             }
+            "listing" => {
+                self.reading = match parse_choice(name, text, READINGS)? {
+                    "printed" => Reading::Printed,
+                    _ => Reading::Corrected,
+                }
+            }
             "cx" => self.centre.0 = parse_int(name, text, -100_000..=100_000)?,
             "cy" => self.centre.1 = parse_int(name, text, -100_000..=100_000)?,
             _ => {
                 return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes r variant cx cy width height)"
+                    "unknown parameter '{name}' (this lesson takes r variant listing cx cy width height)"
                 ))
             }
         }
@@ -190,7 +261,14 @@ impl Lesson for Circle {
     }
     fn trace(&self) -> Trace {
         let mut trace = Trace::default();
-        circle(self.r, self.centre, self.variant, self.screen(), &mut trace);
+        circle_read(
+            self.r,
+            self.centre,
+            self.variant,
+            self.reading,
+            self.screen(),
+            &mut trace,
+        );
         trace
     }
     fn handles(&self) -> Vec<Handle> {
