@@ -3,6 +3,7 @@
 //!
 //! - [`trace`]: the trace model (recorders, steps, variables, fragments).
 //! - [`export`]: a step as an SVG figure.
+//! - [`compare`]: two lessons side by side on one timeline.
 //! - [`algo`]: the algorithms themselves, free of any UI; they build with
 //!   `--no-default-features`.
 //! - [`lessons`]: one lesson per booklet section — inputs, listing, trace, canvas marks.
@@ -10,6 +11,7 @@
 
 pub mod algo;
 pub mod cli;
+pub mod compare;
 pub mod export;
 pub mod lessons;
 pub mod trace;

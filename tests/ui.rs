@@ -345,3 +345,105 @@ fn the_quiz_stops_before_each_pixel_and_checks_the_click() {
     h.run();
     assert!(!h.state().quiz().on);
 }
+
+#[test]
+fn side_by_side_steps_both_on_one_timeline_and_a_drag_moves_both() {
+    let link = "lesson=circle&r=2&variant=interior&listing=printed&vs=circle&vs.listing=corrected";
+    let mut h = harness(PixelstepApp::new(Some(link)));
+    assert_eq!(h.state().message(), None);
+    let (left, right) = {
+        let app = h.state();
+        let c = app.comparison().expect("a lesson beside");
+        (app.trace().len(), c.trace.len())
+    };
+    assert!(right > left, "the corrected walk goes one row further");
+    // Both headings and both listings' loop lines are shown.
+    assert!(h.query_by_label_contains("Left · §1.6.6").is_some());
+    assert!(h
+        .query_by_label_contains("Right · §1.6.6 Midpoint circle, listing = corrected")
+        .is_some());
+    assert!(h.query_by_label_contains("while y < −x do").is_some());
+    assert!(h.query_by_label_contains("while y ≤ −x do").is_some());
+    // The sentence says both steps.
+    assert!(h.state().description_beside().is_some());
+    // End: each side at its own last step.
+    h.key_press(Key::End);
+    h.run();
+    let app = h.state();
+    let c = app.comparison().expect("still beside");
+    assert_eq!(app.step(), c.len() - 1);
+    assert_eq!(c.steps(app.step()), (left - 1, right - 1));
+    assert_eq!(app.lesson_step(), left - 1);
+    // The link carries the comparison and reopens it at the same position.
+    let permalink = app.permalink();
+    assert!(
+        permalink.contains("&vs=circle&vs.listing=corrected"),
+        "{permalink}"
+    );
+    let again = PixelstepApp::new(Some(&permalink));
+    assert_eq!(
+        again.comparison().map(|c| c.steps(again.step())),
+        Some((left - 1, right - 1))
+    );
+    // Drag the right-hand centre: the left lesson's centre moves too.
+    let centres: Vec<egui::Pos2> = h
+        .query_all_by_label("Drag centre")
+        .map(|n| n.rect().center())
+        .collect();
+    assert_eq!(centres.len(), 2, "one handle on each canvas");
+    let right_centre = if centres[0].x > centres[1].x {
+        centres[0]
+    } else {
+        centres[1]
+    };
+    h.drag_at(right_centre);
+    h.run();
+    h.hover_at(right_centre + egui::vec2(-60.0, 0.0));
+    h.run();
+    h.drop_at(right_centre + egui::vec2(-60.0, 0.0));
+    h.run();
+    let cx = |l: &dyn pixelstep::lessons::Lesson| {
+        l.params()
+            .into_iter()
+            .find(|p| p.name == "cx")
+            .map(|p| p.value.to_text())
+    };
+    let app = h.state();
+    let c = app.comparison().expect("still beside");
+    assert_ne!(
+        cx(app.lesson()),
+        Some("12".to_owned()),
+        "the left centre moved"
+    );
+    assert_eq!(
+        cx(app.lesson()),
+        cx(c.lesson.as_ref()),
+        "both centres agree"
+    );
+    // The quiz asks about one lesson: refused while comparing.
+    h.key_press(Key::Q);
+    h.run();
+    assert!(!h.state().quiz().on);
+    assert!(h
+        .state()
+        .message()
+        .is_some_and(|m| m.contains("stop comparing")));
+}
+
+#[test]
+fn the_compare_menu_puts_a_variant_beside_the_lesson() {
+    let mut h = harness(PixelstepApp::new(Some("lesson=texture")));
+    h.get_by_label("Compare").click();
+    h.run();
+    h.get_by_label("filter = nearest").click();
+    h.run();
+    let app = h.state();
+    let c = app.comparison().expect("a variant beside");
+    assert_eq!(c.own, vec![("filter".to_owned(), "nearest".to_owned())]);
+    assert!(h.query_by_label_contains("Right · §").is_some());
+    h.get_by_label("Compare: on").click();
+    h.run();
+    h.get_by_label("Stop comparing").click();
+    h.run();
+    assert!(h.state().comparison().is_none());
+}

@@ -6,6 +6,7 @@ use super::canvas::{canvas_ui, CanvasOptions};
 use super::panels::{listing_ui, vars_ui};
 use super::permalink;
 use super::timeline::{Timeline, SPEEDS};
+use crate::compare::{self, Comparison};
 use crate::lessons::{self, Lesson, Param, ParamValue, SECTIONS};
 use crate::trace::Trace;
 
@@ -51,6 +52,8 @@ pub struct PixelstepApp {
     deck: Vec<String>,
     /// Which of the deck's links is shown.
     slide: usize,
+    /// A second lesson (or variant) beside the first, on its inputs and one timeline.
+    compare: Option<Comparison>,
 }
 
 /// Predict the next step: before a step that writes pixels the app stops and the student
@@ -106,6 +109,7 @@ impl PixelstepApp {
             deck: Vec::new(),
             slide: 0,
             quiz: Quiz::default(),
+            compare: None,
         };
         if let Some(hash) = hash.filter(|h| !h.trim_start_matches('#').is_empty()) {
             app.open_link(hash);
@@ -130,9 +134,54 @@ impl PixelstepApp {
         &self.trace
     }
 
-    /// The step shown.
+    /// The timeline's position: the step shown (side by side, a position of the joint
+    /// timeline; see [`Self::lesson_step`]).
     pub fn step(&self) -> usize {
         self.timeline.step
+    }
+
+    /// The step of the (left-hand) lesson shown.
+    pub fn lesson_step(&self) -> usize {
+        match &self.compare {
+            Some(c) => c.steps(self.timeline.step).0,
+            None => self.timeline.step,
+        }
+    }
+
+    /// How many positions the timeline has: the trace's steps, or side by side the joint
+    /// timeline's positions.
+    pub fn span(&self) -> usize {
+        self.compare
+            .as_ref()
+            .map_or(self.trace.len(), Comparison::len)
+    }
+
+    /// The lesson shown beside this one, if any.
+    pub fn comparison(&self) -> Option<&Comparison> {
+        self.compare.as_ref()
+    }
+
+    /// Puts lesson `id` beside the current one, on its inputs but for `own`; the timeline
+    /// becomes the joint one, at the position of the step shown. The quiz stops (it asks
+    /// about one lesson).
+    pub fn compare_with(&mut self, id: &str, own: Vec<(String, String)>) -> Result<(), String> {
+        let step = self.lesson_step();
+        let (made, problems) = Comparison::new(self.lesson(), &self.trace, id, own)?;
+        self.timeline.step = made.position_of(step);
+        self.timeline.playing = false;
+        self.compare = Some(made);
+        self.set_quiz(false);
+        if problems.is_empty() {
+            Ok(())
+        } else {
+            Err(problems.join("; "))
+        }
+    }
+
+    /// Back to one lesson, at the step it showed.
+    pub fn stop_comparing(&mut self) {
+        self.timeline.step = self.lesson_step();
+        self.compare = None;
     }
 
     /// The message shown to the user, if any.
@@ -146,6 +195,7 @@ impl PixelstepApp {
             return;
         }
         self.current = index;
+        self.compare = None;
         self.trace = self.lesson().trace();
         let speed = self.timeline.speed;
         self.timeline = Timeline::default();
@@ -155,15 +205,21 @@ impl PixelstepApp {
     /// Re-runs the algorithm after an input changed, keeping the step position sensible.
     pub fn rerun(&mut self) {
         self.quiz.awaiting = None;
-        let old_len = self.trace.len();
+        let old_len = self.span();
         self.trace = self.lesson().trace();
-        self.timeline.rerun(old_len, self.trace.len());
+        if let Some(c) = self.compare.as_mut() {
+            c.follow(self.lessons[self.current].as_ref(), &self.trace);
+        }
+        self.timeline.rerun(old_len, self.span());
     }
 
     /// The permalink of what is shown (without `#`): the lesson's inputs and step, then the
     /// view's own fields where they differ from the defaults.
     pub fn permalink(&self) -> String {
         let mut out = permalink::format(self.lesson(), self.timeline.step);
+        if let Some(c) = &self.compare {
+            out.push_str(&c.link_fields());
+        }
         match self.theme {
             Some(egui::Theme::Light) => out.push_str("&theme=light"),
             Some(egui::Theme::Dark) => out.push_str("&theme=dark"),
@@ -197,10 +253,14 @@ impl PixelstepApp {
         (&self.deck, self.slide)
     }
 
-    /// Adds the current view (lesson, inputs, step) to the end of the deck and shows it there.
+    /// Adds the current view (lesson, inputs, step, the lesson beside it) to the end of the
+    /// deck and shows it there.
     pub fn add_to_deck(&mut self) {
-        self.deck
-            .push(permalink::format(self.lesson(), self.timeline.step));
+        let mut link = permalink::format(self.lesson(), self.timeline.step);
+        if let Some(c) = &self.compare {
+            link.push_str(&c.link_fields());
+        }
+        self.deck.push(link);
         self.slide = self.deck.len() - 1;
     }
 
@@ -209,6 +269,13 @@ impl PixelstepApp {
         let Some(link) = self.deck.get(k).cloned() else {
             return;
         };
+        self.open_keeping_view(&link);
+        self.slide = k;
+    }
+
+    /// Opens `link` (lesson, inputs, step, the lesson beside it) but keeps the view's own
+    /// settings: theme, snapping, speed, embedding, lecture mode and the deck.
+    pub fn open_keeping_view(&mut self, link: &str) {
         let keep = (
             self.theme,
             self.snap,
@@ -216,8 +283,9 @@ impl PixelstepApp {
             self.embed,
             self.lecture,
             std::mem::take(&mut self.deck),
+            self.slide,
         );
-        self.open_link(&link);
+        self.open_link(link);
         (
             self.theme,
             self.snap,
@@ -225,8 +293,8 @@ impl PixelstepApp {
             self.embed,
             self.lecture,
             self.deck,
+            self.slide,
         ) = keep;
-        self.slide = k;
     }
 
     /// In a deck, the clicker's keys go on to the next link past a lesson's last step and back
@@ -235,7 +303,7 @@ impl PixelstepApp {
         if self.deck.is_empty() || ui.ctx().egui_wants_keyboard_input() {
             return;
         }
-        let last = self.trace.len().saturating_sub(1);
+        let last = self.span().saturating_sub(1);
         let pressed = |ui: &mut Ui, keys: [egui::Key; 2]| {
             ui.input(|i| keys.iter().any(|&k| i.key_pressed(k)))
         };
@@ -282,8 +350,13 @@ impl PixelstepApp {
         &self.quiz
     }
 
-    /// Turns the quiz on (with a fresh score) or off.
+    /// Turns the quiz on (with a fresh score) or off. Not side by side: it asks about one
+    /// lesson.
     pub fn set_quiz(&mut self, on: bool) {
+        if on && self.compare.is_some() {
+            self.message = Some("The quiz asks about one lesson: stop comparing first.".to_owned());
+            return;
+        }
         self.quiz = Quiz {
             on,
             ..Quiz::default()
@@ -409,7 +482,15 @@ impl PixelstepApp {
 
     /// The current step in words (shown under the canvas and read by screen readers).
     pub fn description(&self) -> String {
-        lessons::describe(self.lesson(), &self.trace, self.timeline.step)
+        lessons::describe(self.lesson(), &self.trace, self.lesson_step())
+    }
+
+    /// The step of the lesson beside this one in words, when there is one.
+    pub fn description_beside(&self) -> Option<String> {
+        self.compare.as_ref().map(|c| {
+            let step = c.steps(self.timeline.step).1;
+            lessons::describe(c.lesson.as_ref(), &c.trace, step)
+        })
     }
 
     /// Whether the app is embedded (only the canvas and the timeline).
@@ -434,7 +515,13 @@ impl PixelstepApp {
         self.slide = 0;
         self.timeline.speed = Timeline::default().speed;
         let mut slide = None;
+        let mut beside: Option<String> = None;
+        let mut own = Vec::new();
         for (name, value) in view {
+            if let Some(input) = name.strip_prefix("vs.") {
+                own.push((input.to_owned(), value.clone()));
+                continue;
+            }
             let flag = match value.as_str() {
                 "1" | "on" | "true" => Some(true),
                 "0" | "off" | "false" => Some(false),
@@ -453,6 +540,10 @@ impl PixelstepApp {
                 ("snap", _) => flag.map(|on| self.snap = on).is_some(),
                 ("embed", _) => flag.map(|on| self.embed = on).is_some(),
                 ("lecture", _) => flag.map(|on| self.lecture = on).is_some(),
+                ("vs", id) => {
+                    beside = Some(id.to_owned());
+                    true
+                }
                 ("deck", links) => {
                     self.deck = links
                         .split('|')
@@ -480,6 +571,17 @@ impl PixelstepApp {
             if !ok {
                 problems.push(format!("{name}={value}"));
             }
+        }
+        match beside {
+            Some(id) => {
+                if let Err(e) = self.compare_with(&id, own) {
+                    problems.push(format!("vs={id}: {e}"));
+                }
+            }
+            None if !own.is_empty() => {
+                problems.push("vs. inputs without vs= (the lesson to show beside)".to_owned());
+            }
+            None => {}
         }
         if let Some(k) = slide {
             if k < self.deck.len() {
@@ -516,7 +618,7 @@ impl PixelstepApp {
         self.select(index);
         problems.extend(self.apply_view(&link.view));
         if let Some(step) = link.step {
-            let last = self.trace.len().saturating_sub(1);
+            let last = self.span().saturating_sub(1);
             if step > last {
                 problems.push(format!("step {step} is past the last step, {last}"));
             }
@@ -666,16 +768,15 @@ impl PixelstepApp {
             ui.menu_button("Export", |ui| {
                 if ui
                     .button("This step as SVG")
-                    .on_hover_text("The grid, the pixels so far, the marks and the step's sentence")
+                    .on_hover_text(
+                        "The grid, the pixels so far, the marks and the step's sentence (side by \
+                         side: the left-hand lesson)",
+                    )
                     .clicked()
                 {
-                    let doc =
-                        crate::export::svg(self.lesson(), &self.trace, self.timeline.step, 24.0);
-                    let name = format!(
-                        "pixelstep-{}-step{}.svg",
-                        self.lesson().id(),
-                        self.timeline.step + 1
-                    );
+                    let step = self.lesson_step();
+                    let doc = crate::export::svg(self.lesson(), &self.trace, step, 24.0);
+                    let name = format!("pixelstep-{}-step{}.svg", self.lesson().id(), step + 1);
                     self.save(&name, "image/svg+xml", &doc);
                     ui.close();
                 }
@@ -742,6 +843,7 @@ impl PixelstepApp {
                     }
                 },
             );
+            self.compare_menu_ui(ui);
             if ui
                 .button("Copy link")
                 .on_hover_text("Copy the address of this view: lesson, inputs, step and theme")
@@ -760,6 +862,55 @@ impl PixelstepApp {
                 }
             });
         }
+    }
+
+    /// The Compare menu: ready-made comparisons, and what can go beside the lesson shown.
+    fn compare_menu_ui(&mut self, ui: &mut Ui) {
+        let title = if self.compare.is_some() {
+            "Compare: on"
+        } else {
+            "Compare"
+        };
+        ui.menu_button(title, |ui| {
+            ui.label(
+                RichText::new(
+                    "Two lessons, or two variants of one, side by side on the same input and one \
+                     timeline: the k-th pixel of each is written at the same moment. A drag on \
+                     either canvas moves both.",
+                )
+                .small(),
+            );
+            if self.compare.is_some() && ui.button("Stop comparing").clicked() {
+                self.stop_comparing();
+                ui.close();
+            }
+            ui.separator();
+            ui.label(RichText::new("Beside this lesson").strong());
+            let mut chosen = None;
+            for s in compare::suggestions(self.lesson()) {
+                let on = self
+                    .compare
+                    .as_ref()
+                    .is_some_and(|c| c.lesson.id() == s.id && c.own == s.own);
+                if ui.selectable_label(on, &s.label).clicked() {
+                    chosen = Some(s);
+                }
+            }
+            if let Some(s) = chosen {
+                if let Err(e) = self.compare_with(s.id, s.own) {
+                    self.message = Some(e);
+                }
+                ui.close();
+            }
+            ui.separator();
+            ui.label(RichText::new("Ready-made").strong());
+            for f in compare::FEATURED {
+                if ui.button(f.label).clicked() {
+                    self.open_keeping_view(&f.link());
+                    ui.close();
+                }
+            }
+        });
     }
 
     /// A field for each input that is not a drop-down: numbers drag (or take typing), other
@@ -830,12 +981,24 @@ impl PixelstepApp {
             let lesson = self.lessons[self.current].as_ref();
             ui.heading(format!("§{} {}", lesson.section(), lesson.title()));
             self.inputs_ui(ui);
-            let step = self.trace.steps.get(self.timeline.step);
+            let step = self.trace.steps.get(self.lesson_step());
             let lesson = self.lessons[self.current].as_ref();
             listing_ui(ui, lesson, step);
             ui.add_space(8.0);
             ui.label(RichText::new("Variables").strong());
             vars_ui(ui, step);
+            if let Some(c) = &self.compare {
+                let step = c.trace.steps.get(c.steps(self.timeline.step).1);
+                ui.add_space(8.0);
+                ui.separator();
+                ui.heading(format!("Beside it: {}", c.label()));
+                ui.push_id("beside", |ui| {
+                    listing_ui(ui, c.lesson.as_ref(), step);
+                    ui.add_space(8.0);
+                    ui.label(RichText::new("Variables").strong());
+                    vars_ui(ui, step);
+                });
+            }
             if self.trace.capped {
                 ui.colored_label(
                     ui.visuals().warn_fg_color,
@@ -882,7 +1045,7 @@ impl PixelstepApp {
         }
         self.deck_keys(ui);
         let before = self.timeline.step;
-        let len = self.trace.len();
+        let len = self.span();
         self.timeline.keys(ui, len);
         self.timeline.tick(ui, len);
         let want = self
@@ -899,7 +1062,27 @@ impl PixelstepApp {
                 ui.add_space(2.0);
             });
         }
-        let description = self.description();
+        let description = match (self.description_beside(), &self.compare) {
+            (Some(b), Some(c)) => {
+                // A side that holds its step while the other catches up says so.
+                let now = c.steps(self.timeline.step);
+                let before = self.timeline.step.checked_sub(1).map(|k| c.steps(k));
+                let waits = |side: fn((usize, usize)) -> usize| {
+                    if before.is_some_and(|b| side(b) == side(now)) {
+                        " (waiting)"
+                    } else {
+                        ""
+                    }
+                };
+                format!(
+                    "Left{}: {}\nRight{}: {b}",
+                    waits(|p| p.0),
+                    self.description(),
+                    waits(|p| p.1)
+                )
+            }
+            _ => self.description(),
+        };
         #[cfg(target_arch = "wasm32")]
         super::web::announce(&description);
         egui::Panel::bottom("timeline").show(ui, |ui| {
@@ -913,8 +1096,8 @@ impl PixelstepApp {
                     ui.colored_label(ui.visuals().warn_fg_color, format!("▲ {message}"));
                 }
             }
-            let line = self.trace.steps.get(self.timeline.step).map(|s| s.line);
-            self.timeline.ui(ui, self.trace.len(), line);
+            let line = self.trace.steps.get(self.lesson_step()).map(|s| s.line);
+            self.timeline.ui(ui, len, line);
             ui.label(
                 RichText::new(
                     "Keys: → or PageDown next · ← or PageUp back · Space play · Home · End · \
@@ -933,6 +1116,11 @@ impl PixelstepApp {
                 .min_size(300.0)
                 .max_size(620.0)
                 .show(ui, |ui| self.side_ui(ui));
+        }
+        if self.compare.is_some() {
+            egui::CentralPanel::default().show(ui, |ui| self.side_by_side_ui(ui));
+            self.sync_hash();
+            return;
         }
         egui::CentralPanel::default().show(ui, |ui| {
             let step = self.trace.steps.get(self.timeline.step);
@@ -957,6 +1145,66 @@ impl PixelstepApp {
         });
 
         self.sync_hash();
+    }
+
+    /// The two canvases side by side, each headed by what it shows; a drag on either moves the
+    /// inputs of both.
+    fn side_by_side_ui(&mut self, ui: &mut Ui) {
+        let Some(c) = self.compare.as_mut() else {
+            return;
+        };
+        let (sa, sb) = c.steps(self.timeline.step);
+        let options = CanvasOptions {
+            snap: self.snap,
+            thick: if self.lecture { 1.8 } else { 1.0 },
+            answering: false,
+        };
+        let a = self.lessons[self.current].as_mut();
+        // A's values of the inputs that make B differ, so both headings say what differs.
+        let a_values: Vec<String> = c
+            .own
+            .iter()
+            .filter_map(|(name, _)| {
+                a.params()
+                    .into_iter()
+                    .find(|p| p.name == name)
+                    .map(|p| format!(", {name} = {}", p.value.to_text()))
+            })
+            .collect();
+        let a_title = format!("Left · §{} {}{}", a.section(), a.title(), a_values.concat());
+        let b_title = format!("Right · {}", c.label());
+        let trace = &self.trace;
+        let (mut moved_a, mut moved_b) = (false, false);
+        ui.columns(2, |cols| {
+            cols[0].label(RichText::new(a_title).strong());
+            let last = trace.pixels_at(trace.len().saturating_sub(1));
+            moved_a = canvas_ui(
+                &mut cols[0],
+                a,
+                trace.pixels_at(sa),
+                last,
+                trace.steps.get(sa),
+                options,
+            )
+            .changed;
+            cols[1].label(RichText::new(b_title).strong());
+            let last = c.trace.pixels_at(c.trace.len().saturating_sub(1));
+            moved_b = canvas_ui(
+                &mut cols[1],
+                c.lesson.as_mut(),
+                c.trace.pixels_at(sb),
+                last,
+                c.trace.steps.get(sb),
+                options,
+            )
+            .changed;
+        });
+        if moved_b {
+            c.lead(a);
+        }
+        if moved_a || moved_b {
+            self.rerun();
+        }
     }
 
     /// Keeps the page's hash and the app in step: opens a hash the user changed, and writes the

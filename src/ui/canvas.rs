@@ -131,7 +131,8 @@ fn full_view_texture(
     lesson: &dyn Lesson,
 ) -> Option<(egui::TextureHandle, [usize; 2], i64)> {
     let key = lesson.full_view_key();
-    let id = egui::Id::unique("pixelstep-full-view");
+    // One cache per canvas: side by side, each keeps its own picture.
+    let id = ui.scope_id().with("pixelstep-full-view");
     type Cached = (String, Option<(egui::TextureHandle, [usize; 2], i64)>);
     if let Some((k, cached)) = ui.data(|d| d.get_temp::<Cached>(id)) {
         if k == key {

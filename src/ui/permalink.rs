@@ -17,13 +17,14 @@ pub struct Link {
     pub step: Option<usize>,
     /// Fields that could not be read at all (not `name=value`, or a bad step).
     pub ignored: Vec<String>,
-    /// The view's own fields ([`VIEW_FIELDS`]: theme, snapping, speed, embedding), as given.
+    /// The view's own fields ([`VIEW_FIELDS`]: theme, snapping, speed, embedding, the lesson
+    /// beside this one and its `vs.` inputs), as given.
     pub view: Vec<(String, String)>,
 }
 
 /// Field names that belong to the view, not to a lesson's inputs.
 pub const VIEW_FIELDS: &[&str] = &[
-    "theme", "snap", "speed", "embed", "lecture", "deck", "slide",
+    "theme", "snap", "speed", "embed", "lecture", "deck", "slide", "vs",
 ];
 
 /// Reads a hash (with or without the leading `#`). Never fails: what it cannot read it lists in
@@ -43,7 +44,10 @@ pub fn parse(hash: &str) -> Link {
                 Ok(s) => link.step = Some(s),
                 Err(_) => link.ignored.push(format!("step={value}")),
             },
-            _ if VIEW_FIELDS.contains(&name) => link.view.push((name.to_owned(), value.to_owned())),
+            // `vs.name=value`: an input of the lesson shown beside this one.
+            _ if VIEW_FIELDS.contains(&name) || name.starts_with("vs.") => {
+                link.view.push((name.to_owned(), value.to_owned()))
+            }
             _ => link.params.push((name.to_owned(), value.to_owned())),
         }
     }

@@ -352,6 +352,54 @@ async function main() {
       await page.close();
     }
 
+    // -- lecture mode: the L key turns it on and off, and the link says so --
+    {
+      const page = await context.newPage();
+      const problems = watch(page, 'lecture');
+      await page.goto(`${base}/#lesson=circle&step=9`, { waitUntil: 'load' });
+      if (await check('lecture: app starts', () => waitReady(page, problems))) {
+        await check('lecture: L turns lecture mode on (lecture=1 in the link)', async () => {
+          await focusCanvas(page);
+          await page.keyboard.press('l');
+          await page.waitForFunction(() => /[#&]lecture=1(&|$)/.test(location.hash), null, { timeout: KEY_TIMEOUT_MS });
+          return true;
+        });
+        await page.waitForTimeout(400);
+        await page.screenshot({ path: path.join(SHOTS, 'lecture.png') });
+        await check('lecture: L again turns it off, at the same step', async () => {
+          await page.keyboard.press('l');
+          await page.waitForFunction(() => !/[#&]lecture=1/.test(location.hash), null, { timeout: KEY_TIMEOUT_MS });
+          const h = await page.evaluate(() => location.hash);
+          return /[#&]step=9(&|$)/.test(h) || h;
+        });
+      }
+      checkProblems('lecture', problems);
+      await page.close();
+    }
+
+    // -- side by side: Algorithm 1.3 as printed beside the corrected listing, one timeline --
+    {
+      const page = await context.newPage();
+      const problems = watch(page, 'compare');
+      await page.goto(`${base}/#lesson=circle&r=6&variant=interior&listing=printed&vs=circle&vs.listing=corrected&step=0`, { waitUntil: 'load' });
+      if (await check('compare: app starts with a lesson beside', () => waitReady(page, problems))) {
+        await check('compare: End keeps vs=circle in the link and reaches the last position', async () => {
+          await focusCanvas(page);
+          await page.keyboard.press('End');
+          await page.waitForFunction(() => !/[#&]step=0(&|$)/.test(location.hash), null, { timeout: KEY_TIMEOUT_MS });
+          const h = await page.evaluate(() => location.hash);
+          return (/[#&]vs=circle(&|$)/.test(h) && /[#&]vs\.listing=corrected(&|$)/.test(h)) || h;
+        });
+        await check('compare: the live region reads both sides', async () => {
+          const text = await page.evaluate(() => document.getElementById('pixelstep_live')?.textContent ?? '');
+          return (/^Left.*: Step \d+ of \d+/.test(text) && /Right.*: Step \d+ of \d+/.test(text)) || `live region: "${text}"`;
+        });
+      }
+      await page.screenshot({ path: path.join(SHOTS, 'compare.png') });
+      checkProblems('compare', problems);
+      await page.close();
+    }
+
     // -- every other lesson: the hash chooses it at start; step once; no console errors --
     for (const id of LESSONS.filter((l) => l !== 'dda-line')) {
       const page = await context.newPage();
