@@ -447,3 +447,61 @@ fn the_compare_menu_puts_a_variant_beside_the_lesson() {
     h.run();
     assert!(h.state().comparison().is_none());
 }
+
+#[test]
+fn the_quiz_asks_the_sign_of_p_with_buttons_and_keeps_a_practice_seed() {
+    let mut h = harness(PixelstepApp::new(Some("lesson=circle&quiz=1&practice=3")));
+    assert!(h.state().quiz().on, "quiz=1 opens with the quiz on");
+    assert_eq!(h.state().practice(), Some(3));
+    // The inputs are practice #3's.
+    let mut want = pixelstep::lessons::by_id("circle").expect("registered");
+    want.practise(3);
+    assert_eq!(h.state().lesson().params(), want.params());
+    assert!(h.state().permalink().contains("&quiz=1&practice=3"));
+    // Step on to the first `if P > 0`, answered with its buttons.
+    let mut question = None;
+    for _ in 0..80 {
+        match h.state().quiz().question.clone() {
+            Some(pixelstep::lessons::quiz::Question::Pixel) => {
+                // Answer pixel questions rightly to get on.
+                let k = h.state().quiz().awaiting.expect("waiting");
+                let steps = h.state().trace().steps.clone();
+                let p = h.state().trace().pixels[steps[k - 1].pixels];
+                h.state_mut().answer([p.x as f64, p.y as f64]);
+                h.run();
+            }
+            Some(q) => {
+                question = Some(q);
+                break;
+            }
+            None => {
+                h.key_press(Key::ArrowRight);
+                h.run();
+            }
+        }
+    }
+    let Some(pixelstep::lessons::quiz::Question::Choice {
+        options, answer, ..
+    }) = question
+    else {
+        panic!("a choice about P: {question:?}");
+    };
+    assert!(options[0].starts_with("P > 0"), "{options:?}");
+    let before = h.state().quiz().right;
+    h.get_by_label(&options[answer]).click();
+    h.run();
+    let q = h.state().quiz();
+    assert_eq!(q.right, before + 1, "{:?}", q.feedback);
+    assert!(q.question.is_none());
+    // A new practice input: the next seed, from the first step, and a changed input ends it.
+    h.get_by_label("New practice input").click();
+    h.run();
+    assert_eq!(h.state().practice(), Some(4));
+    assert_eq!(h.state().step(), 0);
+    h.state_mut()
+        .lesson_mut()
+        .set_param("r", "5")
+        .expect("valid");
+    h.state_mut().rerun();
+    assert_eq!(h.state().practice(), None);
+}

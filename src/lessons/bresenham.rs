@@ -255,6 +255,17 @@ impl Lesson for Bresenham {
             _ => {}
         }
     }
+    fn question(&self, trace: &Trace, k: usize) -> Option<super::quiz::Question> {
+        super::quiz::sign_question(
+            trace,
+            k,
+            10,
+            "b ≥ Δy",
+            ["a moves on by one and b ⇐ b − Δy", "a stays"],
+            &["a", "b", "Δy (major)"],
+        )
+        .or_else(|| super::quiz::pixel_question(trace, k))
+    }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let at = |p: (i64, i64)| [p.0 as f64, p.1 as f64];
         let mut marks = vec![Mark::Segment {

@@ -299,6 +299,17 @@ impl Lesson for Circle {
             _ => {}
         }
     }
+    fn question(&self, trace: &Trace, k: usize) -> Option<super::quiz::Question> {
+        super::quiz::sign_question(
+            trace,
+            k,
+            10,
+            "P > 0",
+            ["the point is outside, so x steps inward", "x stays"],
+            &["P", "x", "y"],
+        )
+        .or_else(|| super::quiz::pixel_question(trace, k))
+    }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let c = [self.centre.0 as f64, self.centre.1 as f64];
         let r = self.r as f64;

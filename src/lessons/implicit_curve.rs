@@ -311,6 +311,17 @@ impl Lesson for ImplicitCurve {
             _ => {}
         }
     }
+    fn question(&self, trace: &Trace, k: usize) -> Option<super::quiz::Question> {
+        super::quiz::sign_question(
+            trace,
+            k,
+            2,
+            "f ≤ 0",
+            ["inside or on the curve", "outside the curve"],
+            &["x", "y", "f"],
+        )
+        .or_else(|| super::quiz::pixel_question(trace, k))
+    }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let c = [self.centre.0 as f64, self.centre.1 as f64];
         let points = self

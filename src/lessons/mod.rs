@@ -24,6 +24,7 @@ pub mod params;
 pub mod perspective;
 pub mod photon_map;
 pub mod polygon_fill;
+pub mod quiz;
 pub mod ray_aabb;
 pub mod ray_generation;
 pub mod ray_inputs;
@@ -392,6 +393,29 @@ pub trait Lesson {
     /// again is the point (blending).
     fn outline_overdraw(&self) -> bool {
         true
+    }
+
+    /// The question the quiz asks before step `k` (about what step `k` does), if any. By
+    /// default: which pixel it writes, for a step that writes one. Lessons add their own
+    /// decisions (see [`quiz`]).
+    fn question(&self, trace: &Trace, k: usize) -> Option<quiz::Question> {
+        quiz::pixel_question(trace, k)
+    }
+
+    /// Random inputs for practice, the same for the same `seed`: the defaults, then each
+    /// handle dragged to a random point of the grid on a quarter-pixel lattice (the lesson's
+    /// own drag rules keep every input valid, and whole-number inputs land on whole numbers).
+    fn practise(&mut self, seed: u32) {
+        self.reset();
+        let screen = self.screen();
+        let (w, h) = (screen.width.max(1) as f64, screen.height.max(1) as f64);
+        for i in 0..self.handles().len() {
+            let at = |axis: i64, size: f64| {
+                let u = crate::algo::hash01(i as i64, axis, 0x5eed, i64::from(seed));
+                ((u * (size - 1.0) * 4.0).floor() / 4.0).max(0.0)
+            };
+            self.drag(i, [at(0, w), at(1, h)]);
+        }
     }
 
     /// Buttons the lesson offers beside its inputs (such as "Add vertex").

@@ -187,6 +187,10 @@ impl Lesson for PolygonFill {
             }
         }
     }
+    fn question(&self, trace: &Trace, k: usize) -> Option<super::quiz::Question> {
+        super::quiz::table_question(trace, k, "active edge table", "Y")
+            .or_else(|| super::quiz::pixel_question(trace, k))
+    }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let n = self.points.len();
         let mut marks: Vec<Mark> = (0..n)

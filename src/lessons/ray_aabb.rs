@@ -202,6 +202,9 @@ impl Lesson for RayAabb {
         self.ray = Ray { origin: o, dir: d };
         true
     }
+    fn question(&self, trace: &Trace, k: usize) -> Option<super::quiz::Question> {
+        super::quiz::hit_question(trace, k, "box")
+    }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let reach = (self.width + self.height) as f64 * 2.0;
         let (a, b) = (self.min, self.max);

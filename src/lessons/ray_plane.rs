@@ -211,6 +211,9 @@ impl Lesson for RayPlane {
         }
         true
     }
+    fn question(&self, trace: &Trace, k: usize) -> Option<super::quiz::Question> {
+        super::quiz::hit_question(trace, k, "plane")
+    }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let reach = (self.width + self.height) as f64 * 2.0;
         let mut marks = Vec::new();

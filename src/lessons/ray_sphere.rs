@@ -223,6 +223,9 @@ impl Lesson for RaySphere {
         self.r = r;
         true
     }
+    fn question(&self, trace: &Trace, k: usize) -> Option<super::quiz::Question> {
+        super::quiz::hit_question(trace, k, "sphere")
+    }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let reach = (self.width + self.height) as f64 * 2.0;
         let c = [self.c.x, self.c.y];

@@ -332,6 +332,14 @@ impl Lesson for Raytrace {
             self.pixel = p;
         }
     }
+    fn question(&self, trace: &Trace, k: usize) -> Option<super::quiz::Question> {
+        // What each of the chosen pixel's rays meets first; the image's pixels are not asked.
+        let world = self.world();
+        let mut names: Vec<&str> = world.objects.iter().map(|o| o.name).collect();
+        names.push("nothing");
+        names.push("nothing: the light is seen");
+        super::quiz::first_hit_question(trace, k, &names)
+    }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let mut marks = vec![
             Mark::PixelOutline {

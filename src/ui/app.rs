@@ -54,10 +54,13 @@ pub struct PixelstepApp {
     slide: usize,
     /// A second lesson (or variant) beside the first, on its inputs and one timeline.
     compare: Option<Comparison>,
+    /// The seed the inputs were made from for practice, until they are changed.
+    practice: Option<u32>,
 }
 
-/// Predict the next step: before a step that writes pixels the app stops and the student
-/// clicks the pixel they expect; the trace says whether it is right.
+/// Predict the next step: before each of the lesson's decisions (a step that writes a pixel,
+/// the sign of P, the next active edge table, where a ray hits) the app stops and the student
+/// answers; the trace says whether it is right.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Quiz {
     /// Whether the quiz is on.
@@ -66,10 +69,15 @@ pub struct Quiz {
     pub asked: u32,
     /// Right answers.
     pub right: u32,
-    /// The step whose pixel is being asked for, while the app waits for a click.
+    /// The step being asked about, while the app waits for an answer.
     pub awaiting: Option<usize>,
+    /// What is asked about that step.
+    pub question: Option<lessons::quiz::Question>,
     /// What the last answer was told: right or not, and why.
     pub feedback: Option<(bool, String)>,
+    /// The step just answered (by a button, earlier in the frame than the gate), which the
+    /// gate must not ask about again.
+    answered: Option<usize>,
 }
 
 /// How much bigger everything is in lecture mode.
@@ -110,6 +118,7 @@ impl PixelstepApp {
             slide: 0,
             quiz: Quiz::default(),
             compare: None,
+            practice: None,
         };
         if let Some(hash) = hash.filter(|h| !h.trim_start_matches('#').is_empty()) {
             app.open_link(hash);
@@ -178,6 +187,21 @@ impl PixelstepApp {
         }
     }
 
+    /// New inputs for practice from `seed` (the same seed gives the same inputs, and the link
+    /// says which), from the first step.
+    pub fn practise(&mut self, seed: u32) {
+        self.lesson_mut().practise(seed);
+        self.rerun();
+        self.practice = Some(seed);
+        self.timeline.step = 0;
+        self.timeline.playing = false;
+    }
+
+    /// The seed the inputs were made from for practice, while they are unchanged.
+    pub fn practice(&self) -> Option<u32> {
+        self.practice
+    }
+
     /// Back to one lesson, at the step it showed.
     pub fn stop_comparing(&mut self) {
         self.timeline.step = self.lesson_step();
@@ -205,6 +229,8 @@ impl PixelstepApp {
     /// Re-runs the algorithm after an input changed, keeping the step position sensible.
     pub fn rerun(&mut self) {
         self.quiz.awaiting = None;
+        self.quiz.question = None;
+        self.practice = None;
         let old_len = self.span();
         self.trace = self.lesson().trace();
         if let Some(c) = self.compare.as_mut() {
@@ -236,6 +262,12 @@ impl PixelstepApp {
         }
         if self.lecture {
             out.push_str("&lecture=1");
+        }
+        if self.quiz.on {
+            out.push_str("&quiz=1");
+        }
+        if let Some(seed) = self.practice {
+            out.push_str(&format!("&practice={seed}"));
         }
         if !self.deck.is_empty() {
             let entries: Vec<String> = self.deck.iter().map(|l| permalink::encode(l)).collect();
@@ -276,6 +308,7 @@ impl PixelstepApp {
     /// Opens `link` (lesson, inputs, step, the lesson beside it) but keeps the view's own
     /// settings: theme, snapping, speed, embedding, lecture mode and the deck.
     pub fn open_keeping_view(&mut self, link: &str) {
+        let quiz = self.quiz.on;
         let keep = (
             self.theme,
             self.snap,
@@ -295,6 +328,9 @@ impl PixelstepApp {
             self.deck,
             self.slide,
         ) = keep;
+        if quiz && !self.quiz.on && self.compare.is_none() {
+            self.set_quiz(true);
+        }
     }
 
     /// In a deck, the clicker's keys go on to the next link past a lesson's last step and back
@@ -363,15 +399,19 @@ impl PixelstepApp {
         };
     }
 
-    /// The first step after `from` (up to `to`) that writes a pixel.
-    fn first_writing_step(&self, from: usize, to: usize) -> Option<usize> {
-        let steps = &self.trace.steps;
-        (from + 1..=to.min(steps.len().saturating_sub(1)))
-            .find(|&k| steps[k].pixels > steps[k - 1].pixels)
+    /// The first step after `from` (up to `to`) the lesson asks about, and the question.
+    fn first_question(&self, from: usize, to: usize) -> Option<(usize, lessons::quiz::Question)> {
+        let last = self.trace.len().saturating_sub(1);
+        (from + 1..=to.min(last))
+            .find_map(|k| self.lesson().question(&self.trace, k).map(|q| (k, q)))
     }
 
     /// Holds the timeline before the next pixel-writing step while the quiz waits for an answer.
     fn quiz_gate(&mut self, before: usize) {
+        let before = match self.quiz.answered.take() {
+            Some(k) if k > before => k,
+            _ => before,
+        };
         if !self.quiz.on {
             return;
         }
@@ -387,22 +427,71 @@ impl PixelstepApp {
             }
             // Stepped back: the question no longer stands.
             self.quiz.awaiting = None;
+            self.quiz.question = None;
             return;
         }
         if now > before {
-            if let Some(k) = self.first_writing_step(before, now) {
+            if let Some((k, q)) = self.first_question(before, now) {
                 self.timeline.step = k - 1;
                 self.timeline.playing = false;
                 self.quiz.awaiting = Some(k);
+                self.quiz.question = Some(q);
             }
         }
     }
 
-    /// Takes a click at device point `at` as the answer to the waiting question.
-    pub fn answer(&mut self, at: [f64; 2]) {
-        let Some(k) = self.quiz.awaiting.take() else {
+    /// Scores an answer to the question about step `k`, says why, and takes the step.
+    fn settle(&mut self, k: usize, (right, text): (bool, String)) {
+        self.quiz.asked += 1;
+        if right {
+            self.quiz.right += 1;
+        }
+        self.quiz.feedback = Some((right, text));
+        self.quiz.awaiting = None;
+        self.quiz.question = None;
+        self.quiz.answered = Some(k);
+        self.timeline.step = k;
+    }
+
+    /// Takes option `i` as the answer to a waiting choice (the sign of P, the next table, what
+    /// a ray meets).
+    pub fn answer_choice(&mut self, i: usize) {
+        let (Some(k), Some(q)) = (self.quiz.awaiting, &self.quiz.question) else {
             return;
         };
+        if let Some(verdict) = q.check_choice(i) {
+            self.settle(k, verdict);
+        }
+    }
+
+    /// Answers a waiting "where does the ray hit?" with "it misses".
+    pub fn answer_miss(&mut self) {
+        let (Some(k), Some(q)) = (self.quiz.awaiting, &self.quiz.question) else {
+            return;
+        };
+        if let Some(verdict) = q.check_point(None) {
+            self.settle(k, verdict);
+        }
+    }
+
+    /// Takes a click at device point `at` as the answer to the waiting question (a pixel, or
+    /// where a ray hits).
+    pub fn answer(&mut self, at: [f64; 2]) {
+        let Some(k) = self.quiz.awaiting else {
+            return;
+        };
+        match &self.quiz.question {
+            Some(q @ lessons::quiz::Question::Point { .. }) => {
+                if let Some(verdict) = q.check_point(Some(at)) {
+                    self.settle(k, verdict);
+                }
+                return;
+            }
+            Some(lessons::quiz::Question::Choice { .. }) => return,
+            _ => {}
+        }
+        self.quiz.awaiting = None;
+        self.quiz.question = None;
         let steps = &self.trace.steps;
         let (from, to) = (
             steps[k - 1].pixels,
@@ -416,9 +505,7 @@ impl PixelstepApp {
             .map(|f| format!("({}, {})", f.x, f.y))
             .collect::<Vec<_>>()
             .join(", ");
-        self.quiz.asked += 1;
         let text = if right {
-            self.quiz.right += 1;
             format!("Right: step {} writes {truth}.", k + 1)
         } else {
             format!(
@@ -427,8 +514,7 @@ impl PixelstepApp {
                 steps[k].line
             )
         };
-        self.quiz.feedback = Some((right, text));
-        self.timeline.step = k;
+        self.settle(k, (right, text));
     }
 
     /// Whether lecture mode is on.
@@ -517,6 +603,7 @@ impl PixelstepApp {
         let mut slide = None;
         let mut beside: Option<String> = None;
         let mut own = Vec::new();
+        let mut quiz = false;
         for (name, value) in view {
             if let Some(input) = name.strip_prefix("vs.") {
                 own.push((input.to_owned(), value.clone()));
@@ -540,6 +627,9 @@ impl PixelstepApp {
                 ("snap", _) => flag.map(|on| self.snap = on).is_some(),
                 ("embed", _) => flag.map(|on| self.embed = on).is_some(),
                 ("lecture", _) => flag.map(|on| self.lecture = on).is_some(),
+                ("quiz", _) => flag.map(|on| quiz = on).is_some(),
+                // Applied before the link's inputs, by `open_link`.
+                ("practice", seed) => seed.parse::<u32>().is_ok(),
                 ("vs", id) => {
                     beside = Some(id.to_owned());
                     true
@@ -583,6 +673,7 @@ impl PixelstepApp {
             }
             None => {}
         }
+        self.set_quiz(quiz);
         if let Some(k) = slide {
             if k < self.deck.len() {
                 self.slide = k;
@@ -614,9 +705,19 @@ impl PixelstepApp {
         };
         self.current = index;
         self.lesson_mut().reset();
+        // Practice inputs come from their seed first; inputs the link names win over them.
+        let seed = link
+            .view
+            .iter()
+            .find(|(name, _)| name == "practice")
+            .and_then(|(_, v)| v.parse::<u32>().ok());
+        if let Some(seed) = seed {
+            self.lesson_mut().practise(seed);
+        }
         problems.extend(permalink::apply_params(&link, self.lesson_mut()));
         self.select(index);
         problems.extend(self.apply_view(&link.view));
+        self.practice = seed;
         if let Some(step) = link.step {
             let last = self.span().saturating_sub(1);
             if step > last {
@@ -636,12 +737,51 @@ impl PixelstepApp {
         ui.horizontal_wrapped(|ui| {
             let score = format!("Quiz: {} right of {}", self.quiz.right, self.quiz.asked);
             ui.label(RichText::new(score).strong());
+            let next = self.practice.map_or(1, |s| s.wrapping_add(1));
+            if ui
+                .button("New practice input")
+                .on_hover_text(
+                    "Random inputs from a numbered seed; the link keeps the seed (practice=N), \
+                     so the same exercise can be shared",
+                )
+                .clicked()
+            {
+                self.practise(next);
+            }
+            if let Some(seed) = self.practice {
+                ui.label(RichText::new(format!("practice #{seed}")).weak());
+            }
+            ui.separator();
             match (&self.quiz.awaiting, &self.quiz.feedback) {
                 (Some(k), _) => {
-                    ui.label(
-                        RichText::new(format!("Predict: click the pixel step {} writes.", k + 1))
-                            .color(ui.visuals().warn_fg_color),
-                    );
+                    let warn = ui.visuals().warn_fg_color;
+                    match self.quiz.question.clone() {
+                        Some(lessons::quiz::Question::Choice {
+                            prompt, options, ..
+                        }) => {
+                            ui.label(RichText::new(format!("Predict: {prompt}")).color(warn));
+                            for (i, option) in options.iter().enumerate() {
+                                if ui.button(option).clicked() {
+                                    self.answer_choice(i);
+                                }
+                            }
+                        }
+                        Some(lessons::quiz::Question::Point { prompt, .. }) => {
+                            ui.label(RichText::new(format!("Predict: {prompt}")).color(warn));
+                            if ui.button("It misses").clicked() {
+                                self.answer_miss();
+                            }
+                        }
+                        _ => {
+                            ui.label(
+                                RichText::new(format!(
+                                    "Predict: click the pixel step {} writes.",
+                                    k + 1
+                                ))
+                                .color(warn),
+                            );
+                        }
+                    }
                 }
                 (None, Some((right, text))) => {
                     let colour = if *right {
@@ -652,7 +792,10 @@ impl PixelstepApp {
                     ui.label(RichText::new(text).color(colour));
                 }
                 (None, None) => {
-                    ui.label("Step on: before each pixel is written you are asked where.");
+                    ui.label(
+                        "Step on: before each decision (a pixel, a sign, a table, a ray's hit) \
+                         you are asked what comes next.",
+                    );
                 }
             }
         });
@@ -1128,7 +1271,12 @@ impl PixelstepApp {
             let last = self.trace.pixels_at(self.trace.len().saturating_sub(1));
             let lesson = self.lessons[self.current].as_mut();
             let thick = if self.lecture { 1.8 } else { 1.0 };
-            let answering = self.quiz.awaiting.is_some();
+            // A click answers a pixel or a hit; a choice is answered with its buttons.
+            let answering = self.quiz.awaiting.is_some()
+                && !matches!(
+                    self.quiz.question,
+                    Some(lessons::quiz::Question::Choice { .. })
+                );
             let options = CanvasOptions {
                 snap: self.snap,
                 thick,

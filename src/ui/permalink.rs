@@ -24,7 +24,7 @@ pub struct Link {
 
 /// Field names that belong to the view, not to a lesson's inputs.
 pub const VIEW_FIELDS: &[&str] = &[
-    "theme", "snap", "speed", "embed", "lecture", "deck", "slide", "vs",
+    "theme", "snap", "speed", "embed", "lecture", "deck", "slide", "vs", "quiz", "practice",
 ];
 
 /// Reads a hash (with or without the leading `#`). Never fails: what it cannot read it lists in
@@ -68,9 +68,16 @@ pub fn format(lesson: &dyn Lesson, step: usize) -> String {
 }
 
 /// Applies `link`'s inputs to `lesson`; returns a message for each one that was refused.
+/// Refused ones are tried once more after the rest, since an input's range can depend on
+/// another that comes later (the light's `lx` must stay in the unit circle with `ly`).
 pub fn apply_params(link: &Link, lesson: &mut dyn Lesson) -> Vec<String> {
-    link.params
+    let refused: Vec<&(String, String)> = link
+        .params
         .iter()
+        .filter(|(name, value)| lesson.set_param(name, value).is_err())
+        .collect();
+    refused
+        .into_iter()
         .filter_map(|(name, value)| lesson.set_param(name, value).err())
         .collect()
 }
