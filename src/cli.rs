@@ -16,9 +16,11 @@ usage:
   pixelstep list                              the lesson ids with their booklet sections
   pixelstep trace <lesson-id> [--set name=value]...
                                               the whole trace of one run, as JSON on stdout
-  pixelstep render <lesson-id> [--set name=value]... [--step N] [--cell PX] --out FILE.svg
-                                              one step as an SVG figure (PX units per pixel,
-                                              default 24; N past the end is the last step)
+  pixelstep render <lesson-id> [--set name=value]... [--step N] [--cell PX] [--scale S]
+                 --out FILE.svg|FILE.png      one step as a figure: SVG, or PNG (PX units per
+                                              pixel, default 24; S image pixels per unit for a
+                                              PNG, 0.25..8, default 2; N past the end is the
+                                              last step)
   pixelstep --help                            this text
 
 example:
@@ -36,8 +38,8 @@ pub enum Command {
     Write {
         /// Where.
         path: String,
-        /// What.
-        contents: String,
+        /// What (text for an SVG, bytes for a PNG).
+        contents: Vec<u8>,
         /// What to print once it is written.
         note: String,
     },
@@ -129,8 +131,8 @@ fn lesson_from(
 }
 
 fn render(args: &[String]) -> Result<Command, String> {
-    let (lesson, options) = lesson_from(args, &["step", "cell", "out"])?;
-    let (mut step, mut cell, mut out) = (None, 24.0, None);
+    let (lesson, options) = lesson_from(args, &["step", "cell", "scale", "out"])?;
+    let (mut step, mut cell, mut scale, mut out) = (None, 24.0, 2.0, None);
     for (name, value) in options {
         match name.as_str() {
             "step" => {
@@ -147,17 +149,30 @@ fn render(args: &[String]) -> Result<Command, String> {
                     .filter(|c| (2.0..=200.0).contains(c))
                     .ok_or_else(|| format!("--cell {value}: expected a number in 2..200"))?
             }
+            "scale" => {
+                scale = value
+                    .parse::<f64>()
+                    .ok()
+                    .filter(|s| (0.25..=8.0).contains(s))
+                    .ok_or_else(|| format!("--scale {value}: expected a number in 0.25..8"))?
+            }
             _ => out = Some(value),
         }
     }
-    let path = out.ok_or_else(|| "render needs --out FILE.svg".to_owned())?;
-    if !path.to_ascii_lowercase().ends_with(".svg") {
-        return Err(format!("--out {path}: only .svg figures are written"));
+    let path = out.ok_or_else(|| "render needs --out FILE.svg or FILE.png".to_owned())?;
+    let lower = path.to_ascii_lowercase();
+    let png = lower.ends_with(".png");
+    if !(png || lower.ends_with(".svg")) {
+        return Err(format!("--out {path}: figures are written as .svg or .png"));
     }
     let trace = lesson.trace();
     let last = trace.len().saturating_sub(1);
     let step = step.unwrap_or(last).min(last);
-    let contents = crate::export::svg(lesson.as_ref(), &trace, step, cell);
+    let contents = if png {
+        png_bytes(lesson.as_ref(), &trace, step, cell, scale)?
+    } else {
+        crate::export::svg(lesson.as_ref(), &trace, step, cell).into_bytes()
+    };
     Ok(Command::Write {
         note: format!(
             "wrote {path}: {} step {} of {}\n",
@@ -168,6 +183,28 @@ fn render(args: &[String]) -> Result<Command, String> {
         path,
         contents,
     })
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn png_bytes(
+    lesson: &dyn lessons::Lesson,
+    trace: &crate::trace::Trace,
+    step: usize,
+    cell: f64,
+    scale: f64,
+) -> Result<Vec<u8>, String> {
+    crate::export::png(lesson, trace, step, cell, scale)
+}
+
+#[cfg(target_arch = "wasm32")]
+fn png_bytes(
+    _: &dyn lessons::Lesson,
+    _: &crate::trace::Trace,
+    _: usize,
+    _: f64,
+    _: f64,
+) -> Result<Vec<u8>, String> {
+    Err("PNG figures are written by the native command line".to_owned())
 }
 
 fn trace(args: &[String]) -> Result<String, String> {

@@ -1,6 +1,10 @@
-//! The shown step as a figure for slides and handouts: an SVG document with what the canvas
-//! draws (the grid, the pixels written so far, the marks, the handles, the axes) and the step's
-//! sentence as a caption. No egui: the command line's `render` and the app's export share it.
+//! The shown step as a figure for slides and handouts: what the canvas draws (the grid, the
+//! pixels written so far, the marks, the handles, the axes) and the step's sentence as a
+//! caption. No egui: the command line's `render` and the app's export share it.
+//!
+//! One layout, two back ends behind [`Painter`]: [`svg`] writes an SVG document, [`pixmap`]
+//! paints a raster image with tiny-skia (its text drawn from the glyph outlines of the fonts
+//! egui ships, read with skrifa), which [`png`] encodes natively.
 //!
 //! Colours are the canvas's light theme (the Okabe–Ito palette of `ui/canvas.rs`).
 
@@ -9,23 +13,81 @@ use std::fmt::Write as _;
 use crate::lessons::{describe, Lesson, Mark, Role};
 use crate::trace::{Fragment, Trace};
 
+/// A colour, 8 bits a channel.
+pub type Rgb = [u8; 3];
+
 /// The light theme's colours, as the canvas has them.
 mod ink {
-    pub const INK: &str = "#141414";
-    pub const FAINT: &str = "#cdcdcd";
-    pub const GRID_FILL: &str = "#fafafa";
-    pub const DOT: &str = "#787878";
-    pub const START_OFFSET: &str = "#009e73";
-    pub const INCREMENT: &str = "#cc79a7";
-    pub const CURRENT: &str = "#d55e00";
-    pub const FOCUS: &str = "#e69f00";
-    pub const BOUNDARY: &str = "#0072b2";
-    pub const OUTLINE: &str = "#141414";
+    use super::Rgb;
+    pub const INK: Rgb = [0x14, 0x14, 0x14];
+    pub const FAINT: Rgb = [0xcd, 0xcd, 0xcd];
+    pub const GRID_FILL: Rgb = [0xfa, 0xfa, 0xfa];
+    pub const DOT: Rgb = [0x78, 0x78, 0x78];
+    pub const START_OFFSET: Rgb = [0x00, 0x9e, 0x73];
+    pub const INCREMENT: Rgb = [0xcc, 0x79, 0xa7];
+    pub const CURRENT: Rgb = [0xd5, 0x5e, 0x00];
+    pub const FOCUS: Rgb = [0xe6, 0x9f, 0x00];
+    pub const BOUNDARY: Rgb = [0x00, 0x72, 0xb2];
+    pub const OUTLINE: Rgb = [0x14, 0x14, 0x14];
+    pub const WHITE: Rgb = [0xff, 0xff, 0xff];
 }
 
-/// Room around the grid for the axes' numbers, in SVG units, and a caption line's height.
+/// Room around the grid for the axes' numbers, in figure units, and a caption line's height.
 const PAD: f64 = 36.0;
 const LINE: f64 = 19.0;
+
+/// Where a text's `x` is: its start, middle or end.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Anchor {
+    /// `x` is where the text starts.
+    Start,
+    /// `x` is the text's middle.
+    Middle,
+    /// `x` is where the text ends.
+    End,
+}
+
+/// How a line is drawn.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pen {
+    /// Its colour.
+    pub rgb: Rgb,
+    /// Its width, in figure units.
+    pub width: f64,
+    /// Its opacity, 0..1.
+    pub opacity: f64,
+    /// Dashes: on and off lengths.
+    pub dash: Option<[f64; 2]>,
+}
+
+impl Pen {
+    fn solid(rgb: Rgb, width: f64) -> Self {
+        Self {
+            rgb,
+            width,
+            opacity: 1.0,
+            dash: None,
+        }
+    }
+}
+
+/// What a figure is drawn with. Coordinates are figure units, y down, (0, 0) top left.
+pub trait Painter {
+    /// A filled rectangle; `pixel` marks a written pixel (SVG gives it `class="px"`).
+    fn rect(&mut self, r: [f64; 4], fill: Rgb, opacity: f64, pixel: bool);
+    /// A rectangle's outline.
+    fn rect_outline(&mut self, r: [f64; 4], pen: Pen);
+    /// Line segments, all with one pen.
+    fn segments(&mut self, segments: &[[(f64, f64); 2]], pen: Pen);
+    /// A circle, filled and/or outlined.
+    fn circle(&mut self, c: (f64, f64), r: f64, fill: Option<Rgb>, outline: Option<Pen>);
+    /// Many small filled circles of one size and colour (the pixel centres).
+    fn dots(&mut self, centres: &[(f64, f64)], r: f64, fill: Rgb);
+    /// A line of text, its baseline at `y`.
+    fn text(&mut self, at: (f64, f64), size: f64, anchor: Anchor, fill: Rgb, text: &str);
+    /// Clips what follows to `r`, or ends the clip with `None`.
+    fn clip(&mut self, r: Option<[f64; 4]>);
+}
 
 /// `text` broken at spaces into lines of at most `width` characters.
 fn wrap(text: &str, width: usize) -> Vec<String> {
@@ -46,7 +108,7 @@ fn wrap(text: &str, width: usize) -> Vec<String> {
     lines
 }
 
-/// Maps device coordinates to the SVG's.
+/// Maps device coordinates to the figure's.
 struct Frame {
     cell: f64,
     margin: f64,
@@ -62,9 +124,12 @@ impl Frame {
     }
 }
 
-fn rgb(c: [f64; 3]) -> String {
-    let b = |v: f64| (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
-    format!("#{:02x}{:02x}{:02x}", b(c[0]), b(c[1]), b(c[2]))
+fn rgb8(c: [f64; 3]) -> Rgb {
+    c.map(|v| (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8)
+}
+
+fn hex(c: Rgb) -> String {
+    format!("#{:02x}{:02x}{:02x}", c[0], c[1], c[2])
 }
 
 /// Text made safe for XML.
@@ -80,8 +145,17 @@ fn finite(p: [f64; 2]) -> bool {
     p[0].is_finite() && p[1].is_finite() && p[0].abs() < 1e7 && p[1].abs() < 1e7
 }
 
-/// The figure of step `step` of `trace` (clamped to the last), `cell` SVG units per pixel.
-pub fn svg(lesson: &dyn Lesson, trace: &Trace, step: usize, cell: f64) -> String {
+/// The figure's size and what goes in it.
+struct Layout {
+    frame: Frame,
+    step: usize,
+    width: f64,
+    height: f64,
+    sentence: String,
+    caption: Vec<String>,
+}
+
+fn layout(lesson: &dyn Lesson, trace: &Trace, step: usize, cell: f64) -> Layout {
     let cell = if cell.is_finite() {
         cell.clamp(2.0, 200.0)
     } else {
@@ -90,11 +164,6 @@ pub fn svg(lesson: &dyn Lesson, trace: &Trace, step: usize, cell: f64) -> String
     let screen = lesson.screen();
     let (w, h) = (screen.width as f64, screen.height as f64);
     let margin = lesson.margin().clamp(0.0, 64.0);
-    let f = Frame {
-        cell,
-        margin,
-        height: h,
-    };
     let step = step.min(trace.len().saturating_sub(1));
     let width = 2.0 * PAD + (w + 2.0 * margin) * cell;
     let sentence = describe(lesson, trace, step);
@@ -103,88 +172,75 @@ pub fn svg(lesson: &dyn Lesson, trace: &Trace, step: usize, cell: f64) -> String
         (((width - 2.0 * PAD) / 7.4) as usize).max(30),
     );
     let height = 2.0 * PAD + (h + 2.0 * margin) * cell + LINE * caption.len() as f64 + 8.0;
-    let mut out = String::new();
-    let _ = writeln!(
-        out,
-        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.1} {height:.1}" font-family="sans-serif">"#
-    );
-    let _ = writeln!(
-        out,
-        "<title>§{} {} — step {} of {}</title>\n<desc>{}</desc>",
-        escape(lesson.section()),
-        escape(lesson.title()),
-        step + 1,
-        trace.len(),
-        escape(&sentence)
-    );
-    let _ = writeln!(out, r#"<rect width="100%" height="100%" fill="white"/>"#);
+    Layout {
+        frame: Frame {
+            cell,
+            margin,
+            height: h,
+        },
+        step,
+        width,
+        height,
+        sentence,
+        caption,
+    }
+}
+
+/// Draws the figure `l` of `lesson`'s `trace` with `p`.
+fn paint(lesson: &dyn Lesson, trace: &Trace, l: &Layout, p: &mut dyn Painter) {
+    let f = &l.frame;
+    let cell = f.cell;
+    let screen = lesson.screen();
+    let (w, h) = (screen.width as f64, screen.height as f64);
+    let margin = f.margin;
+    p.rect([0.0, 0.0, l.width, l.height], ink::WHITE, 1.0, false);
     let (x0, y0) = f.at([-0.5, h - 0.5]);
-    let _ = writeln!(
-        out,
-        r#"<rect x="{x0:.2}" y="{y0:.2}" width="{:.2}" height="{:.2}" fill="{}"/>"#,
-        w * cell,
-        h * cell,
-        ink::GRID_FILL
-    );
-    let pixels = trace.pixels_at(step);
-    let pixel = |out: &mut String, p: &Fragment, opacity: f64| {
-        if !screen.contains(p.x, p.y) {
+    p.rect([x0, y0, w * cell, h * cell], ink::GRID_FILL, 1.0, false);
+    let pixels = trace.pixels_at(l.step);
+    let pixel = |p: &mut dyn Painter, px: &Fragment, opacity: f64| {
+        if !screen.contains(px.x, px.y) {
             return;
         }
-        let (x, y) = f.at([p.x as f64 - 0.5, p.y as f64 + 0.5]);
-        let a = p.rgba[3].clamp(0.0, 1.0) * opacity;
-        let _ = writeln!(
-            out,
-            r#"<rect class="px" x="{x:.2}" y="{y:.2}" width="{cell:.2}" height="{cell:.2}" fill="{}" fill-opacity="{a:.3}"/>"#,
-            rgb([p.rgba[0], p.rgba[1], p.rgba[2]])
+        let (x, y) = f.at([px.x as f64 - 0.5, px.y as f64 + 0.5]);
+        let a = px.rgba[3].clamp(0.0, 1.0) * opacity;
+        p.rect(
+            [x, y, cell, cell],
+            rgb8([px.rgba[0], px.rgba[1], px.rgba[2]]),
+            a,
+            true,
         );
     };
     if lesson.backdrop() {
         let last = trace.pixels_at(trace.len().saturating_sub(1));
-        for p in &last[pixels.len().min(last.len())..] {
-            pixel(&mut out, p, 0.5);
+        for px in &last[pixels.len().min(last.len())..] {
+            pixel(p, px, 0.5);
         }
     }
-    for p in pixels {
-        pixel(&mut out, p, 1.0);
+    for px in pixels {
+        pixel(p, px, 1.0);
     }
     // Pixel borders, centres, axis numbers.
-    let mut grid = String::new();
+    let mut grid = Vec::new();
     for x in 0..=screen.width {
-        let (a, b) = (
+        grid.push([
             f.at([x as f64 - 0.5, -0.5]),
             f.at([x as f64 - 0.5, h - 0.5]),
-        );
-        let _ = write!(grid, "M{:.2} {:.2}V{:.2}", a.0, a.1, b.1);
+        ]);
     }
     for y in 0..=screen.height {
-        let (a, b) = (
+        grid.push([
             f.at([-0.5, y as f64 - 0.5]),
             f.at([w - 0.5, y as f64 - 0.5]),
-        );
-        let _ = write!(grid, "M{:.2} {:.2}H{:.2}", a.0, a.1, b.0);
+        ]);
     }
-    let _ = writeln!(
-        out,
-        r#"<path d="{grid}" stroke="{}" stroke-width="1" fill="none"/>"#,
-        ink::FAINT
-    );
+    p.segments(&grid, Pen::solid(ink::FAINT, 1.0));
     if cell >= 6.0 && screen.width * screen.height <= 65_536 {
         let r = (cell * 0.06).clamp(1.0, 3.0);
-        let mut dots = String::new();
-        for y in 0..screen.height {
-            for x in 0..screen.width {
-                let (cx, cy) = f.at([x as f64, y as f64]);
-                let _ = write!(
-                    dots,
-                    "M{:.2} {cy:.2}a{r} {r} 0 1 0 {:.2} 0a{r} {r} 0 1 0 {:.2} 0",
-                    cx - r,
-                    2.0 * r,
-                    -2.0 * r
-                );
-            }
-        }
-        let _ = writeln!(out, r#"<path d="{dots}" fill="{}"/>"#, ink::DOT);
+        let centres: Vec<(f64, f64)> = (0..screen.height)
+            .flat_map(|y| (0..screen.width).map(move |x| (x, y)))
+            .map(|(x, y)| f.at([x as f64, y as f64]))
+            .collect();
+        p.dots(&centres, r, ink::DOT);
     }
     let every = [1, 2, 5, 10, 20, 50, 100, 200]
         .into_iter()
@@ -192,39 +248,35 @@ pub fn svg(lesson: &dyn Lesson, trace: &Trace, step: usize, cell: f64) -> String
         .unwrap_or(500);
     for x in (0..screen.width).filter(|x| x % every == 0) {
         let (px, py) = f.at([x as f64, -0.5]);
-        let _ = writeln!(
-            out,
-            r#"<text x="{px:.2}" y="{:.2}" font-size="13" text-anchor="middle" fill="{}">{x}</text>"#,
-            py + 16.0,
-            ink::INK
+        p.text(
+            (px, py + 16.0),
+            13.0,
+            Anchor::Middle,
+            ink::INK,
+            &x.to_string(),
         );
     }
     for y in (0..screen.height).filter(|y| y % every == 0) {
         let (px, py) = f.at([-0.5, y as f64]);
-        let _ = writeln!(
-            out,
-            r#"<text x="{:.2}" y="{:.2}" font-size="13" text-anchor="end" fill="{}">{y}</text>"#,
-            px - 5.0,
-            py + 4.5,
-            ink::INK
+        p.text(
+            (px - 5.0, py + 4.5),
+            13.0,
+            Anchor::End,
+            ink::INK,
+            &y.to_string(),
         );
     }
     // Pixels written more than once.
     if lesson.outline_overdraw() {
         let mut count: std::collections::BTreeMap<(i64, i64), u32> = Default::default();
-        for p in pixels {
-            *count.entry((p.x, p.y)).or_default() += 1;
+        for px in pixels {
+            *count.entry((px.x, px.y)).or_default() += 1;
         }
         for (&(x, y), _) in count.iter().filter(|(_, &n)| n > 1) {
             let (px, py) = f.at([x as f64 - 0.5, y as f64 + 0.5]);
-            let _ = writeln!(
-                out,
-                r#"<rect x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}" fill="none" stroke="{}" stroke-width="2"/>"#,
-                px + 1.0,
-                py + 1.0,
-                cell - 2.0,
-                cell - 2.0,
-                ink::BOUNDARY
+            p.rect_outline(
+                [px + 1.0, py + 1.0, cell - 2.0, cell - 2.0],
+                Pen::solid(ink::BOUNDARY, 2.0),
             );
         }
     }
@@ -233,83 +285,75 @@ pub fn svg(lesson: &dyn Lesson, trace: &Trace, step: usize, cell: f64) -> String
         f.at([-1.5 - margin, h + 0.5 + margin]),
         f.at([w + 0.5 + margin, -1.5 - margin]),
     );
-    let _ = writeln!(
-        out,
-        r#"<clipPath id="grid"><rect x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}"/></clipPath><g clip-path="url(#grid)">"#,
-        c0.0,
-        c0.1,
-        c1.0 - c0.0,
-        c1.1 - c0.1
-    );
+    p.clip(Some([c0.0, c0.1, c1.0 - c0.0, c1.1 - c0.1]));
     let wide = (cell * 0.08).clamp(2.0, 4.0);
-    if let Some(s) = trace.steps.get(step) {
+    if let Some(s) = trace.steps.get(l.step) {
         for mark in lesson.marks(s) {
-            mark_svg(&mut out, &f, wide, &mark);
+            draw_mark(p, f, wide, &mark);
         }
     }
-    let _ = writeln!(out, "</g>");
+    p.clip(None);
     let radius = (cell * 0.28).clamp(7.0, 14.0);
     for handle in lesson.handles() {
         if !finite(handle.at) {
             continue;
         }
         let (x, y) = f.at(handle.at);
-        let _ = writeln!(
-            out,
-            r#"<circle cx="{x:.2}" cy="{y:.2}" r="{radius:.1}" fill="{}" stroke="{}" stroke-width="2"/><text x="{:.2}" y="{:.2}" font-size="15" fill="{}">{}</text>"#,
-            rgb(handle.rgb),
+        p.circle(
+            (x, y),
+            radius,
+            Some(rgb8(handle.rgb)),
+            Some(Pen::solid(ink::INK, 2.0)),
+        );
+        p.text(
+            (x + radius + 2.0, y + radius + 14.0),
+            15.0,
+            Anchor::Start,
             ink::INK,
-            x + radius + 2.0,
-            y + radius + 14.0,
-            ink::INK,
-            escape(handle.name)
+            handle.name,
         );
     }
     let top = PAD + (h + 2.0 * margin) * cell + 40.0;
-    for (k, text) in caption.iter().enumerate() {
-        let _ = writeln!(
-            out,
-            r#"<text x="{PAD}" y="{:.2}" font-size="13" fill="{}">{}</text>"#,
-            top + LINE * k as f64,
+    for (k, text) in l.caption.iter().enumerate() {
+        p.text(
+            (PAD, top + LINE * k as f64),
+            13.0,
+            Anchor::Start,
             ink::INK,
-            escape(text)
+            text,
         );
     }
-    out.push_str("</svg>\n");
-    out
 }
 
-fn stroke_of(role: Role) -> (&'static str, &'static str) {
-    match role {
-        Role::Extension => (ink::DOT, r#" stroke-dasharray="6 5""#),
-        Role::Boundary => (ink::BOUNDARY, r#" stroke-dasharray="5 4""#),
-        Role::StartOffset => (ink::START_OFFSET, ""),
-        Role::Increment => (ink::INCREMENT, ""),
-        Role::Focus => (ink::FOCUS, ""),
-        _ => (ink::INK, ""),
+fn pen_of(role: Role, wide: f64) -> Pen {
+    let (rgb, dash) = match role {
+        Role::Extension => (ink::DOT, Some([6.0, 5.0])),
+        Role::Boundary => (ink::BOUNDARY, Some([5.0, 4.0])),
+        Role::StartOffset => (ink::START_OFFSET, None),
+        Role::Increment => (ink::INCREMENT, None),
+        Role::Focus => (ink::FOCUS, None),
+        _ => (ink::INK, None),
+    };
+    let width = match role {
+        Role::Extension => 1.0,
+        Role::Boundary => 2.0,
+        Role::Focus => wide * 3.0,
+        _ => wide,
+    };
+    Pen {
+        rgb,
+        width,
+        opacity: if role == Role::Focus { 0.67 } else { 1.0 },
+        dash,
     }
 }
 
-fn mark_svg(out: &mut String, f: &Frame, wide: f64, mark: &Mark) {
+fn draw_mark(p: &mut dyn Painter, f: &Frame, wide: f64, mark: &Mark) {
     match *mark {
         Mark::Segment { from, to, role } => {
-            if !(finite(from) && finite(to)) {
-                return;
+            if finite(from) && finite(to) {
+                p.segments(&[[f.at(from), f.at(to)]], pen_of(role, wide));
             }
-            let (a, b) = (f.at(from), f.at(to));
-            let (colour, dash) = stroke_of(role);
-            let width = match role {
-                Role::Extension => 1.0,
-                Role::Boundary => 2.0,
-                Role::Focus => wide * 3.0,
-                _ => wide,
-            };
-            let opacity = if role == Role::Focus { 0.67 } else { 1.0 };
-            let _ = writeln!(
-                out,
-                r#"<line x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" stroke="{colour}" stroke-width="{width:.1}" stroke-opacity="{opacity}"{dash}/>"#,
-                a.0, a.1, b.0, b.1
-            );
         }
         Mark::Arrow {
             from,
@@ -333,21 +377,12 @@ fn mark_svg(out: &mut String, f: &Frame, wide: f64, mark: &Mark) {
             }
             let (ux, uy) = (dx / len, dy / len);
             let head = (len * 0.25).min(10.0);
-            let (lx, ly) = (b.0 - head * (ux - 0.5 * uy), b.1 - head * (uy + 0.5 * ux));
-            let (rx, ry) = (b.0 - head * (ux + 0.5 * uy), b.1 - head * (uy - 0.5 * ux));
-            let _ = writeln!(
-                out,
-                r#"<path d="M{:.2} {:.2}L{:.2} {:.2}M{lx:.2} {ly:.2}L{:.2} {:.2}L{rx:.2} {ry:.2}" stroke="{colour}" stroke-width="{wide:.1}" fill="none"/>"#,
-                a.0, a.1, b.0, b.1, b.0, b.1
-            );
+            let left = (b.0 - head * (ux - 0.5 * uy), b.1 - head * (uy + 0.5 * ux));
+            let right = (b.0 - head * (ux + 0.5 * uy), b.1 - head * (uy - 0.5 * ux));
+            p.segments(&[[a, b], [left, b], [b, right]], Pen::solid(colour, wide));
             if !label.is_empty() {
                 let (mx, my) = (a.0 + dx / 2.0 - uy * 14.0, a.1 + dy / 2.0 + ux * 14.0);
-                let _ = writeln!(
-                    out,
-                    r#"<text x="{mx:.2}" y="{:.2}" font-size="15" text-anchor="middle" fill="{colour}">{}</text>"#,
-                    my + 5.0,
-                    escape(label)
-                );
+                p.text((mx, my + 5.0), 15.0, Anchor::Middle, colour, label);
             }
         }
         Mark::Point { at, label, role } => {
@@ -357,49 +392,43 @@ fn mark_svg(out: &mut String, f: &Frame, wide: f64, mark: &Mark) {
             let (x, y) = f.at(at);
             let r = (f.cell * 0.14).clamp(4.0, 8.0);
             if role == Role::Boundary {
-                let _ = writeln!(
-                    out,
-                    r#"<path d="M{:.2} {:.2}l{:.2} {:.2}M{:.2} {:.2}l{:.2} {:.2}" stroke="{}" stroke-width="2.5"/><text x="{:.2}" y="{:.2}" font-size="15" fill="{}">{}</text>"#,
-                    x - r,
-                    y - r,
-                    2.0 * r,
-                    2.0 * r,
-                    x - r,
-                    y + r,
-                    2.0 * r,
-                    -2.0 * r,
+                p.segments(
+                    &[
+                        [(x - r, y - r), (x + r, y + r)],
+                        [(x - r, y + r), (x + r, y - r)],
+                    ],
+                    Pen::solid(ink::BOUNDARY, 2.5),
+                );
+                p.text(
+                    (x + r + 2.0, y - r - 2.0),
+                    15.0,
+                    Anchor::Start,
                     ink::BOUNDARY,
-                    x + r + 2.0,
-                    y - r - 2.0,
-                    ink::BOUNDARY,
-                    escape(label)
+                    label,
                 );
             } else {
-                let _ = writeln!(
-                    out,
-                    r#"<circle cx="{x:.2}" cy="{y:.2}" r="{r:.1}" fill="{}" stroke="{}" stroke-width="1.5"/><text x="{:.2}" y="{:.2}" font-size="15" fill="{}">{}</text>"#,
+                p.circle(
+                    (x, y),
+                    r,
+                    Some(ink::CURRENT),
+                    Some(Pen::solid(ink::INK, 1.5)),
+                );
+                p.text(
+                    (x + r + 2.0, y + r + 14.0),
+                    15.0,
+                    Anchor::Start,
                     ink::CURRENT,
-                    ink::INK,
-                    x + r + 2.0,
-                    y + r + 14.0,
-                    ink::CURRENT,
-                    escape(label)
+                    label,
                 );
             }
         }
         Mark::Polyline { ref points, role } => {
-            for pair in points.windows(2) {
-                mark_svg(
-                    out,
-                    f,
-                    wide,
-                    &Mark::Segment {
-                        from: pair[0],
-                        to: pair[1],
-                        role,
-                    },
-                );
-            }
+            let segments: Vec<[(f64, f64); 2]> = points
+                .windows(2)
+                .filter(|w| finite(w[0]) && finite(w[1]))
+                .map(|w| [f.at(w[0]), f.at(w[1])])
+                .collect();
+            p.segments(&segments, pen_of(role, wide));
         }
         Mark::Circle {
             center,
@@ -410,64 +439,479 @@ fn mark_svg(out: &mut String, f: &Frame, wide: f64, mark: &Mark) {
             if !(finite(center) && r.is_finite() && r > 0.0 && r < 1e6) {
                 return;
             }
-            let (x, y) = f.at(center);
             let colour = if role == Role::Ideal {
                 ink::INK
             } else {
                 ink::DOT
             };
-            let _ = writeln!(
-                out,
-                r#"<circle cx="{x:.2}" cy="{y:.2}" r="{r:.2}" fill="none" stroke="{colour}" stroke-width="{:.1}"/>"#,
-                wide * 0.75
-            );
+            p.circle(f.at(center), r, None, Some(Pen::solid(colour, wide * 0.75)));
         }
-        Mark::PixelFill { x, y, rgb: c } => {
+        Mark::PixelFill { x, y, rgb } => {
             let (px, py) = f.at([x as f64 - 0.5, y as f64 + 0.5]);
-            let _ = writeln!(
-                out,
-                r#"<rect x="{px:.2}" y="{py:.2}" width="{0:.2}" height="{0:.2}" fill="{1}"/>"#,
-                f.cell,
-                rgb(c)
-            );
+            p.rect([px, py, f.cell, f.cell], rgb8(rgb), 1.0, false);
         }
-        Mark::Dot { at, radius, rgb: c } => {
-            if !finite(at) {
-                return;
+        Mark::Dot { at, radius, rgb } => {
+            if finite(at) {
+                p.circle(
+                    f.at(at),
+                    (radius * f.cell).max(2.0),
+                    Some(rgb8(rgb)),
+                    Some(Pen::solid(ink::FAINT, 1.0)),
+                );
             }
-            let (x, y) = f.at(at);
-            let _ = writeln!(
-                out,
-                r#"<circle cx="{x:.2}" cy="{y:.2}" r="{:.2}" fill="{}" stroke="{}" stroke-width="1"/>"#,
-                (radius * f.cell).max(2.0),
-                rgb(c),
-                ink::FAINT
-            );
         }
         Mark::Label { at, ref text } => {
-            if !finite(at) {
-                return;
+            if finite(at) {
+                let (x, y) = f.at(at);
+                p.text((x, y + 5.0), 14.0, Anchor::Start, ink::INK, text);
             }
-            let (x, y) = f.at(at);
-            let _ = writeln!(
-                out,
-                r#"<text x="{x:.2}" y="{:.2}" font-size="14" fill="{}">{}</text>"#,
-                y + 5.0,
-                ink::INK,
-                escape(text)
-            );
         }
         Mark::PixelOutline { x, y } => {
             let (px, py) = f.at([x as f64 - 0.5, y as f64 + 0.5]);
-            let _ = writeln!(
-                out,
-                r#"<rect x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}" fill="none" stroke="{}" stroke-width="{wide:.1}"/>"#,
-                px + wide / 2.0,
-                py + wide / 2.0,
-                f.cell - wide,
-                f.cell - wide,
-                ink::OUTLINE
+            p.rect_outline(
+                [
+                    px + wide / 2.0,
+                    py + wide / 2.0,
+                    f.cell - wide,
+                    f.cell - wide,
+                ],
+                Pen::solid(ink::OUTLINE, wide),
             );
         }
     }
+}
+
+/// Writes SVG elements.
+struct Svg {
+    out: String,
+    clips: usize,
+}
+
+impl Svg {
+    fn stroke(pen: Pen) -> String {
+        let mut out = format!(
+            r#"stroke="{}" stroke-width="{:.1}""#,
+            hex(pen.rgb),
+            pen.width
+        );
+        if pen.opacity < 1.0 {
+            let _ = write!(out, r#" stroke-opacity="{}""#, pen.opacity);
+        }
+        if let Some([on, off]) = pen.dash {
+            let _ = write!(out, r#" stroke-dasharray="{on} {off}""#);
+        }
+        out
+    }
+}
+
+impl Painter for Svg {
+    fn rect(&mut self, r: [f64; 4], fill: Rgb, opacity: f64, pixel: bool) {
+        let class = if pixel { r#"class="px" "# } else { "" };
+        let alpha = if pixel || opacity < 1.0 {
+            format!(r#" fill-opacity="{opacity:.3}""#)
+        } else {
+            String::new()
+        };
+        let _ = writeln!(
+            self.out,
+            r#"<rect {class}x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}" fill="{}"{alpha}/>"#,
+            r[0],
+            r[1],
+            r[2],
+            r[3],
+            hex(fill)
+        );
+    }
+    fn rect_outline(&mut self, r: [f64; 4], pen: Pen) {
+        let _ = writeln!(
+            self.out,
+            r#"<rect x="{:.2}" y="{:.2}" width="{:.2}" height="{:.2}" fill="none" {}/>"#,
+            r[0],
+            r[1],
+            r[2],
+            r[3],
+            Self::stroke(pen)
+        );
+    }
+    fn segments(&mut self, segments: &[[(f64, f64); 2]], pen: Pen) {
+        if segments.is_empty() {
+            return;
+        }
+        let mut d = String::new();
+        for [a, b] in segments {
+            let _ = write!(d, "M{:.2} {:.2}L{:.2} {:.2}", a.0, a.1, b.0, b.1);
+        }
+        let _ = writeln!(
+            self.out,
+            r#"<path d="{d}" fill="none" {}/>"#,
+            Self::stroke(pen)
+        );
+    }
+    fn circle(&mut self, c: (f64, f64), r: f64, fill: Option<Rgb>, outline: Option<Pen>) {
+        let fill = fill.map_or("none".to_owned(), hex);
+        let stroke = outline.map(Self::stroke).unwrap_or_default();
+        let _ = writeln!(
+            self.out,
+            r#"<circle cx="{:.2}" cy="{:.2}" r="{r:.2}" fill="{fill}" {stroke}/>"#,
+            c.0, c.1
+        );
+    }
+    fn dots(&mut self, centres: &[(f64, f64)], r: f64, fill: Rgb) {
+        let mut d = String::new();
+        for (cx, cy) in centres {
+            let _ = write!(
+                d,
+                "M{:.2} {cy:.2}a{r} {r} 0 1 0 {:.2} 0a{r} {r} 0 1 0 {:.2} 0",
+                cx - r,
+                2.0 * r,
+                -2.0 * r
+            );
+        }
+        let _ = writeln!(self.out, r#"<path d="{d}" fill="{}"/>"#, hex(fill));
+    }
+    fn text(&mut self, at: (f64, f64), size: f64, anchor: Anchor, fill: Rgb, text: &str) {
+        let anchor = match anchor {
+            Anchor::Start => "",
+            Anchor::Middle => r#" text-anchor="middle""#,
+            Anchor::End => r#" text-anchor="end""#,
+        };
+        let _ = writeln!(
+            self.out,
+            r#"<text x="{:.2}" y="{:.2}" font-size="{size}"{anchor} fill="{}">{}</text>"#,
+            at.0,
+            at.1,
+            hex(fill),
+            escape(text)
+        );
+    }
+    fn clip(&mut self, r: Option<[f64; 4]>) {
+        match r {
+            Some(r) => {
+                self.clips += 1;
+                let _ = writeln!(
+                    self.out,
+                    r#"<clipPath id="clip{0}"><rect x="{1:.2}" y="{2:.2}" width="{3:.2}" height="{4:.2}"/></clipPath><g clip-path="url(#clip{0})">"#,
+                    self.clips, r[0], r[1], r[2], r[3]
+                );
+            }
+            None => self.out.push_str("</g>\n"),
+        }
+    }
+}
+
+/// The figure of step `step` of `trace` (clamped to the last) as an SVG document, `cell` SVG
+/// units per pixel.
+pub fn svg(lesson: &dyn Lesson, trace: &Trace, step: usize, cell: f64) -> String {
+    let l = layout(lesson, trace, step, cell);
+    let mut p = Svg {
+        out: String::new(),
+        clips: 0,
+    };
+    let (width, height) = (l.width, l.height);
+    let _ = writeln!(
+        p.out,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{width:.0}" height="{height:.0}" viewBox="0 0 {width:.1} {height:.1}" font-family="sans-serif">"#
+    );
+    let _ = writeln!(
+        p.out,
+        "<title>§{} {} — step {} of {}</title>\n<desc>{}</desc>",
+        escape(lesson.section()),
+        escape(lesson.title()),
+        l.step + 1,
+        trace.len(),
+        escape(&l.sentence)
+    );
+    paint(lesson, trace, &l, &mut p);
+    p.out.push_str("</svg>\n");
+    p.out
+}
+
+/// The most pixels a raster figure may have (about 8192 × 8192): beyond it the scale is cut.
+pub const MAX_RASTER_PIXELS: f64 = 67_108_864.0;
+
+/// Paints with tiny-skia, `scale` device pixels per figure unit.
+struct Raster {
+    pixmap: tiny_skia::Pixmap,
+    scale: f32,
+    mask: Option<tiny_skia::Mask>,
+    fonts: [skrifa::FontRef<'static>; 2],
+}
+
+fn colour(c: Rgb, opacity: f64) -> tiny_skia::Color {
+    tiny_skia::Color::from_rgba8(
+        c[0],
+        c[1],
+        c[2],
+        (opacity.clamp(0.0, 1.0) * 255.0 + 0.5) as u8,
+    )
+}
+
+fn paint_of(c: Rgb, opacity: f64) -> tiny_skia::Paint<'static> {
+    let mut paint = tiny_skia::Paint::default();
+    paint.set_color(colour(c, opacity));
+    paint.anti_alias = true;
+    paint
+}
+
+/// Turns glyph outlines into a tiny-skia path, at `size` pixels from the baseline `origin`.
+struct GlyphPen<'a> {
+    path: &'a mut tiny_skia::PathBuilder,
+    origin: (f32, f32),
+}
+
+impl skrifa::outline::OutlinePen for GlyphPen<'_> {
+    fn move_to(&mut self, x: f32, y: f32) {
+        self.path.move_to(self.origin.0 + x, self.origin.1 - y);
+    }
+    fn line_to(&mut self, x: f32, y: f32) {
+        self.path.line_to(self.origin.0 + x, self.origin.1 - y);
+    }
+    fn quad_to(&mut self, cx0: f32, cy0: f32, x: f32, y: f32) {
+        let o = self.origin;
+        self.path.quad_to(o.0 + cx0, o.1 - cy0, o.0 + x, o.1 - y);
+    }
+    fn curve_to(&mut self, cx0: f32, cy0: f32, cx1: f32, cy1: f32, x: f32, y: f32) {
+        let o = self.origin;
+        self.path
+            .cubic_to(o.0 + cx0, o.1 - cy0, o.0 + cx1, o.1 - cy1, o.0 + x, o.1 - y);
+    }
+    fn close(&mut self) {
+        self.path.close();
+    }
+}
+
+impl Raster {
+    fn rect_path(&self, r: [f64; 4]) -> Option<tiny_skia::Path> {
+        let s = self.scale;
+        tiny_skia::Rect::from_xywh(
+            r[0] as f32 * s,
+            r[1] as f32 * s,
+            r[2] as f32 * s,
+            r[3] as f32 * s,
+        )
+        .map(tiny_skia::PathBuilder::from_rect)
+    }
+
+    fn stroke_of(&self, pen: Pen) -> tiny_skia::Stroke {
+        let mut stroke = tiny_skia::Stroke {
+            width: (pen.width as f32 * self.scale).max(0.5),
+            ..Default::default()
+        };
+        if let Some([on, off]) = pen.dash {
+            stroke.dash = tiny_skia::StrokeDash::new(
+                vec![on as f32 * self.scale, off as f32 * self.scale],
+                0.0,
+            );
+        }
+        stroke
+    }
+
+    /// The glyphs of `text` laid out from `x` on the baseline `y` (device pixels), as one path,
+    /// and its advance width. A character neither font has is left out.
+    fn glyphs(&self, text: &str, size: f32, x: f32, y: f32) -> (Option<tiny_skia::Path>, f32) {
+        use skrifa::prelude::{LocationRef, Size};
+        use skrifa::MetadataProvider as _;
+        let mut path = tiny_skia::PathBuilder::new();
+        let mut pen_x = x;
+        for ch in text.chars() {
+            let Some((font, gid)) = self
+                .fonts
+                .iter()
+                .find_map(|f| f.charmap().map(ch).map(|g| (f, g)))
+            else {
+                continue;
+            };
+            let size = Size::new(size);
+            let advance = font
+                .glyph_metrics(size, LocationRef::default())
+                .advance_width(gid)
+                .unwrap_or(size.ppem().unwrap_or(0.0) * 0.5);
+            if let Some(glyph) = font.outline_glyphs().get(gid) {
+                let mut pen = GlyphPen {
+                    path: &mut path,
+                    origin: (pen_x, y),
+                };
+                let settings =
+                    skrifa::outline::DrawSettings::unhinted(size, LocationRef::default());
+                let _ = glyph.draw(settings, &mut pen);
+            }
+            pen_x += advance;
+        }
+        (path.finish(), pen_x - x)
+    }
+}
+
+impl Painter for Raster {
+    fn rect(&mut self, r: [f64; 4], fill: Rgb, opacity: f64, _pixel: bool) {
+        if let Some(path) = self.rect_path(r) {
+            let mut paint = paint_of(fill, opacity);
+            // Pixels are squares on a whole-unit grid: no soft edges between neighbours.
+            paint.anti_alias = false;
+            self.pixmap.fill_path(
+                &path,
+                &paint,
+                tiny_skia::FillRule::Winding,
+                tiny_skia::Transform::identity(),
+                self.mask.as_ref(),
+            );
+        }
+    }
+    fn rect_outline(&mut self, r: [f64; 4], pen: Pen) {
+        if let Some(path) = self.rect_path(r) {
+            self.pixmap.stroke_path(
+                &path,
+                &paint_of(pen.rgb, pen.opacity),
+                &self.stroke_of(pen),
+                tiny_skia::Transform::identity(),
+                self.mask.as_ref(),
+            );
+        }
+    }
+    fn segments(&mut self, segments: &[[(f64, f64); 2]], pen: Pen) {
+        let s = self.scale;
+        let mut path = tiny_skia::PathBuilder::new();
+        for [a, b] in segments {
+            path.move_to(a.0 as f32 * s, a.1 as f32 * s);
+            path.line_to(b.0 as f32 * s, b.1 as f32 * s);
+        }
+        if let Some(path) = path.finish() {
+            self.pixmap.stroke_path(
+                &path,
+                &paint_of(pen.rgb, pen.opacity),
+                &self.stroke_of(pen),
+                tiny_skia::Transform::identity(),
+                self.mask.as_ref(),
+            );
+        }
+    }
+    fn circle(&mut self, c: (f64, f64), r: f64, fill: Option<Rgb>, outline: Option<Pen>) {
+        let s = self.scale;
+        let Some(path) =
+            tiny_skia::PathBuilder::from_circle(c.0 as f32 * s, c.1 as f32 * s, r as f32 * s)
+        else {
+            return;
+        };
+        if let Some(fill) = fill {
+            self.pixmap.fill_path(
+                &path,
+                &paint_of(fill, 1.0),
+                tiny_skia::FillRule::Winding,
+                tiny_skia::Transform::identity(),
+                self.mask.as_ref(),
+            );
+        }
+        if let Some(pen) = outline {
+            self.pixmap.stroke_path(
+                &path,
+                &paint_of(pen.rgb, pen.opacity),
+                &self.stroke_of(pen),
+                tiny_skia::Transform::identity(),
+                self.mask.as_ref(),
+            );
+        }
+    }
+    fn dots(&mut self, centres: &[(f64, f64)], r: f64, fill: Rgb) {
+        let s = self.scale;
+        let mut path = tiny_skia::PathBuilder::new();
+        for (x, y) in centres {
+            path.push_circle(*x as f32 * s, *y as f32 * s, r as f32 * s);
+        }
+        if let Some(path) = path.finish() {
+            self.pixmap.fill_path(
+                &path,
+                &paint_of(fill, 1.0),
+                tiny_skia::FillRule::Winding,
+                tiny_skia::Transform::identity(),
+                self.mask.as_ref(),
+            );
+        }
+    }
+    fn text(&mut self, at: (f64, f64), size: f64, anchor: Anchor, fill: Rgb, text: &str) {
+        let s = self.scale;
+        let size = size as f32 * s;
+        let (x, y) = (at.0 as f32 * s, at.1 as f32 * s);
+        let (_, width) = self.glyphs(text, size, 0.0, 0.0);
+        let start = match anchor {
+            Anchor::Start => x,
+            Anchor::Middle => x - width / 2.0,
+            Anchor::End => x - width,
+        };
+        if let (Some(path), _) = self.glyphs(text, size, start, y) {
+            self.pixmap.fill_path(
+                &path,
+                &paint_of(fill, 1.0),
+                tiny_skia::FillRule::Winding,
+                tiny_skia::Transform::identity(),
+                self.mask.as_ref(),
+            );
+        }
+    }
+    fn clip(&mut self, r: Option<[f64; 4]>) {
+        self.mask = r.and_then(|r| {
+            let path = self.rect_path(r)?;
+            let mut mask = tiny_skia::Mask::new(self.pixmap.width(), self.pixmap.height())?;
+            mask.fill_path(
+                &path,
+                tiny_skia::FillRule::Winding,
+                false,
+                tiny_skia::Transform::identity(),
+            );
+            Some(mask)
+        });
+    }
+}
+
+/// The figure of step `step` as a raster image: the same layout as [`svg`], `scale` device
+/// pixels per figure unit (2 for slides on a high-density screen), cut down so the image
+/// stays under [`MAX_RASTER_PIXELS`]. The fonts are egui's own (Ubuntu Light, with Hack for
+/// the listing's symbols).
+pub fn pixmap(
+    lesson: &dyn Lesson,
+    trace: &Trace,
+    step: usize,
+    cell: f64,
+    scale: f64,
+) -> Result<tiny_skia::Pixmap, String> {
+    let l = layout(lesson, trace, step, cell);
+    let scale = if scale.is_finite() {
+        scale.clamp(0.25, 8.0)
+    } else {
+        1.0
+    };
+    let fit = (MAX_RASTER_PIXELS / (l.width * l.height)).sqrt();
+    let scale = scale.min(fit);
+    let (w, h) = (
+        (l.width * scale).ceil() as u32,
+        (l.height * scale).ceil() as u32,
+    );
+    let pixmap = tiny_skia::Pixmap::new(w.max(1), h.max(1))
+        .ok_or_else(|| format!("cannot make a {w} × {h} image"))?;
+    let font = |bytes: &'static [u8]| {
+        skrifa::FontRef::new(bytes).map_err(|e| format!("the bundled font cannot be read: {e}"))
+    };
+    let mut p = Raster {
+        pixmap,
+        scale: scale as f32,
+        mask: None,
+        fonts: [
+            font(epaint_default_fonts::UBUNTU_LIGHT)?,
+            font(epaint_default_fonts::HACK_REGULAR)?,
+        ],
+    };
+    paint(lesson, trace, &l, &mut p);
+    Ok(p.pixmap)
+}
+
+/// [`pixmap`] encoded as a PNG file (natively; the web page lets the browser encode it).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn png(
+    lesson: &dyn Lesson,
+    trace: &Trace,
+    step: usize,
+    cell: f64,
+    scale: f64,
+) -> Result<Vec<u8>, String> {
+    pixmap(lesson, trace, step, cell, scale)?
+        .encode_png()
+        .map_err(|e| format!("cannot encode the PNG: {e}"))
 }

@@ -2,7 +2,7 @@
 //! step's sentence in it; and `pixelstep render` writing it.
 
 use pixelstep::cli::{run, Command};
-use pixelstep::export::svg;
+use pixelstep::export::{pixmap, png, svg};
 use pixelstep::lessons;
 
 fn count(haystack: &str, needle: &str) -> usize {
@@ -87,13 +87,15 @@ fn render_writes_a_figure_and_refuses_bad_arguments() {
         panic!("render should succeed");
     };
     assert_eq!(path, "fig.svg");
-    assert!(contents.starts_with("<svg"));
+    assert!(contents.starts_with(b"<svg"));
     assert!(note.contains("circle step"), "{note}");
     for bad in [
         &["render"][..],
         &["render", "nope", "--out", "a.svg"],
         &["render", "circle"],
-        &["render", "circle", "--out", "a.png"],
+        &["render", "circle", "--out", "a.gif"],
+        &["render", "circle", "--scale", "0", "--out", "a.png"],
+        &["render", "circle", "--scale", "inf", "--out", "a.png"],
         &["render", "circle", "--out"],
         &["render", "circle", "--step", "-1", "--out", "a.svg"],
         &["render", "circle", "--cell", "NaN", "--out", "a.svg"],
@@ -103,4 +105,81 @@ fn render_writes_a_figure_and_refuses_bad_arguments() {
     ] {
         assert!(run(&args(bad)).is_err(), "{bad:?}");
     }
+}
+
+/// The figure-unit point of device point `p` for a grid `h` rows high, as the export lays it
+/// out: 36 units of room, then `cell` units a pixel, y down.
+fn figure_at(p: [f64; 2], cell: f64, h: f64) -> (f64, f64) {
+    (36.0 + (p[0] + 0.5) * cell, 36.0 + (h - 0.5 - p[1]) * cell)
+}
+
+#[test]
+fn a_png_has_the_size_asked_for_and_the_colours_of_its_pixels() {
+    let lesson = lessons::by_id("dda-line").expect("registered");
+    let trace = lesson.trace();
+    let last = trace.len() - 1;
+    let (cell, scale) = (24.0, 2.0);
+    let bytes = png(lesson.as_ref(), &trace, last, cell, scale).expect("encodes");
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+    let image = tiny_skia::Pixmap::decode_png(&bytes).expect("decodes");
+    // 24 × 16 pixels of 24 units and 36 units of room each side, at 2 image pixels a unit.
+    assert_eq!(image.width(), ((2.0 * 36.0 + 24.0 * cell) * scale) as u32);
+    assert!(image.height() as f64 > (2.0 * 36.0 + 16.0 * cell) * scale);
+    let at = |(x, y): (f64, f64)| {
+        let c = image
+            .pixel((x * scale) as u32, (y * scale) as u32)
+            .expect("inside")
+            .demultiply();
+        [c.red(), c.green(), c.blue()]
+    };
+    // The room around the grid is white; an unwritten pixel is the grid's near-white.
+    assert_eq!(at((4.0, 4.0)), [255, 255, 255]);
+    let corner = figure_at([22.0, 0.0], cell, 16.0);
+    assert_eq!(at((corner.0 + 6.0, corner.1 + 6.0)), [250, 250, 250]);
+    // Written pixels keep their exact colour, sampled 0.3 of a pixel away from the ideal line
+    // (on the side away from it) so the line's stroke is not in the way.
+    let (p0, p1) = ([1.5, 2.25], [17.5, 9.0]);
+    let (dx, dy) = (p1[0] - p0[0], p1[1] - p0[1]);
+    let len = f64::hypot(dx, dy);
+    let n = [-dy / len, dx / len];
+    for f in &trace.pixels[3..trace.pixels.len() - 3] {
+        let c = [f.x as f64, f.y as f64];
+        let side = n[0] * (c[0] - p0[0]) + n[1] * (c[1] - p0[1]);
+        let away = if side >= 0.0 { 0.3 } else { -0.3 };
+        let sample = [c[0] + away * n[0], c[1] + away * n[1]];
+        let want = f.rgba.map(|v| (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8);
+        assert_eq!(
+            at(figure_at(sample, cell, 16.0)),
+            [want[0], want[1], want[2]],
+            "pixel ({}, {})",
+            f.x,
+            f.y
+        );
+    }
+}
+
+#[test]
+fn every_lesson_paints_a_png_with_text_and_huge_figures_are_cut_down() {
+    for lesson in lessons::all() {
+        let trace = lesson.trace();
+        let step = trace.len() / 2;
+        let image = pixmap(lesson.as_ref(), &trace, step, 12.0, 1.0).expect("paints");
+        // The caption's glyphs are drawn: dark ink in the strip under the grid.
+        let h = lesson.screen().height as f64;
+        let margin = lesson.margin().clamp(0.0, 64.0);
+        let top = (36.0 + (h + 2.0 * margin) * 12.0 + 26.0) as u32;
+        let dark = (top..image.height())
+            .flat_map(|y| (0..image.width()).map(move |x| (x, y)))
+            .filter(|&(x, y)| image.pixel(x, y).is_some_and(|c| c.red() < 60))
+            .count();
+        assert!(dark > 50, "{}: {dark} dark caption pixels", lesson.id());
+    }
+    let lesson = lessons::by_id("dda-line").expect("registered");
+    let trace = lesson.trace();
+    let big = pixmap(lesson.as_ref(), &trace, 0, 200.0, 8.0).expect("paints");
+    let pixels = big.width() as f64 * big.height() as f64;
+    assert!(
+        pixels <= pixelstep::export::MAX_RASTER_PIXELS * 1.01,
+        "{pixels}"
+    );
 }

@@ -376,6 +376,28 @@ impl PixelstepApp {
         self.message = Some(done.unwrap_or_else(|e| e));
     }
 
+    /// Saves the step shown as a PNG figure (2 image pixels per figure unit): a download on the
+    /// web, a file in the working directory natively.
+    fn save_png(&mut self) {
+        let step = self.lesson_step();
+        let name = format!("pixelstep-{}-step{}.png", self.lesson().id(), step + 1);
+        let image = crate::export::pixmap(self.lesson(), &self.trace, step, 24.0, 2.0);
+        #[cfg(target_arch = "wasm32")]
+        let done = image.and_then(|p| {
+            super::web::download_png(&name, p.width(), p.height(), p.data())
+                .map(|()| format!("Saved {name}."))
+        });
+        #[cfg(not(target_arch = "wasm32"))]
+        let done = image
+            .and_then(|p| p.encode_png().map_err(|e| e.to_string()))
+            .and_then(|bytes| {
+                std::fs::write(&name, bytes)
+                    .map(|()| format!("Saved {name} in the working directory."))
+                    .map_err(|e| format!("could not save {name}: {e}"))
+            });
+        self.message = Some(done.unwrap_or_else(|e| e));
+    }
+
     /// The timeline (which step is shown).
     pub fn timeline(&self) -> &Timeline {
         &self.timeline
@@ -921,6 +943,17 @@ impl PixelstepApp {
                     let doc = crate::export::svg(self.lesson(), &self.trace, step, 24.0);
                     let name = format!("pixelstep-{}-step{}.svg", self.lesson().id(), step + 1);
                     self.save(&name, "image/svg+xml", &doc);
+                    ui.close();
+                }
+                if ui
+                    .button("This step as PNG")
+                    .on_hover_text(
+                        "The same figure as a picture for slides, 2 image pixels per unit (the \
+                         command line's --scale chooses)",
+                    )
+                    .clicked()
+                {
+                    self.save_png();
                     ui.close();
                 }
                 if ui

@@ -67,6 +67,51 @@ pub fn download(name: &str, mime: &str, text: &str) -> Result<(), String> {
     Ok(())
 }
 
+/// Offers an RGBA image (`width × height`, opaque, row by row from the top) to the user as a
+/// PNG file called `name`; the browser's canvas encodes it.
+pub fn download_png(name: &str, width: u32, height: u32, rgba: &[u8]) -> Result<(), String> {
+    use wasm_bindgen::JsCast as _;
+    let fail = |what: &str| format!("could not save {name}: {what}");
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or_else(|| fail("no page"))?;
+    let canvas: web_sys::HtmlCanvasElement = document
+        .create_element("canvas")
+        .map_err(|_| fail("no canvas"))?
+        .dyn_into()
+        .map_err(|_| fail("no canvas"))?;
+    canvas.set_width(width);
+    canvas.set_height(height);
+    let context: web_sys::CanvasRenderingContext2d = canvas
+        .get_context("2d")
+        .ok()
+        .flatten()
+        .ok_or_else(|| fail("no 2-D context"))?
+        .dyn_into()
+        .map_err(|_| fail("no 2-D context"))?;
+    let image = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
+        wasm_bindgen::Clamped(rgba),
+        width,
+        height,
+    )
+    .map_err(|_| fail("the image does not fit"))?;
+    context
+        .put_image_data(&image, 0.0, 0.0)
+        .map_err(|_| fail("cannot draw the image"))?;
+    let url = canvas
+        .to_data_url_with_type("image/png")
+        .map_err(|_| fail("the browser cannot encode PNG"))?;
+    let anchor: web_sys::HtmlAnchorElement = document
+        .create_element("a")
+        .map_err(|_| fail("no link"))?
+        .dyn_into()
+        .map_err(|_| fail("no link"))?;
+    anchor.set_href(&url);
+    anchor.set_download(name);
+    anchor.click();
+    Ok(())
+}
+
 /// Replaces the page's hash without adding a history entry (so dragging does not fill the
 /// back button's list).
 pub fn replace_hash(hash: &str) {

@@ -289,6 +289,23 @@ async function main() {
           return (name === 'pixelstep-dda-line-step1.svg' && text.startsWith('<svg') && text.includes('Step 1 of')) ||
             `${name}: ${text.slice(0, 80)}`;
         });
+        await check('dda-line: Export > This step as PNG downloads a picture of the right size', async () => {
+          await page.mouse.click(922, 16);
+          await page.waitForTimeout(300);
+          const [download] = await Promise.all([
+            page.waitForEvent('download', { timeout: KEY_TIMEOUT_MS }),
+            page.mouse.click(950, 67),
+          ]);
+          const name = download.suggestedFilename();
+          const bytes = fs.readFileSync(await download.path());
+          const magic = bytes.subarray(0, 8).toString('hex') === '89504e470d0a1a0a';
+          // IHDR: width and height, big-endian, at bytes 16..24. 24 × 16 pixels of 24 units
+          // with 36 units of room each side, 2 image pixels a unit: 1296 wide.
+          const width = bytes.readUInt32BE(16);
+          const height = bytes.readUInt32BE(20);
+          return (name === 'pixelstep-dda-line-step1.png' && magic && width === 1296 && height > 912) ||
+            `${name}: magic ${magic}, ${width} x ${height}`;
+        });
         // The ray tracer's speed in wasm, for the README (a figure, never a pass/fail).
         await check('raytrace: a 320x240 frame renders in wasm', async () => {
           const ms = await page.evaluate(async () => {
