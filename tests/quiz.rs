@@ -235,3 +235,23 @@ fn practice_inputs_are_the_same_for_the_same_seed_and_always_valid() {
         }
     }
 }
+
+#[test]
+fn a_practice_circle_fits_on_the_grid() {
+    let mut lesson = lessons::by_id("circle").expect("registered");
+    for seed in 0..200 {
+        lesson.practise(seed);
+        let v = |name: &str| -> i64 {
+            lesson
+                .params()
+                .into_iter()
+                .find(|p| p.name == name)
+                .and_then(|p| p.value.to_text().parse().ok())
+                .expect("a whole number")
+        };
+        let (r, cx, cy, w, h) = (v("r"), v("cx"), v("cy"), v("width"), v("height"));
+        assert!(r >= 2, "seed {seed}: r = {r}");
+        assert!(cx - r >= 0 && cx + r < w, "seed {seed}: cx {cx} r {r}");
+        assert!(cy - r >= 0 && cy + r < h, "seed {seed}: cy {cy} r {r}");
+    }
+}

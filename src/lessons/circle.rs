@@ -299,6 +299,22 @@ impl Lesson for Circle {
             _ => {}
         }
     }
+    fn practise(&mut self, seed: u32) {
+        // A circle that fits on the grid: r from 2 up to what the smaller side allows, and a
+        // centre that keeps it inside.
+        let (w, h) = (self.width, self.height);
+        let most = ((w.min(h) - 1) / 2).max(2);
+        let pick = |k: i64, lo: i64, hi: i64| {
+            let u = super::practice_draw(seed, k, 0);
+            lo + ((u * (hi - lo + 1) as f64) as i64).min(hi - lo)
+        };
+        let r = pick(0, 2, most);
+        self.r = r;
+        self.centre = (
+            pick(1, r.min(w - 1), (w - 1 - r).max(r.min(w - 1))),
+            pick(2, r.min(h - 1), (h - 1 - r).max(r.min(h - 1))),
+        );
+    }
     fn question(&self, trace: &Trace, k: usize) -> Option<super::quiz::Question> {
         super::quiz::sign_question(
             trace,

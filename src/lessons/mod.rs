@@ -403,16 +403,18 @@ pub trait Lesson {
     }
 
     /// Random inputs for practice, the same for the same `seed`: the defaults, then each
-    /// handle dragged to a random point of the grid on a quarter-pixel lattice (the lesson's
-    /// own drag rules keep every input valid, and whole-number inputs land on whole numbers).
+    /// handle dragged to a random point of the grid's middle (a tenth of it left free on each
+    /// side) on a quarter-pixel lattice. The lesson's own drag rules keep every input valid,
+    /// and whole-number inputs land on whole numbers.
     fn practise(&mut self, seed: u32) {
         self.reset();
         let screen = self.screen();
         let (w, h) = (screen.width.max(1) as f64, screen.height.max(1) as f64);
         for i in 0..self.handles().len() {
             let at = |axis: i64, size: f64| {
-                let u = crate::algo::hash01(i as i64, axis, 0x5eed, i64::from(seed));
-                ((u * (size - 1.0) * 4.0).floor() / 4.0).max(0.0)
+                let u = practice_draw(seed, i as i64, axis);
+                let v = (0.1 + 0.8 * u) * (size - 1.0);
+                (v * 4.0).floor() / 4.0
             };
             self.drag(i, [at(0, w), at(1, h)]);
         }
@@ -461,6 +463,11 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(photon_map::PhotonMapLesson::default()),
         Box::new(sampling::Sampling::default()),
     ]
+}
+
+/// A number in `[0, 1)` for practice input `k`, coordinate `axis`, from `seed`.
+pub fn practice_draw(seed: u32, k: i64, axis: i64) -> f64 {
+    crate::algo::hash01(k, axis, 0x5eed, i64::from(seed))
 }
 
 /// The lesson with id `id`, with its default inputs.

@@ -394,6 +394,32 @@ async function main() {
       await page.close();
     }
 
+    // -- quiz: the timeline holds before the `if P > 0` until it is answered --
+    {
+      const page = await context.newPage();
+      const problems = watch(page, 'quiz');
+      await page.goto(`${base}/#lesson=circle&quiz=1&practice=2&step=8`, { waitUntil: 'load' });
+      if (await check('quiz: app starts with the quiz on and a practice seed', () => waitReady(page, problems))) {
+        await check('quiz: the link keeps quiz=1 and practice=2', async () => {
+          const h = await page.evaluate(() => location.hash);
+          return (/[#&]quiz=1(&|$)/.test(h) && /[#&]practice=2(&|$)/.test(h)) || h;
+        });
+        await check('quiz: → is held before a question (the step stays put)', async () => {
+          await focusCanvas(page);
+          const before = await stepOf(page);
+          for (let i = 0; i < 3; i++) {
+            await page.keyboard.press('ArrowRight');
+            await page.waitForTimeout(200);
+          }
+          const after = await stepOf(page);
+          return (after - before <= 2) || `moved from ${before} to ${after}`;
+        });
+      }
+      await page.screenshot({ path: path.join(SHOTS, 'quiz.png') });
+      checkProblems('quiz', problems);
+      await page.close();
+    }
+
     // -- side by side: Algorithm 1.3 as printed beside the corrected listing, one timeline --
     {
       const page = await context.newPage();
