@@ -213,6 +213,30 @@ pub const FEATURED: &[Featured] = &[
         b: ("circle", &[("listing", "corrected")]),
     },
     Featured {
+        label: "Ray–sphere tc as printed vs corrected (ERRATA 26)",
+        a: ("ray-sphere", &[("listing", "printed")]),
+        b: ("ray-sphere", &[("listing", "corrected")]),
+    },
+    Featured {
+        label: "Ray–box slabs as printed vs corrected, a ray toward −x (ERRATA 27)",
+        a: (
+            "ray-aabb",
+            &[
+                ("ox", "22"),
+                ("oy", "13"),
+                ("dx", "-2"),
+                ("dy", "-0.8"),
+                ("listing", "printed"),
+            ],
+        ),
+        b: ("ray-aabb", &[("listing", "corrected")]),
+    },
+    Featured {
+        label: "Refraction as printed vs corrected (ERRATA 41)",
+        a: ("refract", &[("listing", "printed")]),
+        b: ("refract", &[("listing", "corrected")]),
+    },
+    Featured {
         label: "Linear vs perspective-correct texture (§1.6.1, §1.7)",
         a: ("texture", &[("interp", "linear")]),
         b: ("texture", &[("interp", "perspective")]),

@@ -147,3 +147,50 @@ fn the_command_line_gives_t_or_null() {
         Some(serde_json::Value::Null)
     );
 }
+
+#[test]
+fn the_listings_as_printed_show_errata_26_and_27() {
+    use pixelstep::algo::rays::{ray_aabb_read, ray_sphere_read};
+    use pixelstep::algo::Reading;
+    // ERRATA 26's example: ro = (0, 0, −5), rd = (0, 0, 2), the unit sphere. As printed tc is
+    // 5 (two units of rd too far, past the sphere's far side): the closest point is at
+    // z = 5, 5 from the centre, so the ray "passes by". Corrected, t = 2 (z = −1).
+    let ray = Ray {
+        origin: DVec3::new(0.0, 0.0, -5.0),
+        dir: DVec3::new(0.0, 0.0, 2.0),
+    };
+    let printed = ray_sphere_read(ray, DVec3::ZERO, 1.0, Reading::Printed, &mut ());
+    let corrected = ray_sphere_read(ray, DVec3::ZERO, 1.0, Reading::Corrected, &mut ());
+    assert!(printed.is_err(), "{printed:?}");
+    assert_eq!(corrected, Ok(2.0));
+    // With a unit direction the printed division is the same.
+    let unit = Ray {
+        dir: DVec3::new(0.0, 0.0, 1.0),
+        ..ray
+    };
+    assert_eq!(
+        ray_sphere_read(unit, DVec3::ZERO, 1.0, Reading::Printed, &mut ()),
+        Ok(4.0)
+    );
+    // ERRATA 27: a ray toward −x into the box [0, 1]³ from x = 3: the printed interval
+    // [t(x=0), t(x=1)] = [3, 2] is empty; ordered it is [2, 3] and the hit is at t = 2.
+    let back = Ray {
+        origin: DVec3::new(3.0, 0.5, 0.5),
+        dir: DVec3::new(-1.0, 0.0, 0.0),
+    };
+    let (lo, hi) = (DVec3::ZERO, DVec3::ONE);
+    assert!(ray_aabb_read(back, lo, hi, Reading::Printed, &mut ()).is_err());
+    assert_eq!(
+        ray_aabb_read(back, lo, hi, Reading::Corrected, &mut ()),
+        Ok(2.0)
+    );
+    // Toward +x both agree.
+    let fore = Ray {
+        origin: DVec3::new(-2.0, 0.5, 0.5),
+        dir: DVec3::new(1.0, 0.0, 0.0),
+    };
+    assert_eq!(
+        ray_aabb_read(fore, lo, hi, Reading::Printed, &mut ()),
+        Ok(2.0)
+    );
+}

@@ -62,3 +62,30 @@ fn bad_input_is_an_error_not_a_panic() {
     // Grazing (e ⟂ n) is valid: sin θ1 = 1.
     assert!(refract(DVec3::X, DVec3::Y, 1.0, 1.5, &mut ()).is_ok());
 }
+
+#[test]
+fn the_listing_as_printed_breaks_snells_law_as_errata_41_says() {
+    use pixelstep::algo::refract::refract_read;
+    use pixelstep::algo::Reading;
+    // 30° from the normal, air into glass.
+    let (s, c) = 30.0_f64.to_radians().sin_cos();
+    let e = glam::DVec3::new(-s, c, 0.0);
+    let printed =
+        refract_read(e, glam::DVec3::Y, 1.0, 1.5, Reading::Printed, &mut ()).expect("refracts");
+    let corrected =
+        refract_read(e, glam::DVec3::Y, 1.0, 1.5, Reading::Corrected, &mut ()).expect("refracts");
+    // ERRATA 41: ‖T‖ = 2.15 and sin θ2 = 0.155 as printed; Snell gives 1 and 1/3.
+    let sin2 = |t: glam::DVec3| t.cross(glam::DVec3::Y).length() / t.length();
+    assert!(
+        (printed.direction.length() - 2.15).abs() < 0.005,
+        "{}",
+        printed.direction.length()
+    );
+    assert!(
+        (sin2(printed.direction) - 0.155).abs() < 0.001,
+        "{}",
+        sin2(printed.direction)
+    );
+    assert!((corrected.direction.length() - 1.0).abs() < 1e-12);
+    assert!((sin2(corrected.direction) - 1.0 / 3.0).abs() < 1e-12);
+}

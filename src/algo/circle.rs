@@ -51,25 +51,7 @@ impl Variant {
     }
 }
 
-/// Which reading of the listing the walk follows.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Reading {
-    /// The corrected listing: `while y ≤ −x`, and the midpoint variant's right start values.
-    Corrected,
-    /// The booklet's listing as printed, to see its errors: `while y < −x` (ERRATA 18) and,
-    /// for the midpoint variant, `P = −r − 1`, `Px = −8r` (ERRATA 19).
-    Printed,
-}
-
-impl Reading {
-    /// The reading's name, as in `--set listing=…`.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Corrected => "corrected",
-            Self::Printed => "printed",
-        }
-    }
-}
+pub use super::Reading;
 
 /// The largest radius the walk accepts: it bounds the loop (about `r / √2` rows).
 pub const MAX_RADIUS: i64 = 4096;

@@ -99,6 +99,38 @@ impl Screen {
     }
 }
 
+/// Which reading of a listing an algorithm follows: the corrected one, or the booklet's as
+/// printed, run so that its errors can be seen beside the correction.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Reading {
+    /// The corrected listing (the default everywhere).
+    Corrected,
+    /// The listing as printed, errors and all (each lesson says which ERRATA rows).
+    Printed,
+}
+
+impl Reading {
+    /// The reading's name, as in `--set listing=…`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Corrected => "corrected",
+            Self::Printed => "printed",
+        }
+    }
+
+    /// The names offered, in order.
+    pub const NAMES: &'static [&'static str] = &["corrected", "printed"];
+
+    /// The reading called `name` (anything but `printed` is the corrected one).
+    pub fn from_name(name: &str) -> Self {
+        if name == "printed" {
+            Self::Printed
+        } else {
+            Self::Corrected
+        }
+    }
+}
+
 /// A number in `[0, 1)` from `(a, b, c, seed)`: a fixed hash, so every run (and every
 /// machine) draws the same "random" samples and a trace is reproducible.
 pub fn hash01(a: i64, b: i64, c: i64, seed: i64) -> f64 {

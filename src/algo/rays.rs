@@ -105,6 +105,19 @@ pub fn ray_plane<R: Recorder>(ray: Ray, p: DVec3, n: DVec3, rec: &mut R) -> Outc
 
 /// Ray–sphere intersection, Algorithm 2.1 corrected.
 pub fn ray_sphere<R: Recorder>(ray: Ray, c: DVec3, r: f64, rec: &mut R) -> Outcome {
+    ray_sphere_read(ray, c, r, super::Reading::Corrected, rec)
+}
+
+/// [`ray_sphere`] as `reading` has it: [`super::Reading::Printed`] divides `tc` by `‖rd‖`
+/// instead of `‖rd‖²` (ERRATA 26), so unless `rd` is a unit vector the closest point, and
+/// with it the hit, is wrong.
+pub fn ray_sphere_read<R: Recorder>(
+    ray: Ray,
+    c: DVec3,
+    r: f64,
+    reading: super::Reading,
+    rec: &mut R,
+) -> Outcome {
     let mut v = Vars::new(rec);
     v.add("ro", || Value::dvec3(ray.origin));
     v.add("rd", || Value::dvec3(ray.dir));
@@ -127,11 +140,19 @@ pub fn ray_sphere<R: Recorder>(ray: Ray, c: DVec3, r: f64, rec: &mut R) -> Outco
     v.add("inside", || Value::Bool(inside));
     rec.step(1, || v.get());
     let len2 = ray.dir.length_squared();
-    let tc = oc.dot(ray.dir) / len2;
+    let tc = match reading {
+        super::Reading::Corrected => oc.dot(ray.dir) / len2,
+        super::Reading::Printed => oc.dot(ray.dir) / len2.sqrt(),
+    };
     v.add("tc", || Value::Num(tc));
-    v.add("booklet's tc, ÷ ‖rd‖", || {
-        Value::Num(oc.dot(ray.dir) / len2.sqrt())
-    });
+    match reading {
+        super::Reading::Corrected => v.add("booklet's tc, ÷ ‖rd‖", || {
+            Value::Num(oc.dot(ray.dir) / len2.sqrt())
+        }),
+        super::Reading::Printed => v.add("corrected tc, ÷ ‖rd‖²", || {
+            Value::Num(oc.dot(ray.dir) / len2)
+        }),
+    }
     rec.step(2, || v.get());
     let behind = !inside && tc < 0.0;
     v.add("not inside and tc < 0", || Value::Bool(behind));
@@ -175,6 +196,16 @@ pub fn ray_sphere<R: Recorder>(ray: Ray, c: DVec3, r: f64, rec: &mut R) -> Outco
     Ok(t)
 }
 
+/// One slab's interval along the ray as the booklet prints it, `[t_{x=a}, t_{x=A}]` in that
+/// order (ERRATA 27): empty whenever the ray runs toward −x. Parallel rays as [`slab`].
+pub fn slab_as_printed(o: f64, d: f64, lo: f64, hi: f64) -> Result<(f64, f64), &'static str> {
+    if d == 0.0 {
+        slab(o, d, lo, hi)
+    } else {
+        Ok(((lo - o) / d, (hi - o) / d))
+    }
+}
+
 /// One slab's interval along the ray, or why the ray misses that slab.
 pub fn slab(o: f64, d: f64, lo: f64, hi: f64) -> Result<(f64, f64), &'static str> {
     if d == 0.0 {
@@ -194,6 +225,18 @@ const AXIS_NAMES: [&str; 3] = ["x", "y", "z"];
 
 /// Ray–box intersection with the axis-aligned box `[min, max]`, slab by slab.
 pub fn ray_aabb<R: Recorder>(ray: Ray, min: DVec3, max: DVec3, rec: &mut R) -> Outcome {
+    ray_aabb_read(ray, min, max, super::Reading::Corrected, rec)
+}
+
+/// [`ray_aabb`] as `reading` has it: [`super::Reading::Printed`] takes each slab's interval
+/// in the printed order ([`slab_as_printed`]).
+pub fn ray_aabb_read<R: Recorder>(
+    ray: Ray,
+    min: DVec3,
+    max: DVec3,
+    reading: super::Reading,
+    rec: &mut R,
+) -> Outcome {
     let mut v = Vars::new(rec);
     v.add("ro", || Value::dvec3(ray.origin));
     v.add("rd", || Value::dvec3(ray.dir));
@@ -229,7 +272,10 @@ pub fn ray_aabb<R: Recorder>(ray: Ray, min: DVec3, max: DVec3, rec: &mut R) -> O
         };
         rec.step(2, || current(&slabs, lo, hi, &[]));
         let (o, d, a, b) = (ray.origin[k], ray.dir[k], min[k], max[k]);
-        let s = slab(o, d, a, b);
+        let s = match reading {
+            super::Reading::Corrected => slab(o, d, a, b),
+            super::Reading::Printed => slab_as_printed(o, d, a, b),
+        };
         match s {
             Ok((s0, s1)) => {
                 if v.kept() {

@@ -53,6 +53,21 @@ pub fn refract<R: Recorder>(
     n2: f64,
     rec: &mut R,
 ) -> Result<Bent, &'static str> {
+    refract_read(e, n, n1, n2, super::Reading::Corrected, rec)
+}
+
+/// [`refract`] as `reading` has it: [`super::Reading::Printed`] runs lines 2, 5 and 6 as
+/// printed (ERRATA 41 b–d: `√(1 − a)` for `√(1 − a²)` twice, and `−a·n` for `+a·n`). The
+/// flip of `n` for a ray leaving the surface (41 f) is kept, so both readings start alike.
+pub fn refract_read<R: Recorder>(
+    e: DVec3,
+    n: DVec3,
+    n1: f64,
+    n2: f64,
+    reading: super::Reading,
+    rec: &mut R,
+) -> Result<Bent, &'static str> {
+    let printed = reading == super::Reading::Printed;
     let mut v = Vars::new(rec);
     v.add("e", || Value::dvec3(e));
     v.add("n", || Value::dvec3(n));
@@ -89,7 +104,11 @@ pub fn refract<R: Recorder>(
     rec.step(2, || v.get());
     let r = n1 / n2;
     let sin1 = (1.0 - a * a).max(0.0).sqrt();
-    let b = r * sin1;
+    let b = if printed {
+        r * (1.0 - a).max(0.0).sqrt()
+    } else {
+        r * sin1
+    };
     v.add("sin θ1 = √(1 − a²)", || Value::Num(sin1));
     v.add("b = sin θ2", || Value::Num(b));
     rec.step(3, || v.get());
@@ -105,17 +124,27 @@ pub fn refract<R: Recorder>(
             reflected: true,
         });
     }
-    let c = (1.0 - r * r * (1.0 - a * a)).max(0.0).sqrt();
+    let c = if printed {
+        (1.0 - r * r * (1.0 - a)).max(0.0).sqrt()
+    } else {
+        (1.0 - r * r * (1.0 - a * a)).max(0.0).sqrt()
+    };
     v.add("c = cos θ2", || Value::Num(c));
     rec.step(6, || v.get());
-    let t = r * (-e + a * n) - c * n;
+    let t = if printed {
+        r * (-e - a * n) - c * n
+    } else {
+        r * (-e + a * n) - c * n
+    };
     v.add("T", || Value::dvec3(t));
     v.add("‖T‖", || Value::Num(t.length()));
     v.add("n1 sin θ1", || Value::Num(n1 * sin1));
     v.add("n2 sin θ2", || Value::Num(n2 * b));
-    if let Some(bt) = booklet_refract(e, n, n1, n2) {
-        v.add("booklet's T", || Value::dvec3(bt));
-        v.add("‖booklet's T‖", || Value::Num(bt.length()));
+    if !printed {
+        if let Some(bt) = booklet_refract(e, n, n1, n2) {
+            v.add("booklet's T", || Value::dvec3(bt));
+            v.add("‖booklet's T‖", || Value::Num(bt.length()));
+        }
     }
     rec.step(7, || v.get());
     Ok(Bent {

@@ -7,8 +7,8 @@ use super::ray_inputs::{
     drag_ray, dragged, ray_handles, ray_marks, set_vec3, t_result, vec3_params, xy,
 };
 use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
-use crate::algo::rays::{ray_aabb, Ray};
-use crate::algo::Screen;
+use crate::algo::rays::{ray_aabb_read, Ray};
+use crate::algo::{Reading, Screen};
 use crate::trace::{Step, Trace, Value};
 
 /// The slab method, corrected.
@@ -36,6 +36,21 @@ pub const LISTING: [ListingLine; 8] = [
     line(7, 0, "return t = the interval's start"),
 ];
 
+/// The slab method as printed: each slab's interval in the printed order (ERRATA 27), for
+/// `listing=printed`.
+pub const PRINTED: [ListingLine; 8] = {
+    let mut l = LISTING;
+    l[3] = fixed(
+        4,
+        1,
+        "else slab ⇐ [t₁, t₂]",
+        "As printed, and wrong: when rd_k < 0 the ray meets the max plane first, so t₁ > t₂ \
+         and the interval is empty: every ray running toward −x, −y or −z misses (ERRATA 27). \
+         Compare with listing = corrected (try Preset: backwards).",
+    );
+    l
+};
+
 const ORIGIN: [&str; 3] = ["ox", "oy", "oz"];
 const DIR: [&str; 3] = ["dx", "dy", "dz"];
 const MIN: [&str; 3] = ["minx", "miny", "minz"];
@@ -59,6 +74,8 @@ pub struct RayAabb {
     pub max: DVec3,
     /// Screen columns.
     pub width: i64,
+    /// The corrected listing, or the booklet's as printed.
+    pub reading: Reading,
     /// Screen rows.
     pub height: i64,
 }
@@ -73,6 +90,7 @@ impl Default for RayAabb {
             min: DVec3::new(10.0, 5.0, -2.0),
             max: DVec3::new(18.0, 11.0, 2.0),
             width: 24,
+            reading: Reading::Corrected,
             height: 16,
         }
     }
@@ -89,10 +107,16 @@ impl Lesson for RayAabb {
         "Ray–box (AABB) intersection"
     }
     fn caption(&self) -> &'static str {
-        "§2.3.3 — ray–AABB by slabs (corrected)"
+        match self.reading {
+            Reading::Corrected => "§2.3.3 — ray–AABB by slabs (corrected)",
+            Reading::Printed => "§2.3.3 — ray–AABB by slabs as printed",
+        }
     }
     fn listing(&self) -> &'static [ListingLine] {
-        &LISTING
+        match self.reading {
+            Reading::Corrected => &LISTING,
+            Reading::Printed => &PRINTED,
+        }
     }
     fn notes(&self) -> &'static [&'static str] {
         &[
@@ -111,6 +135,13 @@ impl Lesson for RayAabb {
         p.extend(vec3_params(DIR, self.ray.dir));
         p.extend(vec3_params(MIN, self.min));
         p.extend(vec3_params(MAX, self.max));
+        p.push(Param {
+            name: "listing",
+            value: super::ParamValue::Choice {
+                value: self.reading.name(),
+                options: Reading::NAMES,
+            },
+        });
         p.into_iter()
             .chain(screen_params(self.width, self.height))
             .collect()
@@ -129,9 +160,14 @@ impl Lesson for RayAabb {
                 return done;
             }
         }
+        if name == "listing" {
+            self.reading =
+                Reading::from_name(super::params::parse_choice(name, text, Reading::NAMES)?);
+            return Ok(());
+        }
         Err(format!(
             "unknown parameter '{name}' (this lesson takes ox oy oz dx dy dz minx miny minz maxx \
-             maxy maxz width height)"
+             maxy maxz listing width height)"
         ))
     }
     fn reset(&mut self) {
@@ -142,11 +178,17 @@ impl Lesson for RayAabb {
     }
     fn trace(&self) -> Trace {
         let mut trace = Trace::default();
-        let _ = ray_aabb(self.ray, self.min, self.max, &mut trace);
+        let _ = ray_aabb_read(self.ray, self.min, self.max, self.reading, &mut trace);
         trace
     }
     fn result(&self) -> Option<serde_json::Value> {
-        Some(t_result(ray_aabb(self.ray, self.min, self.max, &mut ())))
+        Some(t_result(ray_aabb_read(
+            self.ray,
+            self.min,
+            self.max,
+            self.reading,
+            &mut (),
+        )))
     }
     fn handles(&self) -> Vec<Handle> {
         let mut h = ray_handles(&self.ray).to_vec();
@@ -185,6 +227,7 @@ impl Lesson for RayAabb {
         let keep = |s: &Self| Self {
             width: s.width,
             height: s.height,
+            reading: s.reading,
             ..Self::default()
         };
         let (o, d) = match name {

@@ -7,8 +7,8 @@ use super::ray_inputs::{
     drag_ray, dragged, num, ray_handles, ray_marks, set_vec3, t_result, vec3_params, xy,
 };
 use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
-use crate::algo::rays::{ray_sphere, Ray};
-use crate::algo::Screen;
+use crate::algo::rays::{ray_sphere_read, Ray};
+use crate::algo::{Reading, Screen};
 use crate::trace::{Step, Trace};
 
 /// Algorithm 2.1, line 2 corrected.
@@ -34,6 +34,20 @@ pub const LISTING: [ListingLine; 12] = [
     line(12, 1, "return t = tc − toffset"),
 ];
 
+/// Algorithm 2.1 as printed: line 2 divides by ‖rd‖ (ERRATA 26), for `listing=printed`.
+pub const PRINTED: [ListingLine; 12] = {
+    let mut l = LISTING;
+    l[1] = fixed(
+        2,
+        0,
+        "tc ⇐ (c − ro)·rd ÷ ‖rd‖",
+        "As printed, and wrong unless ‖rd‖ = 1: t counts units of rd, so this lands ‖rd‖ \
+         times too far along the ray; the closest point, d² and the hit all come out wrong \
+         (ERRATA 26). Compare with listing = corrected.",
+    );
+    l
+};
+
 const ORIGIN: [&str; 3] = ["ox", "oy", "oz"];
 const DIR: [&str; 3] = ["dx", "dy", "dz"];
 const CENTRE: [&str; 3] = ["cx", "cy", "cz"];
@@ -55,6 +69,8 @@ pub struct RaySphere {
     pub c: DVec3,
     /// The sphere's radius.
     pub r: f64,
+    /// The corrected listing, or the booklet's as printed.
+    pub reading: Reading,
     /// Screen columns (world units across the cross-section).
     pub width: i64,
     /// Screen rows.
@@ -70,6 +86,7 @@ impl Default for RaySphere {
             },
             c: DVec3::new(15.0, 10.0, 0.0),
             r: 4.5,
+            reading: Reading::Corrected,
             width: 24,
             height: 16,
         }
@@ -87,10 +104,16 @@ impl Lesson for RaySphere {
         "Ray–sphere intersection"
     }
     fn caption(&self) -> &'static str {
-        "Algorithm 2.1 — ray–sphere intersection (corrected)"
+        match self.reading {
+            Reading::Corrected => "Algorithm 2.1 — ray–sphere intersection (corrected)",
+            Reading::Printed => "Algorithm 2.1 — ray–sphere intersection as printed",
+        }
     }
     fn listing(&self) -> &'static [ListingLine] {
-        &LISTING
+        match self.reading {
+            Reading::Corrected => &LISTING,
+            Reading::Printed => &PRINTED,
+        }
     }
     fn notes(&self) -> &'static [&'static str] {
         &[
@@ -112,6 +135,13 @@ impl Lesson for RaySphere {
         p.push(Param {
             name: "r",
             value: super::ParamValue::Num(self.r),
+        });
+        p.push(Param {
+            name: "listing",
+            value: super::ParamValue::Choice {
+                value: self.reading.name(),
+                options: Reading::NAMES,
+            },
         });
         p.into_iter()
             .chain(screen_params(self.width, self.height))
@@ -139,9 +169,14 @@ impl Lesson for RaySphere {
                 self.r = v;
                 Ok(())
             }
+            "listing" => {
+                self.reading =
+                    Reading::from_name(super::params::parse_choice(name, text, Reading::NAMES)?);
+                Ok(())
+            }
             _ => Err(format!(
-                "unknown parameter '{name}' (this lesson takes ox oy oz dx dy dz cx cy cz r width \
-                 height)"
+                "unknown parameter '{name}' (this lesson takes ox oy oz dx dy dz cx cy cz r \
+                 listing width height)"
             )),
         }
     }
@@ -153,11 +188,17 @@ impl Lesson for RaySphere {
     }
     fn trace(&self) -> Trace {
         let mut trace = Trace::default();
-        let _ = ray_sphere(self.ray, self.c, self.r, &mut trace);
+        let _ = ray_sphere_read(self.ray, self.c, self.r, self.reading, &mut trace);
         trace
     }
     fn result(&self) -> Option<serde_json::Value> {
-        Some(t_result(ray_sphere(self.ray, self.c, self.r, &mut ())))
+        Some(t_result(ray_sphere_read(
+            self.ray,
+            self.c,
+            self.r,
+            self.reading,
+            &mut (),
+        )))
     }
     fn handles(&self) -> Vec<Handle> {
         let mut h = ray_handles(&self.ray).to_vec();

@@ -5,8 +5,8 @@ use glam::DVec3;
 use super::params::{parse_num, screen_params, set_screen};
 use super::ray_inputs::{dragged, set_vec3, vec3_params, xy};
 use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
-use crate::algo::refract::{refract, Bent};
-use crate::algo::Screen;
+use crate::algo::refract::{refract_read, Bent};
+use crate::algo::{Reading, Screen};
 use crate::trace::{Step, Trace, Value};
 
 /// The listing of §2.6.3, corrected.
@@ -49,6 +49,32 @@ pub const LISTING: [ListingLine; 7] = [
     ),
 ];
 
+/// The listing as printed (ERRATA 41 b–d), for `listing=printed`. Line 2's flip is kept.
+pub const PRINTED: [ListingLine; 7] = {
+    let mut l = LISTING;
+    l[2] = fixed(
+        3,
+        0,
+        "b ⇐ (n1/n2)·√(1 − a)               — sin θ2?",
+        "As printed, and wrong: the square on a is missing, so b is not sin θ2 and Snell's \
+         law fails (ERRATA 41b).",
+    );
+    l[5] = fixed(
+        6,
+        0,
+        "c ⇐ √(1 − (n1/n2)²(1 − a))         — cos θ2?",
+        "As printed, and wrong: the square on a is missing again (ERRATA 41c).",
+    );
+    l[6] = fixed(
+        7,
+        0,
+        "return T = (n1/n2)(−e − a·n) − c·n",
+        "As printed, and wrong: −a·n instead of +a·n. At 30° from air into glass ‖T‖ comes out \
+         2.15, not 1 (ERRATA 41d). Compare with listing = corrected.",
+    );
+    l
+};
+
 const EYE: [&str; 3] = ["ex", "ey", "ez"];
 const NORMAL: [&str; 3] = ["nx", "ny", "nz"];
 const PRESETS: &[&str] = &[
@@ -71,6 +97,8 @@ pub struct Refract {
     pub n1: f64,
     /// The index of the medium beyond the surface.
     pub n2: f64,
+    /// The corrected listing, or the booklet's as printed.
+    pub reading: Reading,
     /// Screen columns.
     pub width: i64,
     /// Screen rows.
@@ -85,6 +113,7 @@ impl Default for Refract {
             n: DVec3::Y,
             n1: 1.0,
             n2: 1.5,
+            reading: Reading::Corrected,
             width: 24,
             height: 16,
         }
@@ -93,7 +122,7 @@ impl Default for Refract {
 
 impl Refract {
     fn run(&self) -> Result<Bent, &'static str> {
-        refract(self.e, self.n, self.n1, self.n2, &mut ())
+        refract_read(self.e, self.n, self.n1, self.n2, self.reading, &mut ())
     }
 }
 
@@ -108,10 +137,16 @@ impl Lesson for Refract {
         "Refraction (Snell's law)"
     }
     fn caption(&self) -> &'static str {
-        "§2.6.3 — the transmitted ray, corrected"
+        match self.reading {
+            Reading::Corrected => "§2.6.3 — the transmitted ray, corrected",
+            Reading::Printed => "§2.6.3 — the transmitted ray as printed",
+        }
     }
     fn listing(&self) -> &'static [ListingLine] {
-        &LISTING
+        match self.reading {
+            Reading::Corrected => &LISTING,
+            Reading::Printed => &PRINTED,
+        }
     }
     fn notes(&self) -> &'static [&'static str] {
         &[
@@ -135,6 +170,13 @@ impl Lesson for Refract {
         p.push(Param {
             name: "n2",
             value: ParamValue::Num(self.n2),
+        });
+        p.push(Param {
+            name: "listing",
+            value: ParamValue::Choice {
+                value: self.reading.name(),
+                options: Reading::NAMES,
+            },
         });
         p.into_iter()
             .chain(screen_params(self.width, self.height))
@@ -161,10 +203,14 @@ impl Lesson for Refract {
         match name {
             "n1" => self.n1 = index(text)?,
             "n2" => self.n2 = index(text)?,
+            "listing" => {
+                self.reading =
+                    Reading::from_name(super::params::parse_choice(name, text, Reading::NAMES)?)
+            }
             _ => {
                 return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes ex ey ez nx ny nz n1 n2 width \
-                     height)"
+                    "unknown parameter '{name}' (this lesson takes ex ey ez nx ny nz n1 n2 \
+                     listing width height)"
                 ))
             }
         }
@@ -178,7 +224,7 @@ impl Lesson for Refract {
     }
     fn trace(&self) -> Trace {
         let mut trace = Trace::default();
-        let _ = refract(self.e, self.n, self.n1, self.n2, &mut trace);
+        let _ = refract_read(self.e, self.n, self.n1, self.n2, self.reading, &mut trace);
         trace
     }
     fn result(&self) -> Option<serde_json::Value> {
