@@ -336,6 +336,14 @@ impl Lesson for Refract {
         }
         for (name, label) in [("T", "T"), ("reflected", "reflected")] {
             if let Some(d) = xy(step, name) {
+                // A T longer than one (the printed listing's) is drawn at unit length so that
+                // it stays on the grid, and says how long it is.
+                let len = d[0].hypot(d[1]);
+                let (d, label) = if len > 1.0 + 1e-9 {
+                    ([d[0] / len, d[1] / len], "T (‖T‖ > 1: drawn at length 1)")
+                } else {
+                    (d, label)
+                };
                 marks.push(Mark::Arrow {
                     from: O,
                     to: at(d, LEN),
