@@ -2,9 +2,10 @@
 //! pixels written so far, the marks, the handles, the axes) and the step's sentence as a
 //! caption. No egui: the command line's `render` and the app's export share it.
 //!
-//! One layout, two back ends behind [`Painter`]: [`svg`] writes an SVG document, [`pixmap`]
-//! paints a raster image with tiny-skia (its text drawn from the glyph outlines of the fonts
-//! egui ships, read with skrifa), which [`png`] encodes natively.
+//! One layout, several back ends behind [`Painter`]: [`svg`] writes an SVG document; natively
+//! `pixmap` paints a picture with tiny-skia (its text drawn from the glyph outlines of the
+//! fonts egui ships, read with skrifa) and `png` encodes it; the web page paints the same
+//! figure on a browser canvas ([`paint_figure`]).
 //!
 //! Colours are the canvas's light theme (the Okabe–Ito palette of `ui/canvas.rs`).
 
@@ -626,9 +627,28 @@ pub fn svg(lesson: &dyn Lesson, trace: &Trace, step: usize, cell: f64) -> String
     p.out
 }
 
+/// The size of the figure of step `step`, in figure units: what [`paint_figure`] covers.
+pub fn figure_size(lesson: &dyn Lesson, trace: &Trace, step: usize, cell: f64) -> [f64; 2] {
+    let l = layout(lesson, trace, step, cell);
+    [l.width, l.height]
+}
+
+/// Paints the figure of step `step` with any [`Painter`] (the web page's canvas).
+pub fn paint_figure(
+    lesson: &dyn Lesson,
+    trace: &Trace,
+    step: usize,
+    cell: f64,
+    p: &mut dyn Painter,
+) {
+    let l = layout(lesson, trace, step, cell);
+    paint(lesson, trace, &l, p);
+}
+
 /// The most pixels a raster figure may have (about 8192 × 8192): beyond it the scale is cut.
 pub const MAX_RASTER_PIXELS: f64 = 67_108_864.0;
 
+#[cfg(not(target_arch = "wasm32"))]
 /// Paints with tiny-skia, `scale` device pixels per figure unit.
 struct Raster {
     pixmap: tiny_skia::Pixmap,
@@ -637,6 +657,7 @@ struct Raster {
     fonts: [skrifa::FontRef<'static>; 2],
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 fn colour(c: Rgb, opacity: f64) -> tiny_skia::Color {
     tiny_skia::Color::from_rgba8(
         c[0],
@@ -646,6 +667,7 @@ fn colour(c: Rgb, opacity: f64) -> tiny_skia::Color {
     )
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 fn paint_of(c: Rgb, opacity: f64) -> tiny_skia::Paint<'static> {
     let mut paint = tiny_skia::Paint::default();
     paint.set_color(colour(c, opacity));
@@ -653,12 +675,14 @@ fn paint_of(c: Rgb, opacity: f64) -> tiny_skia::Paint<'static> {
     paint
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 /// Turns glyph outlines into a tiny-skia path, at `size` pixels from the baseline `origin`.
 struct GlyphPen<'a> {
     path: &'a mut tiny_skia::PathBuilder,
     origin: (f32, f32),
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 impl skrifa::outline::OutlinePen for GlyphPen<'_> {
     fn move_to(&mut self, x: f32, y: f32) {
         self.path.move_to(self.origin.0 + x, self.origin.1 - y);
@@ -680,6 +704,7 @@ impl skrifa::outline::OutlinePen for GlyphPen<'_> {
     }
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 impl Raster {
     fn rect_path(&self, r: [f64; 4]) -> Option<tiny_skia::Path> {
         let s = self.scale;
@@ -741,6 +766,7 @@ impl Raster {
     }
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 impl Painter for Raster {
     fn rect(&mut self, r: [f64; 4], fill: Rgb, opacity: f64, _pixel: bool) {
         if let Some(path) = self.rect_path(r) {
@@ -861,6 +887,7 @@ impl Painter for Raster {
     }
 }
 
+#[cfg(not(target_arch = "wasm32"))]
 /// The figure of step `step` as a raster image: the same layout as [`svg`], `scale` device
 /// pixels per figure unit (2 for slides on a high-density screen), cut down so the image
 /// stays under [`MAX_RASTER_PIXELS`]. The fonts are egui's own (Ubuntu Light, with Hack for

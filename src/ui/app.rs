@@ -376,21 +376,17 @@ impl PixelstepApp {
         self.message = Some(done.unwrap_or_else(|e| e));
     }
 
-    /// Saves the step shown as a PNG figure (2 image pixels per figure unit): a download on the
-    /// web, a file in the working directory natively.
+    /// Saves the step shown as a PNG figure (2 image pixels per figure unit): on the web the
+    /// browser's canvas paints and encodes it, natively tiny-skia, into the working directory.
     fn save_png(&mut self) {
         let step = self.lesson_step();
         let name = format!("pixelstep-{}-step{}.png", self.lesson().id(), step + 1);
-        let image = crate::export::pixmap(self.lesson(), &self.trace, step, 24.0, 2.0);
         #[cfg(target_arch = "wasm32")]
-        let done = image.and_then(|p| {
-            super::web::download_png(&name, p.width(), p.height(), p.data())
-                .map(|()| format!("Saved {name}."))
-        });
+        let done = super::web::download_png(&name, self.lesson(), &self.trace, step, 2.0)
+            .map(|()| format!("Saved {name}."));
         #[cfg(not(target_arch = "wasm32"))]
-        let done = image
-            .and_then(|p| p.encode_png().map_err(|e| e.to_string()))
-            .and_then(|bytes| {
+        let done =
+            crate::export::png(self.lesson(), &self.trace, step, 24.0, 2.0).and_then(|bytes| {
                 std::fs::write(&name, bytes)
                     .map(|()| format!("Saved {name} in the working directory."))
                     .map_err(|e| format!("could not save {name}: {e}"))

@@ -67,9 +67,131 @@ pub fn download(name: &str, mime: &str, text: &str) -> Result<(), String> {
     Ok(())
 }
 
-/// Offers an RGBA image (`width × height`, opaque, row by row from the top) to the user as a
-/// PNG file called `name`; the browser's canvas encodes it.
-pub fn download_png(name: &str, width: u32, height: u32, rgba: &[u8]) -> Result<(), String> {
+/// Paints a figure on a browser canvas (2-D context), `scale` canvas pixels per figure unit;
+/// the browser's own sans-serif font draws the text.
+struct CanvasPainter {
+    cx: web_sys::CanvasRenderingContext2d,
+    scale: f64,
+}
+
+impl CanvasPainter {
+    fn css(c: crate::export::Rgb, opacity: f64) -> String {
+        format!(
+            "rgba({}, {}, {}, {:.3})",
+            c[0],
+            c[1],
+            c[2],
+            opacity.clamp(0.0, 1.0)
+        )
+    }
+
+    fn pen(&self, pen: crate::export::Pen) {
+        self.cx
+            .set_stroke_style_str(&Self::css(pen.rgb, pen.opacity));
+        self.cx.set_line_width(pen.width * self.scale);
+        let dash = js_sys::Array::new();
+        if let Some([on, off]) = pen.dash {
+            dash.push(&JsValue::from_f64(on * self.scale));
+            dash.push(&JsValue::from_f64(off * self.scale));
+        }
+        let _ = self.cx.set_line_dash(&dash);
+    }
+}
+
+impl crate::export::Painter for CanvasPainter {
+    fn rect(&mut self, r: [f64; 4], fill: crate::export::Rgb, opacity: f64, _pixel: bool) {
+        let s = self.scale;
+        self.cx.set_fill_style_str(&Self::css(fill, opacity));
+        self.cx.fill_rect(r[0] * s, r[1] * s, r[2] * s, r[3] * s);
+    }
+    fn rect_outline(&mut self, r: [f64; 4], pen: crate::export::Pen) {
+        let s = self.scale;
+        self.pen(pen);
+        self.cx.stroke_rect(r[0] * s, r[1] * s, r[2] * s, r[3] * s);
+    }
+    fn segments(&mut self, segments: &[[(f64, f64); 2]], pen: crate::export::Pen) {
+        let s = self.scale;
+        self.pen(pen);
+        self.cx.begin_path();
+        for [a, b] in segments {
+            self.cx.move_to(a.0 * s, a.1 * s);
+            self.cx.line_to(b.0 * s, b.1 * s);
+        }
+        self.cx.stroke();
+    }
+    fn circle(
+        &mut self,
+        c: (f64, f64),
+        r: f64,
+        fill: Option<crate::export::Rgb>,
+        outline: Option<crate::export::Pen>,
+    ) {
+        let s = self.scale;
+        self.cx.begin_path();
+        let _ = self
+            .cx
+            .arc(c.0 * s, c.1 * s, r * s, 0.0, std::f64::consts::TAU);
+        if let Some(fill) = fill {
+            self.cx.set_fill_style_str(&Self::css(fill, 1.0));
+            self.cx.fill();
+        }
+        if let Some(pen) = outline {
+            self.pen(pen);
+            self.cx.stroke();
+        }
+    }
+    fn dots(&mut self, centres: &[(f64, f64)], r: f64, fill: crate::export::Rgb) {
+        let s = self.scale;
+        self.cx.set_fill_style_str(&Self::css(fill, 1.0));
+        self.cx.begin_path();
+        for (x, y) in centres {
+            self.cx.move_to(x * s + r * s, y * s);
+            let _ = self.cx.arc(x * s, y * s, r * s, 0.0, std::f64::consts::TAU);
+        }
+        self.cx.fill();
+    }
+    fn text(
+        &mut self,
+        at: (f64, f64),
+        size: f64,
+        anchor: crate::export::Anchor,
+        fill: crate::export::Rgb,
+        text: &str,
+    ) {
+        let s = self.scale;
+        self.cx.set_font(&format!("{:.1}px sans-serif", size * s));
+        self.cx.set_text_align(match anchor {
+            crate::export::Anchor::Start => "start",
+            crate::export::Anchor::Middle => "center",
+            crate::export::Anchor::End => "end",
+        });
+        self.cx.set_fill_style_str(&Self::css(fill, 1.0));
+        let _ = self.cx.fill_text(text, at.0 * s, at.1 * s);
+    }
+    fn clip(&mut self, r: Option<[f64; 4]>) {
+        match r {
+            Some(r) => {
+                let s = self.scale;
+                self.cx.save();
+                self.cx.begin_path();
+                self.cx.rect(r[0] * s, r[1] * s, r[2] * s, r[3] * s);
+                self.cx.clip();
+            }
+            None => self.cx.restore(),
+        }
+    }
+}
+
+/// Offers the figure of step `step` (the export's layout, `scale` image pixels per unit) to
+/// the user as a PNG file called `name`: painted on a canvas the page does not show, which
+/// the browser then encodes.
+pub fn download_png(
+    name: &str,
+    lesson: &dyn crate::lessons::Lesson,
+    trace: &crate::trace::Trace,
+    step: usize,
+    scale: f64,
+) -> Result<(), String> {
     use wasm_bindgen::JsCast as _;
     let fail = |what: &str| format!("could not save {name}: {what}");
     let document = web_sys::window()
@@ -80,24 +202,18 @@ pub fn download_png(name: &str, width: u32, height: u32, rgba: &[u8]) -> Result<
         .map_err(|_| fail("no canvas"))?
         .dyn_into()
         .map_err(|_| fail("no canvas"))?;
-    canvas.set_width(width);
-    canvas.set_height(height);
-    let context: web_sys::CanvasRenderingContext2d = canvas
+    let [w, h] = crate::export::figure_size(lesson, trace, step, 24.0);
+    canvas.set_width((w * scale).ceil() as u32);
+    canvas.set_height((h * scale).ceil() as u32);
+    let cx: web_sys::CanvasRenderingContext2d = canvas
         .get_context("2d")
         .ok()
         .flatten()
         .ok_or_else(|| fail("no 2-D context"))?
         .dyn_into()
         .map_err(|_| fail("no 2-D context"))?;
-    let image = web_sys::ImageData::new_with_u8_clamped_array_and_sh(
-        wasm_bindgen::Clamped(rgba),
-        width,
-        height,
-    )
-    .map_err(|_| fail("the image does not fit"))?;
-    context
-        .put_image_data(&image, 0.0, 0.0)
-        .map_err(|_| fail("cannot draw the image"))?;
+    let mut painter = CanvasPainter { cx, scale };
+    crate::export::paint_figure(lesson, trace, step, 24.0, &mut painter);
     let url = canvas
         .to_data_url_with_type("image/png")
         .map_err(|_| fail("the browser cannot encode PNG"))?;
