@@ -156,7 +156,9 @@ proptest! {
     /// tiny-skia's: its edges are stepped in 16.16 fixed point from vertices snapped to 1/64
     /// of a pixel, so a centre close to an edge may go either way). Measured once on 20,000
     /// random triangles in 48 × 48: 16,797 of 3,534,405 pixels differ, about one per
-    /// triangle, and the farthest seen from an edge was 0.018 of a pixel, hence 1/32 here.
+    /// triangle, and the farthest seen from an edge was 0.018 of a pixel; a later run found
+    /// one at 0.032 (kept in peers.proptest-regressions), so the bound is 1/16: its edges
+    /// carry x in 1/64 steps from vertices snapped to 1/64, about 1/32 between them.
     #[test]
     fn triangles_agree_with_tiny_skia_away_from_edges(
         p in prop::array::uniform3([0.0..48.0_f64, 0.0..48.0_f64])
@@ -167,10 +169,202 @@ proptest! {
         for &(x, y) in ours.symmetric_difference(&skia) {
             let d = edge_distance(p, [x as f64, y as f64]);
             prop_assert!(
-                d < 1.0 / 32.0,
+                d < 1.0 / 16.0,
                 "pixel ({}, {}) is {} from an edge; ours {}, tiny-skia {}",
                 x, y, d, ours.contains(&(x, y)), skia.contains(&(x, y))
             );
         }
+    }
+}
+
+/// How a line drawer does against the exact segment from `p` to `q`: along the major axis,
+/// every whole coordinate strictly between the end points should get exactly one pixel,
+/// within half a pixel of the segment. Returns (columns checked, columns with no pixel or
+/// more than one, the farthest a pixel lies from the segment along the minor axis). The
+/// pixel centres are at whole coordinates, y up, as ours are.
+fn line_error(p: [f64; 2], q: [f64; 2], pixels: &Pixels) -> (usize, usize, f64) {
+    // Steps in x only when x changes more, as Algorithm 1.1 decides (a 45° line steps in y).
+    let major = if (q[0] - p[0]).abs() > (q[1] - p[1]).abs() {
+        0
+    } else {
+        1
+    };
+    let minor = 1 - major;
+    let (a, b) = if p[major] <= q[major] { (p, q) } else { (q, p) };
+    let slope = (b[minor] - a[minor]) / (b[major] - a[major]);
+    let (lo, hi) = (a[major].floor() as i64 + 1, b[major].ceil() as i64 - 1);
+    let (mut checked, mut wrong, mut worst) = (0, 0, 0.0_f64);
+    for i in lo..=hi {
+        let exact = a[minor] + (i as f64 - a[major]) * slope;
+        let here: Vec<i64> = pixels
+            .iter()
+            .filter(|px| if major == 0 { px.0 == i } else { px.1 == i })
+            .map(|px| if major == 0 { px.1 } else { px.0 })
+            .collect();
+        checked += 1;
+        if here.len() != 1 {
+            wrong += 1;
+        }
+        for j in here {
+            worst = worst.max((j as f64 - exact).abs());
+        }
+    }
+    (checked, wrong, worst)
+}
+
+fn ours_line(p: [f64; 2], q: [f64; 2], screen: Screen) -> Pixels {
+    let mut out: Vec<Fragment> = Vec::new();
+    pixelstep::algo::dda_line::dda_line(
+        line_point(p[0], p[1], [1.0; 3]),
+        line_point(q[0], q[1], [1.0; 3]),
+        screen,
+        &mut out,
+    );
+    out.iter().map(|f| (f.x, f.y)).collect()
+}
+
+/// imageproc's line, given our device coordinates (its pixel (x, y) is centred on (x, y) too,
+/// y down; we flip rows so that a line and its picture are the same set).
+fn imageproc_line(p: [f64; 2], q: [f64; 2], screen: Screen) -> Pixels {
+    let (w, h) = (screen.width, screen.height);
+    let mut img = GrayImage::new(w as u32, h as u32);
+    let flip = |v: [f64; 2]| (v[0] as f32, (h as f64 - 1.0 - v[1]) as f32);
+    imageproc::drawing::draw_line_segment_mut(&mut img, flip(p), flip(q), Luma([255]));
+    img.enumerate_pixels()
+        .filter(|(_, _, px)| px.0[0] > 0)
+        .map(|(x, y, _)| (x as i64, h - 1 - y as i64))
+        .collect()
+}
+
+fn midpoint_crate_line(p: [f64; 2], q: [f64; 2]) -> Pixels {
+    line_drawing::Midpoint::<f64, i64>::new((p[0], p[1]), (q[0], q[1])).collect()
+}
+
+fn bresenham_crate_line(p: [f64; 2], q: [f64; 2]) -> Pixels {
+    let r = |v: f64| (v + 0.5).floor() as i64;
+    line_drawing::Bresenham::new((r(p[0]), r(p[1])), (r(q[0]), r(q[1]))).collect()
+}
+
+/// tiny-skia's hairline without anti-aliasing: its pixel (x, r) is the square
+/// [x, x + 1) × [r, r + 1), y down, so our device point maps to (x + ½, H − ½ − y).
+fn skia_line(p: [f64; 2], q: [f64; 2], screen: Screen) -> Pixels {
+    let (w, h) = (screen.width, screen.height);
+    let mut pixmap = Pixmap::new(w as u32, h as u32).expect("a non-empty pixmap");
+    let map = |v: [f64; 2]| ((v[0] + 0.5) as f32, (h as f64 - 0.5 - v[1]) as f32);
+    let mut pb = PathBuilder::new();
+    let (x, y) = map(p);
+    pb.move_to(x, y);
+    let (x, y) = map(q);
+    pb.line_to(x, y);
+    let mut pixels = Pixels::new();
+    let Some(path) = pb.finish() else {
+        return pixels;
+    };
+    let paint = Paint {
+        anti_alias: false,
+        ..Default::default()
+    };
+    let stroke = tiny_skia::Stroke {
+        width: 0.0,
+        ..Default::default()
+    };
+    pixmap.stroke_path(&path, &paint, &stroke, Transform::identity(), None);
+    for (k, px) in pixmap.pixels().iter().enumerate() {
+        if px.alpha() > 0 {
+            pixels.insert((k as i64 % w, h - 1 - k as i64 / w));
+        }
+    }
+    pixels
+}
+
+#[test]
+fn which_line_drawers_draw_the_nearest_pixels() {
+    // 2000 lines on a quarter-pixel lattice in 64 × 64, and the same lines with whole end
+    // points. Per drawer: columns missing a pixel or with two, and the worst distance from
+    // the segment (0.5 is the most a nearest-pixel line can have).
+    let screen = Screen::new(64, 64);
+    let mut s = 0x9e37_79b9_u64;
+    let mut next = move || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        ((s % 252) as f64) / 4.0 + 0.5
+    };
+    type Drawer = (&'static str, fn([f64; 2], [f64; 2], Screen) -> Pixels);
+    let drawers: [Drawer; 5] = [
+        ("ours (DDA)", ours_line),
+        ("imageproc", imageproc_line),
+        ("line_drawing::Midpoint", |p, q, _| {
+            midpoint_crate_line(p, q)
+        }),
+        ("line_drawing::Bresenham (rounded ends)", |p, q, _| {
+            bresenham_crate_line(p, q)
+        }),
+        ("tiny-skia hairline", skia_line),
+    ];
+    let mut report = Vec::new();
+    for whole in [false, true] {
+        let mut cases = Vec::new();
+        for _ in 0..2000 {
+            let mut v = [next(), next(), next(), next()];
+            if whole {
+                v = v.map(|c| c.round());
+            }
+            if (v[0] - v[2]).abs().max((v[1] - v[3]).abs()) >= 2.0 {
+                cases.push(([v[0], v[1]], [v[2], v[3]]));
+            }
+        }
+        for (name, draw) in drawers {
+            let (mut checked, mut wrong, mut worst) = (0, 0, 0.0_f64);
+            for &(p, q) in &cases {
+                let (c, w, d) = line_error(p, q, &draw(p, q, screen));
+                checked += c;
+                wrong += w;
+                worst = worst.max(d);
+            }
+            report.push((whole, name, checked, wrong, worst));
+        }
+    }
+    for r in &report {
+        println!(
+            "whole ends {}: {:40} {} columns, {} wrong, worst {:.3}",
+            r.0, r.1, r.2, r.3, r.4
+        );
+    }
+    let get = |whole: bool, name: &str| {
+        *report
+            .iter()
+            .find(|r| r.0 == whole && r.1 == name)
+            .expect("measured")
+    };
+    // What this measures (fixed cases, so the same every run), which README and the bench
+    // report repeat:
+    // - with whole end points imageproc and line_drawing::Midpoint draw the nearest pixels too;
+    // - with end points between pixel centres none of the peers does: imageproc truncates
+    //   them (up to 1.96 off), line_drawing::Midpoint is up to 0.95 off (half a pixel more than
+    //   the nearest pixel allows);
+    // - line_drawing::Bresenham is half a pixel off even with whole end points (0.98);
+    // - tiny-skia's hairline samples each column at its left edge, half a pixel early (1.48).
+    for name in ["imageproc", "line_drawing::Midpoint"] {
+        let (_, _, _, wrong, worst) = get(true, name);
+        assert_eq!(wrong, 0, "{name}");
+        assert!(worst <= 0.5 + 1e-9, "{name}: {worst}");
+        let (_, _, _, _, worst) = get(false, name);
+        assert!(worst > 0.9, "{name} with fractional ends: {worst}");
+    }
+    for (whole, name) in [
+        (true, "line_drawing::Bresenham (rounded ends)"),
+        (true, "tiny-skia hairline"),
+        (false, "tiny-skia hairline"),
+    ] {
+        let (_, _, _, _, worst) = get(whole, name);
+        assert!(worst > 0.9, "{name}, whole ends {whole}: {worst}");
+    }
+    // Ours is the nearest pixel everywhere (a tie, exactly ½, can go either way).
+    for whole in [false, true] {
+        let (_, _, checked, wrong, worst) = get(whole, "ours (DDA)");
+        assert!(checked > 10_000);
+        assert_eq!(wrong, 0);
+        assert!(worst <= 0.5 + 1e-9, "{worst}");
     }
 }

@@ -244,3 +244,49 @@ fn a_small_step_cap_stops_the_run_and_says_so() {
     assert!(t.capped);
     assert_eq!(t.len(), 10);
 }
+
+/// The cast-based floor agrees with `f64::floor` everywhere, NaN and the infinities included.
+#[test]
+fn the_fast_floor_is_floor() {
+    use pixelstep::algo::floor;
+    let edge = [
+        0.0,
+        -0.0,
+        0.5,
+        -0.5,
+        1.0,
+        -1.0,
+        0.999_999_999_999_999_9,
+        -1e-300,
+        2.5,
+        -2.5,
+        4_503_599_627_370_495.5,
+        -4_503_599_627_370_495.5,
+        4_503_599_627_370_496.0,
+        1e300,
+        -1e300,
+        f64::MAX,
+        f64::MIN,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        9.2e18,
+        -9.3e18,
+    ];
+    for v in edge {
+        assert_eq!(floor(v), v.floor(), "{v}");
+    }
+    assert!(floor(f64::NAN).is_nan());
+    let mut s = 0x1234_5678_u64;
+    for _ in 0..200_000 {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        let v = f64::from_bits(s);
+        if v.is_nan() {
+            continue;
+        }
+        assert_eq!(floor(v), v.floor(), "{v}");
+        let w = (s % 2_000_001) as f64 / 1000.0 - 1000.0;
+        assert_eq!(floor(w), w.floor(), "{w}");
+    }
+}

@@ -33,4 +33,7 @@ bash web/build.sh
 phase "browser end-to-end test (headless Chromium)"
 node web/e2e/e2e.mjs
 
+phase "web budgets (figures, not pass/fail on time)"
+SKIP_BUILD=1 bash web/budgets.sh
+
 phase "all tests passed"

@@ -182,7 +182,9 @@ pub fn circle_read<R: Recorder>(
             break;
         }
         let points = mirrors(x, y).map(|(dx, dy)| (centre.0 + dx, centre.1 + dy));
-        st.plotted = Some(points.to_vec());
+        if rec.keeps_steps() {
+            st.plotted = Some(points.to_vec());
+        }
         rec.step(6, || st.vars());
         for (k, &(px_x, px_y)) in points.iter().enumerate() {
             if screen.contains(px_x, px_y) {

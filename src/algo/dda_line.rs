@@ -358,7 +358,11 @@ fn dda<R: Recorder>(
         if count {
             st.counts = Some((made, thrown));
         }
-        st.pixels = Some(vec![(x, y)]);
+        // The one-pixel list is built only for a recorder that keeps steps (no allocation per
+        // pixel on the fast path).
+        if rec.keeps_steps() {
+            st.pixels = Some(vec![(x, y)]);
+        }
         st.written = Some(if on_screen {
             "yes"
         } else {

@@ -150,7 +150,24 @@ pub fn hash01(a: i64, b: i64, c: i64, seed: i64) -> f64 {
 /// half-open pixel squares consistent (ERRATA row 4b). `f64::round` would send −0.5 to −1.
 #[inline]
 pub fn round_half_up(v: f64) -> f64 {
-    (v + 0.5).floor()
+    floor(v + 0.5)
+}
+
+/// `⌊v⌋` without a library call: on x86-64's baseline instruction set `f64::floor` calls
+/// libm, while a truncating cast is one instruction. Every `f64` of magnitude 2⁵² or more is
+/// already whole, and NaN and the infinities pass through unchanged.
+#[inline]
+pub fn floor(v: f64) -> f64 {
+    if v.abs() < 4_503_599_627_370_496.0 {
+        let t = v as i64 as f64;
+        if t > v {
+            t - 1.0
+        } else {
+            t
+        }
+    } else {
+        v
+    }
 }
 
 /// The integer pixel coordinate for a value already rounded to a whole number. Non-finite and

@@ -172,7 +172,7 @@ pub fn parse_choice(
 }
 
 /// The largest screen side a lesson offers (the canvas draws every pixel).
-pub const MAX_SIDE: i64 = 256;
+pub const MAX_SIDE: i64 = 512;
 
 /// The screen-size inputs every lesson has, in the order they come last: `width`, `height`.
 pub fn screen_params(width: i64, height: i64) -> [Param; 2] {

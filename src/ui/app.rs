@@ -1404,7 +1404,13 @@ impl PixelstepApp {
 }
 
 impl eframe::App for PixelstepApp {
-    fn ui(&mut self, ui: &mut Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut Ui, frame: &mut eframe::Frame) {
+        #[cfg(target_arch = "wasm32")]
+        if let Some(seconds) = frame.info().cpu_usage {
+            super::web::note_frame_cpu(seconds);
+        }
+        #[cfg(not(target_arch = "wasm32"))]
+        let _ = frame;
         PixelstepApp::ui(self, ui);
     }
 }

@@ -200,6 +200,89 @@ fn fragment_color(f: &Fragment) -> Color32 {
     Color32::from_rgba_unmultiplied(c(f.rgba[0]), c(f.rgba[1]), c(f.rgba[2]), c(f.rgba[3]))
 }
 
+/// Below this many screen points per pixel the written pixels are drawn as one texture.
+pub const TEXTURE_BELOW_SCALE: f32 = 6.0;
+/// With more pixels written than this they are drawn as one texture at any zoom.
+pub const TEXTURE_ABOVE_PIXELS: usize = 20_000;
+
+/// The pixels written so far (over the faint `backdrop`) as one texture the size of the
+/// screen, each write blended over the one before as the rectangles would be, and how many
+/// pixels were written more than once. Made again only when what it shows changes.
+fn pixels_texture(
+    ui: &Ui,
+    screen: crate::algo::Screen,
+    pixels: &[Fragment],
+    backdrop: &[Fragment],
+) -> (egui::TextureHandle, usize) {
+    let (w, h) = (screen.width.max(1) as usize, screen.height.max(1) as usize);
+    let key = (
+        pixels.as_ptr() as usize,
+        pixels.len(),
+        backdrop.as_ptr() as usize,
+        backdrop.len(),
+        w,
+        h,
+    );
+    let id = ui.scope_id().with("pixelstep-pixels");
+    type Cached = (
+        (usize, usize, usize, usize, usize, usize),
+        egui::TextureHandle,
+        usize,
+    );
+    if let Some((k, texture, twice)) = ui.data(|d| d.get_temp::<Cached>(id)) {
+        if k == key {
+            return (texture, twice);
+        }
+    }
+    let mut rgba = vec![[0.0_f32; 4]; w * h];
+    let mut count = vec![0_u16; w * h];
+    let mut put = |f: &Fragment, opacity: f32, counted: bool| {
+        if !screen.contains(f.x, f.y) {
+            return;
+        }
+        let k = (h - 1 - f.y as usize) * w + f.x as usize;
+        let a = f.rgba[3].clamp(0.0, 1.0) as f32 * opacity;
+        let slot = &mut rgba[k];
+        for (c, v) in slot.iter_mut().zip(f.rgba).take(3) {
+            *c = a * v.clamp(0.0, 1.0) as f32 + (1.0 - a) * *c;
+        }
+        slot[3] = a + (1.0 - a) * slot[3];
+        if counted {
+            count[k] = count[k].saturating_add(1);
+        }
+    };
+    for f in backdrop {
+        put(f, 0.5, false);
+    }
+    for f in pixels {
+        put(f, 1.0, true);
+    }
+    let twice = count.iter().filter(|&&n| n > 1).count();
+    let bytes: Vec<u8> = rgba
+        .iter()
+        .flat_map(|p| {
+            // Colours blended over nothing: undo the weight the blend gave them.
+            let a = p[3];
+            let c = |v: f32| {
+                let v = if a > 0.0 { v / a } else { 0.0 };
+                (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+            };
+            [
+                c(p[0]),
+                c(p[1]),
+                c(p[2]),
+                (a.clamp(0.0, 1.0) * 255.0 + 0.5) as u8,
+            ]
+        })
+        .collect();
+    let image = egui::ColorImage::from_rgba_unmultiplied([w, h], &bytes);
+    let texture = ui
+        .ctx()
+        .load_texture("pixels", image, egui::TextureOptions::NEAREST);
+    ui.data_mut(|d| d.insert_temp::<Cached>(id, (key, texture.clone(), twice)));
+    (texture, twice)
+}
+
 /// Spacing of axis labels: every `n` pixels so that labels stay at least `min_px` apart.
 fn label_every(scale: f32, min_px: f32) -> i64 {
     [1, 2, 5, 10, 20, 50, 100, 200]
@@ -286,32 +369,55 @@ pub fn canvas_ui(
     let grid_rect = Rect::from_two_pos(view.to_screen(lo), view.to_screen(hi));
 
     painter.rect_filled(grid_rect, 0.0, pal.grid_fill);
+    let backdrop = if lesson.backdrop() {
+        &last[pixels.len().min(last.len())..]
+    } else {
+        &[][..]
+    };
+    // Zoomed out, or with many pixels written, the pixels are one texture (one shape, made
+    // again only when the step changes); zoomed in, a rectangle each.
+    let as_texture = view.scale < TEXTURE_BELOW_SCALE || pixels.len() > TEXTURE_ABOVE_PIXELS;
     let mut writes: std::collections::HashMap<(i64, i64), u32> = std::collections::HashMap::new();
-    if lesson.backdrop() {
+    let mut overdrawn = 0;
+    if as_texture {
+        let (texture, twice) = pixels_texture(ui, screen, pixels, backdrop);
+        overdrawn = twice;
+        painter.image(
+            texture.id(),
+            grid_rect,
+            Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
+            Color32::WHITE,
+        );
+    } else {
         // The finished picture, faint, under what is written so far.
-        for f in &last[pixels.len().min(last.len())..] {
+        for f in backdrop {
             painter.rect_filled(
                 view.pixel_rect(f.x, f.y),
                 0.0,
                 fragment_color(f).gamma_multiply(0.5),
             );
         }
+        for f in pixels {
+            painter.rect_filled(view.pixel_rect(f.x, f.y), 0.0, fragment_color(f));
+            *writes.entry((f.x, f.y)).or_default() += 1;
+        }
     }
-    for f in pixels {
-        painter.rect_filled(view.pixel_rect(f.x, f.y), 0.0, fragment_color(f));
-        *writes.entry((f.x, f.y)).or_default() += 1;
-    }
-    // Pixel borders at half-integers, centres as dots, integer coordinates on the axes.
+    // Pixel borders at half-integers (not when they would be closer than a few screen points),
+    // centres as dots, integer coordinates on the axes.
     let thin = Stroke::new(thick, pal.faint);
-    for x in 0..=screen.width {
-        let a = view.to_screen([x as f64 - 0.5, -0.5]);
-        let b = view.to_screen([x as f64 - 0.5, screen.height as f64 - 0.5]);
-        painter.line_segment([a, b], thin);
-    }
-    for y in 0..=screen.height {
-        let a = view.to_screen([-0.5, y as f64 - 0.5]);
-        let b = view.to_screen([screen.width as f64 - 0.5, y as f64 - 0.5]);
-        painter.line_segment([a, b], thin);
+    if view.scale >= 3.0 {
+        for x in 0..=screen.width {
+            let a = view.to_screen([x as f64 - 0.5, -0.5]);
+            let b = view.to_screen([x as f64 - 0.5, screen.height as f64 - 0.5]);
+            painter.line_segment([a, b], thin);
+        }
+        for y in 0..=screen.height {
+            let a = view.to_screen([-0.5, y as f64 - 0.5]);
+            let b = view.to_screen([screen.width as f64 - 0.5, y as f64 - 0.5]);
+            painter.line_segment([a, b], thin);
+        }
+    } else {
+        painter.rect_stroke(grid_rect, 0.0, thin, StrokeKind::Outside);
     }
     let dot_radius = (view.scale * 0.06).clamp(1.0, 3.0);
     if view.scale >= 6.0 {
@@ -357,6 +463,15 @@ pub fn canvas_ui(
                 pal.boundary,
             );
         }
+    }
+    if as_texture && lesson.outline_overdraw() && overdrawn > 0 {
+        painter.text(
+            grid_rect.right_top() + Vec2::new(0.0, -4.0),
+            Align2::RIGHT_BOTTOM,
+            format!("{overdrawn} pixels written more than once (zoom in to see them outlined)"),
+            FontId::proportional(13.0),
+            pal.boundary,
+        );
     }
     if !twice.is_empty() {
         painter.text(

@@ -281,3 +281,24 @@ pub fn pixelstep_frame_ms(width: u32, height: u32) -> f64 {
     }
     ms
 }
+
+/// The CPU time of the app's last frame, in milliseconds, as eframe measured it (bits of an
+/// `f32`; 0 before the first frame).
+static LAST_FRAME_CPU_MS: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);
+
+/// Notes the CPU time eframe measured for the last frame (seconds).
+pub fn note_frame_cpu(seconds: f32) {
+    LAST_FRAME_CPU_MS.store(
+        (seconds * 1000.0).to_bits(),
+        std::sync::atomic::Ordering::Relaxed,
+    );
+}
+
+/// Milliseconds of CPU the app's last frame took (egui's layout, painting and tessellation,
+/// as eframe measures it), for the large-grid figures; the browser test reads it.
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub fn pixelstep_last_frame_cpu_ms() -> f64 {
+    f64::from(f32::from_bits(
+        LAST_FRAME_CPU_MS.load(std::sync::atomic::Ordering::Relaxed),
+    ))
+}

@@ -394,6 +394,32 @@ async function main() {
       await page.close();
     }
 
+    // -- a 512 × 512 grid: egui's CPU time per frame while the timeline jumps (a figure) --
+    {
+      const page = await context.newPage();
+      const problems = watch(page, 'large grid');
+      await page.goto(`${base}/#lesson=triangle-fill&x0=10&y0=10&x1=500&y1=60&x2=250&y2=500&width=512&height=512&step=0`, { waitUntil: 'load' });
+      if (await check('large grid: a 512 x 512 triangle-fill opens', () => waitReady(page, problems))) {
+        await check('large grid: End and Home redraw it; egui frame CPU time printed', async () => {
+          await focusCanvas(page);
+          const times = [];
+          for (let k = 0; k < 20; k++) {
+            await page.keyboard.press(k % 2 === 0 ? 'End' : 'Home');
+            await page.waitForTimeout(120);
+            times.push(await page.evaluate(async () => (await import('./pixelstep.js')).pixelstep_last_frame_cpu_ms()));
+          }
+          const sorted = [...times].sort((a, b) => a - b);
+          const median = sorted[Math.floor(sorted.length / 2)];
+          console.log(`  e2e: large grid: 512x512 triangle-fill, jumping between its first and last step: egui frame CPU median ${median.toFixed(1)} ms, worst ${sorted[sorted.length - 1].toFixed(1)} ms`);
+          const h = await page.evaluate(() => location.hash);
+          return (Number.isFinite(median) && median > 0 && /[#&]step=0(&|$)/.test(h)) || `median ${median}, ${h}`;
+        });
+      }
+      await page.screenshot({ path: path.join(SHOTS, 'large-grid.png') });
+      checkProblems('large grid', problems);
+      await page.close();
+    }
+
     // -- quiz: the timeline holds before the `if P > 0` until it is answered --
     {
       const page = await context.newPage();
