@@ -416,7 +416,7 @@ fn mean_ns(group: &str, name: &str) -> Option<f64> {
     // Criterion turns the characters a path cannot hold into '_'.
     let dir: String = name
         .chars()
-        .map(|c| if ":/\\?*\"<>|".contains(c) { '_' } else { c })
+        .map(|c| if ":/\\?*\"<>|^".contains(c) { '_' } else { c })
         .collect();
     let root = std::env::var("CARGO_TARGET_DIR").unwrap_or_else(|_| "target".to_owned());
     let path = format!("{root}/criterion/{group}/{dir}/new/estimates.json");

@@ -9,7 +9,7 @@
 import fs from 'node:fs';
 import http from 'node:http';
 import path from 'node:path';
-import zlib from 'node:zlib';
+import { execFileSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { chromium } from './e2e/node_modules/playwright-core/index.mjs';
 
@@ -27,8 +27,9 @@ const MIME = {
   '.css': 'text/css',
 };
 
+// GNU gzip -9, as web/build.sh and the README measure (node's zlib packs a little worse).
 function gzipSize(file) {
-  return zlib.gzipSync(fs.readFileSync(file), { level: 9 }).length;
+  return execFileSync('gzip', ['-9', '-c', file], { maxBuffer: 1 << 30 }).length;
 }
 
 async function main() {

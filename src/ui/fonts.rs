@@ -3,7 +3,7 @@
 //! Proportional text is Ubuntu Light, as egui ships it. Monospace text (the listings, the
 //! variables) is Hack, cut down to the characters pixelstep shows (`web/fonts/subset.sh`;
 //! `tests/fonts.rs` checks every character the sources use is in one of the two), which keeps
-//! the wasm about 110 kB (gzip) smaller than egui's whole Hack. The listing's notation
+//! the wasm about 125 kB (gzip) smaller than egui's whole Hack. The listing's notation
 //! (⇐ ⌈ ⌉ ⌊ ⌋ → ◀ ▶) is in Hack but not in Ubuntu, so Hack also stands behind Ubuntu.
 
 use std::sync::Arc;
