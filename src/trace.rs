@@ -16,6 +16,32 @@ use serde_json::{json, Map, Value as Json};
 /// The default bound on the number of steps a [`Trace`] records.
 pub const DEFAULT_STEP_CAP: usize = 100_000;
 
+/// The default bound on the memory a [`Trace`]'s steps and pixels take, by [`Trace::bytes`]:
+/// 96 MiB. With the vectors' spare capacity a trace stays under twice this (`tests/memory.rs`
+/// measures the largest inputs of every lesson with a counting allocator).
+pub const DEFAULT_BYTE_CAP: usize = 96 << 20;
+
+/// The heap bytes one value holds beyond its own size.
+fn heap_bytes(v: &Value) -> usize {
+    match v {
+        Value::Vector { values, .. } => values.len() * 8,
+        Value::Pixels(p) => p.len() * 16,
+        Value::Numbers(n) => n.len() * 8,
+        Value::Table { rows, .. } => rows
+            .iter()
+            .map(|r| std::mem::size_of::<Vec<f64>>() + r.len() * 8)
+            .sum(),
+        _ => 0,
+    }
+}
+
+/// What one step takes: the step, its variables and what they hold.
+fn step_bytes(vars: &[Var]) -> usize {
+    std::mem::size_of::<Step>()
+        + std::mem::size_of_val(vars)
+        + vars.iter().map(|(_, v)| heap_bytes(v)).sum::<usize>()
+}
+
 /// One pixel written by an algorithm: its device coordinates and its colour.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Fragment {
@@ -249,8 +275,12 @@ pub struct Trace {
     pub pixels: Vec<Fragment>,
     /// The most steps this trace keeps.
     pub step_cap: usize,
-    /// True when the algorithm was stopped because the step cap was reached.
+    /// True when the algorithm was stopped because the step cap (or the byte cap) was reached.
     pub capped: bool,
+    /// The bytes the steps and pixels take so far (see [`DEFAULT_BYTE_CAP`]).
+    pub bytes: usize,
+    /// The most bytes this trace takes.
+    pub byte_cap: usize,
 }
 
 impl Default for Trace {
@@ -267,6 +297,8 @@ impl Trace {
             pixels: Vec::new(),
             step_cap: step_cap.max(1),
             capped: false,
+            bytes: 0,
+            byte_cap: DEFAULT_BYTE_CAP,
         }
     }
 
@@ -317,22 +349,26 @@ impl Trace {
 
 impl Recorder for Trace {
     fn step(&mut self, line: u32, vars: impl FnOnce() -> Vec<Var>) {
-        if self.steps.len() >= self.step_cap {
+        if self.steps.len() >= self.step_cap || self.capped {
             self.capped = true;
             return;
         }
+        let vars = vars();
+        let bytes = step_bytes(&vars);
+        if self.bytes + bytes > self.byte_cap && !self.steps.is_empty() {
+            self.capped = true;
+            return;
+        }
+        self.bytes += bytes;
         let pixels = self.pixels.len();
-        self.steps.push(Step {
-            line,
-            vars: vars(),
-            pixels,
-        });
+        self.steps.push(Step { line, vars, pixels });
     }
 
     fn plot(&mut self, fragment: Fragment) {
         if self.capped {
             return;
         }
+        self.bytes += std::mem::size_of::<Fragment>();
         self.pixels.push(fragment);
         // The step that wrote this pixel is the latest one: its view includes it.
         if let Some(last) = self.steps.last_mut() {

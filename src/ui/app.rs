@@ -1174,10 +1174,19 @@ impl PixelstepApp {
             if self.trace.capped {
                 ui.colored_label(
                     ui.visuals().warn_fg_color,
-                    format!(
-                        "▲ The trace stopped at its cap of {} steps; the rest is not shown.",
-                        self.trace.step_cap
-                    ),
+                    if self.trace.len() >= self.trace.step_cap {
+                        format!(
+                            "▲ The trace stopped at its cap of {} steps; the rest is not shown.",
+                            self.trace.step_cap
+                        )
+                    } else {
+                        format!(
+                            "▲ The trace stopped at its memory cap of {} MiB ({} steps); the \
+                             rest is not shown.",
+                            self.trace.byte_cap >> 20,
+                            self.trace.len()
+                        )
+                    },
                 );
             }
             ui.add_space(8.0);
