@@ -505,3 +505,28 @@ fn the_quiz_asks_the_sign_of_p_with_buttons_and_keeps_a_practice_seed() {
     h.state_mut().rerun();
     assert_eq!(h.state().practice(), None);
 }
+
+#[test]
+fn a_deck_keeps_a_comparison() {
+    let mut app = PixelstepApp::new(Some(
+        "lesson=circle&r=6&variant=interior&listing=printed&vs=circle&vs.listing=corrected&step=3",
+    ));
+    app.add_to_deck();
+    assert!(app.deck().0[0].contains("&vs=circle&vs.listing=corrected"));
+    // A second slide without one, then back to the first.
+    let dda = pixelstep::lessons::all()
+        .iter()
+        .position(|l| l.id() == "dda-line")
+        .expect("registered");
+    app.select(dda);
+    app.add_to_deck();
+    assert!(app.comparison().is_none());
+    app.go_to_slide(1);
+    assert!(app.comparison().is_none());
+    app.go_to_slide(0);
+    let c = app
+        .comparison()
+        .expect("the comparison comes back with its slide");
+    assert_eq!(c.own, vec![("listing".to_owned(), "corrected".to_owned())]);
+    assert_eq!(app.step(), 3);
+}
