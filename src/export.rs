@@ -767,30 +767,44 @@ impl Raster {
 }
 
 #[cfg(not(target_arch = "wasm32"))]
+impl Raster {
+    /// Fills `path` (moved by `shift` device pixels) with `paint`, inside the clip.
+    fn fill(&mut self, path: &tiny_skia::Path, paint: &tiny_skia::Paint, shift: (f32, f32)) {
+        self.pixmap.fill_path(
+            path,
+            paint,
+            tiny_skia::FillRule::Winding,
+            tiny_skia::Transform::from_translate(shift.0, shift.1),
+            self.mask.as_ref(),
+        );
+    }
+
+    /// Strokes `path` with `pen`, inside the clip.
+    fn stroke(&mut self, path: &tiny_skia::Path, pen: Pen) {
+        let stroke = self.stroke_of(pen);
+        self.pixmap.stroke_path(
+            path,
+            &paint_of(pen.rgb, pen.opacity),
+            &stroke,
+            tiny_skia::Transform::identity(),
+            self.mask.as_ref(),
+        );
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
 impl Painter for Raster {
     fn rect(&mut self, r: [f64; 4], fill: Rgb, opacity: f64, _pixel: bool) {
         if let Some(path) = self.rect_path(r) {
             let mut paint = paint_of(fill, opacity);
             // Pixels are squares on a whole-unit grid: no soft edges between neighbours.
             paint.anti_alias = false;
-            self.pixmap.fill_path(
-                &path,
-                &paint,
-                tiny_skia::FillRule::Winding,
-                tiny_skia::Transform::identity(),
-                self.mask.as_ref(),
-            );
+            self.fill(&path, &paint, (0.0, 0.0));
         }
     }
     fn rect_outline(&mut self, r: [f64; 4], pen: Pen) {
         if let Some(path) = self.rect_path(r) {
-            self.pixmap.stroke_path(
-                &path,
-                &paint_of(pen.rgb, pen.opacity),
-                &self.stroke_of(pen),
-                tiny_skia::Transform::identity(),
-                self.mask.as_ref(),
-            );
+            self.stroke(&path, pen);
         }
     }
     fn segments(&mut self, segments: &[[(f64, f64); 2]], pen: Pen) {
@@ -801,13 +815,7 @@ impl Painter for Raster {
             path.line_to(b.0 as f32 * s, b.1 as f32 * s);
         }
         if let Some(path) = path.finish() {
-            self.pixmap.stroke_path(
-                &path,
-                &paint_of(pen.rgb, pen.opacity),
-                &self.stroke_of(pen),
-                tiny_skia::Transform::identity(),
-                self.mask.as_ref(),
-            );
+            self.stroke(&path, pen);
         }
     }
     fn circle(&mut self, c: (f64, f64), r: f64, fill: Option<Rgb>, outline: Option<Pen>) {
@@ -818,22 +826,10 @@ impl Painter for Raster {
             return;
         };
         if let Some(fill) = fill {
-            self.pixmap.fill_path(
-                &path,
-                &paint_of(fill, 1.0),
-                tiny_skia::FillRule::Winding,
-                tiny_skia::Transform::identity(),
-                self.mask.as_ref(),
-            );
+            self.fill(&path, &paint_of(fill, 1.0), (0.0, 0.0));
         }
         if let Some(pen) = outline {
-            self.pixmap.stroke_path(
-                &path,
-                &paint_of(pen.rgb, pen.opacity),
-                &self.stroke_of(pen),
-                tiny_skia::Transform::identity(),
-                self.mask.as_ref(),
-            );
+            self.stroke(&path, pen);
         }
     }
     fn dots(&mut self, centres: &[(f64, f64)], r: f64, fill: Rgb) {
@@ -843,33 +839,21 @@ impl Painter for Raster {
             path.push_circle(*x as f32 * s, *y as f32 * s, r as f32 * s);
         }
         if let Some(path) = path.finish() {
-            self.pixmap.fill_path(
-                &path,
-                &paint_of(fill, 1.0),
-                tiny_skia::FillRule::Winding,
-                tiny_skia::Transform::identity(),
-                self.mask.as_ref(),
-            );
+            self.fill(&path, &paint_of(fill, 1.0), (0.0, 0.0));
         }
     }
     fn text(&mut self, at: (f64, f64), size: f64, anchor: Anchor, fill: Rgb, text: &str) {
         let s = self.scale;
-        let size = size as f32 * s;
         let (x, y) = (at.0 as f32 * s, at.1 as f32 * s);
-        let (_, width) = self.glyphs(text, size, 0.0, 0.0);
+        // Laid out once from x = 0 on the baseline, then moved to where the anchor puts it.
+        let (path, width) = self.glyphs(text, size as f32 * s, 0.0, y);
         let start = match anchor {
             Anchor::Start => x,
             Anchor::Middle => x - width / 2.0,
             Anchor::End => x - width,
         };
-        if let (Some(path), _) = self.glyphs(text, size, start, y) {
-            self.pixmap.fill_path(
-                &path,
-                &paint_of(fill, 1.0),
-                tiny_skia::FillRule::Winding,
-                tiny_skia::Transform::identity(),
-                self.mask.as_ref(),
-            );
+        if let Some(path) = path {
+            self.fill(&path, &paint_of(fill, 1.0), (start, 0.0));
         }
     }
     fn clip(&mut self, r: Option<[f64; 4]>) {

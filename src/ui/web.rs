@@ -44,7 +44,6 @@ pub fn toggle_fullscreen() {
 
 /// Offers `text` to the user as a downloaded file called `name`.
 pub fn download(name: &str, mime: &str, text: &str) -> Result<(), String> {
-    use wasm_bindgen::JsCast as _;
     let fail = |what: &str| format!("could not save {name}: {what}");
     let document = web_sys::window()
         .and_then(|w| w.document())
@@ -55,15 +54,22 @@ pub fn download(name: &str, mime: &str, text: &str) -> Result<(), String> {
     let blob = web_sys::Blob::new_with_str_sequence_and_options(&parts, &options)
         .map_err(|_| fail("no blob"))?;
     let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|_| fail("no URL"))?;
+    let clicked = click_download(&document, &url, name);
+    let _ = web_sys::Url::revoke_object_url(&url);
+    clicked
+}
+
+/// Offers `url` as a file called `name`: clicks a link that downloads it.
+fn click_download(document: &web_sys::Document, url: &str, name: &str) -> Result<(), String> {
+    use wasm_bindgen::JsCast as _;
     let anchor: web_sys::HtmlAnchorElement = document
         .create_element("a")
-        .map_err(|_| fail("no link"))?
-        .dyn_into()
-        .map_err(|_| fail("no link"))?;
-    anchor.set_href(&url);
+        .ok()
+        .and_then(|a| a.dyn_into().ok())
+        .ok_or_else(|| format!("could not save {name}: no link"))?;
+    anchor.set_href(url);
     anchor.set_download(name);
     anchor.click();
-    let _ = web_sys::Url::revoke_object_url(&url);
     Ok(())
 }
 
@@ -217,15 +223,7 @@ pub fn download_png(
     let url = canvas
         .to_data_url_with_type("image/png")
         .map_err(|_| fail("the browser cannot encode PNG"))?;
-    let anchor: web_sys::HtmlAnchorElement = document
-        .create_element("a")
-        .map_err(|_| fail("no link"))?
-        .dyn_into()
-        .map_err(|_| fail("no link"))?;
-    anchor.set_href(&url);
-    anchor.set_download(name);
-    anchor.click();
-    Ok(())
+    click_download(&document, &url, name)
 }
 
 /// Replaces the page's hash without adding a history entry (so dragging does not fill the
