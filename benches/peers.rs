@@ -25,6 +25,19 @@ use pixelstep::algo::triangle::triangle;
 use pixelstep::algo::{hash01, Screen};
 use pixelstep::trace::{Fragment, Recorder, Trace, Var};
 
+/// The two ways a trace is recorded: with every step's variables (the command line's JSON,
+/// the tests), and as the app records it, with the variables of a window of steps only (here
+/// the window around step 0, as after an input changes on the first step).
+const TRACES: [(&str, MakeTrace); 2] = [("", Trace::default), (", app's window", app_window)];
+
+/// How a bench makes an empty trace.
+type MakeTrace = fn() -> Trace;
+
+/// A trace as the app records it when step 0 is shown.
+fn app_window() -> Trace {
+    Trace::around(0)
+}
+
 const SIDE: i64 = 1024;
 const SCREEN: Screen = Screen {
     width: SIDE,
@@ -141,21 +154,23 @@ fn bench_lines(c: &mut Criterion) {
             black_box(&fb.0);
         })
     });
-    g.bench_function("ours: DDA, first 200 lines traced", |b| {
-        b.iter(|| {
-            // A trace per line, as the app keeps one per run.
-            for [p, q] in &lines[..200] {
-                let mut t = Trace::default();
-                dda_line(
-                    line_point(p[0], p[1], white),
-                    line_point(q[0], q[1], white),
-                    SCREEN,
-                    &mut t,
-                );
-                black_box(&t);
-            }
-        })
-    });
+    for (kind, make) in TRACES {
+        g.bench_function(format!("ours: DDA, first 200 lines traced{kind}"), |b| {
+            b.iter(|| {
+                // A trace per line, as the app keeps one per run.
+                for [p, q] in &lines[..200] {
+                    let mut t = make();
+                    dda_line(
+                        line_point(p[0], p[1], white),
+                        line_point(q[0], q[1], white),
+                        SCREEN,
+                        &mut t,
+                    );
+                    black_box(&t);
+                }
+            })
+        });
+    }
     g.bench_function("imageproc: draw_line_segment_mut", |b| {
         let mut img = GrayImage::new(SIDE as u32, SIDE as u32);
         b.iter(|| {
@@ -241,15 +256,20 @@ fn bench_circles(c: &mut Criterion) {
             black_box(&fb.0);
         })
     });
-    g.bench_function("ours: midpoint circle, r = 1..100 traced", |b| {
-        b.iter(|| {
-            for r in 1..=100 {
-                let mut t = Trace::default();
-                circle(r, (512, 512), Variant::Midpoint, SCREEN, &mut t);
-                black_box(&t);
-            }
-        })
-    });
+    for (kind, make) in TRACES {
+        g.bench_function(
+            format!("ours: midpoint circle, r = 1..100 traced{kind}"),
+            |b| {
+                b.iter(|| {
+                    for r in 1..=100 {
+                        let mut t = make();
+                        circle(r, (512, 512), Variant::Midpoint, SCREEN, &mut t);
+                        black_box(&t);
+                    }
+                })
+            },
+        );
+    }
     g.bench_function("imageproc: draw_hollow_circle_mut", |b| {
         let mut img = GrayImage::new(SIDE as u32, SIDE as u32);
         b.iter(|| {
@@ -295,20 +315,51 @@ fn bench_triangles(c: &mut Criterion) {
             black_box(&fb.0);
         })
     });
-    g.bench_function("ours: double DDA, 200 small traced", |b| {
+    for (kind, make) in TRACES {
+        g.bench_function(format!("ours: double DDA, 200 small traced{kind}"), |b| {
+            b.iter(|| {
+                for t in &small {
+                    let mut trace = make();
+                    triangle(
+                        t.map(|p| line_point(p[0], p[1], [1.0; 3])),
+                        0,
+                        SCREEN,
+                        &mut trace,
+                    );
+                    black_box(&trace);
+                }
+            })
+        });
+    }
+    // One large triangle (about 45,000 pixels, under the step cap): most of its steps lie
+    // outside the app's window, so this measures what a step costs without its variables.
+    let large = [[100.5, 100.5], [400.5, 130.5], [220.5, 420.5]];
+    g.bench_function("ours: double DDA, one large", |b| {
+        let mut fb = Frame::new();
         b.iter(|| {
-            for t in &small {
-                let mut trace = Trace::default();
+            triangle(
+                large.map(|p| line_point(p[0], p[1], [1.0; 3])),
+                0,
+                SCREEN,
+                &mut fb,
+            );
+            black_box(&fb.0);
+        })
+    });
+    for (kind, make) in TRACES {
+        g.bench_function(format!("ours: double DDA, one large traced{kind}"), |b| {
+            b.iter(|| {
+                let mut trace = make();
                 triangle(
-                    t.map(|p| line_point(p[0], p[1], [1.0; 3])),
+                    large.map(|p| line_point(p[0], p[1], [1.0; 3])),
                     0,
                     SCREEN,
                     &mut trace,
                 );
                 black_box(&trace);
-            }
-        })
-    });
+            })
+        });
+    }
     g.bench_function("tiny-skia: fill_path, no anti-aliasing", |b| {
         let mut pixmap = tiny_skia::Pixmap::new(SIDE as u32, SIDE as u32).expect("a pixmap");
         let paint = tiny_skia::Paint {
@@ -381,15 +432,17 @@ fn bench_rays(c: &mut Criterion) {
             black_box(hits)
         })
     });
-    g.bench_function("ours: 10^4 ray–sphere tests traced", |b| {
-        b.iter(|| {
-            for ray in &rays[..10_000] {
-                let mut t = Trace::default();
-                let _ = ray_sphere(*ray, DVec3::ZERO, 1.0, &mut t);
-                black_box(&t);
-            }
-        })
-    });
+    for (kind, make) in TRACES {
+        g.bench_function(format!("ours: 10^4 ray–sphere tests traced{kind}"), |b| {
+            b.iter(|| {
+                for ray in &rays[..10_000] {
+                    let mut t = make();
+                    let _ = ray_sphere(*ray, DVec3::ZERO, 1.0, &mut t);
+                    black_box(&t);
+                }
+            })
+        });
+    }
     let (scene, camera) = (demo_scene(), demo_camera());
     g.bench_function("ours: a 320×240 frame of the ray tracer (§2.6)", |b| {
         b.iter(|| black_box(render_frame(&scene, &camera, 320, 240, true)))
@@ -477,10 +530,22 @@ fn report() {
             "tracing",
         ),
         (
+            "lines",
+            "ours: DDA, first 200 lines",
+            "ours: DDA, first 200 lines traced, app's window",
+            "app",
+        ),
+        (
             "circles",
             "ours: midpoint circle, r = 1..100",
             "ours: midpoint circle, r = 1..100 traced",
             "tracing",
+        ),
+        (
+            "circles",
+            "ours: midpoint circle, r = 1..100",
+            "ours: midpoint circle, r = 1..100 traced, app's window",
+            "app",
         ),
         (
             "triangles",
@@ -489,14 +554,38 @@ fn report() {
             "tracing",
         ),
         (
+            "triangles",
+            "ours: double DDA, 200 small",
+            "ours: double DDA, 200 small traced, app's window",
+            "app",
+        ),
+        (
+            "triangles",
+            "ours: double DDA, one large",
+            "ours: double DDA, one large traced",
+            "tracing",
+        ),
+        (
+            "triangles",
+            "ours: double DDA, one large",
+            "ours: double DDA, one large traced, app's window",
+            "app",
+        ),
+        (
             "rays",
             "ours: 10^4 ray–sphere tests",
             "ours: 10^4 ray–sphere tests traced",
             "tracing",
         ),
+        (
+            "rays",
+            "ours: 10^4 ray–sphere tests",
+            "ours: 10^4 ray–sphere tests traced, app's window",
+            "app",
+        ),
     ];
     println!(
-        "\nratios (speed: peer time ÷ our time, above 1 we are faster; tracing: traced ÷ untraced)"
+        "\nratios (speed: peer time ÷ our time, above 1 we are faster; tracing: traced ÷ untraced, every step's variables; app: traced ÷ untraced, as the app records)"
     );
     for (group, ours, other, kind) in rows {
         match (mean_ns(group, ours), mean_ns(group, other)) {

@@ -269,6 +269,8 @@ pub struct Comparison {
     pub trace: Trace,
     /// The joint timeline: A's step and B's at each position.
     pub joint: Vec<(usize, usize)>,
+    /// B's step shown last, around which its trace keeps its variables.
+    shown: usize,
 }
 
 impl Comparison {
@@ -295,6 +297,7 @@ impl Comparison {
             own: kept,
             trace: Trace::default(),
             joint: Vec::new(),
+            shown: 0,
         };
         made.follow(a, a_trace);
         Ok((made, problems))
@@ -307,8 +310,19 @@ impl Comparison {
         for (name, value) in &self.own {
             let _ = self.lesson.set_param(name, value);
         }
-        self.trace = self.lesson.trace();
+        // Around B's step at the position shown before (the joint timeline only needs the
+        // pixel counts, which every window has).
+        self.trace = self.lesson.trace_around(self.shown);
         self.joint = align(a_trace, &self.trace);
+    }
+
+    /// Records B again if its step at position `k` has left its trace's window.
+    pub fn keep_window(&mut self, k: usize) {
+        self.shown = self.steps(k).1;
+        if !self.trace.shows(self.shown) {
+            let keep = Trace::around(self.shown).keep;
+            self.trace.refill(self.lesson.record(Trace::part(keep)));
+        }
     }
 
     /// Gives B's inputs (after a drag on B's canvas) back to `a`; re-run `a` and call

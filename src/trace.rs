@@ -8,13 +8,22 @@
 //! - `Vec<Fragment>` keeps the pixels only (the "untraced" run the tests compare against).
 //! - [`Trace`] keeps both, bounded by a step cap; the UI scrubs it and the command line prints it.
 //!
-//! The view of step `k` is `steps[k]` plus `pixels[..steps[k].pixels]`, so scrubbing in either
-//! direction never re-runs the algorithm.
+//! The view of step `k` is `steps[k]` plus `pixels[..steps[k].pixels]`. A trace keeps the line
+//! and pixel count of every step, but the variables only of the steps in its window
+//! ([`Trace::window`]; all of them by default). The app records with a window around the step
+//! it shows, which makes recording cheap (most steps cost a line number and a count, not a
+//! snapshot); it records again, with the window moved, only when the timeline leaves the
+//! window. The same input gives the same steps and pixels whatever the window.
 
 use serde_json::{json, Map, Value as Json};
 
 /// The default bound on the number of steps a [`Trace`] records.
 pub const DEFAULT_STEP_CAP: usize = 100_000;
+
+/// How many steps before the shown one [`Trace::around`] keeps the variables of.
+pub const WINDOW_BEFORE: usize = 32;
+/// How many steps from the shown one on [`Trace::around`] keeps the variables of.
+pub const WINDOW_AFTER: usize = 32;
 
 /// The default bound on the memory a [`Trace`]'s steps and pixels take, by [`Trace::bytes`]:
 /// 96 MiB. With the vectors' spare capacity a trace stays under twice this (`tests/memory.rs`
@@ -281,7 +290,17 @@ pub struct Trace {
     pub bytes: usize,
     /// The most bytes this trace takes.
     pub byte_cap: usize,
+    /// The steps whose variables are kept (`0..usize::MAX`: all of them); the others keep their
+    /// line and pixel count only.
+    pub keep: std::ops::Range<usize>,
+    /// The run is stopped before this step (see [`Trace::part`]); `usize::MAX` otherwise.
+    pub stop: usize,
+    /// How many steps before `steps[0]` a part left out (zero for any other trace).
+    pub skipped: usize,
 }
+
+/// Every step's variables.
+const KEEP_ALL: std::ops::Range<usize> = 0..usize::MAX;
 
 impl Default for Trace {
     fn default() -> Self {
@@ -299,7 +318,68 @@ impl Trace {
             capped: false,
             bytes: 0,
             byte_cap: DEFAULT_BYTE_CAP,
+            keep: KEEP_ALL,
+            stop: usize::MAX,
+            skipped: 0,
         }
+    }
+
+    /// An empty trace that keeps the steps in `keep` only, with their variables, and stops the
+    /// run at the window's end: what [`Trace::refill`] needs to move a window, without running
+    /// to the end or keeping anything else (its steps start at step `skipped`, and it keeps no
+    /// pixels).
+    pub fn part(keep: std::ops::Range<usize>) -> Self {
+        Self {
+            stop: keep.end,
+            ..Self::window(keep)
+        }
+    }
+
+    /// Moves this windowed trace's window to `part`'s (a [`Trace::part`] of the same run): the
+    /// steps of the old window lose their variables and those of the new one get theirs. The
+    /// steps and pixels stay as they are.
+    pub fn refill(&mut self, part: Trace) {
+        let len = self.steps.len();
+        for s in &mut self.steps[self.keep.start.min(len)..self.keep.end.min(len)] {
+            s.vars = Vec::new();
+        }
+        for (s, p) in self.steps.iter_mut().skip(part.skipped).zip(part.steps) {
+            s.vars = p.vars;
+        }
+        self.keep = part.keep;
+    }
+
+    /// An empty trace that keeps the variables of the steps in `keep` only. Its step and byte
+    /// caps count every step as if it had no variables, so any two windows over the same run
+    /// give the same steps and pixels.
+    pub fn window(keep: std::ops::Range<usize>) -> Self {
+        Self {
+            keep,
+            ..Self::default()
+        }
+    }
+
+    /// A window for showing step `k`: a few steps before it (the one before is compared with
+    /// it) and more after it (playing goes forward).
+    pub fn around(k: usize) -> Self {
+        Self::window(k.saturating_sub(WINDOW_BEFORE)..k.saturating_add(WINDOW_AFTER))
+    }
+
+    /// True for a [`Trace::part`].
+    fn is_part(&self) -> bool {
+        self.stop != usize::MAX
+    }
+
+    /// True when every step's variables are kept.
+    pub fn keeps_all(&self) -> bool {
+        self.keep == KEEP_ALL
+    }
+
+    /// True when step `k`, and the step before it, have their variables here (or `k` is past
+    /// the end, where there is nothing to keep).
+    pub fn shows(&self, k: usize) -> bool {
+        let k = k.min(self.len().saturating_sub(1));
+        self.keep.contains(&k) && (k == 0 || self.keep.contains(&(k - 1)))
     }
 
     /// The number of steps; the timeline runs over `0..len()`.
@@ -349,12 +429,28 @@ impl Trace {
 
 impl Recorder for Trace {
     fn step(&mut self, line: u32, vars: impl FnOnce() -> Vec<Var>) {
-        if self.steps.len() >= self.step_cap || self.capped {
+        let k = self.skipped + self.steps.len();
+        if k >= self.step_cap.min(self.stop) || self.capped {
             self.capped = true;
             return;
         }
-        let vars = vars();
-        let bytes = step_bytes(&vars);
+        if self.is_part() && k < self.keep.start {
+            self.skipped += 1;
+            return;
+        }
+        let vars = if self.keep.contains(&k) {
+            vars()
+        } else {
+            Vec::new()
+        };
+        // A windowed trace counts every step without its variables, so that where it stops
+        // does not depend on where its window is; what the window holds is bounded by its
+        // length instead.
+        let bytes = if self.keeps_all() {
+            step_bytes(&vars)
+        } else {
+            std::mem::size_of::<Step>()
+        };
         if self.bytes + bytes > self.byte_cap && !self.steps.is_empty() {
             self.capped = true;
             return;
@@ -365,7 +461,7 @@ impl Recorder for Trace {
     }
 
     fn plot(&mut self, fragment: Fragment) {
-        if self.capped {
+        if self.capped || self.is_part() {
             return;
         }
         self.bytes += std::mem::size_of::<Fragment>();
@@ -378,6 +474,12 @@ impl Recorder for Trace {
 
     fn is_full(&self) -> bool {
         self.capped
+    }
+
+    /// Until the window is passed: a list of variables built before the window starts can be
+    /// read by a step inside it.
+    fn keeps_steps(&self) -> bool {
+        !self.capped && self.skipped + self.steps.len() < self.keep.end
     }
 }
 

@@ -117,3 +117,44 @@ fn every_trace_stays_under_twice_the_byte_cap() {
     // Something reached the cap: the bound is exercised, not vacuous.
     assert!(worst.0 > DEFAULT_BYTE_CAP / 2, "{worst:?}");
 }
+
+/// What the app holds: a trace with the variables of a window of steps only (around the step
+/// shown, at the start, the middle and the end), on the same largest inputs. Its steps cost a
+/// line and a count each, so it stays under the byte cap itself.
+#[test]
+fn a_windowed_trace_stays_under_the_byte_cap() {
+    let mut worst = (0, "");
+    for lesson in lessons::all() {
+        let id = lesson.id();
+        let lesson = largest(id);
+        let len = lesson.trace_around(0).len();
+        for k in [0, len / 2, len.saturating_sub(1)] {
+            let trace = lesson.trace_around(k);
+            let bytes = held(&trace);
+            assert!(
+                bytes <= DEFAULT_BYTE_CAP,
+                "{id} around step {k}: {} MiB held ({} steps, {} pixels)",
+                bytes >> 20,
+                trace.len(),
+                trace.pixels.len()
+            );
+            if bytes > worst.0 {
+                worst = (bytes, id);
+            }
+        }
+        println!(
+            "{id:22} windowed: {:>6} steps{}",
+            len,
+            if lesson.trace_around(0).capped {
+                ", capped"
+            } else {
+                ""
+            }
+        );
+    }
+    println!(
+        "largest windowed: {} at {:.1} MiB",
+        worst.1,
+        worst.0 as f64 / (1 << 20) as f64
+    );
+}

@@ -530,3 +530,47 @@ fn a_deck_keeps_a_comparison() {
     assert_eq!(c.own, vec![("listing".to_owned(), "corrected".to_owned())]);
     assert_eq!(app.step(), 3);
 }
+
+/// The app keeps the variables of a window of steps only; wherever the timeline goes (End,
+/// Home, a step back from the end, a link to a step), the step shown and the one before have
+/// theirs, side by side too, and the variables panel shows them.
+#[test]
+fn the_step_shown_always_has_its_variables() {
+    let shows = |h: &Harness<'_, PixelstepApp>| {
+        let app = h.state();
+        let k = app.lesson_step();
+        assert!(app.trace().shows(k), "step {k} of {}", app.trace().len());
+        assert!(!app.trace().steps[k].vars.is_empty(), "step {k}");
+        if let Some(c) = app.comparison() {
+            let b = c.steps(app.step()).1;
+            assert!(c.trace.shows(b), "the right-hand step {b}");
+        }
+    };
+    for link in [
+        "lesson=dda-line&width=64&height=48&x0=1.5&y0=2.25&x1=60.5&y1=40",
+        "lesson=triangle-fill&step=900",
+        "lesson=circle&r=30&vs=circle&vs.variant=interior",
+    ] {
+        let mut h = harness(PixelstepApp::new(Some(link)));
+        shows(&h);
+        let len = h.state().span();
+        assert!(len > 64, "{link}: {len} steps, longer than a window");
+        h.key_press(Key::End);
+        h.run();
+        shows(&h);
+        assert_eq!(h.state().step(), len - 1);
+        // The end of a long trace is outside the first window: the sentence under the canvas
+        // names its variables (it has none to name without them).
+        let said = h.state().description();
+        assert!(said.contains(" = "), "{link}: {said}");
+        for _ in 0..40 {
+            h.key_press(Key::ArrowLeft);
+        }
+        h.run();
+        shows(&h);
+        assert_eq!(h.state().step(), len - 41);
+        h.key_press(Key::Home);
+        h.run();
+        shows(&h);
+    }
+}

@@ -75,9 +75,8 @@ impl Lesson for AaLine {
         ]
     }
     delegate_to_line_inputs!();
-    fn trace(&self) -> Trace {
+    fn record(&self, mut trace: Trace) -> Trace {
         let (p1, p2) = self.inputs.points();
-        let mut trace = Trace::default();
         aa_line(p1, p2, self.screen(), &mut trace);
         trace
     }

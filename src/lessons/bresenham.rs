@@ -225,8 +225,7 @@ impl Lesson for Bresenham {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         bresenham(self.p0, self.p1, self.variant, self.screen(), &mut trace);
         trace
     }

@@ -259,8 +259,7 @@ impl Lesson for Circle {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         circle_read(
             self.r,
             self.centre,

@@ -125,9 +125,8 @@ impl Lesson for Clipping {
     fn screen(&self) -> crate::algo::Screen {
         self.inputs.screen()
     }
-    fn trace(&self) -> Trace {
+    fn record(&self, mut trace: Trace) -> Trace {
         let (p1, p2) = self.inputs.points();
-        let mut trace = Trace::default();
         dda_line_with(p1, p2, self.screen(), self.clip, &mut trace);
         trace
     }

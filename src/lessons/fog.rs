@@ -229,8 +229,7 @@ impl Lesson for Fog {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         fog(
             &self.scene(),
             self.fog_law(),

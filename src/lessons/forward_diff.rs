@@ -159,8 +159,7 @@ impl Lesson for ForwardDiff {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         forward_diff(self.cubic, self.xs, self.xe, self.screen(), &mut trace);
         trace
     }

@@ -533,8 +533,7 @@ impl Lesson for GlobalIllumination {
     fn screen(&self) -> Screen {
         Screen::new(SCREEN_W, H)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         self.chosen_steps(&mut trace);
         self.image(W, H, Some(self.pixel), &mut trace);
         trace

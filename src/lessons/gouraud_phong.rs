@@ -251,8 +251,7 @@ impl Lesson for GouraudPhong {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         let light = self.lighting();
         gouraud(&self.mesh(0), &light, self.screen(), &mut trace);
         phong(

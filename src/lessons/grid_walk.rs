@@ -103,9 +103,8 @@ impl Lesson for GridWalk {
         ]
     }
     delegate_to_line_inputs!();
-    fn trace(&self) -> Trace {
+    fn record(&self, mut trace: Trace) -> Trace {
         let (p1, p2) = self.inputs.points();
-        let mut trace = Trace::default();
         grid_walk(p1, p2, self.screen(), &mut trace);
         trace
     }

@@ -243,8 +243,7 @@ impl Lesson for ImplicitCurve {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         implicit_curve(self.shape(), self.centre, self.screen(), &mut trace);
         trace
     }

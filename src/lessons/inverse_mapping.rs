@@ -335,8 +335,7 @@ impl Lesson for InverseMapping {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         if self.shape == "sphere" {
             self.sphere_trace(self.screen(), &mut trace);
         } else {

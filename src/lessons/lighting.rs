@@ -420,8 +420,7 @@ impl Lesson for Lighting {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         self.render(self.screen(), 1.0, Some(self.pixel), &mut trace);
         trace
     }

@@ -333,8 +333,20 @@ pub trait Lesson {
 
     /// The size of the pixel grid.
     fn screen(&self) -> crate::algo::Screen;
-    /// Runs the algorithm on the current inputs, recording every step.
-    fn trace(&self) -> Trace;
+    /// Runs the algorithm on the current inputs into `trace` (empty, with its caps and window
+    /// set) and gives it back.
+    fn record(&self, trace: Trace) -> Trace;
+
+    /// Runs the algorithm on the current inputs, keeping every step's variables.
+    fn trace(&self) -> Trace {
+        self.record(Trace::default())
+    }
+
+    /// Runs the algorithm on the current inputs, keeping the variables of the steps around
+    /// step `k` only (as the app shows one step at a time; see [`Trace::around`]).
+    fn trace_around(&self, k: usize) -> Trace {
+        self.record(Trace::around(k))
+    }
 
     /// The draggable inputs.
     fn handles(&self) -> Vec<Handle>;

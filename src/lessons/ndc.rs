@@ -291,8 +291,7 @@ impl Lesson for Ndc {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         let screen = self.screen();
         for (k, name) in POINTS.iter().enumerate() {
             let n = self.point(k);

@@ -152,8 +152,7 @@ impl Lesson for Perspective {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         perspective_line(self.point(0), self.point(1), self.screen(), &mut trace);
         trace
     }

@@ -425,8 +425,7 @@ impl Lesson for PhotonMapLesson {
     fn screen(&self) -> Screen {
         Screen::new(SCREEN_W, SIDE)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         let (map, flights) = self.map();
         self.photon_steps(&flights, &mut trace);
         self.gather_steps(&map, &mut trace);

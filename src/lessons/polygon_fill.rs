@@ -160,8 +160,7 @@ impl Lesson for PolygonFill {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         polygon_fill(&self.points, self.screen(), &mut trace);
         trace
     }

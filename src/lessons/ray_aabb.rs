@@ -176,8 +176,7 @@ impl Lesson for RayAabb {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         let _ = ray_aabb_read(self.ray, self.min, self.max, self.reading, &mut trace);
         trace
     }

@@ -297,8 +297,7 @@ impl Lesson for RayGeneration {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         self.render(self.screen(), self.pixel, &mut trace);
         trace
     }

@@ -132,8 +132,7 @@ impl Lesson for RayPlane {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         let _ = ray_plane(self.ray, self.p, self.n, &mut trace);
         trace
     }

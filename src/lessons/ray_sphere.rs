@@ -186,8 +186,7 @@ impl Lesson for RaySphere {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         let _ = ray_sphere_read(self.ray, self.c, self.r, self.reading, &mut trace);
         trace
     }

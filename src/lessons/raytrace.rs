@@ -283,8 +283,7 @@ impl Lesson for Raytrace {
     fn screen(&self) -> Screen {
         Screen::new(SCREEN_W, SCREEN_H)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         self.render(IMAGE_W, SCREEN_H, Some(self.pixel), &mut trace);
         trace
     }

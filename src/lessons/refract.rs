@@ -222,8 +222,7 @@ impl Lesson for Refract {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         let _ = refract_read(self.e, self.n, self.n1, self.n2, self.reading, &mut trace);
         trace
     }

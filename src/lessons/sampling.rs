@@ -481,8 +481,7 @@ impl Lesson for Sampling {
     fn screen(&self) -> Screen {
         Screen::new(W, H)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         self.chosen_pixel_steps(&mut trace);
         self.render(W, H, self.show == "rays", &mut trace);
         trace

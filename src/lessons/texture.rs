@@ -256,8 +256,7 @@ impl Lesson for Texture {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         texture(self.quad(), self.options, self.screen(), &mut trace);
         trace
     }

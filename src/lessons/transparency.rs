@@ -275,8 +275,7 @@ impl Lesson for Transparency {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         transparency(&self.surfaces(), self.method, self.screen(), &mut trace);
         trace
     }

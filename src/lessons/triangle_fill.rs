@@ -204,8 +204,7 @@ impl Lesson for TriangleFill {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         let screen = self.screen();
         triangle(
             [self.point(0), self.point(1), self.point(2)],

@@ -205,8 +205,7 @@ impl Lesson for ZBuffer {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
-    fn trace(&self) -> Trace {
-        let mut trace = Trace::default();
+    fn record(&self, mut trace: Trace) -> Trace {
         zbuffer(
             &self.triangles(),
             self.order_shown(),

@@ -97,7 +97,7 @@ impl PixelstepApp {
             .iter()
             .position(|l| l.id() == START_LESSON)
             .unwrap_or(0);
-        let trace = lessons[current].trace();
+        let trace = lessons[current].trace_around(0);
         let mut app = Self {
             lessons,
             current,
@@ -180,6 +180,7 @@ impl PixelstepApp {
         self.timeline.playing = false;
         self.compare = Some(made);
         self.set_quiz(false);
+        self.keep_window();
         if problems.is_empty() {
             Ok(())
         } else {
@@ -195,6 +196,7 @@ impl PixelstepApp {
         self.practice = Some(seed);
         self.timeline.step = 0;
         self.timeline.playing = false;
+        self.keep_window();
     }
 
     /// The seed the inputs were made from for practice, while they are unchanged.
@@ -206,6 +208,7 @@ impl PixelstepApp {
     pub fn stop_comparing(&mut self) {
         self.timeline.step = self.lesson_step();
         self.compare = None;
+        self.keep_window();
     }
 
     /// The message shown to the user, if any.
@@ -220,10 +223,42 @@ impl PixelstepApp {
         }
         self.current = index;
         self.compare = None;
-        self.trace = self.lesson().trace();
         let speed = self.timeline.speed;
         self.timeline = Timeline::default();
         self.timeline.speed = speed;
+        self.trace = self.record();
+    }
+
+    /// Records the lesson shown: with every step's variables while the quiz is on (it looks
+    /// ahead for its next question), otherwise with those around the step shown.
+    fn record(&self) -> Trace {
+        if self.quiz.on {
+            self.lesson().trace()
+        } else {
+            self.lesson().trace_around(self.lesson_step())
+        }
+    }
+
+    /// Records again when the step shown has left the trace's window (or the quiz wants every
+    /// step's variables), and the same for the lesson beside it. The steps and pixels do not
+    /// change, only which steps have their variables.
+    pub fn keep_window(&mut self) {
+        if self.quiz.on {
+            if !self.trace.keeps_all() {
+                self.trace = self.record();
+                // A trace with every step's variables can stop earlier, at its memory cap.
+                self.timeline.step = self.timeline.step.min(self.span().saturating_sub(1));
+            }
+        } else if !self.trace.shows(self.lesson_step()) {
+            // Run again only up to the new window's end, for its variables.
+            let keep = Trace::around(self.lesson_step()).keep;
+            let part = self.lesson().record(Trace::part(keep));
+            self.trace.refill(part);
+        }
+        let position = self.timeline.step;
+        if let Some(c) = self.compare.as_mut() {
+            c.keep_window(position);
+        }
     }
 
     /// Re-runs the algorithm after an input changed, keeping the step position sensible.
@@ -232,11 +267,12 @@ impl PixelstepApp {
         self.quiz.question = None;
         self.practice = None;
         let old_len = self.span();
-        self.trace = self.lesson().trace();
+        self.trace = self.record();
         if let Some(c) = self.compare.as_mut() {
             c.follow(self.lessons[self.current].as_ref(), &self.trace);
         }
         self.timeline.rerun(old_len, self.span());
+        self.keep_window();
     }
 
     /// The permalink of what is shown (without `#`): the lesson's inputs and step, then the
@@ -415,6 +451,7 @@ impl PixelstepApp {
             on,
             ..Quiz::default()
         };
+        self.keep_window();
     }
 
     /// The first step after `from` (up to `to`) the lesson asks about, and the question.
@@ -743,6 +780,7 @@ impl PixelstepApp {
             }
             self.timeline.step = step.min(last);
         }
+        self.keep_window();
         self.message = if problems.is_empty() {
             None
         } else {
@@ -957,7 +995,8 @@ impl PixelstepApp {
                     .on_hover_text("Every step, as pixelstep trace prints it")
                     .clicked()
                 {
-                    let json = lessons::trace_json(self.lesson(), &self.trace);
+                    // Every step's variables, not only the window's.
+                    let json = lessons::trace_json(self.lesson(), &self.lesson().trace());
                     let name = format!("pixelstep-{}-trace.json", self.lesson().id());
                     self.save(&name, "application/json", &format!("{json}\n"));
                     ui.close();
@@ -1229,6 +1268,7 @@ impl PixelstepApp {
         let len = self.span();
         self.timeline.keys(ui, len);
         self.timeline.tick(ui, len);
+        self.keep_window();
         let want = self
             .theme
             .map_or(egui::ThemePreference::System, egui::ThemePreference::from);
@@ -1290,6 +1330,7 @@ impl PixelstepApp {
             ui.add_space(2.0);
         });
         self.quiz_gate(before);
+        self.keep_window();
         if !(self.embed || self.panels_hidden) {
             egui::Panel::right("side")
                 .resizable(true)
