@@ -181,7 +181,10 @@ pub fn circle_read<R: Recorder>(
         if !looping || rec.is_full() {
             break;
         }
-        let points = mirrors(x, y).map(|(dx, dy)| (centre.0 + dx, centre.1 + dy));
+        // Saturating: a centre far off the screen (any i64) must not overflow; its pixels are
+        // skipped as off the screen either way.
+        let points = mirrors(x, y)
+            .map(|(dx, dy)| (centre.0.saturating_add(dx), centre.1.saturating_add(dy)));
         if rec.keeps_steps() {
             st.plotted = Some(points.to_vec());
         }

@@ -372,7 +372,12 @@ fn dda<R: Recorder>(
         if on_screen {
             rec.plot(fragment(x, y, &q));
         }
-        debug_assert!(q[j].is_nan() || (round_half_up(q[j]) - q[j]).abs() <= 0.5);
+        // (Beyond 2^52 every f64 is whole, and ±∞ has no nearest pixel.)
+        debug_assert!(
+            !q[j].is_finite()
+                || q[j].abs() >= 4_503_599_627_370_496.0
+                || (round_half_up(q[j]) - q[j]).abs() <= 0.5
+        );
 
         // Line 17: q_i stays a whole number, since dp_i = 1 exactly.
         q = q + ax.dp;

@@ -74,7 +74,8 @@ impl State {
 /// differences.
 pub fn forward_diff<R: Recorder>(cubic: Cubic, xs: i64, xe: i64, screen: Screen, rec: &mut R) {
     let mut st = State::default();
-    let xs = xs.max(0);
+    // Within the screen (a start anywhere in i64 must not overflow xs + 3 below).
+    let xs = xs.clamp(0, screen.width);
     let xe = xe.min(screen.width);
     // Lines 1–4: the first four values, their differences, and the constant third difference.
     let y: [f64; 4] = std::array::from_fn(|i| cubic.at((xs + i as i64) as f64));

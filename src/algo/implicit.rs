@@ -417,7 +417,8 @@ pub fn implicit_curve<R: Recorder>(curve: Curve, centre: (i64, i64), screen: Scr
 
     // Coordinates relative to the centre; the table never needs the absolute ones.
     let (mut x, mut y) = (0_i64, 0_i64);
-    let abs = |x: i64, y: i64| (centre.0 + x, centre.1 + y);
+    // Saturating: a centre anywhere (any i64) must not overflow.
+    let abs = |x: i64, y: i64| (centre.0.saturating_add(x), centre.1.saturating_add(y));
     let mut table = Table::at(curve, x, y);
     st.xy = Some(abs(x, y));
     st.table = Some(table.clone());

@@ -267,6 +267,8 @@ impl Lighting {
             });
             rec.step(if detailed { 13 } else { 14 }, || v.clone());
         };
+        // The chosen pixel only while it is on the screen (a smaller screen can leave it off).
+        let detail = detail.filter(|&(px, py)| screen.contains(px, py));
         if let Some((px, py)) = detail {
             if let Some(n) = self.normal_at([px as f64, py as f64], c, r) {
                 one(px, py, n, rec, true);

@@ -339,13 +339,13 @@ pub trait Lesson {
 
     /// Runs the algorithm on the current inputs, keeping every step's variables.
     fn trace(&self) -> Trace {
-        self.record(Trace::default())
+        at_least_one_step(self.listing(), self.record(Trace::default()))
     }
 
     /// Runs the algorithm on the current inputs, keeping the variables of the steps around
     /// step `k` only (as the app shows one step at a time; see [`Trace::around`]).
     fn trace_around(&self, k: usize) -> Trace {
-        self.record(Trace::around(k))
+        at_least_one_step(self.listing(), self.record(Trace::around(k)))
     }
 
     /// The draggable inputs.
@@ -527,6 +527,23 @@ pub fn trace_json(lesson: &dyn Lesson, trace: &Trace) -> serde_json::Value {
         map.insert("result".to_owned(), result);
     }
     doc
+}
+
+/// A run that reached no listing line (its figure lies wholly off the screen, say) gets one
+/// step that says so, at the listing's first line, so that the timeline and the sentence under
+/// the canvas have something to show.
+pub fn at_least_one_step(listing: &[ListingLine], mut trace: Trace) -> Trace {
+    use crate::trace::{Recorder as _, Value};
+    if trace.is_empty() {
+        let line = listing.first().map_or(1, |l| l.number);
+        trace.step(line, || {
+            vec![(
+                "result",
+                Value::Text("nothing to draw: no pixel of the figure is on the screen"),
+            )]
+        });
+    }
+    trace
 }
 
 /// One plain-language sentence or three for step `k` of `trace` (for the line under the
