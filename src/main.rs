@@ -6,7 +6,15 @@ fn main() -> std::process::ExitCode {
     use std::io::Write as _;
     use std::process::ExitCode;
 
-    let args: Vec<String> = std::env::args().skip(1).collect();
+    // `std::env::args` panics on an argument that is not UTF-8: refuse it in one line instead.
+    let args: Result<Vec<String>, _> = std::env::args_os()
+        .skip(1)
+        .map(|a| a.into_string())
+        .collect();
+    let Ok(args) = args else {
+        eprintln!("pixelstep: an argument is not valid UTF-8 text");
+        return ExitCode::from(2);
+    };
     match run(&args) {
         Ok(Command::Print(text)) => {
             // A closed pipe (`pixelstep trace … | head`) is not an error worth a panic.
@@ -86,7 +94,15 @@ fn main() {
             return;
         };
         let hash = pixelstep::ui::web::hash();
-        let result = eframe::WebRunner::new()
+        // eframe's runner installs its own panic hook (it logs the panic and stops drawing);
+        // ours runs after it and puts the message over the canvas.
+        let runner = eframe::WebRunner::new();
+        let eframes = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            eframes(info);
+            pixelstep::ui::web::show_panic(&info.to_string());
+        }));
+        let result = runner
             .start(
                 canvas,
                 eframe::WebOptions::default(),

@@ -297,3 +297,118 @@ fn open_takes_exactly_one_permalink() {
     let out = pixelstep(&["open"]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+/// Any argument list: `run` never panics, and every refusal is one non-empty line (the binary
+/// prints it after "pixelstep: " and exits with status 2). Arguments are drawn from the real
+/// words, lesson ids and input names, and garbage: NaN, ±∞, 1e300, empty, non-ASCII, = signs.
+#[test]
+fn any_argument_list_is_refused_in_one_line_or_run() {
+    use pixelstep::cli::run;
+    let ids: Vec<&str> = pixelstep::lessons::all().iter().map(|l| l.id()).collect();
+    let words = [
+        "trace",
+        "render",
+        "list",
+        "open",
+        "help",
+        "--help",
+        "-h",
+        "--set",
+        "--step",
+        "--out",
+        "--scale",
+        "--listing",
+        "x0=NaN",
+        "x0=inf",
+        "r=1e300",
+        "r=-1",
+        "width=0",
+        "width=513",
+        "=",
+        "==",
+        "a=b=c",
+        "",
+        " ",
+        "é",
+        "🙂",
+        "NaN",
+        "inf",
+        "-inf",
+        "1e300",
+        "-0",
+        "5e-324",
+        "9223372036854775808",
+        "lesson=circle&r=5",
+        "#",
+        "-",
+        "--",
+        "/tmp/pixelstep-fuzz.png",
+        "/tmp/pixelstep-fuzz.svg",
+        "/nonexistent/dir/x.png",
+        "0",
+        "2",
+        "8",
+        "1e9",
+        "step=3",
+    ];
+    let mut state: u64 = 0x5eed;
+    let mut next = |n: usize| {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state % n as u64) as usize
+    };
+    let mut ran = 0;
+    for _ in 0..20_000 {
+        // Commands first more often, so that their arguments get tried.
+        let len = next(6);
+        let mut args: Vec<String> = Vec::new();
+        for k in 0..len {
+            let arg = match next(5) {
+                _ if k == 0 && next(2) == 0 => ["trace", "render"][next(2)].to_owned(),
+                0 if k > 0 => ids[next(ids.len())].to_owned(),
+                1 => {
+                    let names = [
+                        "x0", "y0", "r", "width", "height", "points", "variant", "px",
+                    ];
+                    let values = ["1", "NaN", "1e300", "", "a", "-5", "3;4", "0,0;1,1;2,0"];
+                    format!(
+                        "{}={}",
+                        names[next(names.len())],
+                        values[next(values.len())]
+                    )
+                }
+                _ => words[next(words.len())].to_owned(),
+            };
+            args.push(arg);
+        }
+        match std::panic::catch_unwind(|| run(&args)) {
+            Ok(Err(message)) => {
+                let line = message.replace('\n', " ");
+                assert!(!line.trim().is_empty(), "{args:?}: an empty message");
+            }
+            Ok(Ok(_)) => {
+                if matches!(args.first().map(String::as_str), Some("trace" | "render")) {
+                    ran += 1;
+                }
+            }
+            Err(_) => panic!("run panicked on {args:?}"),
+        }
+    }
+    // Not every list is refused: traces and figures were made too.
+    assert!(ran > 100, "{ran} traces or figures made");
+}
+
+#[test]
+fn an_argument_that_is_not_utf8_exits_2_with_one_line() {
+    use std::os::unix::ffi::OsStrExt as _;
+    let bad = std::ffi::OsStr::from_bytes(b"tr\xffce");
+    let out = Command::new(env!("CARGO_BIN_EXE_pixelstep"))
+        .arg(bad)
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(err.starts_with("pixelstep: "), "{err}");
+}

@@ -47,12 +47,12 @@ fi
 
 cp "$SITE_DIR/index.html" "$DIST/"
 shopt -s nullglob
-for f in "$WEB_DIR"/*.css "$WEB_DIR"/*.png "$WEB_DIR"/*.ico "$WEB_DIR"/*.svg "$WEB_DIR"/*.webmanifest; do
+for f in "$WEB_DIR"/*.css "$WEB_DIR"/boot.js "$WEB_DIR"/*.png "$WEB_DIR"/*.ico "$WEB_DIR"/*.svg "$WEB_DIR"/*.webmanifest; do
   cp "$f" "$DIST/"
 done
 shopt -u nullglob
 # The service worker, its cache named after this bundle so that a new build replaces it.
-stamp=$(cat "$DIST/pixelstep.js" "$WASM" "$DIST/index.html" "$DIST"/*.css | sha256sum | cut -c1-12)
+stamp=$(cat "$DIST/pixelstep.js" "$DIST/boot.js" "$WASM" "$DIST/index.html" "$DIST"/*.css | sha256sum | cut -c1-12)
 sed "s/const VERSION = 'pixelstep-dev';/const VERSION = 'pixelstep-$stamp';/" "$WEB_DIR/sw.js" > "$DIST/sw.js"
 
 raw=$(stat -c %s "$WASM")

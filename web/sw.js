@@ -1,7 +1,7 @@
 // pixelstep's service worker: after the first visit the app works with the network off.
 // The build stamps VERSION with a hash of the bundle, so a new build replaces the old cache.
 const VERSION = 'pixelstep-dev';
-const FILES = ['./', 'index.html', 'pixelstep.js', 'pixelstep_bg.wasm', 'style.css'];
+const FILES = ['./', 'index.html', 'boot.js', 'pixelstep.js', 'pixelstep_bg.wasm', 'style.css'];
 
 self.addEventListener('install', (event) => {
   event.waitUntil(

@@ -1459,6 +1459,8 @@ impl eframe::App for PixelstepApp {
         if let Some(seconds) = frame.info().cpu_usage {
             super::web::note_frame_cpu(seconds);
         }
+        #[cfg(target_arch = "wasm32")]
+        super::web::clear_handles();
         #[cfg(not(target_arch = "wasm32"))]
         let _ = frame;
         PixelstepApp::ui(self, ui);

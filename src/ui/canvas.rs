@@ -505,6 +505,8 @@ pub fn canvas_ui(
     // Handles last, so they sit on top and win the pointer.
     let mut changed = false;
     let radius = (view.scale * 0.28).clamp(7.0, 14.0);
+    #[cfg(target_arch = "wasm32")]
+    let zoom = ui.ctx().zoom_factor();
     for (k, handle) in lesson.handles().into_iter().enumerate() {
         let [x, y] = handle.at;
         let inside =
@@ -513,6 +515,8 @@ pub fn canvas_ui(
             continue;
         }
         let center = view.to_screen(handle.at);
+        #[cfg(target_arch = "wasm32")]
+        super::web::note_handle(center * zoom);
         let id = response.id.with(("handle", k));
         let hit = ui.interact(
             Rect::from_center_size(center, Vec2::splat(radius * 2.0 + 8.0)),

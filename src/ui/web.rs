@@ -300,3 +300,89 @@ pub fn pixelstep_last_frame_cpu_ms() -> f64 {
         LAST_FRAME_CPU_MS.load(std::sync::atomic::Ordering::Relaxed),
     ))
 }
+
+/// Shows a panic over the canvas: what happened, what to report (the message, the link to the
+/// view and the browser), and two ways on (index.html's script handles the buttons, since the
+/// wasm stops after a panic).
+pub fn show_panic(message: &str) {
+    let Some(window) = web_sys::window() else {
+        return;
+    };
+    let Some(document) = window.document() else {
+        return;
+    };
+    if document.get_element_by_id("pixelstep_panic").is_some() {
+        return;
+    }
+    let link = window.location().href().unwrap_or_default();
+    let agent = window.navigator().user_agent().unwrap_or_default();
+    let report = format!("{message}\n\nLink: {link}\nBrowser: {agent}");
+    let build = || -> Option<()> {
+        let make = |tag: &str, text: &str| -> Option<web_sys::Element> {
+            let e = document.create_element(tag).ok()?;
+            e.set_text_content(Some(text));
+            Some(e)
+        };
+        let overlay = document.create_element("div").ok()?;
+        overlay.set_id("pixelstep_panic");
+        overlay.set_class_name("panic");
+        overlay.set_attribute("role", "alert").ok()?;
+        let title = make("h2", "pixelstep stopped because of a bug")?;
+        let ask = make(
+            "p",
+            "Please report it to the pixelstep developers (or to whoever gave you the link), \
+             with the text below: it says what went wrong and which view was open.",
+        )?;
+        let text = make("pre", &report)?;
+        text.set_id("pixelstep_panic_text");
+        let buttons = document.create_element("p").ok()?;
+        for (label, action) in [
+            ("Reload this view", "reload"),
+            ("Start afresh (the first lesson)", "afresh"),
+        ] {
+            let b = make("button", label)?;
+            b.set_attribute("data-action", action).ok()?;
+            buttons.append_child(&b).ok()?;
+        }
+        for child in [&title, &ask, &text, &buttons] {
+            overlay.append_child(child).ok()?;
+        }
+        document.body()?.append_child(&overlay).ok()?;
+        Some(())
+    };
+    let _ = build();
+}
+
+/// Panics on purpose: the browser test calls it to check that a panic is shown over the
+/// canvas and that the page comes back after a reload.
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub fn pixelstep_test_panic() {
+    panic!("pixelstep_test_panic: a panic on purpose, for the browser test");
+}
+
+/// Where the handles were drawn in the last frame, in CSS pixels (cleared as a frame starts).
+static HANDLES: std::sync::Mutex<Vec<[f32; 2]>> = std::sync::Mutex::new(Vec::new());
+
+/// Forgets the last frame's handles.
+pub fn clear_handles() {
+    if let Ok(mut h) = HANDLES.lock() {
+        h.clear();
+    }
+}
+
+/// Notes a handle drawn at `at` (CSS pixels).
+pub fn note_handle(at: egui::Pos2) {
+    if let Ok(mut h) = HANDLES.lock() {
+        h.push([at.x, at.y]);
+    }
+}
+
+/// The handles drawn in the last frame as `[x0, y0, x1, y1, …]` in CSS pixels, so that the
+/// browser test can drag them.
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub fn pixelstep_handles() -> Vec<f32> {
+    HANDLES
+        .lock()
+        .map(|h| h.iter().flatten().copied().collect())
+        .unwrap_or_default()
+}

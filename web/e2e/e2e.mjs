@@ -9,6 +9,7 @@
 // Last line: "e2e: N passed, M failed"; exit code 1 when M > 0.
 
 import http from 'node:http';
+import zlib from 'node:zlib';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -130,9 +131,12 @@ function watch(page, label) {
   problems.fatal.catch(() => {});
   page.on('console', (msg) => {
     const t = msg.type();
-    if (t === 'error') {
-      problems.console.push(msg.text());
-      fail(`console error: ${msg.text()}`);
+    // Errors, and warnings from the app or the page (Chromium's own note that reading pixels
+    // back stalls the GPU, which headless SwiftShader prints, is not the app's).
+    const chromiums = t === 'warning' && /GPU stall due to ReadPixels/.test(msg.text());
+    if (t === 'error' || (t === 'warning' && !chromiums)) {
+      problems.console.push(`${t}: ${msg.text()}`);
+      fail(`console ${t}: ${msg.text()}`);
     }
     if (t === 'error' || t === 'warning') console.log(`  [${label} console.${t}] ${msg.text()}`);
   });
@@ -159,7 +163,7 @@ function watch(page, label) {
 }
 
 function checkProblems(label, problems) {
-  ok(`${label}: no console errors`, problems.console.length === 0, problems.console.join(' | '));
+  ok(`${label}: no console errors or warnings`, problems.console.length === 0, problems.console.join(' | '));
   ok(`${label}: no page errors`, problems.page.length === 0, problems.page.join(' | '));
   ok(`${label}: no failed requests`, problems.requests.length === 0, problems.requests.join(' | '));
 }
@@ -201,11 +205,152 @@ async function pressAndWait(page, key) {
   return stepOf(page);
 }
 
+// The colours of a PNG screenshot (8-bit RGB or RGBA, not interlaced, as Chromium writes
+// them), sampled every `every` pixels each way: a frame that stays blank has one or two.
+function sampledColours(png, every = 8) {
+  let at = 8;
+  let width = 0;
+  let height = 0;
+  let channels = 0;
+  const idat = [];
+  while (at < png.length) {
+    const len = png.readUInt32BE(at);
+    const type = png.toString('latin1', at + 4, at + 8);
+    const data = png.subarray(at + 8, at + 8 + len);
+    if (type === 'IHDR') {
+      width = data.readUInt32BE(0);
+      height = data.readUInt32BE(4);
+      if (data[8] !== 8 || data[12] !== 0) throw new Error('not an 8-bit non-interlaced PNG');
+      channels = { 2: 3, 6: 4 }[data[9]];
+      if (!channels) throw new Error(`PNG colour type ${data[9]}`);
+    }
+    if (type === 'IDAT') idat.push(data);
+    at += 12 + len;
+  }
+  const raw = zlib.inflateSync(Buffer.concat(idat));
+  const stride = width * channels;
+  const rows = [];
+  let prev = Buffer.alloc(stride);
+  for (let y = 0; y < height; y++) {
+    const filter = raw[y * (stride + 1)];
+    const line = Buffer.from(raw.subarray(y * (stride + 1) + 1, (y + 1) * (stride + 1)));
+    for (let i = 0; i < stride; i++) {
+      const a = i >= channels ? line[i - channels] : 0;
+      const b = prev[i];
+      const c = i >= channels ? prev[i - channels] : 0;
+      let add = 0;
+      if (filter === 1) add = a;
+      else if (filter === 2) add = b;
+      else if (filter === 3) add = (a + b) >> 1;
+      else if (filter === 4) {
+        const p = a + b - c;
+        const pa = Math.abs(p - a);
+        const pb = Math.abs(p - b);
+        const pc = Math.abs(p - c);
+        add = pa <= pb && pa <= pc ? a : pb <= pc ? b : c;
+      }
+      line[i] = (line[i] + add) & 255;
+    }
+    rows.push(line);
+    prev = line;
+  }
+  const seen = new Set();
+  for (let y = 0; y < height; y += every) {
+    for (let x = 0; x < width; x += every) {
+      const i = x * channels;
+      seen.add((rows[y][i] << 16) | (rows[y][i + 1] << 8) | rows[y][i + 2]);
+    }
+  }
+  return seen.size;
+}
+
+// Fails when the page's frame is blank (one flat colour or two): returns the screenshot.
+async function notBlank(page, label, file) {
+  const png = await page.screenshot(file ? { path: file } : {});
+  const colours = sampledColours(png);
+  ok(`${label}: the frame is drawn (${colours} colours sampled)`, colours >= 12, `${colours} colours`);
+  return png;
+}
+
+// The handles the app drew in its last frame, as [[x, y], …] in CSS pixels.
+async function handlesOf(page) {
+  const flat = await page.evaluate(async () => Array.from((await import('./pixelstep.js')).pixelstep_handles()));
+  const out = [];
+  for (let i = 0; i + 1 < flat.length; i += 2) out.push([flat[i], flat[i + 1]]);
+  return out;
+}
+
+// The hash without its step (the inputs and the view).
+const inputsOf = (page) =>
+  page.evaluate(() => {
+    const q = new URLSearchParams(location.hash.slice(1));
+    q.delete('step');
+    return q.toString();
+  });
+
 async function focusCanvas(page) {
   const canvas = page.locator('#pixelstep_canvas');
   await canvas.focus();
   const active = await page.evaluate(() => document.activeElement?.id ?? null);
   if (active !== 'pixelstep_canvas') throw new Error(`focused element is ${active}`);
+}
+
+// The tour of one lesson (already open and at its last step): drag an input, lecture mode on
+// and off, the panels hidden and shown, the quiz on and off, and the link opened afresh with
+// the dark theme and snapping: the frame is drawn after each, and the link keeps up.
+async function tour(page, id, base, context) {
+  const handles = await handlesOf(page);
+  if (handles.length > 0) {
+    await check(`${id}: dragging a handle changes the inputs in the link`, async () => {
+      const before = await inputsOf(page);
+      const [x, y] = handles[0];
+      await page.mouse.move(x, y);
+      await page.mouse.down();
+      for (let k = 1; k <= 6; k++) await page.mouse.move(x + 8 * k, y - 5 * k);
+      await page.mouse.up();
+      await page.waitForFunction(
+        (b) => {
+          const q = new URLSearchParams(location.hash.slice(1));
+          q.delete('step');
+          return q.toString() !== b;
+        },
+        before,
+        { timeout: KEY_TIMEOUT_MS },
+      );
+      return true;
+    });
+  } else {
+    console.log(`  e2e: ${id} draws no handle on its canvas`);
+  }
+  await page.locator('#pixelstep_canvas').focus();
+  for (const [key, param, value] of [['l', 'lecture', '1'], ['q', 'quiz', '1']]) {
+    await check(`${id}: ${key.toUpperCase()} turns ${param} on and off`, async () => {
+      await page.keyboard.press(key);
+      await page.waitForFunction((p) => new URLSearchParams(location.hash.slice(1)).get(p) === '1', param, { timeout: KEY_TIMEOUT_MS });
+      await notBlank(page, `${id}: ${param} on`);
+      await page.keyboard.press(key);
+      await page.waitForFunction((p) => new URLSearchParams(location.hash.slice(1)).get(p) === null, param, { timeout: KEY_TIMEOUT_MS });
+      return value === '1';
+    });
+  }
+  await page.keyboard.press('h');
+  await page.waitForTimeout(150);
+  await notBlank(page, `${id}: panels hidden`);
+  await page.keyboard.press('h');
+  await check(`${id}: its link opens afresh in the dark theme, snapping, at the same step`, async () => {
+    const hash = await page.evaluate(() => location.hash.slice(1));
+    const other = await context.newPage();
+    const problems = watch(other, `${id} link`);
+    await other.goto(`${base}/#${hash}&theme=dark&snap=1`, { waitUntil: 'load' });
+    await waitReady(other, problems);
+    const q = await other.evaluate(() => Object.fromEntries(new URLSearchParams(location.hash.slice(1))));
+    const want = Object.fromEntries(new URLSearchParams(hash));
+    const same = Object.entries(want).every(([k, v]) => q[k] === v);
+    await notBlank(other, `${id}: the link opened afresh`);
+    checkProblems(`${id} link`, problems);
+    await other.close();
+    return (same && q.theme === 'dark' && q.snap === '1') || `${JSON.stringify(q)} vs ${hash}`;
+  });
 }
 
 // ---- the test -----------------------------------------------------------------------------------
@@ -503,11 +648,98 @@ async function main() {
           });
         }
       }
-      await page.screenshot({ path: path.join(SHOTS, `${id}.png`) });
+      if (ready) await tour(page, id, base, context);
+      await notBlank(page, `${id}: at the end of the tour`, path.join(SHOTS, `${id}.png`));
       checkProblems(id, problems);
       await page.close();
     }
     await context.close();
+
+    // -- the Content-Security-Policy: no eval, no request to another site --
+    {
+      const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+      const problems = watch(page, 'csp');
+      await page.goto(`${base}/#lesson=circle`, { waitUntil: 'load' });
+      if (await check('csp: app starts under its policy', () => waitReady(page, problems))) {
+        await check('csp: index.html carries a policy without unsafe-eval or unsafe-inline', async () => {
+          const policy = await page.evaluate(
+            () => document.querySelector('meta[http-equiv="Content-Security-Policy"]')?.content ?? '',
+          );
+          return (/script-src 'self' 'wasm-unsafe-eval'/.test(policy) && !/unsafe-(eval|inline)'/.test(policy.replace("'wasm-unsafe-eval'", ''))) || policy;
+        });
+        // What the policy refuses, it reports: the watcher must not count these as the app's.
+        page.removeAllListeners('console');
+        // (eval itself cannot be tried from here: code the test runs through DevTools is let
+        // past 'unsafe-eval'. The policy above has no 'unsafe-eval', and inline code, which
+        // the page can be made to run, is refused:)
+        await check('csp: an inline script is refused', async () => {
+          const r = await page.evaluate(() => {
+            return new Promise((resolve) => {
+              document.addEventListener('securitypolicyviolation', (e) => resolve(`refused by ${e.effectiveDirective}`), { once: true });
+              const s = document.createElement('script');
+              s.textContent = 'window.__inlineRan = true;';
+              document.head.appendChild(s);
+              setTimeout(() => resolve(window.__inlineRan ? 'inline script ran' : 'no violation reported'), 3000);
+            });
+          });
+          return r === 'refused by script-src-elem' || r;
+        });
+        await check('csp: a request to another site is refused', async () => {
+          const r = await page.evaluate(() => {
+            return new Promise((resolve) => {
+              document.addEventListener('securitypolicyviolation', (e) => resolve(`refused by ${e.effectiveDirective}`), { once: true });
+              fetch('https://example.com/').then(() => resolve('fetched'), () => {});
+              setTimeout(() => resolve('no violation reported'), 5000);
+            });
+          });
+          return r === 'refused by connect-src' || r;
+        });
+      }
+      ok('csp: no page errors', problems.page.length === 0, problems.page.join(' | '));
+      await page.close();
+    }
+
+    // -- a panic shows a message over the canvas; a reload brings the app back --
+    {
+      const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+      const problems = watch(page, 'panic');
+      await page.goto(`${base}/#lesson=bresenham&step=3`, { waitUntil: 'load' });
+      if (await check('panic: app starts', () => waitReady(page, problems))) {
+        // The panic is logged as an error, on purpose: stop counting those.
+        page.removeAllListeners('console');
+        page.removeAllListeners('pageerror');
+        await page.evaluate(async () => {
+          try {
+            (await import('./pixelstep.js')).pixelstep_test_panic();
+          } catch (e) {
+            // The wasm traps after the hook has run: expected.
+          }
+        });
+        await check('panic: the message is shown over the canvas, with what to report', async () => {
+          await page.waitForSelector('#pixelstep_panic', { timeout: KEY_TIMEOUT_MS });
+          const text = await page.textContent('#pixelstep_panic');
+          return (
+            (text.includes('pixelstep stopped because of a bug') &&
+              text.includes('pixelstep_test_panic') &&
+              text.includes('lesson=bresenham') &&
+              text.includes('Reload this view')) ||
+            text
+          );
+        });
+        await page.screenshot({ path: path.join(SHOTS, 'panic.png') });
+        const again = watch(page, 'after the panic');
+        await page.click('#pixelstep_panic [data-action="reload"]');
+        await check('panic: Reload this view brings the app back on the same link', async () => {
+          await waitReady(page, again);
+          const gone = (await page.$('#pixelstep_panic')) === null;
+          const l = await hashParam(page, 'lesson');
+          return (gone && l === 'bresenham') || `overlay gone: ${gone}, lesson ${l}`;
+        });
+        await notBlank(page, 'panic: after the reload');
+        checkProblems('after the panic', again);
+      }
+      await page.close();
+    }
 
     // -- offline: after one visit the service worker serves the app with the network off --
     {
