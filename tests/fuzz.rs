@@ -172,7 +172,7 @@ fn check(what: &str, case: u64, screen: Screen, trace: &Trace, untraced: &[Fragm
     }
 }
 
-/// Runs `algo` on `n` generated inputs traced (with a step cap of 20,000, so that a long run
+/// Runs `algo` on `n` generated inputs traced (with a step cap of 2,000, so that a long run
 /// is also a capped one) and untraced, and checks each; returns the count.
 fn fuzz<I: std::fmt::Debug>(
     what: &str,
@@ -182,10 +182,11 @@ fn fuzz<I: std::fmt::Debug>(
     run: impl Fn(&I, Screen, &mut Trace, &mut Vec<Fragment>),
 ) -> u64 {
     let mut g = Gen(seed);
+    let started = std::time::Instant::now();
     for case in 0..n {
         let screen = g.screen();
         let input = make(&mut g);
-        let mut trace = Trace::with_cap(20_000);
+        let mut trace = Trace::with_cap(2_000);
         let mut untraced = Vec::new();
         let done = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
             run(&input, screen, &mut trace, &mut untraced);
@@ -198,17 +199,25 @@ fn fuzz<I: std::fmt::Debug>(
         );
         check(what, case, screen, &trace, &untraced);
     }
+    // For the record only: tests never assert on time.
+    println!("  {what}: {n} inputs in {:.1} s", started.elapsed().as_secs_f64());
     n
 }
 
-/// Runs `f` with the recorder as traced and as untraced.
+/// Capped runs seen so far (see [`both`]).
+static CAPPED: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
+
+/// Runs `f` with the recorder as traced and as untraced. The untraced twin of a capped run is
+/// long by design (the naive clip makes up to 10^6 fragments and throws them away) and there is
+/// nothing to compare it with: it runs for one capped input in a hundred, to show it ends.
 macro_rules! both {
     ($trace:expr, $untraced:expr, |$rec:ident| $body:expr) => {{
         {
             let $rec = &mut *$trace;
             $body;
         }
-        {
+        let sample = || CAPPED.fetch_add(1, std::sync::atomic::Ordering::Relaxed) % 100 == 0;
+        if !$trace.capped || sample() {
             let $rec = &mut *$untraced;
             $body;
         }
