@@ -200,7 +200,10 @@ fn fuzz<I: std::fmt::Debug>(
         check(what, case, screen, &trace, &untraced);
     }
     // For the record only: tests never assert on time.
-    println!("  {what}: {n} inputs in {:.1} s", started.elapsed().as_secs_f64());
+    println!(
+        "  {what}: {n} inputs in {:.1} s",
+        started.elapsed().as_secs_f64()
+    );
     n
 }
 

@@ -221,3 +221,44 @@ proptest! {
         }
     }
 }
+
+/// Many random meshes, from a fixed seed (and so the same each run): half of them on the
+/// half-integer lattice, where pixel centres fall on shared edges, half with real jitter.
+/// `PIXELSTEP_MESHES` sets how many (the long run: 100,000); `cargo test` runs 2,000.
+#[test]
+fn random_meshes_are_watertight() {
+    let n: u64 = std::env::var("PIXELSTEP_MESHES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(2000);
+    let mut state: u64 = 0x2545_f491_4f6c_dd1d;
+    let mut next = || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        state
+    };
+    for k in 0..n {
+        let lattice = k % 2 == 0;
+        let jitter: Vec<[f64; 2]> = (0..49)
+            .map(|_| {
+                let mut d = || {
+                    if lattice {
+                        (next() % 3) as f64 * 0.5 - 0.5
+                    } else {
+                        ((next() >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 1.5
+                    }
+                };
+                [d(), d()]
+            })
+            .collect();
+        let diagonals: Vec<bool> = (0..36).map(|_| next() % 2 == 0).collect();
+        if let Err(e) = assert_watertight(&mesh(6, 4.0, &jitter, &diagonals), 24) {
+            panic!(
+                "mesh {k} ({}): {e}",
+                if lattice { "lattice" } else { "real" }
+            );
+        }
+    }
+    println!("{n} meshes watertight");
+}
