@@ -427,22 +427,27 @@ impl Trace {
     }
 }
 
-impl Recorder for Trace {
-    fn step(&mut self, line: u32, vars: impl FnOnce() -> Vec<Var>) {
+impl Trace {
+    /// Whether the next step is taken, and if so whether its variables are kept: `None` when
+    /// it is refused (the cap is reached, or a part has not reached its window yet). Not
+    /// generic, so that the one generic `step` each call site gets stays small.
+    #[inline(never)]
+    fn admit(&mut self) -> Option<bool> {
         let k = self.skipped + self.steps.len();
         if k >= self.step_cap.min(self.stop) || self.capped {
             self.capped = true;
-            return;
+            return None;
         }
         if self.is_part() && k < self.keep.start {
             self.skipped += 1;
-            return;
+            return None;
         }
-        let vars = if self.keep.contains(&k) {
-            vars()
-        } else {
-            Vec::new()
-        };
+        Some(self.keep.contains(&k))
+    }
+
+    /// Appends a step that [`Trace::admit`] took.
+    #[inline(never)]
+    fn push(&mut self, line: u32, vars: Vec<Var>) {
         // A windowed trace counts every step without its variables, so that where it stops
         // does not depend on where its window is; what the window holds is bounded by its
         // length instead.
@@ -458,6 +463,14 @@ impl Recorder for Trace {
         self.bytes += bytes;
         let pixels = self.pixels.len();
         self.steps.push(Step { line, vars, pixels });
+    }
+}
+
+impl Recorder for Trace {
+    fn step(&mut self, line: u32, vars: impl FnOnce() -> Vec<Var>) {
+        if let Some(keep) = self.admit() {
+            self.push(line, if keep { vars() } else { Vec::new() });
+        }
     }
 
     fn plot(&mut self, fragment: Fragment) {
