@@ -303,10 +303,19 @@ async function tour(page, id, base, context) {
   if (handles.length > 0) {
     await check(`${id}: dragging a handle changes the inputs in the link`, async () => {
       const before = await inputsOf(page);
+      // Toward the middle of the grid (a handle on its edge dragged outward stays clamped),
+      // one move a frame: a press and a release seen in the same frame are a click, not a drag.
       const [x, y] = handles[0];
+      const [dx, dy] = [Math.sign(400 - x) || 1, Math.sign(400 - y) || 1];
+      const frame = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
       await page.mouse.move(x, y);
+      await frame();
       await page.mouse.down();
-      for (let k = 1; k <= 6; k++) await page.mouse.move(x + 8 * k, y - 5 * k);
+      await frame();
+      for (let k = 1; k <= 6; k++) {
+        await page.mouse.move(x + 8 * k * dx, y + 5 * k * dy);
+        await frame();
+      }
       await page.mouse.up();
       await page.waitForFunction(
         (b) => {
