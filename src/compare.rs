@@ -319,10 +319,7 @@ impl Comparison {
     /// Records B again if its step at position `k` has left its trace's window.
     pub fn keep_window(&mut self, k: usize) {
         self.shown = self.steps(k).1;
-        if !self.trace.shows(self.shown) {
-            let keep = Trace::around(self.shown).keep;
-            self.trace.refill(self.lesson.record(Trace::part(keep)));
-        }
+        self.lesson.show_step(&mut self.trace, self.shown);
     }
 
     /// Gives B's inputs (after a drag on B's canvas) back to `a`; re-run `a` and call

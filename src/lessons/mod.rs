@@ -348,6 +348,14 @@ pub trait Lesson {
         at_least_one_step(self.listing(), self.record(Trace::around(k)))
     }
 
+    /// Moves the window of `trace` (recorded by [`Self::trace_around`] on the same inputs) to
+    /// step `k` if `k` has left it, running only as far as the new window's end.
+    fn show_step(&self, trace: &mut Trace, k: usize) {
+        if !trace.shows(k) {
+            trace.refill(self.record(Trace::part(Trace::around(k).keep)));
+        }
+    }
+
     /// The draggable inputs.
     fn handles(&self) -> Vec<Handle>;
     /// Moves handle `index` to `to` (device coordinates); out-of-range indices are ignored.

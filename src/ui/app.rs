@@ -249,11 +249,9 @@ impl PixelstepApp {
                 // A trace with every step's variables can stop earlier, at its memory cap.
                 self.timeline.step = self.timeline.step.min(self.span().saturating_sub(1));
             }
-        } else if !self.trace.shows(self.lesson_step()) {
-            // Run again only up to the new window's end, for its variables.
-            let keep = Trace::around(self.lesson_step()).keep;
-            let part = self.lesson().record(Trace::part(keep));
-            self.trace.refill(part);
+        } else {
+            let k = self.lesson_step();
+            self.lessons[self.current].show_step(&mut self.trace, k);
         }
         let position = self.timeline.step;
         if let Some(c) = self.compare.as_mut() {
