@@ -574,3 +574,123 @@ fn the_step_shown_always_has_its_variables() {
         shows(&h);
     }
 }
+
+#[test]
+fn the_canvas_zooms_pans_and_keeps_its_zoom_in_the_link() {
+    let link = "lesson=dda-line&x0=1&y0=1&x1=62&y1=40&width=64&height=48";
+    let mut h = harness(PixelstepApp::new(Some(link)));
+    assert!(h.state().zoom().is_fit());
+    assert!(h.query_by_label_contains("Zoom: whole grid").is_some());
+    let handles = |h: &Harness<'_, PixelstepApp>| {
+        ["Drag p0", "Drag p1"]
+            .into_iter()
+            .filter(|name| h.query_by_label(name).is_some())
+            .count()
+    };
+    assert_eq!(handles(&h), 2, "both end points are shown at the fit");
+
+    // + zooms in about the middle of the grid, and the link says so.
+    h.key_press(Key::Plus);
+    h.run();
+    let zoom = h.state().zoom();
+    assert_eq!(zoom.factor, 2.0);
+    assert_eq!(zoom.centre, [31.5, 23.5], "the middle of a 64 × 48 grid");
+    assert!(
+        h.state().permalink().contains("&zoom=2,31.5,23.5"),
+        "{}",
+        h.state().permalink()
+    );
+    assert!(h.query_by_label_contains("Zoom 2×").is_some());
+    // Zoomed in 4× on the middle, the end points (1, 1) and (62, 40) are off the frame: they
+    // are neither drawn nor draggable.
+    h.key_press(Key::Plus);
+    h.run();
+    assert_eq!(h.state().zoom().factor, 4.0);
+    assert_eq!(handles(&h), 0, "the end points are off the frame");
+
+    // A drag on the grid pans it: dragging right shows what is to the left.
+    let canvas = h
+        .query_by_label_contains("Zoom 4×")
+        .expect("the zoom label")
+        .rect();
+    let at = egui::pos2(300.0, canvas.top() - 300.0);
+    h.drag_at(at);
+    h.run();
+    h.hover_at(at + egui::vec2(80.0, 0.0));
+    h.run();
+    h.drop_at(at + egui::vec2(80.0, 0.0));
+    h.run();
+    let panned = h.state().zoom();
+    assert_eq!(panned.factor, 4.0);
+    assert!(
+        panned.centre[0] < 31.5 && (panned.centre[1] - 23.5).abs() < 1e-6,
+        "{panned:?}"
+    );
+    // The trace did not run again: a pan is not a drag of an input.
+    assert!(h
+        .state()
+        .lesson()
+        .params()
+        .iter()
+        .any(|p| p.name == "x0" && p.value.to_text() == "1"));
+
+    // The wheel zooms about the pointer: wheeling over the lower left zooms in on it.
+    h.key_press(Key::Num0);
+    h.run();
+    assert!(h.state().zoom().is_fit(), "0 shows the whole grid");
+    assert!(!h.state().permalink().contains("zoom="));
+    let lower_left = egui::pos2(120.0, canvas.top() - 120.0);
+    h.hover_at(lower_left);
+    h.run();
+    for _ in 0..4 {
+        h.event(egui::Event::MouseWheel {
+            unit: egui::MouseWheelUnit::Point,
+            delta: egui::vec2(0.0, 120.0),
+            phase: egui::TouchPhase::Move,
+            source: egui::MouseWheelSource::Wheel,
+            modifiers: egui::Modifiers::NONE,
+        });
+        h.run();
+    }
+    let wheeled = h.state().zoom();
+    assert!(wheeled.factor > 2.0, "{wheeled:?}");
+    assert!(
+        wheeled.centre[0] < 31.5 && wheeled.centre[1] < 23.5,
+        "zoomed in on the lower left: {wheeled:?}"
+    );
+    // − zooms out; all the way out is the fit again.
+    for _ in 0..8 {
+        h.key_press(Key::Minus);
+    }
+    h.run();
+    assert!(h.state().zoom().is_fit());
+
+    // The link's zoom reopens the same view, and a garbled one is named and left out.
+    let again = PixelstepApp::new(Some(&format!("{link}&zoom=3,2.5,4")));
+    assert_eq!(again.message(), None);
+    assert_eq!(again.zoom().factor, 3.0);
+    assert_eq!(again.zoom().centre, [2.5, 4.0]);
+    for bad in ["abc", "0.5,1,1", "NaN,1,1", "2,inf,1", "2,1", "2,1,1,1"] {
+        let app = PixelstepApp::new(Some(&format!("{link}&zoom={bad}")));
+        assert!(app.zoom().is_fit(), "zoom={bad}");
+        assert!(
+            app.message()
+                .is_some_and(|m| m.contains(&format!("zoom={bad}"))),
+            "zoom={bad}: {:?}",
+            app.message()
+        );
+    }
+    // A zoom past what the canvas can show, or a centre off the grid, is brought back.
+    let mut h = harness(PixelstepApp::new(Some(&format!(
+        "{link}&zoom=1e30,-1e300,1e300"
+    ))));
+    h.run();
+    let z = h.state().zoom();
+    assert!(z.factor.is_finite() && z.factor < 1e3, "{z:?}");
+    // Near the grid's top left corner, as far as the grid still covers the canvas.
+    assert!(z.centre[0] < 8.0 && z.centre[1] > 40.0, "{z:?}");
+    // Another lesson starts at the fit.
+    h.state_mut().select(0);
+    h.run();
+    assert!(h.state().zoom().is_fit());
+}

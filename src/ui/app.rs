@@ -2,7 +2,7 @@
 
 use egui::{RichText, Ui};
 
-use super::canvas::{canvas_ui, CanvasOptions};
+use super::canvas::{canvas_ui, CanvasOptions, Zoom};
 use super::panels::{listing_ui, vars_ui};
 use super::permalink;
 use super::timeline::{Timeline, SPEEDS};
@@ -56,6 +56,8 @@ pub struct PixelstepApp {
     compare: Option<Comparison>,
     /// The seed the inputs were made from for practice, until they are changed.
     practice: Option<u32>,
+    /// How far the canvas is zoomed in, and on what (both canvases, side by side).
+    zoom: Zoom,
 }
 
 /// Predict the next step: before each of the lesson's decisions (a step that writes a pixel,
@@ -119,6 +121,7 @@ impl PixelstepApp {
             quiz: Quiz::default(),
             compare: None,
             practice: None,
+            zoom: Zoom::FIT,
         };
         if let Some(hash) = hash.filter(|h| !h.trim_start_matches('#').is_empty()) {
             app.open_link(hash);
@@ -223,6 +226,7 @@ impl PixelstepApp {
         }
         self.current = index;
         self.compare = None;
+        self.zoom = Zoom::FIT;
         let speed = self.timeline.speed;
         self.timeline = Timeline::default();
         self.timeline.speed = speed;
@@ -302,6 +306,9 @@ impl PixelstepApp {
         }
         if let Some(seed) = self.practice {
             out.push_str(&format!("&practice={seed}"));
+        }
+        if let Some(zoom) = self.zoom.to_link() {
+            out.push_str(&format!("&zoom={zoom}"));
         }
         if !self.deck.is_empty() {
             let entries: Vec<String> = self.deck.iter().map(|l| permalink::encode(l)).collect();
@@ -607,6 +614,29 @@ impl PixelstepApp {
         if pressed(ui, egui::Key::F) {
             toggle_fullscreen(ui);
         }
+        // + (or =) zooms the canvas in, − out, 0 back to the whole grid.
+        let count = |ui: &mut Ui, key| {
+            ui.input_mut(|i| i.count_and_consume_key(egui::Modifiers::NONE, key)) as i32
+        };
+        let zoom_in = count(ui, egui::Key::Plus) + count(ui, egui::Key::Equals);
+        let zoom_out = count(ui, egui::Key::Minus);
+        if zoom_in != zoom_out {
+            self.zoom_by(2f32.powi(zoom_in - zoom_out));
+        }
+        if count(ui, egui::Key::Num0) > 0 {
+            self.zoom = Zoom::FIT;
+        }
+    }
+
+    /// Zooms the canvas in `by` times (out for less than 1) about the middle of the view.
+    fn zoom_by(&mut self, by: f32) {
+        let screen = self.lesson().screen();
+        self.zoom = self.zoom.times(by, screen.width, screen.height);
+    }
+
+    /// How far the canvas is zoomed in, and on what.
+    pub fn zoom(&self) -> Zoom {
+        self.zoom
     }
 
     /// The address to share: the page's own address with this view's hash (natively, the
@@ -653,6 +683,7 @@ impl PixelstepApp {
         self.deck.clear();
         self.slide = 0;
         self.timeline.speed = Timeline::default().speed;
+        self.zoom = Zoom::FIT;
         let mut slide = None;
         let mut beside: Option<String> = None;
         let mut own = Vec::new();
@@ -702,6 +733,7 @@ impl PixelstepApp {
                     }
                     _ => false,
                 },
+                ("zoom", v) => Zoom::from_link(v).map(|z| self.zoom = z).is_some(),
                 ("speed", v) => match v.parse::<f32>() {
                     Ok(speed) if SPEEDS.contains(&speed) => {
                         self.timeline.speed = speed;
@@ -1316,11 +1348,14 @@ impl PixelstepApp {
                 }
             }
             let line = self.trace.steps.get(self.lesson_step()).map(|s| s.line);
-            self.timeline.ui(ui, len, line);
+            let screen = self.lesson().screen();
+            let zoom = &mut self.zoom;
+            let mut zoom_ui = |ui: &mut Ui| zoom_controls(ui, zoom, screen);
+            self.timeline.ui(ui, len, line, &mut zoom_ui);
             ui.label(
                 RichText::new(
                     "Keys: → or PageDown next · ← or PageUp back · Space play · Home · End · \
-                     L lecture mode · H hide panels · B blank · F full screen · Q quiz",
+                     + − 0 zoom · L lecture mode · H hide panels · B blank · F full screen · Q quiz",
                 )
                 .weak()
                 .small(),
@@ -1358,8 +1393,10 @@ impl PixelstepApp {
                 snap: self.snap,
                 thick,
                 answering,
+                zoom: self.zoom,
             };
             let events = canvas_ui(ui, lesson, pixels, last, step, options);
+            self.zoom = events.zoom;
             if events.changed {
                 self.rerun();
                 self.quiz.awaiting = None;
@@ -1383,6 +1420,7 @@ impl PixelstepApp {
             snap: self.snap,
             thick: if self.lecture { 1.8 } else { 1.0 },
             answering: false,
+            zoom: self.zoom,
         };
         let a = self.lessons[self.current].as_mut();
         // A's values of the inputs that make B differ, so both headings say what differs.
@@ -1400,30 +1438,33 @@ impl PixelstepApp {
         let b_title = format!("Right · {}", c.label());
         let trace = &self.trace;
         let (mut moved_a, mut moved_b) = (false, false);
+        let (mut zoom_a, mut zoom_b) = (self.zoom, self.zoom);
         ui.columns(2, |cols| {
             cols[0].label(RichText::new(a_title).strong());
             let last = trace.pixels_at(trace.len().saturating_sub(1));
-            moved_a = canvas_ui(
+            let events = canvas_ui(
                 &mut cols[0],
                 a,
                 trace.pixels_at(sa),
                 last,
                 trace.steps.get(sa),
                 options,
-            )
-            .changed;
+            );
+            (moved_a, zoom_a) = (events.changed, events.zoom);
             cols[1].label(RichText::new(b_title).strong());
             let last = c.trace.pixels_at(c.trace.len().saturating_sub(1));
-            moved_b = canvas_ui(
+            let events = canvas_ui(
                 &mut cols[1],
                 c.lesson.as_mut(),
                 c.trace.pixels_at(sb),
                 last,
                 c.trace.steps.get(sb),
                 options,
-            )
-            .changed;
+            );
+            (moved_b, zoom_b) = (events.changed, events.zoom);
         });
+        // Both show the same part of the grid: whichever was zoomed or panned leads.
+        self.zoom = if zoom_b == self.zoom { zoom_a } else { zoom_b };
         if moved_b {
             c.lead(a);
         }
@@ -1477,4 +1518,35 @@ fn toggle_fullscreen(ui: &Ui) {
     }
     #[cfg(target_arch = "wasm32")]
     let _ = ui;
+}
+
+/// The zoom controls, on the timeline's row: out, how far, in, and back to the whole grid of
+/// `screen`.
+fn zoom_controls(ui: &mut Ui, zoom: &mut Zoom, screen: crate::algo::Screen) {
+    ui.separator();
+    if ui
+        .add_enabled(!zoom.is_fit(), egui::Button::new("−"))
+        .on_hover_text("Zoom out (−)")
+        .clicked()
+    {
+        *zoom = zoom.times(0.5, screen.width, screen.height);
+    }
+    let label = if zoom.is_fit() {
+        "Zoom: whole grid".to_owned()
+    } else {
+        let tenths = (f64::from(zoom.factor) * 10.0).round() / 10.0;
+        format!("Zoom {}×", crate::trace::fmt_num(tenths))
+    };
+    ui.label(RichText::new(label).monospace())
+        .on_hover_text("The wheel or a pinch zooms about the pointer; drag the grid to pan");
+    if ui.button("+").on_hover_text("Zoom in (+)").clicked() {
+        *zoom = zoom.times(2.0, screen.width, screen.height);
+    }
+    if ui
+        .add_enabled(!zoom.is_fit(), egui::Button::new("Fit"))
+        .on_hover_text("Show the whole grid (0)")
+        .clicked()
+    {
+        *zoom = Zoom::FIT;
+    }
 }

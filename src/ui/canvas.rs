@@ -19,6 +19,88 @@ pub struct View {
     pub height: i64,
     /// Device units of room on every side of the grid for marks drawn outside it.
     pub margin: f64,
+    /// The screen rectangle the grid is drawn in (the canvas less its axis labels); zoomed
+    /// in, the grid overflows it and is clipped to it.
+    pub frame: Rect,
+}
+
+/// How far the canvas is zoomed in, and on what: one for the app, shared by both canvases
+/// when two lessons are side by side.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Zoom {
+    /// Times the scale at which the whole grid fits (1: it fits; never less).
+    pub factor: f32,
+    /// The device point at the middle of the frame (only used when zoomed in).
+    pub centre: [f64; 2],
+}
+
+impl Default for Zoom {
+    fn default() -> Self {
+        Self::FIT
+    }
+}
+
+/// The most screen points per pixel zooming in goes to.
+pub const MAX_POINTS_PER_PIXEL: f32 = 160.0;
+
+impl Zoom {
+    /// The whole grid fits.
+    pub const FIT: Self = Self {
+        factor: 1.0,
+        centre: [0.0, 0.0],
+    };
+
+    /// True when the whole grid fits (not zoomed in).
+    pub fn is_fit(&self) -> bool {
+        self.factor <= 1.0
+    }
+
+    /// The zoom `by` times this one, about the middle of the view, on a `width × height`
+    /// grid (whose middle it zooms in on from the fit). Zooming out to 1 or less fits.
+    pub fn times(self, by: f32, width: i64, height: i64) -> Self {
+        let factor = self.factor * by;
+        if !factor.is_finite() || factor <= 1.0 {
+            return Self::FIT;
+        }
+        let centre = if self.is_fit() {
+            grid_middle(width, height)
+        } else {
+            self.centre
+        };
+        Self { factor, centre }
+    }
+
+    /// This zoom as a link's field value, `factor,x,y`; `None` when the grid fits.
+    pub fn to_link(&self) -> Option<String> {
+        let r = |v: f64| (v * 100.0).round() / 100.0;
+        (!self.is_fit()).then(|| {
+            format!(
+                "{},{},{}",
+                r(f64::from(self.factor)),
+                r(self.centre[0]),
+                r(self.centre[1])
+            )
+        })
+    }
+
+    /// Reads [`Zoom::to_link`]'s `factor,x,y`: a finite factor of at least 1 and a finite
+    /// centre (kept on the grid when drawn).
+    pub fn from_link(text: &str) -> Option<Self> {
+        let v: Vec<f64> = text
+            .split(',')
+            .map(|t| t.trim().parse::<f64>())
+            .collect::<Result<_, _>>()
+            .ok()?;
+        match v[..] {
+            [f, x, y] if f.is_finite() && f >= 1.0 && x.is_finite() && y.is_finite() => {
+                Some(Self {
+                    factor: (f as f32).min(1e6),
+                    centre: [x, y],
+                })
+            }
+            _ => None,
+        }
+    }
 }
 
 impl View {
@@ -43,7 +125,94 @@ impl View {
             width,
             height,
             margin: f64::from(m),
+            frame: Rect::from_min_size(Pos2::new(rect.left() + left, rect.top() + top), avail),
         }
+    }
+
+    /// This fitted view zoomed in by `zoom`, which is made to fit what this view can show:
+    /// its factor at most [`MAX_POINTS_PER_PIXEL`] points per pixel, its centre on the grid.
+    /// Zoomed in by 1 it is this view.
+    pub fn zoomed(self, zoom: &mut Zoom) -> Self {
+        let most = (MAX_POINTS_PER_PIXEL / self.scale).max(1.0);
+        zoom.factor = zoom.factor.clamp(1.0, most);
+        if zoom.is_fit() {
+            *zoom = Zoom::FIT;
+            return self;
+        }
+        let (lo, hi) = self.device_box();
+        let scale = self.scale * zoom.factor;
+        // The grid covers the frame along each axis it is longer than the frame in (as a map
+        // does), and is centred along the others.
+        let reach = |c: f64, lo: f64, hi: f64, frame: f32| {
+            let half = f64::from(frame / scale) / 2.0;
+            if hi - lo > 2.0 * half {
+                c.clamp(lo + half, hi - half)
+            } else {
+                (lo + hi) / 2.0
+            }
+        };
+        zoom.centre = [
+            reach(zoom.centre[0], lo[0], hi[0], self.frame.width()),
+            reach(zoom.centre[1], lo[1], hi[1], self.frame.height()),
+        ];
+        // The middle of the fitted grid (the frame's middle) stays where it is; the centre
+        // moves there.
+        let middle = self.to_screen(self.grid_middle());
+        let origin = Pos2::new(
+            middle.x - (zoom.centre[0] + 0.5) as f32 * scale,
+            middle.y + (zoom.centre[1] + 0.5) as f32 * scale,
+        );
+        Self {
+            origin,
+            scale,
+            ..self
+        }
+    }
+
+    /// The zoom that makes this view `by` times bigger while the device point under `pointer`
+    /// stays under it. `fit` is the view this one was zoomed from.
+    pub fn zoom_about(&self, fit: &View, zoom: Zoom, by: f32, pointer: Pos2) -> Zoom {
+        let p = self.to_device(pointer);
+        let factor = (zoom.factor * by).clamp(1.0, (MAX_POINTS_PER_PIXEL / fit.scale).max(1.0));
+        if !factor.is_finite() || factor <= 1.0 {
+            return Zoom::FIT;
+        }
+        let middle = fit.to_screen(fit.grid_middle());
+        let scale = fit.scale * factor;
+        Zoom {
+            factor,
+            centre: [
+                p[0] - f64::from((pointer.x - middle.x) / scale),
+                p[1] + f64::from((pointer.y - middle.y) / scale),
+            ],
+        }
+    }
+
+    /// The device point at the middle of the grid.
+    pub fn grid_middle(&self) -> [f64; 2] {
+        grid_middle(self.width, self.height)
+    }
+
+    /// The part of the grid's screen rectangle that is shown (all of it unless zoomed in).
+    pub fn visible(&self) -> Rect {
+        let (lo, hi) = self.device_box();
+        Rect::from_two_pos(self.to_screen(lo), self.to_screen(hi)).intersect(self.frame)
+    }
+
+    /// The columns and rows with some part shown.
+    pub fn visible_cells(&self) -> (std::ops::Range<i64>, std::ops::Range<i64>) {
+        let v = self.visible();
+        let a = self.to_device(v.left_bottom());
+        let b = self.to_device(v.right_top());
+        let cells = |from: f64, to: f64, n: i64| {
+            let first = ((from + 0.5).floor() as i64).clamp(0, n);
+            let last = ((to + 0.5).ceil() as i64).clamp(0, n);
+            first..last
+        };
+        (
+            cells(a[0], b[0], self.width),
+            cells(a[1], b[1], self.height),
+        )
     }
 
     /// The screen point of device point `p_device`.
@@ -75,6 +244,11 @@ impl View {
         let c = self.to_screen([x as f64, y as f64]);
         Rect::from_center_size(c, Vec2::splat(self.scale))
     }
+}
+
+/// The device point at the middle of a `width × height` grid.
+fn grid_middle(width: i64, height: i64) -> [f64; 2] {
+    [(width as f64 - 1.0) / 2.0, (height as f64 - 1.0) / 2.0]
 }
 
 pub use crate::algo::clip_segment;
@@ -283,6 +457,15 @@ fn pixels_texture(
     (texture, twice)
 }
 
+/// "1 pixel", "2 pixels".
+fn pixels_count(n: usize) -> String {
+    if n == 1 {
+        "1 pixel".to_owned()
+    } else {
+        format!("{n} pixels")
+    }
+}
+
 /// Spacing of axis labels: every `n` pixels so that labels stay at least `min_px` apart.
 fn label_every(scale: f32, min_px: f32) -> i64 {
     [1, 2, 5, 10, 20, 50, 100, 200]
@@ -300,6 +483,8 @@ pub struct CanvasOptions {
     pub thick: f32,
     /// A click on the grid is a quiz answer, reported back, not a pick.
     pub answering: bool,
+    /// How far the grid is zoomed in, and on what.
+    pub zoom: Zoom,
 }
 
 /// What the user did on the canvas this frame.
@@ -307,6 +492,8 @@ pub struct CanvasOptions {
 pub struct CanvasEvents {
     /// An input moved (the caller re-runs the algorithm).
     pub changed: bool,
+    /// The zoom after this frame's wheel, pinch and drag (made to fit the canvas).
+    pub zoom: Zoom,
     /// Where a click landed on the grid, device coordinates, when the caller asked for clicks
     /// (a quiz answer) instead of the lesson's pick.
     pub clicked: Option<[f64; 2]>,
@@ -326,14 +513,11 @@ pub fn canvas_ui(
         snap,
         thick,
         answering,
+        mut zoom,
     } = options;
     let screen = lesson.screen();
-    let sense = if lesson.pick().is_some() || answering {
-        Sense::click()
-    } else {
-        Sense::hover()
-    };
-    let (response, painter) = ui.allocate_painter(ui.available_size(), sense);
+    // Clicks pick or answer; a drag on the grid, away from the handles, pans it.
+    let (response, painter) = ui.allocate_painter(ui.available_size(), Sense::click_and_drag());
     // A lesson with a full-resolution picture gets a column on the right or a strip on top
     // for it, whichever leaves the grid bigger.
     let mut grid_area = response.rect;
@@ -363,10 +547,42 @@ pub fn canvas_ui(
         };
         draw_full_view(&painter, area, &texture, size, factor, ui.visuals());
     }
-    let view = View::fit(grid_area, screen.width, screen.height, lesson.margin());
+    let fit = View::fit(grid_area, screen.width, screen.height, lesson.margin());
+    let mut view = fit.zoomed(&mut zoom);
+    // The wheel (or a pinch) zooms about the pointer; a drag pans.
+    if let Some(pointer) = response.hover_pos() {
+        let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+        let by = pinch * (scroll / 240.0).exp();
+        if (by - 1.0).abs() > 1e-4 && view.frame.contains(pointer) {
+            zoom = view.zoom_about(&fit, zoom, by, pointer);
+            view = fit.zoomed(&mut zoom);
+            ui.input_mut(|i| i.smooth_scroll_delta = Vec2::ZERO);
+        }
+    }
+    if response.dragged() && !zoom.is_fit() {
+        let d = response.drag_delta();
+        zoom.centre[0] -= f64::from(d.x / view.scale);
+        zoom.centre[1] += f64::from(d.y / view.scale);
+        view = fit.zoomed(&mut zoom);
+        ui.ctx().set_cursor_icon(egui::CursorIcon::Grabbing);
+    } else if response.hovered() && !zoom.is_fit() {
+        ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
+    }
     let pal = Palette::new(ui.visuals().dark_mode);
     let (lo, hi) = view.device_box();
     let grid_rect = Rect::from_two_pos(view.to_screen(lo), view.to_screen(hi));
+    // What is shown of the grid; zoomed in, everything on it is clipped to the frame.
+    let shown = view.visible();
+    let (columns, rows) = view.visible_cells();
+    // The axis labels and the lines of text above the grid go outside the frame.
+    // (`with_clip_rect` intersects with the painter's own clip rectangle.)
+    let labels_painter = painter.clone();
+    let painter = painter.with_clip_rect(if zoom.is_fit() {
+        response.rect
+    } else {
+        view.frame
+    });
+    let painter = &painter;
 
     painter.rect_filled(grid_rect, 0.0, pal.grid_fill);
     let backdrop = if lesson.backdrop() {
@@ -389,8 +605,9 @@ pub fn canvas_ui(
             Color32::WHITE,
         );
     } else {
+        let seen = |f: &Fragment| columns.contains(&f.x) && rows.contains(&f.y);
         // The finished picture, faint, under what is written so far.
-        for f in backdrop {
+        for f in backdrop.iter().filter(|f| seen(f)) {
             painter.rect_filled(
                 view.pixel_rect(f.x, f.y),
                 0.0,
@@ -398,22 +615,27 @@ pub fn canvas_ui(
             );
         }
         for f in pixels {
-            painter.rect_filled(view.pixel_rect(f.x, f.y), 0.0, fragment_color(f));
+            if seen(f) {
+                painter.rect_filled(view.pixel_rect(f.x, f.y), 0.0, fragment_color(f));
+            }
+            // Counted whether shown or not: the count is the whole grid's.
             *writes.entry((f.x, f.y)).or_default() += 1;
         }
     }
     // Pixel borders at half-integers (not when they would be closer than a few screen points),
     // centres as dots, integer coordinates on the axes.
     let thin = Stroke::new(thick, pal.faint);
+    // Only the lines, dots and labels of the cells shown: zoomed in on a large grid, that is
+    // a few dozen, not thousands.
     if view.scale >= 3.0 {
-        for x in 0..=screen.width {
-            let a = view.to_screen([x as f64 - 0.5, -0.5]);
-            let b = view.to_screen([x as f64 - 0.5, screen.height as f64 - 0.5]);
+        for x in columns.start..=columns.end {
+            let a = view.to_screen([x as f64 - 0.5, rows.start as f64 - 0.5]);
+            let b = view.to_screen([x as f64 - 0.5, rows.end as f64 - 0.5]);
             painter.line_segment([a, b], thin);
         }
-        for y in 0..=screen.height {
-            let a = view.to_screen([-0.5, y as f64 - 0.5]);
-            let b = view.to_screen([screen.width as f64 - 0.5, y as f64 - 0.5]);
+        for y in rows.start..=rows.end {
+            let a = view.to_screen([columns.start as f64 - 0.5, y as f64 - 0.5]);
+            let b = view.to_screen([columns.end as f64 - 0.5, y as f64 - 0.5]);
             painter.line_segment([a, b], thin);
         }
     } else {
@@ -421,21 +643,30 @@ pub fn canvas_ui(
     }
     let dot_radius = (view.scale * 0.06).clamp(1.0, 3.0);
     if view.scale >= 6.0 {
-        for y in 0..screen.height {
-            for x in 0..screen.width {
+        for y in rows.clone() {
+            for x in columns.clone() {
                 painter.circle_filled(view.to_screen([x as f64, y as f64]), dot_radius, pal.dot);
             }
         }
     }
+    // The labels sit along the bottom and left of what is shown of the grid.
     let font = FontId::proportional(13.0);
     let every = label_every(view.scale, 26.0);
-    for x in (0..screen.width).filter(|x| x % every == 0) {
-        let p = view.to_screen([x as f64, -0.5]) + Vec2::new(0.0, 4.0);
-        painter.text(p, Align2::CENTER_TOP, x, font.clone(), pal.ink);
+    // (Zoomed in, a cell cut by the frame's edge has no label: its centre may be off it.)
+    let inner = shown.shrink(4.0);
+    for x in columns.clone().filter(|x| x % every == 0) {
+        let at = view.to_screen([x as f64, 0.0]).x;
+        if zoom.is_fit() || (inner.left()..=inner.right()).contains(&at) {
+            let p = Pos2::new(at, shown.bottom() + 4.0);
+            labels_painter.text(p, Align2::CENTER_TOP, x, font.clone(), pal.ink);
+        }
     }
-    for y in (0..screen.height).filter(|y| y % every == 0) {
-        let p = view.to_screen([-0.5, y as f64]) - Vec2::new(5.0, 0.0);
-        painter.text(p, Align2::RIGHT_CENTER, y, font.clone(), pal.ink);
+    for y in rows.clone().filter(|y| y % every == 0) {
+        let at = view.to_screen([0.0, y as f64]).y;
+        if zoom.is_fit() || (inner.top()..=inner.bottom()).contains(&at) {
+            let p = Pos2::new(shown.left() - 5.0, at);
+            labels_painter.text(p, Align2::RIGHT_CENTER, y, font.clone(), pal.ink);
+        }
     }
 
     // Pixels written more than once: outlined and counted, since overdraw is what the
@@ -446,7 +677,10 @@ pub fn canvas_ui(
         Vec::new()
     };
     twice.sort_unstable();
-    for &((x, y), n) in &twice {
+    for &((x, y), n) in twice
+        .iter()
+        .filter(|((x, y), _)| columns.contains(x) && rows.contains(y))
+    {
         let rect = view.pixel_rect(x, y);
         painter.rect_stroke(
             rect.shrink(1.0),
@@ -465,26 +699,37 @@ pub fn canvas_ui(
         }
     }
     if as_texture && lesson.outline_overdraw() && overdrawn > 0 {
-        painter.text(
-            grid_rect.right_top() + Vec2::new(0.0, -4.0),
+        labels_painter.text(
+            shown.right_top() + Vec2::new(0.0, -4.0),
             Align2::RIGHT_BOTTOM,
-            format!("{overdrawn} pixels written more than once (zoom in to see them outlined)"),
+            if view.scale < TEXTURE_BELOW_SCALE {
+                format!(
+                    "{} written more than once (zoom in to see them outlined)",
+                    pixels_count(overdrawn)
+                )
+            } else {
+                format!("{} written more than once", pixels_count(overdrawn))
+            },
             FontId::proportional(13.0),
             pal.boundary,
         );
     }
     if !twice.is_empty() {
-        painter.text(
-            grid_rect.right_top() + Vec2::new(0.0, -4.0),
+        labels_painter.text(
+            shown.right_top() + Vec2::new(0.0, -4.0),
             Align2::RIGHT_BOTTOM,
-            format!("{} pixels written more than once (outlined)", twice.len()),
+            format!(
+                "{} written more than once (outlined)",
+                pixels_count(twice.len())
+            ),
             FontId::proportional(13.0),
             pal.boundary,
         );
     }
 
     // The lesson's marks, clipped to the grid.
-    let clipped = painter.with_clip_rect(grid_rect.expand(2.0 + view.margin as f32 * view.scale));
+    let around = grid_rect.expand(2.0 + view.margin as f32 * view.scale);
+    let clipped = painter.with_clip_rect(painter.clip_rect().intersect(around));
     let wide = (view.scale * 0.08).clamp(2.0, 4.0) * thick;
     if let Some(step) = step {
         for mark in lesson.marks(step) {
@@ -506,7 +751,7 @@ pub fn canvas_ui(
     let mut changed = false;
     let radius = (view.scale * 0.28).clamp(7.0, 14.0);
     #[cfg(target_arch = "wasm32")]
-    let zoom = ui.ctx().zoom_factor();
+    let ui_zoom = ui.ctx().zoom_factor();
     for (k, handle) in lesson.handles().into_iter().enumerate() {
         let [x, y] = handle.at;
         let inside =
@@ -515,8 +760,12 @@ pub fn canvas_ui(
             continue;
         }
         let center = view.to_screen(handle.at);
+        // Zoomed in, a handle off the frame is not drawn (nor grabbed).
+        if !clipped.clip_rect().contains(center) {
+            continue;
+        }
         #[cfg(target_arch = "wasm32")]
-        super::web::note_handle(center * zoom);
+        super::web::note_handle(center * ui_zoom);
         let id = response.id.with(("handle", k));
         let hit = ui.interact(
             Rect::from_center_size(center, Vec2::splat(radius * 2.0 + 8.0)),
@@ -571,7 +820,8 @@ pub fn canvas_ui(
     if response.clicked() {
         if let Some(pointer) = response.interact_pointer_pos() {
             let p = view.to_device(pointer);
-            if (lo[0]..=hi[0]).contains(&p[0]) && (lo[1]..=hi[1]).contains(&p[1]) {
+            let on_grid = (lo[0]..=hi[0]).contains(&p[0]) && (lo[1]..=hi[1]).contains(&p[1]);
+            if on_grid && shown.contains(pointer) {
                 if answering {
                     clicked = Some(p);
                 } else if let Some(k) = lesson.pick() {
@@ -585,14 +835,15 @@ pub fn canvas_ui(
     // Where the pointer is, in device coordinates and as a pixel.
     if let Some(pointer) = response.hover_pos() {
         let [x, y] = view.to_device(pointer);
-        if (lo[0]..hi[0]).contains(&x) && (lo[1]..hi[1]).contains(&y) {
+        let on_grid = (lo[0]..hi[0]).contains(&x) && (lo[1]..hi[1]).contains(&y);
+        if on_grid && shown.contains(pointer) {
             let text = format!(
                 "({x:.2}, {y:.2}) · pixel ({}, {})",
                 (x + 0.5).floor(),
                 (y + 0.5).floor()
             );
-            painter.text(
-                grid_rect.left_top() + Vec2::new(0.0, -4.0),
+            labels_painter.text(
+                shown.left_top() + Vec2::new(0.0, -4.0),
                 Align2::LEFT_BOTTOM,
                 text,
                 FontId::monospace(13.0),
@@ -600,7 +851,11 @@ pub fn canvas_ui(
             );
         }
     }
-    CanvasEvents { changed, clicked }
+    CanvasEvents {
+        changed,
+        clicked,
+        zoom,
+    }
 }
 
 fn draw_mark(painter: &egui::Painter, view: &View, pal: &Palette, wide: f32, mark: &Mark) {
@@ -610,6 +865,15 @@ fn draw_mark(painter: &egui::Painter, view: &View, pal: &Palette, wide: f32, mar
     let inside = |p: [f64; 2]| (lo[0]..=hi[0]).contains(&p[0]) && (lo[1]..=hi[1]).contains(&p[1]);
     match *mark {
         Mark::Segment { from, to, role } => {
+            // Clipped to what is shown too, so that zoomed in a dashed line is dashed only
+            // where it can be seen.
+            let shown = view.visible();
+            let (s0, s1) = (
+                view.to_device(shown.left_bottom()),
+                view.to_device(shown.right_top()),
+            );
+            let lo = [lo[0].max(s0[0] - 1.0), lo[1].max(s0[1] - 1.0)];
+            let hi = [hi[0].min(s1[0] + 1.0), hi[1].min(s1[1] + 1.0)];
             let Some((a, b)) = clip_segment(from, to, lo, hi) else {
                 return;
             };
@@ -787,6 +1051,48 @@ mod tests {
             view.to_screen([0.0, 5.0]).y < view.to_screen([0.0, 1.0]).y,
             "y points up"
         );
+    }
+
+    #[test]
+    fn zooming_keeps_the_point_under_the_pointer_and_the_centre_on_the_grid() {
+        let fit = View::fit(
+            Rect::from_min_size(Pos2::ZERO, Vec2::new(800.0, 600.0)),
+            64,
+            48,
+            1.0,
+        );
+        let mut zoom = Zoom::FIT;
+        assert_eq!(fit.zoomed(&mut zoom).origin, fit.origin, "1× is the fit");
+        let mut view = fit;
+        let pointer = Pos2::new(200.0, 450.0);
+        let under = fit.to_device(pointer);
+        for by in [1.5, 3.0, 0.8, 10.0] {
+            zoom = view.zoom_about(&fit, zoom, by, pointer);
+            view = fit.zoomed(&mut zoom);
+            let now = view.to_device(pointer);
+            assert!(
+                (now[0] - under[0]).abs() < 1e-3 && (now[1] - under[1]).abs() < 1e-3,
+                "{by}: {now:?} ≠ {under:?}"
+            );
+        }
+        assert!(view.scale <= MAX_POINTS_PER_PIXEL + 1e-3);
+        let (columns, rows) = view.visible_cells();
+        assert!(columns.end - columns.start < 64 && rows.end - rows.start < 48);
+        assert!(view.visible().width() <= view.frame.width() + 1e-3);
+        // A centre off the grid comes back to its edge.
+        let mut far = Zoom {
+            factor: 4.0,
+            centre: [1e9, -1e9],
+        };
+        let corner = fit.zoomed(&mut far).to_screen([63.5, -0.5]);
+        // …as far as the grid still covers the frame: its corner is the frame's.
+        let frame = fit.frame.right_bottom();
+        assert!((corner - frame).length() < 1e-2, "{corner:?} ≠ {frame:?}");
+        assert!(far.centre[0] < 63.5 && far.centre[1] > -0.5);
+        // Zooming out past the fit fits.
+        assert!(view.zoom_about(&fit, zoom, 1e-6, pointer).is_fit());
+        assert_eq!(Zoom::FIT.times(2.0, 64, 48).centre, [31.5, 23.5]);
+        assert!(Zoom::FIT.times(f32::NAN, 64, 48).is_fit());
     }
 
     #[test]

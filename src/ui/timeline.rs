@@ -125,8 +125,15 @@ impl Timeline {
         }
     }
 
-    /// The controls: start, back, play/pause, next, end, the slider and the speed.
-    pub fn ui(&mut self, ui: &mut Ui, len: usize, line: Option<u32>) {
+    /// The controls: start, back, play/pause, next, end, the slider and the speed, then
+    /// `more` on the same row.
+    pub fn ui(
+        &mut self,
+        ui: &mut Ui,
+        len: usize,
+        line: Option<u32>,
+        more: &mut dyn FnMut(&mut Ui),
+    ) {
         let last = Self::last(len);
         ui.horizontal(|ui| {
             let at_start = self.step == 0;
@@ -185,6 +192,7 @@ impl Timeline {
                 })
                 .response
                 .on_hover_text("Playback speed");
+            more(ui);
         });
         let mut step = self.step;
         let width = ui.available_width();

@@ -570,6 +570,49 @@ async function main() {
         });
       }
       await page.screenshot({ path: path.join(SHOTS, 'large-grid.png') });
+      // Zoomed in with the wheel, then panned by a drag on the grid (one pointer move a frame):
+      // the link keeps the zoom, and the frame time while panning is printed.
+      const zoomOf = () => page.evaluate(() => {
+        const m = /[#&]zoom=([^&]*)/.exec(location.hash);
+        return m ? m[1].split(',').map(Number) : null;
+      });
+      const frame = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+      await check('large grid: the wheel zooms in about the pointer', async () => {
+        await page.mouse.move(300, 400);
+        for (let k = 0; k < 8; k++) {
+          await page.mouse.wheel(0, -100);
+          await frame();
+        }
+        await page.waitForFunction(() => /[#&]zoom=/.test(location.hash), null, { timeout: KEY_TIMEOUT_MS });
+        const z = await zoomOf();
+        return (z && z[0] > 4 && z[1] < 255.5 && z[2] < 255.5) || `zoom ${z}`;
+      });
+      await check('large grid: a drag pans the zoomed grid; egui frame CPU time printed', async () => {
+        const before = await zoomOf();
+        const times = [];
+        await page.mouse.move(300, 400);
+        await page.mouse.down();
+        for (let k = 1; k <= 30; k++) {
+          await page.mouse.move(300 + 6 * k, 400 - 3 * k);
+          await frame();
+          times.push(await page.evaluate(async () => (await import('./pixelstep.js')).pixelstep_last_frame_cpu_ms()));
+        }
+        await page.mouse.up();
+        await frame();
+        const after = await zoomOf();
+        const sorted = [...times].sort((a, b) => a - b);
+        const median = sorted[Math.floor(sorted.length / 2)];
+        console.log(`  e2e: large grid: 512x512 triangle-fill zoomed in ${after?.[0]}x, panning: egui frame CPU median ${median.toFixed(1)} ms, worst ${sorted[sorted.length - 1].toFixed(1)} ms`);
+        // Dragged right and up: the view moved to what is left of and below it.
+        return (before && after && after[1] < before[1] && after[2] < before[2] && after[0] === before[0]) || `${before} -> ${after}`;
+      });
+      await page.screenshot({ path: path.join(SHOTS, 'large-grid-zoomed.png') });
+      await check('large grid: 0 shows the whole grid again', async () => {
+        await focusCanvas(page);
+        await page.keyboard.press('0');
+        await page.waitForFunction(() => !/[#&]zoom=/.test(location.hash), null, { timeout: KEY_TIMEOUT_MS });
+        return true;
+      });
       checkProblems('large grid', problems);
       await page.close();
     }
