@@ -578,6 +578,10 @@ async function main() {
       });
       const frame = () => page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
       await check('large grid: the wheel zooms in about the pointer', async () => {
+        // At the last step, so that the pixels panned over are the whole triangle.
+        await focusCanvas(page);
+        await page.keyboard.press('End');
+        await page.waitForFunction(() => !/[#&]step=0(&|$)/.test(location.hash), null, { timeout: KEY_TIMEOUT_MS });
         await page.mouse.move(300, 400);
         for (let k = 0; k < 8; k++) {
           await page.mouse.wheel(0, -100);
