@@ -228,3 +228,19 @@ fn a_deck_steps_from_one_view_to_the_next_with_the_clicker_keys() {
     let m = bad.message().expect("a message");
     assert!(m.contains("deck=junk") && m.contains("slide=9"), "{m}");
 }
+
+#[test]
+fn a_deck_title_says_what_is_beside_the_lesson() {
+    assert_eq!(
+        permalink::title("lesson=dda-line&x0=1&step=4"),
+        "dda-line, step 5"
+    );
+    assert_eq!(
+        permalink::title("lesson=circle&r=6&step=3&vs=circle&vs.listing=corrected"),
+        "circle, step 4, vs circle (listing = corrected)"
+    );
+    assert_eq!(
+        permalink::title("lesson=bresenham&step=0&vs=dda-line"),
+        "bresenham, step 1, vs dda-line"
+    );
+}

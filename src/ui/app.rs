@@ -1058,16 +1058,8 @@ impl PixelstepApp {
                         self.add_to_deck();
                         ui.close();
                     }
-                    let titles: Vec<String> = self
-                        .deck
-                        .iter()
-                        .map(|l| {
-                            let link = permalink::parse(l);
-                            let id = link.lesson.unwrap_or_default();
-                            let step = link.step.map_or(0, |s| s + 1);
-                            format!("{id}, step {step}")
-                        })
-                        .collect();
+                    let titles: Vec<String> =
+                        self.deck.iter().map(|l| permalink::title(l)).collect();
                     for (k, title) in titles.iter().enumerate() {
                         if ui
                             .selectable_label(k == self.slide, format!("{}. {title}", k + 1))

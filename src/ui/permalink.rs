@@ -54,6 +54,25 @@ pub fn parse(hash: &str) -> Link {
     link
 }
 
+/// A link's title in a list (the deck's menu): its lesson and step and, for a comparison,
+/// what is beside it and how that differs, e.g. `circle, step 4, vs circle (listing =
+/// corrected)`.
+pub fn title(link: &str) -> String {
+    let link = parse(link);
+    let id = link.lesson.unwrap_or_default();
+    let step = link.step.map_or(0, |s| s + 1);
+    let own: Vec<String> = link
+        .view
+        .iter()
+        .filter_map(|(n, v)| n.strip_prefix("vs.").map(|n| format!("{n} = {v}")))
+        .collect();
+    match link.view.iter().find(|(n, _)| n == "vs") {
+        Some((_, other)) if own.is_empty() => format!("{id}, step {step}, vs {other}"),
+        Some((_, other)) => format!("{id}, step {step}, vs {other} ({})", own.join(", ")),
+        None => format!("{id}, step {step}"),
+    }
+}
+
 /// The hash for `lesson` with its current inputs at `step` (without the leading `#`).
 pub fn format(lesson: &dyn Lesson, step: usize) -> String {
     let mut out = format!("lesson={}", lesson.id());
