@@ -243,4 +243,33 @@ fn a_deck_title_says_what_is_beside_the_lesson() {
         permalink::title("lesson=bresenham&step=0&vs=dda-line"),
         "bresenham, step 1, vs dda-line"
     );
+    assert_eq!(
+        permalink::title("lesson=circle&step=2&zoom=4,3.5,7"),
+        "circle, step 3, zoomed 4×"
+    );
+}
+
+#[test]
+fn a_deck_slide_keeps_its_zoom() {
+    let mut app = PixelstepApp::new(Some(
+        "lesson=dda-line&width=64&height=48&step=2&zoom=4,20.5,10",
+    ));
+    app.add_to_deck();
+    assert!(
+        app.deck().0[0].ends_with("&zoom=4,20.5,10"),
+        "{:?}",
+        app.deck()
+    );
+    app.open_keeping_view("lesson=dda-line&width=64&height=48&step=5");
+    assert!(app.zoom().is_fit(), "a link without a zoom fits");
+    app.add_to_deck();
+    app.go_to_slide(0);
+    assert_eq!(app.zoom().factor, 4.0);
+    assert_eq!(app.zoom().centre, [20.5, 10.0]);
+    assert_eq!(app.step(), 2);
+    app.go_to_slide(1);
+    assert!(app.zoom().is_fit());
+    // The deck's own link carries the slides' zooms.
+    let again = PixelstepApp::new(Some(&app.permalink()));
+    assert_eq!(again.deck().0, app.deck().0);
 }

@@ -326,12 +326,16 @@ impl PixelstepApp {
         (&self.deck, self.slide)
     }
 
-    /// Adds the current view (lesson, inputs, step, the lesson beside it) to the end of the
-    /// deck and shows it there.
+    /// Adds the current view (lesson, inputs, step, the lesson beside it, the zoom) to the end
+    /// of the deck and shows it there.
     pub fn add_to_deck(&mut self) {
         let mut link = permalink::format(self.lesson(), self.timeline.step);
         if let Some(c) = &self.compare {
             link.push_str(&c.link_fields());
+        }
+        // A slide can show a detail: it keeps the zoom too.
+        if let Some(zoom) = self.zoom.to_link() {
+            link.push_str(&format!("&zoom={zoom}"));
         }
         self.deck.push(link);
         self.slide = self.deck.len() - 1;

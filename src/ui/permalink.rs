@@ -55,8 +55,8 @@ pub fn parse(hash: &str) -> Link {
 }
 
 /// A link's title in a list (the deck's menu): its lesson and step and, for a comparison,
-/// what is beside it and how that differs, e.g. `circle, step 4, vs circle (listing =
-/// corrected)`.
+/// what is beside it and how that differs, and how far it is zoomed in, e.g. `circle, step 4,
+/// vs circle (listing = corrected)`.
 pub fn title(link: &str) -> String {
     let link = parse(link);
     let id = link.lesson.unwrap_or_default();
@@ -66,11 +66,17 @@ pub fn title(link: &str) -> String {
         .iter()
         .filter_map(|(n, v)| n.strip_prefix("vs.").map(|n| format!("{n} = {v}")))
         .collect();
-    match link.view.iter().find(|(n, _)| n == "vs") {
+    let mut title = match link.view.iter().find(|(n, _)| n == "vs") {
         Some((_, other)) if own.is_empty() => format!("{id}, step {step}, vs {other}"),
         Some((_, other)) => format!("{id}, step {step}, vs {other} ({})", own.join(", ")),
         None => format!("{id}, step {step}"),
+    };
+    if let Some((_, zoom)) = link.view.iter().find(|(n, _)| n == "zoom") {
+        if let Some(factor) = zoom.split(',').next() {
+            title.push_str(&format!(", zoomed {factor}×"));
+        }
     }
+    title
 }
 
 /// The hash for `lesson` with its current inputs at `step` (without the leading `#`).
