@@ -208,6 +208,10 @@ pub trait Recorder {
     }
 }
 
+/// How many variables a [`Vars`] list has room for before it grows: enough for the longest
+/// intersection test's.
+const VARS_ROOM: usize = 16;
+
 /// A growing list of a step's variables that is built only for a recorder that keeps steps,
 /// so that the untraced fast path (an intersection test inside a ray tracer) allocates
 /// nothing.
@@ -220,9 +224,16 @@ pub struct Vars {
 impl Vars {
     /// An empty list for `rec`.
     pub fn new<R: Recorder + ?Sized>(rec: &R) -> Self {
+        let keep = rec.keeps_steps();
         Self {
-            keep: rec.keeps_steps(),
-            list: Vec::new(),
+            keep,
+            // Room for the variables of a whole intersection test, so that a kept list grows
+            // without moving; nothing at all for the fast path.
+            list: if keep {
+                Vec::with_capacity(VARS_ROOM)
+            } else {
+                Vec::new()
+            },
         }
     }
 
@@ -299,6 +310,9 @@ pub struct Trace {
     pub skipped: usize,
 }
 
+/// How many steps a new [`Trace`] has room for before it grows.
+const STEPS_ROOM: usize = 16;
+
 /// Every step's variables.
 const KEEP_ALL: std::ops::Range<usize> = 0..usize::MAX;
 
@@ -312,7 +326,9 @@ impl Trace {
     /// An empty trace that keeps at most `step_cap` steps (at least one).
     pub fn with_cap(step_cap: usize) -> Self {
         Self {
-            steps: Vec::new(),
+            // Most traces are short (an intersection test is a dozen steps): room for one up
+            // front saves growing the list step by step.
+            steps: Vec::with_capacity(step_cap.clamp(1, STEPS_ROOM)),
             pixels: Vec::new(),
             step_cap: step_cap.max(1),
             capped: false,
