@@ -1,8 +1,9 @@
 //! Speed, side by side with peer crates in one run, reported as ratios (`cargo bench`).
 //!
 //! Every workload writes into a 1024 × 1024 one-byte framebuffer (ours through a recorder
-//! that stores a byte per pixel, the peers into their own image types), from inputs made with
-//! a fixed seed, so each run draws the same thing. After criterion's own report the run
+//! that stores a byte per pixel, and that fills a triangle's span of one colour as one row, as
+//! tiny-skia fills its opaque spans; the peers into their own image types), from inputs made
+//! with a fixed seed, so each run draws the same thing. After criterion's own report the run
 //! prints a table of ratios, peer time ÷ our time (above 1: we are faster), and the cost of
 //! recording a full trace as traced time ÷ untraced time (on a part of each workload, the
 //! same part both ways). Which peers draw the right pixels
@@ -18,12 +19,12 @@ use imageproc::image::{GrayImage, Luma};
 use imageproc::point::Point;
 use pixelstep::algo::bresenham::{bresenham, Variant as Integer};
 use pixelstep::algo::circle::{circle, Variant};
-use pixelstep::algo::dda_line::{dda_line, line_point};
+use pixelstep::algo::dda_line::{dda_line, fragment, line_point, LinePoint};
 use pixelstep::algo::rays::{ray_sphere, Ray};
 use pixelstep::algo::raytrace::{demo_camera, demo_scene, render_frame};
 use pixelstep::algo::triangle::triangle;
 use pixelstep::algo::{hash01, Screen};
-use pixelstep::trace::{Fragment, Recorder, Trace, Var};
+use pixelstep::trace::{walk_span, Fragment, Recorder, Trace, Var};
 
 /// The two ways a trace is recorded: with every step's variables (the command line's JSON,
 /// the tests), and as the app records it, with the variables of a window of steps only (here
@@ -61,9 +62,25 @@ impl Recorder for Frame {
         false
     }
     #[inline(always)]
+    fn records_steps(&self) -> bool {
+        false
+    }
+    #[inline(always)]
     fn plot(&mut self, f: Fragment) {
         // The algorithms clip to the screen: every fragment is on it.
         self.0[(f.y * SIDE + f.x) as usize] = (f.rgba[0] * 255.0) as u8;
+    }
+    /// A span whose red does not change is one fill of its row (as tiny-skia fills a span of
+    /// one opaque colour); any other is walked pixel by pixel.
+    #[inline(always)]
+    fn plot_span(&mut self, y: i64, x0: i64, x1: i64, q0: &LinePoint, dp: &LinePoint) {
+        if dp[2] == 0.0 {
+            let row = (y * SIDE) as usize;
+            let red = (fragment(x0, y, q0).rgba[0] * 255.0) as u8;
+            self.0[row + x0 as usize..row + x1 as usize].fill(red);
+        } else {
+            walk_span(self, y, x0, x1, q0, dp);
+        }
     }
 }
 

@@ -8,6 +8,10 @@
 //! - `Vec<Fragment>` keeps the pixels only (the "untraced" run the tests compare against).
 //! - [`Trace`] keeps both, bounded by a step cap; the UI scrubs it and the command line prints it.
 //!
+//! A recorder that neither records steps nor fills up ([`Recorder::records_steps`]) may also be
+//! handed a whole span of a fill at once ([`Recorder::plot_span`]), with the fragments the
+//! listing's walk of the span would give it, in the same order.
+//!
 //! The view of step `k` is `steps[k]` plus `pixels[..steps[k].pixels]`. A trace keeps the line
 //! and pixel count of every step, but the variables only of the steps in its window
 //! ([`Trace::window`]; all of them by default). The app records with a window around the step
@@ -16,6 +20,8 @@
 //! window. The same input gives the same steps and pixels whatever the window.
 
 use serde_json::{json, Map, Value as Json};
+
+use crate::algo::dda_line::{fragment, LinePoint};
 
 /// The default bound on the number of steps a [`Trace`] records.
 pub const DEFAULT_STEP_CAP: usize = 100_000;
@@ -202,9 +208,46 @@ pub trait Recorder {
     }
 
     /// False for recorders that never call `step`'s closure: algorithms then skip building
-    /// their variables at all (see [`Vars`]).
+    /// their variables at all (see [`Vars`]). Once false it stays false for the rest of the
+    /// run, so an algorithm may stop keeping its variables up to date then.
     fn keeps_steps(&self) -> bool {
         true
+    }
+
+    /// False for recorders whose `step` does nothing at all (not even count the step, as a
+    /// [`Trace`] does outside its window) and that are never full. An algorithm may then
+    /// leave out a loop's steps and hand a whole span of pixels to [`Recorder::plot_span`].
+    fn records_steps(&self) -> bool {
+        true
+    }
+
+    /// Writes the pixels `x0..x1` of row `y`: the first with `q0`'s colour, each next one with
+    /// the colour of the one before plus `dp`'s, exactly as a DDA's `q ⇐ q + dp` walks the
+    /// span (`q0` and `dp` are the DDA's, position and colour). The default walks the span
+    /// pixel by pixel through [`Recorder::plot`] (see [`walk_span`]); a recorder may write
+    /// the row at once instead, provided the fragments come out the same. Algorithms call it
+    /// only for recorders that do not [record steps](Recorder::records_steps).
+    fn plot_span(&mut self, y: i64, x0: i64, x1: i64, q0: &LinePoint, dp: &LinePoint) {
+        walk_span(self, y, x0, x1, q0, dp);
+    }
+}
+
+/// The span `x0..x1` of row `y` pixel by pixel, as the DDA walks it: the default
+/// [`Recorder::plot_span`], for recorders that write a row at once only sometimes (a
+/// constant colour) to fall back on.
+#[inline]
+pub fn walk_span<R: Recorder + ?Sized>(
+    rec: &mut R,
+    y: i64,
+    x0: i64,
+    x1: i64,
+    q0: &LinePoint,
+    dp: &LinePoint,
+) {
+    let mut q = *q0;
+    for x in x0..x1 {
+        rec.plot(fragment(x, y, &q));
+        q = q + *dp;
     }
 }
 
@@ -256,7 +299,15 @@ impl Recorder for () {
     }
 
     #[inline(always)]
+    fn records_steps(&self) -> bool {
+        false
+    }
+
+    #[inline(always)]
     fn plot(&mut self, _fragment: Fragment) {}
+
+    #[inline(always)]
+    fn plot_span(&mut self, _y: i64, _x0: i64, _x1: i64, _q0: &LinePoint, _dp: &LinePoint) {}
 }
 
 /// Keeps the pixels, in the order they are written, and no steps.
@@ -266,6 +317,11 @@ impl Recorder for Vec<Fragment> {
 
     #[inline(always)]
     fn keeps_steps(&self) -> bool {
+        false
+    }
+
+    #[inline(always)]
+    fn records_steps(&self) -> bool {
         false
     }
 

@@ -164,7 +164,7 @@ impl LineState {
 }
 
 /// The fragment for pixel `(x, y)` with `q`'s colour (clamped to `[0, 1]`), opaque.
-pub(crate) fn fragment(x: i64, y: i64, q: &LinePoint) -> Fragment {
+pub fn fragment(x: i64, y: i64, q: &LinePoint) -> Fragment {
     let c = |k: usize| {
         let v = q.get(k);
         if v.is_nan() {

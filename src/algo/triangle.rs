@@ -120,9 +120,62 @@ fn edge_start<const N: usize>(a: &PVec<N>, b: &PVec<N>) -> Option<(PVec<N>, PVec
     Some((dp, q))
 }
 
+/// Where the fill's fragments go. The listing's walk hands them over one at a time; for a
+/// recorder that does not record steps, the fill hands over a whole span at once.
+trait Emit<const N: usize, R> {
+    /// The fragment at pixel `(x, y)`, with its interpolated vector `q`.
+    fn pixel(&mut self, rec: &mut R, x: i64, y: i64, q: &PVec<N>);
+
+    /// The pixels `x0..x1` of row `y`, the first at `q0` and each next one `dp` further: what
+    /// the listing's walk would hand to [`Emit::pixel`], in the same order (the default does
+    /// just that walk).
+    fn span(&mut self, rec: &mut R, y: i64, x0: i64, x1: i64, q0: &PVec<N>, dp: &PVec<N>) {
+        let mut q = *q0;
+        for x in x0..x1 {
+            self.pixel(rec, x, y, &q);
+            q = q + *dp;
+        }
+    }
+}
+
+/// [`triangle`]'s fragments go to the recorder, spans through [`Recorder::plot_span`].
+struct Plot;
+
+impl<R: Recorder> Emit<5, R> for Plot {
+    #[inline]
+    fn pixel(&mut self, rec: &mut R, x: i64, y: i64, q: &LinePoint) {
+        rec.plot(fragment(x, y, q));
+    }
+
+    #[inline]
+    fn span(&mut self, rec: &mut R, y: i64, x0: i64, x1: i64, q0: &LinePoint, dp: &LinePoint) {
+        rec.plot_span(y, x0, x1, q0, dp);
+    }
+}
+
+/// [`fragments`]' fragments go to a list, with their vectors.
+struct Collect<'a, const N: usize>(&'a mut Vec<(i64, i64, PVec<N>)>);
+
+impl<const N: usize, R> Emit<N, R> for Collect<'_, N> {
+    #[inline]
+    fn pixel(&mut self, _rec: &mut R, x: i64, y: i64, q: &PVec<N>) {
+        self.0.push((x, y, *q));
+    }
+}
+
+/// `⌈v⌉` as a pixel coordinate, for `v` in `(0, 2⁵²)`: without the library call.
+fn ceil_positive(v: f64) -> i64 {
+    let t = v as i64;
+    if (t as f64) < v {
+        t + 1
+    } else {
+        t
+    }
+}
+
 /// DDA-Line between the edge points `e1` and `e2` on one row: the pixels with
 /// `x_left ≤ X < x_right`, colours interpolated (lines 11–16).
-fn span<const N: usize, R: Recorder, E: FnMut(&mut R, i64, i64, &PVec<N>)>(
+fn span<const N: usize, R: Recorder, E: Emit<N, R>>(
     e1: PVec<N>,
     e2: PVec<N>,
     screen: Screen,
@@ -131,11 +184,15 @@ fn span<const N: usize, R: Recorder, E: FnMut(&mut R, i64, i64, &PVec<N>)>(
     emit: &mut E,
 ) {
     let (l, r) = if e2[0] < e1[0] { (e2, e1) } else { (e1, e2) };
-    st.span = Some((l, r));
-    st.span_dp = None;
-    st.span_dp0 = None;
-    st.q = None;
-    st.pixel = None;
+    // The variables are kept up to date only while a step may still show them.
+    let keep = rec.keeps_steps();
+    if keep {
+        st.span = Some((l, r));
+        st.span_dp = None;
+        st.span_dp0 = None;
+        st.q = None;
+        st.pixel = None;
+    }
     let dx = r[0] - l[0];
     if dx == 0.0 {
         st.note = Some("an empty span: l_x = r_x");
@@ -144,34 +201,56 @@ fn span<const N: usize, R: Recorder, E: FnMut(&mut R, i64, i64, &PVec<N>)>(
         return;
     }
     let dp = (r - l) / dx;
-    st.span_dp = Some(dp);
+    if keep {
+        st.span_dp = Some(dp);
+    }
     rec.step(11, || st.vars());
     let start = l[0].ceil().max(0.0);
     let dp0 = dp * (start - l[0]);
-    st.span_dp0 = Some(dp0);
+    if keep {
+        st.span_dp0 = Some(dp0);
+    }
     rec.step(12, || st.vars());
     let mut q = l + dp0;
     q.set(0, start);
     q.set(1, l[1]);
-    st.q = Some(q);
+    if keep {
+        st.q = Some(q);
+    }
     rec.step(13, || st.vars());
     let end = r[0].min(screen.width as f64);
     let y = l[1] as i64;
+    if !rec.records_steps() && dp[0] == 1.0 {
+        // A recorder that records no steps gets the loop's pixels as one span. With dp_x = 1
+        // exactly (dx is finite, so are l_x, r_x and end), q_x runs through the whole numbers
+        // start, start + 1, … while below end ≤ width: the pixels start..⌈end⌉, all on the
+        // screen if row y is.
+        if start < end && (0..screen.height).contains(&y) {
+            emit.span(rec, y, start as i64, ceil_positive(end), &q, &dp);
+        }
+        return;
+    }
     loop {
         let looping = q[0] < end;
-        st.looping = Some(looping);
+        if keep {
+            st.looping = Some(looping);
+        }
         rec.step(14, || st.vars());
         if !looping || rec.is_full() {
             break;
         }
         let x = q[0] as i64;
-        st.pixel = Some((x, y));
+        if keep {
+            st.pixel = Some((x, y));
+        }
         rec.step(15, || st.vars());
         if screen.contains(x, y) {
-            emit(rec, x, y, &q);
+            emit.pixel(rec, x, y, &q);
         }
         q = q + dp;
-        st.q = Some(q);
+        if keep {
+            st.q = Some(q);
+        }
         rec.step(16, || st.vars());
     }
     st.looping = None;
@@ -180,38 +259,20 @@ fn span<const N: usize, R: Recorder, E: FnMut(&mut R, i64, i64, &PVec<N>)>(
 /// Fills the triangle `p` by Algorithm 1.2 (corrected, with §1.8's clipping). `tag` numbers the
 /// triangle in the trace when a lesson draws more than one.
 pub fn triangle<R: Recorder>(p: [LinePoint; 3], tag: i64, screen: Screen, rec: &mut R) {
-    fill(
-        p,
-        tag,
-        screen,
-        LABELS,
-        rec,
-        &mut |rec: &mut R, x, y, q: &LinePoint| {
-            rec.plot(fragment(x, y, q));
-        },
-    );
+    fill(p, tag, screen, LABELS, rec, &mut Plot);
 }
 
 /// The fragments of triangle `p`, each with its interpolated vector, in the order Algorithm 1.2
 /// makes them: exactly the pixels [`triangle`] writes for the same corners, untraced.
 pub fn fragments<const N: usize>(p: [PVec<N>; 3], screen: Screen) -> Vec<(i64, i64, PVec<N>)> {
     let mut out = Vec::new();
-    fill(
-        p,
-        0,
-        screen,
-        &[],
-        &mut (),
-        &mut |_: &mut (), x, y, q: &PVec<N>| {
-            out.push((x, y, *q));
-        },
-    );
+    fill(p, 0, screen, &[], &mut (), &mut Collect(&mut out));
     out
 }
 
 /// Algorithm 1.2 over any vector whose first two components are x and y; `emit` receives
-/// each fragment on the screen, `labels` names the components in the trace.
-fn fill<const N: usize, R: Recorder, E: FnMut(&mut R, i64, i64, &PVec<N>)>(
+/// each fragment on the screen (or span of them), `labels` names the components in the trace.
+fn fill<const N: usize, R: Recorder, E: Emit<N, R>>(
     p: [PVec<N>; 3],
     tag: i64,
     screen: Screen,
@@ -253,19 +314,23 @@ fn fill<const N: usize, R: Recorder, E: FnMut(&mut R, i64, i64, &PVec<N>)>(
         let end = pm[1].min(height);
         loop {
             let looping = qa[1] < end;
-            st.looping = Some(looping);
+            if rec.keeps_steps() {
+                st.looping = Some(looping);
+            }
             rec.step(4, || st.vars());
             if !looping || rec.is_full() {
                 break;
             }
             rec.step(5, || st.vars());
             span(qa, qc, screen, &mut st, rec, emit);
-            st.span = None;
             qa = qa + dqa;
             qc = qc + dqc;
-            st.edges[0] = Some((dqa, qa));
-            st.edges[1] = Some((dqc, qc));
-            st.pixel = None;
+            if rec.keeps_steps() {
+                st.span = None;
+                st.edges[0] = Some((dqa, qa));
+                st.edges[1] = Some((dqc, qc));
+                st.pixel = None;
+            }
             rec.step(6, || st.vars());
         }
     }
@@ -284,19 +349,23 @@ fn fill<const N: usize, R: Recorder, E: FnMut(&mut R, i64, i64, &PVec<N>)>(
     let end = pt[1].min(height);
     loop {
         let looping = qe[1] < end;
-        st.looping = Some(looping);
+        if rec.keeps_steps() {
+            st.looping = Some(looping);
+        }
         rec.step(8, || st.vars());
         if !looping || rec.is_full() {
             break;
         }
         rec.step(9, || st.vars());
         span(qe, qc, screen, &mut st, rec, emit);
-        st.span = None;
         qe = qe + dqe;
         qc = qc + dqc;
-        st.edges[2] = Some((dqe, qe));
-        st.edges[1] = Some((dqc, qc));
-        st.pixel = None;
+        if rec.keeps_steps() {
+            st.span = None;
+            st.edges[2] = Some((dqe, qe));
+            st.edges[1] = Some((dqc, qc));
+            st.pixel = None;
+        }
         rec.step(10, || st.vars());
     }
 }
