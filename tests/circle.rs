@@ -218,3 +218,34 @@ fn traced_equals_untraced_and_huge_radii_stay_bounded() {
         );
     }
 }
+
+#[test]
+fn a_clipped_circle_draws_the_on_screen_part_of_the_whole_one() {
+    // Around C on BIG, every circle up to r = 500 lies inside the screen, and its pixels are
+    // written without testing each one; moved to cross a smaller screen's edges, each pixel is
+    // tested. The clipped circle must be the whole one moved, less the pixels off the screen,
+    // in the same order (some of the centres leave it whole on the small screen too).
+    let screen = Screen::new(301, 257);
+    for variant in [Variant::Midpoint, Variant::Interior] {
+        for reading in [Reading::Corrected, Reading::Printed] {
+            for r in (0..=500).step_by(7) {
+                let mut whole: Vec<Fragment> = Vec::new();
+                circle_read(r, C, variant, reading, BIG, &mut whole);
+                for centre in [(0, 0), (r, r), (r + 1, 3), (37, -r), (150, 128), (-r, 40)] {
+                    let mut clipped: Vec<Fragment> = Vec::new();
+                    circle_read(r, centre, variant, reading, screen, &mut clipped);
+                    let want: Vec<Fragment> = whole
+                        .iter()
+                        .map(|f| Fragment {
+                            x: f.x - C.0 + centre.0,
+                            y: f.y - C.1 + centre.1,
+                            ..*f
+                        })
+                        .filter(|f| screen.contains(f.x, f.y))
+                        .collect();
+                    assert_eq!(clipped, want, "r = {r} around {centre:?}");
+                }
+            }
+        }
+    }
+}

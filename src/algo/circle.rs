@@ -83,6 +83,23 @@ pub fn mirrors(x: i64, y: i64) -> [(i64, i64); 8] {
     ]
 }
 
+/// The mirror images of `(x, y)` as pixels around `centre`. Saturating: a centre far off the
+/// screen (any i64) must not overflow; its pixels are skipped as off the screen either way.
+fn points(x: i64, y: i64, centre: (i64, i64)) -> [(i64, i64); 8] {
+    mirrors(x, y).map(|(dx, dy)| (centre.0.saturating_add(dx), centre.1.saturating_add(dy)))
+}
+
+/// Pixel `(x, y)` in the colour of octant `k`, opaque.
+#[inline]
+fn octant_fragment(k: usize, x: i64, y: i64) -> Fragment {
+    let [r, g, b] = OCTANT_RGB[k];
+    Fragment {
+        x,
+        y,
+        rgba: [r, g, b, 1.0],
+    }
+}
+
 #[derive(Default)]
 struct State {
     xy: Option<(i64, i64)>,
@@ -150,6 +167,7 @@ pub fn circle_read<R: Recorder>(
 ) {
     let r = r.clamp(0, MAX_RADIUS);
     let mut st = State::default();
+    // The variables are kept up to date only while a step may still show them.
     let (mut x, mut y) = (-r, 0_i64);
     st.xy = Some((x, y));
     rec.step(1, || st.vars());
@@ -164,62 +182,79 @@ pub fn circle_read<R: Recorder>(
     rec.step(3, || st.vars());
     st.second = Some((pxx, pxy, pyy));
     rec.step(4, || st.vars());
+    let condition = match reading {
+        Reading::Corrected => "y ≤ −x",
+        Reading::Printed => "y < −x",
+    };
+    // Every mirror image lies within r of the centre: when that square is on the screen, no
+    // pixel needs testing (and no sum can overflow).
+    let inside = centre.0.checked_sub(r).is_some_and(|v| v >= 0)
+        && centre.1.checked_sub(r).is_some_and(|v| v >= 0)
+        && centre.0.checked_add(r).is_some_and(|v| v < screen.width)
+        && centre.1.checked_add(r).is_some_and(|v| v < screen.height);
 
     loop {
         let looping = match reading {
             Reading::Corrected => y <= -x,
             Reading::Printed => y < -x,
         };
-        st.looping = Some((
-            looping,
-            match reading {
-                Reading::Corrected => "y ≤ −x",
-                Reading::Printed => "y < −x",
-            },
-        ));
+        if rec.keeps_steps() {
+            st.looping = Some((looping, condition));
+        }
         rec.step(5, || st.vars());
         if !looping || rec.is_full() {
             break;
         }
-        // Saturating: a centre far off the screen (any i64) must not overflow; its pixels are
-        // skipped as off the screen either way.
-        let points = mirrors(x, y)
-            .map(|(dx, dy)| (centre.0.saturating_add(dx), centre.1.saturating_add(dy)));
         if rec.keeps_steps() {
-            st.plotted = Some(points.to_vec());
+            st.plotted = Some(points(x, y, centre).to_vec());
         }
         rec.step(6, || st.vars());
-        for (k, &(px_x, px_y)) in points.iter().enumerate() {
-            if screen.contains(px_x, px_y) {
-                let [r, g, b] = OCTANT_RGB[k];
-                rec.plot(Fragment {
-                    x: px_x,
-                    y: px_y,
-                    rgba: [r, g, b, 1.0],
-                });
+        if inside {
+            for (k, (dx, dy)) in mirrors(x, y).into_iter().enumerate() {
+                rec.plot(octant_fragment(k, centre.0 + dx, centre.1 + dy));
+            }
+        } else {
+            for (k, (px_x, px_y)) in points(x, y, centre).into_iter().enumerate() {
+                if screen.contains(px_x, px_y) {
+                    rec.plot(octant_fragment(k, px_x, px_y));
+                }
             }
         }
         y += 1;
-        st.xy = Some((x, y));
+        if rec.keeps_steps() {
+            st.xy = Some((x, y));
+        }
         rec.step(7, || st.vars());
         p += py;
-        st.p = Some(p);
+        if rec.keeps_steps() {
+            st.p = Some(p);
+        }
         rec.step(8, || st.vars());
         py += pyy;
-        st.pxy = Some((px, py));
+        if rec.keeps_steps() {
+            st.pxy = Some((px, py));
+        }
         rec.step(9, || st.vars());
         let outside = p > 0;
-        st.outside = Some(outside);
+        if rec.keeps_steps() {
+            st.outside = Some(outside);
+        }
         rec.step(10, || st.vars());
         if outside {
             x += 1;
-            st.xy = Some((x, y));
+            if rec.keeps_steps() {
+                st.xy = Some((x, y));
+            }
             rec.step(11, || st.vars());
             p += px;
-            st.p = Some(p);
+            if rec.keeps_steps() {
+                st.p = Some(p);
+            }
             rec.step(12, || st.vars());
             px += pxx;
-            st.pxy = Some((px, py));
+            if rec.keeps_steps() {
+                st.pxy = Some((px, py));
+            }
             rec.step(13, || st.vars());
         }
         st.outside = None;
