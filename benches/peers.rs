@@ -3,7 +3,9 @@
 //! Every workload writes into a 1024 × 1024 one-byte framebuffer (ours through a recorder
 //! that stores a byte per pixel, and that fills a triangle's span of one colour as one row, as
 //! tiny-skia fills its opaque spans; the peers into their own image types), from inputs made
-//! with a fixed seed, so each run draws the same thing. After criterion's own report the run
+//! with a fixed seed, so each run draws the same thing. `cargo bench` builds with the release
+//! profile, at `opt-level = 3` (the web bundle is built for size instead, with its own
+//! profile), so ours and the peers are compiled as for a native release. After criterion's own report the run
 //! prints a table of ratios, peer time ÷ our time (above 1: we are faster), and the cost of
 //! recording a full trace as traced time ÷ untraced time (on a part of each workload, the
 //! same part both ways). Which peers draw the right pixels

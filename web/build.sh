@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Build the web bundle into dist/: release wasm -> wasm-bindgen -> wasm-opt -Oz -> index.html + assets.
+# Build the web bundle into dist/: wasm (the `web` profile: release, optimised for size) ->
+# wasm-bindgen -> wasm-opt -Oz -> index.html + assets.
 # Works from any directory. PIXELSTEP_ROOT: the Cargo project to build (default: this script's
 # parent directory); dist/ is created there. WASM_OPT=0 skips wasm-opt (quicker, bigger bundle).
 set -euo pipefail
@@ -22,14 +23,14 @@ timed() { echo "build: $1 took $((SECONDS - step_start)) s"; step_start=$SECONDS
 "$WEB_DIR/setup.sh"
 timed "setup"
 
-echo "build: cargo build --release --target wasm32-unknown-unknown --bin $BIN"
-cargo build --release --target wasm32-unknown-unknown --bin "$BIN"
+echo "build: cargo build --profile web --target wasm32-unknown-unknown --bin $BIN"
+cargo build --profile web --target wasm32-unknown-unknown --bin "$BIN"
 timed "cargo build"
 
 rm -rf "$DIST"
 mkdir -p "$DIST"
 wasm-bindgen --target web --no-typescript --out-dir "$DIST" --out-name "$BIN" \
-  "$TARGET_DIR/wasm32-unknown-unknown/release/$BIN.wasm"
+  "$TARGET_DIR/wasm32-unknown-unknown/web/$BIN.wasm"
 timed "wasm-bindgen"
 
 WASM="$DIST/${BIN}_bg.wasm"
