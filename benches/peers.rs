@@ -8,7 +8,8 @@
 //! profile), so ours and the peers are compiled as for a native release. After criterion's own report the run
 //! prints a table of ratios, peer time ÷ our time (above 1: we are faster), and the cost of
 //! recording a full trace as traced time ÷ untraced time (on a part of each workload, the
-//! same part both ways). Which peers draw the right pixels
+//! same part both ways; for the triangles also against an untraced run that walks every span
+//! pixel by pixel, as the trace does, rather than filling it whole). Which peers draw the right pixels
 //! is checked in `tests/peers.rs`; speed is only compared with those.
 
 use std::hint::black_box;
@@ -83,6 +84,23 @@ impl Recorder for Frame {
         } else {
             walk_span(self, y, x0, x1, q0, dp);
         }
+    }
+}
+
+/// The same framebuffer, but without the promise to ignore steps: the fills walk every span
+/// pixel by pixel, as the listing does (what the untraced run cost before spans).
+struct Walked(Frame);
+
+impl Recorder for Walked {
+    #[inline(always)]
+    fn step(&mut self, _line: u32, _vars: impl FnOnce() -> Vec<Var>) {}
+    #[inline(always)]
+    fn keeps_steps(&self) -> bool {
+        false
+    }
+    #[inline(always)]
+    fn plot(&mut self, f: Fragment) {
+        self.0.plot(f);
     }
 }
 
@@ -334,6 +352,20 @@ fn bench_triangles(c: &mut Criterion) {
             black_box(&fb.0);
         })
     });
+    g.bench_function("ours: double DDA, 200 small, pixel by pixel", |b| {
+        let mut fb = Walked(Frame::new());
+        b.iter(|| {
+            for t in &small {
+                triangle(
+                    t.map(|p| line_point(p[0], p[1], [1.0; 3])),
+                    0,
+                    SCREEN,
+                    &mut fb,
+                );
+            }
+            black_box(&fb.0 .0);
+        })
+    });
     for (kind, make) in TRACES {
         g.bench_function(format!("ours: double DDA, 200 small traced{kind}"), |b| {
             b.iter(|| {
@@ -363,6 +395,18 @@ fn bench_triangles(c: &mut Criterion) {
                 &mut fb,
             );
             black_box(&fb.0);
+        })
+    });
+    g.bench_function("ours: double DDA, one large, pixel by pixel", |b| {
+        let mut fb = Walked(Frame::new());
+        b.iter(|| {
+            triangle(
+                large.map(|p| line_point(p[0], p[1], [1.0; 3])),
+                0,
+                SCREEN,
+                &mut fb,
+            );
+            black_box(&fb.0 .0);
         })
     });
     for (kind, make) in TRACES {
@@ -591,6 +635,30 @@ fn report() {
             "app",
         ),
         (
+            "triangles",
+            "ours: double DDA, 200 small, pixel by pixel",
+            "ours: double DDA, 200 small traced",
+            "tracing*",
+        ),
+        (
+            "triangles",
+            "ours: double DDA, 200 small, pixel by pixel",
+            "ours: double DDA, 200 small traced, app's window",
+            "app*",
+        ),
+        (
+            "triangles",
+            "ours: double DDA, one large, pixel by pixel",
+            "ours: double DDA, one large traced",
+            "tracing*",
+        ),
+        (
+            "triangles",
+            "ours: double DDA, one large, pixel by pixel",
+            "ours: double DDA, one large traced, app's window",
+            "app*",
+        ),
+        (
             "rays",
             "ours: 10^4 ray–sphere tests",
             "ours: 10^4 ray–sphere tests traced",
@@ -604,7 +672,7 @@ fn report() {
         ),
     ];
     println!(
-        "\nratios (speed: peer time ÷ our time, above 1 we are faster; tracing: traced ÷ untraced, every step's variables; app: traced ÷ untraced, as the app records)"
+        "\nratios (speed: peer time ÷ our time, above 1 we are faster; tracing: traced ÷ untraced, every step's variables; app: traced ÷ untraced, as the app records; *: against the untraced run walking every span pixel by pixel)"
     );
     for (group, ours, other, kind) in rows {
         match (mean_ns(group, ours), mean_ns(group, other)) {
