@@ -1,11 +1,15 @@
 //! Speed, side by side with peer crates in one run, reported as ratios (`cargo bench`).
 //!
 //! Every workload writes into a 1024 × 1024 one-byte framebuffer (ours through a recorder
-//! that stores a byte per pixel, the peers into their own image types), from inputs made with
-//! a fixed seed, so each run draws the same thing. After criterion's own report the run
+//! that stores a byte per pixel, and that fills a triangle's span of one colour as one row, as
+//! tiny-skia fills its opaque spans; the peers into their own image types), from inputs made
+//! with a fixed seed, so each run draws the same thing. `cargo bench` builds with the release
+//! profile, at `opt-level = 3` (the web bundle is built for size instead, with its own
+//! profile), so ours and the peers are compiled as for a native release. After criterion's own report the run
 //! prints a table of ratios, peer time ÷ our time (above 1: we are faster), and the cost of
 //! recording a full trace as traced time ÷ untraced time (on a part of each workload, the
-//! same part both ways). Which peers draw the right pixels
+//! same part both ways; for the triangles also against an untraced run that walks every span
+//! pixel by pixel, as the trace does, rather than filling it whole). Which peers draw the right pixels
 //! is checked in `tests/peers.rs`; speed is only compared with those.
 
 use std::hint::black_box;
@@ -18,12 +22,12 @@ use imageproc::image::{GrayImage, Luma};
 use imageproc::point::Point;
 use pixelstep::algo::bresenham::{bresenham, Variant as Integer};
 use pixelstep::algo::circle::{circle, Variant};
-use pixelstep::algo::dda_line::{dda_line, line_point};
+use pixelstep::algo::dda_line::{dda_line, fragment, line_point, LinePoint};
 use pixelstep::algo::rays::{ray_sphere, Ray};
 use pixelstep::algo::raytrace::{demo_camera, demo_scene, render_frame};
 use pixelstep::algo::triangle::triangle;
 use pixelstep::algo::{hash01, Screen};
-use pixelstep::trace::{Fragment, Recorder, Trace, Var};
+use pixelstep::trace::{walk_span, Fragment, Recorder, Trace, Var};
 
 /// The two ways a trace is recorded: with every step's variables (the command line's JSON,
 /// the tests), and as the app records it, with the variables of a window of steps only (here
@@ -61,9 +65,42 @@ impl Recorder for Frame {
         false
     }
     #[inline(always)]
+    fn records_steps(&self) -> bool {
+        false
+    }
+    #[inline(always)]
     fn plot(&mut self, f: Fragment) {
         // The algorithms clip to the screen: every fragment is on it.
         self.0[(f.y * SIDE + f.x) as usize] = (f.rgba[0] * 255.0) as u8;
+    }
+    /// A span whose red does not change is one fill of its row (as tiny-skia fills a span of
+    /// one opaque colour); any other is walked pixel by pixel.
+    #[inline(always)]
+    fn plot_span(&mut self, y: i64, x0: i64, x1: i64, q0: &LinePoint, dp: &LinePoint) {
+        if dp[2] == 0.0 {
+            let row = (y * SIDE) as usize;
+            let red = (fragment(x0, y, q0).rgba[0] * 255.0) as u8;
+            self.0[row + x0 as usize..row + x1 as usize].fill(red);
+        } else {
+            walk_span(self, y, x0, x1, q0, dp);
+        }
+    }
+}
+
+/// The same framebuffer, but without the promise to ignore steps: the fills walk every span
+/// pixel by pixel, as the listing does (what the untraced run cost before spans).
+struct Walked(Frame);
+
+impl Recorder for Walked {
+    #[inline(always)]
+    fn step(&mut self, _line: u32, _vars: impl FnOnce() -> Vec<Var>) {}
+    #[inline(always)]
+    fn keeps_steps(&self) -> bool {
+        false
+    }
+    #[inline(always)]
+    fn plot(&mut self, f: Fragment) {
+        self.0.plot(f);
     }
 }
 
@@ -315,6 +352,20 @@ fn bench_triangles(c: &mut Criterion) {
             black_box(&fb.0);
         })
     });
+    g.bench_function("ours: double DDA, 200 small, pixel by pixel", |b| {
+        let mut fb = Walked(Frame::new());
+        b.iter(|| {
+            for t in &small {
+                triangle(
+                    t.map(|p| line_point(p[0], p[1], [1.0; 3])),
+                    0,
+                    SCREEN,
+                    &mut fb,
+                );
+            }
+            black_box(&fb.0 .0);
+        })
+    });
     for (kind, make) in TRACES {
         g.bench_function(format!("ours: double DDA, 200 small traced{kind}"), |b| {
             b.iter(|| {
@@ -344,6 +395,18 @@ fn bench_triangles(c: &mut Criterion) {
                 &mut fb,
             );
             black_box(&fb.0);
+        })
+    });
+    g.bench_function("ours: double DDA, one large, pixel by pixel", |b| {
+        let mut fb = Walked(Frame::new());
+        b.iter(|| {
+            triangle(
+                large.map(|p| line_point(p[0], p[1], [1.0; 3])),
+                0,
+                SCREEN,
+                &mut fb,
+            );
+            black_box(&fb.0 .0);
         })
     });
     for (kind, make) in TRACES {
@@ -572,6 +635,30 @@ fn report() {
             "app",
         ),
         (
+            "triangles",
+            "ours: double DDA, 200 small, pixel by pixel",
+            "ours: double DDA, 200 small traced",
+            "tracing*",
+        ),
+        (
+            "triangles",
+            "ours: double DDA, 200 small, pixel by pixel",
+            "ours: double DDA, 200 small traced, app's window",
+            "app*",
+        ),
+        (
+            "triangles",
+            "ours: double DDA, one large, pixel by pixel",
+            "ours: double DDA, one large traced",
+            "tracing*",
+        ),
+        (
+            "triangles",
+            "ours: double DDA, one large, pixel by pixel",
+            "ours: double DDA, one large traced, app's window",
+            "app*",
+        ),
+        (
             "rays",
             "ours: 10^4 ray–sphere tests",
             "ours: 10^4 ray–sphere tests traced",
@@ -585,7 +672,7 @@ fn report() {
         ),
     ];
     println!(
-        "\nratios (speed: peer time ÷ our time, above 1 we are faster; tracing: traced ÷ untraced, every step's variables; app: traced ÷ untraced, as the app records)"
+        "\nratios (speed: peer time ÷ our time, above 1 we are faster; tracing: traced ÷ untraced, every step's variables; app: traced ÷ untraced, as the app records; *: against the untraced run walking every span pixel by pixel)"
     );
     for (group, ours, other, kind) in rows {
         match (mean_ns(group, ours), mean_ns(group, other)) {
