@@ -516,8 +516,17 @@ pub fn canvas_ui(
         mut zoom,
     } = options;
     let screen = lesson.screen();
-    // Clicks pick or answer; a drag on the grid, away from the handles, pans it.
-    let (response, painter) = ui.allocate_painter(ui.available_size(), Sense::click_and_drag());
+    // Clicks pick or answer; zoomed in, a drag on the grid, away from the handles, pans it.
+    // (At the fit there is nothing to pan, and the canvas senses only what it did before it
+    // could zoom, so that nothing under the handles competes for their drags.)
+    let sense = if !zoom.is_fit() {
+        Sense::click_and_drag()
+    } else if lesson.pick().is_some() || answering {
+        Sense::click()
+    } else {
+        Sense::hover()
+    };
+    let (response, painter) = ui.allocate_painter(ui.available_size(), sense);
     // A lesson with a full-resolution picture gets a column on the right or a strip on top
     // for it, whichever leaves the grid bigger.
     let mut grid_area = response.rect;
