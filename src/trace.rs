@@ -39,7 +39,6 @@ pub const DEFAULT_BYTE_CAP: usize = 96 << 20;
 /// The heap bytes one value holds beyond its own size.
 fn heap_bytes(v: &Value) -> usize {
     match v {
-        Value::Vector { values, .. } => values.len() * 8,
         Value::Pixels(p) => p.len() * 16,
         Value::Numbers(n) => n.len() * 8,
         Value::Table { rows, .. } => rows
@@ -83,8 +82,8 @@ pub enum Value {
     Vector {
         /// The components' names, in order.
         labels: &'static [&'static str],
-        /// The components' values, one per label.
-        values: Vec<f64>,
+        /// The components' values, one per label (held inline: a vector allocates nothing).
+        values: Components,
     },
     /// A pixel's device coordinates.
     Pixel(i64, i64),
@@ -101,6 +100,93 @@ pub enum Value {
     },
 }
 
+/// The most components a [`Value::Vector`] holds: the perspective lesson's
+/// `(x/w, y/w, w, r, g, b)`.
+pub const MAX_COMPONENTS: usize = 6;
+
+/// How many components a [`Components`] holds: an enum rather than a `u8`, so that the values
+/// it cannot take leave room for [`Value`]'s tag (a `Value` is 72 bytes, not 80).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[repr(u8)]
+enum Len {
+    L0,
+    L1,
+    L2,
+    L3,
+    L4,
+    L5,
+    L6,
+}
+
+/// Every [`Len`], indexed by its count.
+const LENS: [Len; MAX_COMPONENTS + 1] = [
+    Len::L0,
+    Len::L1,
+    Len::L2,
+    Len::L3,
+    Len::L4,
+    Len::L5,
+    Len::L6,
+];
+
+/// A vector's components, up to [`MAX_COMPONENTS`] of them, held inline rather than on the
+/// heap: recording a step's vectors allocates nothing. Reads as a `[f64]` slice of its
+/// components (and prints as one).
+#[derive(Clone, Copy)]
+pub struct Components {
+    len: Len,
+    values: [f64; MAX_COMPONENTS],
+}
+
+impl<const N: usize> From<[f64; N]> for Components {
+    /// The components of an array of at most [`MAX_COMPONENTS`] (checked when compiled).
+    #[inline]
+    fn from(v: [f64; N]) -> Self {
+        const {
+            assert!(
+                N <= MAX_COMPONENTS,
+                "a Value::Vector holds at most MAX_COMPONENTS"
+            )
+        };
+        let mut values = [0.0; MAX_COMPONENTS];
+        values[..N].copy_from_slice(&v);
+        Self {
+            len: LENS[N],
+            values,
+        }
+    }
+}
+
+impl std::ops::Deref for Components {
+    type Target = [f64];
+
+    #[inline]
+    fn deref(&self) -> &[f64] {
+        &self.values[..self.len as usize]
+    }
+}
+
+impl<'a> IntoIterator for &'a Components {
+    type Item = &'a f64;
+    type IntoIter = std::slice::Iter<'a, f64>;
+
+    fn into_iter(self) -> Self::IntoIter {
+        self.iter()
+    }
+}
+
+impl PartialEq for Components {
+    fn eq(&self, other: &Self) -> bool {
+        **self == **other
+    }
+}
+
+impl std::fmt::Debug for Components {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_list().entries(self.iter()).finish()
+    }
+}
+
 /// The component names of a 3-vector.
 pub const XYZ: &[&str] = &["x", "y", "z"];
 /// The component names of a colour.
@@ -111,7 +197,7 @@ impl Value {
     pub fn xyz(v: [f64; 3]) -> Self {
         Self::Vector {
             labels: XYZ,
-            values: v.to_vec(),
+            values: v.into(),
         }
     }
 
@@ -124,7 +210,7 @@ impl Value {
     pub fn rgb(c: [f64; 3]) -> Self {
         Self::Vector {
             labels: RGB,
-            values: c.to_vec(),
+            values: c.into(),
         }
     }
 
@@ -650,5 +736,31 @@ pub fn fmt_value(value: &Value) -> String {
             })
             .collect::<Vec<_>>()
             .join("\n"),
+    }
+}
+
+#[cfg(all(test, target_pointer_width = "64"))]
+mod tests {
+    use super::*;
+
+    /// What a step's variable takes in place, as `step_bytes` counts it: a vector's
+    /// components are inline, and the tag sits in [`Len`]'s spare values.
+    #[test]
+    fn a_value_is_72_bytes() {
+        assert_eq!(std::mem::size_of::<Value>(), 72);
+        assert_eq!(std::mem::size_of::<Var>(), 88);
+        assert_eq!(std::mem::size_of::<Step>(), 40);
+    }
+
+    #[test]
+    fn components_read_as_their_slice() {
+        let v = Value::rgb([1.0, 0.5, 0.0]);
+        let Value::Vector { values, .. } = &v else {
+            panic!("{v:?}");
+        };
+        assert_eq!(&values[..], &[1.0, 0.5, 0.0]);
+        assert_eq!(format!("{values:?}"), "[1.0, 0.5, 0.0]");
+        assert_eq!(*values, Components::from([1.0, 0.5, 0.0]));
+        assert_ne!(*values, Components::from([1.0, 0.5]));
     }
 }

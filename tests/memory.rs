@@ -11,8 +11,8 @@ use pixelstep::trace::{Fragment, Step, Trace, Value, Var, DEFAULT_BYTE_CAP};
 /// pixels, by capacity.
 fn held(trace: &Trace) -> usize {
     use std::mem::size_of;
+    // A vector's components are held inline, in the `Value` itself: nothing on the heap.
     let value = |v: &Value| match v {
-        Value::Vector { values, .. } => values.capacity() * 8,
         Value::Pixels(p) => p.capacity() * 16,
         Value::Numbers(n) => n.capacity() * 8,
         Value::Table { rows, .. } => {

@@ -59,7 +59,7 @@ fn the_shadow_is_dark_by_direct_light_and_filled_by_photons() {
         let t = l.trace();
         let step = t.steps.iter().find(|s| s.line == 8).expect("present");
         let c = match step.var("colour").expect("present") {
-            pixelstep::trace::Value::Vector { values, .. } => values.clone(),
+            pixelstep::trace::Value::Vector { values, .. } => values.to_vec(),
             v => panic!("{v:?}"),
         };
         assert_eq!(c.iter().all(|&v| v == 0.0), dark, "{show}: {c:?}");

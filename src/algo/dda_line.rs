@@ -89,7 +89,7 @@ pub(crate) struct LineState {
 fn vector(p: &LinePoint) -> Value {
     Value::Vector {
         labels: LABELS,
-        values: p.to_vec(),
+        values: p.0.into(),
     }
 }
 

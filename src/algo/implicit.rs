@@ -345,7 +345,7 @@ impl State {
                 "corners",
                 Value::Vector {
                     labels: CORNER_LABELS,
-                    values: c.iter().map(|&v| v as f64).collect(),
+                    values: c.map(|v| v as f64).into(),
                 },
             ));
         }

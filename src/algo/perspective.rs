@@ -63,10 +63,10 @@ struct State {
     stop: Option<&'static str>,
 }
 
-fn vector(labels: &'static [&'static str], p: &[f64]) -> Value {
+fn vector<const N: usize>(labels: &'static [&'static str], p: [f64; N]) -> Value {
     Value::Vector {
         labels,
-        values: p.to_vec(),
+        values: p.into(),
     }
 }
 
@@ -74,29 +74,29 @@ impl State {
     fn vars(&self) -> Vec<Var> {
         let mut v = Vec::with_capacity(12);
         if let Some((a, b)) = &self.primes {
-            v.push(("p1′", vector(PRIME_LABELS, &a.0)));
-            v.push(("p2′", vector(PRIME_LABELS, &b.0)));
+            v.push(("p1′", vector(PRIME_LABELS, a.0)));
+            v.push(("p2′", vector(PRIME_LABELS, b.0)));
         }
         if let Some(i) = self.axis {
             v.push(("i", Value::Text(["x", "y"][i])));
         }
         if let Some(p) = &self.dp {
-            v.push(("dp", vector(PRIME_LABELS, &p.0)));
+            v.push(("dp", vector(PRIME_LABELS, p.0)));
         }
         if let Some(p) = &self.dp0 {
-            v.push(("dp0", vector(PRIME_LABELS, &p.0)));
+            v.push(("dp0", vector(PRIME_LABELS, p.0)));
         }
         if let Some(p) = &self.q {
-            v.push(("q", vector(PRIME_LABELS, &p.0)));
+            v.push(("q", vector(PRIME_LABELS, p.0)));
         }
         if let Some(l) = self.looping {
             v.push(("loop goes on", Value::Bool(l)));
         }
         if let Some(p) = &self.recovered {
-            v.push(("recovered", vector(LABELS, &p.0)));
+            v.push(("recovered", vector(LABELS, p.0)));
         }
         if let Some(c) = &self.linear {
-            v.push(("linear (wrong) colour", vector(RGB_LABELS, c)));
+            v.push(("linear (wrong) colour", vector(RGB_LABELS, *c)));
         }
         if let Some((x, y)) = self.pixel {
             v.push(("pixel", Value::Pixel(x, y)));

@@ -172,7 +172,7 @@ pub fn gouraud<R: Recorder>(mesh: &[[Vertex; 3]], light: &Lighting, screen: Scre
                         "vertex",
                         Value::Vector {
                             labels: &["x", "y"],
-                            values: v.at.to_vec(),
+                            values: v.at.into(),
                         },
                     ),
                     ("n", Value::dvec3(v.n)),

@@ -295,7 +295,7 @@ pub fn texture<R: Recorder>(corners: [TexVertex; 4], opt: Options, screen: Scree
                     "p′",
                     Value::Vector {
                         labels: P_LABELS,
-                        values: q.to_vec(),
+                        values: q.0.into(),
                     },
                 ),
             ];
@@ -318,14 +318,14 @@ pub fn texture<R: Recorder>(corners: [TexVertex; 4], opt: Options, screen: Scree
                 "∂u",
                 Value::Vector {
                     labels: UV,
-                    values: du.to_vec(),
+                    values: du.into(),
                 },
             ));
             vars.push((
                 "∂v",
                 Value::Vector {
                     labels: UV,
-                    values: dv.to_vec(),
+                    values: dv.into(),
                 },
             ));
             vars.push(("ρ (texels per pixel)", Value::Num(rho)));

@@ -63,7 +63,7 @@ impl<const N: usize> State<N> {
     fn vars(&self) -> Vec<Var> {
         let vector = |p: &PVec<N>| Value::Vector {
             labels: self.labels,
-            values: p.to_vec(),
+            values: p.0.into(),
         };
         let mut v = Vec::with_capacity(20);
         if let Some(t) = self.triangle {

@@ -119,12 +119,12 @@ mod tests {
     fn points_show_their_position_first_and_colours_their_names() {
         let point = Value::Vector {
             labels: &["x", "y", "r"],
-            values: vec![1.0, 2.5, 0.25],
+            values: [1.0, 2.5, 0.25].into(),
         };
         assert_eq!(fmt_value(&point), "(1, 2.5)  r 0.25");
         let colour = Value::Vector {
             labels: &["r", "g", "b"],
-            values: vec![1.0, 0.5, 0.0],
+            values: [1.0, 0.5, 0.0].into(),
         };
         assert_eq!(fmt_value(&colour), "r 1  g 0.5  b 0");
     }
