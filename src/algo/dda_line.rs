@@ -96,7 +96,27 @@ fn vector(p: &LinePoint) -> Value {
 impl LineState {
     /// The snapshot: every variable with a value, in listing order.
     pub fn vars(&self) -> Vec<Var> {
-        let mut v: Vec<Var> = Vec::with_capacity(16);
+        // Exactly as many as there are: a step's list is kept as long as the trace.
+        let points = [
+            &self.p1,
+            &self.p2,
+            &self.delta,
+            &self.dp,
+            &self.dp0,
+            &self.q,
+        ];
+        let flags = [self.steps_in_x, self.swap, self.looping, self.booklet_two];
+        let texts = [self.rows, self.written, self.stop];
+        let len = points.iter().filter(|p| p.is_some()).count()
+            + flags.iter().flatten().count()
+            + texts.iter().flatten().count()
+            + usize::from(self.i.is_some())
+            + usize::from(self.j.is_some())
+            + usize::from(self.offset.is_some())
+            + 2 * usize::from(self.lo_hi.is_some())
+            + usize::from(self.pixels.is_some())
+            + 2 * usize::from(self.counts.is_some());
+        let mut v: Vec<Var> = Vec::with_capacity(len);
         if let Some(p) = &self.p1 {
             v.push(("p1", vector(p)));
         }
@@ -159,6 +179,7 @@ impl LineState {
         if let Some(s) = self.stop {
             v.push(("stopped", Value::Text(s)));
         }
+        debug_assert_eq!(v.len(), len, "the count above misses a variable");
         v
     }
 }

@@ -65,7 +65,19 @@ impl<const N: usize> State<N> {
             labels: self.labels,
             values: p.0.into(),
         };
-        let mut v = Vec::with_capacity(20);
+        // Exactly as many as there are: a step's list is kept as long as the trace.
+        let len = usize::from(self.triangle.is_some())
+            + 3 * usize::from(self.sorted.is_some())
+            + 2 * self.edges.iter().flatten().count()
+            + usize::from(self.looping.is_some())
+            + 2 * usize::from(self.span.is_some())
+            + [&self.span_dp, &self.span_dp0, &self.q]
+                .iter()
+                .filter(|p| p.is_some())
+                .count()
+            + usize::from(self.pixel.is_some())
+            + usize::from(self.note.is_some());
+        let mut v = Vec::with_capacity(len);
         if let Some(t) = self.triangle {
             v.push(("triangle", Value::Int(t)));
         }
@@ -102,6 +114,7 @@ impl<const N: usize> State<N> {
         if let Some(n) = self.note {
             v.push(("note", Value::Text(n)));
         }
+        debug_assert_eq!(v.len(), len, "the count above misses a variable");
         v
     }
 }
