@@ -74,11 +74,11 @@ fn pieces(t: &Trace) -> (Vec<std::ops::Range<usize>>, std::ops::Range<usize>) {
     let mut start = 0;
     let mut before = 0;
     for (k, s) in t.steps.iter().enumerate() {
-        if s.pixels > before {
+        if s.pixels() > before {
             cuts.push(start..k + 1);
             start = k + 1;
         }
-        before = s.pixels;
+        before = s.pixels();
     }
     (cuts, start..t.len())
 }

@@ -12,7 +12,7 @@
 //! handed a whole span of a fill at once ([`Recorder::plot_span`]), with the fragments the
 //! listing's walk of the span would give it, in the same order.
 //!
-//! The view of step `k` is `steps[k]` plus `pixels[..steps[k].pixels]`. A trace keeps the line
+//! The view of step `k` is `steps[k]` plus `pixels[..steps[k].pixels()]`. A trace keeps the line
 //! and pixel count of every step, but the variables only of the steps in its window
 //! ([`Trace::window`]; all of them by default). The app records with a window around the step
 //! it shows, which makes recording cheap (most steps cost a line number and a count, not a
@@ -50,9 +50,9 @@ fn heap_bytes(v: &Value) -> usize {
 }
 
 /// What one step takes: the step, its variables and what they hold.
-fn step_bytes(vars: &[Var]) -> usize {
+fn step_bytes(vars: &Snapshot) -> usize {
     std::mem::size_of::<Step>()
-        + std::mem::size_of_val(vars)
+        + vars.heap_bytes()
         + vars.iter().map(|(_, v)| heap_bytes(v)).sum::<usize>()
 }
 
@@ -260,21 +260,84 @@ pub fn num_json(v: f64) -> Json {
 /// One named variable of a step.
 pub type Var = (&'static str, Value);
 
+/// The variables of one step, in listing order; empty for a step outside a trace's window.
+///
+/// One pointer wide (the list is boxed, and absent when empty), so that a [`Step`] is 16
+/// bytes: most steps of a windowed trace keep no variables, and recording them costs little
+/// more than their line and pixel count.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Snapshot(Option<Box<Vec<Var>>>);
+
+impl Snapshot {
+    /// The list's room, in variables (what it holds on the heap, with [`Snapshot::heap_bytes`]).
+    pub fn capacity(&self) -> usize {
+        self.0.as_ref().map_or(0, |v| v.capacity())
+    }
+
+    /// The bytes the list itself takes on the heap: its box and its room (not what the values
+    /// hold beyond their own size).
+    pub fn heap_bytes(&self) -> usize {
+        self.0.as_ref().map_or(0, |v| {
+            std::mem::size_of::<Vec<Var>>() + v.capacity() * std::mem::size_of::<Var>()
+        })
+    }
+}
+
+impl From<Vec<Var>> for Snapshot {
+    fn from(vars: Vec<Var>) -> Self {
+        Self((!vars.is_empty()).then(|| Box::new(vars)))
+    }
+}
+
+impl std::ops::Deref for Snapshot {
+    type Target = [Var];
+
+    fn deref(&self) -> &[Var] {
+        self.0.as_deref().map_or(&[], |v| v.as_slice())
+    }
+}
+
+impl<'a> IntoIterator for &'a Snapshot {
+    type Item = &'a Var;
+    type IntoIter = std::slice::Iter<'a, Var>;
+
+    fn into_iter(self) -> Self::IntoIter {
+        self.iter()
+    }
+}
+
 /// One step of a trace: a listing line reached, the variables then, and the pixels so far.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Step {
     /// The listing line reached (1-based, as numbered in the lesson's listing).
     pub line: u32,
+    /// How many fragments had been written when this step was recorded (after its own). A
+    /// trace's byte cap keeps this far below `u32::MAX`.
+    pixels: u32,
     /// Every variable that has a value at this point, in listing order.
-    pub vars: Vec<Var>,
-    /// How many fragments had been written when this step was recorded (after its own).
-    pub pixels: usize,
+    pub vars: Snapshot,
 }
 
 impl Step {
+    /// Step at listing `line` with its variables, after `pixels` fragments were written (at
+    /// most `u32::MAX`: more are counted as that many).
+    pub fn new(line: u32, pixels: usize, vars: Vec<Var>) -> Self {
+        Self {
+            line,
+            pixels: u32::try_from(pixels).unwrap_or(u32::MAX),
+            vars: vars.into(),
+        }
+    }
+
     /// The value of variable `name`, if it has one at this step.
     pub fn var(&self, name: &str) -> Option<&Value> {
         self.vars.iter().find(|(n, _)| *n == name).map(|(_, v)| v)
+    }
+
+    /// How many fragments had been written when this step was recorded (after its own): the
+    /// view of the step is the trace's `pixels[..step.pixels()]`.
+    pub fn pixels(&self) -> usize {
+        self.pixels as usize
     }
 }
 
@@ -499,7 +562,7 @@ impl Trace {
     pub fn refill(&mut self, part: Trace) {
         let len = self.steps.len();
         for s in &mut self.steps[self.keep.start.min(len)..self.keep.end.min(len)] {
-            s.vars = Vec::new();
+            s.vars = Snapshot::default();
         }
         for (s, p) in self.steps.iter_mut().skip(part.skipped).zip(part.steps) {
             s.vars = p.vars;
@@ -552,7 +615,7 @@ impl Trace {
 
     /// The fragments visible at step `k`: those written up to and including that step.
     pub fn pixels_at(&self, k: usize) -> &[Fragment] {
-        let n = self.steps.get(k).map_or(0, |s| s.pixels);
+        let n = self.steps.get(k).map_or(0, Step::pixels);
         &self.pixels[..n.min(self.pixels.len())]
     }
 
@@ -567,7 +630,7 @@ impl Trace {
                     .iter()
                     .map(|(n, v)| ((*n).to_owned(), v.to_json()))
                     .collect();
-                json!({ "line": s.line, "vars": vars, "pixels": s.pixels })
+                json!({ "line": s.line, "vars": vars, "pixels": s.pixels() })
             })
             .collect();
         let pixels = self
@@ -586,26 +649,38 @@ impl Trace {
 }
 
 impl Trace {
-    /// Whether the next step is taken, and if so whether its variables are kept: `None` when
-    /// it is refused (the cap is reached, or a part has not reached its window yet). Not
-    /// generic, so that the one generic `step` each call site gets stays small.
+    /// Takes the next step if it may be: `false` when it is refused (the cap is reached, or a
+    /// part has not reached its window yet) and when it keeps no variables, in which case it
+    /// is appended here; `true` when its variables are to be kept, for the caller to build
+    /// them and [push](Trace::push) it. Not generic, so that the one generic `step` each call
+    /// site gets stays small, and one call for a step outside the window.
     #[inline(never)]
-    fn admit(&mut self) -> Option<bool> {
+    fn admit(&mut self, line: u32) -> bool {
         let k = self.skipped + self.steps.len();
         if k >= self.step_cap.min(self.stop) || self.capped {
             self.capped = true;
-            return None;
+            return false;
         }
         if self.is_part() && k < self.keep.start {
             self.skipped += 1;
-            return None;
+            return false;
         }
-        Some(self.keep.contains(&k))
+        if self.keep.contains(&k) {
+            return true;
+        }
+        self.append(line, Snapshot::default());
+        false
     }
 
-    /// Appends a step that [`Trace::admit`] took.
+    /// Appends a step that [`Trace::admit`] took, with its variables.
     #[inline(never)]
     fn push(&mut self, line: u32, vars: Vec<Var>) {
+        self.append(line, Snapshot::from(vars));
+    }
+
+    /// Appends a step, unless it would pass the byte cap.
+    #[inline(always)]
+    fn append(&mut self, line: u32, vars: Snapshot) {
         // A windowed trace counts every step without its variables, so that where it stops
         // does not depend on where its window is; what the window holds is bounded by its
         // length instead.
@@ -619,15 +694,16 @@ impl Trace {
             return;
         }
         self.bytes += bytes;
-        let pixels = self.pixels.len();
-        self.steps.push(Step { line, vars, pixels });
+        // The byte cap bounds the pixels far below `u32::MAX` (a fragment takes 48 bytes).
+        let pixels = self.pixels.len() as u32;
+        self.steps.push(Step { line, pixels, vars });
     }
 }
 
 impl Recorder for Trace {
     fn step(&mut self, line: u32, vars: impl FnOnce() -> Vec<Var>) {
-        if let Some(keep) = self.admit() {
-            self.push(line, if keep { vars() } else { Vec::new() });
+        if self.admit(line) {
+            self.push(line, vars());
         }
     }
 
@@ -639,7 +715,7 @@ impl Recorder for Trace {
         self.pixels.push(fragment);
         // The step that wrote this pixel is the latest one: its view includes it.
         if let Some(last) = self.steps.last_mut() {
-            last.pixels = self.pixels.len();
+            last.pixels = self.pixels.len() as u32;
         }
     }
 
@@ -744,12 +820,34 @@ mod tests {
     use super::*;
 
     /// What a step's variable takes in place, as `step_bytes` counts it: a vector's
-    /// components are inline, and the tag sits in [`Len`]'s spare values.
+    /// components are inline, and the tag sits in [`Len`]'s spare values. A step is its line,
+    /// its pixel count and one pointer.
     #[test]
-    fn a_value_is_72_bytes() {
+    fn a_value_is_72_bytes_and_a_step_16() {
         assert_eq!(std::mem::size_of::<Value>(), 72);
         assert_eq!(std::mem::size_of::<Var>(), 88);
-        assert_eq!(std::mem::size_of::<Step>(), 40);
+        assert_eq!(std::mem::size_of::<Snapshot>(), 8);
+        assert_eq!(std::mem::size_of::<Step>(), 16);
+    }
+
+    #[test]
+    fn a_snapshot_reads_as_its_variables_and_an_empty_one_holds_nothing() {
+        let s = Snapshot::from(vec![("x", Value::Int(3)), ("P", Value::Int(-5))]);
+        assert_eq!(s.len(), 2);
+        assert_eq!(s[1], ("P", Value::Int(-5)));
+        assert!(s.heap_bytes() >= 24 + 2 * 88);
+        let empty = Snapshot::from(Vec::with_capacity(8));
+        assert!(empty.is_empty());
+        assert_eq!((empty.capacity(), empty.heap_bytes()), (0, 0));
+        assert_eq!(empty, Snapshot::default());
+        let step = Step::new(4, 7, vec![("x", Value::Int(3))]);
+        assert_eq!((step.line, step.pixels()), (4, 7));
+        assert_eq!(step.var("x"), Some(&Value::Int(3)));
+        assert_eq!(step.var("y"), None);
+        assert_eq!(
+            Step::new(1, usize::MAX, Vec::new()).pixels(),
+            u32::MAX as usize
+        );
     }
 
     #[test]

@@ -11,11 +11,7 @@ fn trace_writing(writes: &[usize]) -> Trace {
     let mut total = 0;
     for (k, &w) in writes.iter().enumerate() {
         total += w;
-        t.steps.push(Step {
-            line: k as u32,
-            vars: Vec::new(),
-            pixels: total,
-        });
+        t.steps.push(Step::new(k as u32, total, Vec::new()));
     }
     t.pixels = vec![
         pixelstep::trace::Fragment {
@@ -46,7 +42,7 @@ fn check(a: &Trace, b: &Trace, joint: &[(usize, usize)]) {
     // (unless it is a side's step 0, which shows from the start).
     let writes = |t: &Trace| -> Vec<usize> {
         (0..t.len())
-            .filter(|&k| t.steps[k].pixels > k.checked_sub(1).map_or(0, |j| t.steps[j].pixels))
+            .filter(|&k| t.steps[k].pixels() > k.checked_sub(1).map_or(0, |j| t.steps[j].pixels()))
             .collect()
     };
     let (wa, wb) = (writes(a), writes(b));
@@ -239,9 +235,12 @@ fn printed_against_corrected_shows_the_missing_diagonal() {
         trace
             .steps
             .iter()
-            .position(|s| s.pixels > 0)
+            .position(|s| s.pixels() > 0)
             .expect("writes"),
     );
     let (sa, sb) = c.steps(first);
-    assert_eq!((trace.steps[sa].pixels, c.trace.steps[sb].pixels), (8, 8));
+    assert_eq!(
+        (trace.steps[sa].pixels(), c.trace.steps[sb].pixels()),
+        (8, 8)
+    );
 }

@@ -141,11 +141,11 @@ fn check(what: &str, case: u64, screen: Screen, trace: &Trace, untraced: &[Fragm
     let mut before = 0;
     for (k, s) in trace.steps.iter().enumerate() {
         assert!(
-            s.pixels >= before && s.pixels <= trace.pixels.len(),
+            s.pixels() >= before && s.pixels() <= trace.pixels.len(),
             "{what} #{case}: step {k} counts {} pixels",
-            s.pixels
+            s.pixels()
         );
-        before = s.pixels;
+        before = s.pixels();
     }
     for f in &trace.pixels {
         assert!(

@@ -105,7 +105,7 @@ fn dda_trace_walks_the_listing_lines_in_order() {
         [1, 2, 3, 4, 8, 11, 12, 13, 14, 16, 17, 14, 16, 17, 14]
     );
     // Each step counts the pixels written so far, its own included.
-    let counts: Vec<usize> = t.steps.iter().map(|s| s.pixels).collect();
+    let counts: Vec<usize> = t.steps.iter().map(|s| s.pixels()).collect();
     assert_eq!(counts, [0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 2, 2, 2]);
     assert!(matches!(t.steps[9].var("pixel"), Some(Value::Pixel(0, 0))));
     let swap = dda_trace([2.0, 1.0], [0.0, 0.0], BIG);
@@ -199,8 +199,8 @@ fn traces_have_bounded_steps_and_consistent_pixel_counts() {
     assert!(!t.capped);
     let mut last = 0;
     for s in &t.steps {
-        assert!(s.pixels >= last);
-        last = s.pixels;
+        assert!(s.pixels() >= last);
+        last = s.pixels();
     }
     assert_eq!(last, t.pixels.len());
 }

@@ -25,8 +25,13 @@ fn held(trace: &Trace) -> usize {
         .steps
         .iter()
         .map(|s| {
-            s.vars.capacity() * size_of::<Var>()
-                + s.vars.iter().map(|(_, v)| value(v)).sum::<usize>()
+            // A step's list is boxed, and absent when it is empty.
+            let list = if s.vars.is_empty() {
+                0
+            } else {
+                size_of::<Vec<Var>>() + s.vars.capacity() * size_of::<Var>()
+            };
+            list + s.vars.iter().map(|(_, v)| value(v)).sum::<usize>()
         })
         .sum();
     trace.steps.capacity() * size_of::<Step>()

@@ -183,7 +183,7 @@ fn every_step_of_every_lesson_has_a_sentence() {
     let k = trace
         .steps
         .iter()
-        .position(|s| s.pixels == 1)
+        .position(|s| s.pixels() == 1)
         .expect("a first pixel");
     let p = trace.pixels[0];
     let s = lessons::describe(dda.as_ref(), &trace, k);

@@ -298,7 +298,7 @@ fn the_quiz_stops_before_each_pixel_and_checks_the_click() {
         .awaiting
         .expect("a question before the first pixel");
     let steps = h.state().trace().steps.clone();
-    assert!(steps[k].pixels > steps[k - 1].pixels);
+    assert!(steps[k].pixels() > steps[k - 1].pixels());
     assert_eq!(h.state().timeline().step, k - 1, "held before the step");
     // Pressing on does not get past the question.
     h.key_press(Key::ArrowRight);
@@ -308,7 +308,7 @@ fn the_quiz_stops_before_each_pixel_and_checks_the_click() {
         .query_by_label_contains("Predict: click the pixel")
         .is_some());
     // The right pixel is accepted and the step taken.
-    let p = h.state().trace().pixels[steps[k - 1].pixels];
+    let p = h.state().trace().pixels[steps[k - 1].pixels()];
     h.state_mut().answer([p.x as f64 + 0.2, p.y as f64 - 0.3]);
     h.run();
     let q = h.state().quiz();
@@ -328,7 +328,7 @@ fn the_quiz_stops_before_each_pixel_and_checks_the_click() {
     }
     let k2 = h.state().quiz().awaiting.expect("a second question");
     let steps = h.state().trace().steps.clone();
-    let truth = h.state().trace().pixels[steps[k2 - 1].pixels];
+    let truth = h.state().trace().pixels[steps[k2 - 1].pixels()];
     h.state_mut()
         .answer([truth.x as f64 + 5.0, truth.y as f64 + 5.0]);
     h.run();
@@ -466,7 +466,7 @@ fn the_quiz_asks_the_sign_of_p_with_buttons_and_keeps_a_practice_seed() {
                 // Answer pixel questions rightly to get on.
                 let k = h.state().quiz().awaiting.expect("waiting");
                 let steps = h.state().trace().steps.clone();
-                let p = h.state().trace().pixels[steps[k - 1].pixels];
+                let p = h.state().trace().pixels[steps[k - 1].pixels()];
                 h.state_mut().answer([p.x as f64, p.y as f64]);
                 h.run();
             }

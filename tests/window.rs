@@ -36,7 +36,7 @@ fn check(id: &str, full: &Trace, windowed: &Trace) {
     );
     for (k, (w, f)) in windowed.steps.iter().zip(&full.steps).enumerate() {
         assert_eq!(w.line, f.line, "{id}: line of step {k}");
-        assert_eq!(w.pixels, f.pixels, "{id}: pixel count of step {k}");
+        assert_eq!(w.pixels(), f.pixels(), "{id}: pixel count of step {k}");
         if windowed.keep.contains(&k) {
             assert_eq!(w.vars, f.vars, "{id}: variables of step {k}");
         } else {

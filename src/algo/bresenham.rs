@@ -61,7 +61,7 @@ struct State {
 
 impl State {
     fn vars(&self) -> Vec<Var> {
-        let mut v = Vec::with_capacity(12);
+        let mut v = Vec::with_capacity(14);
         if let Some(m) = self.major {
             v.push(("steps in", Value::Text(m)));
         }

@@ -113,7 +113,7 @@ struct State {
 
 impl State {
     fn vars(&self) -> Vec<Var> {
-        let mut v = Vec::with_capacity(10);
+        let mut v = Vec::with_capacity(11);
         if let Some((x, y)) = self.xy {
             v.push(("x", Value::Int(x)));
             v.push(("y", Value::Int(y)));

@@ -601,9 +601,9 @@ pub fn describe(lesson: &dyn Lesson, trace: &crate::trace::Trace, k: usize) -> S
     let before = k
         .checked_sub(1)
         .and_then(|j| trace.steps.get(j))
-        .map_or(0, |s| s.pixels);
+        .map_or(0, |s| s.pixels());
     let written = &trace.pixels
-        [before.min(step.pixels).min(trace.pixels.len())..step.pixels.min(trace.pixels.len())];
+        [before.min(step.pixels()).min(trace.pixels.len())..step.pixels().min(trace.pixels.len())];
     match written {
         [] => {}
         [f] => out.push_str(&format!(" Writes pixel ({}, {}).", f.x, f.y)),

@@ -103,13 +103,13 @@ impl Question {
 fn written_before(trace: &Trace, k: usize) -> usize {
     k.checked_sub(1)
         .and_then(|j| trace.steps.get(j))
-        .map_or(0, |s| s.pixels)
+        .map_or(0, |s| s.pixels())
 }
 
 /// [`Question::Pixel`] when step `k` (not the first) writes a pixel: the default question.
 pub fn pixel_question(trace: &Trace, k: usize) -> Option<Question> {
     let step = trace.steps.get(k)?;
-    (k > 0 && step.pixels > written_before(trace, k)).then_some(Question::Pixel)
+    (k > 0 && step.pixels() > written_before(trace, k)).then_some(Question::Pixel)
 }
 
 /// Before a step at `line` that tests the boolean `var` (`P > 0`): which way it goes. `yes` and

@@ -558,8 +558,8 @@ impl PixelstepApp {
         self.quiz.question = None;
         let steps = &self.trace.steps;
         let (from, to) = (
-            steps[k - 1].pixels,
-            steps[k].pixels.min(self.trace.pixels.len()),
+            steps[k - 1].pixels(),
+            steps[k].pixels().min(self.trace.pixels.len()),
         );
         let written = &self.trace.pixels[from.min(to)..to];
         let (x, y) = lessons::nearest_pixel(at, 1e6);
