@@ -265,7 +265,12 @@ pub type Var = (&'static str, Value);
 /// One pointer wide (the list is boxed, and absent when empty), so that a [`Step`] is 16
 /// bytes: most steps of a windowed trace keep no variables, and recording them costs little
 /// more than their line and pixel count.
+///
+/// The box costs a kept step one more allocation (a `Box<[Var]>` would not, but it is two
+/// words, which makes every step 24 bytes): kept steps are few in the app's traces, bare ones
+/// many.
 #[derive(Clone, Debug, Default, PartialEq)]
+#[allow(clippy::box_collection)] // one word, not three: see above
 pub struct Snapshot(Option<Box<Vec<Var>>>);
 
 impl Snapshot {
