@@ -16,6 +16,9 @@
 //! runs that many inputs per core algorithm (and a hundredth as many per lesson, whose runs are
 //! larger) and prints the counts.
 
+mod common;
+
+use common::Gen;
 use glam::DVec3;
 use pixelstep::algo::bresenham::{bresenham, Variant as Integer};
 use pixelstep::algo::circle::{circle_read, Variant as CircleVariant};
@@ -41,28 +44,8 @@ fn count() -> u64 {
         .unwrap_or(3000)
 }
 
-/// SplitMix64: a small, fast, seedable generator (the same seed gives the same inputs).
-struct Gen(u64);
-
+/// The fuzz's own inputs, drawn from the shared seeded generator.
 impl Gen {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    /// A number in `[0, 1)`.
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    /// A whole number in `0..n`.
-    fn below(&mut self, n: u64) -> u64 {
-        self.next() % n.max(1)
-    }
-
     /// A real number: most often an ordinary one near the screen, often a nasty one.
     fn real(&mut self) -> f64 {
         const NASTY: [f64; 16] = [

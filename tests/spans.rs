@@ -5,6 +5,9 @@
 //! `plot_span` (a `Vec<Fragment>`), for a recorder that fills a row at once when its colour
 //! is constant (as the bench's framebuffer does), and for `triangle::fragments`.
 
+mod common;
+
+use common::Gen;
 use pixelstep::algo::dda_line::{fragment, line_point, LinePoint};
 use pixelstep::algo::triangle::{fragments, triangle};
 use pixelstep::algo::Screen;
@@ -82,26 +85,9 @@ impl Recorder for Grid {
     }
 }
 
-/// SplitMix64, seeded: the same triangles every run.
-struct Gen(u64);
-
+/// The triangles of this test, drawn from the shared seeded generator (the same triangles
+/// every run).
 impl Gen {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^ (z >> 31)
-    }
-
-    fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn below(&mut self, n: u64) -> u64 {
-        self.next() % n
-    }
-
     /// A coordinate: mostly near and on the screen, on a half-pixel lattice now and then (so
     /// that edges pass through pixel centres), sometimes far away or not finite.
     fn coordinate(&mut self) -> f64 {

@@ -61,3 +61,28 @@ pub fn walk_trace(a: [f64; 2], b: [f64; 2], screen: Screen) -> Trace {
     );
     t
 }
+
+/// SplitMix64: a small, fast, seedable generator (the same seed gives the same inputs), for
+/// the tests that draw many random inputs. A test adds the draws it needs in its own `impl`.
+pub struct Gen(pub u64);
+
+impl Gen {
+    /// The next 64 random bits.
+    pub fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// A number in `[0, 1)`.
+    pub fn unit(&mut self) -> f64 {
+        (self.next() >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// A whole number in `0..n` (0 for `n = 0`).
+    pub fn below(&mut self, n: u64) -> u64 {
+        self.next() % n.max(1)
+    }
+}
