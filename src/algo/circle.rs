@@ -167,7 +167,6 @@ pub fn circle_read<R: Recorder>(
 ) {
     let r = r.clamp(0, MAX_RADIUS);
     let mut st = State::default();
-    // The variables are kept up to date only while a step may still show them.
     let (mut x, mut y) = (-r, 0_i64);
     st.xy = Some((x, y));
     rec.step(1, || st.vars());
@@ -198,13 +197,12 @@ pub fn circle_read<R: Recorder>(
             Reading::Corrected => y <= -x,
             Reading::Printed => y < -x,
         };
-        if rec.keeps_steps() {
-            st.looping = Some((looping, condition));
-        }
+        st.looping = Some((looping, condition));
         rec.step(5, || st.vars());
         if !looping || rec.is_full() {
             break;
         }
+        // The list allocates: it is built only while a step may still show it.
         if rec.keeps_steps() {
             st.plotted = Some(points(x, y, centre).to_vec());
         }
@@ -221,40 +219,26 @@ pub fn circle_read<R: Recorder>(
             }
         }
         y += 1;
-        if rec.keeps_steps() {
-            st.xy = Some((x, y));
-        }
+        st.xy = Some((x, y));
         rec.step(7, || st.vars());
         p += py;
-        if rec.keeps_steps() {
-            st.p = Some(p);
-        }
+        st.p = Some(p);
         rec.step(8, || st.vars());
         py += pyy;
-        if rec.keeps_steps() {
-            st.pxy = Some((px, py));
-        }
+        st.pxy = Some((px, py));
         rec.step(9, || st.vars());
         let outside = p > 0;
-        if rec.keeps_steps() {
-            st.outside = Some(outside);
-        }
+        st.outside = Some(outside);
         rec.step(10, || st.vars());
         if outside {
             x += 1;
-            if rec.keeps_steps() {
-                st.xy = Some((x, y));
-            }
+            st.xy = Some((x, y));
             rec.step(11, || st.vars());
             p += px;
-            if rec.keeps_steps() {
-                st.p = Some(p);
-            }
+            st.p = Some(p);
             rec.step(12, || st.vars());
             px += pxx;
-            if rec.keeps_steps() {
-                st.pxy = Some((px, py));
-            }
+            st.pxy = Some((px, py));
             rec.step(13, || st.vars());
         }
         st.outside = None;
