@@ -299,6 +299,11 @@ async function focusCanvas(page) {
 // and off, the panels hidden and shown, the quiz on and off, and the link opened afresh with
 // the dark theme and snapping: the frame is drawn after each, and the link keeps up.
 async function tour(page, id, base, context) {
+  // The handles are where the last frame drew them: let the frames after End (the side panel
+  // may widen with the last step's variables, which moves the canvas) settle first.
+  for (let k = 0; k < 3; k++) {
+    await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  }
   const handles = await handlesOf(page);
   if (handles.length > 0) {
     await check(`${id}: dragging a handle changes the inputs in the link`, async () => {
