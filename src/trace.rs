@@ -31,6 +31,47 @@ pub const WINDOW_BEFORE: usize = 32;
 /// How many steps from the shown one on [`Trace::around`] keeps the variables of.
 pub const WINDOW_AFTER: usize = 32;
 
+/// How near a half a value rounded by `⌊v + ½⌋` must lie for the step to say that it is a tie:
+/// closer than this, floating-point round-off in the sums before it (not the rounding rule) may
+/// have decided which pixel it gives.
+pub const TIE: f64 = 1e-9;
+
+/// Whether `v`, about to be rounded to a pixel by `⌊v + ½⌋`, lies within [`TIE`] of a half.
+pub fn near_tie(v: f64) -> bool {
+    v.is_finite() && v.abs() < 1e15 && ((v - v.floor()) - 0.5).abs() < TIE
+}
+
+/// The variable a step adds when the value it rounds to a pixel is [`near_tie`]: the lessons'
+/// one way of saying so (the step's sentence then explains it: [`tie_sentence`]).
+pub fn tie_var(v: f64) -> Option<Var> {
+    near_tie(v).then_some(("rounded near a tie", Value::Tie(v)))
+}
+
+/// What the sentence under the canvas says of a [`Value::Tie`] `v`.
+pub fn tie_sentence(v: f64) -> String {
+    let half = v.floor() + 0.5;
+    let (down, up) = (fmt_num(half - 0.5), fmt_num(half + 0.5));
+    let half_text = fmt_num(half);
+    if v == half {
+        format!(
+            "The value rounded to a pixel, {half_text}, is exactly halfway: ⌊v + ½⌋ takes the \
+             upper one, {up}."
+        )
+    } else if v < half {
+        format!(
+            "The value rounded to a pixel is {v:?}, not {half_text}: it lies within 1e-9 below \
+             the half, so floating-point round-off, not the rule ⌊v + ½⌋, sent it down to \
+             {down}; exactly {half_text} would round to {up}."
+        )
+    } else {
+        format!(
+            "The value rounded to a pixel is {v:?}, within 1e-9 above the half {half_text}: it \
+             rounds to {up}, as exactly {half_text} would, but round-off the other way would \
+             have given {down}."
+        )
+    }
+}
+
 /// The default bound on the memory a [`Trace`]'s steps and pixels take, by [`Trace::bytes`]:
 /// 96 MiB. With the vectors' spare capacity a trace stays under twice this (`tests/memory.rs`
 /// measures the largest inputs of every lesson with a counting allocator).
@@ -91,6 +132,10 @@ pub enum Value {
     Pixels(Vec<(i64, i64)>),
     /// A list of numbers (sorted intersections, say).
     Numbers(Vec<f64>),
+    /// A value rounded to a pixel by `⌊v + ½⌋` that lies within [`TIE`] of a half (see
+    /// [`near_tie`]): shown with every digit it has, since round-off may have decided which
+    /// way it went.
+    Tie(f64),
     /// A table with named columns (an edge table), one `Vec` per row.
     Table {
         /// The columns' names.
@@ -230,6 +275,7 @@ impl Value {
                 Json::Object(map)
             }
             Self::Pixel(x, y) => json!([x, y]),
+            Self::Tie(v) => num_json(*v),
             Self::Pixels(list) => Json::Array(list.iter().map(|(x, y)| json!([x, y])).collect()),
             Self::Numbers(list) => Json::Array(list.iter().map(|v| num_json(*v)).collect()),
             Self::Table { columns, rows } => Json::Array(
@@ -352,7 +398,8 @@ pub trait Recorder {
     /// called by recorders that keep steps.
     fn step(&mut self, line: u32, vars: impl FnOnce() -> Vec<Var>);
 
-    /// Writes one pixel.
+    /// Writes one pixel. It counts to the latest step, so the step that writes it is recorded
+    /// first (a pixel plotted before its step would show, and be said, one step early).
     fn plot(&mut self, fragment: Fragment);
 
     /// True once the recorder has refused a step (its cap is reached); algorithms stop their
@@ -735,7 +782,12 @@ impl Recorder for Trace {
     }
 }
 
-/// A number as a student wants to read it: whole numbers plain, others to four places.
+/// Below this magnitude a number is floating-point noise (a difference of values that are equal
+/// in exact arithmetic, such as 1 − 0.1 · 10) and is shown as 0.
+pub const NOISE: f64 = 1e-12;
+
+/// A number as a student wants to read it: whole numbers plain, others to four places, noise
+/// (|v| < [`NOISE`]) as 0.
 pub fn fmt_num(v: f64) -> String {
     if v.is_nan() {
         return "NaN".to_owned();
@@ -743,8 +795,16 @@ pub fn fmt_num(v: f64) -> String {
     if v.is_infinite() {
         return if v > 0.0 { "∞" } else { "−∞" }.to_owned();
     }
+    if v.abs() < NOISE {
+        return "0".to_owned();
+    }
     if v != 0.0 && (v.abs() >= 1e7 || v.abs() < 1e-4) {
-        return format!("{v:.4e}");
+        // The same minus sign as the plain numbers below (the exponent's stays ASCII).
+        let s = format!("{v:.4e}");
+        return match s.strip_prefix('-') {
+            Some(rest) => format!("−{rest}"),
+            None => s,
+        };
     }
     let s = format!("{v:.4}");
     let s = s.trim_end_matches('0').trim_end_matches('.');
@@ -787,6 +847,7 @@ pub fn fmt_value(value: &Value) -> String {
             s
         }
         Value::Pixel(x, y) => format!("({x}, {y})"),
+        Value::Tie(v) => format!("{v:?} (within 1e-9 of {})", fmt_num(v.floor() + 0.5)),
         Value::Numbers(list) => list
             .iter()
             .map(|v| fmt_num(*v))

@@ -84,6 +84,8 @@ pub(crate) struct LineState {
     pub stop: Option<&'static str>,
     /// The naive DDA's count of fragments made and of those thrown away off the screen.
     pub counts: Option<(u64, u64)>,
+    /// The value the plot line rounded, when it lies within [`crate::trace::TIE`] of a half.
+    pub tie: Option<f64>,
 }
 
 fn vector(p: &LinePoint) -> Value {
@@ -115,7 +117,8 @@ impl LineState {
             + usize::from(self.offset.is_some())
             + 2 * usize::from(self.lo_hi.is_some())
             + usize::from(self.pixels.is_some())
-            + 2 * usize::from(self.counts.is_some());
+            + 2 * usize::from(self.counts.is_some())
+            + usize::from(self.tie.is_some());
         let mut v: Vec<Var> = Vec::with_capacity(len);
         if let Some(p) = &self.p1 {
             v.push(("p1", vector(p)));
@@ -179,6 +182,7 @@ impl LineState {
         if let Some(s) = self.stop {
             v.push(("stopped", Value::Text(s)));
         }
+        v.extend(self.tie.and_then(crate::trace::tie_var));
         debug_assert_eq!(v.len(), len, "the count above misses a variable");
         v
     }
@@ -383,6 +387,7 @@ fn dda<R: Recorder>(
         // pixel on the fast path).
         if rec.keeps_steps() {
             st.pixels = Some(vec![(x, y)]);
+            st.tie = Some(q[j]).filter(|&v| crate::trace::near_tie(v));
         }
         st.written = Some(if on_screen {
             "yes"
@@ -403,6 +408,7 @@ fn dda<R: Recorder>(
         // Line 17: q_i stays a whole number, since dp_i = 1 exactly.
         q = q + ax.dp;
         st.q = Some(q);
+        st.tie = None;
         rec.step(17, || st.vars());
     }
 }

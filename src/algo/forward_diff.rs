@@ -44,6 +44,8 @@ struct State {
     looping: Option<bool>,
     direct: Option<f64>,
     pixel: Option<(i64, i64)>,
+    /// y0 when it lies within [`crate::trace::TIE`] of a half as line 7 rounds it.
+    tie: Option<f64>,
 }
 
 impl State {
@@ -66,6 +68,7 @@ impl State {
         if let Some((x, y)) = self.pixel {
             v.push(("pixel", Value::Pixel(x, y)));
         }
+        v.extend(self.tie.and_then(crate::trace::tie_var));
         v
     }
 }
@@ -106,6 +109,7 @@ pub fn forward_diff<R: Recorder>(cubic: Cubic, xs: i64, xe: i64, screen: Screen,
         let row = to_pixel(round_half_up(y0));
         st.pixel = Some((x, row));
         st.direct = Some(cubic.at(x as f64));
+        st.tie = Some(y0).filter(|&v| crate::trace::near_tie(v));
         rec.step(7, || st.vars());
         if screen.contains(x, row) {
             rec.plot(Fragment {
@@ -117,6 +121,7 @@ pub fn forward_diff<R: Recorder>(cubic: Cubic, xs: i64, xe: i64, screen: Screen,
         x += 1;
         st.x = Some(x);
         st.direct = None;
+        st.tie = None;
         rec.step(8, || st.vars());
         y0 += y1;
         st.table[0] = Some(y0);

@@ -66,7 +66,9 @@ impl Default for ForwardDiff {
                 a: 0.01,
                 b: -0.33,
                 c: 3.0,
-                d: 1.0,
+                // 0.6 rather than 1: with d = 1, y(15) is exactly 5.5, a rounding tie that
+                // the table's round-off decides. Every default column is ≥ 0.1 from a tie.
+                d: 0.6,
             },
             xs: 0,
             xe: 23,

@@ -582,7 +582,12 @@ pub fn describe(lesson: &dyn Lesson, trace: &crate::trace::Trace, k: usize) -> S
     let mut order: Vec<&crate::trace::Var> = step
         .vars
         .iter()
-        .filter(|(_, v)| !matches!(v, crate::trace::Value::Table { .. }))
+        .filter(|(_, v)| {
+            !matches!(
+                v,
+                crate::trace::Value::Table { .. } | crate::trace::Value::Tie(_)
+            )
+        })
         .collect();
     order.sort_by_key(|(name, v)| !changed(name, v));
     let vars: Vec<String> = order
@@ -608,6 +613,13 @@ pub fn describe(lesson: &dyn Lesson, trace: &crate::trace::Trace, k: usize) -> S
         [] => {}
         [f] => out.push_str(&format!(" Writes pixel ({}, {}).", f.x, f.y)),
         many => out.push_str(&format!(" Writes {} pixels.", many.len())),
+    }
+    // A rounding tie is always said: a student checking by hand would otherwise "find a bug".
+    for (_, v) in step.vars.iter() {
+        if let crate::trace::Value::Tie(v) = v {
+            out.push(' ');
+            out.push_str(&crate::trace::tie_sentence(*v));
+        }
     }
     out
 }
