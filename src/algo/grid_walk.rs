@@ -112,30 +112,44 @@ pub fn grid_walk<R: Recorder>(p1: LinePoint, p2: LinePoint, screen: Screen, rec:
         } else {
             OTHER
         };
-        let written_words = match (on_screen.iter().all(|&b| b), on_screen.iter().any(|&b| b)) {
+        let written_words = |on: &[bool]| match (on.iter().all(|&b| b), on.iter().any(|&b| b)) {
             (true, _) => "yes",
             (false, true) => "partly: one pixel is off the screen (§1.8)",
             (false, false) => "no: off the screen (§1.8)",
         };
-        if !two {
-            rec.step(19, || st.vars());
-        }
         st.rows = Some(rows);
-        st.written = Some(written_words);
-        st.pixels = Some(written.clone());
-        rec.step(if two { 18 } else { 20 }, || st.vars());
-        for (&(x, y), on) in written.iter().zip(on_screen) {
-            if on {
-                rec.plot(fragment(x, y, &q));
+        if two {
+            // Lines 18 and 19: ⌊q⌋ then ⌈q⌉ (q_i is whole, so they differ in j only), a step each.
+            for (line, (&(x, y), on)) in (18..).zip(written.iter().zip(on_screen)) {
+                st.pixels = Some(vec![(x, y)]);
+                st.written = Some(written_words(&[on]));
+                rec.step(line, || st.vars());
+                if on {
+                    rec.plot(fragment(x, y, &q));
+                }
+            }
+        } else {
+            // Line 20 (else), then line 21: the one row.
+            st.rows = None;
+            st.written = None;
+            rec.step(20, || st.vars());
+            st.rows = Some(rows);
+            st.written = Some(written_words(&on_screen));
+            st.pixels = Some(written.clone());
+            rec.step(21, || st.vars());
+            for (&(x, y), on) in written.iter().zip(on_screen) {
+                if on {
+                    rec.plot(fragment(x, y, &q));
+                }
             }
         }
 
-        // Line 21.
+        // Line 22.
         q = q + ax.dp;
         st.q = Some(q);
         st.offset = None;
         st.booklet_two = None;
         st.lo_hi = None;
-        rec.step(21, || st.vars());
+        rec.step(22, || st.vars());
     }
 }

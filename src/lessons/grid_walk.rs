@@ -15,17 +15,20 @@ pub const LISTING: [ListingLine; 22] = join(
             12,
             0,
             "dp0 ⇐ (max(round(p1_i), 0) − p1_i) dp",
-            "Corrected: the booklet starts at ⌈p1_i⌉, which skips the column holding p1 \
-         whenever p1_i lies in its left half, so a pixel holding the end point is missed \
-         (ERRATA 5). max(…, 0) is §1.8's clipping.",
+            "Corrected: the booklet starts at ⌈p1_i⌉. With columns [k − ½, k + ½), p1 lies in \
+         column round(p1_i), and ⌈p1_i⌉ is the next column whenever p1_i lies right of that \
+         column's centre (p1_i = 2.3: column 2 holds p1, the walk starts at 3), so a pixel \
+         holding the end point is missed (ERRATA 5). max(…, 0) is §1.8's clipping.",
         ),
         line(13, 0, "q ⇐ p1 + dp0"),
         fixed(
             14,
             0,
             "while q_i < min(p2_i + ½, size_i) do",
-            "Corrected: the booklet stops at q_i < p2_i and so never visits the column holding \
-         p2 when p2_i is past its centre (ERRATA 5).",
+            "Corrected: the booklet loops while q_i < p2_i. The column holding p2 is k = \
+         round(p2_i), and q_i = k passes that test only when p2_i lies right of k, so the \
+         column is never visited when p2_i is at or before its centre (p2_i = 6.7 or 7: \
+         column 7 holds p2, the walk ends at 6) (ERRATA 5).",
         ),
         fixed(
             15,
@@ -54,18 +57,19 @@ pub const LISTING: [ListingLine; 22] = join(
             18,
             2,
             "plotPixel(⌊q_x⌋, ⌊q_y⌋, q colour)",
-            "The booklet prints a stray ')' after ⌊q_x⌋ (ERRATA 5).",
+            "The booklet prints a stray ')' after ⌊q_x⌋ (ERRATA 5). q_i is a whole number, \
+         so this line and the next write the pixels below and above the row boundary.",
         ),
-        line(18, 2, "plotPixel(⌈q_x⌉, ⌈q_y⌉, q colour)"),
-        line(19, 1, "else"),
+        line(19, 2, "plotPixel(⌈q_x⌉, ⌈q_y⌉, q colour)"),
+        line(20, 1, "else"),
         fixed(
-            20,
+            21,
             2,
             "plotPixel(the row [lo, hi) lies in, q colour)",
             "That row is round(q_j), except in an end column where q_j, at the column's centre, \
          is on the line's extension and the segment stays in the other row.",
         ),
-        line(21, 1, "q ⇐ q + dp"),
+        line(22, 1, "q ⇐ q + dp"),
     ],
 );
 
