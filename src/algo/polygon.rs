@@ -225,7 +225,7 @@ pub fn polygon_fill<R: Recorder>(points: &[[f64; 2]], screen: Screen, rec: &mut 
         }
         st.span = None;
         st.pixel = None;
-        // Line 10: next row; every active edge's x steps by its slope.
+        // Line 9: next row; every active edge's x steps by its slope.
         y += 1.0;
         for e in &mut aet {
             e.x += e.dxdy;
@@ -235,6 +235,6 @@ pub fn polygon_fill<R: Recorder>(points: &[[f64; 2]], screen: Screen, rec: &mut 
         st.entered = None;
         st.left = None;
         st.crossings = None;
-        rec.step(10, || st.vars());
+        rec.step(9, || st.vars());
     }
 }

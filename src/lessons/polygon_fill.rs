@@ -51,7 +51,7 @@ pub const LISTING: [ListingLine; 10] = [
          where a self-intersecting polygon overlaps itself, it leaves a hole.",
     ),
     line(0, 1, "— a DDA in x, each x whole: nothing to round"),
-    line(10, 1, "Y ⇐ Y + 1;  each active edge's x ⇐ x + dx/dy"),
+    line(9, 1, "Y ⇐ Y + 1;  each active edge's x ⇐ x + dx/dy"),
 ];
 
 /// The polygon lesson: draggable vertices, added and removed with buttons.

@@ -12,13 +12,13 @@ use crate::algo::{hash01, Screen};
 use crate::trace::{Fragment, Recorder, Step, Trace, Value};
 
 /// The first steps, shared: the chosen pixel's own rays.
-const FIRST: ListingLine = line(8, 0, "the chosen pixel first: each of its rays, one by one");
+const FIRST: ListingLine = line(1, 0, "the chosen pixel first: each of its rays, one by one");
 
 /// One ray per pixel.
 pub const ONE: [ListingLine; 3] = [
     FIRST,
-    line(1, 0, "for each pixel: one ray through its centre"),
-    line(9, 0, "rays spent ⇐ W·H"),
+    line(2, 0, "for each pixel: one ray through its centre"),
+    line(3, 0, "rays spent ⇐ W·H"),
 ];
 
 /// Sub-sampling.
@@ -35,37 +35,37 @@ pub const SUB: [ListingLine; 5] = [
         "for each other pixel: blend its four traced neighbours",
     ),
     line(0, 1, "— bilinearly, by its distance to each"),
-    line(9, 0, "rays spent ⇐ (⌈W/k⌉ + 1)(⌈H/k⌉ + 1) or fewer"),
+    line(4, 0, "rays spent ⇐ (⌈W/k⌉ + 1)(⌈H/k⌉ + 1) or fewer"),
 ];
 
 /// Super-sampling.
 pub const SUPER: [ListingLine; 4] = [
     FIRST,
     line(
-        4,
+        2,
         0,
         "for each pixel: n × n rays, one jittered in each cell",
     ),
-    line(5, 1, "colour ⇐ their average"),
-    line(9, 0, "rays spent ⇐ n²·W·H"),
+    line(3, 1, "colour ⇐ their average"),
+    line(4, 0, "rays spent ⇐ n²·W·H"),
 ];
 
 /// Image-space importance sampling.
 pub const ADAPTIVE: [ListingLine; 6] = [
     FIRST,
-    line(1, 0, "for each pixel: one ray through its centre"),
+    line(2, 0, "for each pixel: one ray through its centre"),
     line(
-        6,
+        3,
         0,
         "for each pixel: does it differ from a neighbour by > threshold?",
     ),
     line(
-        7,
+        4,
         1,
         "if so: n × n jittered rays more, colour ⇐ the average of all",
     ),
     line(0, 1, "— boring areas keep their one ray"),
-    line(9, 0, "rays spent ⇐ W·H + n²·(pixels that differ)"),
+    line(5, 0, "rays spent ⇐ W·H + n²·(pixels that differ)"),
 ];
 
 const METHODS: &[&str] = &["one", "sub", "super", "adaptive"];
@@ -302,7 +302,7 @@ impl Sampling {
         let cam = demo_camera();
         for (k, [x, y]) in points.iter().enumerate() {
             let c = sample(&scene, &cam, *x, *y, W, H);
-            rec.step(8, || {
+            rec.step(1, || {
                 vec![
                     ("chosen pixel", Value::Pixel(px, py)),
                     ("its rays", Value::Int(rays)),
@@ -313,7 +313,7 @@ impl Sampling {
             });
         }
         if points.is_empty() {
-            rec.step(8, || {
+            rec.step(1, || {
                 vec![
                     ("chosen pixel", Value::Pixel(px, py)),
                     ("its rays", Value::Int(0)),
@@ -330,10 +330,8 @@ impl Sampling {
         let img = self.image(w, h);
         let most = img.iter().map(|p| p.1).max().unwrap_or(1);
         let line = match self.method {
-            "sub" => 2,
-            "super" => 4,
-            "adaptive" => 6,
-            _ => 1,
+            "adaptive" => 3,
+            _ => 2,
         };
         let mut spent = 0;
         for y in 0..h {
@@ -344,17 +342,12 @@ impl Sampling {
                 let (c, rays) = img[(y * w + x) as usize];
                 spent += rays;
                 let shown = if heat_map { heat(rays, most) } else { c };
-                rec.plot(Fragment {
-                    x,
-                    y,
-                    rgba: [shown[0], shown[1], shown[2], 1.0],
-                });
                 let l = match (self.method, rays) {
-                    ("sub", 0) => 3,
-                    ("super", _) => 5,
-                    ("adaptive", r) if r > 1 => 7,
+                    ("sub", 0) | ("super", _) => 3,
+                    ("adaptive", r) if r > 1 => 4,
                     _ => line,
                 };
+                // The step first: the pixel it writes belongs to it.
                 rec.step(l, || {
                     vec![
                         ("pixel", Value::Pixel(x, y)),
@@ -363,9 +356,15 @@ impl Sampling {
                         ("rays so far", Value::Int(spent)),
                     ]
                 });
+                rec.plot(Fragment {
+                    x,
+                    y,
+                    rgba: [shown[0], shown[1], shown[2], 1.0],
+                });
             }
         }
-        rec.step(9, || {
+        let last = self.listing().last().map_or(1, |l| l.number);
+        rec.step(last, || {
             vec![
                 ("rays spent", Value::Int(spent)),
                 ("one ray per pixel would spend", Value::Int(w * h)),
