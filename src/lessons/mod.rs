@@ -375,6 +375,11 @@ pub trait Lesson {
         None
     }
 
+    /// The words above the full view, which is `factor` times finer than the grid.
+    fn full_view_caption(&self, factor: i64) -> String {
+        format!("the same scene, {factor}× finer: the picture the steps add up to")
+    }
+
     /// What the full view depends on: it is made again only when this changes. By default
     /// every input but the chosen pixel (`px`, `py`), which a lesson only inspects and never
     /// draws into its full view, so that picking a pixel does not render the picture again.
@@ -400,6 +405,14 @@ pub trait Lesson {
     /// than a drag when the pixel to inspect is far away.
     fn pick(&self) -> Option<usize> {
         None
+    }
+
+    /// How many columns, from the left, are the pixel grid the axis numbers count. A lesson
+    /// that draws a panel of its own on the screen's right (a plot, a top view, the texture)
+    /// says where the grid ends, so that the panel gets its own axes or none, not column
+    /// numbers that mean nothing there. By default the whole screen.
+    fn grid_columns(&self) -> i64 {
+        self.screen().width
     }
 
     /// Device units of room the canvas leaves around the grid for marks drawn outside it (such
