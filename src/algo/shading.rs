@@ -190,7 +190,6 @@ pub fn gouraud<R: Recorder>(mesh: &[[Vertex; 3]], light: &Lighting, screen: Scre
                 return;
             }
             let c = [q[2], q[3], q[4]].map(|v| v.clamp(0.0, 1.0));
-            plot(rec, x, y, c);
             rec.step(2, || {
                 vec![
                     ("shading", Value::Text("Gouraud")),
@@ -199,6 +198,7 @@ pub fn gouraud<R: Recorder>(mesh: &[[Vertex; 3]], light: &Lighting, screen: Scre
                     ("colour (interpolated)", Value::rgb(c)),
                 ]
             });
+            plot(rec, x, y, c);
         }
     }
 }
@@ -249,7 +249,6 @@ pub fn phong<R: Recorder>(
                 v.push(("r = 2(n·l)n − l", Value::dvec3(lit.r)));
                 v
             });
-            plot(rec, x, y, lit.colour);
             rec.step(5, || {
                 let mut v = Vec::with_capacity(16);
                 head(&mut v);
@@ -259,6 +258,7 @@ pub fn phong<R: Recorder>(
                 lit_vars(&mut v, &lit);
                 v
             });
+            plot(rec, x, y, lit.colour);
         }
     }
 }

@@ -199,13 +199,13 @@ impl GlobalIllumination {
                     estimate(&scene, &s, self.count(), self.settings(), key(px, py, w))
                 });
                 let shown = display(c);
+                rec.step(9, || {
+                    vec![("pixel", Value::Pixel(px, py)), ("colour", Value::rgb(c))]
+                });
                 rec.plot(Fragment {
                     x: px,
                     y: py,
                     rgba: [shown[0], shown[1], shown[2], 1.0],
-                });
-                rec.step(9, || {
-                    vec![("pixel", Value::Pixel(px, py)), ("colour", Value::rgb(c))]
                 });
             }
         }
@@ -236,12 +236,12 @@ impl GlobalIllumination {
         let Some((s, all)) = self.chosen(&scene) else {
             v.push(("hit", Value::Text("nothing: out of the room")));
             rec.step(1, || v);
+            rec.step(8, || vec![("colour", Value::rgb(scene.sky))]);
             rec.plot(Fragment {
                 x: px,
                 y: py,
                 rgba: [scene.sky[0], scene.sky[1], scene.sky[2], 1.0],
             });
-            rec.step(8, || vec![("colour", Value::rgb(scene.sky))]);
             return;
         };
         v.push(("hit", Value::Text(s.object)));
@@ -321,17 +321,17 @@ impl GlobalIllumination {
         }
         let colour = estimate(&scene, &s, self.count(), self.settings(), key(px, py, W));
         let shown = display(colour);
-        rec.plot(Fragment {
-            x: px,
-            y: py,
-            rgba: [shown[0], shown[1], shown[2], 1.0],
-        });
         rec.step(8, || {
             vec![
                 ("direct", Value::rgb(dir)),
                 ("colour", Value::rgb(colour)),
                 ("shown (γ 2.2)", Value::rgb(shown)),
             ]
+        });
+        rec.plot(Fragment {
+            x: px,
+            y: py,
+            rgba: [shown[0], shown[1], shown[2], 1.0],
         });
     }
 
@@ -532,6 +532,10 @@ impl Lesson for GlobalIllumination {
     }
     fn screen(&self) -> Screen {
         Screen::new(SCREEN_W, H)
+    }
+    /// The image; right of it, the hemisphere and the estimate's plot.
+    fn grid_columns(&self) -> i64 {
+        W
     }
     fn record(&self, mut trace: Trace) -> Trace {
         self.chosen_steps(&mut trace);

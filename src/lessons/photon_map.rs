@@ -186,17 +186,17 @@ impl PhotonMapLesson {
                     continue;
                 }
                 let (c, d, _, rgb) = self.shade(map, floor_at(px, py, k));
-                rec.plot(Fragment {
-                    x: px,
-                    y: py,
-                    rgba: [rgb[0], rgb[1], rgb[2], 1.0],
-                });
                 rec.step(9, || {
                     vec![
                         ("pixel", Value::Pixel(px, py)),
                         ("caustic", Value::Num(c)),
                         ("direct", Value::Num(d)),
                     ]
+                });
+                rec.plot(Fragment {
+                    x: px,
+                    y: py,
+                    rgba: [rgb[0], rgb[1], rgb[2], 1.0],
                 });
             }
         }
@@ -302,17 +302,17 @@ impl PhotonMapLesson {
                 ("direct", Value::Num(dir)),
             ]
         });
-        rec.plot(Fragment {
-            x: px,
-            y: py,
-            rgba: [rgb[0], rgb[1], rgb[2], 1.0],
-        });
         rec.step(8, || {
             vec![
                 ("ρ", Value::Num(ALBEDO)),
                 ("shows", Value::Text(self.show)),
                 ("colour", Value::rgb(rgb)),
             ]
+        });
+        rec.plot(Fragment {
+            x: px,
+            y: py,
+            rgba: [rgb[0], rgb[1], rgb[2], 1.0],
         });
     }
 
@@ -424,6 +424,10 @@ impl Lesson for PhotonMapLesson {
     }
     fn screen(&self) -> Screen {
         Screen::new(SCREEN_W, SIDE)
+    }
+    /// The image; right of it, the side view.
+    fn grid_columns(&self) -> i64 {
+        SIDE
     }
     fn record(&self, mut trace: Trace) -> Trace {
         let (map, flights) = self.map();

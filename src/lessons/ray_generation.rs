@@ -176,12 +176,12 @@ impl RayGeneration {
                     s.rgb
                 }
             };
+            rec.step(if detail { 5 } else { 6 }, || v.clone());
             rec.plot(Fragment {
                 x: px,
                 y: py,
                 rgba: [colour[0], colour[1], colour[2], 1.0],
             });
-            rec.step(if detail { 5 } else { 6 }, || v.clone());
         };
         if screen.contains(pixel.0, pixel.1) {
             pixel_at(pixel.0, pixel.1, rec, true);

@@ -151,7 +151,6 @@ impl Raytrace {
                     }
                 }
             }
-            plot(rec, px, py, colour);
             rec.step(6, || {
                 vec![
                     ("pixel", Value::Pixel(px, py)),
@@ -159,6 +158,7 @@ impl Raytrace {
                     ("colour", Value::rgb(colour)),
                 ]
             });
+            plot(rec, px, py, colour);
         }
         for py in 0..h {
             for px in 0..w {
@@ -176,10 +176,10 @@ impl Raytrace {
                     self.offset,
                     &mut None,
                 );
-                plot(rec, px, py, c);
                 rec.step(7, || {
                     vec![("pixel", Value::Pixel(px, py)), ("colour", Value::rgb(c))]
                 });
+                plot(rec, px, py, c);
             }
         }
     }
@@ -282,6 +282,10 @@ impl Lesson for Raytrace {
     }
     fn screen(&self) -> Screen {
         Screen::new(SCREEN_W, SCREEN_H)
+    }
+    /// The image; right of it, the top view of the scene.
+    fn grid_columns(&self) -> i64 {
+        IMAGE_W
     }
     fn record(&self, mut trace: Trace) -> Trace {
         self.render(IMAGE_W, SCREEN_H, Some(self.pixel), &mut trace);
