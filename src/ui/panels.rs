@@ -84,20 +84,26 @@ pub fn vars_ui(ui: &mut Ui, step: Option<&Step>) {
         ui.label("Nothing has run yet.");
         return;
     };
-    egui::Grid::new("vars")
-        .num_columns(2)
-        .striped(true)
-        .spacing([12.0, 3.0])
+    // A value wider than the panel scrolls sideways here rather than widening the panel: the
+    // panel's width, and so the grid's scale, must not change from one step to the next.
+    egui::ScrollArea::horizontal()
+        .id_salt("vars scroll")
         .show(ui, |ui| {
-            for (name, value) in &step.vars {
-                ui.label(RichText::new(*name).monospace().strong());
-                if let Value::Table { columns, rows } = value {
-                    table_ui(ui, name, columns, rows);
-                } else {
-                    ui.label(RichText::new(fmt_value(value)).monospace());
-                }
-                ui.end_row();
-            }
+            egui::Grid::new("vars")
+                .num_columns(2)
+                .striped(true)
+                .spacing([12.0, 3.0])
+                .show(ui, |ui| {
+                    for (name, value) in &step.vars {
+                        ui.label(RichText::new(*name).monospace().strong());
+                        if let Value::Table { columns, rows } = value {
+                            table_ui(ui, name, columns, rows);
+                        } else {
+                            ui.label(RichText::new(fmt_value(value)).monospace());
+                        }
+                        ui.end_row();
+                    }
+                });
         });
 }
 
