@@ -84,12 +84,24 @@ fn the_ceiling_is_black_until_light_bounces() {
 
 #[test]
 fn the_standard_error_falls_like_one_over_root_n() {
+    // One pixel's error estimate from 16 rays is itself noisy (a few bright rays to the lamp
+    // decide it), so the variances of a dozen pixels are pooled.
     let err = |n: &str| {
-        let mut l = GlobalIllumination::default();
-        l.set_param("samples", n).expect("a valid input");
-        l.result().expect("present")["standard_error"]
-            .as_f64()
-            .expect("present")
+        let vars: Vec<f64> = (0..12)
+            .filter_map(|k| {
+                let mut l = GlobalIllumination::default();
+                l.set_param("samples", n).expect("a valid input");
+                l.set_param("px", &(2 + 2 * (k % 6)).to_string())
+                    .expect("a pixel");
+                l.set_param("py", &(3 + 6 * (k / 6)).to_string())
+                    .expect("a pixel");
+                // (None where the pixel sees no matte point to estimate.)
+                let se = l.result()?["standard_error"].as_f64()?;
+                Some(se * se)
+            })
+            .collect();
+        assert!(vars.len() >= 8, "{} of 12 pixels estimated", vars.len());
+        vars.iter().sum::<f64>().sqrt()
     };
     let (a, b) = (err("16"), err("256"));
     // Sixteen times the rays: a quarter of the error, give or take the noise in s itself.

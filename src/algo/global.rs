@@ -99,12 +99,28 @@ pub fn direct(scene: &Scene, s: &Surface) -> ([f64; 3], bool) {
     (s.albedo.map(|a| a * k), false)
 }
 
+/// The tangent plane's axes `(t, b)` at a point with normal `n`, turned as the room's camera
+/// (looking along +z, y up, so world −x is the image's right) sees them: `b` is the image's up
+/// laid onto the plane (on a floor or a ceiling, away from the camera) and `t = b × n` the
+/// image's right. So the hemisphere drawn as a disc with t to the right and b up is not
+/// mirrored against the image: a ray toward the red left wall lands on the disc's left.
+pub fn disc_axes(n: DVec3) -> (DVec3, DVec3) {
+    let onto = |v: DVec3| v - v.dot(n) * n;
+    let up = onto(DVec3::Y);
+    let b = if up.length_squared() > 1e-6 {
+        up.normalize()
+    } else {
+        onto(DVec3::Z).normalize_or(DVec3::Z)
+    };
+    (b.cross(n).normalize_or(DVec3::X), b)
+}
+
 /// A direction about `n` from two numbers in `[0, 1)`: its projection `(x, y)` onto the disc
-/// of the tangent plane (along `t`, `b`), the unit direction, and the weight a sample in it
-/// gets (times `ρ` and the light it brings back).
+/// of the tangent plane (along `t`, `b`: [`disc_axes`]), the unit direction, and the weight a
+/// sample in it gets (times `ρ` and the light it brings back).
 pub fn direction(n: DVec3, u: [f64; 2], dist: Distribution) -> ([f64; 2], DVec3, f64) {
     let phi = std::f64::consts::TAU * u[1];
-    let (t, b) = n.any_orthonormal_pair();
+    let (t, b) = disc_axes(n);
     let (r, cos) = match dist {
         Distribution::Cosine => (u[0].sqrt(), (1.0 - u[0]).max(0.0).sqrt()),
         Distribution::Uniform => ((1.0 - u[0] * u[0]).max(0.0).sqrt(), u[0]),
@@ -246,6 +262,33 @@ mod tests {
     }
 
     #[test]
+    fn the_disc_is_turned_as_the_camera_sees_the_surface() {
+        // The camera looks along +z with y up: the image's right is world −x.
+        let right = DVec3::NEG_X;
+        for (n, t, b) in [
+            // Floor: right is −x, up (away from the camera) is +z.
+            (DVec3::Y, right, DVec3::Z),
+            // Back wall, facing the camera: right is −x, up is +y.
+            (DVec3::NEG_Z, right, DVec3::Y),
+            // The red left wall (x = 2, facing −x): along it to the right is deeper, +z.
+            (DVec3::NEG_X, DVec3::Z, DVec3::Y),
+            // The green right wall (x = −2, facing +x): to the right comes toward the camera.
+            (DVec3::X, DVec3::NEG_Z, DVec3::Y),
+        ] {
+            let (got_t, got_b) = disc_axes(n);
+            assert!((got_t - t).length() < 1e-12, "n {n}: t {got_t}, want {t}");
+            assert!((got_b - b).length() < 1e-12, "n {n}: b {got_b}, want {b}");
+            // Seen from outside (along −n), t right and b up: t × b points at the viewer.
+            assert!((got_t.cross(got_b) - n).length() < 1e-12);
+        }
+        // Any normal gets unit, perpendicular axes.
+        let n = DVec3::new(0.3, -0.5, 0.8).normalize();
+        let (t, b) = disc_axes(n);
+        assert!((t.length() - 1.0).abs() < 1e-12 && (b.length() - 1.0).abs() < 1e-12);
+        assert!(t.dot(n).abs() < 1e-12 && b.dot(n).abs() < 1e-12 && t.dot(b).abs() < 1e-12);
+    }
+
+    #[test]
     fn directions_are_unit_above_the_surface_and_cosine_distributed() {
         let n = DVec3::new(0.3, -0.5, 0.8).normalize();
         for dist in [Distribution::Cosine, Distribution::Uniform] {
@@ -258,7 +301,7 @@ mod tests {
                 assert!((d.length() - 1.0).abs() < 1e-12);
                 assert!(d.dot(n) >= 0.0);
                 // The disc point is the direction's own projection.
-                let (t, b) = n.any_orthonormal_pair();
+                let (t, b) = disc_axes(n);
                 assert!((d.dot(t) - disc[0]).abs() < 1e-12 && (d.dot(b) - disc[1]).abs() < 1e-12);
                 mean_cos += d.dot(n) / m as f64;
                 inside_half += usize::from(disc[0].hypot(disc[1]) < 0.5);
