@@ -166,9 +166,18 @@ fn grid_walk_ignores_the_lines_extension() {
     let plot = t
         .steps
         .iter()
-        .find(|s| s.line == 20)
+        .find(|s| s.line == 21)
         .expect("a single-row plot");
     assert!(matches!(plot.var("pixel"), Some(Value::Pixel(1, 1))));
+    // Column 3 reaches two rows: line 18 writes ⌊q⌋ = (3, 1), then line 19 ⌈q⌉ = (3, 2).
+    let lower = t
+        .steps
+        .iter()
+        .position(|s| s.line == 18)
+        .expect("a two-row plot");
+    assert_eq!(t.steps[lower].var("pixel"), Some(&Value::Pixel(3, 1)));
+    assert_eq!(t.steps[lower + 1].line, 19);
+    assert_eq!(t.steps[lower + 1].var("pixel"), Some(&Value::Pixel(3, 2)));
 }
 
 #[test]
