@@ -166,3 +166,124 @@ fn the_largest_curves_stay_exact_and_bounded() {
         assert!(t.steps.len() <= t.step_cap);
     }
 }
+
+/// The caption's formula of `lesson`'s curve at `(x, y)`, worked out here in floating point
+/// (not by the walk's table nor by `Curve::eval`).
+fn caption_formula(
+    lesson: &pixelstep::lessons::implicit_curve::ImplicitCurve,
+    x: f64,
+    y: f64,
+) -> f64 {
+    let (r, a, b, c) = (
+        lesson.r as f64,
+        lesson.a as f64,
+        lesson.b as f64,
+        lesson.c as f64,
+    );
+    match lesson.curve {
+        // x² + y² − r²
+        "circle" => x * x + y * y - r * r,
+        // x⁴ + y⁴ − r⁴
+        "squircle" => x.powi(4) + y.powi(4) - r.powi(4),
+        // (x² + y²)² − 2c²(x² − y²) − (a⁴ − c⁴)
+        "cassini" => {
+            (x * x + y * y).powi(2) - 2.0 * c * c * (x * x - y * y) - (a.powi(4) - c.powi(4))
+        }
+        // b²x² + a²y² − a²b²
+        _ => b * b * x * x + a * a * y * y - a * a * b * b,
+    }
+}
+
+fn close(shown: f64, want: f64) -> bool {
+    (shown - want).abs() <= 1e-9 * want.abs().max(1.0)
+}
+
+#[test]
+fn the_f_shown_is_the_captions_formula_at_the_x_y_shown() {
+    use pixelstep::lessons::implicit_curve::ImplicitCurve;
+    use pixelstep::lessons::Lesson;
+    use pixelstep::trace::Value;
+    for curve in ["ellipse", "circle", "squircle", "cassini"] {
+        let mut lesson = ImplicitCurve::default();
+        lesson.set_param("curve", curve).expect("curve");
+        let caption = lesson.caption();
+        assert!(caption.contains("measured from the centre"), "{caption}");
+        let trace = lesson.trace();
+        let (cx, cy) = lesson.centre;
+        let mut checked = 0;
+        for (k, s) in trace.steps.iter().enumerate() {
+            let (Some(Value::Int(x)), Some(Value::Int(y))) = (s.var("x"), s.var("y")) else {
+                panic!("{curve} step {k}: no x, y");
+            };
+            let (x, y) = (*x, *y);
+            // The same point on the grid, shown beside.
+            assert_eq!(
+                s.var("centre + (x, y)"),
+                Some(&Value::Pixel(cx + x, cy + y)),
+                "{curve} step {k}"
+            );
+            let Some(Value::Int(f)) = s.var("f") else {
+                panic!("{curve} step {k}: no f");
+            };
+            let want = caption_formula(&lesson, x as f64, y as f64);
+            assert!(
+                close(*f as f64, want),
+                "{curve} step {k}: f = {f} at ({x}, {y}), formula {want}"
+            );
+            // The corners are f at the cell's corners, in the same frame.
+            if let Some(Value::Vector { values, .. }) = s.var("corners") {
+                if s.line == 5 || s.line == 6 || s.line == 7 {
+                    for (v, (dx, dy)) in values.iter().zip([(0, 0), (1, 0), (0, 1), (1, 1)]) {
+                        let want = caption_formula(&lesson, (x + dx) as f64, (y + dy) as f64);
+                        assert!(close(*v, want), "{curve} step {k}: corner ({dx}, {dy})");
+                    }
+                }
+            }
+            checked += 1;
+        }
+        assert!(checked > 100, "{curve}: {checked} steps");
+        // At line 1 the walk is at the centre: (x, y) = (0, 0) there.
+        assert_eq!(trace.steps[0].var("x"), Some(&Value::Int(0)));
+    }
+}
+
+#[test]
+fn the_current_points_name_is_not_drawn_on_the_centres() {
+    use pixelstep::lessons::implicit_curve::ImplicitCurve;
+    use pixelstep::lessons::{Lesson, Mark};
+    use pixelstep::trace::Value;
+    for curve in ["ellipse", "circle", "squircle", "cassini"] {
+        let mut lesson = ImplicitCurve::default();
+        lesson.set_param("curve", curve).expect("curve");
+        let centre = lesson.handles()[0];
+        assert_eq!(centre.name, "centre");
+        let trace = lesson.trace();
+        for (k, s) in trace.steps.iter().enumerate() {
+            let Some(Value::Pixel(px, py)) = s.var("centre + (x, y)") else {
+                panic!("{curve} step {k}");
+            };
+            let marks = lesson.marks(s);
+            // The point is drawn on the grid at centre + (x, y), without a label of its own
+            // (a point's label goes where the handle's name goes)...
+            let points: Vec<_> = marks
+                .iter()
+                .filter_map(|m| match m {
+                    Mark::Point { at, label, .. } => Some((*at, *label)),
+                    _ => None,
+                })
+                .collect();
+            assert_eq!(points, [([*px as f64, *py as f64], "")], "{curve} step {k}");
+            // ... and its name sits above it and to its left, never at the centre.
+            let names: Vec<[f64; 2]> = marks
+                .iter()
+                .filter_map(|m| match m {
+                    Mark::Label { at, text } if text == "(x, y)" => Some(*at),
+                    _ => None,
+                })
+                .collect();
+            assert_eq!(names.len(), 1, "{curve} step {k}");
+            assert!(names[0][0] < *px as f64 && names[0][1] > *py as f64);
+            assert_ne!(names[0], centre.at);
+        }
+    }
+}

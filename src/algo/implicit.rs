@@ -23,6 +23,10 @@
 //!
 //! Only closed curves are offered, each with the centre inside; the walk starts there, walks
 //! left to the curve, and stops when it is back in its first cell.
+//!
+//! `x, y` (and so `f` and the corners' values) are measured from the curve's centre, the frame
+//! the formula is written in; the trace shows the same point on the grid as
+//! [`DEVICE_XY`] = `centre + (x, y)`, and the pixels it writes in device coordinates.
 
 use super::Screen;
 use crate::trace::{Fragment, Recorder, Value, Var};
@@ -303,6 +307,10 @@ impl Table {
 #[derive(Default)]
 struct State {
     problem: Option<&'static str>,
+    /// The curve's centre, a pixel: the origin of the frame `x, y` and `f` are in.
+    centre: (i64, i64),
+    /// The current lattice point `(x, y)`, measured from the centre (the frame `f` is
+    /// evaluated in).
     xy: Option<(i64, i64)>,
     table: Option<Table>,
     shown: Vec<(usize, usize)>,
@@ -317,6 +325,10 @@ struct State {
     moved: Option<&'static str>,
 }
 
+/// The name of the variable that gives the current point `(x, y)` on the grid: the pixel
+/// `centre + (x, y)`, device coordinates.
+pub const DEVICE_XY: &str = "centre + (x, y)";
+
 const CORNER_LABELS: &[&str] = &["f(x, y)", "f(x+1, y)", "f(x, y+1)", "f(x+1, y+1)"];
 
 impl State {
@@ -328,6 +340,14 @@ impl State {
         if let Some((x, y)) = self.xy {
             v.push(("x", Value::Int(x)));
             v.push(("y", Value::Int(y)));
+            // The same point on the grid (device coordinates), saturating like the pixels.
+            v.push((
+                DEVICE_XY,
+                Value::Pixel(
+                    self.centre.0.saturating_add(x),
+                    self.centre.1.saturating_add(y),
+                ),
+            ));
         }
         if let Some(t) = &self.table {
             for &(i, j) in &self.shown {
@@ -402,10 +422,13 @@ pub fn exit_edge(corners: [i64; 4], entry: Edge) -> Option<(Edge, bool)> {
 /// Walks `curve` centred on pixel `centre`, writing its interior border; pixels off the screen
 /// are skipped. A curve with a [`Curve::problem`] records one step saying so and draws nothing.
 pub fn implicit_curve<R: Recorder>(curve: Curve, centre: (i64, i64), screen: Screen, rec: &mut R) {
-    let mut st = State::default();
+    let mut st = State {
+        centre,
+        ..State::default()
+    };
     if let Some(problem) = curve.problem() {
         st.problem = Some(problem);
-        st.xy = Some(centre);
+        st.xy = Some((0, 0));
         rec.step(1, || st.vars());
         return;
     }
@@ -415,12 +438,13 @@ pub fn implicit_curve<R: Recorder>(curve: Curve, centre: (i64, i64), screen: Scr
         .collect();
     st.shown.sort_by_key(|&(i, j)| (i + j, j));
 
-    // Coordinates relative to the centre; the table never needs the absolute ones.
+    // Coordinates relative to the centre, the frame f is evaluated in (and the trace shows);
+    // the table never needs the absolute ones.
     let (mut x, mut y) = (0_i64, 0_i64);
     // Saturating: a centre anywhere (any i64) must not overflow.
     let abs = |x: i64, y: i64| (centre.0.saturating_add(x), centre.1.saturating_add(y));
     let mut table = Table::at(curve, x, y);
-    st.xy = Some(abs(x, y));
+    st.xy = Some((x, y));
     st.table = Some(table.clone());
     rec.step(1, || st.vars());
 
@@ -435,7 +459,7 @@ pub fn implicit_curve<R: Recorder>(curve: Curve, centre: (i64, i64), screen: Scr
         }
         x -= 1;
         table.step(0, false);
-        st.xy = Some(abs(x, y));
+        st.xy = Some((x, y));
         st.table = Some(table.clone());
         rec.step(3, || st.vars());
     }
@@ -518,7 +542,7 @@ pub fn implicit_curve<R: Recorder>(curve: Curve, centre: (i64, i64), screen: Scr
         table.step(axis, up);
         (x, y) = next;
         entry = exit.opposite();
-        st.xy = Some(abs(x, y));
+        st.xy = Some((x, y));
         st.table = Some(table.clone());
         st.moved = Some(name);
         st.pixel = None;

@@ -3,7 +3,7 @@
 
 use super::params::{parse_choice, parse_int, screen_params, set_screen};
 use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
-use crate::algo::implicit::{implicit_curve, Curve, MAX_SIZE};
+use crate::algo::implicit::{implicit_curve, Curve, DEVICE_XY, MAX_SIZE};
 use crate::algo::Screen;
 use crate::trace::{Step, Trace, Value};
 
@@ -12,7 +12,7 @@ const CURVES: &[&str] = &["ellipse", "circle", "squircle", "cassini"];
 
 /// The walk, numbered as the trace reports it.
 pub const LISTING: [ListingLine; 10] = [
-    line(1, 0, "evaluate f and its differences at the centre (x, y)"),
+    line(1, 0, "(x, y) ⇐ (0, 0): f and its differences at the centre"),
     line(
         2,
         0,
@@ -29,7 +29,7 @@ pub const LISTING: [ListingLine; 10] = [
     line(
         4,
         0,
-        "f > 0 ≥ f + fx: plot (x + 1, y), enter the cell above",
+        "f > 0 ≥ f + fx: plot centre + (x + 1, y), enter the cell above",
     ),
     line(0, 0, "repeat"),
     line(5, 1, "corners ⇐ f, f + fx, f + fy, f + fx + fy + fxy"),
@@ -160,10 +160,13 @@ impl Lesson for ImplicitCurve {
     }
     fn caption(&self) -> &'static str {
         match self.curve {
-            "circle" => "§1.6.3 — following x² + y² − r² = 0",
-            "squircle" => "§1.6.3 — following x⁴ + y⁴ − r⁴ = 0",
-            "cassini" => "§1.6.3 — following (x² + y²)² − 2c²(x² − y²) − (a⁴ − c⁴) = 0",
-            _ => "§1.6.3 — following b²x² + a²y² − a²b² = 0",
+            "circle" => "§1.6.3 — following x² + y² − r² = 0, x and y measured from the centre",
+            "squircle" => "§1.6.3 — following x⁴ + y⁴ − r⁴ = 0, x and y measured from the centre",
+            "cassini" => {
+                "§1.6.3 — following (x² + y²)² − 2c²(x² − y²) − (a⁴ − c⁴) = 0, x and y measured \
+                 from the centre"
+            }
+            _ => "§1.6.3 — following b²x² + a²y² − a²b² = 0, x and y measured from the centre",
         }
     }
     fn listing(&self) -> &'static [ListingLine] {
@@ -171,6 +174,10 @@ impl Lesson for ImplicitCurve {
     }
     fn notes(&self) -> &'static [&'static str] {
         &[
+            "x and y are measured from the curve's centre (the centre handle, pixel (cx, cy)), \
+             the frame the caption's formula and every f, fx, … and corner value are in: at \
+             line 1, (x, y) = (0, 0). centre + (x, y) is the same point on the grid, and the \
+             pixels plotted are in grid (device) coordinates too.",
             "The walk never evaluates f after line 1: every corner value comes from the \
              difference table, and every move updates the table by additions only. The \
              variables list each difference that is not zero everywhere.",
@@ -332,7 +339,9 @@ impl Lesson for ImplicitCurve {
             points,
             role: Role::Ideal,
         }];
-        let Some((Value::Int(x), Value::Int(y))) = step.var("x").zip(step.var("y")) else {
+        // The trace's x, y are measured from the centre; the marks are on the grid, at the
+        // same point centre + (x, y).
+        let Some(Value::Pixel(x, y)) = step.var(DEVICE_XY) else {
             return marks;
         };
         let (x, y) = (*x as f64, *y as f64);
@@ -382,10 +391,17 @@ impl Lesson for ImplicitCurve {
                 });
             }
         }
+        // The point's name goes above it and to its left: the centre handle's name sits below
+        // it and to its right (where a point's own label would go), and the current point is
+        // at the centre at line 1. Above-left is clear of the corner signs and the cell too.
         marks.push(Mark::Point {
             at: [x, y],
-            label: "(x, y)",
+            label: "",
             role: Role::Current,
+        });
+        marks.push(Mark::Label {
+            at: [x - 1.25, y + 0.45],
+            text: "(x, y)".into(),
         });
         if let Some(Value::Pixel(px, py)) = step.var("pixel") {
             marks.push(Mark::PixelOutline { x: *px, y: *py });
