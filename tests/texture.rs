@@ -128,17 +128,19 @@ fn the_mip_level_grows_into_the_distance_and_with_shrinking() {
             .fold(f64::NEG_INFINITY, f64::max)
     };
     let mut last = f64::NEG_INFINITY;
-    for row in 0..=18 {
+    // The quad's rows: its near edge is at y = 1.5, its far edge at 19.5.
+    for row in 2..=19 {
         let lam = level_at_row(&steps, row);
         assert!(lam >= last - 1e-9, "row {row}: λ {lam} after {last}");
         last = lam;
     }
-    // Half the size on the screen, twice the texels per pixel: λ up by exactly 1.
+    // Half the size on the screen, twice the texels per pixel: λ up by exactly 1. (Halved
+    // about (0, 1), the row under the quad, as the quad was a row lower before.)
     let mut small = Texture::default();
     let c = small.corners;
     let halved: Vec<String> = c
         .iter()
-        .flat_map(|k| [k[0] / 2.0, k[1] / 2.0, k[2]])
+        .flat_map(|k| [k[0] / 2.0, (k[1] - 1.0) / 2.0 + 1.0, k[2]])
         .map(|v| v.to_string())
         .collect();
     small
@@ -212,5 +214,210 @@ fn bad_corners_are_refused_and_degenerate_quads_do_not_panic() {
     )
     .expect("huge");
     let t = l.trace();
-    assert!(t.pixels.len() <= 50 * 20 && t.steps.len() <= t.step_cap);
+    assert!(t.pixels.len() <= 50 * 22 && t.steps.len() <= t.step_cap);
+}
+
+/// The three filters on the default inputs.
+fn filtered() -> Vec<(&'static str, Texture)> {
+    ["nearest", "bilinear", "mipmap"]
+        .into_iter()
+        .map(|f| {
+            let mut l = Texture::default();
+            l.set_param("filter", f).expect("filter");
+            (f, l)
+        })
+        .collect()
+}
+
+#[test]
+fn the_texels_shown_are_wrapped_weighted_and_make_the_texture_colour() {
+    use pixelstep::algo::texture::{checker, MipChain};
+    use pixelstep::lessons::texture::texels_read;
+    let chain = MipChain::of(checker);
+    for (filter, l) in filtered() {
+        let steps: Vec<Step> = l
+            .trace()
+            .steps
+            .into_iter()
+            .filter(|s| s.line >= 4)
+            .collect();
+        assert!(steps.len() > 600, "{filter}: {} steps", steps.len());
+        let mut two_levels = 0;
+        for s in &steps {
+            let reads = texels_read(s);
+            let at = pixel(s);
+            // The levels read: level 0 for nearest and bilinear; ⌊λ⌋ and ⌊λ⌋ + 1 (λ clamped
+            // to 0..4) for mipmap, weighted 1 − frac λ and frac λ.
+            let levels: Vec<usize> = reads.iter().map(|r| r.level).collect();
+            let lambda = num(s, "λ = log₂ ρ").clamp(0.0, 4.0);
+            match filter {
+                "mipmap" if lambda < 4.0 => {
+                    let lo = lambda.floor() as usize;
+                    assert_eq!(levels, [lo, lo + 1], "{filter} {at:?}");
+                    let f = lambda - lo as f64;
+                    assert!((reads[0].weight - (1.0 - f)).abs() < 1e-12, "{at:?}");
+                    assert!((reads[1].weight - f).abs() < 1e-12, "{at:?}");
+                    two_levels += 1;
+                }
+                "mipmap" => assert_eq!(levels, [4]),
+                _ => assert_eq!(levels, [0], "{filter} {at:?}"),
+            }
+            let texels = if filter == "nearest" { 1 } else { 4 };
+            let level_sum: f64 = reads.iter().map(|r| r.weight).sum();
+            assert!((level_sum - 1.0).abs() < 1e-9, "{filter} {at:?}");
+            let mut blend = [0.0; 3];
+            let mut total = 0.0;
+            for r in &reads {
+                let side = 16_i64 >> r.level;
+                assert_eq!(r.texels.len(), texels);
+                assert_eq!(r.texel_weights.len(), texels);
+                let sum: f64 = r.texel_weights.iter().sum();
+                assert!((sum - 1.0).abs() < 1e-9, "{filter} {at:?}: {sum}");
+                for (&(i, j), &w) in r.texels.iter().zip(&r.texel_weights) {
+                    assert!(
+                        (0..side).contains(&i) && (0..side).contains(&j),
+                        "{filter} {at:?}: texel ({i}, {j}) of level {} ({side}×{side})",
+                        r.level
+                    );
+                    assert!((-1e-12..=1.0 + 1e-12).contains(&w));
+                    // The level's own texel, looked up here by its index.
+                    let c = &chain.levels[r.level].1[(j * side + i) as usize];
+                    for k in 0..3 {
+                        blend[k] += r.weight * w * c[k];
+                    }
+                    total += r.weight * w;
+                }
+            }
+            assert!((total - 1.0).abs() < 1e-9, "{filter} {at:?}");
+            let shown = colour(s, "texture colour");
+            for k in 0..3 {
+                assert!(
+                    (blend[k] - shown[k]).abs() < 1e-9,
+                    "{filter} {at:?}: the texels read give {blend:?}, shown {shown:?}"
+                );
+            }
+        }
+        if filter == "mipmap" {
+            assert!(two_levels > 600, "{two_levels}");
+        }
+    }
+}
+
+#[test]
+fn the_issues_fragment_wraps_its_texels_and_reads_two_levels() {
+    // The fragment whose lower-left texel of level 2 was shown as (6, 6) beside a 4 × 4
+    // panel: u, v ≈ 1.7, 1.7 with repeat = 2, so ⌊u·4 − ½⌋ = 6, which is texel 6 mod 4 = 2.
+    use pixelstep::lessons::texture::texels_read;
+    let l = Texture::default();
+    let steps: Vec<Step> = l
+        .trace()
+        .steps
+        .into_iter()
+        .filter(|s| s.line == 4)
+        .collect();
+    let mut seen = 0;
+    for s in &steps {
+        let (u, v) = (num(s, "u"), num(s, "v"));
+        let lambda = num(s, "λ = log₂ ρ");
+        if !(2.0..3.0).contains(&lambda) {
+            continue;
+        }
+        let reads = texels_read(s);
+        assert_eq!(reads[0].level, 2);
+        let (i, j) = (
+            (u * 4.0 - 0.5).floor() as i64,
+            (v * 4.0 - 0.5).floor() as i64,
+        );
+        assert_eq!(reads[0].texels[0], (i.rem_euclid(4), j.rem_euclid(4)));
+        if i >= 4 || j >= 4 {
+            seen += 1;
+        }
+        assert_eq!(reads[1].level, 3);
+    }
+    assert!(seen > 0, "no fragment with u·4 − ½ past 4");
+}
+
+#[test]
+fn the_panel_outlines_the_texels_read_at_the_level_it_shows() {
+    use pixelstep::lessons::texture::texels_read;
+    use pixelstep::lessons::{Mark, Role};
+    for (filter, l) in filtered() {
+        for s in l.trace().steps.iter().filter(|s| s.line == 4).step_by(7) {
+            let reads = texels_read(s);
+            // The level shown: the one with the larger weight.
+            let shown = if reads.len() == 2 && reads[1].weight > reads[0].weight {
+                &reads[1]
+            } else {
+                &reads[0]
+            };
+            let marks = l.marks(s);
+            let labels: Vec<String> = marks
+                .iter()
+                .filter_map(|m| match m {
+                    Mark::Label { text, .. } => Some(text.to_string()),
+                    _ => None,
+                })
+                .collect();
+            let size = 16 >> shown.level;
+            let title = format!("texture level {} ({size}×{size})", shown.level);
+            assert!(
+                labels.iter().any(|t| t.starts_with(&title)),
+                "{filter}: {labels:?}"
+            );
+            if reads.len() == 2 {
+                let other = if std::ptr::eq(shown, &reads[0]) {
+                    &reads[1]
+                } else {
+                    &reads[0]
+                };
+                let o = 16 >> other.level;
+                let named = format!("also level {} ({o}×{o}), weight", other.level);
+                assert!(labels.iter().any(|t| t.starts_with(&named)), "{labels:?}");
+            }
+            // One outline per texel read, 2ᵏ cells a side, where the texel is in the panel
+            // (its lower-left cell at (33, 3)).
+            let mut outlines: Vec<(i64, i64)> = marks
+                .iter()
+                .filter_map(|m| match m {
+                    Mark::Polyline {
+                        points,
+                        role: Role::Focus,
+                    } => {
+                        let cell = f64::from(1 << shown.level);
+                        assert_eq!(points.len(), 5);
+                        assert!((points[2][0] - points[0][0] - cell).abs() < 1e-12);
+                        assert!((points[2][1] - points[0][1] - cell).abs() < 1e-12);
+                        let i = (points[0][0] + 0.5 - 33.0) / cell;
+                        let j = (points[0][1] + 0.5 - 3.0) / cell;
+                        Some((i as i64, j as i64))
+                    }
+                    _ => None,
+                })
+                .collect();
+            let mut want = shown.texels.clone();
+            outlines.sort_unstable();
+            want.sort_unstable();
+            assert_eq!(outlines, want, "{filter} {:?}", pixel(s));
+        }
+    }
+}
+
+#[test]
+fn the_default_quad_is_the_old_one_a_row_up_colour_for_colour() {
+    // The near corners' names are drawn under them: a row above the grid's bottom edge they
+    // stay clear of the axis numbers. The picture is the same, moved up one row.
+    let new = Texture::default();
+    for h in new.handles() {
+        assert!(h.at[1] >= 1.5, "{}: {:?}", h.name, h.at);
+    }
+    let mut old = Texture::default();
+    old.set_param("corners", "0.5,0.5,1,30.5,0.5,1,20,18.5,5,11,18.5,5")
+        .expect("corners");
+    old.set_param("height", "20").expect("height");
+    let (a, b) = (old.trace().pixels, new.trace().pixels);
+    assert_eq!(a.len(), b.len());
+    for (p, q) in a.iter().zip(&b) {
+        assert_eq!((p.x, p.y + 1), (q.x, q.y));
+        assert_eq!(p.rgba, q.rgba, "({}, {})", q.x, q.y);
+    }
 }

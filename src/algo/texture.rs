@@ -164,30 +164,102 @@ impl MipChain {
         texels[(j.rem_euclid(s) * s + i.rem_euclid(s)) as usize]
     }
 
-    /// The texel `(u, v)` falls in at `level`.
+    /// Texel `(i, j)` of `level` wrapped into the level's `side × side`: the index the
+    /// texel is stored at, each coordinate in `[0, side)`.
+    pub fn wrap(&self, level: usize, i: i64, j: i64) -> [i64; 2] {
+        let s = self.levels[level.min(self.levels.len() - 1)].0 as i64;
+        [i.rem_euclid(s), j.rem_euclid(s)]
+    }
+
+    /// The texel `(u, v)` falls in at `level` (wrapped into the level), and its colour.
     pub fn nearest(&self, level: usize, u: f64, v: f64) -> ([i64; 2], [f64; 3]) {
         let side = self.levels[level.min(self.levels.len() - 1)].0 as f64;
         let (i, j) = ((u * side).floor() as i64, (v * side).floor() as i64);
-        ([i, j], self.texel(level, i, j))
+        (self.wrap(level, i, j), self.texel(level, i, j))
     }
 
-    /// The bilinear blend at `(u, v)` of `level`: the lower-left texel of the four, and the
-    /// colour.
+    /// The bilinear blend at `(u, v)` of `level`: the lower-left texel of the four (wrapped
+    /// into the level), and the colour.
     pub fn bilinear(&self, level: usize, u: f64, v: f64) -> ([i64; 2], [f64; 3]) {
+        let taps = self.bilinear_taps(level, u, v);
+        (taps.texels[0], taps.rgb)
+    }
+
+    /// The bilinear blend at `(u, v)` of `level`, with the four texels it reads and their
+    /// weights.
+    pub fn bilinear_taps(&self, level: usize, u: f64, v: f64) -> Taps {
         let side = self.levels[level.min(self.levels.len() - 1)].0 as f64;
         let (x, y) = (u * side - 0.5, v * side - 0.5);
         let (i, j) = (x.floor(), y.floor());
         let (fx, fy) = (x - i, y - j);
         let (i, j) = (i as i64, j as i64);
         let t = |a, b| self.texel(level, a, b);
-        let c = std::array::from_fn(|k| {
+        let rgb = std::array::from_fn(|k| {
             let bottom = t(i, j)[k] * (1.0 - fx) + t(i + 1, j)[k] * fx;
             let top = t(i, j + 1)[k] * (1.0 - fx) + t(i + 1, j + 1)[k] * fx;
             bottom * (1.0 - fy) + top * fy
         });
-        ([i, j], c)
+        Taps {
+            texels: [(i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1)]
+                .map(|(a, b)| self.wrap(level, a, b)),
+            weights: [
+                (1.0 - fx) * (1.0 - fy),
+                fx * (1.0 - fy),
+                (1.0 - fx) * fy,
+                fx * fy,
+            ],
+            rgb,
+        }
     }
 }
+
+/// What a bilinear lookup reads: four texels of one level and how much of each.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Taps {
+    /// The texels, wrapped into the level: `(i, j)`, `(i + 1, j)`, `(i, j + 1)`,
+    /// `(i + 1, j + 1)` around the lookup point.
+    pub texels: [[i64; 2]; 4],
+    /// Their weights, in the same order (they sum to 1).
+    pub weights: [f64; 4],
+    /// The blend (computed as two lerps along u, then one along v).
+    pub rgb: [f64; 3],
+}
+
+/// The names of the texels read at level `k` (`16 >> k` texels a side).
+pub const LEVEL_TEXELS: [&str; 5] = [
+    "level 0 (16×16) texels",
+    "level 1 (8×8) texels",
+    "level 2 (4×4) texels",
+    "level 3 (2×2) texels",
+    "level 4 (1×1) texels",
+];
+
+/// The names of the weights of the texels read at level `k`.
+pub const LEVEL_WEIGHTS: [&str; 5] = [
+    "level 0 weights",
+    "level 1 weights",
+    "level 2 weights",
+    "level 3 weights",
+    "level 4 weights",
+];
+
+/// The name of the one texel `filter = nearest` reads (always at level 0).
+pub const NEAREST_TEXEL: &str = "level 0 (16×16) texel";
+
+/// The names of mip-mapping's blend of levels `k` and `k + 1` (`1 − frac λ`, `frac λ`), and
+/// last of level 4 alone (λ at the top, 1).
+pub const LEVEL_BLEND: [&str; 5] = [
+    "weights of levels 0, 1",
+    "weights of levels 1, 2",
+    "weights of levels 2, 3",
+    "weights of levels 3, 4",
+    "weight of level 4",
+];
+
+const _: () = assert!(
+    SIDE == 16,
+    "the level names above spell out a 16 × 16 image's sizes"
+);
 
 /// The bump map's height at `(u, v)` and its slope `(∂h/∂u, ∂h/∂v)`: 2 × 2 round bumps per unit.
 pub fn bump(u: f64, v: f64) -> (f64, [f64; 2]) {
@@ -332,40 +404,52 @@ pub fn texture<R: Recorder>(corners: [TexVertex; 4], opt: Options, screen: Scree
             vars.push(("λ = log₂ ρ", Value::Num(lambda)));
             rec.step(3, || vars.clone());
 
-            let (colour, texel) = if !image {
-                let c = if opt.source == Source::NoiseFunction {
+            // The texels read, wrapped into their level, with their weights: what the
+            // lesson's panel outlines.
+            let taps = |vars: &mut Vec<Var>, level: usize, t: &Taps| {
+                vars.push((
+                    LEVEL_TEXELS[level],
+                    Value::Pixels(t.texels.iter().map(|p| (p[0], p[1])).collect()),
+                ));
+                vars.push((LEVEL_WEIGHTS[level], Value::Numbers(t.weights.to_vec())));
+            };
+            let colour = if !image {
+                if opt.source == Source::NoiseFunction {
                     noise(u, v)
                 } else {
                     checker(u, v)
-                };
-                (c, None)
+                }
             } else {
                 match opt.filter {
                     Filter::Nearest => {
                         let (t, c) = chain.nearest(0, u, v);
-                        (c, Some((0, t)))
+                        vars.push((NEAREST_TEXEL, Value::Pixel(t[0], t[1])));
+                        c
                     }
                     Filter::Bilinear => {
-                        let (t, c) = chain.bilinear(0, u, v);
-                        (c, Some((0, t)))
+                        let t = chain.bilinear_taps(0, u, v);
+                        taps(&mut vars, 0, &t);
+                        t.rgb
                     }
                     Filter::Mipmap => {
                         let lo = lambda_c.floor() as usize;
                         let hi = (lo + 1).min(top as usize);
                         let f = lambda_c - lo as f64;
-                        let (t, a) = chain.bilinear(lo, u, v);
-                        let (_, c2) = chain.bilinear(hi, u, v);
-                        (
-                            std::array::from_fn(|k| a[k] * (1.0 - f) + c2[k] * f),
-                            Some((lo, t)),
-                        )
+                        let ta = chain.bilinear_taps(lo, u, v);
+                        let tb = chain.bilinear_taps(hi, u, v);
+                        let (a, c2) = (ta.rgb, tb.rgb);
+                        taps(&mut vars, lo, &ta);
+                        if hi != lo {
+                            taps(&mut vars, hi, &tb);
+                            vars.push((LEVEL_BLEND[lo], Value::Numbers(vec![1.0 - f, f])));
+                        } else {
+                            // At the top level: f = 0, the same level twice.
+                            vars.push((LEVEL_BLEND[4], Value::Numbers(vec![1.0])));
+                        }
+                        std::array::from_fn(|k| a[k] * (1.0 - f) + c2[k] * f)
                     }
                 }
             };
-            if let Some((level, t)) = texel {
-                vars.push(("level", Value::Int(level as i64)));
-                vars.push(("texel", Value::Pixel(t[0], t[1])));
-            }
             vars.push(("texture colour", Value::rgb(colour)));
             rec.step(4, || vars.clone());
 

@@ -7,10 +7,11 @@ use super::{
     ListingLine, Mark, Param, ParamValue, Role,
 };
 use crate::algo::texture::{
-    texture, Bump, Filter, Interp, MipChain, Options, Source, TexVertex, LEVEL_RGB, SIDE,
+    texture, Bump, Filter, Interp, MipChain, Options, Source, TexVertex, LEVEL_BLEND, LEVEL_RGB,
+    LEVEL_TEXELS, LEVEL_WEIGHTS, NEAREST_TEXEL, SIDE,
 };
 use crate::algo::Screen;
-use crate::trace::{Fragment, Step, Trace, Value};
+use crate::trace::{fmt_num, Fragment, Step, Trace, Value};
 
 /// The listing, in the app's words.
 pub const LISTING: [ListingLine; 5] = [
@@ -40,10 +41,13 @@ pub const LISTING: [ListingLine; 5] = [
         4,
         1,
         "colour ⇐ the texture at (u, v)",
-        "Texture coordinates are in [0, 1) and repeat. nearest: texel (⌊u·T⌋, ⌊v·T⌋). \
-         bilinear: the four texel centres around it, blended. mipmap: bilinear in levels ⌊λ⌋ \
-         and ⌊λ⌋ + 1, blended by λ's fraction. Procedural textures compute the colour from \
-         (u, v) instead.",
+        "Texture coordinates repeat: a texel index is taken mod the level's size T. \
+         nearest: texel (⌊u·T⌋ mod T, ⌊v·T⌋ mod T) of level 0. bilinear: the four texel \
+         centres of level 0 around (u·T − ½, v·T − ½), weighted (1 − fx)(1 − fy), fx(1 − fy), \
+         (1 − fx)fy, fx·fy by the point's fractions fx, fy. mipmap: bilinear in levels ⌊λ⌋ \
+         and ⌊λ⌋ + 1 (λ clamped to 0..4), weighted 1 − frac λ and frac λ. The variables list \
+         the texels read, wrapped, and their weights. Procedural textures compute the colour \
+         from (u, v) instead.",
     ),
     line(5, 1, "light it (bump map) and plot the colour"),
 ];
@@ -53,6 +57,56 @@ const FILTERS: &[&str] = &["mipmap", "bilinear", "nearest"];
 const SOURCES: &[&str] = &["checker", "noise", "checker-function", "noise-function"];
 const BUMPS: &[&str] = &["off", "phong", "gouraud"];
 const ON_OFF: &[&str] = &["off", "on"];
+
+/// One level a fragment's lookup read, as its trace shows it.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LevelRead {
+    /// The mip level.
+    pub level: usize,
+    /// The texels read there, wrapped into the level's size.
+    pub texels: Vec<(i64, i64)>,
+    /// Each texel's weight within the level (they sum to 1).
+    pub texel_weights: Vec<f64>,
+    /// The level's weight in the texture colour (the two of mip-mapping sum to 1).
+    pub weight: f64,
+}
+
+/// The levels and texels step `step` of the texture lesson read, from its variables: none
+/// before line 4 or for a procedural texture; one level for nearest and bilinear, one or two
+/// for mipmap.
+pub fn texels_read(step: &Step) -> Vec<LevelRead> {
+    if let Some(Value::Pixel(i, j)) = step.var(NEAREST_TEXEL) {
+        return vec![LevelRead {
+            level: 0,
+            texels: vec![(*i, *j)],
+            texel_weights: vec![1.0],
+            weight: 1.0,
+        }];
+    }
+    let mut reads: Vec<LevelRead> = (0..LEVEL_TEXELS.len())
+        .filter_map(|level| {
+            match (
+                step.var(LEVEL_TEXELS[level]),
+                step.var(LEVEL_WEIGHTS[level]),
+            ) {
+                (Some(Value::Pixels(t)), Some(Value::Numbers(w))) => Some(LevelRead {
+                    level,
+                    texels: t.clone(),
+                    texel_weights: w.clone(),
+                    weight: 1.0,
+                }),
+                _ => None,
+            }
+        })
+        .collect();
+    // Mip-mapping: the levels' own weights, lower level first.
+    if let Some(Value::Numbers(w)) = LEVEL_BLEND.iter().find_map(|name| step.var(name)) {
+        for (read, w) in reads.iter_mut().zip(w) {
+            read.weight = *w;
+        }
+    }
+    reads
+}
 
 /// The texture lesson: a quad in perspective and the texture beside it.
 #[derive(Clone, Debug, PartialEq)]
@@ -72,11 +126,13 @@ pub struct Texture {
 impl Default for Texture {
     fn default() -> Self {
         Self {
+            // A row above the bottom edge, so that the near corners' names stay clear of
+            // the axis numbers under the grid.
             corners: [
-                [0.5, 0.5, 1.0],
-                [30.5, 0.5, 1.0],
-                [20.0, 18.5, 5.0],
-                [11.0, 18.5, 5.0],
+                [0.5, 1.5, 1.0],
+                [30.5, 1.5, 1.0],
+                [20.0, 19.5, 5.0],
+                [11.0, 19.5, 5.0],
             ],
             repeat: 2.0,
             options: Options {
@@ -87,7 +143,7 @@ impl Default for Texture {
                 bump: Bump::Off,
             },
             width: 50,
-            height: 20,
+            height: 22,
         }
     }
 }
@@ -132,9 +188,10 @@ impl Texture {
         })
     }
 
-    /// Where the texture panel's lower-left cell is: right of the quad's default area.
+    /// Where the texture panel's lower-left cell is: right of the quad's default area, above
+    /// the near right corner's name. Its title goes on the two rows above it.
     fn panel(&self) -> [f64; 2] {
-        [self.width as f64 - SIDE as f64 - 1.0, 2.0]
+        [self.width as f64 - SIDE as f64 - 1.0, 3.0]
     }
 }
 
@@ -158,8 +215,9 @@ impl Lesson for Texture {
         &[
             "A floor in perspective: its far edge has w = 5, so the texture shrinks there and \
              each pixel spans several texels (ρ > 1). The right-hand panel is the texture \
-             itself, one cell per texel, at the current fragment's mip level, with the texel \
-             looked up outlined.",
+             itself, one cell per texel of level 0, at a level the current fragment reads, \
+             with the texels read there outlined; mipmap reads two levels, and the panel \
+             shows the one with the larger weight and names the other.",
             "filter = nearest or bilinear samples level 0 only and shimmers in the distance; \
              mipmap averages the right amount away. overlay = on colours each fragment by \
              its level: orange 0, yellow-orange 1, yellow 2, green 3, blue 4.",
@@ -304,8 +362,8 @@ impl Lesson for Texture {
         if let Some(Value::Pixel(x, y)) = step.var("pixel") {
             marks.push(Mark::PixelOutline { x: *x, y: *y });
         }
-        // The texture panel: the image at the current level, one cell per texel of level 0
-        // (a texel of level k covers 2ᵏ × 2ᵏ cells).
+        // The texture panel: the image at one level read, one cell per texel of level 0 (a
+        // texel of level k covers 2ᵏ × 2ᵏ cells), with the texels read there outlined.
         let image = matches!(
             self.options.source,
             Source::CheckerImage | Source::NoiseImage
@@ -318,10 +376,15 @@ impl Lesson for Texture {
         } else {
             crate::algo::texture::checker
         });
-        let level = match step.var("level") {
-            Some(Value::Int(k)) => (*k).clamp(0, 4) as usize,
-            _ => 0,
-        };
+        let reads = texels_read(step);
+        // Mip-mapping reads two levels: the panel shows the one with the larger weight (the
+        // lower on a tie), and says what the other one weighs.
+        let shown = reads
+            .iter()
+            .enumerate()
+            .max_by(|(a, x), (b, y)| x.weight.total_cmp(&y.weight).then(b.cmp(a)))
+            .map(|(k, _)| k);
+        let level = shown.map_or(0, |k| reads[k].level);
         let [px, py] = self.panel();
         let scale = 1usize << level;
         for j in 0..SIDE {
@@ -334,33 +397,64 @@ impl Lesson for Texture {
                 });
             }
         }
+        let size = |k: usize| format!("level {k} ({0}×{0})", SIDE >> k);
+        // Short enough for the panel's width: the variables have the rest.
+        let title = match (shown, reads.len()) {
+            (None, _) => format!("texture {}", size(level)),
+            (Some(_), 1) => format!(
+                "texture {}, {} read outlined",
+                size(level),
+                if reads[0].texels.len() == 1 {
+                    "the texel"
+                } else {
+                    "texels"
+                }
+            ),
+            (Some(k), _) => format!(
+                "texture {}, weight {}",
+                size(level),
+                fmt_num(reads[k].weight)
+            ),
+        };
         marks.push(Mark::Label {
-            at: [px - 0.5, py + SIDE as f64 + 0.6],
-            text: format!("texture, level {level} ({0}×{0})", SIDE >> level).into(),
+            at: [px - 0.5, py + SIDE as f64 + 0.2],
+            text: title.into(),
         });
-        if let Some(Value::Pixel(ti, tj)) = step.var("texel") {
-            // The texel looked up: a block of 2ᵏ × 2ᵏ cells at level k.
+        if let Some(k) = shown {
+            for (_, other) in reads.iter().enumerate().filter(|&(m, _)| m != k) {
+                marks.push(Mark::Label {
+                    at: [px - 0.5, py + SIDE as f64 + 1.15],
+                    text: format!(
+                        "also {}, weight {} (not shown)",
+                        size(other.level),
+                        fmt_num(other.weight)
+                    )
+                    .into(),
+                });
+            }
+            // The texels read: a block of 2ᵏ × 2ᵏ cells each at level k (already wrapped).
             let s = scale as i64;
-            let n = SIDE as i64 / s;
-            let (x0, y0) = (
-                px + (ti.rem_euclid(n) * s) as f64 - 0.5,
-                py + (tj.rem_euclid(n) * s) as f64 - 0.5,
-            );
-            let (x1, y1) = (x0 + s as f64, y0 + s as f64);
-            marks.push(Mark::Polyline {
-                points: vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1], [x0, y0]],
-                role: Role::Focus,
-            });
+            for &(ti, tj) in &reads[k].texels {
+                let (x0, y0) = (px + (ti * s) as f64 - 0.5, py + (tj * s) as f64 - 0.5);
+                let (x1, y1) = (x0 + s as f64, y0 + s as f64);
+                marks.push(Mark::Polyline {
+                    points: vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1], [x0, y0]],
+                    role: Role::Focus,
+                });
+            }
         }
         if self.options.overlay {
+            // The overlay's key, on the top row: clear of the near corners' names (below
+            // the panel) and of the axis numbers.
+            let row = self.height - 1;
             for (k, rgb) in LEVEL_RGB.iter().enumerate() {
                 marks.push(Mark::PixelFill {
                     x: px as i64 + 3 * k as i64,
-                    y: 0,
+                    y: row,
                     rgb: *rgb,
                 });
                 marks.push(Mark::Label {
-                    at: [px + 3.0 * k as f64 + 0.6, 0.0],
+                    at: [px + 3.0 * k as f64 + 0.6, row as f64],
                     text: format!("{k}").into(),
                 });
             }
