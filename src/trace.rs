@@ -41,33 +41,35 @@ pub fn near_tie(v: f64) -> bool {
     v.is_finite() && v.abs() < 1e15 && ((v - v.floor()) - 0.5).abs() < TIE
 }
 
-/// The variable a step adds when the value it rounds to a pixel is [`near_tie`]: the lessons'
-/// one way of saying so (the step's sentence then explains it: [`tie_sentence`]).
-pub fn tie_var(v: f64) -> Option<Var> {
-    near_tie(v).then_some(("rounded near a tie", Value::Tie(v)))
+/// The variable a step adds when the value it rounds to a pixel is [`near_tie`], named `name`
+/// ("q_j near a half": its first word names the value): the lessons' one way of saying so (the
+/// step's sentence then explains it: [`tie_sentence`]).
+pub fn tie_var(name: &'static str, v: f64) -> Option<Var> {
+    near_tie(v).then_some((name, Value::Tie(v)))
 }
 
-/// What the sentence under the canvas says of a [`Value::Tie`] `v`.
-pub fn tie_sentence(v: f64) -> String {
+/// What the sentence under the canvas says of a [`Value::Tie`] `v` named `name` (see
+/// [`tie_var`]).
+pub fn tie_sentence(name: &str, v: f64) -> String {
+    let what = name.split_whitespace().next().unwrap_or("the value");
     let half = v.floor() + 0.5;
     let (down, up) = (fmt_num(half - 0.5), fmt_num(half + 0.5));
     let half_text = fmt_num(half);
     if v == half {
         format!(
-            "The value rounded to a pixel, {half_text}, is exactly halfway: ⌊v + ½⌋ takes the \
+            "{what} = {half_text} is exactly halfway between two pixels: ⌊v + ½⌋ takes the \
              upper one, {up}."
         )
     } else if v < half {
         format!(
-            "The value rounded to a pixel is {v:?}, not {half_text}: it lies within 1e-9 below \
-             the half, so floating-point round-off, not the rule ⌊v + ½⌋, sent it down to \
-             {down}; exactly {half_text} would round to {up}."
+            "{what} is {v:?}, not {half_text}: it lies within 1e-9 below the half, so \
+             floating-point round-off, not the rule ⌊v + ½⌋, sent it down to {down}; exactly \
+             {half_text} would round to {up}."
         )
     } else {
         format!(
-            "The value rounded to a pixel is {v:?}, within 1e-9 above the half {half_text}: it \
-             rounds to {up}, as exactly {half_text} would, but round-off the other way would \
-             have given {down}."
+            "{what} is {v:?}, within 1e-9 above the half {half_text}: it rounds to {up}, as \
+             exactly {half_text} would, but round-off the other way would have given {down}."
         )
     }
 }

@@ -182,7 +182,10 @@ impl LineState {
         if let Some(s) = self.stop {
             v.push(("stopped", Value::Text(s)));
         }
-        v.extend(self.tie.and_then(crate::trace::tie_var));
+        v.extend(
+            self.tie
+                .and_then(|t| crate::trace::tie_var("q_j near a half", t)),
+        );
         debug_assert_eq!(v.len(), len, "the count above misses a variable");
         v
     }

@@ -68,7 +68,10 @@ impl State {
         if let Some((x, y)) = self.pixel {
             v.push(("pixel", Value::Pixel(x, y)));
         }
-        v.extend(self.tie.and_then(crate::trace::tie_var));
+        v.extend(
+            self.tie
+                .and_then(|t| crate::trace::tie_var("y0 near a half", t)),
+        );
         v
     }
 }

@@ -628,10 +628,10 @@ pub fn describe(lesson: &dyn Lesson, trace: &crate::trace::Trace, k: usize) -> S
         many => out.push_str(&format!(" Writes {} pixels.", many.len())),
     }
     // A rounding tie is always said: a student checking by hand would otherwise "find a bug".
-    for (_, v) in step.vars.iter() {
+    for (name, v) in step.vars.iter() {
         if let crate::trace::Value::Tie(v) = v {
             out.push(' ');
-            out.push_str(&crate::trace::tie_sentence(*v));
+            out.push_str(&crate::trace::tie_sentence(name, *v));
         }
     }
     out
