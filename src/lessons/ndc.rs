@@ -44,17 +44,31 @@ const RESIZE: [ListingLine; 5] = [
 
 /// The mapping, shared by both conventions.
 const MAP: [ListingLine; 4] = [
-    line(1, 0, "xs ⇐ xs0 + (xn − xn0)(xs1 − xs0) ÷ (xn1 − xn0)"),
+    fixed(
+        1,
+        0,
+        "xs ⇐ xs0 + (xn − xn0)(xs1 − xs0) ÷ (xn1 − xn0)",
+        "The booklet gives the y relation only, as (ys − ys0)(yn1 − yn0) = (yn − yn0)(ys1 − \
+         ys0); lines 1 and 2 are it solved for the device coordinate, for x and for y.",
+    ),
     line(2, 0, "ys ⇐ ys0 + (yn − yn0)(ys1 − ys0) ÷ (yn1 − yn0)"),
     fixed(
         3,
         0,
         "pixel ⇐ (round(xs), round(ys))",
-        "Added: the pixel whose half-open square holds (xs, ys), halves rounding up. The \
-         screen's right and top edges belong to the next pixel out, as with a triangle's \
-         right and top edges.",
+        "Added: round(v) = ⌊v + ½⌋, the pixel whose half-open square [x − ½, x + ½) × [y − ½, \
+         y + ½) holds (xs, ys). A point on a square's left or bottom edge is in it, one on \
+         its right or top edge in the next pixel out, as with a triangle's edges; so the \
+         screen's own right and top edges, x = W − ½ and y = H − ½, belong to no pixel on \
+         the screen.",
     ),
-    line(4, 0, "plot it if it is on the screen"),
+    fixed(
+        4,
+        0,
+        "plot it if it is on the screen",
+        "Added: the booklet only maps coordinates. The app plots the pixel to show where the \
+         point lands, if that pixel exists: 0 ≤ x < W and 0 ≤ y < H.",
+    ),
 ];
 
 /// The listing with pixel centres at integers (the app's and Chapter 1's convention).
@@ -67,7 +81,9 @@ pub const CENTRES: [ListingLine; 10] = super::join(
             "— (xs0, xs1) = (−½, W − ½), (ys0, ys1) = (−½, H − ½)",
             "The booklet takes ys0 = 0 and ys1 = height. Chapter 1 puts pixel centres at \
              integers, so the screen's edges are at −½ and H − ½, and those are where NDC's \
-             ends must go (ERRATA 3).",
+             ends must go (ERRATA 3). Then each pixel centre's NDC lands on that centre, and \
+             NDC's upper-right corner lands exactly on the screen's corner (W − ½, H − ½), \
+             which the half-open pixels give to pixel (W, H), off the screen (line 3).",
         )],
         MAP,
     ),
@@ -90,18 +106,52 @@ pub const EDGES: [ListingLine; 10] = super::join(
     ),
 );
 
-/// The points the trace maps, in order: the draggable one first.
-const POINTS: [&str; 4] = [
+/// The points the trace maps, in order: the draggable one first, then NDC's centre, its two
+/// corners, and the NDC of the two corner pixels' centres.
+pub const POINTS: [&str; 6] = [
     "p",
     "the NDC centre",
     "lower-left corner",
     "upper-right corner",
+    "lower-left pixel's centre",
+    "upper-right pixel's centre",
 ];
-const POINT_RGB: [[f64; 3]; 4] = [
+const POINT_RGB: [[f64; 3]; 6] = [
     [0.0, 0.447, 0.698],
     [0.6, 0.6, 0.6],
     [0.902, 0.624, 0.0],
     [0.835, 0.369, 0.0],
+    [0.8, 0.475, 0.655],
+    [0.337, 0.706, 0.914],
+];
+
+/// What line 4 finds for the corners and corner pixels' centres (points 2–5), and why, with
+/// pixel centres at integers (`centres`).
+const WHY_CENTRES: [&str; 4] = [
+    "NDC's corner lands on the screen's corner (−½, −½): the lower-left corner of pixel \
+     (0, 0), which that pixel's half-open square holds",
+    "NDC's corner lands on the screen's corner (W − ½, H − ½): the lower-left corner of \
+     pixel (W, H), as pixels are half-open, so it is just off the screen. NDC is a closed \
+     square; its top and right edges, like a triangle's, fill no pixel, while every point \
+     strictly inside it lands on the screen",
+    "the NDC of pixel (0, 0)'s centre lands on that centre, (0, 0)",
+    "the NDC of pixel (W − 1, H − 1)'s centre lands on that centre: the last pixel on the \
+     screen",
+];
+
+/// The same, with NDC's ends on device 0 and W as the booklet prints (`edges`).
+const WHY_EDGES: [&str; 4] = [
+    "NDC's corner lands on (0, 0), the centre of pixel (0, 0), half a pixel in from the \
+     screen's corner (−½, −½)",
+    "NDC's corner lands on (W, H), the centre of pixel (W, H), a whole pixel off the screen: \
+     with these ends the last half pixel of NDC, device W − ½ to W (and H − ½ to H), lands \
+     off the screen",
+    "the NDC of pixel (0, 0)'s centre lands on (½, ½), a corner shared by four pixels: exactly \
+     halfway, so which pixel it rounds to is decided by the round-off in xs and ys (halves \
+     up would give (1, 1)). With centres at integers it lands on (0, 0)",
+    "the NDC of pixel (W − 1, H − 1)'s centre lands on (W − ½, H − ½), the screen's own \
+     corner: exactly halfway again, so round-off decides between pixel (W − 1, H − 1) and \
+     (W, H), off the screen (halves up). With centres at integers it lands on (W − 1, H − 1)",
 ];
 
 /// The NDC lesson: a draggable NDC point on a small screen.
@@ -165,13 +215,19 @@ impl Ndc {
     }
 
     /// The NDC point `k` of [`POINTS`].
-    fn point(&self, k: usize) -> [f64; 2] {
+    pub fn point(&self, k: usize) -> [f64; 2] {
         let (n0, n1) = self.ends();
+        let s = self.screen();
+        // The NDC of pixel `i`'s centre along an axis of `size` pixels: i + ½ of size equal
+        // parts of [n0, n1].
+        let centre = |i: i64, size: i64| n0 + (i as f64 + 0.5) * (n1 - n0) / size as f64;
         match k {
             0 => self.p,
             1 => [(n0 + n1) / 2.0; 2],
             2 => [n0, n0],
-            _ => [n1, n1],
+            3 => [n1, n1],
+            4 => [centre(0, s.width), centre(0, s.height)],
+            _ => [centre(s.width - 1, s.width), centre(s.height - 1, s.height)],
         }
     }
 
@@ -223,10 +279,23 @@ impl Lesson for Ndc {
             "Below and left of the grid: the NDC axes, spanning the whole display surface. \
              Dashed lines link each NDC tick to where the mapping puts it on the device axis.",
             "centres: NDC's ends land on the screen's outer edges, −½ and W − ½, so the links \
-             are straight and the NDC centre lands on the middle of the screen.",
+             are straight, the NDC square's image (solid outline) is the screen's outline, and \
+             the NDC centre lands on the middle of the screen. Each pixel centre's NDC lands on \
+             that centre.",
+            "The corners: pixels are half-open squares, [x − ½, x + ½) × [y − ½, y + ½), while \
+             NDC is a closed square. NDC's lower-left corner lands on (−½, −½), which pixel \
+             (0, 0) holds; its upper-right corner lands on (W − ½, H − ½), which belongs to \
+             pixel (W, H), just off the screen (line 4 says so), as a triangle's top and right \
+             edges fill no pixel. Every point strictly inside NDC lands on the screen; the \
+             last two points traced, the corner pixels' centres, land on (0, 0) and \
+             (W − 1, H − 1).",
             "edges (as the booklet prints, ys0 = 0, ys1 = height): every link leans half a \
-             pixel right (and up), the NDC square (solid outline) sticks out of the screen, \
-             and its upper-right corner maps to pixel (W, H), which does not exist.",
+             pixel right (and up) and the NDC square's image is the screen moved half a pixel \
+             right and up. Its lower-left corner lands on the centre of pixel (0, 0), its \
+             upper-right one on the centre of pixel (W, H), a whole pixel off the screen, and \
+             NDC's last half pixel along each axis lands off the screen too. Each pixel \
+             centre's NDC lands on a pixel corner, halfway between pixels, where round-off \
+             picks the pixel.",
             "The OpenGL lines are the booklet's resize() corrected (ERRATA 1 and 2); steps \
              stop only at the mapping, lines 1–4.",
             "Drag p on the grid; its NDC coordinates follow.",
@@ -308,8 +377,27 @@ impl Lesson for Ndc {
             trace.step(2, || vars.clone());
             let (x, y) = (to_pixel(round_half_up(xs)), to_pixel(round_half_up(ys)));
             vars.push(("pixel", Value::Pixel(x, y)));
+            let ties: Vec<Var> = crate::trace::tie_var("xs near a half", xs)
+                .into_iter()
+                .chain(crate::trace::tie_var("ys near a half", ys))
+                .collect();
+            let plain = vars.len();
+            vars.extend(ties);
             trace.step(3, || vars.clone());
+            // The tie is this line's: the next steps do not round.
+            vars.truncate(plain);
             let on = screen.contains(x, y);
+            vars.push(("on the screen", Value::Bool(on)));
+            if k >= 2 {
+                let why = if self.convention == "edges" {
+                    WHY_EDGES
+                } else {
+                    WHY_CENTRES
+                };
+                vars.push(("why", Value::Text(why[k - 2])));
+            }
+            // The step first: a pixel belongs to the step before it (line 4 writes it).
+            trace.step(4, || vars.clone());
             if on {
                 let [r, g, b] = POINT_RGB[k];
                 trace.plot(Fragment {
@@ -318,8 +406,6 @@ impl Lesson for Ndc {
                     rgba: [r, g, b, 1.0],
                 });
             }
-            vars.push(("on the screen", Value::Bool(on)));
-            trace.step(4, || vars.clone());
         }
         trace
     }
@@ -433,11 +519,20 @@ impl Lesson for Ndc {
                     to: [xs, ys],
                     role: Role::Focus,
                 });
+                // p's own handle is named below and right of it: the point's name goes above
+                // it then, so that the two names do not print over each other.
+                let on_handle = step.var("point") == Some(&Value::Text(POINTS[0]));
                 marks.push(Mark::Point {
                     at: [xs, ys],
-                    label: "(xs, ys)",
+                    label: if on_handle { "" } else { "(xs, ys)" },
                     role: Role::Current,
                 });
+                if on_handle {
+                    marks.push(Mark::Label {
+                        at: [xs + 0.2, ys + 0.8],
+                        text: "(xs, ys)".into(),
+                    });
+                }
             }
         }
         if let Some(Value::Pixel(x, y)) = step.var("pixel") {
