@@ -7,6 +7,11 @@
 //!   `a2 = (p1 − p0) × n`, `e2 = a2 ÷ (a2·(p2 − p0))`; then `b1 = e1·(p − p0)`,
 //!   `b2 = e2·(p − p0)`, `b0 = 1 − b1 − b2`. All three positive means strictly inside
 //!   (ERRATA 29, checked).
+//! - Which points a triangle covers (the app's half-open rule, as the rasterizers have it,
+//!   ERRATA 6c): every `b > 0`, or `b = 0` on an edge the triangle lies to the right of (a left
+//!   edge) or, for a horizontal edge, above (a bottom edge). Whether a `b` is 0 is decided
+//!   exactly by [`PlaneTriangle`], from the sign of an exact edge function, not from the
+//!   rounded `b`, which can come out ±1e−16 at a corner.
 
 use glam::DVec3;
 
@@ -75,6 +80,174 @@ impl Barycentric {
         let b1 = self.e1.dot(p - self.p0);
         let b2 = self.e2.dot(p - self.p0);
         [1.0 - b1 - b2, b1, b2]
+    }
+}
+
+/// `(s, e)` with `s = a + b` rounded and `s + e = a + b` exactly (Knuth's two-sum).
+fn two_sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bv = s - a;
+    let av = s - bv;
+    (s, (a - av) + (b - bv))
+}
+
+/// `(d, e)` with `d = a − b` rounded and `d + e = a − b` exactly.
+fn two_diff(a: f64, b: f64) -> (f64, f64) {
+    let d = a - b;
+    let bv = a - d;
+    let av = d + bv;
+    (d, (a - av) + (bv - b))
+}
+
+/// `(p, e)` with `p = a·b` rounded and `p + e = a·b` exactly (one fused multiply-add).
+fn two_product(a: f64, b: f64) -> (f64, f64) {
+    let p = a * b;
+    (p, a.mul_add(b, -p))
+}
+
+/// `orient(a, b, c) = (a − c) × (b − c)`, twice the signed area of the triangle `a, b, c`:
+/// positive when `a, b, c` turn counter-clockwise (y up), negative clockwise, and exactly 0
+/// when the three points are on one line. The sign is exact for the `f64` values given (as
+/// long as no product underflows, which for coordinates of magnitude at least 1e−100 or 0 it
+/// does not); the value is the true one to within a few units in the last place.
+///
+/// Shewchuk's filter: the rounded determinant, unless it is within its error bound of 0; then
+/// the determinant is summed exactly as an expansion of 16 products (each difference is split
+/// into its rounded value and its error, each product of those into its value and its error).
+pub fn orient2d(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
+    let left = (a[0] - c[0]) * (b[1] - c[1]);
+    let right = (a[1] - c[1]) * (b[0] - c[0]);
+    let det = left - right;
+    // A rounded product is 0 only when a factor is exactly 0; opposite signs cannot cancel.
+    if left == 0.0 || right == 0.0 || (left > 0.0) != (right > 0.0) {
+        return det;
+    }
+    let bound =
+        (3.0 + 16.0 * f64::EPSILON / 2.0) * (f64::EPSILON / 2.0) * (left.abs() + right.abs());
+    if det.abs() > bound {
+        return det;
+    }
+    let (acx, acy) = (two_diff(a[0], c[0]), two_diff(a[1], c[1]));
+    let (bcx, bcy) = (two_diff(b[0], c[0]), two_diff(b[1], c[1]));
+    // The expansion: components in increasing magnitude, non-overlapping (Shewchuk's
+    // Grow-Expansion keeps it so as each term is added).
+    let mut sum = [0.0_f64; 16];
+    let mut len = 0;
+    let mut grow = |term: f64| {
+        let mut q = term;
+        for slot in sum.iter_mut().take(len) {
+            let (s, e) = two_sum(q, *slot);
+            *slot = e;
+            q = s;
+        }
+        sum[len] = q;
+        len += 1;
+    };
+    for (x, y, sign) in [(acx, bcy, 1.0), (acy, bcx, -1.0)] {
+        for u in [x.0, x.1] {
+            for v in [y.0, y.1] {
+                let (p, e) = two_product(u, v);
+                grow(sign * e);
+                grow(sign * p);
+            }
+        }
+    }
+    // The largest non-zero component carries the sign; the rest only refine the value.
+    let top = sum[..len]
+        .iter()
+        .rev()
+        .find(|&&x| x != 0.0)
+        .copied()
+        .unwrap_or(0.0);
+    let value: f64 = sum[..len].iter().sum();
+    if value != 0.0 && (value > 0.0) == (top > 0.0) {
+        value
+    } else {
+        top
+    }
+}
+
+/// The sign of `v`: 1, 0 or −1.
+fn sign(v: f64) -> i8 {
+    if v > 0.0 {
+        1
+    } else if v < 0.0 {
+        -1
+    } else {
+        0
+    }
+}
+
+/// A triangle in the plane `z = 0`, for deciding exactly where a point lies: inside, outside,
+/// or on an edge, and whether the triangle covers it by the half-open rule.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlaneTriangle {
+    /// The corners `p0, p1, p2`, device coordinates.
+    pub corners: [[f64; 2]; 3],
+    /// `orient(p0, p1, p2)`: positive counter-clockwise, negative clockwise (never 0).
+    pub area2: f64,
+}
+
+impl PlaneTriangle {
+    /// The triangle; `None` when its corners lie exactly on one line.
+    pub fn new(corners: [[f64; 2]; 3]) -> Option<Self> {
+        if !corners.iter().flatten().all(|v| v.is_finite()) {
+            return None;
+        }
+        let area2 = orient2d(corners[0], corners[1], corners[2]);
+        (area2 != 0.0).then_some(Self { corners, area2 })
+    }
+
+    /// The ends of the edge opposite corner `k` (the edge on which `b_k = 0`), in the order
+    /// that makes `b_k = orient(a, b, p) ÷ orient(p0, p1, p2)`.
+    fn edge(&self, k: usize) -> ([f64; 2], [f64; 2]) {
+        (self.corners[(k + 1) % 3], self.corners[(k + 2) % 3])
+    }
+
+    /// `(b0, b1, b2)` of `p` as twice-areas over the whole: each with its exact sign, and
+    /// exactly 0 where `p` is on that edge's line.
+    pub fn barycentrics(&self, p: [f64; 2]) -> [f64; 3] {
+        std::array::from_fn(|k| {
+            let (a, b) = self.edge(k);
+            let num = orient2d(a, b, p);
+            if num == 0.0 {
+                0.0
+            } else {
+                num / self.area2
+            }
+        })
+    }
+
+    /// The exact sign of each barycentric of `p`: 1 (the side of corner `k`), 0 (on the edge
+    /// opposite corner `k`, or its line) or −1.
+    pub fn signs(&self, p: [f64; 2]) -> [i8; 3] {
+        std::array::from_fn(|k| {
+            let (a, b) = self.edge(k);
+            sign(orient2d(a, b, p)) * sign(self.area2)
+        })
+    }
+
+    /// Whether the points of the edge opposite corner `k` count as covered: a left edge (the
+    /// triangle lies to its right, +x) or a horizontal bottom edge (the triangle lies above
+    /// it, +y). Of two triangles sharing an edge, exactly one takes it.
+    pub fn takes_edge(&self, k: usize) -> bool {
+        let (a, b) = self.edge(k);
+        let s = sign(self.area2);
+        // The direction in which b_k grows: s·(a_y − b_y, b_x − a_x), its signs exact.
+        let toward_x = s * sign(a[1] - b[1]);
+        if toward_x != 0 {
+            return toward_x > 0;
+        }
+        s * sign(b[0] - a[0]) > 0
+    }
+
+    /// Whether the triangle covers `p` by the half-open rule: every `b > 0`, or `b = 0` on an
+    /// edge it takes ([`Self::takes_edge`]). At a corner both edges through it must be taken.
+    pub fn covers(&self, p: [f64; 2]) -> bool {
+        self.signs(p)
+            .iter()
+            .enumerate()
+            .all(|(k, &s)| s > 0 || (s == 0 && self.takes_edge(k)))
     }
 }
 

@@ -6,7 +6,7 @@ use glam::DVec3;
 use super::params::{parse_choice, screen_params, set_screen};
 use super::ray_inputs::dragged;
 use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
-use crate::algo::inverse::{sphere_point, Barycentric};
+use crate::algo::inverse::{sphere_point, Barycentric, PlaneTriangle};
 use crate::algo::Screen;
 use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
 
@@ -35,13 +35,23 @@ pub const TRIANGLE: [ListingLine; 7] = [
         0,
         "b1 ⇐ e1·(p − p0);  b2 ⇐ e2·(p − p0);  b0 ⇐ 1 − b1 − b2",
         "Six multiplies and nine adds once e1 and e2 are stored, as the booklet says (ERRATA \
-         29: checked on random triangles).",
+         29: checked on random triangles). Rounded, a b that is exactly 0 (p on an edge or at \
+         a corner) can come out as ±1e−16, and a b within round-off of 0 can get the wrong \
+         sign; where the rounded sign differs from the exact one (line 5), the app shows the \
+         b computed from exact edge functions instead: exactly 0 on an edge.",
     ),
     fixed(
         5,
         0,
-        "inside ⇐ b0 > 0 and b1 > 0 and b2 > 0",
-        "All positive means strictly inside; a zero puts p on an edge.",
+        "inside ⇐ every b > 0, or b = 0 on a left or bottom edge",
+        "Changed: the booklet's test is b0 > 0 and b1 > 0 and b2 > 0, strictly inside \
+         (ERRATA 29), which leaves out a pixel whose centre lies exactly on an edge. The app \
+         fills shapes half-open (its convention; ERRATA 6c): a point on an edge counts \
+         when the triangle lies to the edge's right (a left edge) or, for a horizontal edge, \
+         above it (a bottom edge), so two triangles sharing an edge fill each centre on it \
+         exactly once. At a corner both of its edges must count: the default top corner p2 = \
+         (8, 14) is out. Whether a b is 0, and its sign, are decided exactly (from the sign \
+         of that edge's edge function), not from the rounded b.",
     ),
     line(6, 0, "colour ⇐ b0 c0 + b1 c1 + b2 c2"),
     line(7, 0, "every pixel of the triangle: the same"),
@@ -136,6 +146,8 @@ impl InverseMapping {
             if detail {
                 rec.step(4, || v.clone());
             }
+            // The step first: a pixel belongs to the step before it (the line that writes it).
+            rec.step(if detail { 5 } else { 6 }, || v.clone());
             if screen.contains(px, py) {
                 rec.plot(Fragment {
                     x: px,
@@ -143,7 +155,6 @@ impl InverseMapping {
                     rgba: [rgb[0], rgb[1], rgb[2], 1.0],
                 });
             }
-            rec.step(if detail { 5 } else { 6 }, || v.clone());
         };
         if let Some(p) = self.on_sphere(self.seen) {
             let (px, py) = super::nearest_pixel(self.seen, 1e6);
@@ -172,7 +183,8 @@ impl InverseMapping {
         let n = (p1 - p0).cross(p2 - p0);
         v.push(("n", Value::dvec3(n)));
         rec.step(1, || v.clone());
-        let Some(b) = Barycentric::new(p0, p1, p2) else {
+        let plane = PlaneTriangle::new([[p0.x, p0.y], [p1.x, p1.y], [p2.x, p2.y]]);
+        let (Some(b), Some(plane)) = (Barycentric::new(p0, p1, p2), plane) else {
             v.push((
                 "problem",
                 Value::Text("the corners are in a line: no triangle"),
@@ -184,13 +196,25 @@ impl InverseMapping {
         rec.step(2, || v.clone());
         v.push(("e2", Value::dvec3(b.e2)));
         rec.step(3, || v.clone());
-        let bary = |q: DVec3| b.of(q);
+        // Line 4 as the booklet computes it, each b whose rounded sign is not its exact sign
+        // replaced by the exact edge functions' (exactly 0 on an edge).
+        let bary = |q: DVec3| -> [f64; 3] {
+            let booklet = b.of(q);
+            let exact = plane.barycentrics([q.x, q.y]);
+            std::array::from_fn(|k| {
+                if booklet[k].partial_cmp(&0.0) == exact[k].partial_cmp(&0.0) {
+                    booklet[k]
+                } else {
+                    exact[k]
+                }
+            })
+        };
         let [b0, b1, b2] = bary(self.p);
         v.push(("b0", Value::Num(b0)));
         v.push(("b1", Value::Num(b1)));
         v.push(("b2", Value::Num(b2)));
         rec.step(4, || v.clone());
-        let inside = b0 > 0.0 && b1 > 0.0 && b2 > 0.0;
+        let inside = plane.covers([self.p.x, self.p.y]);
         v.push(("inside", Value::Bool(inside)));
         rec.step(5, || v.clone());
         let mix = |w: [f64; 3]| -> [f64; 3] {
@@ -201,15 +225,17 @@ impl InverseMapping {
             Value::rgb(mix([b0, b1, b2]).map(|c| c.clamp(0.0, 1.0))),
         ));
         rec.step(6, || v.clone());
+        // Line 7 writes every pixel of the triangle: its step first, as a pixel belongs to the
+        // step before it.
+        rec.step(7, || v.clone());
         for py in 0..screen.height {
             for px in 0..screen.width {
                 if rec.is_full() {
                     return;
                 }
-                let w = bary(DVec3::new(px as f64, py as f64, 0.0));
-                // Half-open like the rasterizers would be overkill here: strictly inside.
-                if w.iter().all(|&x| x > 0.0) {
-                    let c = mix(w);
+                // Line 5's test, half-open, decided exactly.
+                if plane.covers([px as f64, py as f64]) {
+                    let c = mix(bary(DVec3::new(px as f64, py as f64, 0.0)));
                     rec.plot(Fragment {
                         x: px,
                         y: py,
@@ -218,7 +244,6 @@ impl InverseMapping {
                 }
             }
         }
-        rec.step(7, || v.clone());
     }
 }
 
@@ -251,7 +276,11 @@ impl Lesson for InverseMapping {
             "triangle: drag p and the corners. e1 (its direction drawn from p0) is \
              perpendicular to the edge p0–p2 and scaled so that e1·(p1 − p0) = 1: b1 grows from 0 on that edge to 1 at p1 (the \
              dashed lines are b1 = ½ and b2 = ½). The pixels are coloured by their own \
-             barycentrics, blending the corners' red, green and blue.",
+             barycentrics, blending the corners' red, green and blue. A pixel is filled when \
+             line 5 finds its centre inside: centres exactly on a left or bottom edge are in, \
+             on a right or top edge out (the app's half-open rule). A corner dragged onto whole \
+             numbers is itself a pixel centre, filled only where both its edges are left or \
+             bottom ones.",
             "sphere: the disc is the sphere seen from +z; drag the point to choose the hit. \
              Every pixel of the disc is mapped back to longitude and latitude and coloured \
              by a globe texture (12 × 6 cells, the prime meridian red): the cells crowd \
@@ -453,9 +482,10 @@ impl Lesson for InverseMapping {
                 }
             }
         }
+        // Unlabelled: the handle at the same place already says "p".
         marks.push(Mark::Point {
             at: [self.p.x, self.p.y],
-            label: "p",
+            label: "",
             role: Role::Current,
         });
         marks
