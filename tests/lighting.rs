@@ -13,8 +13,8 @@ fn unit() -> impl Strategy<Value = DVec3> {
 }
 
 const SPECULARS: [Specular; 5] = [
-    Specular::Phong { n: 20.0 },
-    Specular::BlinnPhong { n: 40.0 },
+    Specular::Phong { s: 20.0 },
+    Specular::BlinnPhong { s: 40.0 },
     Specular::Gaussian { m: 5.0 },
     Specular::Beckmann { m: 5.0 },
     Specular::CookTorrance { m: 5.0, f0: 0.2 },
@@ -81,12 +81,73 @@ fn the_highlights_peak_where_they_should() {
     let h = (l + e).normalize();
     // Blinn–Phong and the Gaussian peak at n = h, Phong where r = e (also n = h here).
     for s in [
-        Specular::BlinnPhong { n: 30.0 },
+        Specular::BlinnPhong { s: 30.0 },
         Specular::Gaussian { m: 4.0 },
-        Specular::Phong { n: 30.0 },
+        Specular::Phong { s: 30.0 },
     ] {
         let at = specular(s, &Geometry::new(h, l, e));
         let off = specular(s, &Geometry::new(DVec3::Z, l, e));
         assert!((at - 1.0).abs() < 1e-12 && off < at, "{s:?}");
     }
+}
+
+mod lesson {
+    use pixelstep::lessons::lighting::{Lighting, LISTING};
+    use pixelstep::lessons::Lesson;
+    use pixelstep::trace::Value;
+
+    #[test]
+    fn the_hardness_is_s_and_the_normal_is_n() {
+        // One symbol, one meaning: n is the normal, the hardness exponent is s (as in
+        // gouraud-phong's ⌊r·e⌋₊^s), on the listing and in the variables.
+        for l in &LISTING {
+            assert!(!l.text.contains("^n"), "line {}: {}", l.number, l.text);
+        }
+        let text = |n: u32| LISTING.iter().find(|l| l.number == n).expect("line").text;
+        assert!(text(8).contains("⌊r·e⌋₊^s"), "{}", text(8));
+        assert!(text(9).contains("⌊h·n⌋₊^s"), "{}", text(9));
+        for n in [8, 9] {
+            let fix = LISTING.iter().find(|l| l.number == n).and_then(|l| l.fix);
+            assert!(fix.is_some_and(|f| f.contains("hardness")), "line {n} ◆");
+        }
+        for (spec, line) in [("phong", 8), ("blinn-phong", 9)] {
+            let mut l = Lighting::default();
+            l.set_param("specular", spec).expect("valid");
+            l.set_param("hardness", "35").expect("valid");
+            let t = l.trace();
+            let step = t
+                .steps
+                .iter()
+                .find(|s| s.line == line)
+                .expect("the specular line");
+            assert_eq!(step.var("s"), Some(&Value::Num(35.0)), "{spec}");
+            // The normal n is the vector, not the exponent.
+            assert!(matches!(step.var("n"), Some(Value::Vector { .. })));
+        }
+    }
+
+    #[test]
+    fn no_specular_lights_no_specular_line() {
+        // Before, specular = none stopped at Phong's line 8 with ls = 0.
+        let mut l = Lighting::default();
+        l.set_param("specular", "none").expect("valid");
+        let t = l.trace();
+        assert!((8..=12).all(|n| t.steps.iter().all(|s| s.line != n)));
+        let last = t.steps.iter().find(|s| s.line == 13).expect("line 13");
+        assert_eq!(last.var("ls"), Some(&Value::Num(0.0)));
+    }
+}
+
+#[test]
+fn line_13_writes_the_chosen_pixel() {
+    // A pixel belongs to the step before it: the chosen pixel's colour is line 13's write.
+    use pixelstep::lessons::lighting::Lighting;
+    use pixelstep::lessons::Lesson;
+    let t = Lighting::default().trace();
+    let k = t.steps.iter().position(|s| s.line == 13).expect("line 13");
+    let before = t.steps[k - 1].pixels();
+    assert_eq!(before, 0, "no pixel before line 13");
+    let p = &t.pixels[before..t.steps[k].pixels()];
+    assert_eq!(p.len(), 1);
+    assert_eq!((p[0].x, p[0].y), (8, 12));
 }

@@ -16,7 +16,11 @@
 //!   `G = min(1, 2(n·h)(n·e)/(e·h), 2(n·h)(n·l)/(e·h))`. The printed `(1 + e·n)` factor has no
 //!   counterpart and its masking terms carry an extra 2.
 //! - Oren–Nayar (ERRATA 33): as printed; its azimuth term is 0 when `e` or `l` lies along `n`.
-//! - Specular terms are 0 where the light is behind the surface (`n·l ≤ 0`).
+//! - Phong `⌊r·e⌋₊^s` and Blinn–Phong `⌊h·n⌋₊^s`: the booklet writes the hardness exponent
+//!   n, telling it from the normal n̂ by the hat; here the normal is `n`, so the hardness is
+//!   `s` (as in `gouraud-phong`).
+//! - Specular terms are 0 where the light is behind the surface (`n·l ≤ 0`), which the
+//!   booklet does not say: Phong's `r·e` and Blinn–Phong's `h·n` can be positive there.
 
 use glam::DVec3;
 
@@ -42,15 +46,15 @@ pub enum Diffuse {
 pub enum Specular {
     /// No highlight.
     None,
-    /// `⌊r·e⌋₊^n`.
+    /// `⌊r·e⌋₊^s`.
     Phong {
-        /// Hardness.
-        n: f64,
+        /// The hardness exponent (the booklet's n, written s here: n is the normal).
+        s: f64,
     },
-    /// `⌊h·n⌋₊^n`.
+    /// `⌊h·n⌋₊^s`.
     BlinnPhong {
-        /// Hardness.
-        n: f64,
+        /// The hardness exponent (the booklet's n, written s here: n is the normal).
+        s: f64,
     },
     /// `exp(−m (arccos⌊n·h⌋₊)²)`.
     Gaussian {
@@ -155,8 +159,8 @@ pub fn specular(model: Specular, g: &Geometry) -> f64 {
     let nh = g.n.dot(g.h);
     match model {
         Specular::None => 0.0,
-        Specular::Phong { n } => pos(g.r.dot(g.e)).powf(n),
-        Specular::BlinnPhong { n } => pos(nh).powf(n),
+        Specular::Phong { s } => pos(g.r.dot(g.e)).powf(s),
+        Specular::BlinnPhong { s } => pos(nh).powf(s),
         Specular::Gaussian { m } => {
             let a = pos(nh).min(1.0).acos();
             (-m * a * a).exp()
@@ -199,7 +203,7 @@ mod tests {
     fn terms_by_hand() {
         let head_on = g(DVec3::Z, DVec3::Z, DVec3::Z);
         assert_eq!(diffuse(Diffuse::Lambert, &head_on), 1.0);
-        assert_eq!(specular(Specular::Phong { n: 10.0 }, &head_on), 1.0);
+        assert_eq!(specular(Specular::Phong { s: 10.0 }, &head_on), 1.0);
         assert_eq!(specular(Specular::Gaussian { m: 3.0 }, &head_on), 1.0);
         assert!((gaussian_as_printed(3.0, &head_on) - (-3.0_f64).exp()).abs() < 1e-15);
         assert_eq!(specular(Specular::Beckmann { m: 2.0 }, &head_on), 2.0);
@@ -214,7 +218,7 @@ mod tests {
         // Back-lit: no diffuse, no highlight.
         let back = g(DVec3::Z, -DVec3::Z, DVec3::Z);
         assert_eq!(diffuse(Diffuse::Lambert, &back), 0.0);
-        assert_eq!(specular(Specular::BlinnPhong { n: 4.0 }, &back), 0.0);
+        assert_eq!(specular(Specular::BlinnPhong { s: 4.0 }, &back), 0.0);
     }
 
     #[test]

@@ -15,7 +15,7 @@ use crate::algo::Screen;
 use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
 
 /// The explorer's listing: one line per model, the chosen ones lit.
-pub const LISTING: [ListingLine; 14] = [
+pub const LISTING: [ListingLine; 15] = [
     line(1, 0, "n ⇐ the sphere's normal at the pixel;  e ⇐ (0, 0, 1)"),
     line(2, 0, "r ⇐ 2(n·l)n − l;  h ⇐ (l + e) ÷ ‖l + e‖"),
     fixed(
@@ -43,13 +43,28 @@ pub const LISTING: [ListingLine; 14] = [
          lies along n). Spelled Oren–Nayar (ERRATA 33).",
     ),
     line(7, 0, "toon:         ld ⇐ 1 if ld > cutoff, else 0"),
-    line(8, 0, "Phong:        ls ⇐ ⌊r·e⌋₊^n"),
+    fixed(
+        0,
+        0,
+        "— each ls below is 0 where n·l ≤ 0 (the light behind the surface)",
+        "Added: the booklet's specular formulas do not say; without it Phong's r·e and \
+         Blinn–Phong's h·n can be positive on the unlit side and put a highlight where no \
+         light arrives.",
+    ),
+    fixed(
+        8,
+        0,
+        "Phong:        ls ⇐ ⌊r·e⌋₊^s        — s: the hardness",
+        "The booklet writes this exponent, the hardness, as n, and tells it from the normal by \
+         the hat on n̂. This listing writes the normal n, so the hardness is s, as in \
+         gouraud-phong; it is the input hardness, s ≥ 1.",
+    ),
     fixed(
         9,
         0,
-        "Blinn–Phong:  ls ⇐ ⌊h·n⌋₊^n",
-        "Needs a hardness about four times Phong's for a highlight of the same size (ERRATA \
-         35).",
+        "Blinn–Phong:  ls ⇐ ⌊h·n⌋₊^s",
+        "The hardness s as on line 8 (the booklet's n). Blinn–Phong needs an s about four \
+         times Phong's for a highlight of the same size (ERRATA 35).",
     ),
     fixed(
         10,
@@ -72,7 +87,14 @@ pub const LISTING: [ListingLine; 14] = [
          2(n·h)(n·e)/(e·h), 2(n·h)(n·l)/(e·h)). The booklet's (1 + e·n) factor has no \
          counterpart and its masking terms carry an extra 2 (ERRATA 38).",
     ),
-    line(13, 0, "colour ⇐ m·(la + ld) + ls         — white light"),
+    fixed(
+        13,
+        0,
+        "colour ⇐ m·(la + ld) + ls         — white light",
+        "The booklet's sum ma⊗Σ lc·la + md⊗Σ lc·ld + ms⊗Σ lc·ls for one white light (lc = 1), \
+         with ma = md = m, the input colour, and ms = 1, a white highlight; each channel is \
+         then clamped to [0, 1] for display.",
+    ),
     line(14, 0, "every other pixel of the sphere: the same"),
 ];
 
@@ -100,7 +122,7 @@ pub struct Lighting {
     pub k: f64,
     /// Oren–Nayar's σ.
     pub sigma: f64,
-    /// Phong and Blinn–Phong hardness.
+    /// Phong and Blinn–Phong hardness, the exponent s (the booklet's n).
     pub hardness: f64,
     /// Gaussian, Beckmann and Cook–Torrance m.
     pub m: f64,
@@ -158,7 +180,7 @@ impl Lighting {
             _ => Diffuse::Lambert,
         };
         let s = match self.specular {
-            "blinn-phong" => Specular::BlinnPhong { n: self.hardness },
+            "blinn-phong" => Specular::BlinnPhong { s: self.hardness },
             "gaussian" => Specular::Gaussian { m: self.m },
             "beckmann" => Specular::Beckmann { m: self.m },
             "cook-torrance" => Specular::CookTorrance {
@@ -166,7 +188,7 @@ impl Lighting {
                 f0: self.f0,
             },
             "none" => Specular::None,
-            _ => Specular::Phong { n: self.hardness },
+            _ => Specular::Phong { s: self.hardness },
         };
         (d, s)
     }
@@ -217,7 +239,8 @@ impl Lighting {
             Diffuse::OrenNayar { .. } => 6,
         };
         let specular_line = match sm {
-            Specular::Phong { .. } | Specular::None => 8,
+            Specular::Phong { .. } => 8,
+            Specular::None => 0,
             Specular::BlinnPhong { .. } => 9,
             Specular::Gaussian { .. } => 10,
             Specular::Beckmann { .. } => 11,
@@ -249,23 +272,30 @@ impl Lighting {
                     v.push(("ld (toon)", Value::Num(ld)));
                     rec.step(7, || v.clone());
                 }
+                if let Specular::Phong { s } | Specular::BlinnPhong { s } = sm {
+                    v.push(("s", Value::Num(s)));
+                }
                 v.push(("ls", Value::Num(ls)));
                 if let Specular::Gaussian { m } = sm {
                     v.push(("ls as printed", Value::Num(gaussian_as_printed(m, &g))));
                 }
-                rec.step(specular_line, || v.clone());
+                // No highlight: no specular line to stop at (ls = 0 goes on to line 13).
+                if specular_line != 0 {
+                    rec.step(specular_line, || v.clone());
+                }
             } else {
                 v.push(("la", Value::Num(la)));
                 v.push(("ld", Value::Num(ld)));
                 v.push(("ls", Value::Num(ls)));
             }
             v.push(("colour", Value::rgb(colour)));
+            // The step first: a pixel belongs to the step before it (the line that writes it).
+            rec.step(if detailed { 13 } else { 14 }, || v.clone());
             rec.plot(Fragment {
                 x: px,
                 y: py,
                 rgba: [colour[0], colour[1], colour[2], 1.0],
             });
-            rec.step(if detailed { 13 } else { 14 }, || v.clone());
         };
         // The chosen pixel only while it is on the screen (a smaller screen can leave it off).
         let detail = detail.filter(|&(px, py)| screen.contains(px, py));
@@ -316,8 +346,10 @@ impl Lesson for Lighting {
              orange) and the resulting colour's red channel (grey, dashed); the dashed \
              upright marks the chosen pixel.",
             "Try minnaert with k = 0.3 (a bright rim, like the full moon), oren-nayar with σ \
-             = 1 (flatter, dusty), and the specular models at the same m or hardness: \
-             Gaussian and Beckmann narrow as m grows.",
+             = 1 (flatter, dusty), and the specular models at the same m or hardness s: \
+             Phong and Blinn–Phong narrow as s grows, Gaussian and Beckmann as m grows.",
+            "n is the surface normal throughout; the hardness exponent, which the booklet also \
+             calls n, is written s here (the input hardness), as in gouraud-phong.",
         ]
     }
     fn params(&self) -> Vec<Param> {
