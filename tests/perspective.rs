@@ -110,3 +110,90 @@ proptest! {
         }
     }
 }
+
+mod lesson {
+    use pixelstep::lessons::perspective::{Perspective, LISTING};
+    use pixelstep::lessons::{Lesson, Mark};
+    use pixelstep::trace::Value;
+
+    #[test]
+    fn the_lines_that_change_algorithm_1_1_carry_a_diamond() {
+        // Line 3's stop, line 4's and line 6's §1.8 clip, line 8's rounding: each a ◆.
+        for (n, word) in [(3, "ERRATA 4a"), (4, "§1.8"), (6, "§1.8"), (8, "ERRATA 4b")] {
+            let l = LISTING.iter().find(|l| l.number == n).expect("line");
+            assert!(l.fix.is_some_and(|f| f.contains(word)), "line {n}");
+        }
+        let six = LISTING.iter().find(|l| l.number == 6).expect("line 6");
+        assert!(six.text.contains("min(p2′_i, size_i)"));
+    }
+
+    #[test]
+    fn q_is_never_named_where_an_end_is_named() {
+        // The defaults: p0 at (2, 4) and p1 at (18, 4); q starts on p0 (line 5) and ends on
+        // p1 (the last line 9 and 6). The handles' names sit beside the handles, so q's
+        // name must not sit beside q there.
+        let l = Perspective::default();
+        let ends = l.handles().iter().map(|h| h.at).collect::<Vec<_>>();
+        assert_eq!(ends, [[2.0, 4.0], [18.0, 4.0]]);
+        let t = l.trace();
+        let (mut moved, mut plain) = (0, 0);
+        for step in &t.steps {
+            let marks = l.marks(step);
+            for m in &marks {
+                match m {
+                    Mark::Point { at, label: "q", .. } => {
+                        plain += 1;
+                        for e in &ends {
+                            assert!(
+                                (at[0] - e[0]).abs() >= 1.0 || (at[1] - e[1]).abs() >= 1.0,
+                                "line {}: q named at {at:?}, on an end",
+                                step.line
+                            );
+                        }
+                    }
+                    Mark::Label { at, text } if text == "q" => {
+                        moved += 1;
+                        for e in &ends {
+                            let d = (at[0] - e[0]).hypot(at[1] - e[1]);
+                            assert!(d > 0.8, "line {}: q's name {d} from an end", step.line);
+                        }
+                    }
+                    _ => {}
+                }
+            }
+        }
+        assert!(moved >= 2 && plain > 10, "{moved} {plain}");
+    }
+
+    #[test]
+    fn q_steps_to_the_far_end_within_round_off() {
+        // Worked by hand for x1 = 45 (so that dp has no short binary form): p1′ = (2, 4, 1,
+        // 1, 1, 0), p2′ = (15, 4, 1/3, 1/3, 0, 1/3), Δx′ = 13, dp = Δp′ ÷ 13. After 13 steps
+        // q sits on p2′ (the excluded end) and the loop stops; its g/w is 0 but for the
+        // round-off of adding dp 13 times (the review's −2.5e−16 is of this kind), which
+        // must stay at that size.
+        let mut l = Perspective::default();
+        l.set_param("x1", "45").expect("valid");
+        let t = l.trace();
+        let last_q = t
+            .steps
+            .iter()
+            .rev()
+            .find_map(|s| match s.var("q") {
+                Some(Value::Vector { values, .. }) => Some(values.to_vec()),
+                _ => None,
+            })
+            .expect("q");
+        let want = [15.0, 4.0, 1.0 / 3.0, 1.0 / 3.0, 0.0, 1.0 / 3.0];
+        assert_eq!(last_q[0], 15.0);
+        for (got, want) in last_q.iter().zip(want) {
+            assert!((got - want).abs() < 1e-14, "{last_q:?} vs {want:?}");
+        }
+        assert_eq!(t.pixels.len(), 13, "x = 2, …, 14");
+        // The last pixel written, x = 14: k = 12/13 of the way in p′, so 1/w = 1 − (2/3)k =
+        // 5/13, g/w = 1 − k = 1/13 and g = (1/13) ÷ (5/13) = 1/5.
+        let last = t.pixels.last().expect("a pixel");
+        assert_eq!((last.x, last.y), (14, 4));
+        assert!((last.rgba[1] - 0.2).abs() < 1e-12, "{:?}", last.rgba);
+    }
+}

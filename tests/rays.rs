@@ -194,3 +194,32 @@ fn the_listings_as_printed_show_errata_26_and_27() {
         Ok(2.0)
     );
 }
+
+#[test]
+fn ray_plane_marks_its_parallel_guard() {
+    use pixelstep::lessons::ray_plane::{RayPlane, LISTING};
+    use pixelstep::lessons::Lesson;
+    use pixelstep::trace::Value;
+    // Line 2's guard is not in §2.3.1: it carries a ◆ saying so (ERRATA 25).
+    let fix = LISTING.iter().find(|l| l.number == 2).and_then(|l| l.fix);
+    assert!(fix.is_some_and(|f| f.contains("ERRATA 25") && f.contains("parallel")));
+    // The parallel preset stops there: rd = (2, 1), n = (−1, 2), rd·n = 0.
+    let mut l = RayPlane::default();
+    assert!(l.act("Preset: parallel"));
+    let t = l.trace();
+    let last = t.steps.last().expect("steps");
+    assert_eq!(last.line, 3);
+    assert_eq!(last.var("rd·n = 0"), Some(&Value::Bool(true)));
+    // The defaults by hand: (ro − p)·n = (−11, 8)·(−1, 2) = 27, rd·n = (2, −1)·(−1, 2) = −4,
+    // so dist = 27/√5, speed = −4/√5 and t = −dist ÷ speed = 27/4.
+    let t = RayPlane::default().trace();
+    let s1 = t.steps.iter().find(|s| s.line == 1).expect("line 1");
+    let num = |s: &pixelstep::trace::Step, k| match s.var(k) {
+        Some(Value::Num(v)) => *v,
+        _ => panic!("{k}"),
+    };
+    assert!((num(s1, "dist") - 27.0 / 5f64.sqrt()).abs() < 1e-12);
+    assert!((num(s1, "speed") + 4.0 / 5f64.sqrt()).abs() < 1e-12);
+    let s4 = t.steps.iter().find(|s| s.line == 4).expect("line 4");
+    assert_eq!(num(s4, "t"), 6.75);
+}

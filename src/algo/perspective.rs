@@ -60,6 +60,8 @@ struct State {
     recovered: Option<HPoint>,
     linear: Option<[f64; 3]>,
     pixel: Option<(i64, i64)>,
+    /// The value line 8 rounds, when it lies within [`crate::trace::TIE`] of a half.
+    tie: Option<f64>,
     stop: Option<&'static str>,
 }
 
@@ -104,6 +106,10 @@ impl State {
         if let Some(s) = self.stop {
             v.push(("stopped", Value::Text(s)));
         }
+        v.extend(
+            self.tie
+                .and_then(|t| crate::trace::tie_var("q_j near a half", t)),
+        );
         v
     }
 }
@@ -172,7 +178,12 @@ pub fn perspective_line<R: Recorder>(e0: HPoint, e1: HPoint, screen: Screen, rec
         rec.step(7, || st.vars());
         let (x, y) = (to_pixel(round_half_up(q[0])), to_pixel(round_half_up(q[1])));
         st.pixel = Some((x, y));
+        // q_i is whole; only q_j (x/w or y/w) can lie near a half.
+        st.tie = [q[0], q[1]]
+            .into_iter()
+            .find(|&v| crate::trace::near_tie(v));
         rec.step(8, || st.vars());
+        st.tie = None;
         if screen.contains(x, y) {
             rec.plot(fragment(x, y, [back[3], back[4], back[5]]));
         }

@@ -14,15 +14,31 @@ pub const LISTING: [ListingLine; 9] = [
         0,
         "pick i and order the ends as Algorithm 1.1 (lines 1–10)",
     ),
-    line(3, 0, "dp ⇐ Δp′ ÷ Δp′_i"),
+    fixed(
+        3,
+        0,
+        "dp ⇐ Δp′ ÷ Δp′_i   (stop if Δp′_i = 0)",
+        "Added, as Algorithm 1.1's line 11: when Δp′_i = 0 both ends fall on one screen \
+         point and this division is 0 ÷ 0; the booklet does not say, so the app stops and \
+         draws nothing (ERRATA 4a).",
+    ),
     fixed(
         4,
         0,
         "dp0 ⇐ (max(⌈p1′_i⌉, 0) − p1′_i) dp",
-        "§1.8's clipped start.",
+        "§1.8's version of this line: Algorithm 1.1's §1.4.1 form, which §1.6.1 uses, is \
+         (⌈p1′_i⌉ − p1′_i) dp. Starting at the first column on the screen keeps the work \
+         bounded by the screen.",
     ),
     line(5, 0, "q ⇐ p1′ + dp0"),
-    line(6, 0, "while q_i < min(p2′_i, size_i) do"),
+    fixed(
+        6,
+        0,
+        "while q_i < min(p2′_i, size_i) do   — “<”, not “≤”",
+        "§1.8: the loop also ends at the screen's edge (Algorithm 1.1, which §1.6.1 runs on \
+         p′, stops at p2′_i only). The excluded end is the one with the larger i, whichever \
+         end was given first (ERRATA 4c).",
+    ),
     fixed(
         7,
         1,
@@ -33,7 +49,14 @@ pub const LISTING: [ListingLine; 9] = [
          so it cannot be ¾, and g = 0 would be the far end's colour (ERRATA 9). The preset \
          'booklet example' shows it at pixel 10.",
     ),
-    line(8, 1, "plotPixel(round(q_x), round(q_y), (r, g, b))"),
+    fixed(
+        8,
+        1,
+        "plotPixel(round(q_x), round(q_y), (r, g, b))",
+        "round(v) is ⌊v + ½⌋ here: the booklet does not say, and banker's rounding would \
+         change which pixels are drawn (ERRATA 4b). Pixels off the screen in j are skipped, \
+         and each colour channel is clamped to [0, 1].",
+    ),
     line(9, 1, "q ⇐ q + dp"),
 ];
 
@@ -103,6 +126,8 @@ impl Lesson for Perspective {
              would give: the far end's colour takes over too early.",
             "The default is the booklet's worked example, scaled by 8 and moved onto the \
              screen; its middle pixel is pixel 10.",
+            "The handles p0 and p1 are the worked example's ends; the listing, like Algorithm \
+             1.1, calls them p1′ and p2′ once ordered along i, p1′ the end with the smaller i.",
         ]
     }
     fn params(&self) -> Vec<Param> {
@@ -209,11 +234,37 @@ impl Lesson for Perspective {
             marks.push(Mark::PixelOutline { x: *px, y: *py });
         }
         if let Some(Value::Vector { values, .. }) = step.var("q") {
+            let q = [values[0], values[1]];
+            // On (or next to) an end, whose handle's name sits below and right of it, q's
+            // name moves off the line to the side away from the handle's name and from the
+            // comparison strip: two names at one place would read as one.
+            let near = |e: [f64; 2]| (q[0] - e[0]).abs() < 1.0 && (q[1] - e[1]).abs() < 1.0;
+            let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+            let len = dx.hypot(dy);
+            let crowded = (near(a) || near(b)) && len > 0.0;
             marks.push(Mark::Point {
-                at: [values[0], values[1]],
-                label: "q",
+                at: q,
+                label: if crowded { "" } else { "q" },
                 role: Role::Current,
             });
+            if crowded {
+                let strip_above = matches!(step.var("pixel"), Some(Value::Pixel(_, py)) if *py < 2);
+                // A normal of the line: up (or down, when the strip is above) for a shallow
+                // line, left for a steep one.
+                let (mut nx, mut ny) = (-dy / len, dx / len);
+                let flip = if dx.abs() > dy.abs() {
+                    (ny < 0.0) != strip_above
+                } else {
+                    nx > 0.0
+                };
+                if flip {
+                    (nx, ny) = (-nx, -ny);
+                }
+                marks.push(Mark::Label {
+                    at: [q[0] + 0.9 * nx - 0.15, q[1] + 0.9 * ny],
+                    text: "q".into(),
+                });
+            }
         }
         marks
     }

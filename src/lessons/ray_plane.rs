@@ -17,19 +17,29 @@ pub const LISTING: [ListingLine; 7] = [
         1,
         0,
         "dist ⇐ (ro − p)·n ÷ ‖n‖;  speed ⇐ rd·n ÷ ‖n‖",
-        "dist is how far ro is from the plane (signed), speed how much nearer each unit of t \
-         brings the ray. §2.3.1 sets these two \"equal\"; dividing one by the other is what \
-         gives t = −dist ÷ speed (ERRATA 25).",
+        "dist is ro's signed distance from the plane (positive on the side n points to), \
+         speed how much that distance changes per unit of t (of the opposite sign to dist \
+         while the ray closes in: the booklet's distance travelled toward the plane per unit \
+         t is −rd·n ÷ ‖n‖, that is −speed). §2.3.1 sets these two \"equal\"; dividing one by \
+         the other is what gives t = −dist ÷ speed, line 4's formula (ERRATA 25).",
     ),
-    line(2, 0, "if rd·n = 0 then"),
+    fixed(
+        2,
+        0,
+        "if rd·n = 0 then",
+        "Added (lines 2–3): the booklet divides by rd·n without a check. rd·n = 0 means the \
+         ray runs parallel to the plane: it never meets it, or, when (p − ro)·n = 0 too, lies \
+         in it and touches it at every t, so there is no single hit to return; either way \
+         line 4 would divide by 0 (ERRATA 25).",
+    ),
     line(3, 1, "return no intersection          — parallel"),
     line(4, 0, "t ⇐ (p − ro)·n ÷ (rd·n)"),
     fixed(
         5,
         0,
         "if t < 0 then",
-        "Added: the booklet stops at the formula, but a plane behind the origin is not hit \
-         (ERRATA 25).",
+        "Added (lines 5–6): the booklet stops at the formula, but a plane behind the origin \
+         is not hit (ERRATA 25).",
     ),
     line(6, 1, "return no intersection          — behind the origin"),
     line(7, 0, "return t"),
@@ -90,8 +100,8 @@ impl Lesson for RayPlane {
     fn notes(&self) -> &'static [&'static str] {
         &[
             "Drawn to scale in the plane z = 0: the plane is the line through p across n. The \
-             dashed segment is ro's distance to the plane; each unit of t closes rd·n ÷ ‖n‖ of \
-             it, so t is their ratio.",
+             dashed segment is ro's distance to the plane, dist; each unit of t changes it by \
+             speed = rd·n ÷ ‖n‖, so t = −dist ÷ speed.",
             "Neither rd nor n needs unit length: their lengths cancel in t.",
             "Buttons set the named cases: a hit, a parallel ray (rd·n = 0) and a plane behind \
              the origin (t < 0).",
