@@ -7,10 +7,15 @@
 //! fonts egui ships, read with skrifa) and `png` encodes it; the web page paints the same
 //! figure on a browser canvas ([`paint_figure`]).
 //!
+//! Labels (handles' names, marks' labels, overdraw counts) are placed by [`crate::labels`]
+//! with the bundled fonts' metrics, the same boxes for the SVG and the picture ([`label_boxes`]
+//! gives them to the tests), and drawn last on a backing (the SVG: a halo).
+//!
 //! Colours are the canvas's light theme (the Okabe–Ito palette of `ui/canvas.rs`).
 
 use std::fmt::Write as _;
 
+use crate::labels::{place, side_box, Bbox, Label, Side};
 use crate::lessons::{describe, Lesson, Mark, Role};
 use crate::trace::{Fragment, Trace};
 
@@ -88,6 +93,12 @@ pub trait Painter {
     fn text(&mut self, at: (f64, f64), size: f64, anchor: Anchor, fill: Rgb, text: &str);
     /// Clips what follows to `r`, or ends the clip with `None`.
     fn clip(&mut self, r: Option<[f64; 4]>);
+    /// A label: text starting at `at` (its baseline) over a backing `r` of the figure's white,
+    /// 85 % opaque, so that it reads on any pixel's colour.
+    fn label(&mut self, r: [f64; 4], at: (f64, f64), size: f64, fill: Rgb, text: &str) {
+        self.rect(r, ink::WHITE, 0.85, false);
+        self.text(at, size, Anchor::Start, fill, text);
+    }
 }
 
 /// `text` broken at spaces into lines of at most `width` characters.
@@ -243,37 +254,12 @@ fn paint(lesson: &dyn Lesson, trace: &Trace, l: &Layout, p: &mut dyn Painter) {
             .collect();
         p.dots(&centres, r, ink::DOT);
     }
-    let every = [1, 2, 5, 10, 20, 50, 100, 200]
-        .into_iter()
-        .find(|&n| n as f64 * cell >= 26.0)
-        .unwrap_or(500);
-    for x in (0..screen.width).filter(|x| x % every == 0) {
-        let (px, py) = f.at([x as f64, -0.5]);
-        p.text(
-            (px, py + 16.0),
-            13.0,
-            Anchor::Middle,
-            ink::INK,
-            &x.to_string(),
-        );
-    }
-    for y in (0..screen.height).filter(|y| y % every == 0) {
-        let (px, py) = f.at([-0.5, y as f64]);
-        p.text(
-            (px - 5.0, py + 4.5),
-            13.0,
-            Anchor::End,
-            ink::INK,
-            &y.to_string(),
-        );
+    for n in axis_numbers(screen, lesson.grid_columns(), f) {
+        p.text(n.at, AXIS_SIZE, n.anchor, ink::INK, &n.text);
     }
     // Pixels written more than once.
     if lesson.outline_overdraw() {
-        let mut count: std::collections::BTreeMap<(i64, i64), u32> = Default::default();
-        for px in pixels {
-            *count.entry((px.x, px.y)).or_default() += 1;
-        }
-        for (&(x, y), _) in count.iter().filter(|(_, &n)| n > 1) {
+        for &((x, y), _) in &overdrawn(lesson, pixels) {
             let (px, py) = f.at([x as f64 - 0.5, y as f64 + 0.5]);
             p.rect_outline(
                 [px + 1.0, py + 1.0, cell - 2.0, cell - 2.0],
@@ -281,21 +267,22 @@ fn paint(lesson: &dyn Lesson, trace: &Trace, l: &Layout, p: &mut dyn Painter) {
             );
         }
     }
-    // The marks, clipped to the grid and its margin.
-    let (c0, c1) = (
-        f.at([-1.5 - margin, h + 0.5 + margin]),
-        f.at([w + 0.5 + margin, -1.5 - margin]),
-    );
-    p.clip(Some([c0.0, c0.1, c1.0 - c0.0, c1.1 - c0.1]));
+    // The marks, clipped to the grid and its margin; their labels come last, unclipped.
+    let clip = marks_clip(lesson, f);
+    p.clip(Some([clip.x0, clip.y0, clip.width(), clip.height()]));
     let wide = (cell * 0.08).clamp(2.0, 4.0);
-    if let Some(s) = trace.steps.get(l.step) {
-        for mark in lesson.marks(s) {
-            draw_mark(p, f, wide, &mark);
-        }
+    let marks = trace
+        .steps
+        .get(l.step)
+        .map(|s| lesson.marks(s))
+        .unwrap_or_default();
+    for mark in &marks {
+        draw_mark(p, f, wide, mark);
     }
     p.clip(None);
-    let radius = (cell * 0.28).clamp(7.0, 14.0);
-    for handle in lesson.handles() {
+    let radius = handle_radius(cell);
+    let handles = lesson.handles();
+    for handle in &handles {
         if !finite(handle.at) {
             continue;
         }
@@ -306,12 +293,19 @@ fn paint(lesson: &dyn Lesson, trace: &Trace, l: &Layout, p: &mut dyn Painter) {
             Some(rgb8(handle.rgb)),
             Some(Pen::solid(ink::INK, 2.0)),
         );
-        p.text(
-            (x + radius + 2.0, y + radius + 14.0),
-            15.0,
-            Anchor::Start,
-            ink::INK,
-            handle.name,
+    }
+    // Every label over everything else, each on a backing (or halo) so that it reads on any
+    // pixel's colour.
+    let placed = place_labels(lesson, l, pixels, &marks, &handles);
+    for label in &placed.labels {
+        let b = label.bbox;
+        let baseline = b.y0 + LABEL_PAD[1] + label.size * label_ascent();
+        p.label(
+            [b.x0, b.y0, b.width(), b.height()],
+            (b.x0 + LABEL_PAD[0], baseline),
+            label.size,
+            label.rgb,
+            &label.text,
         );
     }
     let top = PAD + (h + 2.0 * margin) * cell + 40.0;
@@ -323,6 +317,404 @@ fn paint(lesson: &dyn Lesson, trace: &Trace, l: &Layout, p: &mut dyn Painter) {
             ink::INK,
             text,
         );
+    }
+}
+
+/// The axis numbers' size, in figure units.
+const AXIS_SIZE: f64 = 13.0;
+/// The size of handles' names and of the labels of arrows and points.
+const LABEL_SIZE: f64 = 15.0;
+/// The size of free captions on the grid (`Mark::Label`).
+const CAPTION_SIZE: f64 = 14.0;
+/// The overdraw counts' size (13 at least, as on the canvas).
+const COUNT_SIZE: f64 = 13.0;
+/// Room between a label's text and the edge of its backing, x and y, in figure units.
+const LABEL_PAD: [f64; 2] = [2.0, 1.0];
+
+/// One axis number: where its baseline is, and how it is anchored there.
+struct AxisNumber {
+    text: String,
+    at: (f64, f64),
+    anchor: Anchor,
+}
+
+/// The numbers along the bottom and the left of the grid, every 1, 2, 5, … pixels so that
+/// they stay 26 units apart.
+/// The axis numbers along the bottom (of the pixel grid's `columns` only: a lesson's own panel
+/// right of them has its own axes) and the left.
+fn axis_numbers(screen: crate::algo::Screen, columns: i64, f: &Frame) -> Vec<AxisNumber> {
+    let every = [1, 2, 5, 10, 20, 50, 100, 200]
+        .into_iter()
+        .find(|&n| n as f64 * f.cell >= 26.0)
+        .unwrap_or(500);
+    let mut out = Vec::new();
+    for x in (0..screen.width.min(columns)).filter(|x| x % every == 0) {
+        let (px, py) = f.at([x as f64, -0.5]);
+        out.push(AxisNumber {
+            text: x.to_string(),
+            at: (px, py + 16.0),
+            anchor: Anchor::Middle,
+        });
+    }
+    for y in (0..screen.height).filter(|y| y % every == 0) {
+        let (px, py) = f.at([-0.5, y as f64]);
+        out.push(AxisNumber {
+            text: y.to_string(),
+            at: (px - 5.0, py + 4.5),
+            anchor: Anchor::End,
+        });
+    }
+    out
+}
+
+/// The pixels written more than once by the step (on the screen), with their counts, in
+/// order; none for a lesson that does not outline overdraw.
+fn overdrawn(lesson: &dyn Lesson, pixels: &[Fragment]) -> Vec<((i64, i64), u32)> {
+    if !lesson.outline_overdraw() {
+        return Vec::new();
+    }
+    let screen = lesson.screen();
+    let mut count: std::collections::BTreeMap<(i64, i64), u32> = Default::default();
+    for px in pixels.iter().filter(|px| screen.contains(px.x, px.y)) {
+        *count.entry((px.x, px.y)).or_default() += 1;
+    }
+    count.into_iter().filter(|&(_, n)| n > 1).collect()
+}
+
+/// What the marks are clipped to: the grid, its margin and one pixel more on each side.
+fn marks_clip(lesson: &dyn Lesson, f: &Frame) -> Bbox {
+    let screen = lesson.screen();
+    let (w, h) = (screen.width as f64, screen.height as f64);
+    let m = f.margin;
+    let (a, b) = (f.at([-1.5 - m, h + 0.5 + m]), f.at([w + 0.5 + m, -1.5 - m]));
+    Bbox {
+        x0: a.0,
+        y0: a.1,
+        x1: b.0,
+        y1: b.1,
+    }
+}
+
+/// A handle's radius on a grid of `cell` units a pixel.
+fn handle_radius(cell: f64) -> f64 {
+    (cell * 0.28).clamp(7.0, 14.0)
+}
+
+/// A point mark's radius (its dot's, or half its cross's side).
+fn point_radius(cell: f64) -> f64 {
+    (cell * 0.14).clamp(4.0, 8.0)
+}
+
+/// The bundled fonts the raster figure draws its text with (egui's Ubuntu Light, then Hack for
+/// the symbols it lacks).
+#[cfg(not(target_arch = "wasm32"))]
+fn label_fonts() -> Option<[skrifa::FontRef<'static>; 2]> {
+    Some([
+        skrifa::FontRef::new(epaint_default_fonts::UBUNTU_LIGHT).ok()?,
+        skrifa::FontRef::new(epaint_default_fonts::HACK_REGULAR).ok()?,
+    ])
+}
+
+/// How far text rises above its baseline, per unit of size: Ubuntu Light's ascent.
+fn label_ascent() -> f64 {
+    text_metrics().0
+}
+
+/// Ubuntu Light's ascent and descent (both positive), per unit of size. Natively read from
+/// the font (skrifa); the web page, which draws with the browser's sans-serif, uses the same
+/// numbers (0.932 and 0.189 of the size) written out.
+fn text_metrics() -> (f64, f64) {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        use skrifa::prelude::{LocationRef, Size};
+        use skrifa::MetadataProvider as _;
+        if let Some([ubuntu, _]) = label_fonts() {
+            let m = ubuntu.metrics(Size::new(1.0), LocationRef::default());
+            return (f64::from(m.ascent), f64::from(-m.descent));
+        }
+    }
+    (0.932, 0.189)
+}
+
+/// The advance width of `text` at `size`, in the units of `size`: natively the sum of the
+/// bundled fonts' advances (what the raster figure lays out; a character neither font has
+/// adds nothing), on the web an estimate of 0.55 of the size a character.
+pub fn text_width(text: &str, size: f64) -> f64 {
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        use skrifa::prelude::{LocationRef, Size};
+        use skrifa::MetadataProvider as _;
+        if let Some(fonts) = label_fonts() {
+            let mut width = 0.0_f64;
+            for ch in text.chars() {
+                let Some((font, gid)) = fonts
+                    .iter()
+                    .find_map(|f| f.charmap().map(ch).map(|g| (f, g)))
+                else {
+                    continue;
+                };
+                let size = Size::new(size as f32);
+                width += f64::from(
+                    font.glyph_metrics(size, LocationRef::default())
+                        .advance_width(gid)
+                        .unwrap_or(size.ppem().unwrap_or(0.0) * 0.5),
+                );
+            }
+            return width;
+        }
+    }
+    0.55 * size * text.chars().count() as f64
+}
+
+/// The box of a label's text at `size`, with its backing's padding: `[w, h]`.
+fn label_size(text: &str, size: f64) -> [f64; 2] {
+    let (ascent, descent) = text_metrics();
+    [
+        text_width(text, size) + 2.0 * LABEL_PAD[0],
+        (ascent + descent) * size + 2.0 * LABEL_PAD[1],
+    ]
+}
+
+/// A label the figure draws: its text, size and colour, and the box the placer chose.
+struct PlacedLabel {
+    text: String,
+    size: f64,
+    rgb: Rgb,
+    bbox: Bbox,
+}
+
+/// The step's labels placed, and what they were placed among.
+struct Placed {
+    labels: Vec<PlacedLabel>,
+    handles: Vec<(String, Bbox)>,
+    axes: Vec<(String, Bbox)>,
+    bounds: Bbox,
+}
+
+/// Where the labels may go: the figure above the caption, 2 units in from its edges.
+fn label_bounds(l: &Layout) -> Bbox {
+    let f = &l.frame;
+    let bottom = PAD + (f.height + 2.0 * f.margin) * f.cell + 26.0;
+    Bbox {
+        x0: 2.0,
+        y0: 2.0,
+        x1: l.width - 2.0,
+        y1: bottom,
+    }
+}
+
+/// Collects the step's labels — the handles' names, the overdraw counts, then the marks'
+/// labels in order — and places them ([`crate::labels::place`]) among the handles, the points'
+/// dots and the axis numbers, inside the figure.
+fn place_labels(
+    lesson: &dyn Lesson,
+    l: &Layout,
+    pixels: &[Fragment],
+    marks: &[Mark],
+    handles: &[crate::lessons::Handle],
+) -> Placed {
+    let f = &l.frame;
+    let cell = f.cell;
+    let bounds = label_bounds(l);
+    let clip = marks_clip(lesson, f);
+    let pt = |p: (f64, f64)| [p.0, p.1];
+    let mut labels: Vec<(Label, String, f64, Rgb)> = Vec::new();
+    let mut obstacles: Vec<Bbox> = Vec::new();
+    // The axis numbers, measured as the raster figure draws them.
+    let axes: Vec<(String, Bbox)> = axis_numbers(lesson.screen(), lesson.grid_columns(), f)
+        .into_iter()
+        .map(|n| {
+            let w = text_width(&n.text, AXIS_SIZE);
+            let x = match n.anchor {
+                Anchor::Start => n.at.0,
+                Anchor::Middle => n.at.0 - w / 2.0,
+                Anchor::End => n.at.0 - w,
+            };
+            let (a, d) = text_metrics();
+            let b = Bbox::new(x, n.at.1 - a * AXIS_SIZE, w, (a + d) * AXIS_SIZE);
+            (n.text, b)
+        })
+        .collect();
+    obstacles.extend(axes.iter().map(|(_, b)| *b));
+    // Handles: their circles are obstacles; their names go first, right below them.
+    let radius = handle_radius(cell);
+    let mut handle_boxes = Vec::new();
+    for h in handles.iter().filter(|h| finite(h.at)) {
+        let c = pt(f.at(h.at));
+        let circle = Bbox::around(c, radius + 1.0);
+        handle_boxes.push((h.name.to_owned(), circle));
+        obstacles.push(circle);
+        if !h.name.is_empty() && bounds.contains(c) {
+            let size = label_size(h.name, LABEL_SIZE);
+            labels.push((
+                Label::beside(circle, size, 2.0, Side::RightBelow),
+                h.name.to_owned(),
+                LABEL_SIZE,
+                ink::INK,
+            ));
+        }
+    }
+    // Overdraw counts: in their pixel's top right corner, where there is room for them.
+    if cell >= 20.0 {
+        for ((x, y), n) in overdrawn(lesson, pixels) {
+            let (px, py) = f.at([x as f64 - 0.5, y as f64 + 0.5]);
+            let text = format!("×{n}");
+            let size = label_size(&text, COUNT_SIZE);
+            let pixel = Bbox::new(px, py, cell, cell);
+            let first = Bbox::new(px + cell - 2.0 - size[0], py + 2.0, size[0], size[1]);
+            labels.push((
+                Label::at(pixel, size, 1.0, first),
+                text,
+                COUNT_SIZE,
+                ink::BOUNDARY,
+            ));
+        }
+    }
+    // The marks' labels, and the points' dots as obstacles.
+    for mark in marks {
+        match *mark {
+            Mark::Arrow {
+                from,
+                to,
+                label,
+                role,
+            } => {
+                let (a, b) = (f.at(from), f.at(to));
+                let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+                let len = dx.hypot(dy);
+                let mid = [a.0 + dx / 2.0, a.1 + dy / 2.0];
+                if label.is_empty() || !(finite(from) && finite(to)) || len < 1.0 {
+                    continue;
+                }
+                if !clip.contains(mid) {
+                    continue;
+                }
+                let (ux, uy) = (dx / len, dy / len);
+                let size = label_size(label, LABEL_SIZE);
+                let at = [mid[0] - uy * 14.0, mid[1] + ux * 14.0];
+                let colour = match role {
+                    Role::StartOffset => ink::START_OFFSET,
+                    Role::Increment => ink::INCREMENT,
+                    _ => ink::INK,
+                };
+                labels.push((
+                    Label::at(
+                        Bbox::around(mid, 0.0),
+                        size,
+                        6.0,
+                        Bbox::centred(at, size[0], size[1]),
+                    ),
+                    label.to_owned(),
+                    LABEL_SIZE,
+                    colour,
+                ));
+            }
+            Mark::Point { at, label, role } => {
+                if !finite(at) {
+                    continue;
+                }
+                let c = pt(f.at(at));
+                if !clip.contains(c) {
+                    continue;
+                }
+                let dot = Bbox::around(c, point_radius(cell));
+                obstacles.push(dot);
+                if label.is_empty() {
+                    continue;
+                }
+                let size = label_size(label, LABEL_SIZE);
+                let (side, colour) = if role == Role::Boundary {
+                    (Side::RightAbove, ink::BOUNDARY)
+                } else {
+                    (Side::RightBelow, ink::CURRENT)
+                };
+                labels.push((
+                    Label::beside(dot, size, 2.0, side),
+                    label.to_owned(),
+                    LABEL_SIZE,
+                    colour,
+                ));
+            }
+            Mark::Label { at, ref text } => {
+                if !finite(at) || text.is_empty() {
+                    continue;
+                }
+                let c = pt(f.at(at));
+                if !clip.contains(c) {
+                    continue;
+                }
+                // Left-aligned at the point, centred on it vertically (where it always was).
+                let size = label_size(text, CAPTION_SIZE);
+                let anchor = Bbox::around(c, 0.0);
+                labels.push((
+                    Label::at(anchor, size, 2.0, side_box(&anchor, size, 0.0, Side::Right)),
+                    text.to_string(),
+                    CAPTION_SIZE,
+                    ink::INK,
+                ));
+            }
+            _ => {}
+        }
+    }
+    let requests: Vec<Label> = labels.iter().map(|(r, ..)| *r).collect();
+    let boxes = place(&requests, &obstacles, bounds);
+    Placed {
+        labels: labels
+            .into_iter()
+            .zip(boxes)
+            .map(|((_, text, size, rgb), bbox)| PlacedLabel {
+                text,
+                size,
+                rgb,
+                bbox,
+            })
+            .collect(),
+        handles: handle_boxes,
+        axes,
+        bounds,
+    }
+}
+
+/// The label boxes of a figure, in figure units (y down), for tests: computed exactly as
+/// [`svg`] and [`pixmap`] place them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LabelBoxes {
+    /// Each label's text and the box it was given (its text and backing), in placing order:
+    /// the handles' names, the overdraw counts, then the marks' labels.
+    pub labels: Vec<(String, Bbox)>,
+    /// Each handle's name and its circle's box.
+    pub handles: Vec<(String, Bbox)>,
+    /// Each axis number and its box.
+    pub axes: Vec<(String, Bbox)>,
+    /// Where labels may go: the figure above its caption.
+    pub bounds: Bbox,
+}
+
+/// The placed label boxes of the figure of step `step` (clamped to the last), `cell` units a
+/// pixel, with the handles' and axis numbers' boxes and the figure's bounds.
+pub fn label_boxes(lesson: &dyn Lesson, trace: &Trace, step: usize, cell: f64) -> LabelBoxes {
+    let l = layout(lesson, trace, step, cell);
+    let marks = trace
+        .steps
+        .get(l.step)
+        .map(|s| lesson.marks(s))
+        .unwrap_or_default();
+    let placed = place_labels(
+        lesson,
+        &l,
+        trace.pixels_at(l.step),
+        &marks,
+        &lesson.handles(),
+    );
+    LabelBoxes {
+        labels: placed
+            .labels
+            .into_iter()
+            .map(|p| (p.text, p.bbox))
+            .collect(),
+        handles: placed.handles,
+        axes: placed.axes,
+        bounds: placed.bounds,
     }
 }
 
@@ -356,12 +748,7 @@ fn draw_mark(p: &mut dyn Painter, f: &Frame, wide: f64, mark: &Mark) {
                 p.segments(&[[f.at(from), f.at(to)]], pen_of(role, wide));
             }
         }
-        Mark::Arrow {
-            from,
-            to,
-            label,
-            role,
-        } => {
+        Mark::Arrow { from, to, role, .. } => {
             if !(finite(from) && finite(to)) {
                 return;
             }
@@ -381,17 +768,13 @@ fn draw_mark(p: &mut dyn Painter, f: &Frame, wide: f64, mark: &Mark) {
             let left = (b.0 - head * (ux - 0.5 * uy), b.1 - head * (uy + 0.5 * ux));
             let right = (b.0 - head * (ux + 0.5 * uy), b.1 - head * (uy - 0.5 * ux));
             p.segments(&[[a, b], [left, b], [b, right]], Pen::solid(colour, wide));
-            if !label.is_empty() {
-                let (mx, my) = (a.0 + dx / 2.0 - uy * 14.0, a.1 + dy / 2.0 + ux * 14.0);
-                p.text((mx, my + 5.0), 15.0, Anchor::Middle, colour, label);
-            }
         }
-        Mark::Point { at, label, role } => {
+        Mark::Point { at, role, .. } => {
             if !finite(at) {
                 return;
             }
             let (x, y) = f.at(at);
-            let r = (f.cell * 0.14).clamp(4.0, 8.0);
+            let r = point_radius(f.cell);
             if role == Role::Boundary {
                 p.segments(
                     &[
@@ -400,26 +783,12 @@ fn draw_mark(p: &mut dyn Painter, f: &Frame, wide: f64, mark: &Mark) {
                     ],
                     Pen::solid(ink::BOUNDARY, 2.5),
                 );
-                p.text(
-                    (x + r + 2.0, y - r - 2.0),
-                    15.0,
-                    Anchor::Start,
-                    ink::BOUNDARY,
-                    label,
-                );
             } else {
                 p.circle(
                     (x, y),
                     r,
                     Some(ink::CURRENT),
                     Some(Pen::solid(ink::INK, 1.5)),
-                );
-                p.text(
-                    (x + r + 2.0, y + r + 14.0),
-                    15.0,
-                    Anchor::Start,
-                    ink::CURRENT,
-                    label,
                 );
             }
         }
@@ -461,12 +830,8 @@ fn draw_mark(p: &mut dyn Painter, f: &Frame, wide: f64, mark: &Mark) {
                 );
             }
         }
-        Mark::Label { at, ref text } => {
-            if finite(at) {
-                let (x, y) = f.at(at);
-                p.text((x, y + 5.0), 14.0, Anchor::Start, ink::INK, text);
-            }
-        }
+        // Drawn with the other labels, once placed.
+        Mark::Label { .. } => {}
         Mark::PixelOutline { x, y } => {
             let (px, py) = f.at([x as f64 - 0.5, y as f64 + 0.5]);
             p.rect_outline(
@@ -582,6 +947,19 @@ impl Painter for Svg {
             at.0,
             at.1,
             hex(fill),
+            escape(text)
+        );
+    }
+    fn label(&mut self, _r: [f64; 4], at: (f64, f64), size: f64, fill: Rgb, text: &str) {
+        // A halo of the figure's white around the glyphs (the stroke painted under the fill),
+        // whatever font the viewer picks for sans-serif.
+        let _ = writeln!(
+            self.out,
+            r#"<text x="{:.2}" y="{:.2}" font-size="{size}" fill="{}" stroke="{}" stroke-width="3" stroke-opacity="0.85" stroke-linejoin="round" paint-order="stroke">{}</text>"#,
+            at.0,
+            at.1,
+            hex(fill),
+            hex(ink::WHITE),
             escape(text)
         );
     }

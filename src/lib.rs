@@ -13,6 +13,7 @@ pub mod algo;
 pub mod cli;
 pub mod compare;
 pub mod export;
+pub mod labels;
 pub mod lessons;
 pub mod trace;
 #[cfg(feature = "app")]

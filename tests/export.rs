@@ -183,3 +183,63 @@ fn every_lesson_paints_a_png_with_text_and_huge_figures_are_cut_down() {
         "{pixels}"
     );
 }
+
+#[test]
+fn labels_sit_on_a_light_backing_even_over_dark_pixels() {
+    // raytrace's chosen pixel sits among dark (shadowed) pixels: its name used to be black
+    // on black. Every label's box is now mostly light: the backing is the figure's white at
+    // 85 %, and the glyphs cover only part of it.
+    let lesson = lessons::by_id("raytrace").expect("registered");
+    let trace = lesson.trace();
+    let last = trace.len() - 1;
+    let image = pixmap(lesson.as_ref(), &trace, last, 24.0, 1.0).expect("paints");
+    let boxes = pixelstep::export::label_boxes(lesson.as_ref(), &trace, last, 24.0);
+    assert!(boxes.labels.iter().any(|(t, _)| t == "pixel"), "{boxes:?}");
+    for (text, b) in &boxes.labels {
+        let (mut light, mut all) = (0, 0);
+        for y in b.y0.ceil() as u32..b.y1.floor() as u32 {
+            for x in b.x0.ceil() as u32..b.x1.floor() as u32 {
+                let c = image.pixel(x, y).expect("inside").demultiply();
+                all += 1;
+                if u32::from(c.red()) + u32::from(c.green()) + u32::from(c.blue()) > 3 * 170 {
+                    light += 1;
+                }
+            }
+        }
+        assert!(light * 10 > all * 6, "{text}: {light} of {all} light");
+    }
+}
+
+#[test]
+fn pixels_written_twice_are_counted_in_the_figure() {
+    // circle, r = 7 about (12, 8), the whole run: the mirror images coincide at the octant's
+    // ends — (±7, 0) and (0, ±7) at its start (y = 0), (±5, ±5) at its end (x = −y; 25 + 25 =
+    // 50 is the point nearest r² = 49) — so 8 pixels are written twice, each labelled "×2".
+    let lesson = lessons::by_id("circle").expect("registered");
+    let trace = lesson.trace();
+    let last = trace.len() - 1;
+    let mut seen = std::collections::HashMap::new();
+    for f in trace.pixels_at(last) {
+        *seen.entry((f.x, f.y)).or_insert(0) += 1;
+    }
+    let twice: Vec<_> = seen.iter().filter(|(_, &n)| n > 1).collect();
+    assert_eq!(twice.len(), 8, "{twice:?}");
+    for (x, y) in [
+        (5, 8),
+        (19, 8),
+        (12, 1),
+        (12, 15),
+        (7, 13),
+        (17, 13),
+        (7, 3),
+        (17, 3),
+    ] {
+        assert_eq!(seen.get(&(x, y)), Some(&2), "({x}, {y})");
+    }
+    let boxes = pixelstep::export::label_boxes(lesson.as_ref(), &trace, last, 24.0);
+    let counts = boxes.labels.iter().filter(|(t, _)| t == "×2").count();
+    assert_eq!(counts, 8, "{:?}", boxes.labels);
+    // Small figures leave them out (as the canvas does below 20 points a pixel).
+    let small = pixelstep::export::label_boxes(lesson.as_ref(), &trace, last, 12.0);
+    assert!(small.labels.iter().all(|(t, _)| !t.starts_with('×')));
+}

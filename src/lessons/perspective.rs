@@ -228,7 +228,8 @@ impl Lesson for Perspective {
                 }
                 marks.push(Mark::Label {
                     at: [first as f64 - 0.4, strip as f64 - 0.9],
-                    text: "linear interpolation (wrong in perspective), for comparison".into(),
+                    // Short: it must fit beside the strip on the smallest figure.
+                    text: "plain linear (wrong)".into(),
                 });
             }
             marks.push(Mark::PixelOutline { x: *px, y: *py });

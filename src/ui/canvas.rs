@@ -3,6 +3,7 @@
 
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Shape, Stroke, StrokeKind, Ui, Vec2};
 
+use crate::labels::{place, side_box, Bbox, Label, Side};
 use crate::lessons::{Lesson, Mark, Role};
 use crate::trace::{Fragment, Step};
 
@@ -333,13 +334,13 @@ fn full_view_texture(
     made
 }
 
-/// The full view, fitted into `area` with its caption above.
+/// The full view, fitted into `area` with its `caption` above.
 fn draw_full_view(
     painter: &egui::Painter,
     area: Rect,
     texture: &egui::TextureHandle,
     size: [usize; 2],
-    factor: i64,
+    caption: String,
     visuals: &egui::Visuals,
 ) {
     let (w, h) = (size[0] as f32, size[1] as f32);
@@ -351,7 +352,7 @@ fn draw_full_view(
     painter.text(
         area.min,
         Align2::LEFT_TOP,
-        format!("the same scene, {factor}× finer (the final picture)"),
+        caption,
         FontId::proportional(13.0),
         visuals.text_color(),
     );
@@ -554,7 +555,8 @@ pub fn canvas_ui(
                 egui::pos2(r.max.x - 10.0, below.min.y),
             )
         };
-        draw_full_view(&painter, area, &texture, size, factor, ui.visuals());
+        let caption = lesson.full_view_caption(factor);
+        draw_full_view(&painter, area, &texture, size, caption, ui.visuals());
     }
     let fit = View::fit(grid_area, screen.width, screen.height, lesson.margin());
     let mut view = fit.zoomed(&mut zoom);
@@ -658,23 +660,34 @@ pub fn canvas_ui(
             }
         }
     }
+    // What the lesson's labels must not cover, and the labels themselves (placed together
+    // once the handles are known; see `crate::labels`).
+    let mut obstacles: Vec<Bbox> = Vec::new();
+    let mut counts: Vec<PendingLabel> = Vec::new();
     // The labels sit along the bottom and left of what is shown of the grid.
     let font = FontId::proportional(13.0);
     let every = label_every(view.scale, 26.0);
     // (Zoomed in, a cell cut by the frame's edge has no label: its centre may be off it.)
     let inner = shown.shrink(4.0);
-    for x in columns.clone().filter(|x| x % every == 0) {
+    // Only the pixel grid's columns: a lesson's own panel right of it has its own axes.
+    let grid_columns = lesson.grid_columns();
+    for x in columns
+        .clone()
+        .filter(|x| x % every == 0 && *x < grid_columns)
+    {
         let at = view.to_screen([x as f64, 0.0]).x;
         if zoom.is_fit() || (inner.left()..=inner.right()).contains(&at) {
             let p = Pos2::new(at, shown.bottom() + 4.0);
-            labels_painter.text(p, Align2::CENTER_TOP, x, font.clone(), pal.ink);
+            let r = labels_painter.text(p, Align2::CENTER_TOP, x, font.clone(), pal.ink);
+            obstacles.push(bbox(r));
         }
     }
     for y in rows.clone().filter(|y| y % every == 0) {
         let at = view.to_screen([0.0, y as f64]).y;
         if zoom.is_fit() || (inner.top()..=inner.bottom()).contains(&at) {
             let p = Pos2::new(shown.left() - 5.0, at);
-            labels_painter.text(p, Align2::RIGHT_CENTER, y, font.clone(), pal.ink);
+            let r = labels_painter.text(p, Align2::RIGHT_CENTER, y, font.clone(), pal.ink);
+            obstacles.push(bbox(r));
         }
     }
 
@@ -698,17 +711,29 @@ pub fn canvas_ui(
             StrokeKind::Inside,
         );
         if view.scale >= 20.0 {
-            painter.text(
-                rect.right_top() + Vec2::new(-2.0, 1.0),
-                Align2::RIGHT_TOP,
+            // Big enough to read from the back of the room in lecture mode; in the pixel's top
+            // right corner, where there is room.
+            let galley = painter.layout_no_wrap(
                 format!("×{n}"),
-                FontId::proportional(11.0),
+                FontId::proportional(13.0 * thick.max(1.0)),
                 pal.boundary,
             );
+            let size = padded(galley.size());
+            let first = Bbox::new(
+                f64::from(rect.right()) - 2.0 - size[0],
+                f64::from(rect.top()) + 1.0,
+                size[0],
+                size[1],
+            );
+            counts.push(PendingLabel {
+                label: Label::at(bbox(rect), size, 1.0, first),
+                galley,
+                color: pal.boundary,
+            });
         }
     }
     if as_texture && lesson.outline_overdraw() && overdrawn > 0 {
-        labels_painter.text(
+        let r = labels_painter.text(
             shown.right_top() + Vec2::new(0.0, -4.0),
             Align2::RIGHT_BOTTOM,
             if view.scale < TEXTURE_BELOW_SCALE {
@@ -722,9 +747,10 @@ pub fn canvas_ui(
             FontId::proportional(13.0),
             pal.boundary,
         );
+        obstacles.push(bbox(r));
     }
     if !twice.is_empty() {
-        labels_painter.text(
+        let r = labels_painter.text(
             shown.right_top() + Vec2::new(0.0, -4.0),
             Align2::RIGHT_BOTTOM,
             format!(
@@ -734,15 +760,25 @@ pub fn canvas_ui(
             FontId::proportional(13.0),
             pal.boundary,
         );
+        obstacles.push(bbox(r));
     }
 
     // The lesson's marks, clipped to the grid.
     let around = grid_rect.expand(2.0 + view.margin as f32 * view.scale);
     let clipped = painter.with_clip_rect(painter.clip_rect().intersect(around));
     let wide = (view.scale * 0.08).clamp(2.0, 4.0) * thick;
+    let mut mark_labels: Vec<PendingLabel> = Vec::new();
     if let Some(step) = step {
         for mark in lesson.marks(step) {
             draw_mark(&clipped, &view, &pal, wide, &mark);
+            label_of_mark(
+                &clipped,
+                &view,
+                &pal,
+                &mark,
+                &mut mark_labels,
+                &mut obstacles,
+            );
         }
     } else {
         let h = lesson.handles();
@@ -758,6 +794,7 @@ pub fn canvas_ui(
 
     // Handles last, so they sit on top and win the pointer.
     let mut changed = false;
+    let mut handle_labels: Vec<PendingLabel> = Vec::new();
     let radius = (view.scale * 0.28).clamp(7.0, 14.0);
     #[cfg(target_arch = "wasm32")]
     let ui_zoom = ui.ctx().zoom_factor();
@@ -815,12 +852,58 @@ pub fn canvas_ui(
             radius,
             Stroke::new(if hot { 3.5 } else { 2.0 }, pal.ink),
         );
-        painter.text(
-            center + Vec2::new(radius + 2.0, radius + 2.0),
-            Align2::LEFT_TOP,
-            handle.name,
-            FontId::proportional(15.0),
-            pal.ink,
+        // The circle (with its thickest outline) is an obstacle; its name goes right below
+        // it, as the export puts it.
+        let circle = Bbox::around(
+            [f64::from(center.x), f64::from(center.y)],
+            f64::from(radius) + 2.0,
+        );
+        obstacles.push(circle);
+        if !handle.name.is_empty() {
+            let galley =
+                painter.layout_no_wrap(handle.name.to_owned(), FontId::proportional(15.0), pal.ink);
+            let size = padded(galley.size());
+            handle_labels.push(PendingLabel {
+                label: Label::beside(circle, size, 2.0, Side::RightBelow),
+                galley,
+                color: pal.ink,
+            });
+        }
+    }
+
+    // Every label, placed so that none covers another, a handle, a point or an axis number,
+    // nor is cut by the canvas's edge: the handles' names first, the overdraw counts, then the
+    // marks' labels in order. Each sits on a backing of the grid's colour so that it reads on
+    // any pixel.
+    let bounds = bbox(painter.clip_rect().intersect(grid_area));
+    // The lines of text above the grid (the pointer's position, the overdraw count): the
+    // pointer's is reserved whether shown or not, so that labels do not jump under a hover.
+    let sample = painter.layout_no_wrap(
+        "(00.00, 00.00) · pixel (00, 00)".to_owned(),
+        FontId::monospace(13.0),
+        pal.ink,
+    );
+    obstacles.push(bbox(Rect::from_min_size(
+        shown.left_top() - Vec2::new(0.0, 4.0 + sample.size().y),
+        sample.size(),
+    )));
+    let pending: Vec<PendingLabel> = handle_labels
+        .into_iter()
+        .chain(counts)
+        .chain(mark_labels)
+        .collect();
+    let requests: Vec<Label> = pending.iter().map(|p| p.label).collect();
+    let boxes = place(&requests, &obstacles, bounds);
+    for (p, b) in pending.into_iter().zip(boxes) {
+        let r = Rect::from_min_max(
+            Pos2::new(b.x0 as f32, b.y0 as f32),
+            Pos2::new(b.x1 as f32, b.y1 as f32),
+        );
+        painter.rect_filled(r, 3.0, pal.grid_fill.gamma_multiply(0.85));
+        painter.galley(
+            r.min + Vec2::new(LABEL_PAD.x, LABEL_PAD.y),
+            p.galley,
+            p.color,
         );
     }
 
@@ -864,6 +947,136 @@ pub fn canvas_ui(
         changed,
         clicked,
         zoom,
+    }
+}
+
+/// Room between a label's text and the edge of its backing, as in the export.
+const LABEL_PAD: Vec2 = Vec2::new(2.0, 1.0);
+
+/// A label waiting for its place: what [`place`] is asked, and the text to draw there.
+struct PendingLabel {
+    label: Label,
+    galley: std::sync::Arc<egui::Galley>,
+    color: Color32,
+}
+
+/// A screen rectangle as the placer's box.
+fn bbox(r: Rect) -> Bbox {
+    Bbox {
+        x0: f64::from(r.min.x),
+        y0: f64::from(r.min.y),
+        x1: f64::from(r.max.x),
+        y1: f64::from(r.max.y),
+    }
+}
+
+/// A text's size with its backing's padding, `[w, h]`.
+fn padded(size: Vec2) -> [f64; 2] {
+    [
+        f64::from(size.x + 2.0 * LABEL_PAD.x),
+        f64::from(size.y + 2.0 * LABEL_PAD.y),
+    ]
+}
+
+/// A point mark's radius (its dot's, or half its cross's side).
+fn point_radius(view: &View) -> f32 {
+    (view.scale * 0.14).clamp(4.0, 8.0)
+}
+
+/// The label `mark` carries (if it is shown), laid out, with the candidates the export uses;
+/// a point's dot becomes an obstacle.
+fn label_of_mark(
+    painter: &egui::Painter,
+    view: &View,
+    pal: &Palette,
+    mark: &Mark,
+    labels: &mut Vec<PendingLabel>,
+    obstacles: &mut Vec<Bbox>,
+) {
+    let shown = |p: Pos2| p.is_finite() && painter.clip_rect().contains(p);
+    let finite =
+        |p: [f64; 2]| p[0].is_finite() && p[1].is_finite() && p[0].abs() < 1e7 && p[1].abs() < 1e7;
+    let mut push = |label: &dyn Fn([f64; 2]) -> Label, text: &str, size: f32, color: Color32| {
+        let galley = painter.layout_no_wrap(text.to_owned(), FontId::proportional(size), color);
+        let size = padded(galley.size());
+        labels.push(PendingLabel {
+            label: label(size),
+            galley,
+            color,
+        });
+    };
+    match *mark {
+        Mark::Arrow {
+            from,
+            to,
+            label,
+            role,
+        } => {
+            if label.is_empty() || !(finite(from) && finite(to)) {
+                return;
+            }
+            let (a, b) = (view.to_screen(from), view.to_screen(to));
+            let mid = a + (b - a) * 0.5;
+            if (b - a).length() < 1.0 || !shown(mid) {
+                return;
+            }
+            let at = mid + (b - a).normalized().rot90() * 14.0;
+            let color = match role {
+                Role::StartOffset => pal.start_offset,
+                Role::Increment => pal.increment,
+                _ => pal.ink,
+            };
+            let anchor = Bbox::around([f64::from(mid.x), f64::from(mid.y)], 0.0);
+            let first = |size: [f64; 2]| {
+                let c = [f64::from(at.x), f64::from(at.y)];
+                Label::at(anchor, size, 6.0, Bbox::centred(c, size[0], size[1]))
+            };
+            push(&first, label, 15.0, color);
+        }
+        Mark::Point { at, label, role } => {
+            if !finite(at) {
+                return;
+            }
+            let p = view.to_screen(at);
+            if !shown(p) {
+                return;
+            }
+            let dot = Bbox::around(
+                [f64::from(p.x), f64::from(p.y)],
+                f64::from(point_radius(view)),
+            );
+            obstacles.push(dot);
+            if label.is_empty() {
+                return;
+            }
+            let (side, color) = if role == Role::Boundary {
+                (Side::RightAbove, pal.boundary)
+            } else {
+                (Side::RightBelow, pal.current)
+            };
+            push(
+                &|size| Label::beside(dot, size, 2.0, side),
+                label,
+                15.0,
+                color,
+            );
+        }
+        Mark::Label { at, ref text } => {
+            if text.is_empty() || !finite(at) {
+                return;
+            }
+            let p = view.to_screen(at);
+            if !shown(p) {
+                return;
+            }
+            // Left-aligned at the point, centred on it vertically (where it always was).
+            let anchor = Bbox::around([f64::from(p.x), f64::from(p.y)], 0.0);
+            let first = |size: [f64; 2]| {
+                Label::at(anchor, size, 2.0, side_box(&anchor, size, 0.0, Side::Right))
+            };
+            push(&first, text, 14.0, pal.ink);
+        }
+        _ => {}
     }
 }
 
@@ -912,12 +1125,7 @@ fn draw_mark(painter: &egui::Painter, view: &View, pal: &Palette, wide: f32, mar
                 }
             }
         }
-        Mark::Arrow {
-            from,
-            to,
-            label,
-            role,
-        } => {
+        Mark::Arrow { from, to, role, .. } => {
             if !(inside(from) && inside(to)) {
                 return;
             }
@@ -931,17 +1139,8 @@ fn draw_mark(painter: &egui::Painter, view: &View, pal: &Palette, wide: f32, mar
                 return;
             }
             painter.arrow(a, b - a, Stroke::new(wide, color));
-            let mid = a + (b - a) * 0.5;
-            let normal = (b - a).normalized().rot90() * 14.0;
-            painter.text(
-                mid + normal,
-                Align2::CENTER_CENTER,
-                label,
-                FontId::proportional(15.0),
-                color,
-            );
         }
-        Mark::Point { at, label, role } => {
+        Mark::Point { at, role, .. } => {
             if !inside(at) {
                 return;
             }
@@ -951,7 +1150,7 @@ fn draw_mark(painter: &egui::Painter, view: &View, pal: &Palette, wide: f32, mar
             } else {
                 pal.current
             };
-            let r = (view.scale * 0.14).clamp(4.0, 8.0);
+            let r = point_radius(view);
             if role == Role::Boundary {
                 let s = Stroke::new(2.5, color);
                 painter.line_segment([p - Vec2::splat(r), p + Vec2::splat(r)], s);
@@ -960,14 +1159,6 @@ fn draw_mark(painter: &egui::Painter, view: &View, pal: &Palette, wide: f32, mar
                 painter.circle_filled(p, r, color);
                 painter.circle_stroke(p, r, Stroke::new(1.5, pal.ink));
             }
-            // Boundary labels above the point, others below, so that two near points' labels
-            // do not overlap.
-            let (offset, anchor) = if role == Role::Boundary {
-                (Vec2::new(r + 2.0, -r - 2.0), Align2::LEFT_BOTTOM)
-            } else {
-                (Vec2::new(r + 2.0, r + 2.0), Align2::LEFT_TOP)
-            };
-            painter.text(p + offset, anchor, label, FontId::proportional(15.0), color);
         }
         Mark::Polyline { ref points, role } => {
             for pair in points.windows(2) {
@@ -1015,18 +1206,8 @@ fn draw_mark(painter: &egui::Painter, view: &View, pal: &Palette, wide: f32, mar
             painter.circle_filled(p, r, fill);
             painter.circle_stroke(p, r, Stroke::new(1.0, pal.faint));
         }
-        Mark::Label { at, ref text } => {
-            if !inside(at) {
-                return;
-            }
-            painter.text(
-                view.to_screen(at),
-                Align2::LEFT_CENTER,
-                text,
-                FontId::proportional(14.0),
-                pal.ink,
-            );
-        }
+        // Drawn with the other labels, once placed.
+        Mark::Label { .. } => {}
         Mark::PixelOutline { x, y } => {
             if !(inside([x as f64, y as f64])) {
                 return;

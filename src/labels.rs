@@ -1,0 +1,399 @@
+//! Label placement, shared by the canvas and the figure export (no egui).
+//!
+//! Every label has an *anchor* (the thing it names: a handle's circle, a point's dot, an
+//! arrow's middle, a device point), the size of its text box measured by the caller, and a
+//! first, preferred box (where the painters used to draw it). The placer tries that box, then
+//! the boxes of [`ORDER`] around the anchor, then the same sides [`RINGS`] times further out,
+//! and keeps the first one that
+//! - lies inside the bounds (the canvas or the figure), and
+//! - overlaps no obstacle (handles, dots, axis numbers) and no label placed before it.
+//!
+//! An anchor that lies on an obstacle (a point under a handle) is grown to cover it first, so
+//! that the sides are tried around both, not over the handle.
+//!
+//! Labels are placed in the order given (the callers put the handles' names first, then the
+//! marks' labels in the lesson's order). When no candidate is free, the label takes the one
+//! inside the bounds with the least overlap (ties: the earlier candidate), so that a label is
+//! never cut by the edge: a clipped "z 0.25" reads "z 0.2", a different, plausible value.
+//! Candidates that stick out of the bounds are also tried moved just inside them before that.
+//!
+//! Coordinates are the painter's: any unit, y down.
+
+/// An axis-aligned box, y down.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Bbox {
+    /// Left.
+    pub x0: f64,
+    /// Top.
+    pub y0: f64,
+    /// Right.
+    pub x1: f64,
+    /// Bottom.
+    pub y1: f64,
+}
+
+impl Bbox {
+    /// The box with top-left corner `(x, y)`, `w` wide and `h` high.
+    pub fn new(x: f64, y: f64, w: f64, h: f64) -> Self {
+        Self {
+            x0: x,
+            y0: y,
+            x1: x + w,
+            y1: y + h,
+        }
+    }
+
+    /// The square of half-side `r` around `c` (a circle's or a dot's box).
+    pub fn around(c: [f64; 2], r: f64) -> Self {
+        Self {
+            x0: c[0] - r,
+            y0: c[1] - r,
+            x1: c[0] + r,
+            y1: c[1] + r,
+        }
+    }
+
+    /// The box `w × h` centred on `c`.
+    pub fn centred(c: [f64; 2], w: f64, h: f64) -> Self {
+        Self::new(c[0] - w / 2.0, c[1] - h / 2.0, w, h)
+    }
+
+    /// Width.
+    pub fn width(&self) -> f64 {
+        self.x1 - self.x0
+    }
+
+    /// Height.
+    pub fn height(&self) -> f64 {
+        self.y1 - self.y0
+    }
+
+    /// The middle.
+    pub fn centre(&self) -> [f64; 2] {
+        [(self.x0 + self.x1) / 2.0, (self.y0 + self.y1) / 2.0]
+    }
+
+    /// The area both boxes cover (0 when they only touch or are apart).
+    pub fn overlap(&self, other: &Bbox) -> f64 {
+        let w = self.x1.min(other.x1) - self.x0.max(other.x0);
+        let h = self.y1.min(other.y1) - self.y0.max(other.y0);
+        if w > 0.0 && h > 0.0 {
+            w * h
+        } else {
+            0.0
+        }
+    }
+
+    /// Whether this box lies within `bounds` (to a millionth of a unit).
+    pub fn inside(&self, bounds: &Bbox) -> bool {
+        const E: f64 = 1e-6;
+        self.x0 >= bounds.x0 - E
+            && self.y0 >= bounds.y0 - E
+            && self.x1 <= bounds.x1 + E
+            && self.y1 <= bounds.y1 + E
+    }
+
+    /// Whether point `p` lies within this box.
+    pub fn contains(&self, p: [f64; 2]) -> bool {
+        (self.x0..=self.x1).contains(&p[0]) && (self.y0..=self.y1).contains(&p[1])
+    }
+
+    /// This box moved (not resized) the least way that puts it inside `bounds`; a box wider
+    /// or higher than `bounds` keeps its left or top edge on theirs.
+    pub fn moved_into(&self, bounds: &Bbox) -> Bbox {
+        let shift = |lo: f64, hi: f64, blo: f64, bhi: f64| {
+            if hi > bhi {
+                (bhi - hi).max(blo - lo)
+            } else if lo < blo {
+                blo - lo
+            } else {
+                0.0
+            }
+        };
+        let dx = shift(self.x0, self.x1, bounds.x0, bounds.x1);
+        let dy = shift(self.y0, self.y1, bounds.y0, bounds.y1);
+        Bbox {
+            x0: self.x0 + dx,
+            y0: self.y0 + dy,
+            x1: self.x1 + dx,
+            y1: self.y1 + dy,
+        }
+    }
+
+    /// The smallest box covering both.
+    pub fn union(&self, other: &Bbox) -> Bbox {
+        Bbox {
+            x0: self.x0.min(other.x0),
+            y0: self.y0.min(other.y0),
+            x1: self.x1.max(other.x1),
+            y1: self.y1.max(other.y1),
+        }
+    }
+
+    fn finite(&self) -> bool {
+        [self.x0, self.y0, self.x1, self.y1]
+            .iter()
+            .all(|v| v.is_finite())
+    }
+}
+
+/// Where a label's box sits beside its anchor.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Side {
+    /// Right of the anchor, below it (a handle's name, a point's).
+    RightBelow,
+    /// Right of the anchor, above it (a boundary point's).
+    RightAbove,
+    /// Left, below.
+    LeftBelow,
+    /// Left, above.
+    LeftAbove,
+    /// Centred above.
+    Above,
+    /// Centred below.
+    Below,
+    /// Right, centred vertically.
+    Right,
+    /// Left, centred vertically.
+    Left,
+}
+
+/// The sides tried after a label's first box, in order.
+pub const ORDER: [Side; 8] = [
+    Side::RightBelow,
+    Side::RightAbove,
+    Side::LeftBelow,
+    Side::LeftAbove,
+    Side::Above,
+    Side::Below,
+    Side::Right,
+    Side::Left,
+];
+
+/// How many rings of [`ORDER`] further out are tried, each one label height beyond the last.
+pub const RINGS: usize = 5;
+
+/// The box of a `size` label on `side` of `anchor`, `gap` away from it.
+pub fn side_box(anchor: &Bbox, size: [f64; 2], gap: f64, side: Side) -> Bbox {
+    let [w, h] = size;
+    let [cx, cy] = anchor.centre();
+    let (right, left) = (anchor.x1 + gap, anchor.x0 - gap - w);
+    let (below, above) = (anchor.y1 + gap, anchor.y0 - gap - h);
+    let (x, y) = match side {
+        Side::RightBelow => (right, below),
+        Side::RightAbove => (right, above),
+        Side::LeftBelow => (left, below),
+        Side::LeftAbove => (left, above),
+        Side::Above => (cx - w / 2.0, above),
+        Side::Below => (cx - w / 2.0, below),
+        Side::Right => (right, cy - h / 2.0),
+        Side::Left => (left, cy - h / 2.0),
+    };
+    Bbox::new(x, y, w, h)
+}
+
+/// One label to place.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Label {
+    /// What it names.
+    pub anchor: Bbox,
+    /// Its box's width and height (the text's, with any backing around it).
+    pub size: [f64; 2],
+    /// Room between the anchor and the box.
+    pub gap: f64,
+    /// The box tried first.
+    pub first: Bbox,
+}
+
+impl Label {
+    /// A label tried first on `side` of `anchor`.
+    pub fn beside(anchor: Bbox, size: [f64; 2], gap: f64, side: Side) -> Self {
+        Self {
+            anchor,
+            size,
+            gap,
+            first: side_box(&anchor, size, gap, side),
+        }
+    }
+
+    /// A label tried first at box `first` (its old, fixed place), then around `anchor`.
+    pub fn at(anchor: Bbox, size: [f64; 2], gap: f64, first: Bbox) -> Self {
+        Self {
+            anchor,
+            size,
+            gap,
+            first,
+        }
+    }
+
+    /// The boxes tried, in order: the first box, [`ORDER`] around the anchor, then the rings.
+    pub fn candidates(&self) -> Vec<Bbox> {
+        let step = self.size[1].max(1.0);
+        let mut out = vec![self.first];
+        for ring in 0..=RINGS {
+            let gap = self.gap + ring as f64 * step;
+            for side in ORDER {
+                let b = side_box(&self.anchor, self.size, gap, side);
+                if !out.contains(&b) {
+                    out.push(b);
+                }
+            }
+        }
+        out
+    }
+}
+
+/// Places `labels` in order (see the module's rules) among `obstacles`, inside `bounds`, and
+/// returns each one's box, in the same order.
+pub fn place(labels: &[Label], obstacles: &[Bbox], bounds: Bbox) -> Vec<Bbox> {
+    let mut placed: Vec<Bbox> = Vec::with_capacity(labels.len());
+    for label in labels {
+        let cost = |b: &Bbox, placed: &[Bbox]| -> f64 {
+            obstacles
+                .iter()
+                .chain(placed)
+                .map(|o| b.overlap(o))
+                .sum::<f64>()
+        };
+        // A point under a handle: its sides are tried around the handle too.
+        let centre = label.anchor.centre();
+        let grown = Label {
+            anchor: obstacles
+                .iter()
+                .filter(|o| o.contains(centre))
+                .fold(label.anchor, |a, o| a.union(o)),
+            ..*label
+        };
+        let candidates: Vec<Bbox> = grown
+            .candidates()
+            .into_iter()
+            .filter(Bbox::finite)
+            .collect();
+        let inside: Vec<Bbox> = candidates
+            .iter()
+            .copied()
+            .filter(|b| b.inside(&bounds))
+            .collect();
+        let moved: Vec<Bbox> = candidates
+            .iter()
+            .filter(|b| !b.inside(&bounds))
+            .map(|b| b.moved_into(&bounds))
+            .collect();
+        let free = inside
+            .iter()
+            .chain(&moved)
+            .find(|b| cost(b, &placed) == 0.0)
+            .copied();
+        let chosen = free.unwrap_or_else(|| {
+            let mut best: Option<(f64, Bbox)> = None;
+            for b in inside.iter().chain(&moved) {
+                let c = cost(b, &placed);
+                if best.is_none_or(|(least, _)| c < least) {
+                    best = Some((c, *b));
+                }
+            }
+            best.map_or_else(|| label.first.moved_into(&bounds), |(_, b)| b)
+        });
+        placed.push(chosen);
+    }
+    placed
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const BOUNDS: Bbox = Bbox {
+        x0: 0.0,
+        y0: 0.0,
+        x1: 200.0,
+        y1: 100.0,
+    };
+
+    fn label_at(x: f64, y: f64) -> Label {
+        Label::beside(
+            Bbox::around([x, y], 4.0),
+            [30.0, 12.0],
+            2.0,
+            Side::RightBelow,
+        )
+    }
+
+    #[test]
+    fn a_free_label_keeps_its_first_box() {
+        let got = place(&[label_at(50.0, 50.0)], &[], BOUNDS);
+        // Right of the dot's box (54) by the gap, below it (54) by the gap.
+        assert_eq!(got, vec![Bbox::new(56.0, 56.0, 30.0, 12.0)]);
+    }
+
+    #[test]
+    fn two_labels_on_one_point_do_not_overlap() {
+        let got = place(&[label_at(50.0, 50.0), label_at(50.0, 50.0)], &[], BOUNDS);
+        assert_eq!(got[0], Bbox::new(56.0, 56.0, 30.0, 12.0));
+        // The second takes the next side in the order: right, above (46 − 2 − 12 = 32).
+        assert_eq!(got[1], Bbox::new(56.0, 32.0, 30.0, 12.0));
+        assert_eq!(got[0].overlap(&got[1]), 0.0);
+    }
+
+    #[test]
+    fn obstacles_are_avoided() {
+        // A handle right-below the point: the label goes right-above.
+        let handle = Bbox::around([70.0, 62.0], 10.0);
+        let got = place(&[label_at(50.0, 50.0)], &[handle], BOUNDS);
+        assert_eq!(got[0], Bbox::new(56.0, 32.0, 30.0, 12.0));
+    }
+
+    #[test]
+    fn a_point_under_a_handle_is_labelled_beside_the_handle() {
+        // The handle's circle (box 40..60) covers the point at 50: the point's label is tried
+        // around the circle's box, not the dot's, once its first box (over the circle) is
+        // found taken.
+        let handle = Bbox::around([50.0, 50.0], 10.0);
+        let got = place(&[label_at(50.0, 50.0)], &[handle], BOUNDS);
+        // Right-below the circle's box: 60 + 2.
+        assert_eq!(got[0], Bbox::new(62.0, 62.0, 30.0, 12.0));
+    }
+
+    #[test]
+    fn a_label_at_the_edge_is_moved_in_never_cut() {
+        // At the right edge: right-below and right-above stick out; left-below is free
+        // (the dot's left edge 191, less the gap 2 and the width 30).
+        let got = place(&[label_at(195.0, 50.0)], &[], BOUNDS);
+        assert_eq!(got[0], Bbox::new(159.0, 56.0, 30.0, 12.0));
+        assert!(got[0].inside(&BOUNDS));
+        // In a corner too small for any side, the box is moved inside.
+        let tight = Bbox::new(0.0, 0.0, 32.0, 14.0);
+        let got = place(&[label_at(16.0, 7.0)], &[], tight);
+        assert!(got[0].inside(&tight), "{:?}", got[0]);
+    }
+
+    #[test]
+    fn with_no_free_room_the_least_overlap_wins() {
+        // Bounds just the size of one label: everything overlaps the first; the second still
+        // stays inside.
+        let tight = Bbox::new(0.0, 0.0, 40.0, 30.0);
+        let got = place(&[label_at(5.0, 5.0), label_at(5.0, 5.0)], &[], tight);
+        for b in &got {
+            assert!(b.inside(&tight), "{b:?}");
+        }
+        let area = got[0].overlap(&got[1]);
+        assert!(area < 30.0 * 12.0, "{area}");
+    }
+
+    #[test]
+    fn candidates_start_with_the_first_box_and_have_no_repeats() {
+        let l = label_at(0.0, 0.0);
+        let c = l.candidates();
+        assert_eq!(c[0], l.first);
+        assert_eq!(c.len(), ORDER.len() * (RINGS + 1));
+        for (i, a) in c.iter().enumerate() {
+            assert!(!c[i + 1..].contains(a));
+        }
+    }
+
+    #[test]
+    fn moved_into_keeps_the_size() {
+        let b = Bbox::new(190.0, -5.0, 30.0, 12.0).moved_into(&BOUNDS);
+        assert_eq!(b, Bbox::new(170.0, 0.0, 30.0, 12.0));
+    }
+}
