@@ -694,3 +694,29 @@ fn the_canvas_zooms_pans_and_keeps_its_zoom_in_the_link() {
     h.run();
     assert!(h.state().zoom().is_fit());
 }
+
+#[test]
+fn stepping_never_moves_the_side_panel() {
+    // The review saw perspective's grid go from 31 to 25 px a cell as a wide value widened the
+    // variables panel. The "Variables" heading's left edge is the panel's: it must stay put.
+    for lesson in ["perspective", "texture", "polygon-fill", "raytrace"] {
+        let mut h = harness(PixelstepApp::new(Some(&format!("lesson={lesson}"))));
+        let left = |h: &Harness<'_, PixelstepApp>| h.get_by_label("Variables").rect().left();
+        let first = left(&h);
+        let len = h.state().span();
+        let every = (len / 60).max(1);
+        let mut k = 0;
+        while k + every < len {
+            for _ in 0..every {
+                h.key_press(Key::ArrowRight);
+            }
+            h.run();
+            k += every;
+            let now = left(&h);
+            assert!(
+                (now - first).abs() < 0.5,
+                "{lesson}, step {k}: the panel moved from x = {first} to {now}"
+            );
+        }
+    }
+}
