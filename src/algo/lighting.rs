@@ -17,8 +17,8 @@
 //!   counterpart and its masking terms carry an extra 2.
 //! - Oren–Nayar (ERRATA 33): as printed; its azimuth term is 0 when `e` or `l` lies along `n`.
 //! - Phong `⌊r·e⌋₊^s` and Blinn–Phong `⌊h·n⌋₊^s`: the booklet writes the hardness exponent
-//!   n, telling it from the normal n̂ by the hat; here the normal is `n`, so the hardness is
-//!   `s` (as in `gouraud-phong`).
+//!   n, telling it from the normal by a hat over the normal's n; here the normal is `n`, so
+//!   the hardness is `s` (as in `gouraud-phong`).
 //! - Specular terms are 0 where the light is behind the surface (`n·l ≤ 0`), which the
 //!   booklet does not say: Phong's `r·e` and Blinn–Phong's `h·n` can be positive there.
 

@@ -56,8 +56,8 @@ pub const LISTING: [ListingLine; 15] = [
         0,
         "Phong:        ls ⇐ ⌊r·e⌋₊^s        — s: the hardness",
         "The booklet writes this exponent, the hardness, as n, and tells it from the normal by \
-         the hat on n̂. This listing writes the normal n, so the hardness is s, as in \
-         gouraud-phong; it is the input hardness, s ≥ 1.",
+         a hat over the normal's n. This listing writes the normal n, so the hardness is s, as \
+         in gouraud-phong; it is the input hardness, s ≥ 1.",
     ),
     fixed(
         9,
@@ -91,7 +91,8 @@ pub const LISTING: [ListingLine; 15] = [
         13,
         0,
         "colour ⇐ m·(la + ld) + ls         — white light",
-        "The booklet's sum ma⊗Σ lc·la + md⊗Σ lc·ld + ms⊗Σ lc·ls for one white light (lc = 1), \
+        "The booklet's sum over the lights of the material colours ma, md, ms times each light's \
+         colour lc and its terms la, ld, ls (channel by channel), for one white light (lc = 1), \
          with ma = md = m, the input colour, and ms = 1, a white highlight; each channel is \
          then clamped to [0, 1] for display.",
     ),
@@ -453,6 +454,16 @@ impl Lesson for Lighting {
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
+    }
+    /// The sphere's image; right of it (when there is room), the plot of the terms.
+    fn grid_columns(&self) -> i64 {
+        let (c, r) = self.sphere();
+        let plot_from = c[0] + r + 2.5;
+        if self.width as f64 - 1.5 - plot_from < 4.0 {
+            self.width
+        } else {
+            ((c[0] + r + 1.5).ceil() as i64).clamp(1, self.width)
+        }
     }
     fn record(&self, mut trace: Trace) -> Trace {
         self.render(self.screen(), 1.0, Some(self.pixel), &mut trace);

@@ -314,6 +314,10 @@ impl Lesson for Texture {
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
     }
+    /// The floor; right of it, the texture panel, which has texels, not pixels.
+    fn grid_columns(&self) -> i64 {
+        (self.panel()[0] as i64).clamp(1, self.width)
+    }
     fn record(&self, mut trace: Trace) -> Trace {
         texture(self.quad(), self.options, self.screen(), &mut trace);
         trace
