@@ -528,6 +528,14 @@ impl Lesson for PhotonMapLesson {
                 radius: r_px,
                 role: Role::Boundary,
             },
+            // Named, so that it is not taken for the gathering radius R.
+            Mark::Label {
+                at: {
+                    let c = top([s.centre.x, s.centre.z]);
+                    [c[0] - 0.7 * r_px, c[1] - 0.85 * r_px]
+                },
+                text: "the sphere, from above".into(),
+            },
             Mark::Point {
                 at: top([s.light.x, s.light.z]),
                 label: "under the light",
@@ -613,10 +621,18 @@ impl Lesson for PhotonMapLesson {
         // Gathering: the chosen pixel's circle of radius R and the photons in it.
         if (5..=8).contains(&step.line) {
             let at = floor_at(self.pixel.0, self.pixel.1, 1);
+            let r_gather = self.r() / CELL;
             marks.push(Mark::Circle {
                 center: [self.pixel.0 as f64, self.pixel.1 as f64],
-                radius: self.r() / CELL,
+                radius: r_gather,
                 role: Role::Ideal,
+            });
+            marks.push(Mark::Label {
+                at: [
+                    self.pixel.0 as f64 + 0.75 * r_gather,
+                    self.pixel.1 as f64 + 0.75 * r_gather,
+                ],
+                text: "R".into(),
             });
             for p in map.within(at, self.r()) {
                 marks.push(Mark::Dot {

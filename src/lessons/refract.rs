@@ -326,9 +326,11 @@ impl Lesson for Refract {
         let el = self.e.truncate().length();
         if el > 0.0 {
             let e = [self.e.x / el, self.e.y / el];
+            // The head stops a little short of the surface, so that its barbs do not lie
+            // along the surface line like a third ray.
             marks.push(Mark::Arrow {
                 from: at(e, LEN),
-                to: O,
+                to: at(e, 0.35),
                 label: "−e",
                 role: Role::Increment,
             });

@@ -488,6 +488,9 @@ impl Lesson for Sampling {
     fn outline_overdraw(&self) -> bool {
         false
     }
+    fn full_view_caption(&self, factor: i64) -> String {
+        format!("one ray per pixel, {factor}× finer: the reference the samplings approximate")
+    }
     fn full_view(&self) -> Option<FullView> {
         let k = full_view_factor(self.screen());
         let one = Self {
