@@ -817,10 +817,24 @@ pub fn fmt_num(v: f64) -> String {
     }
 }
 
+/// A whole number with the same minus sign as [`fmt_num`]'s (−7, not -7).
+pub fn fmt_int(v: i64) -> String {
+    if v < 0 {
+        format!("−{}", v.unsigned_abs())
+    } else {
+        v.to_string()
+    }
+}
+
+/// A pixel's coordinates, `(x, y)`, with [`fmt_int`]'s minus sign.
+pub fn fmt_pixel(x: i64, y: i64) -> String {
+    format!("({}, {})", fmt_int(x), fmt_int(y))
+}
+
 /// A variable's value as text.
 pub fn fmt_value(value: &Value) -> String {
     match value {
-        Value::Int(v) => v.to_string(),
+        Value::Int(v) => fmt_int(*v),
         Value::Num(v) => fmt_num(*v),
         Value::Bool(b) => if *b { "true" } else { "false" }.to_owned(),
         Value::Text(t) => (*t).to_owned(),
@@ -848,7 +862,7 @@ pub fn fmt_value(value: &Value) -> String {
             }
             s
         }
-        Value::Pixel(x, y) => format!("({x}, {y})"),
+        Value::Pixel(x, y) => fmt_pixel(*x, *y),
         Value::Tie(v) => format!("{v:?} (within 1e-9 of {})", fmt_num(v.floor() + 0.5)),
         Value::Numbers(list) => list
             .iter()
@@ -874,7 +888,7 @@ pub fn fmt_value(value: &Value) -> String {
             .map(|chunk| {
                 chunk
                     .iter()
-                    .map(|(x, y)| format!("({x}, {y})"))
+                    .map(|&(x, y)| fmt_pixel(x, y))
                     .collect::<Vec<_>>()
                     .join(" ")
             })

@@ -624,7 +624,10 @@ pub fn describe(lesson: &dyn Lesson, trace: &crate::trace::Trace, k: usize) -> S
         [before.min(step.pixels()).min(trace.pixels.len())..step.pixels().min(trace.pixels.len())];
     match written {
         [] => {}
-        [f] => out.push_str(&format!(" Writes pixel ({}, {}).", f.x, f.y)),
+        [f] => out.push_str(&format!(
+            " Writes pixel {}.",
+            crate::trace::fmt_pixel(f.x, f.y)
+        )),
         many => out.push_str(&format!(" Writes {} pixels.", many.len())),
     }
     // A rounding tie is always said: a student checking by hand would otherwise "find a bug".

@@ -566,7 +566,7 @@ impl PixelstepApp {
         let right = written.iter().any(|f| (f.x, f.y) == (x, y));
         let truth = written
             .iter()
-            .map(|f| format!("({}, {})", f.x, f.y))
+            .map(|f| crate::trace::fmt_pixel(f.x, f.y))
             .collect::<Vec<_>>()
             .join(", ");
         let text = if right {
