@@ -280,9 +280,18 @@ impl Lesson for RayAabb {
                             to,
                             role: Role::Boundary,
                         });
+                        // End ticks across the bar, so that it reads as an interval of t
+                        // (|——|) beside the ray, not as a second ray.
+                        for end in [from, to] {
+                            marks.push(Mark::Segment {
+                                from: [end[0] - 0.2 * normal[0], end[1] - 0.2 * normal[1]],
+                                to: [end[0] + 0.2 * normal[0], end[1] + 0.2 * normal[1]],
+                                role: Role::Boundary,
+                            });
+                        }
                         marks.push(Mark::Label {
                             at: [from[0] + 0.2 * normal[0], from[1] + 0.2 * normal[1]],
-                            text: name[..1].to_owned().into(),
+                            text: name.into(),
                         });
                     }
                 }
