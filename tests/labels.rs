@@ -77,6 +77,16 @@ fn check(lesson: &dyn Lesson, seed: Option<u32>, cell: f64, found: &mut Vec<Stri
     figures
 }
 
+/// Fails with every problem found, one a line.
+fn assert_no_problems(found: &[String]) {
+    assert!(
+        found.is_empty(),
+        "{} problems:\n{}",
+        found.len(),
+        found.join("\n")
+    );
+}
+
 #[test]
 fn no_label_overlaps_a_label_a_handle_an_axis_number_or_the_edge() {
     let mut found = Vec::new();
@@ -96,12 +106,7 @@ fn no_label_overlaps_a_label_a_handle_an_axis_number_or_the_edge() {
     // 28 lessons × 2 cells × (defaults + 40 seeds) × 2 steps = 4592 figures.
     println!("{lessons_seen} lessons, {figures} figures checked");
     assert!(lessons_seen >= 28, "{lessons_seen}");
-    assert!(
-        found.is_empty(),
-        "{} problems:\n{}",
-        found.len(),
-        found.join("\n")
-    );
+    assert_no_problems(&found);
 }
 
 #[test]
@@ -121,12 +126,7 @@ fn on_the_defaults_no_step_crowds_its_labels() {
         }
     }
     println!("{figures} figures checked");
-    assert!(
-        found.is_empty(),
-        "{} problems:\n{}",
-        found.len(),
-        found.join("\n")
-    );
+    assert_no_problems(&found);
 }
 
 #[test]
