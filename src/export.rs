@@ -15,7 +15,7 @@
 
 use std::fmt::Write as _;
 
-use crate::labels::{place, side_box, Bbox, Label, Side};
+use crate::labels::{leader, place, side_box, Bbox, Label, Side};
 use crate::lessons::{describe, Lesson, Mark, Role};
 use crate::trace::{Fragment, Trace};
 
@@ -298,6 +298,12 @@ fn paint(lesson: &dyn Lesson, trace: &Trace, l: &Layout, p: &mut dyn Painter) {
     // pixel's colour.
     let placed = place_labels(lesson, l, pixels, &marks, &handles);
     for label in &placed.labels {
+        if let Some((from, to)) = label.leader {
+            p.segments(
+                &[[(from[0], from[1]), (to[0], to[1])]],
+                Pen::solid(label.rgb, 1.0),
+            );
+        }
         let b = label.bbox;
         let baseline = b.y0 + LABEL_PAD[1] + label.size * label_ascent();
         p.label(
@@ -481,6 +487,8 @@ struct PlacedLabel {
     size: f64,
     rgb: Rgb,
     bbox: Bbox,
+    /// A line to what it names, when it was moved away from it ([`leader`]).
+    leader: Option<([f64; 2], [f64; 2])>,
 }
 
 /// The step's labels placed, and what they were placed among.
@@ -662,11 +670,12 @@ fn place_labels(
         labels: labels
             .into_iter()
             .zip(boxes)
-            .map(|((_, text, size, rgb), bbox)| PlacedLabel {
+            .map(|((request, text, size, rgb), bbox)| PlacedLabel {
                 text,
                 size,
                 rgb,
                 bbox,
+                leader: leader(&request, &bbox),
             })
             .collect(),
         handles: handle_boxes,

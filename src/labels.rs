@@ -243,6 +243,22 @@ impl Label {
     }
 }
 
+/// A thin line from what a label names to the box it was given, when the placer had to put the
+/// box further from its anchor than one label height: without it, a name moved out of a
+/// crowd ("z 0.2" above the grid) reads as another thing's. Runs from the anchor's edge to
+/// the box's nearest point.
+pub fn leader(label: &Label, placed: &Bbox) -> Option<([f64; 2], [f64; 2])> {
+    let a = &label.anchor;
+    let dx = (a.x0 - placed.x1).max(placed.x0 - a.x1).max(0.0);
+    let dy = (a.y0 - placed.y1).max(placed.y0 - a.y1).max(0.0);
+    if dx.hypot(dy) <= label.gap + label.size[1] {
+        return None;
+    }
+    let nearest = |b: &Bbox, p: [f64; 2]| [p[0].clamp(b.x0, b.x1), p[1].clamp(b.y0, b.y1)];
+    let to = nearest(placed, a.centre());
+    Some((nearest(a, to), to))
+}
+
 /// Places `labels` in order (see the module's rules) among `obstacles`, inside `bounds`, and
 /// returns each one's box, in the same order.
 pub fn place(labels: &[Label], obstacles: &[Bbox], bounds: Bbox) -> Vec<Bbox> {
@@ -301,6 +317,19 @@ pub fn place(labels: &[Label], obstacles: &[Bbox], bounds: Bbox) -> Vec<Bbox> {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn a_label_moved_away_gets_a_leader_and_one_beside_its_anchor_none() {
+        let anchor = Bbox::around([50.0, 50.0], 5.0);
+        let label = Label::beside(anchor, [30.0, 12.0], 2.0, Side::RightBelow);
+        // Beside it: no line.
+        assert_eq!(leader(&label, &label.first), None);
+        // Forty units above: a line from the anchor's top edge to the box's bottom.
+        let far = Bbox::new(40.0, -10.0, 30.0, 12.0);
+        let (from, to) = leader(&label, &far).expect("a leader");
+        assert_eq!(from, [50.0, 45.0]);
+        assert_eq!(to, [50.0, 2.0]);
+    }
+
     use super::*;
 
     const BOUNDS: Bbox = Bbox {

@@ -3,7 +3,7 @@
 
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Shape, Stroke, StrokeKind, Ui, Vec2};
 
-use crate::labels::{place, side_box, Bbox, Label, Side};
+use crate::labels::{leader, place, side_box, Bbox, Label, Side};
 use crate::lessons::{Lesson, Mark, Role};
 use crate::trace::{Fragment, Step};
 
@@ -894,7 +894,11 @@ pub fn canvas_ui(
         .collect();
     let requests: Vec<Label> = pending.iter().map(|p| p.label).collect();
     let boxes = place(&requests, &obstacles, bounds);
-    for (p, b) in pending.into_iter().zip(boxes) {
+    for ((p, b), request) in pending.into_iter().zip(boxes).zip(&requests) {
+        if let Some((from, to)) = leader(request, &b) {
+            let at = |q: [f64; 2]| Pos2::new(q[0] as f32, q[1] as f32);
+            painter.line_segment([at(from), at(to)], Stroke::new(1.0, p.color));
+        }
         let r = Rect::from_min_max(
             Pos2::new(b.x0 as f32, b.y0 as f32),
             Pos2::new(b.x1 as f32, b.y1 as f32),
