@@ -588,7 +588,10 @@ pub fn describe(lesson: &dyn Lesson, trace: &crate::trace::Trace, k: usize) -> S
         out.push_str(": ");
         out.push_str(&text);
     }
-    out.push('.');
+    // (A line that ends in a question, "— nearer?", needs no full stop after it.)
+    if !out.ends_with('?') {
+        out.push('.');
+    }
     // What this step changed comes first (q moving, P updated), then the rest in order.
     let prev = k.checked_sub(1).and_then(|j| trace.steps.get(j));
     let changed = |name: &str, v: &crate::trace::Value| prev.is_none_or(|p| p.var(name) != Some(v));
