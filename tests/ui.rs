@@ -225,13 +225,26 @@ fn lecture_keys_blank_hide_and_enlarge() {
     assert!(h.state().lecture());
     assert!(h.state().permalink().ends_with("&lecture=1"));
     assert!((h.ctx.zoom_factor() - pixelstep::ui::app::LECTURE_ZOOM).abs() < 1e-6);
-    // H hides the side panel (the listing and the variables), H again brings it back.
-    h.key_press(Key::H);
+    // Lecture mode gives the grid the room: the listing and variables are put away, and the
+    // current line stands under the canvas. H brings them back, H again puts them away.
     h.run();
     assert!(h.query_by_label("Variables").is_none());
+    let line = h.state().trace().steps[0].line;
+    let text = pixelstep::lessons::Lesson::listing(h.state().lesson())
+        .iter()
+        .find(|l| l.number == line)
+        .map(|l| format!("line {line}:  {}", l.text))
+        .unwrap_or_default();
+    assert!(
+        h.query_by_label(&text).is_some(),
+        "no {text:?} under the canvas"
+    );
     h.key_press(Key::H);
     h.run();
     assert!(h.query_by_label("Variables").is_some());
+    h.key_press(Key::H);
+    h.run();
+    assert!(h.query_by_label("Variables").is_none());
     // B blanks everything but a hint; B again restores the lesson at the same step.
     h.key_press(Key::ArrowRight);
     h.run();

@@ -1,13 +1,14 @@
-//! The app shell: the lesson picker, the canvas, the listing and variables, the timeline.
+//! The app's state and what it does: the lessons, the trace and the step shown, permalinks,
+//! decks, the quiz and comparison. What it draws, and where, is in `shell.rs` (the frame and
+//! its layouts), `menus.rs` (the top bar) and `side.rs` (listing, variables, notes, inputs).
 
-use egui::{RichText, Ui};
+use egui::Ui;
 
-use super::canvas::{canvas_ui, CanvasOptions, Zoom};
-use super::panels::{listing_ui, vars_ui};
+use super::canvas::Zoom;
 use super::permalink;
 use super::timeline::{Timeline, SPEEDS};
-use crate::compare::{self, Comparison};
-use crate::lessons::{self, Lesson, Param, ParamValue, SECTIONS};
+use crate::compare::Comparison;
+use crate::lessons::{self, Lesson};
 use crate::trace::Trace;
 
 /// The lesson a bare URL opens: the first algorithm, Algorithm 1.1 (§1.2 before it is a
@@ -17,47 +18,55 @@ pub const START_LESSON: &str = "dda-line";
 /// The whole app's state.
 pub struct PixelstepApp {
     /// Every lesson, each keeping its own inputs while another is shown.
-    lessons: Vec<Box<dyn Lesson>>,
+    pub(super) lessons: Vec<Box<dyn Lesson>>,
     /// The index of the lesson shown.
-    current: usize,
+    pub(super) current: usize,
     /// The current lesson's trace; rebuilt only when an input changes.
-    trace: Trace,
+    pub(super) trace: Trace,
     /// Which step is shown, and playback.
-    timeline: Timeline,
+    pub(super) timeline: Timeline,
     /// When true, dragged handles snap to pixel centres (Shift does the same while held).
-    snap: bool,
+    pub(super) snap: bool,
     /// A message for the user (such as the permalink fields that were ignored).
-    message: Option<String>,
+    pub(super) message: Option<String>,
     /// True once the app's fonts are installed (they apply from the frame after).
-    fonts_ready: bool,
+    pub(super) fonts_ready: bool,
     /// The hash the page shows (as last written or opened), to notice when the user changes it.
-    hash: String,
+    pub(super) hash: String,
     /// The text being typed into an input's field, by input name, while it has the focus.
-    edits: std::collections::HashMap<&'static str, String>,
+    pub(super) edits: std::collections::HashMap<&'static str, String>,
     /// The theme chosen (by the buttons or a link), or `None` to follow the system.
-    theme: Option<egui::Theme>,
+    pub(super) theme: Option<egui::Theme>,
     /// Embedded in another page: only the canvas and the timeline.
-    embed: bool,
+    pub(super) embed: bool,
     /// Lecture (projector) mode: large type, thick lines.
-    lecture: bool,
+    pub(super) lecture: bool,
     /// The zoom lecture mode last applied, to leave the user's own zoom alone otherwise.
-    applied_lecture: Option<bool>,
-    /// The side panel hidden (key H).
-    panels_hidden: bool,
+    pub(super) applied_lecture: Option<bool>,
+    /// The listing and variables shown (true) or put away (false) by the user (key H, the
+    /// *Listing* button, a tab); `None` keeps the layout's own choice.
+    pub(super) panels_open: Option<bool>,
+    /// The tab open under the canvas, in the layouts that use tabs.
+    pub(super) tab: super::side::Tab,
+    /// The form and lecture mode of the last frame's layout: when either changes (a phone
+    /// turned, a window resized) the panels go back to the new layout's own choice.
+    pub(super) laid_out: Option<(super::layout::Form, bool)>,
+    /// A touch screen (true) or not, when set by the caller; otherwise as detected.
+    pub(super) touch: Option<bool>,
     /// The screen blanked (key B), as a slide show does.
-    blank: bool,
+    pub(super) blank: bool,
     /// Predict-the-next-pixel practice.
-    quiz: Quiz,
+    pub(super) quiz: Quiz,
     /// A lecture's deck: links (without the view's fields) to step through in order.
-    deck: Vec<String>,
+    pub(super) deck: Vec<String>,
     /// Which of the deck's links is shown.
-    slide: usize,
+    pub(super) slide: usize,
     /// A second lesson (or variant) beside the first, on its inputs and one timeline.
-    compare: Option<Comparison>,
+    pub(super) compare: Option<Comparison>,
     /// The seed the inputs were made from for practice, until they are changed.
-    practice: Option<u32>,
+    pub(super) practice: Option<u32>,
     /// How far the canvas is zoomed in, and on what (both canvases, side by side).
-    zoom: Zoom,
+    pub(super) zoom: Zoom,
 }
 
 /// Predict the next step: before each of the lesson's decisions (a step that writes a pixel,
@@ -114,7 +123,10 @@ impl PixelstepApp {
             embed: false,
             lecture: false,
             applied_lecture: None,
-            panels_hidden: false,
+            panels_open: None,
+            tab: super::side::Tab::default(),
+            laid_out: None,
+            touch: None,
             blank: false,
             deck: Vec::new(),
             slide: 0,
@@ -380,7 +392,7 @@ impl PixelstepApp {
 
     /// In a deck, the clicker's keys go on to the next link past a lesson's last step and back
     /// to the previous one before its first.
-    fn deck_keys(&mut self, ui: &mut Ui) {
+    pub(super) fn deck_keys(&mut self, ui: &mut Ui) {
         if self.deck.is_empty() || ui.ctx().egui_wants_keyboard_input() {
             return;
         }
@@ -408,7 +420,7 @@ impl PixelstepApp {
 
     /// Saves an exported file: a download on the web, a file in the working directory
     /// natively. Says where in the message line.
-    fn save(&mut self, name: &str, mime: &str, text: &str) {
+    pub(super) fn save(&mut self, name: &str, mime: &str, text: &str) {
         #[cfg(target_arch = "wasm32")]
         let done = super::web::download(name, mime, text).map(|()| format!("Saved {name}."));
         #[cfg(not(target_arch = "wasm32"))]
@@ -423,7 +435,7 @@ impl PixelstepApp {
 
     /// Saves the step shown as a PNG figure (2 image pixels per figure unit): on the web the
     /// browser's canvas paints and encodes it, natively tiny-skia, into the working directory.
-    fn save_png(&mut self) {
+    pub(super) fn save_png(&mut self) {
         let step = self.lesson_step();
         let name = format!("pixelstep-{}-step{}.png", self.lesson().id(), step + 1);
         #[cfg(target_arch = "wasm32")]
@@ -471,7 +483,7 @@ impl PixelstepApp {
     }
 
     /// Holds the timeline before the next pixel-writing step while the quiz waits for an answer.
-    fn quiz_gate(&mut self, before: usize) {
+    pub(super) fn quiz_gate(&mut self, before: usize) {
         let before = match self.quiz.answered.take() {
             Some(k) if k > before => k,
             _ => before,
@@ -581,6 +593,18 @@ impl PixelstepApp {
         self.settle(k, (right, text));
     }
 
+    /// Whether the listing and variables are shown in `layout`: the user's choice, else the
+    /// layout's.
+    pub fn panels_shown(&self, layout: &super::layout::Layout) -> bool {
+        self.panels_open.unwrap_or(layout.panels_open)
+    }
+
+    /// Says whether the screen is a touch screen (the UI tests do; the app otherwise detects
+    /// it: the page's pointer, or a touch seen).
+    pub fn set_touch(&mut self, touch: bool) {
+        self.touch = Some(touch);
+    }
+
     /// Whether lecture mode is on.
     pub fn lecture(&self) -> bool {
         self.lecture
@@ -593,7 +617,7 @@ impl PixelstepApp {
 
     /// The keys that act on the whole view: L lecture mode, H the side panel, B blank, F full
     /// screen (not while typing into a field).
-    fn view_keys(&mut self, ui: &mut Ui) {
+    pub(super) fn view_keys(&mut self, ui: &mut Ui) {
         if ui.ctx().egui_wants_keyboard_input() {
             return;
         }
@@ -610,7 +634,8 @@ impl PixelstepApp {
             self.lecture = !self.lecture;
         }
         if pressed(ui, egui::Key::H) {
-            self.panels_hidden = !self.panels_hidden;
+            let layout = super::controls::layout(ui.ctx());
+            self.panels_open = Some(!self.panels_shown(&layout));
         }
         if pressed(ui, egui::Key::Q) {
             self.set_quiz(!self.quiz.on);
@@ -633,7 +658,7 @@ impl PixelstepApp {
     }
 
     /// Zooms the canvas in `by` times (out for less than 1) about the middle of the view.
-    fn zoom_by(&mut self, by: f32) {
+    pub(super) fn zoom_by(&mut self, by: f32) {
         let screen = self.lesson().screen();
         self.zoom = self.zoom.times(by, screen.width, screen.height);
     }
@@ -821,671 +846,6 @@ impl PixelstepApp {
             Some(format!("Ignored in the link: {}", problems.join("; ")))
         };
     }
-
-    /// The quiz's line: the question, or what the last answer was told, and the score.
-    fn quiz_ui(&mut self, ui: &mut Ui) {
-        ui.horizontal_wrapped(|ui| {
-            let score = format!("Quiz: {} right of {}", self.quiz.right, self.quiz.asked);
-            ui.label(RichText::new(score).strong());
-            let next = self.practice.map_or(1, |s| s.wrapping_add(1));
-            if ui
-                .button("New practice input")
-                .on_hover_text(
-                    "Random inputs from a numbered seed; the link keeps the seed (practice=N), \
-                     so the same exercise can be shared",
-                )
-                .clicked()
-            {
-                self.practise(next);
-            }
-            if let Some(seed) = self.practice {
-                ui.label(RichText::new(format!("practice #{seed}")).weak());
-            }
-            ui.separator();
-            match (&self.quiz.awaiting, &self.quiz.feedback) {
-                (Some(k), _) => {
-                    let warn = ui.visuals().warn_fg_color;
-                    match self.quiz.question.clone() {
-                        Some(lessons::quiz::Question::Choice {
-                            prompt, options, ..
-                        }) => {
-                            ui.label(RichText::new(format!("Predict: {prompt}")).color(warn));
-                            for (i, option) in options.iter().enumerate() {
-                                if ui.button(option).clicked() {
-                                    self.answer_choice(i);
-                                }
-                            }
-                        }
-                        Some(lessons::quiz::Question::Point { prompt, .. }) => {
-                            ui.label(RichText::new(format!("Predict: {prompt}")).color(warn));
-                            if ui.button("It misses").clicked() {
-                                self.answer_miss();
-                            }
-                        }
-                        _ => {
-                            ui.label(
-                                RichText::new(format!(
-                                    "Predict: click the pixel step {} writes.",
-                                    k + 1
-                                ))
-                                .color(warn),
-                            );
-                        }
-                    }
-                }
-                (None, Some((right, text))) => {
-                    let colour = if *right {
-                        egui::Color32::from_rgb(0, 158, 115)
-                    } else {
-                        egui::Color32::from_rgb(213, 94, 0)
-                    };
-                    ui.label(RichText::new(text).color(colour));
-                }
-                (None, None) => {
-                    ui.label(
-                        "Step on: before each decision (a pixel, a sign, a table, a ray's hit) \
-                         you are asked what comes next.",
-                    );
-                }
-            }
-        });
-    }
-
-    fn picker_ui(&mut self, ui: &mut Ui) {
-        let current = self.lesson();
-        let title = format!("§{} {}", current.section(), current.title());
-        let mut chosen = None;
-        egui::ComboBox::new("lesson", "Lesson")
-            .selected_text(RichText::new(title).strong())
-            .width(280.0)
-            .show_ui(ui, |ui| {
-                let mut heading = "";
-                for (k, lesson) in self.lessons.iter().enumerate() {
-                    // The deepest booklet section that holds this lesson is its heading.
-                    let heading_here = SECTIONS
-                        .iter()
-                        .filter(|(s, _)| {
-                            lesson.section() == *s || lesson.section().starts_with(&format!("{s}."))
-                        })
-                        .max_by_key(|(s, _)| s.len())
-                        .map_or(("", ""), |&(s, name)| (s, name));
-                    if heading_here.0 != heading {
-                        heading = heading_here.0;
-                        let (number, name) = heading_here;
-                        ui.label(RichText::new(format!("§{number} {name}")).weak());
-                    }
-                    let text = format!("§{} {}", lesson.section(), lesson.title());
-                    if ui.selectable_label(k == self.current, text).clicked() {
-                        chosen = Some(k);
-                    }
-                }
-            });
-        if let Some(k) = chosen {
-            if k != self.current {
-                self.select(k);
-            }
-        }
-    }
-
-    /// A drop-down for each of the lesson's variant-like inputs.
-    fn choices_ui(&mut self, ui: &mut Ui) {
-        let mut chosen = None;
-        for param in self.lesson().params() {
-            let ParamValue::Choice { value, options } = param.value else {
-                continue;
-            };
-            ui.separator();
-            egui::ComboBox::new(("choice", param.name), param.name)
-                .selected_text(value)
-                .show_ui(ui, |ui| {
-                    for &option in options {
-                        if ui.selectable_label(option == value, option).clicked() && option != value
-                        {
-                            chosen = Some((param.name, option));
-                        }
-                    }
-                });
-        }
-        let mut acted = false;
-        for &action in self.lesson().actions() {
-            if ui.button(action).clicked() {
-                acted |= self.lesson_mut().act(action);
-            }
-        }
-        if acted {
-            self.rerun();
-        }
-        if let Some((name, option)) = chosen {
-            if let Err(e) = self.lesson_mut().set_param(name, option) {
-                self.message = Some(e);
-            }
-            self.rerun();
-        }
-    }
-
-    fn top_bar_ui(&mut self, ui: &mut Ui) {
-        ui.horizontal_wrapped(|ui| {
-            ui.label(RichText::new("pixelstep").strong().size(18.0));
-            ui.separator();
-            self.picker_ui(ui);
-            self.choices_ui(ui);
-            ui.separator();
-            ui.checkbox(&mut self.snap, "Snap to pixel centres")
-                .on_hover_text(
-                    "Dragged end points land on whole coordinates. Holding Shift does the same.",
-                );
-            if ui
-                .button("Reset inputs")
-                .on_hover_text("Put the end points and colours back to the lesson's defaults")
-                .clicked()
-            {
-                self.lesson_mut().reset();
-                self.rerun();
-            }
-            ui.separator();
-            let dark = ui.visuals().dark_mode;
-            if ui.selectable_label(!dark, "Light").clicked() {
-                self.theme = Some(egui::Theme::Light);
-            }
-            if ui.selectable_label(dark, "Dark").clicked() {
-                self.theme = Some(egui::Theme::Dark);
-            }
-            ui.separator();
-            if ui
-                .selectable_label(self.lecture, "Lecture")
-                .on_hover_text("Projector mode: large type and thick lines (key L)")
-                .clicked()
-            {
-                self.lecture = !self.lecture;
-            }
-            ui.menu_button("Export", |ui| {
-                if ui
-                    .button("This step as SVG")
-                    .on_hover_text(
-                        "The grid, the pixels so far, the marks and the step's sentence (side by \
-                         side: the left-hand lesson)",
-                    )
-                    .clicked()
-                {
-                    let step = self.lesson_step();
-                    let doc = crate::export::svg(self.lesson(), &self.trace, step, 24.0);
-                    let name = format!("pixelstep-{}-step{}.svg", self.lesson().id(), step + 1);
-                    self.save(&name, "image/svg+xml", &doc);
-                    ui.close();
-                }
-                if ui
-                    .button("This step as PNG")
-                    .on_hover_text(
-                        "The same figure as a picture for slides, 2 image pixels per unit (the \
-                         command line's --scale chooses)",
-                    )
-                    .clicked()
-                {
-                    self.save_png();
-                    ui.close();
-                }
-                if ui
-                    .button("The trace as JSON")
-                    .on_hover_text("Every step, as pixelstep trace prints it")
-                    .clicked()
-                {
-                    // Every step's variables, not only the window's.
-                    let json = lessons::trace_json(self.lesson(), &self.lesson().trace());
-                    let name = format!("pixelstep-{}-trace.json", self.lesson().id());
-                    self.save(&name, "application/json", &format!("{json}\n"));
-                    ui.close();
-                }
-            });
-            if ui
-                .selectable_label(self.quiz.on, "Quiz")
-                .on_hover_text("Predict each pixel before it is written (key Q)")
-                .clicked()
-            {
-                self.set_quiz(!self.quiz.on);
-            }
-            ui.menu_button(
-                if self.deck.is_empty() {
-                    "Deck".to_owned()
-                } else {
-                    format!("Deck: {} of {}", self.slide + 1, self.deck.len())
-                },
-                |ui| {
-                    ui.label(
-                        RichText::new(
-                            "Views to step through in a lecture: past a view's last step, → or \
-                             PageDown opens the next; before its first, ← or PageUp the one \
-                             before. The link carries the deck.",
-                        )
-                        .small(),
-                    );
-                    if ui.button("Add this view").clicked() {
-                        self.add_to_deck();
-                        ui.close();
-                    }
-                    let titles: Vec<String> =
-                        self.deck.iter().map(|l| permalink::title(l)).collect();
-                    for (k, title) in titles.iter().enumerate() {
-                        if ui
-                            .selectable_label(k == self.slide, format!("{}. {title}", k + 1))
-                            .clicked()
-                        {
-                            self.go_to_slide(k);
-                            ui.close();
-                        }
-                    }
-                    if !self.deck.is_empty() && ui.button("Clear the deck").clicked() {
-                        self.deck.clear();
-                        self.slide = 0;
-                        ui.close();
-                    }
-                },
-            );
-            self.compare_menu_ui(ui);
-            if ui
-                .button("Copy link")
-                .on_hover_text("Copy the address of this view: lesson, inputs, step and theme")
-                .clicked()
-            {
-                let link = self.share_url();
-                ui.ctx().copy_text(link);
-                self.message = Some("Link copied.".to_owned());
-            }
-        });
-        if let Some(message) = self.message.clone() {
-            ui.horizontal_wrapped(|ui| {
-                ui.colored_label(ui.visuals().warn_fg_color, format!("▲ {message}"));
-                if ui.small_button("Dismiss").clicked() {
-                    self.message = None;
-                }
-            });
-        }
-    }
-
-    /// The Compare menu: ready-made comparisons, and what can go beside the lesson shown.
-    fn compare_menu_ui(&mut self, ui: &mut Ui) {
-        let title = if self.compare.is_some() {
-            "Compare: on"
-        } else {
-            "Compare"
-        };
-        ui.menu_button(title, |ui| {
-            ui.label(
-                RichText::new(
-                    "Two lessons, or two variants of one, side by side on the same input and one \
-                     timeline: the k-th pixel of each is written at the same moment. A drag on \
-                     either canvas moves both.",
-                )
-                .small(),
-            );
-            if self.compare.is_some() && ui.button("Stop comparing").clicked() {
-                self.stop_comparing();
-                ui.close();
-            }
-            ui.separator();
-            ui.label(RichText::new("Beside this lesson").strong());
-            let mut chosen = None;
-            for s in compare::suggestions(self.lesson()) {
-                let on = self
-                    .compare
-                    .as_ref()
-                    .is_some_and(|c| c.lesson.id() == s.id && c.own == s.own);
-                if ui.selectable_label(on, &s.label).clicked() {
-                    chosen = Some(s);
-                }
-            }
-            if let Some(s) = chosen {
-                if let Err(e) = self.compare_with(s.id, s.own) {
-                    self.message = Some(e);
-                }
-                ui.close();
-            }
-            ui.separator();
-            ui.label(RichText::new("Ready-made").strong());
-            for f in compare::FEATURED {
-                if ui.button(f.label).clicked() {
-                    self.open_keeping_view(&f.link());
-                    ui.close();
-                }
-            }
-        });
-    }
-
-    /// A field for each input that is not a drop-down: numbers drag (or take typing), other
-    /// values (colours, point lists) are typed and taken when the field loses the focus.
-    fn inputs_ui(&mut self, ui: &mut Ui) {
-        let params: Vec<Param> = self
-            .lesson()
-            .params()
-            .into_iter()
-            .filter(|p| !matches!(p.value, ParamValue::Choice { .. }))
-            .collect();
-        if params.is_empty() {
-            return;
-        }
-        let mut change: Option<(&'static str, String)> = None;
-        egui::CollapsingHeader::new(RichText::new("Inputs").strong())
-            .default_open(false)
-            .show(ui, |ui| {
-                egui::Grid::new("inputs").num_columns(2).show(ui, |ui| {
-                    for p in &params {
-                        ui.label(p.name);
-                        match p.value {
-                            ParamValue::Int(v) => {
-                                let mut x = v;
-                                let r = ui.add(egui::DragValue::new(&mut x).speed(0.2));
-                                if r.changed() && x != v {
-                                    change = Some((p.name, x.to_string()));
-                                }
-                            }
-                            ParamValue::Num(v) => {
-                                let mut x = v;
-                                let r = ui
-                                    .add(egui::DragValue::new(&mut x).speed(0.02).max_decimals(3));
-                                if r.changed() && x != v {
-                                    change = Some((p.name, format!("{x}")));
-                                }
-                            }
-                            _ => {
-                                let now = p.value.to_text();
-                                let text = self.edits.entry(p.name).or_insert_with(|| now.clone());
-                                let r =
-                                    ui.add(egui::TextEdit::singleline(text).desired_width(220.0));
-                                if r.lost_focus() {
-                                    if *text != now {
-                                        change = Some((p.name, text.clone()));
-                                    }
-                                    self.edits.remove(p.name);
-                                } else if !r.has_focus() {
-                                    *text = now;
-                                }
-                            }
-                        }
-                        ui.end_row();
-                    }
-                });
-            });
-        if let Some((name, text)) = change {
-            match self.lesson_mut().set_param(name, &text) {
-                Ok(()) => self.message = None,
-                Err(e) => self.message = Some(e),
-            }
-            self.rerun();
-        }
-    }
-
-    fn side_ui(&mut self, ui: &mut Ui) {
-        egui::ScrollArea::vertical().show(ui, |ui| {
-            let lesson = self.lessons[self.current].as_ref();
-            ui.heading(format!("§{} {}", lesson.section(), lesson.title()));
-            self.inputs_ui(ui);
-            let step = self.trace.steps.get(self.lesson_step());
-            let lesson = self.lessons[self.current].as_ref();
-            listing_ui(ui, lesson, step);
-            ui.add_space(8.0);
-            ui.label(RichText::new("Variables").strong());
-            vars_ui(ui, step);
-            if let Some(c) = &self.compare {
-                let step = c.trace.steps.get(c.steps(self.timeline.step).1);
-                ui.add_space(8.0);
-                ui.separator();
-                ui.heading(format!("Beside it: {}", c.label()));
-                ui.push_id("beside", |ui| {
-                    listing_ui(ui, c.lesson.as_ref(), step);
-                    ui.add_space(8.0);
-                    ui.label(RichText::new("Variables").strong());
-                    vars_ui(ui, step);
-                });
-            }
-            if self.trace.capped {
-                ui.colored_label(
-                    ui.visuals().warn_fg_color,
-                    if self.trace.len() >= self.trace.step_cap {
-                        format!(
-                            "▲ The trace stopped at its cap of {} steps; the rest is not shown.",
-                            self.trace.step_cap
-                        )
-                    } else {
-                        format!(
-                            "▲ The trace stopped at its memory cap of {} MiB ({} steps); the \
-                             rest is not shown.",
-                            self.trace.byte_cap >> 20,
-                            self.trace.len()
-                        )
-                    },
-                );
-            }
-            ui.add_space(8.0);
-            ui.label(RichText::new("Notes").strong());
-            for note in lesson.notes() {
-                ui.label(format!("• {note}"));
-            }
-        });
-    }
-
-    /// The whole app in `ui` (the native window, the web page and the UI tests all call this).
-    pub fn ui(&mut self, ui: &mut Ui) {
-        if !self.fonts_ready {
-            // One empty frame, so that no text is laid out before the fonts that can draw it.
-            super::fonts::install(ui.ctx());
-            self.fonts_ready = true;
-            ui.ctx().request_repaint();
-            return;
-        }
-        self.view_keys(ui);
-        if self.blank {
-            egui::CentralPanel::default()
-                .frame(egui::Frame::NONE.fill(egui::Color32::BLACK))
-                .show(ui, |ui| {
-                    ui.label(
-                        RichText::new("B: back to the lesson")
-                            .color(egui::Color32::from_gray(40))
-                            .small(),
-                    );
-                });
-            return;
-        }
-        if self.applied_lecture != Some(self.lecture) {
-            ui.ctx()
-                .set_zoom_factor(if self.lecture { LECTURE_ZOOM } else { 1.0 });
-            self.applied_lecture = Some(self.lecture);
-        }
-        self.deck_keys(ui);
-        let before = self.timeline.step;
-        let len = self.span();
-        self.timeline.keys(ui, len);
-        self.timeline.tick(ui, len);
-        self.keep_window();
-        let want = self
-            .theme
-            .map_or(egui::ThemePreference::System, egui::ThemePreference::from);
-        if ui.ctx().options(|o| o.theme_preference) != want {
-            ui.ctx().set_theme(want);
-        }
-
-        if !self.embed {
-            egui::Panel::top("top").show(ui, |ui| {
-                ui.add_space(4.0);
-                self.top_bar_ui(ui);
-                ui.add_space(2.0);
-            });
-        }
-        let description = match (self.description_beside(), &self.compare) {
-            (Some(b), Some(c)) => {
-                // A side that holds its step while the other catches up says so.
-                let now = c.steps(self.timeline.step);
-                let before = self.timeline.step.checked_sub(1).map(|k| c.steps(k));
-                let waits = |side: fn((usize, usize)) -> usize| {
-                    if before.is_some_and(|b| side(b) == side(now)) {
-                        " (waiting)"
-                    } else {
-                        ""
-                    }
-                };
-                format!(
-                    "Left{}: {}\nRight{}: {b}",
-                    waits(|p| p.0),
-                    self.description(),
-                    waits(|p| p.1)
-                )
-            }
-            _ => self.description(),
-        };
-        #[cfg(target_arch = "wasm32")]
-        super::web::announce(&description);
-        egui::Panel::bottom("timeline").show(ui, |ui| {
-            ui.add_space(4.0);
-            ui.label(RichText::new(description).size(15.0));
-            if self.quiz.on {
-                self.quiz_ui(ui);
-            }
-            if self.embed {
-                if let Some(message) = &self.message {
-                    ui.colored_label(ui.visuals().warn_fg_color, format!("▲ {message}"));
-                }
-            }
-            let line = self.trace.steps.get(self.lesson_step()).map(|s| s.line);
-            let screen = self.lesson().screen();
-            let zoom = &mut self.zoom;
-            let mut zoom_ui = |ui: &mut Ui| zoom_controls(ui, zoom, screen);
-            self.timeline.ui(ui, len, line, &mut zoom_ui);
-            ui.label(
-                RichText::new(
-                    "Keys: → or PageDown next · ← or PageUp back · Space play · Home · End · \
-                     + − 0 zoom · L lecture mode · H hide panels · B blank · F full screen · Q quiz",
-                )
-                .weak()
-                .small(),
-            );
-            ui.add_space(2.0);
-        });
-        self.quiz_gate(before);
-        self.keep_window();
-        if !(self.embed || self.panels_hidden) {
-            egui::Panel::right("side")
-                .resizable(true)
-                .default_size(480.0)
-                .min_size(300.0)
-                .max_size(620.0)
-                .show(ui, |ui| self.side_ui(ui));
-        }
-        if self.compare.is_some() {
-            egui::CentralPanel::default().show(ui, |ui| self.side_by_side_ui(ui));
-            self.sync_hash();
-            return;
-        }
-        egui::CentralPanel::default().show(ui, |ui| {
-            let step = self.trace.steps.get(self.timeline.step);
-            let pixels = self.trace.pixels_at(self.timeline.step);
-            let last = self.trace.pixels_at(self.trace.len().saturating_sub(1));
-            let lesson = self.lessons[self.current].as_mut();
-            let thick = if self.lecture { 1.8 } else { 1.0 };
-            // A click answers a pixel or a hit; a choice is answered with its buttons.
-            let answering = self.quiz.awaiting.is_some()
-                && !matches!(
-                    self.quiz.question,
-                    Some(lessons::quiz::Question::Choice { .. })
-                );
-            let options = CanvasOptions {
-                snap: self.snap,
-                thick,
-                answering,
-                zoom: self.zoom,
-            };
-            let events = canvas_ui(ui, lesson, pixels, last, step, options);
-            self.zoom = events.zoom;
-            if events.changed {
-                self.rerun();
-                self.quiz.awaiting = None;
-            }
-            if let Some(at) = events.clicked {
-                self.answer(at);
-            }
-        });
-
-        self.sync_hash();
-    }
-
-    /// The two canvases side by side, each headed by what it shows; a drag on either moves the
-    /// inputs of both.
-    fn side_by_side_ui(&mut self, ui: &mut Ui) {
-        let Some(c) = self.compare.as_mut() else {
-            return;
-        };
-        let (sa, sb) = c.steps(self.timeline.step);
-        let options = CanvasOptions {
-            snap: self.snap,
-            thick: if self.lecture { 1.8 } else { 1.0 },
-            answering: false,
-            zoom: self.zoom,
-        };
-        let a = self.lessons[self.current].as_mut();
-        // A's values of the inputs that make B differ, so both headings say what differs.
-        let a_values: Vec<String> = c
-            .own
-            .iter()
-            .filter_map(|(name, _)| {
-                a.params()
-                    .into_iter()
-                    .find(|p| p.name == name)
-                    .map(|p| format!(", {name} = {}", p.value.to_text()))
-            })
-            .collect();
-        let a_title = format!("Left · §{} {}{}", a.section(), a.title(), a_values.concat());
-        let b_title = format!("Right · {}", c.label());
-        let trace = &self.trace;
-        let (mut moved_a, mut moved_b) = (false, false);
-        let (mut zoom_a, mut zoom_b) = (self.zoom, self.zoom);
-        ui.columns(2, |cols| {
-            cols[0].label(RichText::new(a_title).strong());
-            let last = trace.pixels_at(trace.len().saturating_sub(1));
-            let events = canvas_ui(
-                &mut cols[0],
-                a,
-                trace.pixels_at(sa),
-                last,
-                trace.steps.get(sa),
-                options,
-            );
-            (moved_a, zoom_a) = (events.changed, events.zoom);
-            cols[1].label(RichText::new(b_title).strong());
-            let last = c.trace.pixels_at(c.trace.len().saturating_sub(1));
-            let events = canvas_ui(
-                &mut cols[1],
-                c.lesson.as_mut(),
-                c.trace.pixels_at(sb),
-                last,
-                c.trace.steps.get(sb),
-                options,
-            );
-            (moved_b, zoom_b) = (events.changed, events.zoom);
-        });
-        // Both show the same part of the grid: whichever was zoomed or panned leads.
-        self.zoom = if zoom_b == self.zoom { zoom_a } else { zoom_b };
-        if moved_b {
-            c.lead(a);
-        }
-        if moved_a || moved_b {
-            self.rerun();
-        }
-    }
-
-    /// Keeps the page's hash and the app in step: opens a hash the user changed, and writes the
-    /// current view back (web only; natively this just remembers it).
-    fn sync_hash(&mut self) {
-        #[cfg(target_arch = "wasm32")]
-        if let Some(page) = super::web::hash() {
-            let page = page.trim_start_matches('#').to_owned();
-            if !page.is_empty() && page != self.hash {
-                self.open_link(&page);
-            }
-        }
-        let hash = self.permalink();
-        if hash != self.hash {
-            #[cfg(target_arch = "wasm32")]
-            super::web::replace_hash(&hash);
-            self.hash = hash;
-        }
-    }
 }
 
 impl eframe::App for PixelstepApp {
@@ -1499,11 +859,19 @@ impl eframe::App for PixelstepApp {
         #[cfg(not(target_arch = "wasm32"))]
         let _ = frame;
         PixelstepApp::ui(self, ui);
+        #[cfg(target_arch = "wasm32")]
+        super::web::note_layout(
+            ui.ctx(),
+            self.zoom.factor,
+            self.timeline.step,
+            self.lecture,
+            self.embed,
+        );
     }
 }
 
 /// Full screen on or off: the window natively, the page on the web.
-fn toggle_fullscreen(ui: &Ui) {
+pub(super) fn toggle_fullscreen(ui: &Ui) {
     #[cfg(target_arch = "wasm32")]
     super::web::toggle_fullscreen();
     #[cfg(not(target_arch = "wasm32"))]
@@ -1514,35 +882,4 @@ fn toggle_fullscreen(ui: &Ui) {
     }
     #[cfg(target_arch = "wasm32")]
     let _ = ui;
-}
-
-/// The zoom controls, on the timeline's row: out, how far, in, and back to the whole grid of
-/// `screen`.
-fn zoom_controls(ui: &mut Ui, zoom: &mut Zoom, screen: crate::algo::Screen) {
-    ui.separator();
-    if ui
-        .add_enabled(!zoom.is_fit(), egui::Button::new("−"))
-        .on_hover_text("Zoom out (−)")
-        .clicked()
-    {
-        *zoom = zoom.times(0.5, screen.width, screen.height);
-    }
-    let label = if zoom.is_fit() {
-        "Zoom: whole grid".to_owned()
-    } else {
-        let tenths = (f64::from(zoom.factor) * 10.0).round() / 10.0;
-        format!("Zoom {}×", crate::trace::fmt_num(tenths))
-    };
-    ui.label(RichText::new(label).monospace())
-        .on_hover_text("The wheel or a pinch zooms about the pointer; drag the grid to pan");
-    if ui.button("+").on_hover_text("Zoom in (+)").clicked() {
-        *zoom = zoom.times(2.0, screen.width, screen.height);
-    }
-    if ui
-        .add_enabled(!zoom.is_fit(), egui::Button::new("Fit"))
-        .on_hover_text("Show the whole grid (0)")
-        .clicked()
-    {
-        *zoom = Zoom::FIT;
-    }
 }

@@ -493,7 +493,8 @@ pub struct CanvasOptions {
 pub struct CanvasEvents {
     /// An input moved (the caller re-runs the algorithm).
     pub changed: bool,
-    /// The zoom after this frame's wheel, pinch and drag (made to fit the canvas).
+    /// The zoom after this frame's wheel, pinch and drag (made to fit the canvas), or as it
+    /// was asked for when there were none.
     pub zoom: Zoom,
     /// Where a click landed on the grid, device coordinates, when the caller asked for clicks
     /// (a quiz answer) instead of the lesson's pick.
@@ -528,6 +529,7 @@ pub fn canvas_ui(
         Sense::hover()
     };
     let (response, painter) = ui.allocate_painter(ui.available_size(), sense);
+    super::controls::note_canvas(ui.ctx(), response.rect);
     // A lesson with a full-resolution picture gets a column on the right or a strip on top
     // for it, whichever leaves the grid bigger.
     let mut grid_area = response.rect;
@@ -559,6 +561,10 @@ pub fn canvas_ui(
         draw_full_view(&painter, area, &texture, size, caption, ui.visuals());
     }
     let fit = View::fit(grid_area, screen.width, screen.height, lesson.margin());
+    // The view keeps the zoom asked for inside the grid; the zoom itself changes only when the
+    // user zooms or pans, so that a re-layout (a phone turned) keeps it as it was.
+    let asked = zoom;
+    let mut moved = false;
     let mut view = fit.zoomed(&mut zoom);
     // The wheel (or a pinch) zooms about the pointer; a drag pans.
     if let Some(pointer) = response.hover_pos() {
@@ -567,6 +573,7 @@ pub fn canvas_ui(
         if (by - 1.0).abs() > 1e-4 && view.frame.contains(pointer) {
             zoom = view.zoom_about(&fit, zoom, by, pointer);
             view = fit.zoomed(&mut zoom);
+            moved = true;
             ui.input_mut(|i| i.smooth_scroll_delta = Vec2::ZERO);
         }
     }
@@ -575,6 +582,7 @@ pub fn canvas_ui(
         zoom.centre[0] -= f64::from(d.x / view.scale);
         zoom.centre[1] += f64::from(d.y / view.scale);
         view = fit.zoomed(&mut zoom);
+        moved = true;
         ui.ctx().set_cursor_icon(egui::CursorIcon::Grabbing);
     } else if response.hovered() && !zoom.is_fit() {
         ui.ctx().set_cursor_icon(egui::CursorIcon::Grab);
@@ -796,6 +804,7 @@ pub fn canvas_ui(
     let mut changed = false;
     let mut handle_labels: Vec<PendingLabel> = Vec::new();
     let radius = (view.scale * 0.28).clamp(7.0, 14.0);
+    let touch_target = super::controls::layout(ui.ctx()).target;
     #[cfg(target_arch = "wasm32")]
     let ui_zoom = ui.ctx().zoom_factor();
     for (k, handle) in lesson.handles().into_iter().enumerate() {
@@ -813,8 +822,10 @@ pub fn canvas_ui(
         #[cfg(target_arch = "wasm32")]
         super::web::note_handle(center * ui_zoom);
         let id = response.id.with(("handle", k));
+        // On touch a handle's hit area is a finger wide, however small its dot.
+        let reach = (radius * 2.0 + 8.0).max(touch_target);
         let hit = ui.interact(
-            Rect::from_center_size(center, Vec2::splat(radius * 2.0 + 8.0)),
+            Rect::from_center_size(center, Vec2::splat(reach)),
             id,
             Sense::drag(),
         );
@@ -950,8 +961,23 @@ pub fn canvas_ui(
     CanvasEvents {
         changed,
         clicked,
-        zoom,
+        zoom: if moved || !keeps(asked, zoom, screen) {
+            zoom
+        } else {
+            asked
+        },
     }
+}
+
+/// Whether the zoom `asked` for can stay as it is while the view shows `shown` (the same, kept
+/// inside the grid): when its factor is one the canvas can show and its centre is on the grid
+/// of `screen`. A centre near an edge stays where it was asked, so that a re-layout that briefly
+/// makes the view wider does not move it for good.
+fn keeps(asked: Zoom, shown: Zoom, screen: crate::algo::Screen) -> bool {
+    let on_grid = |v: f64, n: i64| (-0.5..=n as f64 - 0.5).contains(&v);
+    asked.factor == shown.factor
+        && on_grid(asked.centre[0], screen.width)
+        && on_grid(asked.centre[1], screen.height)
 }
 
 /// Room between a label's text and the edge of its backing, as in the export.

@@ -2,9 +2,14 @@
 
 pub mod app;
 pub mod canvas;
+pub mod controls;
 pub mod fonts;
+pub mod layout;
+mod menus;
 pub mod panels;
 pub mod permalink;
+mod shell;
+pub mod side;
 pub mod timeline;
 #[cfg(target_arch = "wasm32")]
 pub mod web;

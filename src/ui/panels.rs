@@ -1,58 +1,116 @@
-//! The side panels: the listing with the current line lit, and the variables.
+//! The listing with the current line lit (or that line alone), and the variables.
 
 use egui::{Color32, RichText, Ui};
 
-use crate::lessons::Lesson;
+use crate::lessons::{Lesson, ListingLine};
 use crate::trace::{Step, Value};
 
 pub use crate::trace::{fmt_num, fmt_value};
 
-/// The listing, with the line of `step` lit and the booklet corrections flagged.
-pub fn listing_ui(ui: &mut Ui, lesson: &dyn Lesson, step: Option<&Step>) {
-    let current = step.map(|s| s.line);
-    ui.label(RichText::new(lesson.caption()).strong());
-    let lit = if ui.visuals().dark_mode {
+/// The colour behind the current listing line.
+fn lit(ui: &Ui) -> Color32 {
+    if ui.visuals().dark_mode {
         Color32::from_rgb(90, 70, 0)
     } else {
         Color32::from_rgb(255, 226, 140)
+    }
+}
+
+/// A listing line as shown: its number, ◆ if the app corrects it, its indent and text.
+fn line_text(l: &ListingLine) -> String {
+    let number = if l.number == 0 {
+        "   ".to_owned()
+    } else {
+        format!("{:>2}:", l.number)
     };
+    let flag = if l.fix.is_some() { "◆" } else { " " };
+    format!(
+        "{number}{flag}{}{}",
+        "  ".repeat(usize::from(l.indent) + 1),
+        l.text
+    )
+}
+
+/// The listing, with the line of `step` lit and the booklet corrections flagged. A ◆ line's
+/// note shows when the line is current, or when the line is clicked or tapped (nothing is
+/// left to hovering alone).
+pub fn listing_ui(ui: &mut Ui, lesson: &dyn Lesson, step: Option<&Step>) {
+    let current = step.map(|s| s.line);
+    ui.label(RichText::new(lesson.caption()).strong());
+    let lit = lit(ui);
+    let opened_id = ui.make_persistent_id(("◆ opened", lesson.id()));
+    let mut opened: Option<u32> = ui.data(|d| d.get_temp(opened_id));
     for l in lesson.listing() {
         let is_current = l.number != 0 && Some(l.number) == current;
-        let number = if l.number == 0 {
-            "   ".to_owned()
-        } else {
-            format!("{:>2}:", l.number)
-        };
-        let flag = if l.fix.is_some() { "◆" } else { " " };
-        let text = format!(
-            "{number}{flag}{}{}",
-            "  ".repeat(usize::from(l.indent) + 1),
-            l.text
-        );
-        let mut rich = RichText::new(text).monospace();
+        let mut rich = RichText::new(line_text(l)).monospace();
         if is_current {
             rich = rich.background_color(lit).strong();
         }
         if l.number == 0 {
             rich = rich.italics().weak();
         }
-        let response = ui.label(rich);
         if let Some(fix) = l.fix {
-            response.on_hover_text(fix);
+            let response = ui
+                .add(egui::Label::new(rich).sense(egui::Sense::click()))
+                .on_hover_text(fix);
+            if response.clicked() {
+                opened = if opened == Some(l.number) {
+                    None
+                } else {
+                    Some(l.number)
+                };
+            }
+        } else {
+            ui.label(rich);
         }
     }
-    let fix = lesson
-        .listing()
-        .iter()
-        .filter(|l| l.number != 0 && Some(l.number) == current)
-        .find_map(|l| l.fix);
-    if let Some(fix) = fix {
+    ui.data_mut(|d| {
+        if let Some(n) = opened {
+            d.insert_temp(opened_id, n);
+        } else {
+            d.remove::<u32>(opened_id);
+        }
+    });
+    let shown = |n: Option<u32>| {
+        lesson
+            .listing()
+            .iter()
+            .filter(|l| l.number != 0 && Some(l.number) == n)
+            .find_map(|l| l.fix.map(|fix| (l.number, fix)))
+    };
+    let fixes = [shown(current), shown(opened).filter(|_| opened != current)];
+    for (number, fix) in fixes.into_iter().flatten() {
         ui.add_space(6.0);
         egui::Frame::group(ui.style()).show(ui, |ui| {
-            ui.label(RichText::new("◆ Where this line differs from the booklet").strong());
+            let heading = if Some(number) == current {
+                "◆ Where this line differs from the booklet".to_owned()
+            } else {
+                format!("◆ Line {number}: where it differs from the booklet")
+            };
+            ui.label(RichText::new(heading).strong());
             ui.label(fix);
         });
     }
+}
+
+/// The listing line of `step` on its own, lit, for when the listing is out of view (`large`
+/// in lecture mode, to be read from the back of the room).
+pub fn current_line_ui(ui: &mut Ui, lesson: &dyn Lesson, step: Option<&Step>, large: bool) {
+    let Some(step) = step else {
+        return;
+    };
+    let Some(line) = lesson.listing().iter().find(|l| l.number == step.line) else {
+        return;
+    };
+    let flag = if line.fix.is_some() { " ◆" } else { "" };
+    let text = format!("line {}{flag}:  {}", line.number, line.text);
+    let size = if large { 20.0 } else { 15.0 };
+    let rich = RichText::new(text)
+        .monospace()
+        .size(size)
+        .strong()
+        .background_color(lit(ui));
+    ui.add(egui::Label::new(rich).wrap());
 }
 
 /// A table variable (an edge table) as a small grid with a header row.

@@ -3,6 +3,8 @@
 
 use egui::{Key, Modifiers, Ui};
 
+use super::controls;
+
 /// Playback speeds offered, in steps per second.
 pub const SPEEDS: &[f32] = &[0.5, 1.0, 2.0, 4.0, 8.0, 16.0, 32.0];
 
@@ -125,28 +127,43 @@ impl Timeline {
         }
     }
 
-    /// The controls: start, back, play/pause, next, end, the slider and the speed, then
-    /// `more` on the same row.
+    /// The playback speed, as a drop-down.
+    pub fn speed_ui(&mut self, ui: &mut Ui) {
+        let speed = egui::ComboBox::new("speed", "Speed")
+            .selected_text(format!("{} steps/s", self.speed))
+            .show_ui(ui, |ui| {
+                for &s in SPEEDS {
+                    ui.selectable_value(&mut self.speed, s, format!("{s} steps/s"));
+                }
+            })
+            .response
+            .on_hover_text("Playback speed");
+        controls::note(ui, "Speed", speed);
+    }
+
+    /// The controls: start, back, play/pause, next, end, the step and its line, the speed,
+    /// then `more`, wrapped onto as many rows as the width needs, and the slider under them
+    /// (`compact`, for a phone: short labels for the ends, the speed left to the menu).
     pub fn ui(
         &mut self,
         ui: &mut Ui,
         len: usize,
         line: Option<u32>,
+        compact: bool,
         more: &mut dyn FnMut(&mut Ui),
     ) {
         let last = Self::last(len);
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let at_start = self.step == 0;
             let at_end = self.step >= last;
-            if ui
-                .add_enabled(!at_start, egui::Button::new("|◀ Start"))
+            let start = if compact { "|◀" } else { "|◀ Start" };
+            if controls::button(ui, !at_start, start)
                 .on_hover_text("First step (Home)")
                 .clicked()
             {
                 self.home();
             }
-            if ui
-                .add_enabled(!at_start, egui::Button::new("◀ Back"))
+            if controls::button(ui, !at_start, "◀ Back")
                 .on_hover_text("Previous step (← or PageUp)")
                 .clicked()
             {
@@ -154,23 +171,21 @@ impl Timeline {
                 self.step_by(-1, len);
             }
             let play = if self.playing { "|| Pause" } else { "▶ Play" };
-            if ui
-                .add_enabled(len > 1, egui::Button::new(play))
+            if controls::button(ui, len > 1, play)
                 .on_hover_text("Play or pause (Space)")
                 .clicked()
             {
                 self.toggle_play(len);
             }
-            if ui
-                .add_enabled(!at_end, egui::Button::new("Next ▶"))
+            if controls::button(ui, !at_end, "Next ▶")
                 .on_hover_text("Next step (→ or PageDown)")
                 .clicked()
             {
                 self.playing = false;
                 self.step_by(1, len);
             }
-            if ui
-                .add_enabled(!at_end, egui::Button::new("End ▶|"))
+            let end = if compact { "▶|" } else { "End ▶|" };
+            if controls::button(ui, !at_end, end)
                 .on_hover_text("Last step (End)")
                 .clicked()
             {
@@ -182,16 +197,10 @@ impl Timeline {
                 None => "No steps".to_owned(),
             };
             ui.label(egui::RichText::new(label).strong().monospace());
-            ui.separator();
-            egui::ComboBox::new("speed", "Speed")
-                .selected_text(format!("{} steps/s", self.speed))
-                .show_ui(ui, |ui| {
-                    for &s in SPEEDS {
-                        ui.selectable_value(&mut self.speed, s, format!("{s} steps/s"));
-                    }
-                })
-                .response
-                .on_hover_text("Playback speed");
+            if !compact {
+                ui.separator();
+                self.speed_ui(ui);
+            }
             more(ui);
         });
         let mut step = self.step;
@@ -200,11 +209,10 @@ impl Timeline {
         let slider = egui::Slider::new(&mut step, 0..=last)
             .show_value(false)
             .text("");
-        if ui
+        let scrub = ui
             .add_enabled(len > 1, slider)
-            .on_hover_text("Scrub through the steps")
-            .changed()
-        {
+            .on_hover_text("Scrub through the steps");
+        if controls::note(ui, "Steps", scrub).changed() {
             self.playing = false;
             self.step = step.min(last);
         }

@@ -386,3 +386,80 @@ pub fn pixelstep_handles() -> Vec<f32> {
         .map(|h| h.iter().flatten().copied().collect())
         .unwrap_or_default()
 }
+
+/// Whether the page's device has a touch screen (its pointer can be a finger).
+pub fn touch_screen() -> bool {
+    web_sys::window().is_some_and(|w| w.navigator().max_touch_points() > 0)
+}
+
+/// The last frame's layout as JSON, in CSS pixels (see [`pixelstep_layout`]).
+static LAYOUT: std::sync::Mutex<String> = std::sync::Mutex::new(String::new());
+
+/// Notes what the frame just drawn laid out: its form, the canvases, the shell's controls,
+/// the zoom and the step, for [`pixelstep_layout`].
+pub fn note_layout(ctx: &egui::Context, zoom: f32, step: usize, lecture: bool, embed: bool) {
+    let Some(drawn) = super::controls::drawn(ctx) else {
+        return;
+    };
+    let css = ctx.zoom_factor();
+    let rect = |r: egui::Rect| {
+        format!(
+            "[{:.1},{:.1},{:.1},{:.1}]",
+            r.min.x * css,
+            r.min.y * css,
+            r.width() * css,
+            r.height() * css
+        )
+    };
+    let quote = |s: &str| {
+        let mut out = String::from('"');
+        for c in s.chars() {
+            match c {
+                '"' => out.push_str("\\\""),
+                '\\' => out.push_str("\\\\"),
+                c if c < ' ' => out.push(' '),
+                c => out.push(c),
+            }
+        }
+        out.push('"');
+        out
+    };
+    let controls: Vec<String> = drawn
+        .controls
+        .iter()
+        .map(|c| {
+            format!(
+                "{{\"name\":{},\"rect\":{},\"enabled\":{}}}",
+                quote(&c.name),
+                rect(c.rect),
+                c.enabled
+            )
+        })
+        .collect();
+    let canvases: Vec<String> = drawn.canvases.iter().map(|&r| rect(r)).collect();
+    let view = ctx.content_rect();
+    let json = format!(
+        "{{\"form\":\"{}\",\"touch\":{},\"lecture\":{lecture},\"embed\":{embed},\"zoom\":{zoom},\
+         \"step\":{step},\"viewport\":[{:.1},{:.1}],\"canvases\":[{}],\"controls\":[{}],\
+         \"min_target\":{}}}",
+        drawn.layout.form.name(),
+        drawn.layout.target > 0.0,
+        view.width() * css,
+        view.height() * css,
+        canvases.join(","),
+        controls.join(","),
+        drawn.layout.target * css,
+    );
+    if let Ok(mut layout) = LAYOUT.lock() {
+        *layout = json;
+    }
+}
+
+/// The last frame's layout, as JSON: `form` (`wide`, `narrow` or `phone`), `touch`, `lecture`,
+/// `embed`, the canvas `zoom` (1 is the whole grid), the `step` shown (from 0), the `viewport`
+/// `[w, h]`, the `canvases` and each control's `rect` as `[x, y, w, h]`, and `min_target`, the
+/// smallest side a control promises (CSS pixels, from the page's canvas), for the browser test.
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub fn pixelstep_layout() -> String {
+    LAYOUT.lock().map(|l| l.clone()).unwrap_or_default()
+}

@@ -1,0 +1,128 @@
+//! The shell's controls sized for the layout (a finger wide on a touch screen), and a note of
+//! where each frame drew them and the canvases: the page exports it (`pixelstep_layout`) so
+//! that the browser test can check that nothing is clipped, and the UI tests read it too.
+
+use egui::{Context, Id, Rect, Response, Ui, Vec2};
+
+use super::layout::Layout;
+
+/// One control as drawn.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Control {
+    /// Its visible text.
+    pub name: String,
+    /// Where it was drawn (points).
+    pub rect: Rect,
+    /// Whether it could be used.
+    pub enabled: bool,
+}
+
+/// What one frame drew: its layout, the shell's controls and the canvases.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Drawn {
+    /// The layout the frame used.
+    pub layout: Layout,
+    /// The shell's controls outside scrolled areas (points).
+    pub controls: Vec<Control>,
+    /// The canvas areas (points): one, or two side by side.
+    pub canvases: Vec<Rect>,
+}
+
+fn key() -> Id {
+    Id::unique("pixelstep drawn")
+}
+
+/// Starts a frame's note with its layout, and sizes the controls for it.
+pub fn begin(ctx: &Context, layout: Layout) {
+    let drawn = Drawn {
+        layout,
+        controls: Vec::new(),
+        canvases: Vec::new(),
+    };
+    ctx.data_mut(|d| d.insert_temp(key(), drawn));
+}
+
+/// Sizes every widget for the layout, menus and pop-ups too: on touch, at least a finger high
+/// with room between them; otherwise egui's own sizes. Changes the style only when the target
+/// changes.
+pub fn size_for_touch(ctx: &Context, layout: &Layout) {
+    let sized = Id::unique("pixelstep sized for");
+    if ctx.data(|d| d.get_temp::<f32>(sized)) == Some(layout.target) {
+        return;
+    }
+    ctx.data_mut(|d| d.insert_temp(sized, layout.target));
+    let target = layout.target;
+    ctx.all_styles_mut(|style| {
+        let plain = egui::style::Spacing::default();
+        let s = &mut style.spacing;
+        if target > 0.0 {
+            s.interact_size = Vec2::splat(target);
+            s.button_padding = Vec2::new(12.0, 6.0);
+            s.item_spacing = Vec2::new(10.0, 8.0);
+            s.icon_width = 24.0;
+            s.icon_width_inner = 14.0;
+        } else {
+            s.interact_size = plain.interact_size;
+            s.button_padding = plain.button_padding;
+            s.item_spacing = plain.item_spacing;
+            s.icon_width = plain.icon_width;
+            s.icon_width_inner = plain.icon_width_inner;
+        }
+    });
+}
+
+/// The layout of the frame being drawn (the default wide one before the first).
+pub fn layout(ctx: &Context) -> Layout {
+    ctx.data(|d| d.get_temp::<Drawn>(key()))
+        .map_or_else(|| Layout::decide(1280.0, 800.0, false, false), |d| d.layout)
+}
+
+/// What the frame has drawn so far (all of it, once the frame is over).
+pub fn drawn(ctx: &Context) -> Option<Drawn> {
+    ctx.data(|d| d.get_temp::<Drawn>(key()))
+}
+
+/// Notes control `name` drawn as `response`, and hands the response back.
+pub fn note(ui: &Ui, name: &str, response: Response) -> Response {
+    let control = Control {
+        name: name.to_owned(),
+        rect: response.rect,
+        enabled: response.enabled(),
+    };
+    ui.ctx().data_mut(|d| {
+        if let Some(mut drawn) = d.get_temp::<Drawn>(key()) {
+            drawn.controls.push(control);
+            d.insert_temp(key(), drawn);
+        }
+    });
+    response
+}
+
+/// Notes a canvas drawn in `rect`.
+pub fn note_canvas(ctx: &Context, rect: Rect) {
+    ctx.data_mut(|d| {
+        if let Some(mut drawn) = d.get_temp::<Drawn>(key()) {
+            drawn.canvases.push(rect);
+            d.insert_temp(key(), drawn);
+        }
+    });
+}
+
+/// The size a control with these widgets' look takes at least.
+fn min_size(ui: &Ui) -> Vec2 {
+    Vec2::from(layout(ui.ctx()).min_size())
+}
+
+/// A button, at least a finger wide on touch, noted.
+pub fn button(ui: &mut Ui, enabled: bool, text: &str) -> Response {
+    let b = egui::Button::new(text).min_size(min_size(ui));
+    let r = ui.add_enabled(enabled, b);
+    note(ui, text, r)
+}
+
+/// A button that shows whether it is on, at least a finger wide on touch, noted.
+pub fn toggle(ui: &mut Ui, on: bool, text: &str) -> Response {
+    let b = egui::Button::selectable(on, text).min_size(min_size(ui));
+    let r = ui.add(b);
+    note(ui, text, r)
+}

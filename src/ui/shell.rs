@@ -1,0 +1,443 @@
+//! The frame: which panels go where for the layout (see `layout.rs`), the canvas or the two
+//! canvases side by side, the step's sentence and the timeline, and the page's hash kept in step.
+
+use egui::{RichText, Ui};
+
+use super::app::LECTURE_ZOOM;
+use super::canvas::{canvas_ui, CanvasOptions, Zoom};
+use super::controls;
+use super::layout::{Layout, Panels};
+use super::panels::current_line_ui;
+use super::PixelstepApp;
+use crate::lessons;
+
+impl PixelstepApp {
+    /// Whether the screen is a touch screen: as the caller said, else as the page's pointer
+    /// says, else whether a touch has been seen.
+    fn touch_screen(&self, ui: &Ui) -> bool {
+        #[cfg(target_arch = "wasm32")]
+        let page = super::web::touch_screen();
+        #[cfg(not(target_arch = "wasm32"))]
+        let page = false;
+        self.touch
+            .unwrap_or_else(|| page || ui.input(|i| i.has_touch_screen()))
+    }
+
+    /// Decides this frame's layout and notes it; when the form or lecture mode changed since
+    /// the last frame, the panels go back to the new layout's own choice.
+    fn lay_out(&mut self, ui: &Ui) -> Layout {
+        let space = ui.ctx().content_rect().size();
+        let layout = Layout::decide(space.x, space.y, self.touch_screen(ui), self.lecture);
+        let now = (layout.form, self.lecture);
+        if self.laid_out.is_some_and(|was| was != now) {
+            self.panels_open = None;
+        }
+        self.laid_out = Some(now);
+        controls::begin(ui.ctx(), layout);
+        controls::size_for_touch(ui.ctx(), &layout);
+        layout
+    }
+
+    /// The whole app in `ui` (the native window, the web page and the UI tests all call this).
+    pub fn ui(&mut self, ui: &mut Ui) {
+        if !self.fonts_ready {
+            // One empty frame, so that no text is laid out before the fonts that can draw it.
+            super::fonts::install(ui.ctx());
+            self.fonts_ready = true;
+            ui.ctx().request_repaint();
+            return;
+        }
+        self.view_keys(ui);
+        if self.blank {
+            egui::CentralPanel::default()
+                .frame(egui::Frame::NONE.fill(egui::Color32::BLACK))
+                .show(ui, |ui| {
+                    ui.label(
+                        RichText::new("B: back to the lesson")
+                            .color(egui::Color32::from_gray(40))
+                            .small(),
+                    );
+                });
+            return;
+        }
+        if self.applied_lecture != Some(self.lecture) {
+            ui.ctx()
+                .set_zoom_factor(if self.lecture { LECTURE_ZOOM } else { 1.0 });
+            self.applied_lecture = Some(self.lecture);
+        }
+        let layout = self.lay_out(ui);
+        self.deck_keys(ui);
+        let before = self.timeline.step;
+        self.timeline.keys(ui, self.span());
+        self.timeline.tick(ui, self.span());
+        self.keep_window();
+        let want = self
+            .theme
+            .map_or(egui::ThemePreference::System, egui::ThemePreference::from);
+        if ui.ctx().options(|o| o.theme_preference) != want {
+            ui.ctx().set_theme(want);
+        }
+
+        if !self.embed {
+            egui::Panel::top("top").show(ui, |ui| {
+                ui.add_space(4.0);
+                self.top_bar_ui(ui);
+                ui.add_space(2.0);
+            });
+        }
+        let tabs = match layout.panels {
+            Panels::Tabs { height } if !self.embed => Some(height),
+            _ => None,
+        };
+        if layout.steps_beside {
+            // A phone held sideways: the canvas keeps the full height.
+            let width = 0.42 * ui.ctx().content_rect().width();
+            egui::Panel::right("steps")
+                .resizable(false)
+                .exact_size(width)
+                .show(ui, |ui| {
+                    // The timeline and the tabs stay put at the column's foot; a long
+                    // sentence scrolls above them.
+                    egui::Panel::bottom("steps foot")
+                        .resizable(false)
+                        .show(ui, |ui| {
+                            self.timeline_ui(ui, &layout);
+                            if let Some(height) = tabs {
+                                self.tabs_ui(ui, height);
+                            }
+                        });
+                    egui::ScrollArea::vertical().show(ui, |ui| self.sentence_ui(ui, &layout));
+                });
+        } else {
+            // The tabs are the bottom-most panel, under the timeline.
+            if let Some(height) = tabs {
+                egui::Panel::bottom("tabs")
+                    .resizable(false)
+                    .show(ui, |ui| self.tabs_ui(ui, height));
+            }
+            egui::Panel::bottom("timeline").show(ui, |ui| self.step_ui(ui, &layout));
+        }
+        self.quiz_gate(before);
+        self.keep_window();
+        if let Panels::Beside { width, max } = layout.panels {
+            if !self.embed && self.panels_shown(&layout) {
+                egui::Panel::right("side")
+                    .resizable(true)
+                    .default_size(width)
+                    .min_size(260.0_f32.min(width))
+                    .max_size(max)
+                    .show(ui, |ui| self.side_ui(ui));
+            }
+        }
+        let centre = egui::CentralPanel::default()
+            .frame(egui::Frame::central_panel(ui.style()).inner_margin(layout.margin));
+        if self.compare.is_some() {
+            centre.show(ui, |ui| self.side_by_side_ui(ui));
+            self.sync_hash();
+            return;
+        }
+        centre.show(ui, |ui| {
+            let step = self.trace.steps.get(self.timeline.step);
+            let pixels = self.trace.pixels_at(self.timeline.step);
+            let last = self.trace.pixels_at(self.trace.len().saturating_sub(1));
+            let lesson = self.lessons[self.current].as_mut();
+            let thick = if self.lecture { 1.8 } else { 1.0 };
+            // A click answers a pixel or a hit; a choice is answered with its buttons.
+            let answering = self.quiz.awaiting.is_some()
+                && !matches!(
+                    self.quiz.question,
+                    Some(lessons::quiz::Question::Choice { .. })
+                );
+            let options = CanvasOptions {
+                snap: self.snap,
+                thick,
+                answering,
+                zoom: self.zoom,
+            };
+            let events = canvas_ui(ui, lesson, pixels, last, step, options);
+            self.zoom = events.zoom;
+            if events.changed {
+                self.rerun();
+                self.quiz.awaiting = None;
+            }
+            if let Some(at) = events.clicked {
+                self.answer(at);
+            }
+        });
+
+        self.sync_hash();
+    }
+
+    /// The step in words (both sides' steps side by side), saying which side waits.
+    fn sentence(&self) -> String {
+        match (self.description_beside(), &self.compare) {
+            (Some(b), Some(c)) => {
+                // A side that holds its step while the other catches up says so.
+                let now = c.steps(self.timeline.step);
+                let before = self.timeline.step.checked_sub(1).map(|k| c.steps(k));
+                let waits = |side: fn((usize, usize)) -> usize| {
+                    if before.is_some_and(|b| side(b) == side(now)) {
+                        " (waiting)"
+                    } else {
+                        ""
+                    }
+                };
+                format!(
+                    "Left{}: {}\nRight{}: {b}",
+                    waits(|p| p.0),
+                    self.description(),
+                    waits(|p| p.1)
+                )
+            }
+            _ => self.description(),
+        }
+    }
+
+    /// Under the canvas: the step in words, then the timeline.
+    fn step_ui(&mut self, ui: &mut Ui, layout: &Layout) {
+        self.sentence_ui(ui, layout);
+        self.timeline_ui(ui, layout);
+    }
+
+    /// The step's sentence, the quiz, and the current listing line when the listing is out of
+    /// view.
+    fn sentence_ui(&mut self, ui: &mut Ui, layout: &Layout) {
+        let sentence = self.sentence();
+        #[cfg(target_arch = "wasm32")]
+        super::web::announce(&sentence);
+        ui.add_space(4.0);
+        ui.add(egui::Label::new(RichText::new(sentence).size(15.0)).wrap());
+        if self.quiz.on {
+            self.quiz_ui(ui);
+        }
+        if self.embed {
+            if let Some(message) = &self.message {
+                ui.colored_label(ui.visuals().warn_fg_color, format!("▲ {message}"));
+            }
+        }
+        if !self.listing_in_view(layout) {
+            let step = self.trace.steps.get(self.lesson_step());
+            current_line_ui(ui, self.lesson(), step, self.lecture);
+        }
+    }
+
+    /// The timeline with the zoom (and, beside a panel that slides, the button that opens it),
+    /// and the keys.
+    fn timeline_ui(&mut self, ui: &mut Ui, layout: &Layout) {
+        let len = self.span();
+        let line = self.trace.steps.get(self.lesson_step()).map(|s| s.line);
+        let screen = self.lesson().screen();
+        let beside = !self.embed && matches!(layout.panels, Panels::Beside { .. });
+        let shown = self.panels_shown(layout);
+        let zoom = &mut self.zoom;
+        let mut toggled = false;
+        let compact = layout.compact_steps;
+        let mut more = |ui: &mut Ui| {
+            zoom_controls(ui, zoom, screen, compact);
+            if beside {
+                ui.separator();
+                let r = controls::toggle(ui, shown, "Listing")
+                    .on_hover_text("Show or put away the listing and the variables (H)");
+                toggled = r.clicked();
+            }
+        };
+        self.timeline.ui(ui, len, line, compact, &mut more);
+        if toggled {
+            self.panels_open = Some(!shown);
+        }
+        if layout.key_hints {
+            ui.label(
+                RichText::new(
+                    "Keys: → or PageDown next · ← or PageUp back · Space play · Home · End · \
+                     + − 0 zoom · L lecture mode · H listing · B blank · F full screen · Q quiz",
+                )
+                .weak()
+                .small(),
+            );
+        }
+        ui.add_space(2.0);
+    }
+
+    /// The quiz's line: the question, or what the last answer was told, and the score.
+    fn quiz_ui(&mut self, ui: &mut Ui) {
+        ui.horizontal_wrapped(|ui| {
+            let score = format!("Quiz: {} right of {}", self.quiz.right, self.quiz.asked);
+            ui.label(RichText::new(score).strong());
+            let next = self.practice.map_or(1, |s| s.wrapping_add(1));
+            if controls::button(ui, true, "New practice input")
+                .on_hover_text(
+                    "Random inputs from a numbered seed; the link keeps the seed (practice=N), \
+                     so the same exercise can be shared",
+                )
+                .clicked()
+            {
+                self.practise(next);
+            }
+            if let Some(seed) = self.practice {
+                ui.label(RichText::new(format!("practice #{seed}")).weak());
+            }
+            ui.separator();
+            match (&self.quiz.awaiting, &self.quiz.feedback) {
+                (Some(k), _) => {
+                    let warn = ui.visuals().warn_fg_color;
+                    match self.quiz.question.clone() {
+                        Some(lessons::quiz::Question::Choice {
+                            prompt, options, ..
+                        }) => {
+                            ui.label(RichText::new(format!("Predict: {prompt}")).color(warn));
+                            for (i, option) in options.iter().enumerate() {
+                                if controls::button(ui, true, option).clicked() {
+                                    self.answer_choice(i);
+                                }
+                            }
+                        }
+                        Some(lessons::quiz::Question::Point { prompt, .. }) => {
+                            ui.label(RichText::new(format!("Predict: {prompt}")).color(warn));
+                            if controls::button(ui, true, "It misses").clicked() {
+                                self.answer_miss();
+                            }
+                        }
+                        _ => {
+                            ui.label(
+                                RichText::new(format!(
+                                    "Predict: click the pixel step {} writes.",
+                                    k + 1
+                                ))
+                                .color(warn),
+                            );
+                        }
+                    }
+                }
+                (None, Some((right, text))) => {
+                    let colour = if *right {
+                        egui::Color32::from_rgb(0, 158, 115)
+                    } else {
+                        egui::Color32::from_rgb(213, 94, 0)
+                    };
+                    ui.label(RichText::new(text).color(colour));
+                }
+                (None, None) => {
+                    ui.label(
+                        "Step on: before each decision (a pixel, a sign, a table, a ray's hit) \
+                         you are asked what comes next.",
+                    );
+                }
+            }
+        });
+    }
+
+    /// The two canvases side by side, each headed by what it shows; a drag on either moves the
+    /// inputs of both.
+    fn side_by_side_ui(&mut self, ui: &mut Ui) {
+        let Some(c) = self.compare.as_mut() else {
+            return;
+        };
+        let (sa, sb) = c.steps(self.timeline.step);
+        let options = CanvasOptions {
+            snap: self.snap,
+            thick: if self.lecture { 1.8 } else { 1.0 },
+            answering: false,
+            zoom: self.zoom,
+        };
+        let a = self.lessons[self.current].as_mut();
+        // A's values of the inputs that make B differ, so both headings say what differs.
+        let a_values: Vec<String> = c
+            .own
+            .iter()
+            .filter_map(|(name, _)| {
+                a.params()
+                    .into_iter()
+                    .find(|p| p.name == name)
+                    .map(|p| format!(", {name} = {}", p.value.to_text()))
+            })
+            .collect();
+        let a_title = format!("Left · §{} {}{}", a.section(), a.title(), a_values.concat());
+        let b_title = format!("Right · {}", c.label());
+        let trace = &self.trace;
+        let (mut moved_a, mut moved_b) = (false, false);
+        let (mut zoom_a, mut zoom_b) = (self.zoom, self.zoom);
+        ui.columns(2, |cols| {
+            cols[0].label(RichText::new(a_title).strong());
+            let last = trace.pixels_at(trace.len().saturating_sub(1));
+            let events = canvas_ui(
+                &mut cols[0],
+                a,
+                trace.pixels_at(sa),
+                last,
+                trace.steps.get(sa),
+                options,
+            );
+            (moved_a, zoom_a) = (events.changed, events.zoom);
+            cols[1].label(RichText::new(b_title).strong());
+            let last = c.trace.pixels_at(c.trace.len().saturating_sub(1));
+            let events = canvas_ui(
+                &mut cols[1],
+                c.lesson.as_mut(),
+                c.trace.pixels_at(sb),
+                last,
+                c.trace.steps.get(sb),
+                options,
+            );
+            (moved_b, zoom_b) = (events.changed, events.zoom);
+        });
+        // Both show the same part of the grid: whichever was zoomed or panned leads.
+        self.zoom = if zoom_b == self.zoom { zoom_a } else { zoom_b };
+        if moved_b {
+            c.lead(a);
+        }
+        if moved_a || moved_b {
+            self.rerun();
+        }
+    }
+
+    /// Keeps the page's hash and the app in step: opens a hash the user changed, and writes the
+    /// current view back (web only; natively this just remembers it).
+    fn sync_hash(&mut self) {
+        #[cfg(target_arch = "wasm32")]
+        if let Some(page) = super::web::hash() {
+            let page = page.trim_start_matches('#').to_owned();
+            if !page.is_empty() && page != self.hash {
+                self.open_link(&page);
+            }
+        }
+        let hash = self.permalink();
+        if hash != self.hash {
+            #[cfg(target_arch = "wasm32")]
+            super::web::replace_hash(&hash);
+            self.hash = hash;
+        }
+    }
+}
+
+/// The zoom controls, on the timeline's row: out, how far, in, and back to the whole grid of
+/// `screen` (`compact`: how far in fewer words).
+fn zoom_controls(ui: &mut Ui, zoom: &mut Zoom, screen: crate::algo::Screen, compact: bool) {
+    ui.separator();
+    if controls::button(ui, !zoom.is_fit(), "−")
+        .on_hover_text("Zoom out (−)")
+        .clicked()
+    {
+        *zoom = zoom.times(0.5, screen.width, screen.height);
+    }
+    let tenths = (f64::from(zoom.factor) * 10.0).round() / 10.0;
+    let label = match (zoom.is_fit(), compact) {
+        (true, false) => "Zoom: whole grid".to_owned(),
+        (true, true) => "1×".to_owned(),
+        (false, false) => format!("Zoom {}×", crate::trace::fmt_num(tenths)),
+        (false, true) => format!("{}×", crate::trace::fmt_num(tenths)),
+    };
+    ui.label(RichText::new(label).monospace())
+        .on_hover_text("The wheel or a pinch zooms about the pointer; drag the grid to pan");
+    if controls::button(ui, true, "+")
+        .on_hover_text("Zoom in (+)")
+        .clicked()
+    {
+        *zoom = zoom.times(2.0, screen.width, screen.height);
+    }
+    if controls::button(ui, !zoom.is_fit(), "Fit")
+        .on_hover_text("Show the whole grid (0)")
+        .clicked()
+    {
+        *zoom = Zoom::FIT;
+    }
+}

@@ -1,0 +1,237 @@
+//! What goes beside or under the canvas: the listing with the current line lit, the
+//! variables, the notes and the inputs. On a wide screen (and a narrow one held sideways) they
+//! are one scrolled panel beside the canvas; in portrait and on phones, tabs under it.
+
+use egui::{RichText, Ui};
+
+use super::controls;
+use super::layout::{Layout, Panels};
+use super::panels::{listing_ui, vars_ui};
+use super::PixelstepApp;
+use crate::lessons::{Param, ParamValue};
+
+/// The tabs under the canvas.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Tab {
+    /// The listing, with the current line lit.
+    #[default]
+    Listing,
+    /// The variables of the step.
+    Variables,
+    /// The lesson's notes.
+    Notes,
+    /// The lesson's inputs.
+    Inputs,
+}
+
+impl Tab {
+    /// Every tab, in the order shown.
+    pub const ALL: [Tab; 4] = [Tab::Listing, Tab::Variables, Tab::Notes, Tab::Inputs];
+
+    /// The tab's name on its button.
+    pub fn name(self) -> &'static str {
+        match self {
+            Tab::Listing => "Listing",
+            Tab::Variables => "Variables",
+            Tab::Notes => "Notes",
+            Tab::Inputs => "Inputs",
+        }
+    }
+}
+
+impl PixelstepApp {
+    /// Whether the listing is in view in `layout` (else the current line is shown on its own
+    /// under the canvas).
+    pub fn listing_in_view(&self, layout: &Layout) -> bool {
+        !self.embed
+            && self.panels_shown(layout)
+            && match layout.panels {
+                Panels::Beside { .. } => true,
+                Panels::Tabs { .. } => self.tab == Tab::Listing,
+            }
+    }
+
+    /// The tab open under the canvas, if any.
+    pub fn open_tab(&self, layout: &Layout) -> Option<Tab> {
+        (matches!(layout.panels, Panels::Tabs { .. }) && self.panels_shown(layout))
+            .then_some(self.tab)
+    }
+
+    /// Opens `tab` (or, when it is open, closes the tabs).
+    pub fn choose_tab(&mut self, tab: Tab, layout: &Layout) {
+        let open = self.open_tab(layout) == Some(tab);
+        self.tab = tab;
+        self.panels_open = Some(!open);
+    }
+
+    /// The lesson's inputs that are not drop-downs.
+    fn field_params(&self) -> Vec<Param> {
+        self.lesson()
+            .params()
+            .into_iter()
+            .filter(|p| !matches!(p.value, ParamValue::Choice { .. }))
+            .collect()
+    }
+
+    /// A field for each input that is not a drop-down: numbers drag (or take typing), other
+    /// values (colours, point lists) are typed and taken when the field loses the focus.
+    fn fields_ui(&mut self, ui: &mut Ui) {
+        let params = self.field_params();
+        let mut change: Option<(&'static str, String)> = None;
+        egui::Grid::new("inputs").num_columns(2).show(ui, |ui| {
+            for p in &params {
+                ui.label(p.name);
+                match p.value {
+                    ParamValue::Int(v) => {
+                        let mut x = v;
+                        let r = ui.add(egui::DragValue::new(&mut x).speed(0.2));
+                        if r.changed() && x != v {
+                            change = Some((p.name, x.to_string()));
+                        }
+                    }
+                    ParamValue::Num(v) => {
+                        let mut x = v;
+                        let r = ui.add(egui::DragValue::new(&mut x).speed(0.02).max_decimals(3));
+                        if r.changed() && x != v {
+                            change = Some((p.name, format!("{x}")));
+                        }
+                    }
+                    _ => {
+                        let now = p.value.to_text();
+                        let text = self.edits.entry(p.name).or_insert_with(|| now.clone());
+                        let r = ui.add(egui::TextEdit::singleline(text).desired_width(220.0));
+                        if r.lost_focus() {
+                            if *text != now {
+                                change = Some((p.name, text.clone()));
+                            }
+                            self.edits.remove(p.name);
+                        } else if !r.has_focus() {
+                            *text = now;
+                        }
+                    }
+                }
+                ui.end_row();
+            }
+        });
+        if let Some((name, text)) = change {
+            match self.lesson_mut().set_param(name, &text) {
+                Ok(()) => self.message = None,
+                Err(e) => self.message = Some(e),
+            }
+            self.rerun();
+        }
+    }
+
+    /// The inputs: the variants first when the top bar has no room for them, then a field for
+    /// each other input.
+    fn inputs_ui(&mut self, ui: &mut Ui) {
+        if self.layout(ui).compact_bar {
+            ui.horizontal_wrapped(|ui| self.choices_ui(ui));
+        }
+        if self.field_params().is_empty() {
+            ui.label(RichText::new("The drawing's handles are this lesson's inputs.").weak());
+        } else {
+            self.fields_ui(ui);
+        }
+    }
+
+    /// The lesson's listing, and the listing of the lesson beside it.
+    fn listings_ui(&self, ui: &mut Ui) {
+        let step = self.trace.steps.get(self.lesson_step());
+        listing_ui(ui, self.lesson(), step);
+        if let Some(c) = &self.compare {
+            let step = c.trace.steps.get(c.steps(self.timeline.step).1);
+            ui.add_space(8.0);
+            ui.separator();
+            ui.label(RichText::new(format!("Beside it: {}", c.label())).strong());
+            ui.push_id("beside listing", |ui| {
+                listing_ui(ui, c.lesson.as_ref(), step)
+            });
+        }
+    }
+
+    /// The step's variables, and those of the lesson beside it.
+    fn variables_ui(&self, ui: &mut Ui) {
+        vars_ui(ui, self.trace.steps.get(self.lesson_step()));
+        if let Some(c) = &self.compare {
+            let step = c.trace.steps.get(c.steps(self.timeline.step).1);
+            ui.add_space(8.0);
+            ui.label(RichText::new(format!("Beside it: {}", c.label())).strong());
+            ui.push_id("beside variables", |ui| vars_ui(ui, step));
+        }
+    }
+
+    /// The trace's cap when it was reached, and the lesson's notes.
+    fn notes_ui(&self, ui: &mut Ui) {
+        if self.trace.capped {
+            ui.colored_label(
+                ui.visuals().warn_fg_color,
+                if self.trace.len() >= self.trace.step_cap {
+                    format!(
+                        "▲ The trace stopped at its cap of {} steps; the rest is not shown.",
+                        self.trace.step_cap
+                    )
+                } else {
+                    format!(
+                        "▲ The trace stopped at its memory cap of {} MiB ({} steps); the rest \
+                         is not shown.",
+                        self.trace.byte_cap >> 20,
+                        self.trace.len()
+                    )
+                },
+            );
+        }
+        for note in self.lesson().notes() {
+            ui.label(format!("• {note}"));
+        }
+    }
+
+    /// The panel beside the canvas: the lesson's title, its inputs (folded), the listing, the
+    /// variables and the notes, scrolled.
+    pub(super) fn side_ui(&mut self, ui: &mut Ui) {
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            let lesson = self.lesson();
+            ui.heading(format!("§{} {}", lesson.section(), lesson.title()));
+            if self.layout(ui).compact_bar || !self.field_params().is_empty() {
+                egui::CollapsingHeader::new(RichText::new("Inputs").strong())
+                    .default_open(false)
+                    .show(ui, |ui| self.inputs_ui(ui));
+            }
+            self.listings_ui(ui);
+            ui.add_space(8.0);
+            ui.label(RichText::new("Variables").strong());
+            self.variables_ui(ui);
+            ui.add_space(8.0);
+            ui.label(RichText::new("Notes").strong());
+            self.notes_ui(ui);
+        });
+    }
+
+    /// The tabs under the canvas: a row of them, and under it the open one, scrolled, at most
+    /// `height` points high.
+    pub(super) fn tabs_ui(&mut self, ui: &mut Ui, height: f32) {
+        let layout = self.layout(ui);
+        let open = self.open_tab(&layout);
+        ui.horizontal(|ui| {
+            for tab in Tab::ALL {
+                if controls::toggle(ui, open == Some(tab), tab.name()).clicked() {
+                    self.choose_tab(tab, &layout);
+                }
+            }
+        });
+        let Some(tab) = open else {
+            return;
+        };
+        let row = ui.min_rect().height();
+        egui::ScrollArea::vertical()
+            .id_salt(("tab", tab.name()))
+            .max_height((height - row).max(80.0))
+            .auto_shrink([false, true])
+            .show(ui, |ui| match tab {
+                Tab::Listing => self.listings_ui(ui),
+                Tab::Variables => self.variables_ui(ui),
+                Tab::Notes => self.notes_ui(ui),
+                Tab::Inputs => self.inputs_ui(ui),
+            });
+    }
+}
