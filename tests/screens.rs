@@ -10,7 +10,10 @@ use pixelstep::ui::layout::Form;
 use pixelstep::ui::PixelstepApp;
 
 /// A screen to try: its size in CSS pixels, touch or not, lecture mode or not, the form it
-/// must get, and the least share of its area the canvas must have.
+/// must get, and the least share of its area the canvas must have. In portrait (a phone, a
+/// tablet) the canvas is as high as the grid's shape needs at the full width, and the tabs get
+/// the rest: a wide grid has a small share there, and the check is that the canvas has the
+/// full width.
 struct Screen {
     name: &'static str,
     size: [f32; 2],
@@ -27,7 +30,7 @@ const SCREENS: &[Screen] = &[
         touch: true,
         lecture: false,
         form: Form::Phone,
-        share: 0.30,
+        share: 0.15,
     },
     Screen {
         name: "phone held sideways",
@@ -43,7 +46,7 @@ const SCREENS: &[Screen] = &[
         touch: true,
         lecture: false,
         form: Form::Narrow,
-        share: 0.35,
+        share: 0.25,
     },
     Screen {
         name: "tablet landscape",
@@ -135,6 +138,13 @@ fn problems(screen: &Screen, lesson: &str, d: &Drawn, view: egui::Rect) -> Vec<S
             share * 100.0,
             screen.share * 100.0
         ));
+    }
+    let portrait = screen.size[1] > screen.size[0];
+    for r in &d.canvases {
+        // (The harness's root ui keeps 8 points on each side, which the page does not.)
+        if portrait && r.width() < view.width() - 16.0 - 8.0 {
+            out.push(format!("{at}: canvas {r:?} is not the full width"));
+        }
     }
     let inside = view.expand(1.0);
     for r in &d.canvases {

@@ -567,13 +567,10 @@ pub fn at_least_one_step(listing: &[ListingLine], mut trace: Trace) -> Trace {
     trace
 }
 
-/// One plain-language sentence or three for step `k` of `trace` (for the line under the
-/// canvas and for screen readers): where the listing is, the step's first variables, and the
-/// pixels it wrote.
-pub fn describe(lesson: &dyn Lesson, trace: &crate::trace::Trace, k: usize) -> String {
-    let Some(step) = trace.steps.get(k) else {
-        return "Nothing to step through: this run recorded no steps.".to_owned();
-    };
+/// The head of step `k`'s sentence: its number, its listing line and that line's text, ended
+/// with a full stop (none after a question); `None` past the trace's end.
+pub fn describe_line(lesson: &dyn Lesson, trace: &crate::trace::Trace, k: usize) -> Option<String> {
+    let step = trace.steps.get(k)?;
     let text = lesson
         .listing()
         .iter()
@@ -592,6 +589,19 @@ pub fn describe(lesson: &dyn Lesson, trace: &crate::trace::Trace, k: usize) -> S
     if !out.ends_with('?') {
         out.push('.');
     }
+    Some(out)
+}
+
+/// One plain-language sentence or three for step `k` of `trace` (for the line under the
+/// canvas and for screen readers): where the listing is, the step's first variables, and the
+/// pixels it wrote.
+pub fn describe(lesson: &dyn Lesson, trace: &crate::trace::Trace, k: usize) -> String {
+    let Some(mut out) = describe_line(lesson, trace, k) else {
+        return "Nothing to step through: this run recorded no steps.".to_owned();
+    };
+    let Some(step) = trace.steps.get(k) else {
+        return out;
+    };
     // What this step changed comes first (q moving, P updated), then the rest in order.
     let prev = k.checked_sub(1).and_then(|j| trace.steps.get(j));
     let changed = |name: &str, v: &crate::trace::Value| prev.is_none_or(|p| p.var(name) != Some(v));

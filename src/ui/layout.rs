@@ -65,7 +65,8 @@ pub enum Panels {
         /// The widest it can be dragged to.
         max: f32,
     },
-    /// Tabs under the canvas; an open tab takes at most `height` points.
+    /// Tabs under the canvas; an open tab takes at most `height` points (what the grid
+    /// leaves, but at least a quarter of the screen).
     Tabs {
         /// The most an open tab takes.
         height: f32,
@@ -116,7 +117,7 @@ impl Layout {
             max: 0.6 * width,
         };
         let tabs = Panels::Tabs {
-            height: 0.45 * height,
+            height: 0.5 * height,
         };
         let (panels, panels_open) = match form {
             Form::Wide => (beside, !lecture),

@@ -5,12 +5,15 @@ pub mod canvas;
 pub mod controls;
 pub mod fonts;
 pub mod layout;
+mod marks;
 mod menus;
 pub mod panels;
 pub mod permalink;
+pub mod quiz;
 mod shell;
 pub mod side;
 pub mod timeline;
+pub mod view;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
 

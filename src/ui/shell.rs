@@ -66,6 +66,8 @@ impl PixelstepApp {
             self.applied_lecture = Some(self.lecture);
         }
         let layout = self.lay_out(ui);
+        // The height of the top bar and of the step's panel, measured as they are drawn.
+        let mut chrome = 0.0;
         self.deck_keys(ui);
         let before = self.timeline.step;
         self.timeline.keys(ui, self.span());
@@ -79,14 +81,15 @@ impl PixelstepApp {
         }
 
         if !self.embed {
-            egui::Panel::top("top").show(ui, |ui| {
+            let top = egui::Panel::top("top").show(ui, |ui| {
                 ui.add_space(4.0);
                 self.top_bar_ui(ui);
                 ui.add_space(2.0);
             });
+            chrome += top.response.rect.height();
         }
         let tabs = match layout.panels {
-            Panels::Tabs { height } if !self.embed => Some(height),
+            Panels::Tabs { height } if !self.embed => Some(self.tabs_height(ui, height)),
             _ => None,
         };
         if layout.steps_beside {
@@ -111,12 +114,19 @@ impl PixelstepApp {
         } else {
             // The tabs are the bottom-most panel, under the timeline.
             if let Some(height) = tabs {
+                // A sheet of a set height: the panel would otherwise keep the height of its
+                // first frame, taken before the page had its size.
+                let row = ui.spacing().interact_size.y + 16.0;
+                let open = self.open_tab(&layout).is_some();
                 egui::Panel::bottom("tabs")
                     .resizable(false)
+                    .exact_size(if open { height.max(row + 80.0) } else { row })
                     .show(ui, |ui| self.tabs_ui(ui, height));
             }
-            egui::Panel::bottom("timeline").show(ui, |ui| self.step_ui(ui, &layout));
+            let steps = egui::Panel::bottom("timeline").show(ui, |ui| self.step_ui(ui, &layout));
+            chrome += steps.response.rect.height();
         }
+        self.chrome = chrome;
         self.quiz_gate(before);
         self.keep_window();
         if let Panels::Beside { width, max } = layout.panels {
@@ -129,8 +139,11 @@ impl PixelstepApp {
                     .show(ui, |ui| self.side_ui(ui));
             }
         }
-        let centre = egui::CentralPanel::default()
-            .frame(egui::Frame::central_panel(ui.style()).inner_margin(layout.margin));
+        let centre = egui::CentralPanel::default().frame(
+            egui::Frame::NONE
+                .fill(ui.visuals().panel_fill)
+                .inner_margin(layout.margin),
+        );
         if self.compare.is_some() {
             centre.show(ui, |ui| self.side_by_side_ui(ui));
             self.sync_hash();
@@ -156,6 +169,7 @@ impl PixelstepApp {
             };
             let events = canvas_ui(ui, lesson, pixels, last, step, options);
             self.zoom = events.zoom;
+            self.canvas_wants = events.wants_height;
             if events.changed {
                 self.rerun();
                 self.quiz.awaiting = None;
@@ -166,6 +180,15 @@ impl PixelstepApp {
         });
 
         self.sync_hash();
+    }
+
+    /// How high the open tabs are, at most `most`: what the canvas leaves when it has the
+    /// height its grid needs at the full width (as the last frame measured the canvas and the
+    /// bars), but never under a quarter of the screen.
+    fn tabs_height(&self, ui: &Ui, most: f32) -> f32 {
+        let space = ui.ctx().content_rect();
+        let least = 0.25 * space.height();
+        (space.height() - self.chrome - self.canvas_wants).clamp(least, most.max(least))
     }
 
     /// The step in words (both sides' steps side by side), saying which side waits.
@@ -205,8 +228,22 @@ impl PixelstepApp {
         let sentence = self.sentence();
         #[cfg(target_arch = "wasm32")]
         super::web::announce(&sentence);
+        // With the current line shown on its own (and the step's number in the timeline),
+        // the sentence goes on from there.
+        let line_alone = !self.listing_in_view(layout);
+        let head = lessons::describe_line(self.lesson(), &self.trace, self.lesson_step())
+            .filter(|_| line_alone && self.compare.is_none());
+        let rest = head
+            .and_then(|h| sentence.strip_prefix(&h).map(str::trim_start))
+            .unwrap_or(&sentence);
         ui.add_space(4.0);
-        ui.add(egui::Label::new(RichText::new(sentence).size(15.0)).wrap());
+        if line_alone {
+            let step = self.trace.steps.get(self.lesson_step());
+            current_line_ui(ui, self.lesson(), step, self.lecture);
+        }
+        if !rest.is_empty() {
+            ui.add(egui::Label::new(RichText::new(rest).size(15.0)).wrap());
+        }
         if self.quiz.on {
             self.quiz_ui(ui);
         }
@@ -214,10 +251,6 @@ impl PixelstepApp {
             if let Some(message) = &self.message {
                 ui.colored_label(ui.visuals().warn_fg_color, format!("▲ {message}"));
             }
-        }
-        if !self.listing_in_view(layout) {
-            let step = self.trace.steps.get(self.lesson_step());
-            current_line_ui(ui, self.lesson(), step, self.lecture);
         }
     }
 
@@ -231,9 +264,10 @@ impl PixelstepApp {
         let shown = self.panels_shown(layout);
         let zoom = &mut self.zoom;
         let mut toggled = false;
-        let compact = layout.compact_steps;
+        let compact = layout.form == super::layout::Form::Phone;
+        let short_zoom = layout.compact_steps;
         let mut more = |ui: &mut Ui| {
-            zoom_controls(ui, zoom, screen, compact);
+            zoom_controls(ui, zoom, screen, short_zoom);
             if beside {
                 ui.separator();
                 let r = controls::toggle(ui, shown, "Listing")
@@ -241,7 +275,8 @@ impl PixelstepApp {
                 toggled = r.clicked();
             }
         };
-        self.timeline.ui(ui, len, line, compact, &mut more);
+        self.timeline
+            .ui(ui, len, line, (compact, !layout.compact_steps), &mut more);
         if toggled {
             self.panels_open = Some(!shown);
         }
@@ -256,74 +291,6 @@ impl PixelstepApp {
             );
         }
         ui.add_space(2.0);
-    }
-
-    /// The quiz's line: the question, or what the last answer was told, and the score.
-    fn quiz_ui(&mut self, ui: &mut Ui) {
-        ui.horizontal_wrapped(|ui| {
-            let score = format!("Quiz: {} right of {}", self.quiz.right, self.quiz.asked);
-            ui.label(RichText::new(score).strong());
-            let next = self.practice.map_or(1, |s| s.wrapping_add(1));
-            if controls::button(ui, true, "New practice input")
-                .on_hover_text(
-                    "Random inputs from a numbered seed; the link keeps the seed (practice=N), \
-                     so the same exercise can be shared",
-                )
-                .clicked()
-            {
-                self.practise(next);
-            }
-            if let Some(seed) = self.practice {
-                ui.label(RichText::new(format!("practice #{seed}")).weak());
-            }
-            ui.separator();
-            match (&self.quiz.awaiting, &self.quiz.feedback) {
-                (Some(k), _) => {
-                    let warn = ui.visuals().warn_fg_color;
-                    match self.quiz.question.clone() {
-                        Some(lessons::quiz::Question::Choice {
-                            prompt, options, ..
-                        }) => {
-                            ui.label(RichText::new(format!("Predict: {prompt}")).color(warn));
-                            for (i, option) in options.iter().enumerate() {
-                                if controls::button(ui, true, option).clicked() {
-                                    self.answer_choice(i);
-                                }
-                            }
-                        }
-                        Some(lessons::quiz::Question::Point { prompt, .. }) => {
-                            ui.label(RichText::new(format!("Predict: {prompt}")).color(warn));
-                            if controls::button(ui, true, "It misses").clicked() {
-                                self.answer_miss();
-                            }
-                        }
-                        _ => {
-                            ui.label(
-                                RichText::new(format!(
-                                    "Predict: click the pixel step {} writes.",
-                                    k + 1
-                                ))
-                                .color(warn),
-                            );
-                        }
-                    }
-                }
-                (None, Some((right, text))) => {
-                    let colour = if *right {
-                        egui::Color32::from_rgb(0, 158, 115)
-                    } else {
-                        egui::Color32::from_rgb(213, 94, 0)
-                    };
-                    ui.label(RichText::new(text).color(colour));
-                }
-                (None, None) => {
-                    ui.label(
-                        "Step on: before each decision (a pixel, a sign, a table, a ray's hit) \
-                         you are asked what comes next.",
-                    );
-                }
-            }
-        });
     }
 
     /// The two canvases side by side, each headed by what it shows; a drag on either moves the

@@ -143,13 +143,14 @@ impl Timeline {
 
     /// The controls: start, back, play/pause, next, end, the step and its line, the speed,
     /// then `more`, wrapped onto as many rows as the width needs, and the slider under them
-    /// (`compact`, for a phone: short labels for the ends, the speed left to the menu).
+    /// (`compact`, for a phone: short labels; `speed`: whether the speed is here, not in the
+    /// menu).
     pub fn ui(
         &mut self,
         ui: &mut Ui,
         len: usize,
         line: Option<u32>,
-        compact: bool,
+        (compact, speed): (bool, bool),
         more: &mut dyn FnMut(&mut Ui),
     ) {
         let last = Self::last(len);
@@ -192,12 +193,13 @@ impl Timeline {
                 self.end(len);
             }
             ui.separator();
-            let label = match line {
-                Some(n) => format!("Step {} of {len} · line {n}", self.step + 1),
-                None => "No steps".to_owned(),
+            let label = match (line, compact) {
+                (Some(n), false) => format!("Step {} of {len} · line {n}", self.step + 1),
+                (Some(n), true) => format!("{}/{len} · line {n}", self.step + 1),
+                (None, _) => "No steps".to_owned(),
             };
             ui.label(egui::RichText::new(label).strong().monospace());
-            if !compact {
+            if speed {
                 ui.separator();
                 self.speed_ui(ui);
             }

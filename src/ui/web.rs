@@ -463,3 +463,32 @@ pub fn note_layout(ctx: &egui::Context, zoom: f32, step: usize, lecture: bool, e
 pub fn pixelstep_layout() -> String {
     LAYOUT.lock().map(|l| l.clone()).unwrap_or_default()
 }
+
+/// Makes the page's canvas hold one pixel per device pixel when the browser reported its size
+/// wrongly. eframe sizes the canvas from the `ResizeObserver`'s device-pixel box; headless
+/// Chromium under device emulation (and, eframe warns, some other browsers) reports CSS pixels
+/// there, which halves the app's space at a device pixel ratio of 2 and shrinks every layout
+/// to a phone's. Only a size off by more than a tenth is corrected, so that the rounding of a
+/// fractional ratio is left to the browser.
+pub fn fix_canvas_backing(ctx: &egui::Context) {
+    use wasm_bindgen::JsCast as _;
+    let Some(window) = web_sys::window() else {
+        return;
+    };
+    let Some(canvas) = window
+        .document()
+        .and_then(|d| d.get_element_by_id("pixelstep_canvas"))
+        .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+    else {
+        return;
+    };
+    let dpr = window.device_pixel_ratio();
+    let want = |css: i32| (f64::from(css.max(0)) * dpr).round() as u32;
+    let (w, h) = (want(canvas.client_width()), want(canvas.client_height()));
+    let off = |now: u32, want: u32| f64::from(now.abs_diff(want)) > 0.1 * f64::from(want.max(1));
+    if w > 0 && h > 0 && (off(canvas.width(), w) || off(canvas.height(), h)) {
+        canvas.set_width(w);
+        canvas.set_height(h);
+        ctx.request_repaint();
+    }
+}
