@@ -1,7 +1,12 @@
 #!/usr/bin/env bash
 # Every test pixelstep has, as CI runs them (`.ci/run` calls exactly this). On a fresh machine
-# it first installs what it needs: the wasm32 target, wasm-bindgen-cli (= Cargo.lock's version),
-# binaryen and playwright-core from npm, and Debian's chromium.
+# it first installs what it needs (web/setup.sh --browser --firefox): the wasm32 target,
+# wasm-bindgen-cli (= Cargo.lock's version), binaryen and playwright-core from npm, Debian's
+# chromium, and for the Firefox tour Debian's firefox-esr, xvfb and Mesa, geckodriver 0.37.1
+# (cargo install --locked) and Selenium (web/e2e/requirements.txt, in web/e2e/.venv).
+# Then: format, clippy, cargo test, the web bundle, and in the browser: the end-to-end test in
+# headless Chromium, the page without WebGL (headless Chromium with WebGL off), the screen
+# matrix (headless Chromium), and a tour of every lesson in Firefox ESR under Xvfb (WebDriver).
 #
 #   bash tests/run.sh
 set -euo pipefail
@@ -12,7 +17,7 @@ start=$SECONDS
 phase() { echo; echo "=== $* ($((SECONDS - start)) s so far)"; }
 
 phase "set-up"
-bash web/setup.sh --browser
+bash web/setup.sh --browser --firefox
 
 phase "format"
 cargo fmt --all -- --check
@@ -32,6 +37,15 @@ bash web/build.sh
 
 phase "browser end-to-end test (headless Chromium)"
 node web/e2e/e2e.mjs
+
+phase "no WebGL: the page explains, the wasm is not loaded (headless Chromium)"
+node web/e2e/nowebgl.mjs
+
+phase "screen matrix (headless Chromium)"
+node web/e2e/screens.mjs
+
+phase "Firefox tour (Firefox ESR under Xvfb, WebDriver)"
+xvfb-run -a -s "-screen 0 1400x900x24" web/e2e/.venv/bin/python web/e2e/firefox.py
 
 phase "web budgets (figures, not pass/fail on time)"
 SKIP_BUILD=1 bash web/budgets.sh

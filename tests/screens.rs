@@ -234,6 +234,16 @@ fn on_a_phone_the_tabs_hold_the_listing_variables_notes_and_inputs() {
             .is_some(),
         "the current line under the canvas"
     );
+    // The open listing shows a good part of itself, not a strip of two lines.
+    h.get_by_label("Listing").click();
+    h.run();
+    h.run();
+    let sheet = drawn(&h).sheet.expect("the listing tab is open");
+    let screen = h.ctx.content_rect();
+    assert!(
+        sheet.height() >= 0.2 * screen.height() && sheet.bottom() <= screen.bottom() + 1.0,
+        "the open tab shows {sheet:?} of {screen:?}"
+    );
     // The top bar keeps the picker; the rest is in the menu.
     assert!(h.query_by_label("Lesson").is_some());
     assert!(h.query_by_label("Menu").is_some());

@@ -289,7 +289,12 @@ pub fn canvas_ui(
     let mut moved = false;
     let mut view = fit.zoomed(&mut zoom);
     // The wheel (or a pinch) zooms about the pointer; a drag pans.
-    if let Some(pointer) = response.hover_pos() {
+    // Two fingers zoom about the point between them (the pointer is not "hovering" then).
+    let pinch_centre = ui
+        .input(egui::InputState::multi_touch)
+        .map(|touch| touch.center_pos)
+        .filter(|&c| response.rect.contains(c));
+    if let Some(pointer) = pinch_centre.or_else(|| response.hover_pos()) {
         let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
         let by = pinch * (scroll / 240.0).exp();
         if (by - 1.0).abs() > 1e-4 && view.frame.contains(pointer) {

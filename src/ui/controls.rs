@@ -26,6 +26,8 @@ pub struct Drawn {
     pub controls: Vec<Control>,
     /// The canvas areas (points): one, or two side by side.
     pub canvases: Vec<Rect>,
+    /// Where the open tab's contents were shown (points), when a tab is open.
+    pub sheet: Option<Rect>,
 }
 
 fn key() -> Id {
@@ -38,6 +40,7 @@ pub fn begin(ctx: &Context, layout: Layout) {
         layout,
         controls: Vec::new(),
         canvases: Vec::new(),
+        sheet: None,
     };
     ctx.data_mut(|d| d.insert_temp(key(), drawn));
 }
@@ -103,6 +106,16 @@ pub fn note_canvas(ctx: &Context, rect: Rect) {
     ctx.data_mut(|d| {
         if let Some(mut drawn) = d.get_temp::<Drawn>(key()) {
             drawn.canvases.push(rect);
+            d.insert_temp(key(), drawn);
+        }
+    });
+}
+
+/// Notes the open tab's contents shown in `rect`.
+pub fn note_sheet(ctx: &Context, rect: Rect) {
+    ctx.data_mut(|d| {
+        if let Some(mut drawn) = d.get_temp::<Drawn>(key()) {
+            drawn.sheet = Some(rect);
             d.insert_temp(key(), drawn);
         }
     });

@@ -81,7 +81,7 @@ impl PixelstepApp {
         }
 
         if !self.embed {
-            let top = egui::Panel::top("top").show(ui, |ui| {
+            let top = egui::Panel::top("top").resizable(false).show(ui, |ui| {
                 ui.add_space(4.0);
                 self.top_bar_ui(ui);
                 ui.add_space(2.0);
@@ -123,8 +123,15 @@ impl PixelstepApp {
                     .exact_size(if open { height.max(row + 80.0) } else { row })
                     .show(ui, |ui| self.tabs_ui(ui, height));
             }
-            let steps = egui::Panel::bottom("timeline").show(ui, |ui| self.step_ui(ui, &layout));
+            let steps = egui::Panel::bottom("timeline")
+                .resizable(false)
+                .show(ui, |ui| self.step_ui(ui, &layout));
             chrome += steps.response.rect.height();
+        }
+        // The bars are placed at last frame's height: when a longer sentence makes them grow,
+        // draw the frame again at once rather than leave the timeline off the screen's edge.
+        if (chrome - self.chrome).abs() > 0.5 {
+            ui.ctx().request_discard("the bars changed height");
         }
         self.chrome = chrome;
         self.quiz_gate(before);
@@ -365,6 +372,9 @@ impl PixelstepApp {
             let page = page.trim_start_matches('#').to_owned();
             if !page.is_empty() && page != self.hash {
                 self.open_link(&page);
+                // A link that is the view already (lesson=dda-line while it is open) is still
+                // written back in full below.
+                self.hash = page;
             }
         }
         let hash = self.permalink();

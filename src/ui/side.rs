@@ -212,7 +212,7 @@ impl PixelstepApp {
     pub(super) fn tabs_ui(&mut self, ui: &mut Ui, height: f32) {
         let layout = self.layout(ui);
         let open = self.open_tab(&layout);
-        ui.horizontal(|ui| {
+        let row = ui.horizontal(|ui| {
             for tab in Tab::ALL {
                 if controls::toggle(ui, open == Some(tab), tab.name()).clicked() {
                     self.choose_tab(tab, &layout);
@@ -222,10 +222,11 @@ impl PixelstepApp {
         let Some(tab) = open else {
             return;
         };
-        let row = ui.min_rect().height();
-        egui::ScrollArea::vertical()
+        // What the sheet leaves under its row of tabs (and the panel's margins).
+        let below = height - row.response.rect.height() - ui.spacing().item_spacing.y - 16.0;
+        let shown = egui::ScrollArea::vertical()
             .id_salt(("tab", tab.name()))
-            .max_height((height - row).max(80.0))
+            .max_height(below.max(80.0))
             .auto_shrink([false, true])
             .show(ui, |ui| match tab {
                 Tab::Listing => self.listings_ui(ui),
@@ -233,5 +234,6 @@ impl PixelstepApp {
                 Tab::Notes => self.notes_ui(ui),
                 Tab::Inputs => self.inputs_ui(ui),
             });
+        controls::note_sheet(ui.ctx(), shown.inner_rect);
     }
 }
