@@ -8,18 +8,12 @@
 // CHROMIUM (default /usr/bin/chromium).
 // Last line: "e2e: N passed, M failed"; exit code 1 when M > 0.
 
-import http from 'node:http';
 import zlib from 'node:zlib';
 import fs from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { CHROMIUM, CHROMIUM_ARGS, DIST, MIME, ROOT, SHOTS, check, finish, ok, startServer, tally } from './harness.mjs';
 
-const HERE = path.dirname(fileURLToPath(import.meta.url));
-const ROOT = path.resolve(process.env.PIXELSTEP_ROOT || path.join(HERE, '..', '..'));
-const DIST = path.resolve(process.env.PIXELSTEP_DIST || path.join(ROOT, 'dist'));
-const SHOTS = path.join(ROOT, 'target', 'e2e');
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
 const READY_TIMEOUT_MS = 60_000;
 const KEY_TIMEOUT_MS = 10_000;
 // Every lesson id (`pixelstep list`); the first one gets the keyboard walk-through.
@@ -28,89 +22,9 @@ const LESSONS = ['ndc', 'dda-line', 'grid-walk', 'aa-line', 'triangle-fill', 'po
 // Lessons where a click picks the pixel to follow (the grid's left part is their image there).
 const PICKS = ['raytrace', 'global-illumination', 'photon-map'];
 
-const CHROMIUM_ARGS = [
-  '--headless',
-  '--no-sandbox',
-  '--disable-gpu',
-  '--disable-dev-shm-usage',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  // Playwright itself passes a fresh temporary --user-data-dir (it refuses one in args).
-];
 
-const MIME = {
-  '.html': 'text/html; charset=utf-8',
-  '.js': 'text/javascript; charset=utf-8',
-  '.mjs': 'text/javascript; charset=utf-8',
-  '.wasm': 'application/wasm',
-  '.css': 'text/css; charset=utf-8',
-  '.png': 'image/png',
-  '.svg': 'image/svg+xml',
-  '.ico': 'image/x-icon',
-  '.json': 'application/json',
-  '.webmanifest': 'application/manifest+json',
-};
 
-// ---- assertions ---------------------------------------------------------------------------------
-let passed = 0;
-let failed = 0;
-function ok(name, cond, detail = '') {
-  if (cond) {
-    passed++;
-    console.log(`  ok    ${name}`);
-  } else {
-    failed++;
-    console.log(`  FAIL  ${name}${detail ? `: ${detail}` : ''}`);
-  }
-  return cond;
-}
-async function check(name, fn) {
-  try {
-    const res = await fn();
-    return ok(name, res === undefined || res === true, res === false ? 'condition false' : String(res ?? ''));
-  } catch (e) {
-    return ok(name, false, String(e?.message ?? e).split('\n')[0]);
-  }
-}
 
-// ---- static server ------------------------------------------------------------------------------
-function startServer() {
-  const server = http.createServer((req, res) => {
-    let rel;
-    try {
-      rel = decodeURIComponent(new URL(req.url, 'http://x').pathname);
-    } catch {
-      res.writeHead(400).end('bad request');
-      return;
-    }
-    if (rel.endsWith('/')) rel += 'index.html';
-    const file = path.join(DIST, path.normalize(rel));
-    if (!file.startsWith(DIST + path.sep)) {
-      res.writeHead(403).end('forbidden');
-      return;
-    }
-    fs.readFile(file, (err, body) => {
-      if (err) {
-        res.writeHead(404, { 'Content-Type': 'text/plain' }).end('not found');
-        return;
-      }
-      res.writeHead(200, {
-        'Content-Type': MIME[path.extname(file).toLowerCase()] || 'application/octet-stream',
-        'Cache-Control': 'no-store',
-      });
-      res.end(body);
-    });
-  });
-  return new Promise((resolve, reject) => {
-    server.once('error', reject);
-    server.listen(0, '127.0.0.1', () => resolve(server));
-  });
-}
 
 // ---- page helpers -------------------------------------------------------------------------------
 const hashParam = (page, key) =>
@@ -843,5 +757,4 @@ try {
 } catch (e) {
   ok('e2e run', false, String(e?.stack ?? e));
 }
-console.log(`e2e: ${passed} passed, ${failed} failed`);
-process.exit(failed > 0 ? 1 : 0);
+finish('e2e');

@@ -18,17 +18,11 @@
 // comma-separated, e.g. 390x844,embed-900x560) and PIXELSTEP_SCREENS_LESSONS (lesson ids).
 // Last line: "screens: N passed, M failed"; exit code 1 when M > 0.
 
-import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { CHROMIUM, CHROMIUM_ARGS, DIST, MIME, ROOT, SHOTS, check, finish, ok, startServer, tally } from './harness.mjs';
 
-const HERE = path.dirname(fileURLToPath(import.meta.url));
-const ROOT = path.resolve(process.env.PIXELSTEP_ROOT || path.join(HERE, '..', '..'));
-const DIST = path.resolve(process.env.PIXELSTEP_DIST || path.join(ROOT, 'dist'));
-const SHOTS = path.join(ROOT, 'target', 'e2e');
-const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
 const READY_TIMEOUT_MS = 60_000;
 const OPEN_TIMEOUT_MS = 30_000;
 const KEY_TIMEOUT_MS = 10_000;
@@ -68,33 +62,7 @@ const SIZES = [
 ];
 const FORMS = ['wide', 'narrow', 'phone'];
 
-const CHROMIUM_ARGS = [
-  '--headless',
-  '--no-sandbox',
-  '--disable-gpu',
-  '--disable-dev-shm-usage',
-  '--disable-quic',
-  '--no-first-run',
-  '--disable-background-networking',
-  '--disable-component-update',
-  '--disable-sync',
-  '--use-angle=swiftshader',
-  '--enable-unsafe-swiftshader',
-  // Playwright itself passes a fresh temporary --user-data-dir (it refuses one in args).
-];
 
-const MIME = {
-  '.html': 'text/html; charset=utf-8',
-  '.js': 'text/javascript; charset=utf-8',
-  '.mjs': 'text/javascript; charset=utf-8',
-  '.wasm': 'application/wasm',
-  '.css': 'text/css; charset=utf-8',
-  '.png': 'image/png',
-  '.svg': 'image/svg+xml',
-  '.ico': 'image/x-icon',
-  '.json': 'application/json',
-  '.webmanifest': 'application/manifest+json',
-};
 
 // The page that embeds the app: plain (index.html's policy is its own), the iframe the size of
 // the matrix's embed entry, no border.
@@ -110,69 +78,7 @@ const HOST_PAGE = `<!DOCTYPE html>
 // The iframe's address comes from the host page's own hash (#lesson=...&embed=1).
 const HOST_SCRIPT = `document.getElementById('app').src = 'index.html' + location.hash;\n`;
 
-// ---- assertions ---------------------------------------------------------------------------------
-let passed = 0;
-let failed = 0;
-function ok(name, cond, detail = '') {
-  if (cond) {
-    passed++;
-    console.log(`  ok    ${name}`);
-  } else {
-    failed++;
-    console.log(`  FAIL  ${name}${detail ? `: ${detail}` : ''}`);
-  }
-  return cond;
-}
-async function check(name, fn) {
-  try {
-    const res = await fn();
-    return ok(name, res === undefined || res === true, res === false ? 'condition false' : String(res ?? ''));
-  } catch (e) {
-    return ok(name, false, String(e?.message ?? e).split('\n')[0]);
-  }
-}
 
-// ---- static server ------------------------------------------------------------------------------
-function startServer() {
-  const server = http.createServer((req, res) => {
-    let rel;
-    try {
-      rel = decodeURIComponent(new URL(req.url, 'http://x').pathname);
-    } catch {
-      res.writeHead(400).end('bad request');
-      return;
-    }
-    if (rel === '/__host.html' || rel === '/__host.js') {
-      res.writeHead(200, {
-        'Content-Type': MIME[path.extname(rel)],
-        'Cache-Control': 'no-store',
-      });
-      res.end(rel.endsWith('.html') ? HOST_PAGE : HOST_SCRIPT);
-      return;
-    }
-    if (rel.endsWith('/')) rel += 'index.html';
-    const file = path.join(DIST, path.normalize(rel));
-    if (!file.startsWith(DIST + path.sep)) {
-      res.writeHead(403).end('forbidden');
-      return;
-    }
-    fs.readFile(file, (err, body) => {
-      if (err) {
-        res.writeHead(404, { 'Content-Type': 'text/plain' }).end('not found');
-        return;
-      }
-      res.writeHead(200, {
-        'Content-Type': MIME[path.extname(file).toLowerCase()] || 'application/octet-stream',
-        'Cache-Control': 'no-store',
-      });
-      res.end(body);
-    });
-  });
-  return new Promise((resolve, reject) => {
-    server.once('error', reject);
-    server.listen(0, '127.0.0.1', () => resolve(server));
-  });
-}
 
 // ---- page helpers -------------------------------------------------------------------------------
 // `target` is a Page, or the iframe's Frame for the embedded size: both evaluate and wait alike.
@@ -652,7 +558,7 @@ async function main() {
     return;
   }
   await check('the lesson list is e2e.mjs\'s', () => {
-    const src = fs.readFileSync(path.join(HERE, 'e2e.mjs'), 'utf8');
+    const src = fs.readFileSync(path.join(ROOT, 'web', 'e2e', 'e2e.mjs'), 'utf8');
     const m = /const LESSONS = (\[[^\]]*\]);/.exec(src);
     if (!m) return 'no LESSONS list found in e2e.mjs';
     const theirs = JSON.parse(m[1].replace(/'/g, '"'));
@@ -665,7 +571,10 @@ async function main() {
   if (sizes.length < SIZES.length || lessons.length < LESSONS.length) {
     console.log(`screens: only ${sizes.map((s) => s.name).join(', ')}; lessons ${lessons.join(', ')}`);
   }
-  const server = await startServer();
+  const server = await startServer({
+    '/__host.html': [MIME['.html'], HOST_PAGE],
+    '/__host.js': [MIME['.js'], HOST_SCRIPT],
+  });
   const base = `http://127.0.0.1:${server.address().port}`;
   console.log(`screens: serving ${DIST} at ${base}`);
   const t0 = Date.now();
@@ -714,5 +623,4 @@ try {
 } catch (e) {
   ok('screens run', false, String(e?.stack ?? e));
 }
-console.log(`screens: ${passed} passed, ${failed} failed`);
-process.exit(failed > 0 ? 1 : 0);
+finish('screens');

@@ -1,0 +1,120 @@
+// What the browser tests share (e2e.mjs, nowebgl.mjs, screens.mjs): where the bundle is, how
+// Chromium is started, a static server for dist/, and the `ok` / `check` lines with their tally.
+// Env: PIXELSTEP_ROOT (project dir; default two levels up), PIXELSTEP_DIST (default $ROOT/dist),
+// CHROMIUM (default /usr/bin/chromium).
+
+import http from 'node:http';
+import fs from 'node:fs';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+
+const HERE = path.dirname(fileURLToPath(import.meta.url));
+export const ROOT = path.resolve(process.env.PIXELSTEP_ROOT || path.join(HERE, '..', '..'));
+export const DIST = path.resolve(process.env.PIXELSTEP_DIST || path.join(ROOT, 'dist'));
+export const SHOTS = path.join(ROOT, 'target', 'e2e');
+export const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
+
+// Headless Chromium as it runs on these machines (see BUILD-NOTES): SwiftShader for WebGL.
+export const CHROMIUM_ARGS = [
+  '--headless',
+  '--no-sandbox',
+  '--disable-gpu',
+  '--disable-dev-shm-usage',
+  '--disable-quic',
+  '--no-first-run',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--use-angle=swiftshader',
+  '--enable-unsafe-swiftshader',
+  // Playwright itself passes a fresh temporary --user-data-dir (it refuses one in args).
+];
+
+export const MIME = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript; charset=utf-8',
+  '.mjs': 'text/javascript; charset=utf-8',
+  '.wasm': 'application/wasm',
+  '.css': 'text/css; charset=utf-8',
+  '.png': 'image/png',
+  '.svg': 'image/svg+xml',
+  '.ico': 'image/x-icon',
+  '.json': 'application/json',
+  '.webmanifest': 'application/manifest+json',
+};
+
+// ---- assertions ---------------------------------------------------------------------------------
+/** How many checks passed and failed so far. */
+export const tally = { passed: 0, failed: 0 };
+
+/** Prints `name` as passed or failed (with `detail`), counts it, and returns `cond`. */
+export function ok(name, cond, detail = '') {
+  if (cond) {
+    tally.passed++;
+    console.log(`  ok    ${name}`);
+  } else {
+    tally.failed++;
+    console.log(`  FAIL  ${name}${detail ? `: ${detail}` : ''}`);
+  }
+  return cond;
+}
+
+/** Runs `fn`: passes when it returns true or nothing, fails on false, a text (the detail) or a throw. */
+export async function check(name, fn) {
+  try {
+    const res = await fn();
+    return ok(name, res === undefined || res === true, res === false ? 'condition false' : String(res ?? ''));
+  } catch (e) {
+    return ok(name, false, String(e?.message ?? e).split('\n')[0]);
+  }
+}
+
+/** Prints the last line, `<what>: N passed, M failed`, and exits 1 when any failed. */
+export function finish(what) {
+  console.log(`${what}: ${tally.passed} passed, ${tally.failed} failed`);
+  process.exit(tally.failed > 0 ? 1 : 0);
+}
+
+// ---- static server ------------------------------------------------------------------------------
+/**
+ * Serves dist/ on 127.0.0.1 at a free port; `extra` maps a path to [content type, body] for
+ * pages of the test's own (e.g. a page that embeds the app).
+ */
+export function startServer(extra = {}) {
+  const server = http.createServer((req, res) => {
+    let rel;
+    try {
+      rel = decodeURIComponent(new URL(req.url, 'http://x').pathname);
+    } catch {
+      res.writeHead(400).end('bad request');
+      return;
+    }
+    if (Object.hasOwn(extra, rel)) {
+      const [type, body] = extra[rel];
+      res.writeHead(200, { 'Content-Type': type, 'Cache-Control': 'no-store' });
+      res.end(body);
+      return;
+    }
+    if (rel.endsWith('/')) rel += 'index.html';
+    const file = path.join(DIST, path.normalize(rel));
+    if (!file.startsWith(DIST + path.sep)) {
+      res.writeHead(403).end('forbidden');
+      return;
+    }
+    fs.readFile(file, (err, body) => {
+      if (err) {
+        res.writeHead(404, { 'Content-Type': 'text/plain' }).end('not found');
+        return;
+      }
+      res.writeHead(200, {
+        'Content-Type': MIME[path.extname(file).toLowerCase()] || 'application/octet-stream',
+        'Cache-Control': 'no-store',
+      });
+      res.end(body);
+    });
+  });
+  return new Promise((resolve, reject) => {
+    server.once('error', reject);
+    server.listen(0, '127.0.0.1', () => resolve(server));
+  });
+}
