@@ -194,6 +194,24 @@ fn every_lesson_fits_every_screen_with_the_canvas_first() {
 }
 
 #[test]
+fn going_from_lesson_to_lesson_keeps_every_screen_in_order() {
+    // One app, as on the page: each lesson follows the last, and the frame just after the
+    // switch must already fit (the bars were once placed at the last lesson's heights).
+    let mut found = Vec::new();
+    for screen in SCREENS {
+        let mut h = open(screen, "lesson=ndc");
+        for k in 0..lessons::all().len() {
+            h.state_mut().select(k);
+            h.run();
+            let id = h.state().lesson().id();
+            let view = h.ctx.content_rect();
+            found.extend(problems(screen, id, &drawn(&h), view));
+        }
+    }
+    assert!(found.is_empty(), "{}", found.join("\n"));
+}
+
+#[test]
 fn turning_the_phone_keeps_the_step_the_inputs_and_the_zoom() {
     let phone = &SCREENS[0];
     let mut h = open(phone, "lesson=dda-line&x0=2&y0=3&step=5&zoom=2,8,6");

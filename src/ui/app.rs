@@ -57,6 +57,8 @@ pub struct PixelstepApp {
     /// The height of the top bar and the step's panel in the last frame (points), from which
     /// the tabs know how much the grid leaves them.
     pub(super) chrome: f32,
+    /// The height of the phone's side column's foot (timeline and tabs) in the last frame.
+    pub(super) foot: f32,
     /// The height the canvas wanted in the last frame (see `CanvasEvents::wants_height`).
     pub(super) canvas_wants: f32,
     /// The screen blanked (key B), as a slide show does.
@@ -113,6 +115,7 @@ impl PixelstepApp {
             touch: None,
             chrome: 0.0,
             canvas_wants: 0.0,
+            foot: 0.0,
             blank: false,
             deck: Vec::new(),
             slide: 0,

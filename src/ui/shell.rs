@@ -101,7 +101,7 @@ impl PixelstepApp {
                 .show(ui, |ui| {
                     // The timeline and the tabs stay put at the column's foot; a long
                     // sentence scrolls above them.
-                    egui::Panel::bottom("steps foot")
+                    let foot = egui::Panel::bottom("steps foot")
                         .resizable(false)
                         .show(ui, |ui| {
                             self.timeline_ui(ui, &layout);
@@ -109,6 +109,12 @@ impl PixelstepApp {
                                 self.tabs_ui(ui, height);
                             }
                         });
+                    // Placed at last frame's height, as the bars below are.
+                    let height = foot.response.rect.height();
+                    if (height - self.foot).abs() > 0.5 {
+                        ui.ctx().request_discard("the column's foot changed height");
+                    }
+                    self.foot = height;
                     egui::ScrollArea::vertical().show(ui, |ui| self.sentence_ui(ui, &layout));
                 });
         } else {
