@@ -18,10 +18,29 @@
 //! it shows, which makes recording cheap (most steps cost a line number and a count, not a
 //! snapshot); it records again, with the window moved, only when the timeline leaves the
 //! window. The same input gives the same steps and pixels whatever the window.
+//!
+//! The trace model is the ground floor: it and its parts below import nothing from the rest of
+//! the crate.
+//!
+//! - [`value`]: what a step records of a variable ([`Value`], [`Var`]) and its JSON;
+//! - [`format`]: values as text ([`fmt_num`], [`fmt_value`], ties);
+//! - [`fragment`](mod@fragment): a written pixel ([`Fragment`]) and the [`LinePoint`] it is
+//!   made from;
+//! - [`pvec`]: the booklet's "one big vector" ([`PVec`]) that the algorithms step.
 
 use serde_json::{json, Map, Value as Json};
 
-use crate::algo::dda_line::{fragment, LinePoint};
+pub mod format;
+pub mod fragment;
+pub mod pvec;
+pub mod value;
+
+pub use format::{
+    fmt_int, fmt_num, fmt_pixel, fmt_value, near_tie, tie_sentence, tie_var, NOISE, TIE,
+};
+pub use fragment::{fragment, line_point, Fragment, LinePoint, LINE_LABELS};
+pub use pvec::PVec;
+pub use value::{num_json, Components, Value, Var, MAX_COMPONENTS, RGB, XYZ};
 
 /// The default bound on the number of steps a [`Trace`] records.
 pub const DEFAULT_STEP_CAP: usize = 100_000;
@@ -30,49 +49,6 @@ pub const DEFAULT_STEP_CAP: usize = 100_000;
 pub const WINDOW_BEFORE: usize = 32;
 /// How many steps from the shown one on [`Trace::around`] keeps the variables of.
 pub const WINDOW_AFTER: usize = 32;
-
-/// How near a half a value rounded by `⌊v + ½⌋` must lie for the step to say that it is a tie:
-/// closer than this, floating-point round-off in the sums before it (not the rounding rule) may
-/// have decided which pixel it gives.
-pub const TIE: f64 = 1e-9;
-
-/// Whether `v`, about to be rounded to a pixel by `⌊v + ½⌋`, lies within [`TIE`] of a half.
-pub fn near_tie(v: f64) -> bool {
-    v.is_finite() && v.abs() < 1e15 && ((v - v.floor()) - 0.5).abs() < TIE
-}
-
-/// The variable a step adds when the value it rounds to a pixel is [`near_tie`], named `name`
-/// ("q_j near a half": its first word names the value): the lessons' one way of saying so (the
-/// step's sentence then explains it: [`tie_sentence`]).
-pub fn tie_var(name: &'static str, v: f64) -> Option<Var> {
-    near_tie(v).then_some((name, Value::Tie(v)))
-}
-
-/// What the sentence under the canvas says of a [`Value::Tie`] `v` named `name` (see
-/// [`tie_var`]).
-pub fn tie_sentence(name: &str, v: f64) -> String {
-    let what = name.split_whitespace().next().unwrap_or("the value");
-    let half = v.floor() + 0.5;
-    let (down, up) = (fmt_num(half - 0.5), fmt_num(half + 0.5));
-    let half_text = fmt_num(half);
-    if v == half {
-        format!(
-            "{what} = {half_text} is exactly halfway between two pixels: ⌊v + ½⌋ takes the \
-             upper one, {up}."
-        )
-    } else if v < half {
-        format!(
-            "{what} is {v:?}, not {half_text}: it lies within 1e-9 below the half, so \
-             floating-point round-off, not the rule ⌊v + ½⌋, sent it down to {down}; exactly \
-             {half_text} would round to {up}."
-        )
-    } else {
-        format!(
-            "{what} is {v:?}, within 1e-9 above the half {half_text}: it rounds to {up}, as \
-             exactly {half_text} would, but round-off the other way would have given {down}."
-        )
-    }
-}
 
 /// The default bound on the memory a [`Trace`]'s steps and pixels take, by [`Trace::bytes`]:
 /// 96 MiB. With the vectors' spare capacity a trace stays under twice this (`tests/memory.rs`
@@ -98,215 +74,6 @@ fn step_bytes(vars: &Snapshot) -> usize {
         + vars.heap_bytes()
         + vars.iter().map(|(_, v)| heap_bytes(v)).sum::<usize>()
 }
-
-/// One pixel written by an algorithm: its device coordinates and its colour.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Fragment {
-    /// Column, device coordinates (pixel centres at integers).
-    pub x: i64,
-    /// Row, device coordinates, y up.
-    pub y: i64,
-    /// Colour and opacity, each in `[0, 1]`.
-    pub rgba: [f64; 4],
-}
-
-/// The value of one variable at one step.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Value {
-    /// A whole number (a loop counter, a pixel coordinate).
-    Int(i64),
-    /// A real number.
-    Num(f64),
-    /// A truth value (a branch's condition).
-    Bool(bool),
-    /// A word or short phrase (which axis `i` is, which pixels were plotted).
-    Text(&'static str),
-    /// A vector with named components, such as the booklet's `p = (x, y, r, g, b)`.
-    Vector {
-        /// The components' names, in order.
-        labels: &'static [&'static str],
-        /// The components' values, one per label (held inline: a vector allocates nothing).
-        values: Components,
-    },
-    /// A pixel's device coordinates.
-    Pixel(i64, i64),
-    /// A list of pixels (several written by one line).
-    Pixels(Vec<(i64, i64)>),
-    /// A list of numbers (sorted intersections, say).
-    Numbers(Vec<f64>),
-    /// A value rounded to a pixel by `⌊v + ½⌋` that lies within [`TIE`] of a half (see
-    /// [`near_tie`]): shown with every digit it has, since round-off may have decided which
-    /// way it went.
-    Tie(f64),
-    /// A table with named columns (an edge table), one `Vec` per row.
-    Table {
-        /// The columns' names.
-        columns: &'static [&'static str],
-        /// The rows, each as long as `columns`.
-        rows: Vec<Vec<f64>>,
-    },
-}
-
-/// The most components a [`Value::Vector`] holds: the perspective lesson's
-/// `(x/w, y/w, w, r, g, b)`.
-pub const MAX_COMPONENTS: usize = 6;
-
-/// How many components a [`Components`] holds: an enum rather than a `u8`, so that the values
-/// it cannot take leave room for [`Value`]'s tag (a `Value` is 72 bytes, not 80).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-#[repr(u8)]
-enum Len {
-    L0,
-    L1,
-    L2,
-    L3,
-    L4,
-    L5,
-    L6,
-}
-
-/// Every [`Len`], indexed by its count.
-const LENS: [Len; MAX_COMPONENTS + 1] = [
-    Len::L0,
-    Len::L1,
-    Len::L2,
-    Len::L3,
-    Len::L4,
-    Len::L5,
-    Len::L6,
-];
-
-/// A vector's components, up to [`MAX_COMPONENTS`] of them, held inline rather than on the
-/// heap: recording a step's vectors allocates nothing. Reads as a `[f64]` slice of its
-/// components (and prints as one).
-#[derive(Clone, Copy)]
-pub struct Components {
-    len: Len,
-    values: [f64; MAX_COMPONENTS],
-}
-
-impl<const N: usize> From<[f64; N]> for Components {
-    /// The components of an array of at most [`MAX_COMPONENTS`] (checked when compiled).
-    #[inline]
-    fn from(v: [f64; N]) -> Self {
-        const {
-            assert!(
-                N <= MAX_COMPONENTS,
-                "a Value::Vector holds at most MAX_COMPONENTS"
-            )
-        };
-        let mut values = [0.0; MAX_COMPONENTS];
-        values[..N].copy_from_slice(&v);
-        Self {
-            len: LENS[N],
-            values,
-        }
-    }
-}
-
-impl std::ops::Deref for Components {
-    type Target = [f64];
-
-    #[inline]
-    fn deref(&self) -> &[f64] {
-        &self.values[..self.len as usize]
-    }
-}
-
-impl<'a> IntoIterator for &'a Components {
-    type Item = &'a f64;
-    type IntoIter = std::slice::Iter<'a, f64>;
-
-    fn into_iter(self) -> Self::IntoIter {
-        self.iter()
-    }
-}
-
-impl PartialEq for Components {
-    fn eq(&self, other: &Self) -> bool {
-        **self == **other
-    }
-}
-
-impl std::fmt::Debug for Components {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.debug_list().entries(self.iter()).finish()
-    }
-}
-
-/// The component names of a 3-vector.
-pub const XYZ: &[&str] = &["x", "y", "z"];
-/// The component names of a colour.
-pub const RGB: &[&str] = &["r", "g", "b"];
-
-impl Value {
-    /// A 3-vector, components named x, y, z.
-    pub fn xyz(v: [f64; 3]) -> Self {
-        Self::Vector {
-            labels: XYZ,
-            values: v.into(),
-        }
-    }
-
-    /// A 3-vector from glam, components named x, y, z.
-    pub fn dvec3(v: glam::DVec3) -> Self {
-        Self::xyz(v.to_array())
-    }
-
-    /// A colour, components named r, g, b.
-    pub fn rgb(c: [f64; 3]) -> Self {
-        Self::Vector {
-            labels: RGB,
-            values: c.into(),
-        }
-    }
-
-    /// The value as JSON: numbers, strings, `[x, y]` for pixels, an object for vectors.
-    pub fn to_json(&self) -> Json {
-        match self {
-            Self::Int(v) => json!(v),
-            Self::Num(v) => num_json(*v),
-            Self::Bool(v) => json!(v),
-            Self::Text(v) => json!(v),
-            Self::Vector { labels, values } => {
-                let map: Map<String, Json> = labels
-                    .iter()
-                    .zip(values)
-                    .map(|(label, v)| ((*label).to_owned(), num_json(*v)))
-                    .collect();
-                Json::Object(map)
-            }
-            Self::Pixel(x, y) => json!([x, y]),
-            Self::Tie(v) => num_json(*v),
-            Self::Pixels(list) => Json::Array(list.iter().map(|(x, y)| json!([x, y])).collect()),
-            Self::Numbers(list) => Json::Array(list.iter().map(|v| num_json(*v)).collect()),
-            Self::Table { columns, rows } => Json::Array(
-                rows.iter()
-                    .map(|row| {
-                        let map: Map<String, Json> = columns
-                            .iter()
-                            .zip(row)
-                            .map(|(c, v)| ((*c).to_owned(), num_json(*v)))
-                            .collect();
-                        Json::Object(map)
-                    })
-                    .collect(),
-            ),
-        }
-    }
-}
-
-/// A real number as JSON; JSON has no NaN or infinity, so those become strings.
-pub fn num_json(v: f64) -> Json {
-    if v.is_finite() {
-        json!(v)
-    } else {
-        json!(v.to_string())
-    }
-}
-
-/// One named variable of a step.
-pub type Var = (&'static str, Value);
 
 /// The variables of one step, in listing order; empty for a step outside a trace's window.
 ///
@@ -781,119 +548,6 @@ impl Recorder for Trace {
     /// read by a step inside it.
     fn keeps_steps(&self) -> bool {
         !self.capped && self.skipped + self.steps.len() < self.keep.end
-    }
-}
-
-/// Below this magnitude a number is floating-point noise (a difference of values that are equal
-/// in exact arithmetic, such as 1 − 0.1 · 10) and is shown as 0.
-pub const NOISE: f64 = 1e-12;
-
-/// A number as a student wants to read it: whole numbers plain, others to four places, noise
-/// (|v| < [`NOISE`]) as 0.
-pub fn fmt_num(v: f64) -> String {
-    if v.is_nan() {
-        return "NaN".to_owned();
-    }
-    if v.is_infinite() {
-        return if v > 0.0 { "∞" } else { "−∞" }.to_owned();
-    }
-    if v.abs() < NOISE {
-        return "0".to_owned();
-    }
-    if v != 0.0 && (v.abs() >= 1e7 || v.abs() < 1e-4) {
-        // The same minus sign as the plain numbers below (the exponent's stays ASCII).
-        let s = format!("{v:.4e}");
-        return match s.strip_prefix('-') {
-            Some(rest) => format!("−{rest}"),
-            None => s,
-        };
-    }
-    let s = format!("{v:.4}");
-    let s = s.trim_end_matches('0').trim_end_matches('.');
-    if s == "-0" {
-        "0".to_owned()
-    } else {
-        s.replace('-', "−")
-    }
-}
-
-/// A whole number with the same minus sign as [`fmt_num`]'s (−7, not -7).
-pub fn fmt_int(v: i64) -> String {
-    if v < 0 {
-        format!("−{}", v.unsigned_abs())
-    } else {
-        v.to_string()
-    }
-}
-
-/// A pixel's coordinates, `(x, y)`, with [`fmt_int`]'s minus sign.
-pub fn fmt_pixel(x: i64, y: i64) -> String {
-    format!("({}, {})", fmt_int(x), fmt_int(y))
-}
-
-/// A variable's value as text.
-pub fn fmt_value(value: &Value) -> String {
-    match value {
-        Value::Int(v) => fmt_int(*v),
-        Value::Num(v) => fmt_num(*v),
-        Value::Bool(b) => if *b { "true" } else { "false" }.to_owned(),
-        Value::Text(t) => (*t).to_owned(),
-        Value::Vector { labels, values } if !labels.first().is_some_and(|l| l.starts_with('x')) => {
-            // Not a point (a colour, say): every component with its name.
-            labels
-                .iter()
-                .zip(values)
-                .map(|(l, v)| format!("{l} {}", fmt_num(*v)))
-                .collect::<Vec<_>>()
-                .join("  ")
-        }
-        Value::Vector { labels, values } => {
-            let pos: Vec<String> = values.iter().take(2).map(|v| fmt_num(*v)).collect();
-            let mut s = format!("({})", pos.join(", "));
-            let rest: Vec<String> = labels
-                .iter()
-                .zip(values)
-                .skip(2)
-                .map(|(l, v)| format!("{l} {}", fmt_num(*v)))
-                .collect();
-            if !rest.is_empty() {
-                s.push_str("  ");
-                s.push_str(&rest.join(" "));
-            }
-            s
-        }
-        Value::Pixel(x, y) => fmt_pixel(*x, *y),
-        Value::Tie(v) => format!("{v:?} (within 1e-9 of {})", fmt_num(v.floor() + 0.5)),
-        Value::Numbers(list) => list
-            .iter()
-            .map(|v| fmt_num(*v))
-            .collect::<Vec<_>>()
-            .join(", "),
-        Value::Table { columns, rows } => {
-            let mut lines = vec![columns.join(" │ ")];
-            lines.extend(rows.iter().map(|row| {
-                row.iter()
-                    .map(|v| fmt_num(*v))
-                    .collect::<Vec<_>>()
-                    .join(" │ ")
-            }));
-            if rows.is_empty() {
-                lines.push("(empty)".to_owned());
-            }
-            lines.join("\n")
-        }
-        // Four to a line, so that eight mirror images do not widen the panel.
-        Value::Pixels(list) => list
-            .chunks(4)
-            .map(|chunk| {
-                chunk
-                    .iter()
-                    .map(|&(x, y)| fmt_pixel(x, y))
-                    .collect::<Vec<_>>()
-                    .join(" ")
-            })
-            .collect::<Vec<_>>()
-            .join("\n"),
     }
 }
 

@@ -21,9 +21,9 @@
 //!        0     1     2     3     4
 //! ```
 
-use super::dda_line::{fragment, setup, start_at, LinePoint, LineState};
+use super::dda_line::{setup, start_at, LineState};
 use super::{round_half_up, to_pixel, Screen};
-use crate::trace::{Recorder, Value, Var};
+use crate::trace::{fragment, LinePoint, Recorder, Value, Var};
 
 /// The coverage of one column.
 #[derive(Clone, Debug, PartialEq)]

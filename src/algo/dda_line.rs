@@ -22,19 +22,12 @@
 //!     0 1 2 3 4 5 6
 //! ```
 
-use super::{round_half_up, to_pixel, PVec, Screen};
-use crate::trace::{Fragment, Recorder, Value, Var};
+use super::{round_half_up, to_pixel, Screen};
+use crate::trace::{Recorder, Value, Var, LINE_LABELS};
 
-/// The names of a line point's components: position, then colour.
-pub const LABELS: &[&str] = &["x", "y", "r", "g", "b"];
-
-/// A point on a line: `(x, y, r, g, b)`, the booklet's big vector cut down to what a line needs.
-pub type LinePoint = PVec<5>;
-
-/// A line point at `(x, y)` with colour `rgb` (each in `[0, 1]`).
-pub fn line_point(x: f64, y: f64, rgb: [f64; 3]) -> LinePoint {
-    PVec([x, y, rgb[0], rgb[1], rgb[2]])
-}
+/// A line point and the fragment it gives live on the trace model's floor (its
+/// [`Recorder::plot_span`] walks a span with them); here too, where the lines use them.
+pub use crate::trace::{fragment, line_point, LinePoint};
 
 /// The axis names, for the `i` and `j` variables.
 const AXES: [&str; 2] = ["x", "y"];
@@ -90,7 +83,7 @@ pub(crate) struct LineState {
 
 fn vector(p: &LinePoint) -> Value {
     Value::Vector {
-        labels: LABELS,
+        labels: LINE_LABELS,
         values: p.0.into(),
     }
 }
@@ -188,23 +181,6 @@ impl LineState {
         );
         debug_assert_eq!(v.len(), len, "the count above misses a variable");
         v
-    }
-}
-
-/// The fragment for pixel `(x, y)` with `q`'s colour (clamped to `[0, 1]`), opaque.
-pub fn fragment(x: i64, y: i64, q: &LinePoint) -> Fragment {
-    let c = |k: usize| {
-        let v = q.get(k);
-        if v.is_nan() {
-            0.0
-        } else {
-            v.clamp(0.0, 1.0)
-        }
-    };
-    Fragment {
-        x,
-        y,
-        rgba: [c(2), c(3), c(4), 1.0],
     }
 }
 

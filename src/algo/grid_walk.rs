@@ -24,9 +24,9 @@
 //!     0 1 2 3 4                                0 1 2 3 4
 //! ```
 
-use super::dda_line::{fragment, setup, start_at, LinePoint, LineState};
+use super::dda_line::{setup, start_at, LineState};
 use super::{round_half_up, to_pixel, Screen};
-use crate::trace::Recorder;
+use crate::trace::{fragment, LinePoint, Recorder};
 
 /// Words for which rows a column's plot line wrote.
 const BOTH: &str = "⌊q_j⌋ and ⌈q_j⌉";

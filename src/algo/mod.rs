@@ -51,7 +51,6 @@ pub mod lighting;
 pub mod perspective;
 pub mod photon;
 pub mod polygon;
-pub mod pvec;
 pub mod rays;
 pub mod raytrace;
 pub mod refract;
@@ -61,7 +60,8 @@ pub mod transparency;
 pub mod triangle;
 pub mod zbuffer;
 
-pub use pvec::PVec;
+/// The booklet's "one big vector" lives on the trace model's floor (a line point is one).
+pub use crate::trace::pvec::{self, PVec};
 
 /// The pixel grid an algorithm may write to: centres `0..width` by `0..height`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

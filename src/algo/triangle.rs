@@ -21,9 +21,8 @@
 //!   0 # # # # .     (centres on the hypotenuse, a right edge, are left out)
 //! ```
 
-use super::dda_line::{fragment, LinePoint, LABELS};
 use super::{PVec, Screen};
-use crate::trace::{Recorder, Value, Var};
+use crate::trace::{fragment, LinePoint, Recorder, Value, Var, LINE_LABELS};
 
 /// Every variable Algorithm 1.2 and its span DDA show.
 #[derive(Clone)]
@@ -272,7 +271,7 @@ fn span<const N: usize, R: Recorder, E: Emit<N, R>>(
 /// Fills the triangle `p` by Algorithm 1.2 (corrected, with §1.8's clipping). `tag` numbers the
 /// triangle in the trace when a lesson draws more than one.
 pub fn triangle<R: Recorder>(p: [LinePoint; 3], tag: i64, screen: Screen, rec: &mut R) {
-    fill(p, tag, screen, LABELS, rec, &mut Plot);
+    fill(p, tag, screen, LINE_LABELS, rec, &mut Plot);
 }
 
 /// The fragments of triangle `p`, each with its interpolated vector, in the order Algorithm 1.2
