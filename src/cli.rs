@@ -1,4 +1,5 @@
-//! The command line: `pixelstep list` and `pixelstep trace <lesson-id> [--set name=value]...`.
+//! The command line: `pixelstep list`, `pixelstep params <lesson-id>` and
+//! `pixelstep trace <lesson-id> [--set name=value]...`.
 //!
 //! [`run`] does the work and returns what to print, so it is tested in-process; `main` prints
 //! it and exits with status 2 and one line on stderr when it fails.
@@ -14,6 +15,10 @@ usage:
   pixelstep open '<permalink>'                open the window on a permalink's view,
                                               e.g. 'lesson=zbuffer&order=CBA&step=40'
   pixelstep list                              the lesson ids with their booklet sections
+  pixelstep params <lesson-id> [--markdown]   the lesson's inputs: name, kind, range or
+                                              choices, default and meaning (a Markdown
+                                              table with --markdown)
+  pixelstep list --params [--markdown]        the same for every lesson
   pixelstep trace <lesson-id> [--set name=value]...
                                               the whole trace of one run, as JSON on stdout
   pixelstep render <lesson-id> [--set name=value]... [--step N] [--cell PX] [--scale S]
@@ -52,12 +57,15 @@ pub fn run(args: &[String]) -> Result<Command, String> {
     };
     match first.as_str() {
         "-h" | "--help" | "help" => Ok(Command::Print(USAGE.to_owned())),
-        "list" => {
-            if let Some(extra) = args.get(1) {
-                return Err(format!("list takes no arguments (got '{extra}')"));
-            }
-            Ok(Command::Print(list()))
-        }
+        "list" => match &args[1..] {
+            [] => Ok(Command::Print(list())),
+            [p] if p == "--params" => Ok(Command::Print(all_params(false))),
+            [p, m] if p == "--params" && m == "--markdown" => Ok(Command::Print(all_params(true))),
+            [extra, ..] => Err(format!(
+                "list takes --params [--markdown] or nothing (got '{extra}')"
+            )),
+        },
+        "params" => params_command(&args[1..]).map(Command::Print),
         "trace" => trace(&args[1..]).map(Command::Print),
         "render" => render(&args[1..]),
         "open" => match &args[1..] {
@@ -65,7 +73,7 @@ pub fn run(args: &[String]) -> Result<Command, String> {
             _ => Err("open takes one permalink, such as 'lesson=circle&r=5'".to_owned()),
         },
         other => Err(format!(
-            "unknown command '{other}' (try: pixelstep list, pixelstep trace <lesson-id>, pixelstep --help)"
+            "unknown command '{other}' (try: pixelstep list, pixelstep params <lesson-id>, pixelstep trace <lesson-id>, pixelstep --help)"
         )),
     }
 }
@@ -83,6 +91,235 @@ fn list() -> String {
         ));
     }
     out
+}
+
+/// One row of `pixelstep params`: an input, and the settings of the lesson's choices it is an
+/// input in (`None`: in all of them).
+#[derive(Debug)]
+pub struct ParamRow {
+    /// The input, with its default value.
+    pub param: lessons::Param,
+    /// When it is an input only for some values of a choice: the choice's name and those
+    /// values (`curve`, `[ellipse, cassini]`).
+    pub when: Option<(&'static str, Vec<&'static str>)>,
+    /// `--set` assignments of choices that make it an input (none for an input of the defaults).
+    pub setting: Vec<(&'static str, &'static str)>,
+}
+
+/// The most settings of its choices [`param_rows`] looks at for one lesson.
+const MAX_SETTINGS: usize = 4096;
+
+/// Every input lesson `id` has, in the order it lists them: those of its defaults, and those
+/// that only some values of its choices bring in (a fog law's `density`), each once per
+/// meaning (an implicit curve's `a` is a semi-axis for the ellipse, a product for the Cassini
+/// oval). Found by trying every reachable setting of the choices.
+pub fn param_rows(id: &str) -> Option<Vec<ParamRow>> {
+    type Setting = Vec<(&'static str, &'static str)>;
+    lessons::by_id(id)?;
+    let lesson_with = |setting: &Setting| {
+        let mut lesson = lessons::by_id(id).expect("the lesson exists");
+        for (name, value) in setting {
+            lesson
+                .set_param(name, value)
+                .expect("a choice's own option is taken");
+        }
+        lesson
+    };
+    // Every setting reachable from the defaults by changing one choice at a time.
+    let mut settings: Vec<(Setting, Vec<lessons::Param>)> = Vec::new();
+    let mut seen = std::collections::HashSet::new();
+    let mut queue = std::collections::VecDeque::from([Setting::new()]);
+    while let Some(setting) = queue.pop_front() {
+        let params = lesson_with(&setting).params();
+        let key: Vec<String> = params
+            .iter()
+            .map(|p| format!("{}={}", p.name, p.value.to_text()))
+            .collect();
+        if !seen.insert(key) || settings.len() == MAX_SETTINGS {
+            continue;
+        }
+        for p in &params {
+            if let lessons::ParamValue::Choice { value, options } = p.value {
+                for option in options.iter().filter(|o| **o != value) {
+                    let mut next: Setting = setting
+                        .iter()
+                        .filter(|(n, _)| *n != p.name)
+                        .copied()
+                        .collect();
+                    next.push((p.name, option));
+                    queue.push_back(next);
+                }
+            }
+        }
+        settings.push((setting, params));
+    }
+    // The rows, each placed after the input before it where it first appears.
+    let same = |a: &lessons::Param, b: &lessons::Param| {
+        a.name == b.name && a.doc == b.doc && a.range == b.range
+    };
+    let mut rows: Vec<ParamRow> = Vec::new();
+    let mut present: Vec<Vec<usize>> = Vec::new();
+    for (s, (setting, params)) in settings.iter().enumerate() {
+        let mut after = None;
+        for p in params {
+            let k = match rows.iter().position(|r| same(&r.param, p)) {
+                Some(k) => k,
+                None => {
+                    // After the input before it here, and after the rows of other settings
+                    // that follow that input.
+                    let mut k = after.map_or(0, |a: usize| a + 1);
+                    while k < rows.len() && !params.iter().any(|q| same(&rows[k].param, q)) {
+                        k += 1;
+                    }
+                    rows.insert(
+                        k,
+                        ParamRow {
+                            param: p.clone(),
+                            when: None,
+                            setting: setting.clone(),
+                        },
+                    );
+                    present.insert(k, Vec::new());
+                    k
+                }
+            };
+            present[k].push(s);
+            after = Some(k);
+        }
+    }
+    // Which choice decides whether each row is an input.
+    let choice_of = |s: usize, name: &str| {
+        settings[s].1.iter().find_map(|p| match p.value {
+            lessons::ParamValue::Choice { value, .. } if p.name == name => Some(value),
+            _ => None,
+        })
+    };
+    for (row, present) in rows.iter_mut().zip(&present) {
+        if present.len() == settings.len() {
+            continue;
+        }
+        let choices = settings[0].1.iter().filter_map(|p| match p.value {
+            lessons::ParamValue::Choice { options, .. } => Some((p.name, options)),
+            _ => None,
+        });
+        for (name, options) in choices {
+            let values: Vec<&'static str> = options
+                .iter()
+                .copied()
+                .filter(|o| present.iter().any(|&s| choice_of(s, name) == Some(o)))
+                .collect();
+            let decides = (0..settings.len()).all(|s| {
+                let v = choice_of(s, name);
+                v.is_some() && values.contains(&v.unwrap_or_default()) == present.contains(&s)
+            });
+            if decides {
+                row.when = Some((name, values));
+                break;
+            }
+        }
+    }
+    Some(rows)
+}
+
+/// `pixelstep params <lesson-id> [--markdown]`.
+fn params_command(args: &[String]) -> Result<String, String> {
+    let (id, markdown) = match args {
+        [id] => (id, false),
+        [id, m] if m == "--markdown" => (id, true),
+        [] => return Err("params needs a lesson id (see: pixelstep list)".to_owned()),
+        [_, extra, ..] => {
+            return Err(format!(
+                "params takes a lesson id and --markdown or nothing (got '{extra}')"
+            ))
+        }
+    };
+    params_of(id, markdown).ok_or_else(|| format!("unknown lesson '{id}' (see: pixelstep list)"))
+}
+
+/// Every lesson's inputs, one table after another.
+fn all_params(markdown: bool) -> String {
+    lessons::all()
+        .iter()
+        .filter_map(|l| params_of(l.id(), markdown))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
+/// Lesson `id`'s inputs as aligned text or a Markdown table; `None` for an unknown id.
+fn params_of(id: &str, markdown: bool) -> Option<String> {
+    let lesson = lessons::by_id(id)?;
+    let head = ["name", "kind", "range or choices", "default", "meaning"];
+    let rows: Vec<[String; 5]> = param_rows(id)?
+        .iter()
+        .map(|r| {
+            let meaning = match &r.when {
+                Some((choice, values)) => format!(
+                    "{} (only with {choice} = {})",
+                    r.param.doc,
+                    values.join(" or ")
+                ),
+                None => r.param.doc.to_owned(),
+            };
+            [
+                r.param.name.to_owned(),
+                r.param.kind().to_owned(),
+                r.param.range_text(),
+                r.param.value.to_text(),
+                meaning,
+            ]
+        })
+        .collect();
+    let mut out = String::new();
+    if markdown {
+        out.push_str(&format!(
+            "**`{}`** — {} (§{})\n\n| {} |\n|{}\n",
+            lesson.id(),
+            lesson.title(),
+            lesson.section(),
+            head.join(" | "),
+            "---|".repeat(head.len())
+        ));
+        let cell = |s: &str| s.replace('|', "\\|");
+        for [name, kind, range, default, meaning] in &rows {
+            out.push_str(&format!(
+                "| `{name}` | {} | {} | `{}` | {} |\n",
+                cell(kind),
+                cell(range),
+                cell(default),
+                cell(meaning)
+            ));
+        }
+    } else {
+        out.push_str(&format!(
+            "{} — {} (§{}): --set name=value\n",
+            lesson.id(),
+            lesson.title(),
+            lesson.section()
+        ));
+        let mut widths = head.map(|h| h.chars().count());
+        for row in &rows {
+            for (w, c) in widths.iter_mut().zip(row) {
+                *w = (*w).max(c.chars().count());
+            }
+        }
+        let line = |cells: [&str; 5]| {
+            let mut l = String::from(" ");
+            for (k, c) in cells.iter().enumerate() {
+                l.push(' ');
+                l.push_str(c);
+                if k + 1 < cells.len() {
+                    l.push_str(&" ".repeat(widths[k] - c.chars().count() + 1));
+                }
+            }
+            l.push('\n');
+            l
+        };
+        out.push_str(&line(head));
+        for row in &rows {
+            out.push_str(&line(row.each_ref().map(String::as_str)));
+        }
+    }
+    Some(out)
 }
 
 /// Named options of a command (`--step 3`), in the order given.

@@ -595,7 +595,7 @@ fn the_canvas_zooms_pans_and_keeps_its_zoom_in_the_link() {
     assert!(h.state().zoom().is_fit());
     assert!(h.query_by_label_contains("Zoom: whole grid").is_some());
     let handles = |h: &Harness<'_, PixelstepApp>| {
-        ["Drag p0", "Drag p1"]
+        ["Drag p1", "Drag p2"]
             .into_iter()
             .filter(|name| h.query_by_label(name).is_some())
             .count()

@@ -1,7 +1,7 @@
 //! Lesson `bresenham`: §1.6.4, the DDA with integers only, in both of the booklet's forms.
 
 use super::params::{parse_choice, parse_int, screen_params, set_screen};
-use super::{fixed, join, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use super::{fixed, join, line, Handle, Lesson, ListingLine, Mark, Param, Role};
 use crate::algo::bresenham::{bresenham, Variant, MAX_COORD};
 use crate::algo::dda_line::{dda_line, line_point};
 use crate::algo::Screen;
@@ -164,29 +164,14 @@ impl Lesson for Bresenham {
         ]
     }
     fn params(&self) -> Vec<Param> {
-        let int = |name, v| Param {
-            name,
-            value: ParamValue::Int(v),
-        };
+        let coord = "-16777216..16777216";
         vec![
-            int("x0", self.p0.0),
-            int("y0", self.p0.1),
-            int("x1", self.p1.0),
-            int("y1", self.p1.1),
-            Param {
-                name: "variant",
-                value: ParamValue::Choice {
-                    value: self.variant.name(),
-                    options: VARIANTS,
-                },
-            },
-            Param {
-                name: "float",
-                value: ParamValue::Choice {
-                    value: if self.float { "on" } else { "off" },
-                    options: ON_OFF,
-                },
-            },
+            Param::int("x0", self.p0.0, coord, "x of the first end point (device coordinates, a whole number)"),
+            Param::int("y0", self.p0.1, coord, "y of the first end point (device coordinates, a whole number)"),
+            Param::int("x1", self.p1.0, coord, "x of the second end point (device coordinates, a whole number)"),
+            Param::int("y1", self.p1.1, coord, "y of the second end point (device coordinates, a whole number)"),
+            Param::choice("variant", self.variant.name(), VARIANTS, "the first listing (divide once) or the second (no division at all)"),
+            Param::choice("float", if self.float { "on" } else { "off" }, ON_OFF, "the float DDA beside it: its q_j in the variables, its pixels as rings, a cross where they differ"),
         ]
         .into_iter()
         .chain(screen_params(self.width, self.height))
@@ -231,14 +216,15 @@ impl Lesson for Bresenham {
     }
     fn handles(&self) -> Vec<Handle> {
         let at = |p: (i64, i64)| [p.0 as f64, p.1 as f64];
+        // Named as the listing names the ends ("Δy = p2_y − p1_y"): p1 the first given.
         vec![
             Handle {
-                name: "p0",
+                name: "p1",
                 at: at(self.p0),
                 rgb: [0.9, 0.15, 0.1],
             },
             Handle {
-                name: "p1",
+                name: "p2",
                 at: at(self.p1),
                 rgb: [0.1, 0.3, 0.95],
             },

@@ -1,7 +1,7 @@
 //! Lesson `circle`: §1.6.6, Algorithm 1.3, the midpoint circle, in both variants.
 
 use super::params::{parse_choice, parse_int, screen_params, set_screen};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
 use crate::algo::circle::{circle_read, Reading, Variant, MAX_RADIUS};
 use crate::algo::Screen;
 use crate::trace::{Step, Trace, Value};
@@ -197,28 +197,23 @@ impl Lesson for Circle {
         ]
     }
     fn params(&self) -> Vec<Param> {
-        let int = |name, v| Param {
-            name,
-            value: ParamValue::Int(v),
-        };
+        let centre = "-100000..100000";
         vec![
-            int("r", self.r),
-            Param {
-                name: "variant",
-                value: ParamValue::Choice {
-                    value: self.variant.name(),
-                    options: VARIANTS,
-                },
-            },
-            Param {
-                name: "listing",
-                value: ParamValue::Choice {
-                    value: self.reading.name(),
-                    options: READINGS,
-                },
-            },
-            int("cx", self.centre.0),
-            int("cy", self.centre.1),
+            Param::int("r", self.r, "0..4096", "the radius, in pixels"),
+            Param::choice(
+                "variant",
+                self.variant.name(),
+                VARIANTS,
+                "midpoint: the pixel nearest the circle; interior: the border inside it",
+            ),
+            Param::choice(
+                "listing",
+                self.reading.name(),
+                READINGS,
+                "corrected, or the booklet's printed listing with its errors (ERRATA 18, 19)",
+            ),
+            Param::int("cx", self.centre.0, centre, "x of the centre pixel"),
+            Param::int("cy", self.centre.1, centre, "y of the centre pixel"),
         ]
         .into_iter()
         .chain(screen_params(self.width, self.height))

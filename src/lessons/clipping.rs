@@ -2,7 +2,7 @@
 
 use super::line_inputs::{dda_marks, LineInputs};
 use super::params::parse_choice;
-use super::{dda_line, fixed, join, line, Lesson, ListingLine, Mark, Param, ParamValue};
+use super::{dda_line, fixed, join, line, Lesson, ListingLine, Mark, Param};
 use crate::algo::dda_line::{dda_line_with, Clip};
 use crate::trace::{Step, Trace};
 
@@ -86,7 +86,7 @@ impl Lesson for Clipping {
     }
     fn notes(&self) -> &'static [&'static str] {
         &[
-            "p0 is far off the screen. naive: every column from ⌈p0_x⌉ is stepped and its \
+            "p1 is far off the screen. naive: every column from ⌈p1_x⌉ is stepped and its \
              fragment made, then thrown away; compare 'fragments made' with 'off the screen, \
              thrown away'.",
             "clipped: dp0 jumps straight to column 0 and the loop stops at the screen's edge, \
@@ -97,16 +97,15 @@ impl Lesson for Clipping {
     }
     fn params(&self) -> Vec<Param> {
         let mut p = self.inputs.params();
-        p.push(Param {
-            name: "variant",
-            value: ParamValue::Choice {
-                value: match self.clip {
-                    Clip::Naive => "naive",
-                    Clip::Screen => "clipped",
-                },
-                options: VARIANTS,
+        p.push(Param::choice(
+            "variant",
+            match self.clip {
+                Clip::Naive => "naive",
+                Clip::Screen => "clipped",
             },
-        });
+            VARIANTS,
+            "naive: every column from ⌈p1_i⌉, off-screen fragments thrown away; clipped: dp0 jumps to the screen",
+        ));
         p
     }
     fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {

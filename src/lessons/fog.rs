@@ -5,7 +5,7 @@ use super::params::{
 };
 use super::{
     depth_triangle_marks, full_view_factor, full_view_of, line, upscale_corners, FullView, Handle,
-    Lesson, ListingLine, Mark, Param, ParamValue,
+    Lesson, ListingLine, Mark, Param,
 };
 use crate::algo::fog::{fog, FogLaw};
 use crate::algo::zbuffer::DepthTriangle;
@@ -145,37 +145,49 @@ impl Lesson for Fog {
         ]
     }
     fn params(&self) -> Vec<Param> {
-        let num = |name, v| Param {
-            name,
-            value: ParamValue::Num(v),
-        };
+        let corners = "9 numbers; x, y in -1e6..1e6, z in 0..1";
         let mut p = vec![
-            Param {
-                name: "a",
-                value: ParamValue::Numbers(self.corners[0].iter().flatten().copied().collect()),
-            },
-            Param {
-                name: "b",
-                value: ParamValue::Numbers(self.corners[1].iter().flatten().copied().collect()),
-            },
-            Param {
-                name: "law",
-                value: ParamValue::Choice {
-                    value: self.law,
-                    options: LAWS,
-                },
-            },
+            Param::numbers(
+                "a",
+                self.corners[0].iter().flatten().copied().collect(),
+                corners,
+                "triangle A's corners, x,y,z ×3 (device x, y; depth z, 0 nearest)",
+            ),
+            Param::numbers(
+                "b",
+                self.corners[1].iter().flatten().copied().collect(),
+                corners,
+                "triangle B's corners, x,y,z ×3",
+            ),
+            Param::choice(
+                "law",
+                self.law,
+                LAWS,
+                "the fog law: linear between start and end, or exp or exp2 with a density",
+            ),
         ];
         if self.law == "linear" {
-            p.push(num("start", self.start));
-            p.push(num("end", self.end));
+            p.push(Param::num(
+                "start",
+                self.start,
+                "0..1",
+                "the depth where the fog begins (linear law)",
+            ));
+            p.push(Param::num(
+                "end",
+                self.end,
+                "0..1",
+                "the depth where the fog is total (linear law)",
+            ));
         } else {
-            p.push(num("density", self.density));
+            p.push(Param::num(
+                "density",
+                self.density,
+                "0..100",
+                "the fog's density (exp and exp2 laws)",
+            ));
         }
-        p.push(Param {
-            name: "fog",
-            value: ParamValue::Color(self.colour),
-        });
+        p.push(Param::color("fog", self.colour, "the fog's colour"));
         p.into_iter()
             .chain(screen_params(self.width, self.height))
             .collect()

@@ -1,7 +1,7 @@
 //! Lesson `forward-diff`: §1.6.2, a cubic plotted by forward differences.
 
 use super::params::{parse_int, parse_num, screen_params, set_screen};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
 use crate::algo::forward_diff::{forward_diff, Cubic};
 use crate::algo::Screen;
 use crate::trace::{Step, Trace, Value};
@@ -107,21 +107,30 @@ impl Lesson for ForwardDiff {
         ]
     }
     fn params(&self) -> Vec<Param> {
-        let num = |name, v| Param {
-            name,
-            value: ParamValue::Num(v),
-        };
-        let int = |name, v| Param {
-            name,
-            value: ParamValue::Int(v),
-        };
+        let coef = "-1e6..1e6";
+        let column = "-100000..100000";
         vec![
-            num("a", self.cubic.a),
-            num("b", self.cubic.b),
-            num("c", self.cubic.c),
-            num("d", self.cubic.d),
-            int("xs", self.xs),
-            int("xe", self.xe),
+            Param::num(
+                "a",
+                self.cubic.a,
+                coef,
+                "the cubic's x³ coefficient: y = ax³ + bx² + cx + d",
+            ),
+            Param::num("b", self.cubic.b, coef, "the cubic's x² coefficient"),
+            Param::num("c", self.cubic.c, coef, "the cubic's x coefficient"),
+            Param::num("d", self.cubic.d, coef, "the cubic's constant term"),
+            Param::int(
+                "xs",
+                self.xs,
+                column,
+                "the first column drawn (whole columns xs ≤ x < xe)",
+            ),
+            Param::int(
+                "xe",
+                self.xe,
+                column,
+                "the column the curve stops before (x < xe)",
+            ),
         ]
         .into_iter()
         .chain(screen_params(self.width, self.height))

@@ -7,9 +7,7 @@
 //! against the number of rays, with its standard error and a reference from many more rays.
 
 use super::params::{parse_choice, parse_int};
-use super::{
-    full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role,
-};
+use super::{full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark, Param, Role};
 use crate::algo::global::{
     direct, display, estimate, luminance, samples, surface, Distribution, Sample, Settings, Surface,
 };
@@ -470,32 +468,41 @@ impl Lesson for GlobalIllumination {
         ]
     }
     fn params(&self) -> Vec<Param> {
-        let int = |name, v| Param {
-            name,
-            value: ParamValue::Int(v),
-        };
         vec![
-            int("samples", self.samples),
-            Param {
-                name: "bounces",
-                value: ParamValue::Choice {
-                    value: BOUNCES[self.bounces.min(2) as usize],
-                    options: BOUNCES,
+            Param::int(
+                "samples",
+                self.samples,
+                "1..256",
+                "N, the secondary rays per pixel",
+            ),
+            Param::choice(
+                "bounces",
+                BOUNCES[self.bounces.min(2) as usize],
+                BOUNCES,
+                "how many diffuse bounces are followed (0: direct light only)",
+            ),
+            Param::choice(
+                "distribution",
+                match self.dist {
+                    Distribution::Cosine => "cosine",
+                    Distribution::Uniform => "uniform",
                 },
-            },
-            Param {
-                name: "distribution",
-                value: ParamValue::Choice {
-                    value: match self.dist {
-                        Distribution::Cosine => "cosine",
-                        Distribution::Uniform => "uniform",
-                    },
-                    options: DISTRIBUTIONS,
-                },
-            },
-            int("seed", self.seed),
-            int("px", self.pixel.0),
-            int("py", self.pixel.1),
+                DISTRIBUTIONS,
+                "how the secondary rays' directions are drawn over the hemisphere",
+            ),
+            Param::int("seed", self.seed, "0..1000000", "the random numbers' seed"),
+            Param::int(
+                "px",
+                self.pixel.0,
+                "0..23",
+                "x of the pixel whose rays are followed",
+            ),
+            Param::int(
+                "py",
+                self.pixel.1,
+                "0..17",
+                "y of the pixel whose rays are followed",
+            ),
         ]
     }
     fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {

@@ -6,7 +6,7 @@ use glam::DVec3;
 use super::params::{parse_choice, parse_color, parse_int, parse_num, screen_params, set_screen};
 use super::{
     fixed, full_view_factor, full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark,
-    Param, ParamValue, Role,
+    Param, Role,
 };
 use crate::algo::shading::{gouraud, phong, sphere_mesh, Lighting, Vertex};
 use crate::algo::Screen;
@@ -169,34 +169,48 @@ impl Lesson for GouraudPhong {
         ]
     }
     fn params(&self) -> Vec<Param> {
-        let num = |name, v| Param {
-            name,
-            value: ParamValue::Num(v),
-        };
-        let int = |name, v| Param {
-            name,
-            value: ParamValue::Int(v),
-        };
+        let unit = "0..1";
         vec![
-            num("lx", self.light[0]),
-            num("ly", self.light[1]),
-            Param {
-                name: "m",
-                value: ParamValue::Color(self.colour),
-            },
-            num("ka", self.k[0]),
-            num("kd", self.k[1]),
-            num("ks", self.k[2]),
-            num("s", self.shininess),
-            int("rings", self.rings),
-            int("segments", self.segments),
-            Param {
-                name: "renormalise",
-                value: ParamValue::Choice {
-                    value: if self.renormalise { "on" } else { "off" },
-                    options: ON_OFF,
-                },
-            },
+            Param::num(
+                "lx",
+                self.light[0],
+                "-1..1, lx² + ly² ≤ 1",
+                "x of the light's direction (within the unit circle with ly)",
+            ),
+            Param::num(
+                "ly",
+                self.light[1],
+                "-1..1, lx² + ly² ≤ 1",
+                "y of the light's direction",
+            ),
+            Param::color("m", self.colour, "the sphere's colour"),
+            Param::num("ka", self.k[0], unit, "the ambient coefficient"),
+            Param::num("kd", self.k[1], unit, "the diffuse coefficient"),
+            Param::num("ks", self.k[2], unit, "the specular coefficient"),
+            Param::num(
+                "s",
+                self.shininess,
+                "1..500",
+                "the specular exponent (shininess)",
+            ),
+            Param::int(
+                "rings",
+                self.rings,
+                "1..12",
+                "how coarse the sphere is: rings of facets",
+            ),
+            Param::int(
+                "segments",
+                self.segments,
+                "3..48",
+                "how coarse the sphere is: facets around",
+            ),
+            Param::choice(
+                "renormalise",
+                if self.renormalise { "on" } else { "off" },
+                ON_OFF,
+                "whether Phong shading renormalises the interpolated normal",
+            ),
         ]
         .into_iter()
         .chain(screen_params(self.width, self.height))

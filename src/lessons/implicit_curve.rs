@@ -2,7 +2,7 @@
 //! differences, the sign test choosing each move.
 
 use super::params::{parse_choice, parse_int, screen_params, set_screen};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
 use crate::algo::implicit::{implicit_curve, Curve, DEVICE_XY, MAX_SIZE};
 use crate::algo::Screen;
 use crate::trace::{Step, Trace, Value};
@@ -194,30 +194,56 @@ impl Lesson for ImplicitCurve {
         ]
     }
     fn params(&self) -> Vec<Param> {
-        let int = |name, v| Param {
-            name,
-            value: ParamValue::Int(v),
-        };
-        let mut p = vec![Param {
-            name: "curve",
-            value: ParamValue::Choice {
-                value: self.curve,
-                options: CURVES,
-            },
-        }];
+        let size = "0..1000";
+        let mut p = vec![Param::choice(
+            "curve",
+            self.curve,
+            CURVES,
+            "the curve: an ellipse, a circle, a squircle x⁴ + y⁴ = r⁴ or a Cassini oval",
+        )];
         match self.curve {
-            "circle" | "squircle" => p.push(int("r", self.r)),
+            "circle" | "squircle" => p.push(Param::int("r", self.r, size, "the radius, in pixels")),
             "cassini" => {
-                p.push(int("a", self.a));
-                p.push(int("c", self.c));
+                p.push(Param::int(
+                    "a",
+                    self.a,
+                    size,
+                    "a: a point is on the oval when its distances to the foci multiply to a² (a > c)",
+                ));
+                p.push(Param::int(
+                    "c",
+                    self.c,
+                    size,
+                    "half the distance between the foci (±c, 0); a > c",
+                ));
             }
             _ => {
-                p.push(int("a", self.a));
-                p.push(int("b", self.b));
+                p.push(Param::int(
+                    "a",
+                    self.a,
+                    size,
+                    "the ellipse's semi-axis along x, in pixels (≥ 1)",
+                ));
+                p.push(Param::int(
+                    "b",
+                    self.b,
+                    size,
+                    "the ellipse's semi-axis along y, in pixels (≥ 1)",
+                ));
             }
         }
-        p.push(int("cx", self.centre.0));
-        p.push(int("cy", self.centre.1));
+        p.push(Param::int(
+            "cx",
+            self.centre.0,
+            "-100000..100000",
+            "x of the centre pixel",
+        ));
+        p.push(Param::int(
+            "cy",
+            self.centre.1,
+            "-100000..100000",
+            "y of the centre pixel",
+        ));
         p.into_iter()
             .chain(screen_params(self.width, self.height))
             .collect()

@@ -5,7 +5,7 @@ use glam::DVec3;
 
 use super::params::{parse_choice, screen_params, set_screen};
 use super::ray_inputs::dragged;
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
 use crate::algo::inverse::{sphere_point, Barycentric, PlaneTriangle};
 use crate::algo::Screen;
 use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
@@ -288,35 +288,61 @@ impl Lesson for InverseMapping {
         ]
     }
     fn params(&self) -> Vec<Param> {
-        let num = |name, v| Param {
-            name,
-            value: ParamValue::Num(v),
-        };
-        let mut p = vec![Param {
-            name: "shape",
-            value: ParamValue::Choice {
-                value: self.shape,
-                options: SHAPES,
-            },
-        }];
+        let coord = "-1e6..1e6";
+        let mut p = vec![Param::choice(
+            "shape",
+            self.shape,
+            SHAPES,
+            "what is mapped back: a triangle (barycentrics) or a sphere (longitude, latitude)",
+        )];
         if self.shape == "sphere" {
             p.extend([
-                num("cx", self.centre.x),
-                num("cy", self.centre.y),
-                num("r", self.radius),
-                num("sx", self.seen[0]),
-                num("sy", self.seen[1]),
+                Param::num(
+                    "cx",
+                    self.centre.x,
+                    coord,
+                    "x of the sphere's centre (device coordinates)",
+                ),
+                Param::num("cy", self.centre.y, coord, "y of the sphere's centre"),
+                Param::num(
+                    "r",
+                    self.radius,
+                    "> 0, ≤ 1e6",
+                    "the sphere's radius, in pixels",
+                ),
+                Param::num(
+                    "sx",
+                    self.seen[0],
+                    coord,
+                    "x of the hit, where it is seen on the disc",
+                ),
+                Param::num(
+                    "sy",
+                    self.seen[1],
+                    coord,
+                    "y of the hit, where it is seen on the disc",
+                ),
             ]);
         } else {
+            const DOCS: [[&str; 2]; 3] = [
+                ["x of corner p0 (device coordinates)", "y of corner p0"],
+                ["x of corner p1", "y of corner p1"],
+                ["x of corner p2", "y of corner p2"],
+            ];
             for (k, names) in [["x0", "y0"], ["x1", "y1"], ["x2", "y2"]]
                 .iter()
                 .enumerate()
             {
-                p.push(num(names[0], self.corners[k].x));
-                p.push(num(names[1], self.corners[k].y));
+                p.push(Param::num(names[0], self.corners[k].x, coord, DOCS[k][0]));
+                p.push(Param::num(names[1], self.corners[k].y, coord, DOCS[k][1]));
             }
-            p.push(num("px", self.p.x));
-            p.push(num("py", self.p.y));
+            p.push(Param::num(
+                "px",
+                self.p.x,
+                coord,
+                "x of the point p whose barycentrics are found",
+            ));
+            p.push(Param::num("py", self.p.y, coord, "y of the point p"));
         }
         p.into_iter()
             .chain(screen_params(self.width, self.height))
@@ -375,8 +401,9 @@ impl Lesson for InverseMapping {
     fn handles(&self) -> Vec<Handle> {
         if self.shape == "sphere" {
             return vec![
+                // The hit point is the listing's p ("n ⇐ (p − c) ÷ r"), seen at its (x, y).
                 Handle {
-                    name: "hit",
+                    name: "p",
                     at: self.seen,
                     rgb: [0.941, 0.894, 0.259],
                 },

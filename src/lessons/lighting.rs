@@ -6,7 +6,7 @@ use glam::DVec3;
 use super::params::{parse_choice, parse_color, parse_num, screen_params, set_screen};
 use super::{
     fixed, full_view_factor, full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark,
-    Param, ParamValue, Role,
+    Param, Role,
 };
 use crate::algo::lighting::{
     diffuse, gaussian_as_printed, minnaert_as_printed, specular, Diffuse, Geometry, Specular,
@@ -354,52 +354,88 @@ impl Lesson for Lighting {
         ]
     }
     fn params(&self) -> Vec<Param> {
-        let num = |name, v| Param {
-            name,
-            value: ParamValue::Num(v),
-        };
-        let choice = |name, value, options| Param {
-            name,
-            value: ParamValue::Choice { value, options },
-        };
+        let unit = "0..1";
+        let num = |name, v, range, doc| Param::num(name, v, range, doc);
         let mut p = vec![
-            choice("diffuse", self.diffuse, DIFFUSES),
-            choice("specular", self.specular, SPECULARS),
-            choice("toon", if self.toon { "on" } else { "off" }, ON_OFF),
+            Param::choice(
+                "diffuse",
+                self.diffuse,
+                DIFFUSES,
+                "the diffuse model: Lambert, Minnaert (k) or Oren–Nayar (σ)",
+            ),
+            Param::choice(
+                "specular",
+                self.specular,
+                SPECULARS,
+                "the specular model (none: diffuse only)",
+            ),
+            Param::choice(
+                "toon",
+                if self.toon { "on" } else { "off" },
+                ON_OFF,
+                "toon shading: the diffuse term becomes 1 above the cutoff, else 0",
+            ),
         ];
         match self.diffuse {
-            "minnaert" => p.push(num("k", self.k)),
-            "oren-nayar" => p.push(num("sigma", self.sigma)),
+            "minnaert" => p.push(num("k", self.k, unit, "Minnaert's darkening exponent k")),
+            "oren-nayar" => p.push(num("sigma", self.sigma, unit, "Oren–Nayar's roughness σ")),
             _ => {}
         }
         if self.toon {
-            p.push(num("cutoff", self.cutoff));
+            p.push(num(
+                "cutoff",
+                self.cutoff,
+                unit,
+                "the toon cutoff: ld ⇐ 1 if ld > cutoff, else 0",
+            ));
         }
+        let m = "the surface's roughness m";
         match self.specular {
-            "phong" | "blinn-phong" => p.push(num("hardness", self.hardness)),
-            "gaussian" | "beckmann" => p.push(num("m", self.m)),
+            "phong" | "blinn-phong" => p.push(num(
+                "hardness",
+                self.hardness,
+                "1..1000",
+                "the hardness s, the specular exponent (the booklet's n)",
+            )),
+            "gaussian" | "beckmann" => p.push(num("m", self.m, "0.01..1000", m)),
             "cook-torrance" => {
-                p.push(num("m", self.m));
-                p.push(num("f0", self.f0));
+                p.push(num("m", self.m, "0.01..1000", m));
+                p.push(num(
+                    "f0",
+                    self.f0,
+                    unit,
+                    "Cook–Torrance's Fresnel reflectance F0 at normal incidence",
+                ));
             }
             _ => {}
         }
         p.extend([
-            num("ambient", self.ambient),
-            num("lx", self.light[0]),
-            num("ly", self.light[1]),
-            Param {
-                name: "colour",
-                value: ParamValue::Color(self.colour),
-            },
-            Param {
-                name: "px",
-                value: ParamValue::Int(self.pixel.0),
-            },
-            Param {
-                name: "py",
-                value: ParamValue::Int(self.pixel.1),
-            },
+            num("ambient", self.ambient, unit, "the ambient term"),
+            num(
+                "lx",
+                self.light[0],
+                "-1..1, lx² + ly² ≤ 1",
+                "x of the light's direction (within the unit circle with ly)",
+            ),
+            num(
+                "ly",
+                self.light[1],
+                "-1..1, lx² + ly² ≤ 1",
+                "y of the light's direction",
+            ),
+            Param::color("colour", self.colour, "the sphere's colour"),
+            Param::int(
+                "px",
+                self.pixel.0,
+                "0..1023",
+                "x of the chosen pixel, whose terms are shown",
+            ),
+            Param::int(
+                "py",
+                self.pixel.1,
+                "0..1023",
+                "y of the chosen pixel, whose row is plotted",
+            ),
         ]);
         p.into_iter()
             .chain(screen_params(self.width, self.height))

@@ -1,7 +1,7 @@
 //! The inputs the line lessons share: two end points with colours, on a screen.
 
 use super::params::{parse_color, parse_num, screen_params, set_screen};
-use super::{Handle, Mark, Param, ParamValue, Role};
+use super::{Handle, Mark, Param, Role};
 use crate::algo::dda_line::{line_point, LinePoint};
 use crate::algo::Screen;
 use crate::trace::{Step, Value};
@@ -41,23 +41,37 @@ impl Default for LineInputs {
 impl LineInputs {
     /// The inputs in their fixed order: `x0 y0 x1 y1 c0 c1 width height`.
     pub fn params(&self) -> Vec<Param> {
-        let num = |name, v| Param {
-            name,
-            value: ParamValue::Num(v),
-        };
         vec![
-            num("x0", self.p0[0]),
-            num("y0", self.p0[1]),
-            num("x1", self.p1[0]),
-            num("y1", self.p1[1]),
-            Param {
-                name: "c0",
-                value: ParamValue::Color(self.c0),
-            },
-            Param {
-                name: "c1",
-                value: ParamValue::Color(self.c1),
-            },
+            Param::num(
+                "x0",
+                self.p0[0],
+                "any",
+                "x of the first end point, p1 in the listing (device coordinates)",
+            ),
+            Param::num(
+                "y0",
+                self.p0[1],
+                "any",
+                "y of the first end point, p1 in the listing (device coordinates)",
+            ),
+            Param::num(
+                "x1",
+                self.p1[0],
+                "any",
+                "x of the second end point, p2 in the listing (device coordinates)",
+            ),
+            Param::num(
+                "y1",
+                self.p1[1],
+                "any",
+                "y of the second end point, p2 in the listing (device coordinates)",
+            ),
+            Param::color("c0", self.c0, "the first end point's colour (p1's r, g, b)"),
+            Param::color(
+                "c1",
+                self.c1,
+                "the second end point's colour (p2's r, g, b)",
+            ),
         ]
         .into_iter()
         .chain(screen_params(self.width, self.height))
@@ -98,16 +112,17 @@ impl LineInputs {
         )
     }
 
-    /// The two end-point handles.
+    /// The two end-point handles, named as the listing names the end points: `p1` the first
+    /// given (`x0 y0`), `p2` the second (`x1 y1`), as in "Δp ⇐ p2 − p1".
     pub fn handles(&self) -> Vec<Handle> {
         vec![
             Handle {
-                name: "p0",
+                name: "p1",
                 at: self.p0,
                 rgb: self.c0,
             },
             Handle {
-                name: "p1",
+                name: "p2",
                 at: self.p1,
                 rgb: self.c1,
             },

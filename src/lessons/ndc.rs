@@ -2,7 +2,7 @@
 //! pairs of linked axes, with the pixel-centre and pixel-edge choice (ERRATA 1–3).
 
 use super::params::{parse_choice, parse_num, screen_params, set_screen};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
 use crate::algo::{round_half_up, to_pixel, Screen};
 use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
 
@@ -302,27 +302,11 @@ impl Lesson for Ndc {
         ]
     }
     fn params(&self) -> Vec<Param> {
-        let num = |name, v| Param {
-            name,
-            value: ParamValue::Num(v),
-        };
         vec![
-            num("xn", self.p[0]),
-            num("yn", self.p[1]),
-            Param {
-                name: "range",
-                value: ParamValue::Choice {
-                    value: self.range,
-                    options: RANGES,
-                },
-            },
-            Param {
-                name: "convention",
-                value: ParamValue::Choice {
-                    value: self.convention,
-                    options: CONVENTIONS,
-                },
-            },
+            Param::num("xn", self.p[0], "-1e6..1e6", "x of the point, in normalized device coordinates"),
+            Param::num("yn", self.p[1], "-1e6..1e6", "y of the point, in normalized device coordinates"),
+            Param::choice("range", self.range, RANGES, "the NDC range that maps onto the screen"),
+            Param::choice("convention", self.convention, CONVENTIONS, "centres: pixel centres at integers, NDC's ends on the outer edges; edges: the booklet's ys0 = 0, ys1 = height"),
         ]
         .into_iter()
         .chain(screen_params(self.width, self.height))

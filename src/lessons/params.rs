@@ -24,13 +24,97 @@ pub enum ParamValue {
     },
 }
 
-/// One named input of a lesson.
+/// One named input of a lesson, with what `pixelstep params` says of it.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Param {
     /// Its name, as in `--set name=value` and the permalink.
     pub name: &'static str,
     /// Its value.
     pub value: ParamValue,
+    /// What it means, in one line (its space or unit included).
+    pub doc: &'static str,
+    /// The values `set_param` takes beyond what the kind says: `lo..hi` (both ends taken),
+    /// `> lo`, `≥ lo` or `any` for a number (`tests/params.rs` tries the ends); words for a
+    /// list (`3 to 64 vertices`). Empty for a choice (its options say it) and a colour (each
+    /// channel in `0..1`).
+    pub range: &'static str,
+}
+
+impl Param {
+    /// A real number.
+    pub fn num(name: &'static str, v: f64, range: &'static str, doc: &'static str) -> Self {
+        Self::new(name, ParamValue::Num(v), range, doc)
+    }
+
+    /// A whole number.
+    pub fn int(name: &'static str, v: i64, range: &'static str, doc: &'static str) -> Self {
+        Self::new(name, ParamValue::Int(v), range, doc)
+    }
+
+    /// A colour, `r,g,b` each in `0..1`.
+    pub fn color(name: &'static str, rgb: [f64; 3], doc: &'static str) -> Self {
+        Self::new(name, ParamValue::Color(rgb), "", doc)
+    }
+
+    /// One word out of `options`.
+    pub fn choice(
+        name: &'static str,
+        value: &'static str,
+        options: &'static [&'static str],
+        doc: &'static str,
+    ) -> Self {
+        Self::new(name, ParamValue::Choice { value, options }, "", doc)
+    }
+
+    /// A list of points, `x,y;x,y;…`.
+    pub fn points(
+        name: &'static str,
+        points: Vec<[f64; 2]>,
+        range: &'static str,
+        doc: &'static str,
+    ) -> Self {
+        Self::new(name, ParamValue::Points(points), range, doc)
+    }
+
+    /// A list of numbers, `a,b,…`.
+    pub fn numbers(
+        name: &'static str,
+        list: Vec<f64>,
+        range: &'static str,
+        doc: &'static str,
+    ) -> Self {
+        Self::new(name, ParamValue::Numbers(list), range, doc)
+    }
+
+    fn new(name: &'static str, value: ParamValue, range: &'static str, doc: &'static str) -> Self {
+        Self {
+            name,
+            value,
+            doc,
+            range,
+        }
+    }
+
+    /// What kind of value it takes, and how it is written after `name=`.
+    pub fn kind(&self) -> &'static str {
+        match self.value {
+            ParamValue::Num(_) => "number",
+            ParamValue::Int(_) => "whole number",
+            ParamValue::Color(_) => "colour r,g,b",
+            ParamValue::Points(_) => "points x,y;x,y;…",
+            ParamValue::Numbers(_) => "numbers a,b,…",
+            ParamValue::Choice { .. } => "choice",
+        }
+    }
+
+    /// Its range, or its choices (`a, b, c`), as `pixelstep params` prints it.
+    pub fn range_text(&self) -> String {
+        match &self.value {
+            ParamValue::Choice { options, .. } => options.join(", "),
+            ParamValue::Color(_) if self.range.is_empty() => "each 0..1".to_owned(),
+            _ => self.range.to_owned(),
+        }
+    }
 }
 
 impl ParamValue {
@@ -177,14 +261,8 @@ pub const MAX_SIDE: i64 = 512;
 /// The screen-size inputs every lesson has, in the order they come last: `width`, `height`.
 pub fn screen_params(width: i64, height: i64) -> [Param; 2] {
     [
-        Param {
-            name: "width",
-            value: ParamValue::Int(width),
-        },
-        Param {
-            name: "height",
-            value: ParamValue::Int(height),
-        },
+        Param::int("width", width, "1..512", "the screen's width, in pixels"),
+        Param::int("height", height, "1..512", "the screen's height, in pixels"),
     ]
 }
 

@@ -1,7 +1,7 @@
 //! Lesson `perspective`: §1.6.1, perspective-correct (hyperbolic) interpolation.
 
 use super::params::{parse_color, parse_num, screen_params, set_screen};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
 use crate::algo::perspective::{perspective_line, HPoint};
 use crate::algo::{PVec, Screen};
 use crate::trace::{Step, Trace, Value};
@@ -126,23 +126,33 @@ impl Lesson for Perspective {
              would give: the far end's colour takes over too early.",
             "The default is the booklet's worked example, scaled by 8 and moved onto the \
              screen; its middle pixel is pixel 10.",
-            "The handles p0 and p1 are the worked example's ends; the listing, like Algorithm \
-             1.1, calls them p1′ and p2′ once ordered along i, p1′ the end with the smaller i.",
+            "The handles p1 and p2 are the ends of the booklet's worked example, which calls them \
+             p0 and p1; line 1 maps them to p1′ and p2′, and line 2 orders those along i as \
+             Algorithm 1.1 does, p1′ the end with the smaller i.",
         ]
     }
     fn params(&self) -> Vec<Param> {
+        const DOCS: [[&str; 4]; 2] = [
+            [
+                "x of the first end point before the divide (drawn at x/w)",
+                "y of the first end point before the divide (drawn at y/w)",
+                "the first end point's w (its depth; > 0: in front of the eye)",
+                "the first end point's colour",
+            ],
+            [
+                "x of the second end point before the divide (drawn at x/w)",
+                "y of the second end point before the divide (drawn at y/w)",
+                "the second end point's w (its depth; > 0: in front of the eye)",
+                "the second end point's colour",
+            ],
+        ];
+        const RANGES: [&str; 3] = ["any", "any", "> 0"];
         let mut out = Vec::with_capacity(10);
         for (k, names) in NAMES.iter().enumerate() {
             for (n, name) in names.iter().take(3).enumerate() {
-                out.push(Param {
-                    name,
-                    value: ParamValue::Num(self.p[k][n]),
-                });
+                out.push(Param::num(name, self.p[k][n], RANGES[n], DOCS[k][n]));
             }
-            out.push(Param {
-                name: names[3],
-                value: ParamValue::Color(self.c[k]),
-            });
+            out.push(Param::color(names[3], self.c[k], DOCS[k][3]));
         }
         out.extend(screen_params(self.width, self.height));
         out
@@ -182,7 +192,8 @@ impl Lesson for Perspective {
         trace
     }
     fn handles(&self) -> Vec<Handle> {
-        ["p0", "p1"]
+        // Algorithm 1.1's names for the ends, which the listing maps to p1′ and p2′.
+        ["p1", "p2"]
             .iter()
             .enumerate()
             .map(|(k, name)| Handle {

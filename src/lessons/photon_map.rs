@@ -7,9 +7,7 @@
 use glam::DVec3;
 
 use super::params::{parse_choice, parse_int, parse_num};
-use super::{
-    full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role,
-};
+use super::{full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark, Param, Role};
 use crate::algo::photon::{direct, problem, shoot, solid_angle, Flight, PhotonMap, Setup};
 use crate::algo::Screen;
 use crate::trace::{Fragment, Recorder, Step, Trace, Value};
@@ -359,30 +357,68 @@ impl Lesson for PhotonMapLesson {
         ]
     }
     fn params(&self) -> Vec<Param> {
-        let choice = |name, value, options| Param {
-            name,
-            value: ParamValue::Choice { value, options },
-        };
-        let num = |name, v| Param {
-            name,
-            value: ParamValue::Num(v),
-        };
-        let int = |name, v| Param {
-            name,
-            value: ParamValue::Int(v),
-        };
         vec![
-            int("photons", self.photons),
-            choice("radius", self.radius, RADII),
-            choice("index", self.ior, INDICES),
-            choice("show", self.show, SHOWS),
-            int("seed", self.seed),
-            num("lx", self.light[0]),
-            num("ly", self.light[1]),
-            num("cx", self.centre[0]),
-            num("cy", self.centre[1]),
-            int("px", self.pixel.0),
-            int("py", self.pixel.1),
+            Param::int(
+                "photons",
+                self.photons,
+                "1..20000",
+                "how many photons are shot",
+            ),
+            Param::choice(
+                "radius",
+                self.radius,
+                RADII,
+                "R, the radius a floor pixel gathers photons within",
+            ),
+            Param::choice(
+                "index",
+                self.ior,
+                INDICES,
+                "the glass sphere's index of refraction (1.0 bends nothing)",
+            ),
+            Param::choice(
+                "show",
+                self.show,
+                SHOWS,
+                "which light the floor shows: the caustic, the direct light, or both",
+            ),
+            Param::int("seed", self.seed, "0..1000000", "the random numbers' seed"),
+            Param::num(
+                "lx",
+                self.light[0],
+                "-2.4..2.4, not inside the sphere",
+                "x of the point light, in the plane z = 0 (not inside the sphere)",
+            ),
+            Param::num(
+                "ly",
+                self.light[1],
+                "0.1..6, not inside the sphere",
+                "y (height) of the point light",
+            ),
+            Param::num(
+                "cx",
+                self.centre[0],
+                "-2.4..2.4, the light outside it",
+                "x of the glass sphere's centre (its radius is 0.8)",
+            ),
+            Param::num(
+                "cy",
+                self.centre[1],
+                "0.8..5, the light outside it",
+                "y (height) of the glass sphere's centre",
+            ),
+            Param::int(
+                "px",
+                self.pixel.0,
+                "0..23",
+                "x of the floor pixel that gathers",
+            ),
+            Param::int(
+                "py",
+                self.pixel.1,
+                "0..23",
+                "y of the floor pixel that gathers",
+            ),
         ]
     }
     fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {

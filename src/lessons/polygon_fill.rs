@@ -1,7 +1,7 @@
 //! Lesson `polygon-fill`: §1.5, the edge-table polygon fill (even-odd).
 
 use super::params::{parse_num, screen_params, set_screen};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
 use crate::algo::polygon::{polygon_fill, MAX_VERTICES};
 use crate::algo::Screen;
 use crate::trace::{Step, Trace, Value};
@@ -132,10 +132,12 @@ impl Lesson for PolygonFill {
         ]
     }
     fn params(&self) -> Vec<Param> {
-        vec![Param {
-            name: "points",
-            value: ParamValue::Points(self.points.clone()),
-        }]
+        vec![Param::points(
+            "points",
+            self.points.clone(),
+            "3 to 64 vertices",
+            "the polygon's vertices in order, x,y;x,y;… (device coordinates)",
+        )]
         .into_iter()
         .chain(screen_params(self.width, self.height))
         .collect()

@@ -131,17 +131,40 @@ impl Lesson for RayAabb {
     }
     fn params(&self) -> Vec<Param> {
         let mut p: Vec<Param> = Vec::new();
-        p.extend(vec3_params(ORIGIN, self.ray.origin));
-        p.extend(vec3_params(DIR, self.ray.dir));
-        p.extend(vec3_params(MIN, self.min));
-        p.extend(vec3_params(MAX, self.max));
-        p.push(Param {
-            name: "listing",
-            value: super::ParamValue::Choice {
-                value: self.reading.name(),
-                options: Reading::NAMES,
-            },
-        });
+        p.extend(vec3_params(
+            ORIGIN,
+            self.ray.origin,
+            super::ray_inputs::RAY_ORIGIN_DOCS,
+        ));
+        p.extend(vec3_params(
+            DIR,
+            self.ray.dir,
+            super::ray_inputs::RAY_DIR_DOCS,
+        ));
+        p.extend(vec3_params(
+            MIN,
+            self.min,
+            [
+                "the box's least x",
+                "the box's least y",
+                "the box's least z",
+            ],
+        ));
+        p.extend(vec3_params(
+            MAX,
+            self.max,
+            [
+                "the box's greatest x",
+                "the box's greatest y",
+                "the box's greatest z",
+            ],
+        ));
+        p.push(Param::choice(
+            "listing",
+            self.reading.name(),
+            Reading::NAMES,
+            "corrected, or printed: the printed interval order (ERRATA 27)",
+        ));
         p.into_iter()
             .chain(screen_params(self.width, self.height))
             .collect()

@@ -5,8 +5,7 @@ use glam::DVec3;
 
 use super::params::{parse_choice, parse_num, screen_params, set_screen};
 use super::{
-    fixed, full_view_factor, full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark,
-    Param, ParamValue,
+    fixed, full_view_factor, full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark, Param,
 };
 use crate::algo::camera::{shade, Camera, Projection};
 use crate::algo::rays::Ray;
@@ -236,24 +235,31 @@ impl Lesson for RayGeneration {
         ]
     }
     fn params(&self) -> Vec<Param> {
-        let int = |name, v| Param {
-            name,
-            value: ParamValue::Int(v),
-        };
         vec![
-            Param {
-                name: "projection",
-                value: ParamValue::Choice {
-                    value: self.name(),
-                    options: PROJECTIONS,
-                },
-            },
-            Param {
-                name: "theta",
-                value: ParamValue::Num(self.theta),
-            },
-            int("px", self.pixel.0),
-            int("py", self.pixel.1),
+            Param::choice(
+                "projection",
+                self.name(),
+                PROJECTIONS,
+                "perspective (θ half the field of view), fisheye or cylindrical (angle xθ)",
+            ),
+            Param::num(
+                "theta",
+                self.theta,
+                "1..85",
+                "θ, half the field of view, in degrees",
+            ),
+            Param::int(
+                "px",
+                self.pixel.0,
+                "0..1023",
+                "x of the pixel whose ray is followed first",
+            ),
+            Param::int(
+                "py",
+                self.pixel.1,
+                "0..1023",
+                "y of the pixel whose ray is followed first",
+            ),
         ]
         .into_iter()
         .chain(screen_params(self.width, self.height))

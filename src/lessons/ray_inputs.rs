@@ -4,20 +4,31 @@
 use glam::DVec3;
 
 use super::params::parse_num;
-use super::{Handle, Mark, Param, ParamValue, Role};
+use super::{Handle, Mark, Param, Role};
 use crate::algo::rays::Ray;
 use crate::trace::{Step, Value};
 
 /// The largest coordinate an input may have.
 pub const LIMIT: f64 = 1e6;
 
-/// Three number inputs named `names` holding `v`.
-pub fn vec3_params(names: [&'static str; 3], v: DVec3) -> [Param; 3] {
-    std::array::from_fn(|k| Param {
-        name: names[k],
-        value: ParamValue::Num(v[k]),
-    })
+/// Three number inputs named `names` holding `v`, each in ±[`LIMIT`], meaning `docs`.
+pub fn vec3_params(names: [&'static str; 3], v: DVec3, docs: [&'static str; 3]) -> [Param; 3] {
+    std::array::from_fn(|k| Param::num(names[k], v[k], "-1e6..1e6", docs[k]))
 }
+
+/// What the ray's origin inputs (`ox oy oz`) mean.
+pub const RAY_ORIGIN_DOCS: [&str; 3] = [
+    "x of the ray's origin ro",
+    "y of the ray's origin ro",
+    "z of the ray's origin ro",
+];
+
+/// What the ray's direction inputs (`dx dy dz`) mean.
+pub const RAY_DIR_DOCS: [&str; 3] = [
+    "x of the ray's direction rd (need not be unit length)",
+    "y of the ray's direction rd",
+    "z of the ray's direction rd",
+];
 
 /// Sets the component of `v` that `name` (one of `names`) stands for; `None` when `name` is
 /// none of them.

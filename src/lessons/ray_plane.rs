@@ -109,10 +109,34 @@ impl Lesson for RayPlane {
     }
     fn params(&self) -> Vec<Param> {
         let mut p: Vec<Param> = Vec::new();
-        p.extend(vec3_params(ORIGIN, self.ray.origin));
-        p.extend(vec3_params(DIR, self.ray.dir));
-        p.extend(vec3_params(POINT, self.p));
-        p.extend(vec3_params(NORMAL, self.n));
+        p.extend(vec3_params(
+            ORIGIN,
+            self.ray.origin,
+            super::ray_inputs::RAY_ORIGIN_DOCS,
+        ));
+        p.extend(vec3_params(
+            DIR,
+            self.ray.dir,
+            super::ray_inputs::RAY_DIR_DOCS,
+        ));
+        p.extend(vec3_params(
+            POINT,
+            self.p,
+            [
+                "x of a point on the plane",
+                "y of a point on the plane",
+                "z of a point on the plane",
+            ],
+        ));
+        p.extend(vec3_params(
+            NORMAL,
+            self.n,
+            [
+                "x of the plane's normal n (any length)",
+                "y of the plane's normal n",
+                "z of the plane's normal n",
+            ],
+        ));
         p.into_iter()
             .chain(screen_params(self.width, self.height))
             .collect()

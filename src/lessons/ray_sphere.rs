@@ -129,20 +129,32 @@ impl Lesson for RaySphere {
     }
     fn params(&self) -> Vec<Param> {
         let mut p: Vec<Param> = Vec::new();
-        p.extend(vec3_params(ORIGIN, self.ray.origin));
-        p.extend(vec3_params(DIR, self.ray.dir));
-        p.extend(vec3_params(CENTRE, self.c));
-        p.push(Param {
-            name: "r",
-            value: super::ParamValue::Num(self.r),
-        });
-        p.push(Param {
-            name: "listing",
-            value: super::ParamValue::Choice {
-                value: self.reading.name(),
-                options: Reading::NAMES,
-            },
-        });
+        p.extend(vec3_params(
+            ORIGIN,
+            self.ray.origin,
+            super::ray_inputs::RAY_ORIGIN_DOCS,
+        ));
+        p.extend(vec3_params(
+            DIR,
+            self.ray.dir,
+            super::ray_inputs::RAY_DIR_DOCS,
+        ));
+        p.extend(vec3_params(
+            CENTRE,
+            self.c,
+            [
+                "x of the sphere's centre c",
+                "y of the sphere's centre c",
+                "z of the sphere's centre c",
+            ],
+        ));
+        p.push(Param::num("r", self.r, "0..1e6", "the sphere's radius"));
+        p.push(Param::choice(
+            "listing",
+            self.reading.name(),
+            Reading::NAMES,
+            "corrected (tc ÷ ‖rd‖²), or printed: ÷ ‖rd‖ as the booklet prints (ERRATA 26)",
+        ));
         p.into_iter()
             .chain(screen_params(self.width, self.height))
             .collect()

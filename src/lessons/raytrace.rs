@@ -7,7 +7,7 @@ use glam::DVec3;
 use super::params::{parse_choice, parse_int};
 use super::{
     fixed, full_view_factor, full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark,
-    Param, ParamValue, Role,
+    Param, Role,
 };
 use crate::algo::camera::Camera;
 use crate::algo::raytrace::{
@@ -239,28 +239,10 @@ impl Lesson for Raytrace {
     }
     fn params(&self) -> Vec<Param> {
         vec![
-            Param {
-                name: "scene",
-                value: ParamValue::Choice {
-                    value: self.scene,
-                    options: SCENES,
-                },
-            },
-            Param {
-                name: "px",
-                value: ParamValue::Int(self.pixel.0),
-            },
-            Param {
-                name: "py",
-                value: ParamValue::Int(self.pixel.1),
-            },
-            Param {
-                name: "offset",
-                value: ParamValue::Choice {
-                    value: if self.offset { "on" } else { "off" },
-                    options: OFFSETS,
-                },
-            },
+            Param::choice("scene", self.scene, SCENES, "demo: ground, mirror, glass and matte spheres, a box; room: the global-illumination room"),
+            Param::int("px", self.pixel.0, "0..23", "x of the pixel whose ray tree is followed"),
+            Param::int("py", self.pixel.1, "0..17", "y of the pixel whose ray tree is followed"),
+            Param::choice("offset", if self.offset { "on" } else { "off" }, OFFSETS, "whether secondary rays start a little off the surface (off shows shadow acne)"),
         ]
     }
     fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {

@@ -4,7 +4,7 @@ use glam::DVec3;
 
 use super::params::{parse_num, screen_params, set_screen};
 use super::ray_inputs::{dragged, set_vec3, vec3_params, xy};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
 use crate::algo::refract::{refract_read, Bent};
 use crate::algo::{Reading, Screen};
 use crate::trace::{Step, Trace, Value};
@@ -161,23 +161,42 @@ impl Lesson for Refract {
     }
     fn params(&self) -> Vec<Param> {
         let mut p: Vec<Param> = Vec::new();
-        p.extend(vec3_params(EYE, self.e));
-        p.extend(vec3_params(NORMAL, self.n));
-        p.push(Param {
-            name: "n1",
-            value: ParamValue::Num(self.n1),
-        });
-        p.push(Param {
-            name: "n2",
-            value: ParamValue::Num(self.n2),
-        });
-        p.push(Param {
-            name: "listing",
-            value: ParamValue::Choice {
-                value: self.reading.name(),
-                options: Reading::NAMES,
-            },
-        });
+        p.extend(vec3_params(
+            EYE,
+            self.e,
+            [
+                "x of e, the direction toward the eye",
+                "y of e, the direction toward the eye",
+                "z of e, the direction toward the eye",
+            ],
+        ));
+        p.extend(vec3_params(
+            NORMAL,
+            self.n,
+            [
+                "x of the surface normal n",
+                "y of the surface normal n",
+                "z of the surface normal n",
+            ],
+        ));
+        p.push(Param::num(
+            "n1",
+            self.n1,
+            "0.01..100",
+            "the index of refraction on the eye's side",
+        ));
+        p.push(Param::num(
+            "n2",
+            self.n2,
+            "0.01..100",
+            "the index of refraction on the other side",
+        ));
+        p.push(Param::choice(
+            "listing",
+            self.reading.name(),
+            Reading::NAMES,
+            "corrected, or the booklet's printed listing (ERRATA 41 b–d)",
+        ));
         p.into_iter()
             .chain(screen_params(self.width, self.height))
             .collect()

@@ -3,8 +3,7 @@
 
 use super::params::{parse_choice, parse_int, parse_num};
 use super::{
-    full_view_factor, full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark, Param,
-    ParamValue, Role,
+    full_view_factor, full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark, Param, Role,
 };
 use crate::algo::camera::Camera;
 use crate::algo::raytrace::{demo_camera, demo_scene, trace, Kind, Scene};
@@ -412,41 +411,67 @@ impl Lesson for Sampling {
         ]
     }
     fn params(&self) -> Vec<Param> {
-        let int = |name, v| Param {
-            name,
-            value: ParamValue::Int(v),
-        };
-        let mut p = vec![Param {
-            name: "method",
-            value: ParamValue::Choice {
-                value: self.method,
-                options: METHODS,
-            },
-        }];
+        let mut p = vec![Param::choice(
+            "method",
+            self.method,
+            METHODS,
+            "one ray per pixel, sub (every k-th traced), super (n × n jittered) or adaptive",
+        )];
         match self.method {
-            "sub" => p.push(int("k", self.k)),
-            "super" => p.push(int("n", self.n)),
+            "sub" => p.push(Param::int(
+                "k",
+                self.k,
+                "1..8",
+                "every k-th pixel is traced, the rest interpolated",
+            )),
+            "super" => p.push(Param::int(
+                "n",
+                self.n,
+                "1..8",
+                "n × n jittered rays per pixel (adaptive: only where a pixel needs more)",
+            )),
             "adaptive" => {
-                p.push(int("n", self.n));
-                p.push(Param {
-                    name: "threshold",
-                    value: ParamValue::Num(self.threshold),
-                });
+                p.push(Param::int(
+                    "n",
+                    self.n,
+                    "1..8",
+                    "n × n jittered rays per pixel (adaptive: only where a pixel needs more)",
+                ));
+                p.push(Param::num(
+                    "threshold",
+                    self.threshold,
+                    "0..3",
+                    "how far a pixel may differ from a neighbour before it gets more rays",
+                ));
             }
             _ => {}
         }
         if matches!(self.method, "super" | "adaptive") {
-            p.push(int("seed", self.seed));
+            p.push(Param::int(
+                "seed",
+                self.seed,
+                "0..1000000",
+                "the jitter's random seed",
+            ));
         }
-        p.push(Param {
-            name: "show",
-            value: ParamValue::Choice {
-                value: self.show,
-                options: SHOWS,
-            },
-        });
-        p.push(int("px", self.pixel.0));
-        p.push(int("py", self.pixel.1));
+        p.push(Param::choice(
+            "show",
+            self.show,
+            SHOWS,
+            "the image, or the rays spent per pixel as a heat map",
+        ));
+        p.push(Param::int(
+            "px",
+            self.pixel.0,
+            "0..23",
+            "x of the pixel whose rays come first",
+        ));
+        p.push(Param::int(
+            "py",
+            self.pixel.1,
+            "0..17",
+            "y of the pixel whose rays come first",
+        ));
         p
     }
     fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {

@@ -4,7 +4,7 @@
 use super::params::{parse_choice, parse_num, parse_numbers, screen_params, set_screen};
 use super::{
     fixed, full_view_factor, full_view_of, line, upscale_corners, FullView, Handle, Lesson,
-    ListingLine, Mark, Param, ParamValue, Role,
+    ListingLine, Mark, Param, Role,
 };
 use crate::algo::texture::{
     texture, Bump, Filter, Interp, MipChain, Options, Source, TexVertex, LEVEL_BLEND, LEVEL_RGB,
@@ -230,25 +230,50 @@ impl Lesson for Texture {
         ]
     }
     fn params(&self) -> Vec<Param> {
-        let choice = |name, value, options| Param {
-            name,
-            value: ParamValue::Choice { value, options },
-        };
         let o = self.options;
         vec![
-            Param {
-                name: "corners",
-                value: ParamValue::Numbers(self.corners.iter().flatten().copied().collect()),
-            },
-            Param {
-                name: "repeat",
-                value: ParamValue::Num(self.repeat),
-            },
-            choice("texture", name_of(o.source, &SOURCE_NAMES), SOURCES),
-            choice("filter", name_of(o.filter, &FILTER_NAMES), FILTERS),
-            choice("interp", name_of(o.interp, &INTERP_NAMES), INTERPS),
-            choice("overlay", if o.overlay { "on" } else { "off" }, ON_OFF),
-            choice("bump", name_of(o.bump, &BUMP_NAMES), BUMPS),
+            Param::numbers(
+                "corners",
+                self.corners.iter().flatten().copied().collect(),
+                "12 numbers; x, y in -1e6..1e6, w in 0.01..1000",
+                "the floor's corners, x,y,w ×4: near left, near right, far right, far left",
+            ),
+            Param::num(
+                "repeat",
+                self.repeat,
+                "0.01..64",
+                "how many times the texture repeats across the floor",
+            ),
+            Param::choice(
+                "texture",
+                name_of(o.source, &SOURCE_NAMES),
+                SOURCES,
+                "the checker or noise image, or its procedural -function form",
+            ),
+            Param::choice(
+                "filter",
+                name_of(o.filter, &FILTER_NAMES),
+                FILTERS,
+                "how texels are read: mip-mapped, bilinear or nearest",
+            ),
+            Param::choice(
+                "interp",
+                name_of(o.interp, &INTERP_NAMES),
+                INTERPS,
+                "u, v interpolated perspective-correct or (wrongly) linearly",
+            ),
+            Param::choice(
+                "overlay",
+                if o.overlay { "on" } else { "off" },
+                ON_OFF,
+                "colour each fragment by its mip level",
+            ),
+            Param::choice(
+                "bump",
+                name_of(o.bump, &BUMP_NAMES),
+                BUMPS,
+                "a bump map, lit per fragment (phong: it shows) or per vertex (gouraud: it cannot)",
+            ),
         ]
         .into_iter()
         .chain(screen_params(self.width, self.height))

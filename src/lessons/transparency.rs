@@ -4,7 +4,7 @@
 use super::params::{parse_choice, parse_num, parse_numbers, screen_params, set_screen};
 use super::{
     fixed, full_view_factor, full_view_of, join, line, upscale_corners, FullView, Handle, Lesson,
-    ListingLine, Mark, Param, ParamValue, Role,
+    ListingLine, Mark, Param, Role,
 };
 use crate::algo::transparency::{transparency, Method, Surface, BACKGROUND};
 use crate::algo::Screen;
@@ -198,30 +198,26 @@ impl Lesson for Transparency {
         false
     }
     fn params(&self) -> Vec<Param> {
-        let numbers = |name, c: &[[f64; 3]; 3]| Param {
-            name,
-            value: ParamValue::Numbers(c.iter().flatten().copied().collect()),
+        let corners = "9 numbers; x, y in -1e6..1e6, z in 0..1";
+        let numbers = |name, c: &[[f64; 3]; 3], doc| {
+            Param::numbers(name, c.iter().flatten().copied().collect(), corners, doc)
         };
         vec![
-            numbers("r", &self.clear[0]),
-            numbers("g", &self.clear[1]),
-            numbers("b", &self.clear[2]),
-            numbers("o", &self.opaque),
-            Param {
-                name: "alpha",
-                value: ParamValue::Num(self.alpha),
-            },
-            Param {
-                name: "order",
-                value: ParamValue::Choice {
-                    value: match self.method {
-                        Method::Sorted => "sorted",
-                        Method::Unsorted => "unsorted",
-                        Method::PerPixel => "per-pixel",
-                    },
-                    options: METHODS,
+            numbers("r", &self.clear[0], "the red transparent triangle's corners, x,y,z ×3 (z 0 nearest); unsorted draws r, g, b in that order"),
+            numbers("g", &self.clear[1], "the green transparent triangle's corners, x,y,z ×3"),
+            numbers("b", &self.clear[2], "the blue transparent triangle's corners, x,y,z ×3"),
+            numbers("o", &self.opaque, "the opaque triangle's corners, x,y,z ×3"),
+            Param::num("alpha", self.alpha, "≥ 0, < 1", "the transparent triangles' opacity α (1 would be opaque)"),
+            Param::choice(
+                "order",
+                match self.method {
+                    Method::Sorted => "sorted",
+                    Method::Unsorted => "unsorted",
+                    Method::PerPixel => "per-pixel",
                 },
-            },
+                METHODS,
+                "sorted: opaque first, then far to near; unsorted: as given (wrong); per-pixel: lists sorted afterwards",
+            ),
         ]
         .into_iter()
         .chain(screen_params(self.width, self.height))

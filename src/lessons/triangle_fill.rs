@@ -2,7 +2,7 @@
 
 use super::line_inputs::xy;
 use super::params::{parse_choice, parse_color, parse_num, screen_params, set_screen};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, ParamValue, Role};
+use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
 use crate::algo::dda_line::line_point;
 use crate::algo::triangle::triangle;
 use crate::algo::Screen;
@@ -73,6 +73,28 @@ pub const LISTING: [ListingLine; 18] = [
 
 const SECOND: &[&str] = &["off", "on"];
 
+/// The listing's names of a triangle's corners, bottom to top (line 1).
+const ROLES: [&str; 3] = ["pb", "pm", "pt"];
+
+/// The names of a corner of both triangles: `[in the first][in the second]`.
+const BOTH_ROLES: [[&str; 3]; 3] = [
+    ["pb", "pb, pm", "pb, pt"],
+    ["pm, pb", "pm", "pm, pt"],
+    ["pt, pb", "pt, pm", "pt"],
+];
+
+/// Where line 1 sorts each of three corners with heights `y`: 0 for `pb`, 1 for `pm`, 2 for
+/// `pt`, ties in the given order (the algorithm's stable sort by y).
+fn roles(y: [f64; 3]) -> [usize; 3] {
+    let mut order = [0, 1, 2];
+    order.sort_by(|&a, &b| y[a].total_cmp(&y[b]));
+    let mut out = [0; 3];
+    for (role, &k) in order.iter().enumerate() {
+        out[k] = role;
+    }
+    out
+}
+
 /// The triangle lesson: three draggable vertices with colours, and a neighbour to toggle.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TriangleFill {
@@ -138,35 +160,50 @@ impl Lesson for TriangleFill {
         &[
             "A pixel is filled when its centre is inside: ymin ≤ Y < ymax and \
              x_left(Y) ≤ X < x_right(Y). Left and bottom edges are in, right and top out.",
-            "Turn on the second triangle: it shares the edge p1–p2, and no pixel along it is \
-             written twice (a pixel written twice would be outlined) nor left out.",
+            "Each corner is named as line 1 sorts it, pb, pm or pt from the bottom up (drag one \
+             past another and the names change places). Turn on the second triangle: it shares \
+             an edge with the first, and no pixel along it is written twice (a pixel written \
+             twice would be outlined) nor left out; a corner of both has a name in each, the \
+             first triangle's first (pm, pb).",
             "Every attribute rides along in the vector: the colour of each fragment is \
              interpolated up the edges and then along the span.",
         ]
     }
     fn params(&self) -> Vec<Param> {
+        const DOCS: [(&str, &str, &str); 4] = [
+            (
+                "x of corner 0 (device coordinates)",
+                "y of corner 0",
+                "corner 0's colour",
+            ),
+            (
+                "x of corner 1, shared with the second triangle",
+                "y of corner 1",
+                "corner 1's colour",
+            ),
+            (
+                "x of corner 2, shared with the second triangle",
+                "y of corner 2",
+                "corner 2's colour",
+            ),
+            (
+                "x of the second triangle's own corner (it is corners 1, 2 and 3)",
+                "y of the second triangle's own corner",
+                "the second triangle's own corner's colour",
+            ),
+        ];
         let mut out = Vec::with_capacity(16);
         for (k, (xn, yn, cn)) in NAMES.iter().enumerate() {
-            out.push(Param {
-                name: xn,
-                value: ParamValue::Num(self.p[k][0]),
-            });
-            out.push(Param {
-                name: yn,
-                value: ParamValue::Num(self.p[k][1]),
-            });
-            out.push(Param {
-                name: cn,
-                value: ParamValue::Color(self.c[k]),
-            });
+            out.push(Param::num(xn, self.p[k][0], "any", DOCS[k].0));
+            out.push(Param::num(yn, self.p[k][1], "any", DOCS[k].1));
+            out.push(Param::color(cn, self.c[k], DOCS[k].2));
         }
-        out.push(Param {
-            name: "second",
-            value: ParamValue::Choice {
-                value: SECOND[usize::from(self.second)],
-                options: SECOND,
-            },
-        });
+        out.push(Param::choice(
+            "second",
+            SECOND[usize::from(self.second)],
+            SECOND,
+            "a second triangle beside the first, sharing an edge: no pixel written twice, none missed",
+        ));
         out.extend(screen_params(self.width, self.height));
         out
     }
@@ -222,12 +259,27 @@ impl Lesson for TriangleFill {
         }
         trace
     }
+    /// Each corner named as the listing names it once line 1 has sorted the triangle: `pb`,
+    /// `pm` or `pt`. A corner of both triangles has a name in each, the first triangle's first
+    /// (`pm, pb`), or one name when the two agree.
     fn handles(&self) -> Vec<Handle> {
-        let names = ["p0", "p1", "p2", "p3"];
-        let count = if self.second { 4 } else { 3 };
-        (0..count)
-            .map(|k| Handle {
-                name: names[k],
+        let first = roles([self.p[0][1], self.p[1][1], self.p[2][1]]);
+        let names: Vec<&'static str> = if self.second {
+            let second = roles([self.p[1][1], self.p[2][1], self.p[3][1]]);
+            vec![
+                ROLES[first[0]],
+                BOTH_ROLES[first[1]][second[0]],
+                BOTH_ROLES[first[2]][second[1]],
+                ROLES[second[2]],
+            ]
+        } else {
+            first.iter().map(|&r| ROLES[r]).collect()
+        };
+        names
+            .into_iter()
+            .enumerate()
+            .map(|(k, name)| Handle {
+                name,
                 at: self.p[k],
                 rgb: self.c[k],
             })

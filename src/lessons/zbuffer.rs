@@ -3,7 +3,7 @@
 use super::params::{parse_choice, parse_numbers, screen_params, set_screen};
 use super::{
     depth_triangle_marks, fixed, full_view_factor, full_view_of, line, upscale_corners, FullView,
-    Handle, Lesson, ListingLine, Mark, Param, ParamValue,
+    Handle, Lesson, ListingLine, Mark, Param,
 };
 use crate::algo::zbuffer::{zbuffer, DepthTriangle, Show};
 use crate::algo::Screen;
@@ -131,25 +131,41 @@ impl Lesson for ZBuffer {
         ]
     }
     fn params(&self) -> Vec<Param> {
+        const DOCS: [&str; 3] = [
+            "triangle A's corners, x,y,z ×3 (device x, y; depth z, 0 nearest)",
+            "triangle B's corners, x,y,z ×3",
+            "triangle C's corners, x,y,z ×3",
+        ];
         let mut p: Vec<Param> = (0..self.count)
-            .map(|k| Param {
-                name: ["a", "b", "c"][k],
-                value: ParamValue::Numbers(self.corners[k].iter().flatten().copied().collect()),
+            .map(|k| {
+                Param::numbers(
+                    ["a", "b", "c"][k],
+                    self.corners[k].iter().flatten().copied().collect(),
+                    "9 numbers; x, y in -1e6..1e6, z in 0..1",
+                    DOCS[k],
+                )
             })
             .collect();
-        let choice = |name, value, options| Param {
-            name,
-            value: ParamValue::Choice { value, options },
-        };
-        p.push(choice("count", COUNTS[3 - self.count], COUNTS));
-        p.push(choice("order", self.order, ORDERS));
-        p.push(choice(
+        p.push(Param::choice(
+            "count",
+            COUNTS[3 - self.count],
+            COUNTS,
+            "how many triangles: A, B and C, or A and B",
+        ));
+        p.push(Param::choice(
+            "order",
+            self.order,
+            ORDERS,
+            "the order the triangles are drawn in (it changes the steps, not the picture)",
+        ));
+        p.push(Param::choice(
             "show",
             match self.show {
                 Show::Colour => "colour",
                 Show::Depth => "depth",
             },
             SHOWS,
+            "draw the colour buffer, or the depth buffer as grey",
         ));
         p.into_iter()
             .chain(screen_params(self.width, self.height))
