@@ -301,7 +301,7 @@ pub enum Mark {
 /// A draggable input on the canvas.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Handle {
-    /// Its name, shown beside it (`p0`).
+    /// Its name, shown beside it (`p1`).
     pub name: &'static str,
     /// Where it is, in device coordinates.
     pub at: [f64; 2],
