@@ -12,7 +12,7 @@ import zlib from 'node:zlib';
 import fs from 'node:fs';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
-import { CHROMIUM, CHROMIUM_ARGS, DIST, MIME, ROOT, SHOTS, check, finish, ok, startServer, tally } from './harness.mjs';
+import { CHROMIUM, CHROMIUM_ARGS, DIST, MIME, ROOT, SHOTS, appStarted, check, finish, ok, startServer, tally } from './harness.mjs';
 
 const READY_TIMEOUT_MS = 60_000;
 const KEY_TIMEOUT_MS = 10_000;
@@ -88,15 +88,7 @@ function checkProblems(label, problems) {
 async function waitReady(page, problems) {
   await Promise.race([
     page.waitForFunction(
-      () => {
-        const c = document.getElementById('pixelstep_canvas');
-        return (
-          location.hash.includes('step=') &&
-          !document.getElementById('pixelstep_status') &&
-          c !== null &&
-          !(c.width === 300 && c.height === 150)
-        );
-      },
+      appStarted,
       null,
       { timeout: READY_TIMEOUT_MS, polling: 100 },
     ),

@@ -43,6 +43,22 @@ export const MIME = {
   '.webmanifest': 'application/manifest+json',
 };
 
+// ---- the app ---------------------------------------------------------------------------------
+/**
+ * True in the page once the app has started: its link written (with `step=`), the loading text
+ * gone and the canvas sized for a first frame. For `page.waitForFunction` (it runs in the page,
+ * so it uses nothing from here).
+ */
+export const appStarted = () => {
+  const c = document.getElementById('pixelstep_canvas');
+  return (
+    location.hash.includes('step=') &&
+    !document.getElementById('pixelstep_status') &&
+    c !== null &&
+    !(c.width === 300 && c.height === 150)
+  );
+};
+
 // ---- assertions ---------------------------------------------------------------------------------
 /** How many checks passed and failed so far. */
 export const tally = { passed: 0, failed: 0 };

@@ -14,7 +14,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
-import { CHROMIUM, CHROMIUM_ARGS, DIST, MIME, ROOT, SHOTS, check, finish, ok, startServer, tally } from './harness.mjs';
+import { CHROMIUM, CHROMIUM_ARGS, DIST, MIME, ROOT, SHOTS, appStarted, check, finish, ok, startServer, tally } from './harness.mjs';
 
 const TIMEOUT_MS = 60_000;
 const VIEWPORT = { width: 1280, height: 800 };
@@ -99,15 +99,7 @@ function contrast(a, b) {
 // The app's ready signals (as in e2e.mjs): the status gone, the canvas sized, a step in the hash.
 const waitReady = (page) =>
   page.waitForFunction(
-    () => {
-      const c = document.getElementById('pixelstep_canvas');
-      return (
-        location.hash.includes('step=') &&
-        !document.getElementById('pixelstep_status') &&
-        c !== null &&
-        !(c.width === 300 && c.height === 150)
-      );
-    },
+    appStarted,
     null,
     { timeout: TIMEOUT_MS, polling: 100 },
   );

@@ -21,7 +21,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
-import { CHROMIUM, CHROMIUM_ARGS, DIST, MIME, ROOT, SHOTS, check, finish, ok, startServer, tally } from './harness.mjs';
+import { CHROMIUM, CHROMIUM_ARGS, DIST, MIME, ROOT, SHOTS, appStarted, check, finish, ok, startServer, tally } from './harness.mjs';
 
 const READY_TIMEOUT_MS = 60_000;
 const OPEN_TIMEOUT_MS = 30_000;
@@ -118,15 +118,7 @@ function watch(page, label) {
 async function waitReady(target, problems) {
   await Promise.race([
     target.waitForFunction(
-      () => {
-        const c = document.getElementById('pixelstep_canvas');
-        return (
-          location.hash.includes('step=') &&
-          !document.getElementById('pixelstep_status') &&
-          c !== null &&
-          !(c.width === 300 && c.height === 150)
-        );
-      },
+      appStarted,
       null,
       { timeout: READY_TIMEOUT_MS, polling: 100 },
     ),
