@@ -126,6 +126,11 @@ fn bad_input_exits_2_with_one_line_on_stderr() {
         &["trace", "polygon-fill", "--set", "points=0,0;4,0;4"],
         &["trace", "clipping", "--set", "variant=partly"],
         &["list", "extra"],
+        &["params", "no-such-lesson"],
+        &["params"],
+        &["params", "dda-line", "--html"],
+        &["list", "--markdown"],
+        &["list", "--params", "extra"],
         &["frobnicate"],
     ];
     for args in cases {

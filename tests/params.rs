@@ -248,23 +248,10 @@ fn a_conditional_input_says_which_choice_brings_it() {
     assert!(start.ends_with("(only with law = linear)"), "{start}");
 }
 
-/// Refusals: one line on stderr, status 2, nothing on stdout.
+/// An unknown lesson is refused by name.
 #[test]
-fn bad_requests_are_refused_in_one_line() {
-    for args in [
-        &["params", "no-such-lesson"][..],
-        &["params"],
-        &["params", "dda-line", "--html"],
-        &["list", "--markdown"],
-        &["list", "--params", "extra"],
-    ] {
-        let out = pixelstep(args);
-        assert_eq!(out.status.code(), Some(2), "{args:?}");
-        assert!(out.stdout.is_empty(), "{args:?}");
-        let err = String::from_utf8(out.stderr).expect("utf-8");
-        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
-        assert!(err.starts_with("pixelstep: "), "{err}");
-    }
+fn an_unknown_lesson_is_refused_by_name() {
+    // The refusals' shape (status 2, one line) is checked with the others in tests/cli.rs.
     let err = String::from_utf8(pixelstep(&["params", "no-such-lesson"]).stderr).expect("utf-8");
     assert_eq!(
         err,
