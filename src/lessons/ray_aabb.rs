@@ -4,7 +4,7 @@ use glam::DVec3;
 
 use super::params::{screen_params, set_screen};
 use super::ray_inputs::{
-    drag_ray, dragged, ray_handles, ray_marks, set_vec3, t_result, vec3_params, xy,
+    drag_ray, dragged, ray_handles, ray_marks, set_vec3, t_result, vec3_params, xy, DIR, ORIGIN,
 };
 use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
 use crate::algo::rays::{ray_aabb_read, Ray};
@@ -51,8 +51,6 @@ pub const PRINTED: [ListingLine; 8] = {
     l
 };
 
-const ORIGIN: [&str; 3] = ["ox", "oy", "oz"];
-const DIR: [&str; 3] = ["dx", "dy", "dz"];
 const MIN: [&str; 3] = ["minx", "miny", "minz"];
 const MAX: [&str; 3] = ["maxx", "maxy", "maxz"];
 const PRESETS: &[&str] = &[
@@ -130,17 +128,7 @@ impl Lesson for RayAabb {
         ]
     }
     fn params(&self) -> Vec<Param> {
-        let mut p: Vec<Param> = Vec::new();
-        p.extend(vec3_params(
-            ORIGIN,
-            self.ray.origin,
-            super::ray_inputs::RAY_ORIGIN_DOCS,
-        ));
-        p.extend(vec3_params(
-            DIR,
-            self.ray.dir,
-            super::ray_inputs::RAY_DIR_DOCS,
-        ));
+        let mut p = super::ray_inputs::ray_params(&self.ray);
         p.extend(vec3_params(
             MIN,
             self.min,

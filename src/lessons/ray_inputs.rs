@@ -30,6 +30,18 @@ pub const RAY_DIR_DOCS: [&str; 3] = [
     "z of the ray's direction rd",
 ];
 
+/// The names of the ray's origin inputs.
+pub const ORIGIN: [&str; 3] = ["ox", "oy", "oz"];
+/// The names of the ray's direction inputs.
+pub const DIR: [&str; 3] = ["dx", "dy", "dz"];
+
+/// The ray's six inputs: its origin (`ox oy oz`), then its direction (`dx dy dz`).
+pub fn ray_params(ray: &Ray) -> Vec<Param> {
+    let mut p = Vec::from(vec3_params(ORIGIN, ray.origin, RAY_ORIGIN_DOCS));
+    p.extend(vec3_params(DIR, ray.dir, RAY_DIR_DOCS));
+    p
+}
+
 /// Sets the component of `v` that `name` (one of `names`) stands for; `None` when `name` is
 /// none of them.
 pub fn set_vec3(

@@ -4,7 +4,8 @@ use glam::DVec3;
 
 use super::params::{screen_params, set_screen};
 use super::ray_inputs::{
-    drag_ray, dragged, num, ray_handles, ray_marks, set_vec3, t_result, vec3_params, xy,
+    drag_ray, dragged, num, ray_handles, ray_marks, set_vec3, t_result, vec3_params, xy, DIR,
+    ORIGIN,
 };
 use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
 use crate::algo::rays::{ray_plane, Ray};
@@ -45,8 +46,6 @@ pub const LISTING: [ListingLine; 7] = [
     line(7, 0, "return t"),
 ];
 
-const ORIGIN: [&str; 3] = ["ox", "oy", "oz"];
-const DIR: [&str; 3] = ["dx", "dy", "dz"];
 const POINT: [&str; 3] = ["px", "py", "pz"];
 const NORMAL: [&str; 3] = ["nx", "ny", "nz"];
 const PRESETS: &[&str] = &["Preset: hit", "Preset: parallel", "Preset: behind"];
@@ -108,17 +107,7 @@ impl Lesson for RayPlane {
         ]
     }
     fn params(&self) -> Vec<Param> {
-        let mut p: Vec<Param> = Vec::new();
-        p.extend(vec3_params(
-            ORIGIN,
-            self.ray.origin,
-            super::ray_inputs::RAY_ORIGIN_DOCS,
-        ));
-        p.extend(vec3_params(
-            DIR,
-            self.ray.dir,
-            super::ray_inputs::RAY_DIR_DOCS,
-        ));
+        let mut p = super::ray_inputs::ray_params(&self.ray);
         p.extend(vec3_params(
             POINT,
             self.p,

@@ -4,7 +4,8 @@ use glam::DVec3;
 
 use super::params::{parse_num, screen_params, set_screen};
 use super::ray_inputs::{
-    drag_ray, dragged, num, ray_handles, ray_marks, set_vec3, t_result, vec3_params, xy,
+    drag_ray, dragged, num, ray_handles, ray_marks, set_vec3, t_result, vec3_params, xy, DIR,
+    ORIGIN,
 };
 use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
 use crate::algo::rays::{ray_sphere_read, Ray};
@@ -48,8 +49,6 @@ pub const PRINTED: [ListingLine; 12] = {
     l
 };
 
-const ORIGIN: [&str; 3] = ["ox", "oy", "oz"];
-const DIR: [&str; 3] = ["dx", "dy", "dz"];
 const CENTRE: [&str; 3] = ["cx", "cy", "cz"];
 
 /// The presets the lesson offers as buttons.
@@ -128,17 +127,7 @@ impl Lesson for RaySphere {
         ]
     }
     fn params(&self) -> Vec<Param> {
-        let mut p: Vec<Param> = Vec::new();
-        p.extend(vec3_params(
-            ORIGIN,
-            self.ray.origin,
-            super::ray_inputs::RAY_ORIGIN_DOCS,
-        ));
-        p.extend(vec3_params(
-            DIR,
-            self.ray.dir,
-            super::ray_inputs::RAY_DIR_DOCS,
-        ));
+        let mut p = super::ray_inputs::ray_params(&self.ray);
         p.extend(vec3_params(
             CENTRE,
             self.c,
