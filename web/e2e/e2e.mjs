@@ -12,7 +12,7 @@ import zlib from 'node:zlib';
 import fs from 'node:fs';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
-import { CHROMIUM, CHROMIUM_ARGS, DIST, MIME, ROOT, SHOTS, appStarted, check, finish, ok, startServer, tally } from './harness.mjs';
+import { CHROMIUM, CHROMIUM_ARGS, DIST, MIME, ROOT, SHOTS, appStarted, check, ok, run, startServer, tally } from './harness.mjs';
 
 const READY_TIMEOUT_MS = 60_000;
 const KEY_TIMEOUT_MS = 10_000;
@@ -744,9 +744,4 @@ async function main() {
   console.log(`e2e: screenshots in ${SHOTS}, ${((Date.now() - t0) / 1000).toFixed(1)} s in the browser`);
 }
 
-try {
-  await main();
-} catch (e) {
-  ok('e2e run', false, String(e?.stack ?? e));
-}
-finish('e2e');
+await run('e2e', main);

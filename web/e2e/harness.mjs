@@ -85,6 +85,16 @@ export async function check(name, fn) {
   }
 }
 
+/** Runs the test `main` (a throw counts as one failed check), then finishes as `what`. */
+export async function run(what, main) {
+  try {
+    await main();
+  } catch (e) {
+    ok(`${what} run`, false, String(e?.stack ?? e));
+  }
+  finish(what);
+}
+
 /** Prints the last line, `<what>: N passed, M failed`, and exits 1 when any failed. */
 export function finish(what) {
   console.log(`${what}: ${tally.passed} passed, ${tally.failed} failed`);

@@ -14,7 +14,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
-import { CHROMIUM, CHROMIUM_ARGS, DIST, MIME, ROOT, SHOTS, appStarted, check, finish, ok, startServer, tally } from './harness.mjs';
+import { CHROMIUM, CHROMIUM_ARGS, DIST, MIME, ROOT, SHOTS, appStarted, check, ok, run, startServer, tally } from './harness.mjs';
 
 const TIMEOUT_MS = 60_000;
 const VIEWPORT = { width: 1280, height: 800 };
@@ -257,9 +257,4 @@ async function main() {
   console.log(`nowebgl: screenshots in ${SHOTS}, ${((Date.now() - t0) / 1000).toFixed(1)} s in the browser`);
 }
 
-try {
-  await main();
-} catch (e) {
-  ok('nowebgl run', false, String(e?.stack ?? e));
-}
-finish('nowebgl');
+await run('nowebgl', main);

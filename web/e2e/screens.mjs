@@ -21,7 +21,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
-import { CHROMIUM, CHROMIUM_ARGS, DIST, MIME, ROOT, SHOTS, appStarted, check, finish, ok, startServer, tally } from './harness.mjs';
+import { CHROMIUM, CHROMIUM_ARGS, DIST, MIME, ROOT, SHOTS, appStarted, check, ok, run, startServer, tally } from './harness.mjs';
 
 const READY_TIMEOUT_MS = 60_000;
 const OPEN_TIMEOUT_MS = 30_000;
@@ -610,9 +610,4 @@ async function main() {
   console.log(`screens: screenshots in ${SHOTS}, ${((Date.now() - t0) / 1000).toFixed(1)} s in the browser`);
 }
 
-try {
-  await main();
-} catch (e) {
-  ok('screens run', false, String(e?.stack ?? e));
-}
-finish('screens');
+await run('screens', main);
