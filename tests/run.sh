@@ -13,8 +13,12 @@ set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/pixelstep-runtime}"
 mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
+# One clean build: incremental data would only take disk (about 1 GB) and time.
+export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
 start=$SECONDS
 phase() { echo; echo "=== $* ($((SECONDS - start)) s so far)"; }
+disk() { echo "disk: $(df -h --output=avail . | tail -1 | tr -d ' ') free here; target/ $(du -sh target 2>/dev/null | cut -f1)"; }
+disk
 
 phase "set-up"
 bash web/setup.sh --browser --firefox
@@ -31,6 +35,7 @@ cargo clippy --target wasm32-unknown-unknown --bin pixelstep --locked -- -D warn
 
 phase "cargo test (core, lessons, command line, UI)"
 cargo test --locked
+disk
 
 phase "web bundle"
 bash web/build.sh
@@ -51,3 +56,4 @@ phase "web budgets (figures, not pass/fail on time)"
 SKIP_BUILD=1 bash web/budgets.sh
 
 phase "all tests passed"
+disk
