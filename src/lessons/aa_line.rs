@@ -3,7 +3,7 @@
 
 use super::dda_line::SETUP;
 use super::line_inputs::{dda_marks, delegate_to_line_inputs, xy, LineInputs};
-use super::{fixed, join, line, Lesson, ListingLine, Mark, Role};
+use super::{fixed, join, line, About, Lesson, ListingLine, Mark, Role, Version};
 use crate::algo::aa_line::aa_line;
 use crate::algo::dda_line::dda_line;
 use crate::trace::{Fragment, Step, Trace, Value};
@@ -44,35 +44,32 @@ pub struct AaLine {
     pub inputs: LineInputs,
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "aa-line",
+    section: "1.4.2",
+    title: "Anti-aliased line (exercise)",
+    versions: &[Version {
+        caption: "§1.4.2's exercise: coverage from the grid walk's offsets",
+        listing: &LISTING,
+    }],
+    notes: &[
+        "The line is a band one pixel thick along j (dashed edges). A pixel's alpha is the \
+         area of the band inside it, so each whole column adds up to exactly 1 and the \
+         line is equally bright at every slope step.",
+        "y is the line's j at a piece's middle and f = y − ⌊y⌋; across one piece the \
+         coverage is linear, so the middle gives the exact area. Using only the column's \
+         centre instead is Xiaolin Wu's line.",
+        "Rings mark the pixels the aliased DDA (Algorithm 1.1) writes on the same input: \
+         in every full column it is the pixel with the largest coverage.",
+        "The end columns are covered only over the segment's part of them, so the ends \
+         fade out instead of stopping at a whole column.",
+    ],
+};
+
 impl Lesson for AaLine {
-    fn id(&self) -> &'static str {
-        "aa-line"
-    }
-    fn section(&self) -> &'static str {
-        "1.4.2"
-    }
-    fn title(&self) -> &'static str {
-        "Anti-aliased line (exercise)"
-    }
-    fn caption(&self) -> &'static str {
-        "§1.4.2's exercise: coverage from the grid walk's offsets"
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        &LISTING
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "The line is a band one pixel thick along j (dashed edges). A pixel's alpha is the \
-             area of the band inside it, so each whole column adds up to exactly 1 and the \
-             line is equally bright at every slope step.",
-            "y is the line's j at a piece's middle and f = y − ⌊y⌋; across one piece the \
-             coverage is linear, so the middle gives the exact area. Using only the column's \
-             centre instead is Xiaolin Wu's line.",
-            "Rings mark the pixels the aliased DDA (Algorithm 1.1) writes on the same input: \
-             in every full column it is the pixel with the largest coverage.",
-            "The end columns are covered only over the segment's part of them, so the ends \
-             fade out instead of stopping at a whole column.",
-        ]
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
     delegate_to_line_inputs!();
     fn record(&self, mut trace: Trace) -> Trace {

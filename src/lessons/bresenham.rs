@@ -1,7 +1,7 @@
 //! Lesson `bresenham`: §1.6.4, the DDA with integers only, in both of the booklet's forms.
 
-use super::params::{parse_choice, parse_int, screen_params, set_screen};
-use super::{fixed, join, line, Handle, Lesson, ListingLine, Mark, Param, Role};
+use super::params::{parse_choice, parse_int, screen_params, set_screen, unknown_param};
+use super::{fixed, join, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::bresenham::{bresenham, Variant, MAX_COORD};
 use crate::algo::dda_line::{dda_line, line_point};
 use crate::algo::Screen;
@@ -131,37 +131,40 @@ impl Default for Bresenham {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "bresenham",
+    section: "1.6.4",
+    title: "Integer-only DDA (Bresenham)",
+    versions: &[
+        Version {
+            caption: "§1.6.4, first listing: divide once",
+            listing: &DIVIDE,
+        },
+        Version {
+            caption: "§1.6.4, second listing: no division (corrected)",
+            listing: &NO_DIVIDE,
+        },
+    ],
+    notes: &[
+        "On integer end points every q_j of the DDA is a fraction over Δy, kept exactly as \
+         a + b/Δy: no floating point, so no round-off.",
+        "Rings (float = on) mark the pixels the float DDA of Algorithm 1.1 writes on the \
+         same input, and its q_j is in the variables; the two agree except where \
+         round-off nudges the float q_j across a half, and such a pixel is crossed out.",
+        "End points snap to pixel centres: this algorithm takes whole numbers only.",
+    ],
+};
+
 impl Lesson for Bresenham {
-    fn id(&self) -> &'static str {
-        "bresenham"
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
-    fn section(&self) -> &'static str {
-        "1.6.4"
-    }
-    fn title(&self) -> &'static str {
-        "Integer-only DDA (Bresenham)"
-    }
-    fn caption(&self) -> &'static str {
+    fn version(&self) -> usize {
         match self.variant {
-            Variant::Divide => "§1.6.4, first listing: divide once",
-            Variant::NoDivide => "§1.6.4, second listing: no division (corrected)",
+            Variant::Divide => 0,
+            Variant::NoDivide => 1,
         }
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        match self.variant {
-            Variant::Divide => &DIVIDE,
-            Variant::NoDivide => &NO_DIVIDE,
-        }
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "On integer end points every q_j of the DDA is a fraction over Δy, kept exactly as \
-             a + b/Δy: no floating point, so no round-off.",
-            "Rings (float = on) mark the pixels the float DDA of Algorithm 1.1 writes on the \
-             same input, and its q_j is in the variables; the two agree except where \
-             round-off nudges the float q_j across a half, and such a pixel is crossed out.",
-            "End points snap to pixel centres: this algorithm takes whole numbers only.",
-        ]
     }
     fn params(&self) -> Vec<Param> {
         let coord = "-16777216..16777216";
@@ -196,16 +199,13 @@ impl Lesson for Bresenham {
             }
             "float" => self.float = parse_choice(name, text, ON_OFF)? == "on",
             _ => {
-                return Err(format!(
-                "unknown parameter '{name}' (this lesson takes x0 y0 x1 y1 variant float width \
-                 height)"
-            ))
+                return Err(unknown_param(
+                    name,
+                    "x0 y0 x1 y1 variant float width height",
+                ))
             }
         }
         Ok(())
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

@@ -1,7 +1,7 @@
 //! Lesson `circle`: §1.6.6, Algorithm 1.3, the midpoint circle, in both variants.
 
-use super::params::{parse_choice, parse_int, screen_params, set_screen};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
+use super::params::{parse_choice, parse_int, screen_params, set_screen, unknown_param};
+use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::circle::{circle_read, Reading, Variant, MAX_RADIUS};
 use crate::algo::Screen;
 use crate::trace::{Step, Trace, Value};
@@ -154,47 +154,54 @@ impl Default for Circle {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "circle",
+    section: "1.6.6",
+    title: "Midpoint circle",
+    versions: &[
+        Version {
+            caption: "Algorithm 1.3, midpoint variant (corrected)",
+            listing: &MIDPOINT,
+        },
+        Version {
+            caption: "Algorithm 1.3, interior border (corrected)",
+            listing: &INTERIOR,
+        },
+        Version {
+            caption: "Algorithm 1.3, midpoint variant as printed",
+            listing: &MIDPOINT_PRINTED,
+        },
+        Version {
+            caption: "Algorithm 1.3, interior border as printed",
+            listing: &INTERIOR_PRINTED,
+        },
+    ],
+    notes: &[
+        "The walk covers one eighth of the circle, 0 ≤ y ≤ −x (from (−r, 0) up to the \
+         diagonal); each pixel is plotted with its seven mirror images, coloured here by \
+         octant.",
+        "Only integers: P and its differences are updated by adding, never by squaring.",
+        "interior: P is the circle's x² + y² − r² at the pixel, so pixels inside or on the \
+         circle are kept. midpoint: 4P at (x + ½, y), halfway to the next pixel inward, so \
+         each row gets the pixel nearest the circle.",
+        "listing = printed runs the booklet's listing as printed (loop test y < −x; for \
+         midpoint, P = −r − 1 and Px = −8r) so that its errors can be seen; Compare › \
+         listing = corrected puts the two side by side.",
+    ],
+};
+
 impl Lesson for Circle {
-    fn id(&self) -> &'static str {
-        "circle"
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
-    fn section(&self) -> &'static str {
-        "1.6.6"
-    }
-    fn title(&self) -> &'static str {
-        "Midpoint circle"
-    }
-    fn caption(&self) -> &'static str {
+    fn version(&self) -> usize {
         match (self.variant, self.reading) {
-            (Variant::Midpoint, Reading::Corrected) => {
-                "Algorithm 1.3, midpoint variant (corrected)"
-            }
-            (Variant::Interior, Reading::Corrected) => "Algorithm 1.3, interior border (corrected)",
-            (Variant::Midpoint, Reading::Printed) => "Algorithm 1.3, midpoint variant as printed",
-            (Variant::Interior, Reading::Printed) => "Algorithm 1.3, interior border as printed",
+            (Variant::Midpoint, Reading::Corrected) => 0,
+            (Variant::Interior, Reading::Corrected) => 1,
+            (Variant::Midpoint, Reading::Printed) => 2,
+            (Variant::Interior, Reading::Printed) => 3,
         }
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        match (self.variant, self.reading) {
-            (Variant::Midpoint, Reading::Corrected) => &MIDPOINT,
-            (Variant::Interior, Reading::Corrected) => &INTERIOR,
-            (Variant::Midpoint, Reading::Printed) => &MIDPOINT_PRINTED,
-            (Variant::Interior, Reading::Printed) => &INTERIOR_PRINTED,
-        }
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "The walk covers one eighth of the circle, 0 ≤ y ≤ −x (from (−r, 0) up to the \
-             diagonal); each pixel is plotted with its seven mirror images, coloured here by \
-             octant.",
-            "Only integers: P and its differences are updated by adding, never by squaring.",
-            "interior: P is the circle's x² + y² − r² at the pixel, so pixels inside or on the \
-             circle are kept. midpoint: 4P at (x + ½, y), halfway to the next pixel inward, so \
-             each row gets the pixel nearest the circle.",
-            "listing = printed runs the booklet's listing as printed (loop test y < −x; for \
-             midpoint, P = −r − 1 and Px = −8r) so that its errors can be seen; Compare › \
-             listing = corrected puts the two side by side.",
-        ]
     }
     fn params(&self) -> Vec<Param> {
         let centre = "-100000..100000";
@@ -240,16 +247,9 @@ impl Lesson for Circle {
             }
             "cx" => self.centre.0 = parse_int(name, text, -100_000..=100_000)?,
             "cy" => self.centre.1 = parse_int(name, text, -100_000..=100_000)?,
-            _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes r variant listing cx cy width height)"
-                ))
-            }
+            _ => return Err(unknown_param(name, "r variant listing cx cy width height")),
         }
         Ok(())
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

@@ -2,7 +2,7 @@
 
 use super::line_inputs::{dda_marks, LineInputs};
 use super::params::parse_choice;
-use super::{dda_line, fixed, join, line, Lesson, ListingLine, Mark, Param};
+use super::{dda_line, fixed, join, line, About, Lesson, ListingLine, Mark, Param, Version};
 use crate::algo::dda_line::{dda_line_with, Clip};
 use crate::trace::{Step, Trace};
 
@@ -62,38 +62,41 @@ impl Default for Clipping {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "clipping",
+    section: "1.8",
+    title: "Rasterization-time clipping",
+    versions: &[
+        Version {
+            caption: "Algorithm 1.1, unclipped (§1.4.1)",
+            listing: &NAIVE,
+        },
+        Version {
+            caption: "Algorithm 1.1 with §1.8's clipped dp0 and early stop",
+            listing: &dda_line::LISTING,
+        },
+    ],
+    notes: &[
+        "p1 is far off the screen. naive: every column from ⌈p1_x⌉ is stepped and its \
+         fragment made, then thrown away; compare 'fragments made' with 'off the screen, \
+         thrown away'.",
+        "clipped: dp0 jumps straight to column 0 and the loop stops at the screen's edge, \
+         so nothing off the screen in i is ever made; the same pixels are written.",
+        "In j the line is not clipped: a fragment above or below the screen is still made \
+         and skipped (ERRATA 21).",
+    ],
+};
+
 impl Lesson for Clipping {
-    fn id(&self) -> &'static str {
-        "clipping"
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
-    fn section(&self) -> &'static str {
-        "1.8"
-    }
-    fn title(&self) -> &'static str {
-        "Rasterization-time clipping"
-    }
-    fn caption(&self) -> &'static str {
+    fn version(&self) -> usize {
         match self.clip {
-            Clip::Naive => "Algorithm 1.1, unclipped (§1.4.1)",
-            Clip::Screen => "Algorithm 1.1 with §1.8's clipped dp0 and early stop",
+            Clip::Naive => 0,
+            Clip::Screen => 1,
         }
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        match self.clip {
-            Clip::Naive => &NAIVE,
-            Clip::Screen => &dda_line::LISTING,
-        }
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "p1 is far off the screen. naive: every column from ⌈p1_x⌉ is stepped and its \
-             fragment made, then thrown away; compare 'fragments made' with 'off the screen, \
-             thrown away'.",
-            "clipped: dp0 jumps straight to column 0 and the loop stops at the screen's edge, \
-             so nothing off the screen in i is ever made; the same pixels are written.",
-            "In j the line is not clipped: a fragment above or below the screen is still made \
-             and skipped (ERRATA 21).",
-        ]
     }
     fn params(&self) -> Vec<Param> {
         let mut p = self.inputs.params();
@@ -117,9 +120,6 @@ impl Lesson for Clipping {
             return Ok(());
         }
         self.inputs.set(name, text)
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> crate::algo::Screen {
         self.inputs.screen()

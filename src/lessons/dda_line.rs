@@ -1,7 +1,7 @@
 //! Lesson `dda-line`: §1.4.1, Algorithm 1.1, the basic DDA.
 
 use super::line_inputs::{dda_marks, delegate_to_line_inputs, LineInputs};
-use super::{fixed, join, line, Lesson, ListingLine, Mark};
+use super::{fixed, join, line, About, Lesson, ListingLine, Mark, Version};
 use crate::algo::dda_line::dda_line;
 use crate::trace::{Step, Trace};
 
@@ -64,30 +64,27 @@ pub struct DdaLine {
     pub inputs: LineInputs,
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "dda-line",
+    section: "1.4.1",
+    title: "DDA line drawing",
+    versions: &[Version {
+        caption: "Algorithm 1.1 — basic DDA",
+        listing: &LISTING,
+    }],
+    notes: &[
+        "Pixel (x, y) is the unit square centred on the integer point (x, y); y points up.",
+        "One pixel per column for a mostly horizontal line, one per row for a mostly \
+         vertical one: the nearest to the line at each whole i from ⌈p1_i⌉ up to, \
+         not including, p2_i.",
+        "The point carries its colour (r, g, b), so q ⇐ q + dp steps the colour too.",
+    ],
+};
+
 impl Lesson for DdaLine {
-    fn id(&self) -> &'static str {
-        "dda-line"
-    }
-    fn section(&self) -> &'static str {
-        "1.4.1"
-    }
-    fn title(&self) -> &'static str {
-        "DDA line drawing"
-    }
-    fn caption(&self) -> &'static str {
-        "Algorithm 1.1 — basic DDA"
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        &LISTING
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "Pixel (x, y) is the unit square centred on the integer point (x, y); y points up.",
-            "One pixel per column for a mostly horizontal line, one per row for a mostly \
-             vertical one: the nearest to the line at each whole i from ⌈p1_i⌉ up to, \
-             not including, p2_i.",
-            "The point carries its colour (r, g, b), so q ⇐ q + dp steps the colour too.",
-        ]
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
     delegate_to_line_inputs!();
     fn record(&self, mut trace: Trace) -> Trace {

@@ -1,11 +1,11 @@
 //! Lesson `fog`: §1.7, fragments blended toward a fog colour by depth.
 
 use super::params::{
-    parse_choice, parse_color, parse_num, parse_numbers, screen_params, set_screen,
+    parse_choice, parse_color, parse_num, parse_numbers, screen_params, set_screen, unknown_param,
 };
 use super::{
-    depth_triangle_marks, full_view_factor, full_view_of, line, upscale_corners, FullView, Handle,
-    Lesson, ListingLine, Mark, Param,
+    depth_triangle_marks, full_view_factor, full_view_of, line, upscale_corners, About, FullView,
+    Handle, Lesson, ListingLine, Mark, Param, Version,
 };
 use crate::algo::fog::{fog, FogLaw};
 use crate::algo::zbuffer::DepthTriangle;
@@ -113,36 +113,42 @@ impl Fog {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "fog",
+    section: "1.7",
+    title: "Fog",
+    versions: &[
+        Version {
+            caption: "§1.7 — fog, f = (end − z) ÷ (end − start)",
+            listing: &LISTING,
+        },
+        Version {
+            caption: "§1.7 — fog, f = e^(−density·z)",
+            listing: &LISTING,
+        },
+        Version {
+            caption: "§1.7 — fog, f = e^(−(density·z)²)",
+            listing: &LISTING,
+        },
+    ],
+    notes: &[
+        "Fog depends on depth alone: the ground recedes from z 0.3 (bottom row) to 1 (top), \
+         and its colour fades into the fog with it; A is near, B far.",
+        "linear: clear before start, all fog past end. exp: thickens at once. exp2: clear \
+         near the eye, then quickly thick.",
+        "Here z stands for the distance from the eye. With a perspective camera a \
+         renderer would use the eye-space distance, not the non-linear z/w.",
+        "The depth test comes first, so a hidden fragment is never fogged (nor drawn).",
+    ],
+};
+
 impl Lesson for Fog {
-    fn id(&self) -> &'static str {
-        "fog"
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
-    fn section(&self) -> &'static str {
-        "1.7"
-    }
-    fn title(&self) -> &'static str {
-        "Fog"
-    }
-    fn caption(&self) -> &'static str {
-        match self.law {
-            "exp" => "§1.7 — fog, f = e^(−density·z)",
-            "exp2" => "§1.7 — fog, f = e^(−(density·z)²)",
-            _ => "§1.7 — fog, f = (end − z) ÷ (end − start)",
-        }
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        &LISTING
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "Fog depends on depth alone: the ground recedes from z 0.3 (bottom row) to 1 (top), \
-             and its colour fades into the fog with it; A is near, B far.",
-            "linear: clear before start, all fog past end. exp: thickens at once. exp2: clear \
-             near the eye, then quickly thick.",
-            "Here z stands for the distance from the eye. With a perspective camera a \
-             renderer would use the eye-space distance, not the non-linear z/w.",
-            "The depth test comes first, so a hidden fragment is never fogged (nor drawn).",
-        ]
+    fn version(&self) -> usize {
+        LAWS.iter().position(|&l| l == self.law).unwrap_or(0)
     }
     fn params(&self) -> Vec<Param> {
         let corners = "9 numbers; x, y in -1e6..1e6, z in 0..1";
@@ -227,16 +233,13 @@ impl Lesson for Fog {
             }
             "fog" => self.colour = parse_color(name, text)?,
             _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes a b law start end density \
-                     fog width height)"
+                return Err(unknown_param(
+                    name,
+                    "a b law start end density fog width height",
                 ))
             }
         }
         Ok(())
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

@@ -1,7 +1,7 @@
 //! Lesson `forward-diff`: §1.6.2, a cubic plotted by forward differences.
 
-use super::params::{parse_int, parse_num, screen_params, set_screen};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
+use super::params::{parse_int, parse_num, screen_params, set_screen, unknown_param};
+use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::forward_diff::{forward_diff, Cubic};
 use crate::algo::Screen;
 use crate::trace::{Step, Trace, Value};
@@ -78,33 +78,30 @@ impl Default for ForwardDiff {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "forward-diff",
+    section: "1.6.2",
+    title: "Polynomials by forward differences",
+    versions: &[Version {
+        caption: "§1.6.2 — a cubic by forward differences",
+        listing: &LISTING,
+    }],
+    notes: &[
+        "A polynomial of degree n has constant n-th differences, so a cubic is stepped with \
+         three additions per column and no multiplication.",
+        "Compare y0 with the directly evaluated value in the variables: with whole-number \
+         coefficients they agree exactly; otherwise only round-off separates them.",
+        "The booklet's second difference table (t² − 1, t = 1 … 6) prints its f_t row as \
+         1 3 5 7 9 11; the leading 1 is f_t(0), outside the table: it reads 3 5 7 9 11 \
+         (ERRATA 10).",
+        "Drag the two handles: the curve's value at xs and at xe − 1 (they change d and c).",
+    ],
+};
+
 impl Lesson for ForwardDiff {
-    fn id(&self) -> &'static str {
-        "forward-diff"
-    }
-    fn section(&self) -> &'static str {
-        "1.6.2"
-    }
-    fn title(&self) -> &'static str {
-        "Polynomials by forward differences"
-    }
-    fn caption(&self) -> &'static str {
-        "§1.6.2 — a cubic by forward differences"
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        &LISTING
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "A polynomial of degree n has constant n-th differences, so a cubic is stepped with \
-             three additions per column and no multiplication.",
-            "Compare y0 with the directly evaluated value in the variables: with whole-number \
-             coefficients they agree exactly; otherwise only round-off separates them.",
-            "The booklet's second difference table (t² − 1, t = 1 … 6) prints its f_t row as \
-             1 3 5 7 9 11; the leading 1 is f_t(0), outside the table: it reads 3 5 7 9 11 \
-             (ERRATA 10).",
-            "Drag the two handles: the curve's value at xs and at xe − 1 (they change d and c).",
-        ]
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
     fn params(&self) -> Vec<Param> {
         let coef = "-1e6..1e6";
@@ -156,16 +153,9 @@ impl Lesson for ForwardDiff {
             "d" => self.cubic.d = coef(text)?,
             "xs" => self.xs = parse_int(name, text, column)?,
             "xe" => self.xe = parse_int(name, text, column)?,
-            _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes a b c d xs xe width height)"
-                ))
-            }
+            _ => return Err(unknown_param(name, "a b c d xs xe width height")),
         }
         Ok(())
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

@@ -6,8 +6,10 @@
 //! where it leaves the disc, coloured by the light it brought back), and the running estimate
 //! against the number of rays, with its standard error and a reference from many more rays.
 
-use super::params::{parse_choice, parse_int};
-use super::{full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark, Param, Role};
+use super::params::{parse_choice, parse_int, unknown_param};
+use super::{
+    full_view_of, line, About, FullView, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
+};
 use crate::algo::global::{
     direct, display, estimate, luminance, samples, surface, Distribution, Sample, Settings, Surface,
 };
@@ -428,44 +430,50 @@ impl GlobalIllumination {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "global-illumination",
+    section: "2.6.4",
+    title: "Global illumination: diffuse bounces",
+    versions: &[
+        Version {
+            caption: "§2.6.4 — the light from other surfaces, by secondary rays",
+            listing: &COSINE,
+        },
+        Version {
+            caption: "§2.6.4 — the light from other surfaces, by secondary rays",
+            listing: &UNIFORM,
+        },
+    ],
+    notes: &[
+        "The booklet gives no listing for §2.6.4; this one is the Monte Carlo estimate it \
+         describes. A Lambertian point sends ρ/π ∫ L cos θ dω toward the eye. Drawing \
+         directions with density cos θ / π, the diffuse model's own shape, makes each \
+         ray weigh exactly ρ.",
+        "Left, the room (an open-fronted box: red left wall, green right wall, a block, \
+         a sphere and a point light under a black lamp shade), every pixel estimated with \
+         N rays. With bounces = 0 (direct light only) the ceiling and the shadows are \
+         black; one bounce lights them and the walls tint the floor.",
+        "Middle, the hemisphere over the chosen point seen along n: each ray is a dot \
+         where its direction crosses the disc, coloured by the light it brought back. \
+         Cosine-weighted rays fill the disc evenly; uniform ones crowd its rim.",
+        "Right, the estimate as rays are added (log scale), ± one standard error, and a \
+         reference from 4096 other rays. The error falls as 1/√N: four times the rays \
+         for half the noise. Compare samples = 4, 16 and 64 in the image.",
+        "Colours are linear in the variables and gamma-encoded (1/2.2) on the canvas. \
+         Click a pixel, or drag its handle, to step through its estimate.",
+    ],
+};
+
 impl Lesson for GlobalIllumination {
-    fn id(&self) -> &'static str {
-        "global-illumination"
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
-    fn section(&self) -> &'static str {
-        "2.6.4"
-    }
-    fn title(&self) -> &'static str {
-        "Global illumination: diffuse bounces"
-    }
-    fn caption(&self) -> &'static str {
-        "§2.6.4 — the light from other surfaces, by secondary rays"
-    }
-    fn listing(&self) -> &'static [ListingLine] {
+    fn version(&self) -> usize {
         match self.dist {
-            Distribution::Cosine => &COSINE,
-            Distribution::Uniform => &UNIFORM,
+            Distribution::Cosine => 0,
+            Distribution::Uniform => 1,
         }
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "The booklet gives no listing for §2.6.4; this one is the Monte Carlo estimate it \
-             describes. A Lambertian point sends ρ/π ∫ L cos θ dω toward the eye. Drawing \
-             directions with density cos θ / π, the diffuse model's own shape, makes each \
-             ray weigh exactly ρ.",
-            "Left, the room (an open-fronted box: red left wall, green right wall, a block, \
-             a sphere and a point light under a black lamp shade), every pixel estimated with \
-             N rays. With bounces = 0 (direct light only) the ceiling and the shadows are \
-             black; one bounce lights them and the walls tint the floor.",
-            "Middle, the hemisphere over the chosen point seen along n: each ray is a dot \
-             where its direction crosses the disc, coloured by the light it brought back. \
-             Cosine-weighted rays fill the disc evenly; uniform ones crowd its rim.",
-            "Right, the estimate as rays are added (log scale), ± one standard error, and a \
-             reference from 4096 other rays. The error falls as 1/√N: four times the rays \
-             for half the noise. Compare samples = 4, 16 and 64 in the image.",
-            "Colours are linear in the variables and gamma-encoded (1/2.2) on the canvas. \
-             Click a pixel, or drag its handle, to step through its estimate.",
-        ]
     }
     fn params(&self) -> Vec<Param> {
         vec![
@@ -526,16 +534,13 @@ impl Lesson for GlobalIllumination {
             "px" => self.pixel.0 = parse_int(name, text, 0..=W - 1)?,
             "py" => self.pixel.1 = parse_int(name, text, 0..=H - 1)?,
             _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes samples bounces \
-                     distribution seed px py)"
+                return Err(unknown_param(
+                    name,
+                    "samples bounces distribution seed px py",
                 ))
             }
         }
         Ok(())
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(SCREEN_W, H)

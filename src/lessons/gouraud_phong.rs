@@ -3,10 +3,12 @@
 
 use glam::DVec3;
 
-use super::params::{parse_choice, parse_color, parse_int, parse_num, screen_params, set_screen};
+use super::params::{
+    parse_choice, parse_color, parse_int, parse_num, screen_params, set_screen, unknown_param,
+};
 use super::{
-    fixed, full_view_factor, full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark,
-    Param, Role,
+    fixed, full_view_factor, full_view_of, line, About, FullView, Handle, Lesson, ListingLine,
+    Mark, Param, Role, Version,
 };
 use crate::algo::shading::{gouraud, phong, sphere_mesh, Lighting, Vertex};
 use crate::algo::Screen;
@@ -134,39 +136,41 @@ impl GouraudPhong {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "gouraud-phong",
+    section: "1.7",
+    title: "Gouraud vs Phong shading",
+    versions: &[
+        Version {
+            caption: "§1.7 — Gouraud (per vertex) and Phong (per fragment) shading",
+            listing: &RENORMALISED,
+        },
+        Version {
+            caption: "§1.7 — Gouraud (per vertex) and Phong (per fragment) shading",
+            listing: &RAW,
+        },
+    ],
+    notes: &[
+        "The same coarse sphere twice, lit by the same directional light (drag either \
+         light handle). Left, Gouraud shading lights only the vertices; right, Phong \
+         shading lights every fragment with the interpolated normal.",
+        "Gouraud can only blend its corners' colours, so a highlight that falls inside a \
+         triangle is lost or smeared into a star along the edges. Phong finds it \
+         wherever it falls. Raise rings and segments and the two converge.",
+        "The lighting is Phong's model (§2.5) with white light and an orthographic eye, \
+         e = (0, 0, 1): ambient ka·m, diffuse kd·⌊n·l⌋₊·m, specular ks·⌊r·e⌋₊^s. Not \
+         to be confused: Phong shading is the interpolation, Phong lighting the model.",
+        "Arrows at the current fragment show n, l and r seen from the eye (their x and y).",
+    ],
+};
+
 impl Lesson for GouraudPhong {
-    fn id(&self) -> &'static str {
-        "gouraud-phong"
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
-    fn section(&self) -> &'static str {
-        "1.7"
-    }
-    fn title(&self) -> &'static str {
-        "Gouraud vs Phong shading"
-    }
-    fn caption(&self) -> &'static str {
-        "§1.7 — Gouraud (per vertex) and Phong (per fragment) shading"
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        if self.renormalise {
-            &RENORMALISED
-        } else {
-            &RAW
-        }
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "The same coarse sphere twice, lit by the same directional light (drag either \
-             light handle). Left, Gouraud shading lights only the vertices; right, Phong \
-             shading lights every fragment with the interpolated normal.",
-            "Gouraud can only blend its corners' colours, so a highlight that falls inside a \
-             triangle is lost or smeared into a star along the edges. Phong finds it \
-             wherever it falls. Raise rings and segments and the two converge.",
-            "The lighting is Phong's model (§2.5) with white light and an orthographic eye, \
-             e = (0, 0, 1): ambient ka·m, diffuse kd·⌊n·l⌋₊·m, specular ks·⌊r·e⌋₊^s. Not \
-             to be confused: Phong shading is the interpolation, Phong lighting the model.",
-            "Arrows at the current fragment show n, l and r seen from the eye (their x and y).",
-        ]
+    fn version(&self) -> usize {
+        usize::from(!self.renormalise)
     }
     fn params(&self) -> Vec<Param> {
         let unit = "0..1";
@@ -251,16 +255,13 @@ impl Lesson for GouraudPhong {
             "segments" => self.segments = parse_int(name, text, 3..=48)?,
             "renormalise" => self.renormalise = parse_choice(name, text, ON_OFF)? == "on",
             _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes lx ly m ka kd ks s rings \
-                     segments renormalise width height)"
+                return Err(unknown_param(
+                    name,
+                    "lx ly m ka kd ks s rings segments renormalise width height",
                 ))
             }
         }
         Ok(())
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

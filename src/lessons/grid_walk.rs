@@ -2,7 +2,7 @@
 
 use super::dda_line::SETUP;
 use super::line_inputs::{dda_marks, delegate_to_line_inputs, xy, LineInputs};
-use super::{fixed, join, line, Lesson, ListingLine, Mark, Role};
+use super::{fixed, join, line, About, Lesson, ListingLine, Mark, Role, Version};
 use crate::algo::grid_walk::grid_walk;
 use crate::trace::{Step, Trace, Value};
 
@@ -80,31 +80,28 @@ pub struct GridWalk {
     pub inputs: LineInputs,
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "grid-walk",
+    section: "1.4.2",
+    title: "DDA grid walking",
+    versions: &[Version {
+        caption: "Algorithm 1.1 with line 16 replaced (§1.4.2), corrected",
+        listing: &LISTING,
+    }],
+    notes: &[
+        "Writes every pixel whose square holds a point of the segment; as in §1.4.1 the \
+         end with the larger i is left out, so a polyline writes each vertex once.",
+        "Corrected from the booklet, which misses the end columns and can report a pixel \
+         only the line's extension enters: see the flagged lines 12, 14, 16 and 17.",
+        "Squares are half-open, [x − ½, x + ½) × [y − ½, y + ½): a segment through a \
+         pixel corner enters just one of the four pixels there.",
+    ],
+};
+
 impl Lesson for GridWalk {
-    fn id(&self) -> &'static str {
-        "grid-walk"
-    }
-    fn section(&self) -> &'static str {
-        "1.4.2"
-    }
-    fn title(&self) -> &'static str {
-        "DDA grid walking"
-    }
-    fn caption(&self) -> &'static str {
-        "Algorithm 1.1 with line 16 replaced (§1.4.2), corrected"
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        &LISTING
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "Writes every pixel whose square holds a point of the segment; as in §1.4.1 the \
-             end with the larger i is left out, so a polyline writes each vertex once.",
-            "Corrected from the booklet, which misses the end columns and can report a pixel \
-             only the line's extension enters: see the flagged lines 12, 14, 16 and 17.",
-            "Squares are half-open, [x − ½, x + ½) × [y − ½, y + ½): a segment through a \
-             pixel corner enters just one of the four pixels there.",
-        ]
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
     delegate_to_line_inputs!();
     fn record(&self, mut trace: Trace) -> Trace {

@@ -1,8 +1,8 @@
 //! Lesson `implicit-curve`: §1.6.3, an implicit curve followed across the lattice by forward
 //! differences, the sign test choosing each move.
 
-use super::params::{parse_choice, parse_int, screen_params, set_screen};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
+use super::params::{parse_choice, parse_int, screen_params, set_screen, unknown_param};
+use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::implicit::{implicit_curve, Curve, DEVICE_XY, MAX_SIZE};
 use crate::algo::Screen;
 use crate::trace::{Step, Trace, Value};
@@ -148,50 +148,44 @@ fn sign_label(f: f64) -> &'static str {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "implicit-curve",
+    section: "1.6.3",
+    title: "Implicit curves",
+    versions: &[
+Version { caption: "§1.6.3 — following b²x² + a²y² − a²b² = 0, x and y measured from the centre", listing: &LISTING },
+Version { caption: "§1.6.3 — following x² + y² − r² = 0, x and y measured from the centre", listing: &LISTING },
+Version { caption: "§1.6.3 — following x⁴ + y⁴ − r⁴ = 0, x and y measured from the centre", listing: &LISTING },
+Version { caption: "§1.6.3 — following (x² + y²)² − 2c²(x² − y²) − (a⁴ − c⁴) = 0, x and y measured from the centre", listing: &LISTING },
+],
+    notes: &[
+        "x and y are measured from the curve's centre (the centre handle, pixel (cx, cy)), \
+         the frame the caption's formula and every f, fx, … and corner value are in: at \
+         line 1, (x, y) = (0, 0). centre + (x, y) is the same point on the grid, and the \
+         pixels plotted are in grid (device) coordinates too.",
+        "The walk never evaluates f after line 1: every corner value comes from the \
+         difference table, and every move updates the table by additions only. The \
+         variables list each difference that is not zero everywhere.",
+        "A pixel is inside when f ≤ 0 there. Each edge the curve crosses has one end \
+         inside and one outside; the walk plots the inside end, so the result is the \
+         curve's interior border, pixels inside with a neighbour outside (on the circle, \
+         a superset of Algorithm 1.3's).",
+        "The booklet's worked differences of f = 2x²y (fx = 4xy + 2y, fy = 2x², fxx = 4y, \
+         fxy = 4x + 2, fyy = 0, fxxy = 4, fxxx = 0) are all correct (ERRATA 12); the \
+         tests check this walk's table against them.",
+        "Pick the Cassini oval to see mixed differences (fxy, fxyy, fxxyy) at work; with \
+         a close to c it pinches into a peanut.",
+        "Drag the centre and the size handles on the axes.",
+    ],
+};
+
 impl Lesson for ImplicitCurve {
-    fn id(&self) -> &'static str {
-        "implicit-curve"
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
-    fn section(&self) -> &'static str {
-        "1.6.3"
-    }
-    fn title(&self) -> &'static str {
-        "Implicit curves"
-    }
-    fn caption(&self) -> &'static str {
-        match self.curve {
-            "circle" => "§1.6.3 — following x² + y² − r² = 0, x and y measured from the centre",
-            "squircle" => "§1.6.3 — following x⁴ + y⁴ − r⁴ = 0, x and y measured from the centre",
-            "cassini" => {
-                "§1.6.3 — following (x² + y²)² − 2c²(x² − y²) − (a⁴ − c⁴) = 0, x and y measured \
-                 from the centre"
-            }
-            _ => "§1.6.3 — following b²x² + a²y² − a²b² = 0, x and y measured from the centre",
-        }
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        &LISTING
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "x and y are measured from the curve's centre (the centre handle, pixel (cx, cy)), \
-             the frame the caption's formula and every f, fx, … and corner value are in: at \
-             line 1, (x, y) = (0, 0). centre + (x, y) is the same point on the grid, and the \
-             pixels plotted are in grid (device) coordinates too.",
-            "The walk never evaluates f after line 1: every corner value comes from the \
-             difference table, and every move updates the table by additions only. The \
-             variables list each difference that is not zero everywhere.",
-            "A pixel is inside when f ≤ 0 there. Each edge the curve crosses has one end \
-             inside and one outside; the walk plots the inside end, so the result is the \
-             curve's interior border, pixels inside with a neighbour outside (on the circle, \
-             a superset of Algorithm 1.3's).",
-            "The booklet's worked differences of f = 2x²y (fx = 4xy + 2y, fy = 2x², fxx = 4y, \
-             fxy = 4x + 2, fyy = 0, fxxy = 4, fxxx = 0) are all correct (ERRATA 12); the \
-             tests check this walk's table against them.",
-            "Pick the Cassini oval to see mixed differences (fxy, fxyy, fxxyy) at work; with \
-             a close to c it pinches into a peanut.",
-            "Drag the centre and the size handles on the axes.",
-        ]
+    fn version(&self) -> usize {
+        CURVES.iter().position(|&c| c == self.curve).unwrap_or(0)
     }
     fn params(&self) -> Vec<Param> {
         let size = "0..1000";
@@ -261,17 +255,9 @@ impl Lesson for ImplicitCurve {
             "c" => self.c = parse_int(name, text, size)?,
             "cx" => self.centre.0 = parse_int(name, text, -100_000..=100_000)?,
             "cy" => self.centre.1 = parse_int(name, text, -100_000..=100_000)?,
-            _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes curve r a b c cx cy width \
-                     height)"
-                ))
-            }
+            _ => return Err(unknown_param(name, "curve r a b c cx cy width height")),
         }
         Ok(())
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

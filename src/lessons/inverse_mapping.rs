@@ -3,9 +3,9 @@
 
 use glam::DVec3;
 
-use super::params::{parse_choice, screen_params, set_screen};
+use super::params::{parse_choice, screen_params, set_screen, unknown_param};
 use super::ray_inputs::dragged;
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
+use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::inverse::{sphere_point, Barycentric, PlaneTriangle};
 use crate::algo::Screen;
 use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
@@ -247,45 +247,37 @@ impl InverseMapping {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "inverse-mapping",
+    section: "2.4",
+    title: "Inverse mapping and barycentrics",
+    versions: &[
+Version { caption: "§2.4.2 — inverse triangle mapping (barycentrics)", listing: &TRIANGLE },
+Version { caption: "§2.4.1 — inverse sphere mapping", listing: &SPHERE },
+],
+    notes: &[
+        "triangle: drag p and the corners. e1 (its direction drawn from p0) is \
+         perpendicular to the edge p0–p2 and scaled so that e1·(p1 − p0) = 1: b1 grows from 0 on that edge to 1 at p1 (the \
+         dashed lines are b1 = ½ and b2 = ½). The pixels are coloured by their own \
+         barycentrics, blending the corners' red, green and blue. A pixel is filled when \
+         line 5 finds its centre inside: centres exactly on a left or bottom edge are in, \
+         on a right or top edge out (the app's half-open rule). A corner dragged onto whole \
+         numbers is itself a pixel centre, filled only where both its edges are left or \
+         bottom ones.",
+        "sphere: the disc is the sphere seen from +z; drag the point to choose the hit. \
+         Every pixel of the disc is mapped back to longitude and latitude and coloured \
+         by a globe texture (12 × 6 cells, the prime meridian red): the cells crowd \
+         toward the rim and the poles.",
+    ],
+};
+
 impl Lesson for InverseMapping {
-    fn id(&self) -> &'static str {
-        "inverse-mapping"
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
-    fn section(&self) -> &'static str {
-        "2.4"
-    }
-    fn title(&self) -> &'static str {
-        "Inverse mapping and barycentrics"
-    }
-    fn caption(&self) -> &'static str {
-        if self.shape == "sphere" {
-            "§2.4.1 — inverse sphere mapping"
-        } else {
-            "§2.4.2 — inverse triangle mapping (barycentrics)"
-        }
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        if self.shape == "sphere" {
-            &SPHERE
-        } else {
-            &TRIANGLE
-        }
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "triangle: drag p and the corners. e1 (its direction drawn from p0) is \
-             perpendicular to the edge p0–p2 and scaled so that e1·(p1 − p0) = 1: b1 grows from 0 on that edge to 1 at p1 (the \
-             dashed lines are b1 = ½ and b2 = ½). The pixels are coloured by their own \
-             barycentrics, blending the corners' red, green and blue. A pixel is filled when \
-             line 5 finds its centre inside: centres exactly on a left or bottom edge are in, \
-             on a right or top edge out (the app's half-open rule). A corner dragged onto whole \
-             numbers is itself a pixel centre, filled only where both its edges are left or \
-             bottom ones.",
-            "sphere: the disc is the sphere seen from +z; drag the point to choose the hit. \
-             Every pixel of the disc is mapped back to longitude and latitude and coloured \
-             by a globe texture (12 × 6 cells, the prime meridian red): the cells crowd \
-             toward the rim and the poles.",
-        ]
+    fn version(&self) -> usize {
+        usize::from(self.shape == "sphere")
     }
     fn params(&self) -> Vec<Param> {
         let coord = "-1e6..1e6";
@@ -376,16 +368,13 @@ impl Lesson for InverseMapping {
             "sx" => self.seen[0] = v,
             "sy" => self.seen[1] = v,
             _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes shape x0 y0 x1 y1 x2 y2 px py \
-                     cx cy r sx sy width height)"
+                return Err(unknown_param(
+                    name,
+                    "shape x0 y0 x1 y1 x2 y2 px py cx cy r sx sy width height",
                 ))
             }
         }
         Ok(())
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

@@ -3,10 +3,12 @@
 
 use glam::DVec3;
 
-use super::params::{parse_choice, parse_color, parse_num, screen_params, set_screen};
+use super::params::{
+    parse_choice, parse_color, parse_num, screen_params, set_screen, unknown_param,
+};
 use super::{
-    fixed, full_view_factor, full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark,
-    Param, Role,
+    fixed, full_view_factor, full_view_of, line, About, FullView, Handle, Lesson, ListingLine,
+    Mark, Param, Role, Version,
 };
 use crate::algo::lighting::{
     diffuse, gaussian_as_printed, minnaert_as_printed, specular, Diffuse, Geometry, Specular,
@@ -321,37 +323,34 @@ impl Lighting {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "lighting",
+    section: "2.5",
+    title: "Lighting models",
+    versions: &[Version {
+        caption: "§2.5 — direct illumination: ambient, diffuse, specular",
+        listing: &LISTING,
+    }],
+    notes: &[
+        "The sphere is lit by one directional light (drag it) and seen from +z. The first \
+         steps take the chosen pixel (drag its handle) through every term: n, l, e, r, h \
+         and the models chosen above; the listing lights the model's line.",
+        "Right: each term along the sphere's row through the chosen pixel, from its left \
+         rim to its right: ambient (blue, dashed), diffuse (black), specular (thick \
+         orange) and the resulting colour's red channel (grey, dashed); the dashed \
+         upright marks the chosen pixel.",
+        "Try minnaert with k = 0.3 (a bright rim, like the full moon), oren-nayar with σ \
+         = 1 (flatter, dusty), and the specular models at the same m or hardness s: \
+         Phong and Blinn–Phong narrow as s grows, Gaussian and Beckmann as m grows.",
+        "n is the surface normal throughout; the hardness exponent, which the booklet also \
+         calls n, is written s here (the input hardness), as in gouraud-phong.",
+    ],
+};
+
 impl Lesson for Lighting {
-    fn id(&self) -> &'static str {
-        "lighting"
-    }
-    fn section(&self) -> &'static str {
-        "2.5"
-    }
-    fn title(&self) -> &'static str {
-        "Lighting models"
-    }
-    fn caption(&self) -> &'static str {
-        "§2.5 — direct illumination: ambient, diffuse, specular"
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        &LISTING
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "The sphere is lit by one directional light (drag it) and seen from +z. The first \
-             steps take the chosen pixel (drag its handle) through every term: n, l, e, r, h \
-             and the models chosen above; the listing lights the model's line.",
-            "Right: each term along the sphere's row through the chosen pixel, from its left \
-             rim to its right: ambient (blue, dashed), diffuse (black), specular (thick \
-             orange) and the resulting colour's red channel (grey, dashed); the dashed \
-             upright marks the chosen pixel.",
-            "Try minnaert with k = 0.3 (a bright rim, like the full moon), oren-nayar with σ \
-             = 1 (flatter, dusty), and the specular models at the same m or hardness s: \
-             Phong and Blinn–Phong narrow as s grows, Gaussian and Beckmann as m grows.",
-            "n is the surface normal throughout; the hardness exponent, which the booklet also \
-             calls n, is written s here (the input hardness), as in gouraud-phong.",
-        ]
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
     fn params(&self) -> Vec<Param> {
         let unit = "0..1";
@@ -476,17 +475,9 @@ impl Lesson for Lighting {
             "colour" => self.colour = parse_color(name, text)?,
             "px" => self.pixel.0 = super::params::parse_int(name, text, 0..=1023)?,
             "py" => self.pixel.1 = super::params::parse_int(name, text, 0..=1023)?,
-            _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes diffuse specular toon k sigma \
-                     hardness m f0 cutoff ambient lx ly colour px py width height)"
-                ))
-            }
+            _ => return Err(unknown_param(name, "diffuse specular toon k sigma hardness m f0 cutoff ambient lx ly colour px py width height")),
         }
         Ok(())
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

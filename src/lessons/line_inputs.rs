@@ -1,6 +1,6 @@
 //! The inputs the line lessons share: two end points with colours, on a screen.
 
-use super::params::{parse_color, parse_num, screen_params, set_screen};
+use super::params::{parse_color, parse_num, screen_params, set_screen, unknown_param};
 use super::{Handle, Mark, Param, Role};
 use crate::algo::dda_line::{line_point, LinePoint};
 use crate::algo::Screen;
@@ -90,11 +90,7 @@ impl LineInputs {
             "y1" => self.p1[1] = parse_num(name, text)?,
             "c0" => self.c0 = parse_color(name, text)?,
             "c1" => self.c1 = parse_color(name, text)?,
-            _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes x0 y0 x1 y1 c0 c1 width height)"
-                ))
-            }
+            _ => return Err(unknown_param(name, "x0 y0 x1 y1 c0 c1 width height")),
         }
         Ok(())
     }
@@ -199,9 +195,6 @@ macro_rules! delegate_to_line_inputs {
         }
         fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
             self.inputs.set(name, text)
-        }
-        fn reset(&mut self) {
-            self.inputs = $crate::lessons::line_inputs::LineInputs::default();
         }
         fn screen(&self) -> $crate::algo::Screen {
             self.inputs.screen()

@@ -6,6 +6,7 @@
 //! anchor and its test name.
 
 pub mod aa_line;
+pub mod about;
 pub mod bresenham;
 pub mod circle;
 pub mod clipping;
@@ -39,55 +40,8 @@ pub mod triangle_fill;
 pub mod zbuffer;
 
 use crate::trace::{Step, Trace};
+pub use about::{fixed, join, line, About, ListingLine, Version};
 pub use params::{Param, ParamValue};
-
-/// One line of a lesson's listing.
-#[derive(Clone, Copy, Debug)]
-pub struct ListingLine {
-    /// The line number a step reports, or 0 for a comment line no step stops at.
-    pub number: u32,
-    /// Indentation depth.
-    pub indent: u8,
-    /// The line, in the listing's notation.
-    pub text: &'static str,
-    /// Where this line differs from (or adds to) the booklet, what changed and why.
-    pub fix: Option<&'static str>,
-}
-
-/// Shorthand for a listing line without a fix.
-pub const fn line(number: u32, indent: u8, text: &'static str) -> ListingLine {
-    ListingLine {
-        number,
-        indent,
-        text,
-        fix: None,
-    }
-}
-
-/// Shorthand for a listing line that corrects or extends the booklet.
-pub const fn fixed(number: u32, indent: u8, text: &'static str, fix: &'static str) -> ListingLine {
-    ListingLine {
-        number,
-        indent,
-        text,
-        fix: Some(fix),
-    }
-}
-
-/// `a` followed by `b`, for listings that share their first lines (`C` must be `A + B`).
-pub const fn join<const A: usize, const B: usize, const C: usize>(
-    a: [ListingLine; A],
-    b: [ListingLine; B],
-) -> [ListingLine; C] {
-    assert!(A + B == C, "join: C must be A + B");
-    let mut out = [line(0, 0, ""); C];
-    let mut k = 0;
-    while k < C {
-        out[k] = if k < A { a[k] } else { b[k - A] };
-        k += 1;
-    }
-    out
-}
 
 /// The pixel nearest device point `p`, each coordinate clamped to `±limit`: where a handle that
 /// must sit on whole coordinates lands when dragged.
@@ -309,27 +263,62 @@ pub struct Handle {
     pub rgb: [f64; 3],
 }
 
+/// What [`Lesson::reset`] does: every lesson is its inputs, so its defaults are its
+/// `Default`.
+pub trait Defaults {
+    /// Puts every input back to its default.
+    fn restore_defaults(&mut self);
+}
+
+impl<T: Default> Defaults for T {
+    fn restore_defaults(&mut self) {
+        *self = T::default();
+    }
+}
+
 /// A lesson: a booklet section the student can step through.
-pub trait Lesson {
+pub trait Lesson: Defaults {
+    /// The lesson's fixed facts: id, section, title, listings and notes.
+    fn about(&self) -> &'static About;
+    /// Which of [`About::versions`] the current inputs show (a variant's listing); the first
+    /// by default.
+    fn version(&self) -> usize {
+        0
+    }
+
     /// The id used on the command line and in permalinks (`dda-line`).
-    fn id(&self) -> &'static str;
+    fn id(&self) -> &'static str {
+        self.about().id
+    }
     /// The booklet section (`1.4.1`).
-    fn section(&self) -> &'static str;
+    fn section(&self) -> &'static str {
+        self.about().section
+    }
     /// The title shown in the lesson picker.
-    fn title(&self) -> &'static str;
-    /// The listing's caption (`Algorithm 1.1 — basic DDA`).
-    fn caption(&self) -> &'static str;
-    /// The listing, lines in order.
-    fn listing(&self) -> &'static [ListingLine];
+    fn title(&self) -> &'static str {
+        self.about().title
+    }
+    /// The listing's caption (`Algorithm 1.1 — basic DDA`), for the current inputs.
+    fn caption(&self) -> &'static str {
+        self.about().version(self.version()).caption
+    }
+    /// The listing, lines in order, for the current inputs.
+    fn listing(&self) -> &'static [ListingLine] {
+        self.about().version(self.version()).listing
+    }
     /// Short notes on the conventions and corrections this lesson follows, in order.
-    fn notes(&self) -> &'static [&'static str];
+    fn notes(&self) -> &'static [&'static str] {
+        self.about().notes
+    }
 
     /// The inputs, in a fixed order, with their current values.
     fn params(&self) -> Vec<Param>;
     /// Sets input `name` from its text form; on error the lesson is unchanged.
     fn set_param(&mut self, name: &str, text: &str) -> Result<(), String>;
     /// Puts every input back to its default.
-    fn reset(&mut self);
+    fn reset(&mut self) {
+        self.restore_defaults();
+    }
 
     /// The size of the pixel grid.
     fn screen(&self) -> crate::algo::Screen;

@@ -1,8 +1,8 @@
 //! Lesson `ndc`: §1.2, from normalized device coordinates to device coordinates, drawn as two
 //! pairs of linked axes, with the pixel-centre and pixel-edge choice (ERRATA 1–3).
 
-use super::params::{parse_choice, parse_num, screen_params, set_screen};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
+use super::params::{parse_choice, parse_num, screen_params, set_screen, unknown_param};
+use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::{round_half_up, to_pixel, Screen};
 use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
 
@@ -250,56 +250,54 @@ impl Ndc {
 /// How far outside the grid the NDC axes are drawn, device units.
 const AXIS_GAP: f64 = 2.4;
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "ndc",
+    section: "1.2",
+    title: "Normalized device coordinates",
+    versions: &[
+        Version {
+            caption: "§1.2 — NDC to device, ends on the screen's edges (corrected)",
+            listing: &CENTRES,
+        },
+        Version {
+            caption: "§1.2 — NDC to device, ends on 0 and W as printed",
+            listing: &EDGES,
+        },
+    ],
+    notes: &[
+        "Below and left of the grid: the NDC axes, spanning the whole display surface. \
+         Dashed lines link each NDC tick to where the mapping puts it on the device axis.",
+        "centres: NDC's ends land on the screen's outer edges, −½ and W − ½, so the links \
+         are straight, the NDC square's image (solid outline) is the screen's outline, and \
+         the NDC centre lands on the middle of the screen. Each pixel centre's NDC lands on \
+         that centre.",
+        "The corners: pixels are half-open squares, [x − ½, x + ½) × [y − ½, y + ½), while \
+         NDC is a closed square. NDC's lower-left corner lands on (−½, −½), which pixel \
+         (0, 0) holds; its upper-right corner lands on (W − ½, H − ½), which belongs to \
+         pixel (W, H), just off the screen (line 4 says so), as a triangle's top and right \
+         edges fill no pixel. Every point strictly inside NDC lands on the screen; the \
+         last two points traced, the corner pixels' centres, land on (0, 0) and \
+         (W − 1, H − 1).",
+        "edges (as the booklet prints, ys0 = 0, ys1 = height): every link leans half a \
+         pixel right (and up) and the NDC square's image is the screen moved half a pixel \
+         right and up. Its lower-left corner lands on the centre of pixel (0, 0), its \
+         upper-right one on the centre of pixel (W, H), a whole pixel off the screen, and \
+         NDC's last half pixel along each axis lands off the screen too. Each pixel \
+         centre's NDC lands on a pixel corner, halfway between pixels, where round-off \
+         picks the pixel.",
+        "The OpenGL lines are the booklet's resize() corrected (ERRATA 1 and 2); steps \
+         stop only at the mapping, lines 1–4.",
+        "Drag p on the grid; its NDC coordinates follow.",
+    ],
+};
+
 impl Lesson for Ndc {
-    fn id(&self) -> &'static str {
-        "ndc"
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
-    fn section(&self) -> &'static str {
-        "1.2"
-    }
-    fn title(&self) -> &'static str {
-        "Normalized device coordinates"
-    }
-    fn caption(&self) -> &'static str {
-        if self.convention == "edges" {
-            "§1.2 — NDC to device, ends on 0 and W as printed"
-        } else {
-            "§1.2 — NDC to device, ends on the screen's edges (corrected)"
-        }
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        if self.convention == "edges" {
-            &EDGES
-        } else {
-            &CENTRES
-        }
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "Below and left of the grid: the NDC axes, spanning the whole display surface. \
-             Dashed lines link each NDC tick to where the mapping puts it on the device axis.",
-            "centres: NDC's ends land on the screen's outer edges, −½ and W − ½, so the links \
-             are straight, the NDC square's image (solid outline) is the screen's outline, and \
-             the NDC centre lands on the middle of the screen. Each pixel centre's NDC lands on \
-             that centre.",
-            "The corners: pixels are half-open squares, [x − ½, x + ½) × [y − ½, y + ½), while \
-             NDC is a closed square. NDC's lower-left corner lands on (−½, −½), which pixel \
-             (0, 0) holds; its upper-right corner lands on (W − ½, H − ½), which belongs to \
-             pixel (W, H), just off the screen (line 4 says so), as a triangle's top and right \
-             edges fill no pixel. Every point strictly inside NDC lands on the screen; the \
-             last two points traced, the corner pixels' centres, land on (0, 0) and \
-             (W − 1, H − 1).",
-            "edges (as the booklet prints, ys0 = 0, ys1 = height): every link leans half a \
-             pixel right (and up) and the NDC square's image is the screen moved half a pixel \
-             right and up. Its lower-left corner lands on the centre of pixel (0, 0), its \
-             upper-right one on the centre of pixel (W, H), a whole pixel off the screen, and \
-             NDC's last half pixel along each axis lands off the screen too. Each pixel \
-             centre's NDC lands on a pixel corner, halfway between pixels, where round-off \
-             picks the pixel.",
-            "The OpenGL lines are the booklet's resize() corrected (ERRATA 1 and 2); steps \
-             stop only at the mapping, lines 1–4.",
-            "Drag p on the grid; its NDC coordinates follow.",
-        ]
+    fn version(&self) -> usize {
+        usize::from(self.convention == "edges")
     }
     fn params(&self) -> Vec<Param> {
         vec![
@@ -329,17 +327,9 @@ impl Lesson for Ndc {
             "yn" => self.p[1] = coord(text)?,
             "range" => self.range = parse_choice(name, text, RANGES)?,
             "convention" => self.convention = parse_choice(name, text, CONVENTIONS)?,
-            _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes xn yn range convention width \
-                     height)"
-                ))
-            }
+            _ => return Err(unknown_param(name, "xn yn range convention width height")),
         }
         Ok(())
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

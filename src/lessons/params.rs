@@ -280,3 +280,9 @@ pub fn set_screen(
     };
     Some(parse_int(name, text, 1..=MAX_SIDE).map(|v| *slot = v))
 }
+
+/// The refusal of a name that is not one of the lesson's inputs, listing the ones it `takes`
+/// ("x0 y0 x1 y1 width height").
+pub fn unknown_param(name: &str, takes: &str) -> String {
+    format!("unknown parameter '{name}' (this lesson takes {takes})")
+}

@@ -1,7 +1,7 @@
 //! Lesson `perspective`: §1.6.1, perspective-correct (hyperbolic) interpolation.
 
-use super::params::{parse_color, parse_num, screen_params, set_screen};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
+use super::params::{parse_color, parse_num, screen_params, set_screen, unknown_param};
+use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::perspective::{perspective_line, HPoint};
 use crate::algo::{PVec, Screen};
 use crate::trace::{Step, Trace, Value};
@@ -101,35 +101,32 @@ impl Perspective {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "perspective",
+    section: "1.6.1",
+    title: "Perspective-correct interpolation",
+    versions: &[Version {
+        caption: "§1.6.1 — hyperbolic interpolation along a line",
+        listing: &LISTING,
+    }],
+    notes: &[
+        "Each end is (x, y, w) with a colour; it is drawn at (x/w, y/w). A larger w is \
+         farther away.",
+        "The pixels written carry the perspective-correct colour. The strip two rows below \
+         shows, for comparison, the colour plain linear interpolation across the screen \
+         would give: the far end's colour takes over too early.",
+        "The default is the booklet's worked example, scaled by 8 and moved onto the \
+         screen; its middle pixel is pixel 10.",
+        "The handles p1 and p2 are the ends of the booklet's worked example, which calls them \
+         p0 and p1; line 1 maps them to p1′ and p2′, and line 2 orders those along i as \
+         Algorithm 1.1 does, p1′ the end with the smaller i.",
+    ],
+};
+
 impl Lesson for Perspective {
-    fn id(&self) -> &'static str {
-        "perspective"
-    }
-    fn section(&self) -> &'static str {
-        "1.6.1"
-    }
-    fn title(&self) -> &'static str {
-        "Perspective-correct interpolation"
-    }
-    fn caption(&self) -> &'static str {
-        "§1.6.1 — hyperbolic interpolation along a line"
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        &LISTING
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "Each end is (x, y, w) with a colour; it is drawn at (x/w, y/w). A larger w is \
-             farther away.",
-            "The pixels written carry the perspective-correct colour. The strip two rows below \
-             shows, for comparison, the colour plain linear interpolation across the screen \
-             would give: the far end's colour takes over too early.",
-            "The default is the booklet's worked example, scaled by 8 and moved onto the \
-             screen; its middle pixel is pixel 10.",
-            "The handles p1 and p2 are the ends of the booklet's worked example, which calls them \
-             p0 and p1; line 1 maps them to p1′ and p2′, and line 2 orders those along i as \
-             Algorithm 1.1 does, p1′ the end with the smaller i.",
-        ]
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
     fn params(&self) -> Vec<Param> {
         const DOCS: [[&str; 4]; 2] = [
@@ -177,12 +174,7 @@ impl Lesson for Perspective {
                 return Ok(());
             }
         }
-        Err(format!(
-            "unknown parameter '{name}' (this lesson takes x0 y0 w0 c0 x1 y1 w1 c1 width height)"
-        ))
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
+        Err(unknown_param(name, "x0 y0 w0 c0 x1 y1 w1 c1 width height"))
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

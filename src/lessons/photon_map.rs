@@ -6,8 +6,10 @@
 
 use glam::DVec3;
 
-use super::params::{parse_choice, parse_int, parse_num};
-use super::{full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark, Param, Role};
+use super::params::{parse_choice, parse_int, parse_num, unknown_param};
+use super::{
+    full_view_of, line, About, FullView, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
+};
 use crate::algo::photon::{direct, problem, shoot, solid_angle, Flight, PhotonMap, Setup};
 use crate::algo::Screen;
 use crate::trace::{Fragment, Recorder, Step, Trace, Value};
@@ -324,37 +326,34 @@ impl PhotonMapLesson {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "photon-map",
+    section: "2.7",
+    title: "Photon mapping and caustics",
+    versions: &[Version {
+        caption: "§2.7 — photons from the light, through glass, onto the floor",
+        listing: &LISTING,
+    }],
+    notes: &[
+        "The booklet gives no listing for §2.7; this one shoots caustic photons only: \
+         every photon aims at the glass sphere, so none is wasted on the open floor, \
+         which the direct light (a shadow ray per point) already handles.",
+        "Left, the floor from above (x →, z ↑), each pixel 0.2 wide, with every stored \
+         photon as a dot. Right, the side view: drag the light or the sphere. The first \
+         three photons are followed line by line; after them one step per photon.",
+        "The direct light alone leaves a plain shadow (show = direct); the photons fill \
+         it with the focused caustic (show = caustic). A bigger R is smoother but blurs \
+         the caustic; fewer photons make it noisy. Index 1.0 bends nothing: the photons \
+         then give back exactly the light the shadow removed.",
+        "Glass here transmits every photon (no Fresnel reflection). The light shines \
+         with intensity I = 40 in every direction; each photon carries I·Ω / N.",
+    ],
+};
+
 impl Lesson for PhotonMapLesson {
-    fn id(&self) -> &'static str {
-        "photon-map"
-    }
-    fn section(&self) -> &'static str {
-        "2.7"
-    }
-    fn title(&self) -> &'static str {
-        "Photon mapping and caustics"
-    }
-    fn caption(&self) -> &'static str {
-        "§2.7 — photons from the light, through glass, onto the floor"
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        &LISTING
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "The booklet gives no listing for §2.7; this one shoots caustic photons only: \
-             every photon aims at the glass sphere, so none is wasted on the open floor, \
-             which the direct light (a shadow ray per point) already handles.",
-            "Left, the floor from above (x →, z ↑), each pixel 0.2 wide, with every stored \
-             photon as a dot. Right, the side view: drag the light or the sphere. The first \
-             three photons are followed line by line; after them one step per photon.",
-            "The direct light alone leaves a plain shadow (show = direct); the photons fill \
-             it with the focused caustic (show = caustic). A bigger R is smoother but blurs \
-             the caustic; fewer photons make it noisy. Index 1.0 bends nothing: the photons \
-             then give back exactly the light the shadow removed.",
-            "Glass here transmits every photon (no Fresnel reflection). The light shines \
-             with intensity I = 40 in every direction; each photon carries I·Ω / N.",
-        ]
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
     fn params(&self) -> Vec<Param> {
         vec![
@@ -443,9 +442,9 @@ impl Lesson for PhotonMapLesson {
             "px" => next.pixel.0 = parse_int(name, text, 0..=SIDE - 1)?,
             "py" => next.pixel.1 = parse_int(name, text, 0..=SIDE - 1)?,
             _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes photons radius index show \
-                     seed lx ly cx cy px py)"
+                return Err(unknown_param(
+                    name,
+                    "photons radius index show seed lx ly cx cy px py",
                 ))
             }
         }
@@ -454,9 +453,6 @@ impl Lesson for PhotonMapLesson {
         }
         *self = next;
         Ok(())
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(SCREEN_W, SIDE)

@@ -1,7 +1,7 @@
 //! Lesson `polygon-fill`: §1.5, the edge-table polygon fill (even-odd).
 
-use super::params::{parse_num, screen_params, set_screen};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
+use super::params::{parse_num, screen_params, set_screen, unknown_param};
+use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::polygon::{polygon_fill, MAX_VERTICES};
 use crate::algo::Screen;
 use crate::trace::{Step, Trace, Value};
@@ -106,30 +106,27 @@ fn parse_points(text: &str) -> Result<Vec<[f64; 2]>, String> {
     Ok(points)
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "polygon-fill",
+    section: "1.5",
+    title: "Polygon fill with an edge table",
+    versions: &[Version {
+        caption: "§1.5 — edge-table scanline fill (even-odd)",
+        listing: &LISTING,
+    }],
+    notes: &[
+        "Drag the vertices; Add vertex splits the longest edge, Remove vertex takes the \
+         last one away. Edges may cross.",
+        "The global edge table holds the edges not yet reached; the active edge table the \
+         ones the current row crosses, each with its x on this row (a DDA per edge).",
+        "The default star crosses itself: the even-odd rule leaves its centre empty.",
+    ],
+};
+
 impl Lesson for PolygonFill {
-    fn id(&self) -> &'static str {
-        "polygon-fill"
-    }
-    fn section(&self) -> &'static str {
-        "1.5"
-    }
-    fn title(&self) -> &'static str {
-        "Polygon fill with an edge table"
-    }
-    fn caption(&self) -> &'static str {
-        "§1.5 — edge-table scanline fill (even-odd)"
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        &LISTING
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "Drag the vertices; Add vertex splits the longest edge, Remove vertex takes the \
-             last one away. Edges may cross.",
-            "The global edge table holds the edges not yet reached; the active edge table the \
-             ones the current row crosses, each with its x on this row (a DDA per edge).",
-            "The default star crosses itself: the even-odd rule leaves its centre empty.",
-        ]
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
     fn params(&self) -> Vec<Param> {
         vec![Param::points(
@@ -148,16 +145,9 @@ impl Lesson for PolygonFill {
         }
         match name {
             "points" => self.points = parse_points(text)?,
-            _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes points=x,y;x,y;… width height)"
-                ))
-            }
+            _ => return Err(unknown_param(name, "points=x,y;x,y;… width height")),
         }
         Ok(())
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

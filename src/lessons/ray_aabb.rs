@@ -2,11 +2,11 @@
 
 use glam::DVec3;
 
-use super::params::{screen_params, set_screen};
+use super::params::{screen_params, set_screen, unknown_param};
 use super::ray_inputs::{
     drag_ray, dragged, ray_handles, ray_marks, set_vec3, t_result, vec3_params, xy, DIR, ORIGIN,
 };
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
+use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::rays::{ray_aabb_read, Ray};
 use crate::algo::{Reading, Screen};
 use crate::trace::{Step, Trace, Value};
@@ -94,38 +94,41 @@ impl Default for RayAabb {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "ray-aabb",
+    section: "2.3.3",
+    title: "Ray–box (AABB) intersection",
+    versions: &[
+        Version {
+            caption: "§2.3.3 — ray–AABB by slabs (corrected)",
+            listing: &LISTING,
+        },
+        Version {
+            caption: "§2.3.3 — ray–AABB by slabs as printed",
+            listing: &PRINTED,
+        },
+    ],
+    notes: &[
+        "Each slab is the space between two parallel planes of the box. Along the ray it \
+         is an interval of t, drawn as a bar beside the ray (x slab below, y slab above); \
+         the thick stretch is what is left of [0, ∞) after each intersection.",
+        "The ray hits the box where all the intervals overlap: at the start of what is \
+         left. A ray starting inside hits at t = 0.",
+        "The z slab is taken too (z from the link, −2 … 2 by default); the drawing shows x \
+         and y.",
+    ],
+};
+
 impl Lesson for RayAabb {
-    fn id(&self) -> &'static str {
-        "ray-aabb"
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
-    fn section(&self) -> &'static str {
-        "2.3.3"
-    }
-    fn title(&self) -> &'static str {
-        "Ray–box (AABB) intersection"
-    }
-    fn caption(&self) -> &'static str {
+    fn version(&self) -> usize {
         match self.reading {
-            Reading::Corrected => "§2.3.3 — ray–AABB by slabs (corrected)",
-            Reading::Printed => "§2.3.3 — ray–AABB by slabs as printed",
+            Reading::Corrected => 0,
+            Reading::Printed => 1,
         }
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        match self.reading {
-            Reading::Corrected => &LISTING,
-            Reading::Printed => &PRINTED,
-        }
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "Each slab is the space between two parallel planes of the box. Along the ray it \
-             is an interval of t, drawn as a bar beside the ray (x slab below, y slab above); \
-             the thick stretch is what is left of [0, ∞) after each intersection.",
-            "The ray hits the box where all the intervals overlap: at the start of what is \
-             left. A ray starting inside hits at t = 0.",
-            "The z slab is taken too (z from the link, −2 … 2 by default); the drawing shows x \
-             and y.",
-        ]
     }
     fn params(&self) -> Vec<Param> {
         let mut p = super::ray_inputs::ray_params(&self.ray);
@@ -176,13 +179,10 @@ impl Lesson for RayAabb {
                 Reading::from_name(super::params::parse_choice(name, text, Reading::NAMES)?);
             return Ok(());
         }
-        Err(format!(
-            "unknown parameter '{name}' (this lesson takes ox oy oz dx dy dz minx miny minz maxx \
-             maxy maxz listing width height)"
+        Err(unknown_param(
+            name,
+            "ox oy oz dx dy dz minx miny minz maxx maxy maxz listing width height",
         ))
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

@@ -3,9 +3,10 @@
 
 use glam::DVec3;
 
-use super::params::{parse_choice, parse_num, screen_params, set_screen};
+use super::params::{parse_choice, parse_num, screen_params, set_screen, unknown_param};
 use super::{
-    fixed, full_view_factor, full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark, Param,
+    fixed, full_view_factor, full_view_of, line, About, FullView, Handle, Lesson, ListingLine,
+    Mark, Param, Version,
 };
 use crate::algo::camera::{shade, Camera, Projection};
 use crate::algo::rays::Ray;
@@ -198,41 +199,47 @@ impl RayGeneration {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "ray-generation",
+    section: "2.2",
+    title: "Primary rays and projections",
+    versions: &[
+        Version {
+            caption: "§2.2 — perspective rays",
+            listing: &PERSPECTIVE,
+        },
+        Version {
+            caption: "§2.2 — fish-eye rays",
+            listing: &FISH_EYE,
+        },
+        Version {
+            caption: "§2.2 — cylindrical rays",
+            listing: &CYLINDRICAL,
+        },
+    ],
+    notes: &[
+        "The image is the grid: each pixel is one ray from the eye, coloured by the \
+         nearest thing it hits (three spheres on a checkered ground, lit from above, or \
+         the sky). The first steps follow the chosen pixel (drag its handle); the \
+         rest fill in the image.",
+        "Perspective keeps straight lines straight; fish-eye fits 180° into the unit disc \
+         and bends them; cylindrical bends only horizontal lines, like a panorama.",
+        "θ is half the field of view, in degrees (fish-eye ignores it: it always sees \
+         180° across the disc).",
+    ],
+};
+
 impl Lesson for RayGeneration {
-    fn id(&self) -> &'static str {
-        "ray-generation"
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
-    fn section(&self) -> &'static str {
-        "2.2"
-    }
-    fn title(&self) -> &'static str {
-        "Primary rays and projections"
-    }
-    fn caption(&self) -> &'static str {
+    fn version(&self) -> usize {
         match self.projection {
-            Projection::Perspective => "§2.2 — perspective rays",
-            Projection::FishEye => "§2.2 — fish-eye rays",
-            Projection::Cylindrical => "§2.2 — cylindrical rays",
+            Projection::Perspective => 0,
+            Projection::FishEye => 1,
+            Projection::Cylindrical => 2,
         }
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        match self.projection {
-            Projection::Perspective => &PERSPECTIVE,
-            Projection::FishEye => &FISH_EYE,
-            Projection::Cylindrical => &CYLINDRICAL,
-        }
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "The image is the grid: each pixel is one ray from the eye, coloured by the \
-             nearest thing it hits (three spheres on a checkered ground, lit from above, or \
-             the sky). The first steps follow the chosen pixel (drag its handle); the \
-             rest fill in the image.",
-            "Perspective keeps straight lines straight; fish-eye fits 180° into the unit disc \
-             and bends them; cylindrical bends only horizontal lines, like a panorama.",
-            "θ is half the field of view, in degrees (fish-eye ignores it: it always sees \
-             180° across the disc).",
-        ]
     }
     fn params(&self) -> Vec<Param> {
         vec![
@@ -288,17 +295,9 @@ impl Lesson for RayGeneration {
             }
             "px" => self.pixel.0 = super::params::parse_int(name, text, 0..=1023)?,
             "py" => self.pixel.1 = super::params::parse_int(name, text, 0..=1023)?,
-            _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes projection theta px py width \
-                     height)"
-                ))
-            }
+            _ => return Err(unknown_param(name, "projection theta px py width height")),
         }
         Ok(())
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

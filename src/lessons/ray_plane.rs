@@ -2,12 +2,12 @@
 
 use glam::DVec3;
 
-use super::params::{screen_params, set_screen};
+use super::params::{screen_params, set_screen, unknown_param};
 use super::ray_inputs::{
     drag_ray, dragged, num, ray_handles, ray_marks, set_vec3, t_result, vec3_params, xy, DIR,
     ORIGIN,
 };
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
+use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::rays::{ray_plane, Ray};
 use crate::algo::Screen;
 use crate::trace::{Step, Trace};
@@ -80,31 +80,28 @@ impl Default for RayPlane {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "ray-plane",
+    section: "2.3.1",
+    title: "Ray–plane intersection",
+    versions: &[Version {
+        caption: "§2.3.1 — ray–plane intersection",
+        listing: &LISTING,
+    }],
+    notes: &[
+        "Drawn to scale in the plane z = 0: the plane is the line through p across n. The \
+         dashed segment is ro's distance to the plane, dist; each unit of t changes it by \
+         speed = rd·n ÷ ‖n‖, so t = −dist ÷ speed.",
+        "Neither rd nor n needs unit length: their lengths cancel in t.",
+        "Buttons set the named cases: a hit, a parallel ray (rd·n = 0) and a plane behind \
+         the origin (t < 0).",
+    ],
+};
+
 impl Lesson for RayPlane {
-    fn id(&self) -> &'static str {
-        "ray-plane"
-    }
-    fn section(&self) -> &'static str {
-        "2.3.1"
-    }
-    fn title(&self) -> &'static str {
-        "Ray–plane intersection"
-    }
-    fn caption(&self) -> &'static str {
-        "§2.3.1 — ray–plane intersection"
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        &LISTING
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "Drawn to scale in the plane z = 0: the plane is the line through p across n. The \
-             dashed segment is ro's distance to the plane, dist; each unit of t changes it by \
-             speed = rd·n ÷ ‖n‖, so t = −dist ÷ speed.",
-            "Neither rd nor n needs unit length: their lengths cancel in t.",
-            "Buttons set the named cases: a hit, a parallel ray (rd·n = 0) and a plane behind \
-             the origin (t < 0).",
-        ]
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
     fn params(&self) -> Vec<Param> {
         let mut p = super::ray_inputs::ray_params(&self.ray);
@@ -144,13 +141,10 @@ impl Lesson for RayPlane {
                 return done;
             }
         }
-        Err(format!(
-            "unknown parameter '{name}' (this lesson takes ox oy oz dx dy dz px py pz nx ny nz \
-             width height)"
+        Err(unknown_param(
+            name,
+            "ox oy oz dx dy dz px py pz nx ny nz width height",
         ))
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

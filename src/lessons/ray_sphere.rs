@@ -2,12 +2,12 @@
 
 use glam::DVec3;
 
-use super::params::{parse_num, screen_params, set_screen};
+use super::params::{parse_num, screen_params, set_screen, unknown_param};
 use super::ray_inputs::{
     drag_ray, dragged, num, ray_handles, ray_marks, set_vec3, t_result, vec3_params, xy, DIR,
     ORIGIN,
 };
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
+use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::rays::{ray_sphere_read, Ray};
 use crate::algo::{Reading, Screen};
 use crate::trace::{Step, Trace};
@@ -92,39 +92,42 @@ impl Default for RaySphere {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "ray-sphere",
+    section: "2.3.2",
+    title: "Ray–sphere intersection",
+    versions: &[
+        Version {
+            caption: "Algorithm 2.1 — ray–sphere intersection (corrected)",
+            listing: &LISTING,
+        },
+        Version {
+            caption: "Algorithm 2.1 — ray–sphere intersection as printed",
+            listing: &PRINTED,
+        },
+    ],
+    notes: &[
+        "Drawn to scale in the plane z = 0, one cell per unit: the ray ro + t·rd with rd \
+         as an arrow (one unit of t), the sphere's section, the point of closest approach \
+         at tc with its distance d from c, and the hit at tc ∓ toffset.",
+        "rd is deliberately not of unit length: compare tc with the booklet's tc in the \
+         variables; only the corrected one lands on the closest point.",
+        "Buttons set the named cases: a plain hit, an origin inside (the exit is the hit), \
+         a tangent ray (d = r) and a miss.",
+        "z components (from the link) are used in the maths; the drawing shows x and y.",
+    ],
+};
+
 impl Lesson for RaySphere {
-    fn id(&self) -> &'static str {
-        "ray-sphere"
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
-    fn section(&self) -> &'static str {
-        "2.3.2"
-    }
-    fn title(&self) -> &'static str {
-        "Ray–sphere intersection"
-    }
-    fn caption(&self) -> &'static str {
+    fn version(&self) -> usize {
         match self.reading {
-            Reading::Corrected => "Algorithm 2.1 — ray–sphere intersection (corrected)",
-            Reading::Printed => "Algorithm 2.1 — ray–sphere intersection as printed",
+            Reading::Corrected => 0,
+            Reading::Printed => 1,
         }
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        match self.reading {
-            Reading::Corrected => &LISTING,
-            Reading::Printed => &PRINTED,
-        }
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "Drawn to scale in the plane z = 0, one cell per unit: the ray ro + t·rd with rd \
-             as an arrow (one unit of t), the sphere's section, the point of closest approach \
-             at tc with its distance d from c, and the hit at tc ∓ toffset.",
-            "rd is deliberately not of unit length: compare tc with the booklet's tc in the \
-             variables; only the corrected one lands on the closest point.",
-            "Buttons set the named cases: a plain hit, an origin inside (the exit is the hit), \
-             a tangent ray (d = r) and a miss.",
-            "z components (from the link) are used in the maths; the drawing shows x and y.",
-        ]
     }
     fn params(&self) -> Vec<Param> {
         let mut p = super::ray_inputs::ray_params(&self.ray);
@@ -175,14 +178,11 @@ impl Lesson for RaySphere {
                     Reading::from_name(super::params::parse_choice(name, text, Reading::NAMES)?);
                 Ok(())
             }
-            _ => Err(format!(
-                "unknown parameter '{name}' (this lesson takes ox oy oz dx dy dz cx cy cz r \
-                 listing width height)"
+            _ => Err(unknown_param(
+                name,
+                "ox oy oz dx dy dz cx cy cz r listing width height",
             )),
         }
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

@@ -4,10 +4,10 @@
 
 use glam::DVec3;
 
-use super::params::{parse_choice, parse_int};
+use super::params::{parse_choice, parse_int, unknown_param};
 use super::{
-    fixed, full_view_factor, full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark,
-    Param, Role,
+    fixed, full_view_factor, full_view_of, line, About, FullView, Handle, Lesson, ListingLine,
+    Mark, Param, Role, Version,
 };
 use crate::algo::camera::Camera;
 use crate::algo::raytrace::{
@@ -205,37 +205,31 @@ fn node_vars(k: usize, node: &Node) -> Vec<Var> {
     v
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "raytrace",
+    section: "2.6",
+    title: "Ray tracing: shadows, mirrors, glass",
+    versions: &[Version { caption: "§2.6 — recursive ray tracing", listing: &LISTING }],
+    notes: &[
+        "Left, the image (one ray tree per pixel); right, the scene seen from above (z \
+         up the page, away from the eye; x to the left, as in the image): spheres, the box, the triangle, the eye and the light. \
+         The chosen pixel's rays are drawn there, the current one thick: primary (black), \
+         shadow (dashed), reflection (pink) and refraction (green).",
+        "Drag the pixel handle onto the mirror or the glass sphere to follow the tree \
+         further (to depth 4). The variables give each ray's origin, direction, t, hit \
+         point and normal and the lighting terms at its hit.",
+        "offset = off starts secondary rays on the surface itself: the ground and spheres \
+         catch their own shadow rays and speckle.",
+        "scene = room is the global-illumination lesson's room, all matte: here a flat \
+         ambient term stands in for the light the walls bounce, which that lesson \
+         traces.",
+    ],
+};
+
 impl Lesson for Raytrace {
-    fn id(&self) -> &'static str {
-        "raytrace"
-    }
-    fn section(&self) -> &'static str {
-        "2.6"
-    }
-    fn title(&self) -> &'static str {
-        "Ray tracing: shadows, mirrors, glass"
-    }
-    fn caption(&self) -> &'static str {
-        "§2.6 — recursive ray tracing"
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        &LISTING
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "Left, the image (one ray tree per pixel); right, the scene seen from above (z \
-             up the page, away from the eye; x to the left, as in the image): spheres, the box, the triangle, the eye and the light. \
-             The chosen pixel's rays are drawn there, the current one thick: primary (black), \
-             shadow (dashed), reflection (pink) and refraction (green).",
-            "Drag the pixel handle onto the mirror or the glass sphere to follow the tree \
-             further (to depth 4). The variables give each ray's origin, direction, t, hit \
-             point and normal and the lighting terms at its hit.",
-            "offset = off starts secondary rays on the surface itself: the ground and spheres \
-             catch their own shadow rays and speckle.",
-            "scene = room is the global-illumination lesson's room, all matte: here a flat \
-             ambient term stands in for the light the walls bounce, which that lesson \
-             traces.",
-        ]
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
     fn params(&self) -> Vec<Param> {
         vec![
@@ -251,16 +245,9 @@ impl Lesson for Raytrace {
             "px" => self.pixel.0 = parse_int(name, text, 0..=IMAGE_W - 1)?,
             "py" => self.pixel.1 = parse_int(name, text, 0..=SCREEN_H - 1)?,
             "offset" => self.offset = parse_choice(name, text, OFFSETS)? == "on",
-            _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes scene px py offset)"
-                ))
-            }
+            _ => return Err(unknown_param(name, "scene px py offset")),
         }
         Ok(())
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(SCREEN_W, SCREEN_H)

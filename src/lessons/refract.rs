@@ -2,9 +2,9 @@
 
 use glam::DVec3;
 
-use super::params::{parse_num, screen_params, set_screen};
+use super::params::{parse_num, screen_params, set_screen, unknown_param};
 use super::ray_inputs::{dragged, set_vec3, vec3_params, xy};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
+use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::refract::{refract_read, Bent};
 use crate::algo::{Reading, Screen};
 use crate::trace::{Step, Trace, Value};
@@ -126,38 +126,41 @@ impl Refract {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "refract",
+    section: "2.6.3",
+    title: "Refraction (Snell's law)",
+    versions: &[
+        Version {
+            caption: "§2.6.3 — the transmitted ray, corrected",
+            listing: &LISTING,
+        },
+        Version {
+            caption: "§2.6.3 — the transmitted ray as printed",
+            listing: &PRINTED,
+        },
+    ],
+    notes: &[
+        "The surface through the middle of the grid, n its normal, e the unit vector back \
+         toward where the ray came from: the ray arrives along −e, and leaves along T.",
+        "Snell's law: n1 sin θ1 = n2 sin θ2, both printed in the variables. From the denser \
+         medium past the critical angle (sin θ2 would exceed 1) all the light is \
+         reflected.",
+        "Drag the eye handle to change the angle of incidence, and the normal's tip to \
+         tilt the surface; the buttons set the named cases.",
+    ],
+};
+
 impl Lesson for Refract {
-    fn id(&self) -> &'static str {
-        "refract"
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
-    fn section(&self) -> &'static str {
-        "2.6.3"
-    }
-    fn title(&self) -> &'static str {
-        "Refraction (Snell's law)"
-    }
-    fn caption(&self) -> &'static str {
+    fn version(&self) -> usize {
         match self.reading {
-            Reading::Corrected => "§2.6.3 — the transmitted ray, corrected",
-            Reading::Printed => "§2.6.3 — the transmitted ray as printed",
+            Reading::Corrected => 0,
+            Reading::Printed => 1,
         }
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        match self.reading {
-            Reading::Corrected => &LISTING,
-            Reading::Printed => &PRINTED,
-        }
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "The surface through the middle of the grid, n its normal, e the unit vector back \
-             toward where the ray came from: the ray arrives along −e, and leaves along T.",
-            "Snell's law: n1 sin θ1 = n2 sin θ2, both printed in the variables. From the denser \
-             medium past the critical angle (sin θ2 would exceed 1) all the light is \
-             reflected.",
-            "Drag the eye handle to change the angle of incidence, and the normal's tip to \
-             tilt the surface; the buttons set the named cases.",
-        ]
     }
     fn params(&self) -> Vec<Param> {
         let mut p: Vec<Param> = Vec::new();
@@ -227,16 +230,13 @@ impl Lesson for Refract {
                     Reading::from_name(super::params::parse_choice(name, text, Reading::NAMES)?)
             }
             _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes ex ey ez nx ny nz n1 n2 \
-                     listing width height)"
+                return Err(unknown_param(
+                    name,
+                    "ex ey ez nx ny nz n1 n2 listing width height",
                 ))
             }
         }
         Ok(())
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

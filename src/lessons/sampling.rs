@@ -1,9 +1,10 @@
 //! Lesson `sampling`: §2.8, sub-sampling, super-sampling and image-space importance sampling
 //! of the ray-traced scene, with the rays spent per pixel.
 
-use super::params::{parse_choice, parse_int, parse_num};
+use super::params::{parse_choice, parse_int, parse_num, unknown_param};
 use super::{
-    full_view_factor, full_view_of, line, FullView, Handle, Lesson, ListingLine, Mark, Param, Role,
+    full_view_factor, full_view_of, line, About, FullView, Handle, Lesson, ListingLine, Mark,
+    Param, Role, Version,
 };
 use crate::algo::camera::Camera;
 use crate::algo::raytrace::{demo_camera, demo_scene, trace, Kind, Scene};
@@ -373,42 +374,46 @@ impl Sampling {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "sampling",
+    section: "2.8",
+    title: "Sub-, super- and importance sampling",
+    versions: &[
+        Version {
+            caption: "§2.8 — one ray per pixel",
+            listing: &ONE,
+        },
+        Version {
+            caption: "§2.8 — sub-sampling: fewer rays, interpolated",
+            listing: &SUB,
+        },
+        Version {
+            caption: "§2.8 — super-sampling: n × n jittered rays per pixel",
+            listing: &SUPER,
+        },
+        Version {
+            caption: "§2.8 — image-space importance sampling",
+            listing: &ADAPTIVE,
+        },
+    ],
+    notes: &[
+        "The scene is the raytrace lesson's. Beside the grid is the same image with one \
+         ray per pixel at 8× the resolution, the reference the samplings approximate.",
+        "show = rays draws how many rays each pixel cost as a heat map (dark few, bright \
+         many); the last step compares the total with one ray per pixel.",
+        "adaptive spends its extra rays only where a pixel differs from a neighbour: the \
+         edges, the checks and the reflections. Jitter is from a fixed hash of the pixel \
+         and the seed, so a permalink gives the same image.",
+    ],
+};
+
 impl Lesson for Sampling {
-    fn id(&self) -> &'static str {
-        "sampling"
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
-    fn section(&self) -> &'static str {
-        "2.8"
-    }
-    fn title(&self) -> &'static str {
-        "Sub-, super- and importance sampling"
-    }
-    fn caption(&self) -> &'static str {
-        match self.method {
-            "sub" => "§2.8 — sub-sampling: fewer rays, interpolated",
-            "super" => "§2.8 — super-sampling: n × n jittered rays per pixel",
-            "adaptive" => "§2.8 — image-space importance sampling",
-            _ => "§2.8 — one ray per pixel",
-        }
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        match self.method {
-            "sub" => &SUB,
-            "super" => &SUPER,
-            "adaptive" => &ADAPTIVE,
-            _ => &ONE,
-        }
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "The scene is the raytrace lesson's. Beside the grid is the same image with one \
-             ray per pixel at 8× the resolution, the reference the samplings approximate.",
-            "show = rays draws how many rays each pixel cost as a heat map (dark few, bright \
-             many); the last step compares the total with one ray per pixel.",
-            "adaptive spends its extra rays only where a pixel differs from a neighbour: the \
-             edges, the checks and the reflections. Jitter is from a fixed hash of the pixel \
-             and the seed, so a permalink gives the same image.",
-        ]
+    fn version(&self) -> usize {
+        METHODS.iter().position(|&m| m == self.method).unwrap_or(0)
     }
     fn params(&self) -> Vec<Param> {
         let mut p = vec![Param::choice(
@@ -490,17 +495,9 @@ impl Lesson for Sampling {
             "show" => self.show = parse_choice(name, text, SHOWS)?,
             "px" => self.pixel.0 = parse_int(name, text, 0..=W - 1)?,
             "py" => self.pixel.1 = parse_int(name, text, 0..=H - 1)?,
-            _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes method k n threshold seed show \
-                     px py)"
-                ))
-            }
+            _ => return Err(unknown_param(name, "method k n threshold seed show px py")),
         }
         Ok(())
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(W, H)

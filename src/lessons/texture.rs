@@ -1,10 +1,12 @@
 //! Lesson `texture`: §1.7, a textured quad in perspective: texture coordinates per fragment,
 //! the texel looked up, filtering and mip-mapping, procedural textures and bump mapping.
 
-use super::params::{parse_choice, parse_num, parse_numbers, screen_params, set_screen};
+use super::params::{
+    parse_choice, parse_num, parse_numbers, screen_params, set_screen, unknown_param,
+};
 use super::{
-    fixed, full_view_factor, full_view_of, line, upscale_corners, FullView, Handle, Lesson,
-    ListingLine, Mark, Param, Role,
+    fixed, full_view_factor, full_view_of, line, upscale_corners, About, FullView, Handle, Lesson,
+    ListingLine, Mark, Param, Role, Version,
 };
 use crate::algo::texture::{
     texture, Bump, Filter, Interp, MipChain, Options, Source, TexVertex, LEVEL_BLEND, LEVEL_RGB,
@@ -195,39 +197,36 @@ impl Texture {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "texture",
+    section: "1.7",
+    title: "Texture mapping and mip-maps",
+    versions: &[Version {
+        caption: "§1.7 — texture mapping in perspective",
+        listing: &LISTING,
+    }],
+    notes: &[
+        "A floor in perspective: its far edge has w = 5, so the texture shrinks there and \
+         each pixel spans several texels (ρ > 1). The right-hand panel is the texture \
+         itself, one cell per texel of level 0, at a level the current fragment reads, \
+         with the texels read there outlined; mipmap reads two levels, and the panel \
+         shows the one with the larger weight and names the other.",
+        "filter = nearest or bilinear samples level 0 only and shimmers in the distance; \
+         mipmap averages the right amount away. overlay = on colours each fragment by \
+         its level: orange 0, yellow-orange 1, yellow 2, green 3, blue 4.",
+        "interp = linear interpolates u and v directly: the checks' straight lines bend \
+         at the diagonal where the two triangles meet.",
+        "The -function textures compute the colour from (u, v) with no texels at all: \
+         nothing to average, so they alias in the distance. bump = phong tilts each \
+         fragment's normal by a bump map's slope and lights it; bump = gouraud lights \
+         only the four corners, where the flat normal sees no bumps: they vanish.",
+    ],
+};
+
 impl Lesson for Texture {
-    fn id(&self) -> &'static str {
-        "texture"
-    }
-    fn section(&self) -> &'static str {
-        "1.7"
-    }
-    fn title(&self) -> &'static str {
-        "Texture mapping and mip-maps"
-    }
-    fn caption(&self) -> &'static str {
-        "§1.7 — texture mapping in perspective"
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        &LISTING
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "A floor in perspective: its far edge has w = 5, so the texture shrinks there and \
-             each pixel spans several texels (ρ > 1). The right-hand panel is the texture \
-             itself, one cell per texel of level 0, at a level the current fragment reads, \
-             with the texels read there outlined; mipmap reads two levels, and the panel \
-             shows the one with the larger weight and names the other.",
-            "filter = nearest or bilinear samples level 0 only and shimmers in the distance; \
-             mipmap averages the right amount away. overlay = on colours each fragment by \
-             its level: orange 0, yellow-orange 1, yellow 2, green 3, blue 4.",
-            "interp = linear interpolates u and v directly: the checks' straight lines bend \
-             at the diagonal where the two triangles meet.",
-            "The -function textures compute the colour from (u, v) with no texels at all: \
-             nothing to average, so they alias in the distance. bump = phong tilts each \
-             fragment's normal by a bump map's slope and lights it; bump = gouraud lights \
-             only the four corners, where the flat normal sees no bumps: they vanish.",
-        ]
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
     fn params(&self) -> Vec<Param> {
         let o = self.options;
@@ -325,16 +324,13 @@ impl Lesson for Texture {
                 o.bump = pick(parse_choice(name, text, BUMPS)?, &BUMP_NAMES).unwrap_or(Bump::Off);
             }
             _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes corners repeat texture filter \
-                     interp overlay bump width height)"
+                return Err(unknown_param(
+                    name,
+                    "corners repeat texture filter interp overlay bump width height",
                 ))
             }
         }
         Ok(())
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

@@ -1,10 +1,12 @@
 //! Lesson `transparency`: §1.7, blending transparent triangles, sorted, unsorted or by
 //! per-pixel lists.
 
-use super::params::{parse_choice, parse_num, parse_numbers, screen_params, set_screen};
+use super::params::{
+    parse_choice, parse_num, parse_numbers, screen_params, set_screen, unknown_param,
+};
 use super::{
-    fixed, full_view_factor, full_view_of, join, line, upscale_corners, FullView, Handle, Lesson,
-    ListingLine, Mark, Param, Role,
+    fixed, full_view_factor, full_view_of, join, line, upscale_corners, About, FullView, Handle,
+    Lesson, ListingLine, Mark, Param, Role, Version,
 };
 use crate::algo::transparency::{transparency, Method, Surface, BACKGROUND};
 use crate::algo::Screen;
@@ -157,42 +159,48 @@ impl Transparency {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "transparency",
+    section: "1.7",
+    title: "Transparency",
+    versions: &[
+        Version {
+            caption: "§1.7 — transparency: opaque first, then far to near",
+            listing: &SORTED,
+        },
+        Version {
+            caption: "§1.7 — transparency: unsorted (wrong)",
+            listing: &UNSORTED,
+        },
+        Version {
+            caption: "§1.7 — transparency: per-pixel fragment lists",
+            listing: &PER_PIXEL,
+        },
+    ],
+    notes: &[
+        "R is nearest (z 0.2), B in the middle (0.4), G farthest (0.6), each half \
+         transparent; the orange O is opaque at z 0.5, the grey wall at 0.95.",
+        "sorted draws G, B, R. unsorted keeps R, G, B: where G or B overlaps R it is \
+         blended over R as if it were nearer, so those overlaps take the wrong colour. \
+         per-pixel sorts each pixel's own fragments, which stays right even when \
+         triangles cut through each other (tilt one with its corners' z in the link), at \
+         the cost of storing them all.",
+        "O is opaque: R and B, nearer, are blended over it; a transparent fragment behind \
+         it is discarded (drag G under O to see).",
+    ],
+};
+
 impl Lesson for Transparency {
-    fn id(&self) -> &'static str {
-        "transparency"
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
-    fn section(&self) -> &'static str {
-        "1.7"
-    }
-    fn title(&self) -> &'static str {
-        "Transparency"
-    }
-    fn caption(&self) -> &'static str {
+    fn version(&self) -> usize {
         match self.method {
-            Method::Sorted => "§1.7 — transparency: opaque first, then far to near",
-            Method::Unsorted => "§1.7 — transparency: unsorted (wrong)",
-            Method::PerPixel => "§1.7 — transparency: per-pixel fragment lists",
+            Method::Sorted => 0,
+            Method::Unsorted => 1,
+            Method::PerPixel => 2,
         }
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        match self.method {
-            Method::Sorted => &SORTED,
-            Method::Unsorted => &UNSORTED,
-            Method::PerPixel => &PER_PIXEL,
-        }
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "R is nearest (z 0.2), B in the middle (0.4), G farthest (0.6), each half \
-             transparent; the orange O is opaque at z 0.5, the grey wall at 0.95.",
-            "sorted draws G, B, R. unsorted keeps R, G, B: where G or B overlaps R it is \
-             blended over R as if it were nearer, so those overlaps take the wrong colour. \
-             per-pixel sorts each pixel's own fragments, which stays right even when \
-             triangles cut through each other (tilt one with its corners' z in the link), at \
-             the cost of storing them all.",
-            "O is opaque: R and B, nearer, are blended over it; a transparent fragment behind \
-             it is discarded (drag G under O to see).",
-        ]
     }
     fn outline_overdraw(&self) -> bool {
         false
@@ -256,17 +264,9 @@ impl Lesson for Transparency {
                     _ => Method::Sorted,
                 }
             }
-            _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes r g b o alpha order width \
-                     height)"
-                ))
-            }
+            _ => return Err(unknown_param(name, "r g b o alpha order width height")),
         }
         Ok(())
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

@@ -1,8 +1,10 @@
 //! Lesson `triangle-fill`: §1.5, Algorithm 1.2, the double-DDA triangle fill.
 
 use super::line_inputs::xy;
-use super::params::{parse_choice, parse_color, parse_num, screen_params, set_screen};
-use super::{fixed, line, Handle, Lesson, ListingLine, Mark, Param, Role};
+use super::params::{
+    parse_choice, parse_color, parse_num, screen_params, set_screen, unknown_param,
+};
+use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::dda_line::line_point;
 use crate::algo::triangle::triangle;
 use crate::algo::Screen;
@@ -140,34 +142,31 @@ impl TriangleFill {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "triangle-fill",
+    section: "1.5",
+    title: "Triangle fill (double DDA)",
+    versions: &[Version {
+        caption: "Algorithm 1.2 — double-DDA triangle fill",
+        listing: &LISTING,
+    }],
+    notes: &[
+        "A pixel is filled when its centre is inside: ymin ≤ Y < ymax and \
+         x_left(Y) ≤ X < x_right(Y). Left and bottom edges are in, right and top out.",
+        "Each corner is named as line 1 sorts it, pb, pm or pt from the bottom up (drag one \
+         past another and the names change places). Turn on the second triangle: it shares \
+         an edge with the first, and no pixel along it is written twice (a pixel written \
+         twice would be outlined) nor left out; a corner of both has a name in each, the \
+         first triangle's first (pm, pb).",
+        "Every attribute rides along in the vector: the colour of each fragment is \
+         interpolated up the edges and then along the span.",
+    ],
+};
+
 impl Lesson for TriangleFill {
-    fn id(&self) -> &'static str {
-        "triangle-fill"
-    }
-    fn section(&self) -> &'static str {
-        "1.5"
-    }
-    fn title(&self) -> &'static str {
-        "Triangle fill (double DDA)"
-    }
-    fn caption(&self) -> &'static str {
-        "Algorithm 1.2 — double-DDA triangle fill"
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        &LISTING
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "A pixel is filled when its centre is inside: ymin ≤ Y < ymax and \
-             x_left(Y) ≤ X < x_right(Y). Left and bottom edges are in, right and top out.",
-            "Each corner is named as line 1 sorts it, pb, pm or pt from the bottom up (drag one \
-             past another and the names change places). Turn on the second triangle: it shares \
-             an edge with the first, and no pixel along it is written twice (a pixel written \
-             twice would be outlined) nor left out; a corner of both has a name in each, the \
-             first triangle's first (pm, pb).",
-            "Every attribute rides along in the vector: the colour of each fragment is \
-             interpolated up the edges and then along the span.",
-        ]
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
     fn params(&self) -> Vec<Param> {
         const DOCS: [(&str, &str, &str); 4] = [
@@ -228,15 +227,13 @@ impl Lesson for TriangleFill {
         match name {
             "second" => self.second = parse_choice(name, text, SECOND)? == "on",
             _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes x0 y0 c0 … x3 y3 c3, second, width, height)"
+                return Err(unknown_param(
+                    name,
+                    "x0 y0 c0 … x3 y3 c3, second, width, height",
                 ))
             }
         }
         Ok(())
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

@@ -1,9 +1,9 @@
 //! Lesson `zbuffer`: §1.7, depth buffering, fragment by fragment.
 
-use super::params::{parse_choice, parse_numbers, screen_params, set_screen};
+use super::params::{parse_choice, parse_numbers, screen_params, set_screen, unknown_param};
 use super::{
-    depth_triangle_marks, fixed, full_view_factor, full_view_of, line, upscale_corners, FullView,
-    Handle, Lesson, ListingLine, Mark, Param,
+    depth_triangle_marks, fixed, full_view_factor, full_view_of, line, upscale_corners, About,
+    FullView, Handle, Lesson, ListingLine, Mark, Param, Version,
 };
 use crate::algo::zbuffer::{zbuffer, DepthTriangle, Show};
 use crate::algo::Screen;
@@ -100,35 +100,32 @@ impl ZBuffer {
     }
 }
 
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "zbuffer",
+    section: "1.7",
+    title: "Depth buffer",
+    versions: &[Version {
+        caption: "§1.7 — depth buffering (z-buffering)",
+        listing: &LISTING,
+    }],
+    notes: &[
+        "Depth z runs from 0 (nearest) to 1 (farthest); each corner's z is printed beside \
+         it. The triangles cut through each other, so no order of whole triangles could \
+         draw them right: only a per-pixel test can.",
+        "Change the draw order: the counts of written and discarded fragments change, the \
+         picture does not (up to exact ties, where the first drawn stays).",
+        "show = depth draws the depth buffer itself: dark is near, light is far.",
+        "Outlined pixels were written more than once: a nearer fragment replaced an \
+         earlier one.",
+        "Drag the corners; change a depth with the corners' z in the link, e.g. \
+         a=1,2,0.15,21,4,0.85,7,14.5,0.5.",
+    ],
+};
+
 impl Lesson for ZBuffer {
-    fn id(&self) -> &'static str {
-        "zbuffer"
-    }
-    fn section(&self) -> &'static str {
-        "1.7"
-    }
-    fn title(&self) -> &'static str {
-        "Depth buffer"
-    }
-    fn caption(&self) -> &'static str {
-        "§1.7 — depth buffering (z-buffering)"
-    }
-    fn listing(&self) -> &'static [ListingLine] {
-        &LISTING
-    }
-    fn notes(&self) -> &'static [&'static str] {
-        &[
-            "Depth z runs from 0 (nearest) to 1 (farthest); each corner's z is printed beside \
-             it. The triangles cut through each other, so no order of whole triangles could \
-             draw them right: only a per-pixel test can.",
-            "Change the draw order: the counts of written and discarded fragments change, the \
-             picture does not (up to exact ties, where the first drawn stays).",
-            "show = depth draws the depth buffer itself: dark is near, light is far.",
-            "Outlined pixels were written more than once: a nearer fragment replaced an \
-             earlier one.",
-            "Drag the corners; change a depth with the corners' z in the link, e.g. \
-             a=1,2,0.15,21,4,0.85,7,14.5,0.5.",
-        ]
+    fn about(&self) -> &'static About {
+        &ABOUT
     }
     fn params(&self) -> Vec<Param> {
         const DOCS: [&str; 3] = [
@@ -206,17 +203,9 @@ impl Lesson for ZBuffer {
                     _ => Show::Colour,
                 }
             }
-            _ => {
-                return Err(format!(
-                    "unknown parameter '{name}' (this lesson takes a b c count order show width \
-                     height)"
-                ))
-            }
+            _ => return Err(unknown_param(name, "a b c count order show width height")),
         }
         Ok(())
-    }
-    fn reset(&mut self) {
-        *self = Self::default();
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

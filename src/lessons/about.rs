@@ -1,0 +1,91 @@
+//! A lesson's fixed facts, written once as a `const` [`About`]: its id, booklet section, title,
+//! listing (with its caption, one [`Version`] for each form the listing takes) and notes. The
+//! [`Lesson`](super::Lesson) trait's default methods read them, so a lesson's own code is its
+//! inputs and its arithmetic.
+
+/// One line of a lesson's listing.
+#[derive(Clone, Copy, Debug)]
+pub struct ListingLine {
+    /// The line number a step reports, or 0 for a comment line no step stops at.
+    pub number: u32,
+    /// Indentation depth.
+    pub indent: u8,
+    /// The line, in the listing's notation.
+    pub text: &'static str,
+    /// Where this line differs from (or adds to) the booklet, what changed and why.
+    pub fix: Option<&'static str>,
+}
+
+/// Shorthand for a listing line without a fix.
+pub const fn line(number: u32, indent: u8, text: &'static str) -> ListingLine {
+    ListingLine {
+        number,
+        indent,
+        text,
+        fix: None,
+    }
+}
+
+/// Shorthand for a listing line that corrects or extends the booklet.
+pub const fn fixed(number: u32, indent: u8, text: &'static str, fix: &'static str) -> ListingLine {
+    ListingLine {
+        number,
+        indent,
+        text,
+        fix: Some(fix),
+    }
+}
+
+/// `a` followed by `b`, for listings that share their first lines (`C` must be `A + B`).
+pub const fn join<const A: usize, const B: usize, const C: usize>(
+    a: [ListingLine; A],
+    b: [ListingLine; B],
+) -> [ListingLine; C] {
+    assert!(A + B == C, "join: C must be A + B");
+    let mut out = [line(0, 0, ""); C];
+    let mut k = 0;
+    while k < C {
+        out[k] = if k < A { a[k] } else { b[k - A] };
+        k += 1;
+    }
+    out
+}
+
+/// One form of a lesson's listing (a variant's, say), with the caption above it.
+#[derive(Clone, Copy, Debug)]
+pub struct Version {
+    /// The listing's caption (`Algorithm 1.1 — basic DDA`).
+    pub caption: &'static str,
+    /// The listing, lines in order.
+    pub listing: &'static [ListingLine],
+}
+
+/// What a lesson is, whatever its inputs.
+#[derive(Clone, Copy, Debug)]
+pub struct About {
+    /// The id used on the command line and in permalinks (`dda-line`).
+    pub id: &'static str,
+    /// The booklet section (`1.4.1`).
+    pub section: &'static str,
+    /// The title shown in the lesson picker.
+    pub title: &'static str,
+    /// The forms its listing takes; the lesson's `version` picks one, the first by default.
+    pub versions: &'static [Version],
+    /// Short notes on the conventions and corrections the lesson follows, in order.
+    pub notes: &'static [&'static str],
+}
+
+impl About {
+    /// Version `k`, or the first for an index past the end (never for a lesson in the
+    /// registry: tests/lessons.rs checks each lesson's versions).
+    pub fn version(&self, k: usize) -> Version {
+        self.versions
+            .get(k)
+            .or(self.versions.first())
+            .copied()
+            .unwrap_or(Version {
+                caption: "",
+                listing: &[],
+            })
+    }
+}
