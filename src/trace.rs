@@ -40,7 +40,7 @@ pub use format::{
 };
 pub use fragment::{fragment, line_point, Fragment, LinePoint, LINE_LABELS};
 pub use pvec::PVec;
-pub use value::{num_json, Components, Value, Var, MAX_COMPONENTS, RGB, XYZ};
+pub use value::{num_json, Components, PushSome, Value, Var, MAX_COMPONENTS, RGB, XYZ};
 
 /// The default bound on the number of steps a [`Trace`] records.
 pub const DEFAULT_STEP_CAP: usize = 100_000;

@@ -18,7 +18,7 @@
 //! stops at the screen's edge. Like Algorithm 1.1 it leaves out the end with the larger `i`.
 
 use super::Screen;
-use crate::trace::{Fragment, Recorder, Value, Var};
+use crate::trace::{Fragment, PushSome, Recorder, Value, Var};
 
 /// Which increment the walk uses.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -62,9 +62,7 @@ struct State {
 impl State {
     fn vars(&self) -> Vec<Var> {
         let mut v = Vec::with_capacity(14);
-        if let Some(m) = self.major {
-            v.push(("steps in", Value::Text(m)));
-        }
+        v.push_some("steps in", self.major, Value::Text);
         if let Some((dmaj, dmin)) = self.deltas {
             v.push(("Δy (major)", Value::Int(dmaj)));
             v.push(("Δx (minor)", Value::Int(dmin)));
@@ -73,29 +71,19 @@ impl State {
             v.push(("i = Δx div Δy", Value::Int(i)));
             v.push(("r = Δx mod Δy", Value::Int(r)));
         }
-        if let Some(y) = self.row {
-            v.push(("y (major)", Value::Int(y)));
-        }
+        v.push_some("y (major)", self.row, Value::Int);
         if let Some((a, b)) = self.ab {
             v.push(("a", Value::Int(a)));
             v.push(("b", Value::Int(b)));
         }
-        if let Some(l) = self.looping {
-            v.push(("loop goes on", Value::Bool(l)));
-        }
-        if let Some(c) = self.carry {
-            v.push(("b ≥ Δy", Value::Bool(c)));
-        }
-        if let Some((x, y)) = self.pixel {
-            v.push(("pixel", Value::Pixel(x, y)));
-        }
+        v.push_some("loop goes on", self.looping, Value::Bool);
+        v.push_some("b ≥ Δy", self.carry, Value::Bool);
+        v.push_some("pixel", self.pixel, |(x, y)| Value::Pixel(x, y));
         if let Some((qj, px)) = self.float {
             v.push(("float DDA q_j", Value::Num(qj)));
             v.push(("float DDA pixel j", Value::Int(px)));
         }
-        if let Some(s) = self.stop {
-            v.push(("stopped", Value::Text(s)));
-        }
+        v.push_some("stopped", self.stop, Value::Text);
         v
     }
 }

@@ -30,7 +30,7 @@
 //! ```
 
 use super::Screen;
-use crate::trace::{Fragment, Recorder, Value, Var};
+use crate::trace::{Fragment, PushSome, Recorder, Value, Var};
 
 /// Which decision variable the walk keeps.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -118,9 +118,7 @@ impl State {
             v.push(("x", Value::Int(x)));
             v.push(("y", Value::Int(y)));
         }
-        if let Some(p) = self.p {
-            v.push(("P", Value::Int(p)));
-        }
+        v.push_some("P", self.p, Value::Int);
         if let Some((px, py)) = self.pxy {
             v.push(("Px", Value::Int(px)));
             v.push(("Py", Value::Int(py)));
@@ -133,12 +131,10 @@ impl State {
         if let Some((b, name)) = self.looping {
             v.push((name, Value::Bool(b)));
         }
-        if let Some(b) = self.outside {
-            v.push(("P > 0", Value::Bool(b)));
-        }
-        if let Some(px) = &self.plotted {
-            v.push(("pixels", Value::Pixels(px.clone())));
-        }
+        v.push_some("P > 0", self.outside, Value::Bool);
+        v.push_some("pixels", self.plotted.as_ref(), |px| {
+            Value::Pixels(px.clone())
+        });
         v
     }
 }

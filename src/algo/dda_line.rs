@@ -23,7 +23,7 @@
 //! ```
 
 use super::{round_half_up, to_pixel, Screen};
-use crate::trace::{Recorder, Value, Var, LINE_LABELS};
+use crate::trace::{PushSome, Recorder, Value, Var, LINE_LABELS};
 
 /// A line point and the fragment it gives live on the trace model's floor (its
 /// [`Recorder::plot_span`] walks a span with them); here too, where the lines use them.
@@ -113,68 +113,36 @@ impl LineState {
             + 2 * usize::from(self.counts.is_some())
             + usize::from(self.tie.is_some());
         let mut v: Vec<Var> = Vec::with_capacity(len);
-        if let Some(p) = &self.p1 {
-            v.push(("p1", vector(p)));
-        }
-        if let Some(p) = &self.p2 {
-            v.push(("p2", vector(p)));
-        }
-        if let Some(p) = &self.delta {
-            v.push(("Δp", vector(p)));
-        }
-        if let Some(b) = self.steps_in_x {
-            v.push(("|Δp_x| > |Δp_y|", Value::Bool(b)));
-        }
-        if let Some(i) = self.i {
-            v.push(("i", Value::Text(AXES[i])));
-        }
-        if let Some(j) = self.j {
-            v.push(("j", Value::Text(AXES[j])));
-        }
-        if let Some(b) = self.swap {
-            v.push(("Δp_i < 0", Value::Bool(b)));
-        }
-        if let Some(p) = &self.dp {
-            v.push(("dp", vector(p)));
-        }
-        if let Some(p) = &self.dp0 {
-            v.push(("dp0", vector(p)));
-        }
-        if let Some(p) = &self.q {
-            v.push(("q", vector(p)));
-        }
-        if let Some(b) = self.looping {
-            v.push(("loop goes on", Value::Bool(b)));
-        }
-        if let Some(o) = self.offset {
-            v.push(("offset", Value::Num(o)));
-        }
-        if let Some(b) = self.booklet_two {
-            v.push(("booklet: |offset| < ½", Value::Bool(b)));
-        }
+        v.push_some("p1", self.p1.as_ref(), vector);
+        v.push_some("p2", self.p2.as_ref(), vector);
+        v.push_some("Δp", self.delta.as_ref(), vector);
+        v.push_some("|Δp_x| > |Δp_y|", self.steps_in_x, Value::Bool);
+        v.push_some("i", self.i, |i| Value::Text(AXES[i]));
+        v.push_some("j", self.j, |j| Value::Text(AXES[j]));
+        v.push_some("Δp_i < 0", self.swap, Value::Bool);
+        v.push_some("dp", self.dp.as_ref(), vector);
+        v.push_some("dp0", self.dp0.as_ref(), vector);
+        v.push_some("q", self.q.as_ref(), vector);
+        v.push_some("loop goes on", self.looping, Value::Bool);
+        v.push_some("offset", self.offset, Value::Num);
+        v.push_some("booklet: |offset| < ½", self.booklet_two, Value::Bool);
         if let Some((lo, hi)) = self.lo_hi {
             v.push(("lo", Value::Num(lo)));
             v.push(("hi", Value::Num(hi)));
         }
-        if let Some(r) = self.rows {
-            v.push(("plotted", Value::Text(r)));
-        }
+        v.push_some("plotted", self.rows, Value::Text);
         if let Some(px) = &self.pixels {
             v.push(match px.as_slice() {
                 [(x, y)] => ("pixel", Value::Pixel(*x, *y)),
                 _ => ("pixels", Value::Pixels(px.clone())),
             });
         }
-        if let Some(w) = self.written {
-            v.push(("written", Value::Text(w)));
-        }
+        v.push_some("written", self.written, Value::Text);
         if let Some((made, thrown)) = self.counts {
             v.push(("fragments made", Value::Int(made as i64)));
             v.push(("off the screen, thrown away", Value::Int(thrown as i64)));
         }
-        if let Some(s) = self.stop {
-            v.push(("stopped", Value::Text(s)));
-        }
+        v.push_some("stopped", self.stop, Value::Text);
         v.extend(
             self.tie
                 .and_then(|t| crate::trace::tie_var("q_j near a half", t)),

@@ -12,7 +12,7 @@
 //!   there) and stops at the screen's edge.
 
 use super::{round_half_up, to_pixel, Screen};
-use crate::trace::{Fragment, Recorder, Value, Var};
+use crate::trace::{Fragment, PushSome, Recorder, Value, Var};
 
 /// The cubic `a x³ + b x² + c x + d`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -56,18 +56,10 @@ impl State {
                 v.push((name, Value::Num(*value)));
             }
         }
-        if let Some(x) = self.x {
-            v.push(("x", Value::Int(x)));
-        }
-        if let Some(l) = self.looping {
-            v.push(("x < xe", Value::Bool(l)));
-        }
-        if let Some(direct) = self.direct {
-            v.push(("direct a x³ + b x² + c x + d", Value::Num(direct)));
-        }
-        if let Some((x, y)) = self.pixel {
-            v.push(("pixel", Value::Pixel(x, y)));
-        }
+        v.push_some("x", self.x, Value::Int);
+        v.push_some("x < xe", self.looping, Value::Bool);
+        v.push_some("direct a x³ + b x² + c x + d", self.direct, Value::Num);
+        v.push_some("pixel", self.pixel, |(x, y)| Value::Pixel(x, y));
         v.extend(
             self.tie
                 .and_then(|t| crate::trace::tie_var("y0 near a half", t)),

@@ -29,7 +29,7 @@
 //! [`DEVICE_XY`] = `centre + (x, y)`, and the pixels it writes in device coordinates.
 
 use super::Screen;
-use crate::trace::{Fragment, Recorder, Value, Var};
+use crate::trace::{Fragment, PushSome, Recorder, Value, Var};
 
 /// The highest degree a curve may have.
 pub const DEGREE: usize = 4;
@@ -334,9 +334,7 @@ const CORNER_LABELS: &[&str] = &["f(x, y)", "f(x+1, y)", "f(x, y+1)", "f(x+1, y+
 impl State {
     fn vars(&self) -> Vec<Var> {
         let mut v = Vec::with_capacity(24);
-        if let Some(p) = self.problem {
-            v.push(("cannot walk", Value::Text(p)));
-        }
+        v.push_some("cannot walk", self.problem, Value::Text);
         if let Some((x, y)) = self.xy {
             v.push(("x", Value::Int(x)));
             v.push(("y", Value::Int(y)));
@@ -354,12 +352,8 @@ impl State {
                 v.push((NAMES[i][j], Value::Int(t.d[i][j])));
             }
         }
-        if let Some(b) = self.inside {
-            v.push(("f ≤ 0", Value::Bool(b)));
-        }
-        if let Some(b) = self.crosses {
-            v.push(("f > 0 ≥ f + fx", Value::Bool(b)));
-        }
+        v.push_some("f ≤ 0", self.inside, Value::Bool);
+        v.push_some("f > 0 ≥ f + fx", self.crosses, Value::Bool);
         if let Some(c) = self.corners {
             v.push((
                 "corners",
@@ -369,24 +363,12 @@ impl State {
                 },
             ));
         }
-        if let Some(e) = self.entry {
-            v.push(("entry", Value::Text(e.name())));
-        }
-        if let Some(e) = self.exit {
-            v.push(("exit", Value::Text(e.name())));
-        }
-        if let Some(b) = self.saddle {
-            v.push(("saddle", Value::Bool(b)));
-        }
-        if let Some(b) = self.closed {
-            v.push(("back at the start", Value::Bool(b)));
-        }
-        if let Some((x, y)) = self.pixel {
-            v.push(("pixel", Value::Pixel(x, y)));
-        }
-        if let Some(m) = self.moved {
-            v.push(("move", Value::Text(m)));
-        }
+        v.push_some("entry", self.entry, |e| Value::Text(e.name()));
+        v.push_some("exit", self.exit, |e| Value::Text(e.name()));
+        v.push_some("saddle", self.saddle, Value::Bool);
+        v.push_some("back at the start", self.closed, Value::Bool);
+        v.push_some("pixel", self.pixel, |(x, y)| Value::Pixel(x, y));
+        v.push_some("move", self.moved, Value::Text);
         v
     }
 }

@@ -15,7 +15,7 @@
 //! perspective-correct colour, and the trace also records the linear colour for comparison.
 
 use super::{round_half_up, to_pixel, PVec, Screen};
-use crate::trace::{Fragment, Recorder, Value, Var};
+use crate::trace::{Fragment, PushSome, Recorder, Value, Var};
 
 /// A homogeneous point with colour: `(x, y, w, r, g, b)`.
 pub type HPoint = PVec<6>;
@@ -79,33 +79,19 @@ impl State {
             v.push(("p1′", vector(PRIME_LABELS, a.0)));
             v.push(("p2′", vector(PRIME_LABELS, b.0)));
         }
-        if let Some(i) = self.axis {
-            v.push(("i", Value::Text(["x", "y"][i])));
-        }
-        if let Some(p) = &self.dp {
-            v.push(("dp", vector(PRIME_LABELS, p.0)));
-        }
-        if let Some(p) = &self.dp0 {
-            v.push(("dp0", vector(PRIME_LABELS, p.0)));
-        }
-        if let Some(p) = &self.q {
-            v.push(("q", vector(PRIME_LABELS, p.0)));
-        }
-        if let Some(l) = self.looping {
-            v.push(("loop goes on", Value::Bool(l)));
-        }
-        if let Some(p) = &self.recovered {
-            v.push(("recovered", vector(LABELS, p.0)));
-        }
-        if let Some(c) = &self.linear {
-            v.push(("linear (wrong) colour", vector(RGB_LABELS, *c)));
-        }
-        if let Some((x, y)) = self.pixel {
-            v.push(("pixel", Value::Pixel(x, y)));
-        }
-        if let Some(s) = self.stop {
-            v.push(("stopped", Value::Text(s)));
-        }
+        v.push_some("i", self.axis, |i| Value::Text(["x", "y"][i]));
+        v.push_some("dp", self.dp.as_ref(), |p| vector(PRIME_LABELS, p.0));
+        v.push_some("dp0", self.dp0.as_ref(), |p| vector(PRIME_LABELS, p.0));
+        v.push_some("q", self.q.as_ref(), |p| vector(PRIME_LABELS, p.0));
+        v.push_some("loop goes on", self.looping, Value::Bool);
+        v.push_some("recovered", self.recovered.as_ref(), |p| {
+            vector(LABELS, p.0)
+        });
+        v.push_some("linear (wrong) colour", self.linear.as_ref(), |c| {
+            vector(RGB_LABELS, *c)
+        });
+        v.push_some("pixel", self.pixel, |(x, y)| Value::Pixel(x, y));
+        v.push_some("stopped", self.stop, Value::Text);
         v.extend(
             self.tie
                 .and_then(|t| crate::trace::tie_var("q_j near a half", t)),

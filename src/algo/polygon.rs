@@ -11,7 +11,7 @@
 //! - Each pair fills `⌈xa⌉ ≤ X < xb`, the half-open rule of DESIGN.md.
 
 use super::Screen;
-use crate::trace::{Fragment, Recorder, Value, Var};
+use crate::trace::{Fragment, PushSome, Recorder, Value, Var};
 
 /// The columns of an edge-table row: the edge's bottom and top y, its x at the current row
 /// (at `ylo` in the global table) and its slope `dx/dy`.
@@ -104,36 +104,20 @@ struct State {
 impl State {
     fn vars(&self) -> Vec<Var> {
         let mut v = Vec::with_capacity(10);
-        if let Some(get) = &self.get {
-            v.push(("global edge table", table(get)));
-        }
-        if let Some(y) = self.y {
-            v.push(("Y", Value::Int(y)));
-        }
-        if let Some(l) = self.looping {
-            v.push(("loop goes on", Value::Bool(l)));
-        }
-        if let Some(aet) = &self.aet {
-            v.push(("active edge table", table(aet)));
-        }
-        if let Some(n) = self.entered {
-            v.push(("edges entering", Value::Int(n as i64)));
-        }
-        if let Some(n) = self.left {
-            v.push(("edges leaving", Value::Int(n as i64)));
-        }
-        if let Some(xs) = &self.crossings {
-            v.push(("crossings (sorted)", Value::Numbers(xs.clone())));
-        }
-        if let Some((a, b)) = self.span {
-            v.push(("span [xa, xb)", Value::Numbers(vec![a, b])));
-        }
-        if let Some((x, y)) = self.pixel {
-            v.push(("pixel", Value::Pixel(x, y)));
-        }
-        if let Some(s) = self.stop {
-            v.push(("stopped", Value::Text(s)));
-        }
+        v.push_some("global edge table", self.get.as_deref(), table);
+        v.push_some("Y", self.y, Value::Int);
+        v.push_some("loop goes on", self.looping, Value::Bool);
+        v.push_some("active edge table", self.aet.as_deref(), table);
+        v.push_some("edges entering", self.entered, |n| Value::Int(n as i64));
+        v.push_some("edges leaving", self.left, |n| Value::Int(n as i64));
+        v.push_some("crossings (sorted)", self.crossings.as_ref(), |xs| {
+            Value::Numbers(xs.clone())
+        });
+        v.push_some("span [xa, xb)", self.span, |(a, b)| {
+            Value::Numbers(vec![a, b])
+        });
+        v.push_some("pixel", self.pixel, |(x, y)| Value::Pixel(x, y));
+        v.push_some("stopped", self.stop, Value::Text);
         v
     }
 }

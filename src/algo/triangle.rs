@@ -22,7 +22,7 @@
 //! ```
 
 use super::{PVec, Screen};
-use crate::trace::{fragment, LinePoint, Recorder, Value, Var, LINE_LABELS};
+use crate::trace::{fragment, LinePoint, PushSome, Recorder, Value, Var, LINE_LABELS};
 
 /// Every variable Algorithm 1.2 and its span DDA show.
 #[derive(Clone)]
@@ -77,9 +77,7 @@ impl<const N: usize> State<N> {
             + usize::from(self.pixel.is_some())
             + usize::from(self.note.is_some());
         let mut v = Vec::with_capacity(len);
-        if let Some(t) = self.triangle {
-            v.push(("triangle", Value::Int(t)));
-        }
+        v.push_some("triangle", self.triangle, Value::Int);
         if let Some([pb, pm, pt]) = &self.sorted {
             v.push(("pb", vector(pb)));
             v.push(("pm", vector(pm)));
@@ -91,28 +89,16 @@ impl<const N: usize> State<N> {
                 v.push((qname, vector(q)));
             }
         }
-        if let Some(b) = self.looping {
-            v.push(("loop goes on", Value::Bool(b)));
-        }
+        v.push_some("loop goes on", self.looping, Value::Bool);
         if let Some((l, r)) = &self.span {
             v.push(("span l", vector(l)));
             v.push(("span r", vector(r)));
         }
-        if let Some(p) = &self.span_dp {
-            v.push(("dp", vector(p)));
-        }
-        if let Some(p) = &self.span_dp0 {
-            v.push(("dp0", vector(p)));
-        }
-        if let Some(p) = &self.q {
-            v.push(("q", vector(p)));
-        }
-        if let Some((x, y)) = self.pixel {
-            v.push(("pixel", Value::Pixel(x, y)));
-        }
-        if let Some(n) = self.note {
-            v.push(("note", Value::Text(n)));
-        }
+        v.push_some("dp", self.span_dp.as_ref(), vector);
+        v.push_some("dp0", self.span_dp0.as_ref(), vector);
+        v.push_some("q", self.q.as_ref(), vector);
+        v.push_some("pixel", self.pixel, |(x, y)| Value::Pixel(x, y));
+        v.push_some("note", self.note, Value::Text);
         debug_assert_eq!(v.len(), len, "the count above misses a variable");
         v
     }

@@ -2,11 +2,11 @@
 //! the grid walk's offsets, beside the aliased DDA's pixels.
 
 use super::dda_line::SETUP;
-use super::line_inputs::{dda_marks, delegate_to_line_inputs, xy, LineInputs};
+use super::line_inputs::{dda_marks, line_lesson, major_axis, xy, LineInputs};
 use super::{fixed, join, line, About, Lesson, ListingLine, Mark, Role, Version};
 use crate::algo::aa_line::aa_line;
 use crate::algo::dda_line::dda_line;
-use crate::trace::{Fragment, Step, Trace, Value};
+use crate::trace::{Fragment, Step, Value};
 
 /// Lines 1–11 are Algorithm 1.1's; the rest answer the exercise, numbered by the app.
 pub const LISTING: [ListingLine; 20] = join(
@@ -68,15 +68,7 @@ const ABOUT: About = About {
 };
 
 impl Lesson for AaLine {
-    fn about(&self) -> &'static About {
-        &ABOUT
-    }
-    delegate_to_line_inputs!();
-    fn record(&self, mut trace: Trace) -> Trace {
-        let (p1, p2) = self.inputs.points();
-        aa_line(p1, p2, self.screen(), &mut trace);
-        trace
-    }
+    line_lesson!(ABOUT, aa_line);
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let mut marks = Vec::new();
         // The band's two edges, half a pixel either side of the line along j.
@@ -104,10 +96,7 @@ impl Lesson for AaLine {
         let (Some(q), Some(dp)) = (xy(step, "q"), xy(step, "dp")) else {
             return marks;
         };
-        let i = match step.var("i") {
-            Some(Value::Text("y")) => 1,
-            _ => 0,
-        };
+        let i = major_axis(step);
         let j = 1 - i;
         let at = |t: f64| {
             let mut p = [0.0; 2];

@@ -156,6 +156,8 @@ const ABOUT: About = About {
     ],
 };
 
+/// The inputs `set_param` takes, for its refusal of any other name.
+const TAKES: &str = "x0 y0 x1 y1 variant float width height";
 impl Lesson for Bresenham {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -198,12 +200,7 @@ impl Lesson for Bresenham {
                 }
             }
             "float" => self.float = parse_choice(name, text, ON_OFF)? == "on",
-            _ => {
-                return Err(unknown_param(
-                    name,
-                    "x0 y0 x1 y1 variant float width height",
-                ))
-            }
+            _ => return Err(unknown_param(name, TAKES)),
         }
         Ok(())
     }

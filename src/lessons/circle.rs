@@ -191,6 +191,8 @@ const ABOUT: About = About {
     ],
 };
 
+/// The inputs `set_param` takes, for its refusal of any other name.
+const TAKES: &str = "r variant listing cx cy width height";
 impl Lesson for Circle {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -247,7 +249,7 @@ impl Lesson for Circle {
             }
             "cx" => self.centre.0 = parse_int(name, text, -100_000..=100_000)?,
             "cy" => self.centre.1 = parse_int(name, text, -100_000..=100_000)?,
-            _ => return Err(unknown_param(name, "r variant listing cx cy width height")),
+            _ => return Err(unknown_param(name, TAKES)),
         }
         Ok(())
     }

@@ -1,9 +1,9 @@
 //! Lesson `dda-line`: §1.4.1, Algorithm 1.1, the basic DDA.
 
-use super::line_inputs::{dda_marks, delegate_to_line_inputs, LineInputs};
+use super::line_inputs::{dda_marks, line_lesson, LineInputs};
 use super::{fixed, join, line, About, Lesson, ListingLine, Mark, Version};
 use crate::algo::dda_line::dda_line;
-use crate::trace::{Step, Trace};
+use crate::trace::Step;
 
 /// Lines 1–11 of Algorithm 1.1, which the grid walk (§1.4.2) shares.
 pub const SETUP: [ListingLine; 11] = [
@@ -83,15 +83,7 @@ const ABOUT: About = About {
 };
 
 impl Lesson for DdaLine {
-    fn about(&self) -> &'static About {
-        &ABOUT
-    }
-    delegate_to_line_inputs!();
-    fn record(&self, mut trace: Trace) -> Trace {
-        let (p1, p2) = self.inputs.points();
-        dda_line(p1, p2, self.screen(), &mut trace);
-        trace
-    }
+    line_lesson!(ABOUT, dda_line);
     fn marks(&self, step: &Step) -> Vec<Mark> {
         dda_marks(&self.inputs, step)
     }

@@ -1,6 +1,6 @@
 //! Lesson `forward-diff`: §1.6.2, a cubic plotted by forward differences.
 
-use super::params::{parse_int, parse_num, screen_params, set_screen, unknown_param};
+use super::params::{parse_coord, parse_int, screen_params, set_screen, unknown_param};
 use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::forward_diff::{forward_diff, Cubic};
 use crate::algo::Screen;
@@ -99,6 +99,8 @@ const ABOUT: About = About {
     ],
 };
 
+/// The inputs `set_param` takes, for its refusal of any other name.
+const TAKES: &str = "a b c d xs xe width height";
 impl Lesson for ForwardDiff {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -137,14 +139,7 @@ impl Lesson for ForwardDiff {
         if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
             return done;
         }
-        let coef = |t: &str| -> Result<f64, String> {
-            let v = parse_num(name, t)?;
-            if v.abs() > 1e6 {
-                Err(format!("{name}: {v} is outside ±1e6"))
-            } else {
-                Ok(v)
-            }
-        };
+        let coef = |t: &str| parse_coord(name, t);
         let column = -100_000..=100_000;
         match name {
             "a" => self.cubic.a = coef(text)?,
@@ -153,7 +148,7 @@ impl Lesson for ForwardDiff {
             "d" => self.cubic.d = coef(text)?,
             "xs" => self.xs = parse_int(name, text, column)?,
             "xe" => self.xe = parse_int(name, text, column)?,
-            _ => return Err(unknown_param(name, "a b c d xs xe width height")),
+            _ => return Err(unknown_param(name, TAKES)),
         }
         Ok(())
     }

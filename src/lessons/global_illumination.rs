@@ -465,6 +465,8 @@ const ABOUT: About = About {
     ],
 };
 
+/// The inputs `set_param` takes, for its refusal of any other name.
+const TAKES: &str = "samples bounces distribution seed px py";
 impl Lesson for GlobalIllumination {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -533,12 +535,7 @@ impl Lesson for GlobalIllumination {
             "seed" => self.seed = parse_int(name, text, 0..=1_000_000)?,
             "px" => self.pixel.0 = parse_int(name, text, 0..=W - 1)?,
             "py" => self.pixel.1 = parse_int(name, text, 0..=H - 1)?,
-            _ => {
-                return Err(unknown_param(
-                    name,
-                    "samples bounces distribution seed px py",
-                ))
-            }
+            _ => return Err(unknown_param(name, TAKES)),
         }
         Ok(())
     }
@@ -604,16 +601,8 @@ impl Lesson for GlobalIllumination {
         }
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
-        let mut marks = vec![
-            Mark::PixelOutline {
-                x: self.pixel.0,
-                y: self.pixel.1,
-            },
-            Mark::Segment {
-                from: [W as f64 + 0.5, -0.5],
-                to: [W as f64 + 0.5, H as f64 - 0.5],
-                role: Role::Ideal,
-            },
+        let mut marks = super::beside_panel_marks(self.pixel, W, H);
+        marks.extend([
             Mark::Circle {
                 center: DISC,
                 radius: DISC_R,
@@ -631,7 +620,7 @@ impl Lesson for GlobalIllumination {
                 at: [DISC[0] - 0.2, DISC[1] + DISC_R + 0.6],
                 text: "b".into(),
             },
-        ];
+        ]);
         let scene = room_scene();
         let Some((s, all)) = self.chosen(&scene) else {
             return marks;

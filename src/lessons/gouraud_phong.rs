@@ -4,7 +4,7 @@
 use glam::DVec3;
 
 use super::params::{
-    parse_choice, parse_color, parse_int, parse_num, screen_params, set_screen, unknown_param,
+    parse_choice, parse_color, parse_int, parse_num_in, screen_params, set_screen, unknown_param,
 };
 use super::{
     fixed, full_view_factor, full_view_of, line, About, FullView, Handle, Lesson, ListingLine,
@@ -165,6 +165,8 @@ const ABOUT: About = About {
     ],
 };
 
+/// The inputs `set_param` takes, for its refusal of any other name.
+const TAKES: &str = "lx ly m ka kd ks s rings segments renormalise width height";
 impl Lesson for GouraudPhong {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -224,14 +226,7 @@ impl Lesson for GouraudPhong {
         if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
             return done;
         }
-        let within = |lo: f64, hi: f64| -> Result<f64, String> {
-            let v = parse_num(name, text)?;
-            if (lo..=hi).contains(&v) {
-                Ok(v)
-            } else {
-                Err(format!("{name}: {v} is outside {lo}..{hi}"))
-            }
-        };
+        let within = |lo: f64, hi: f64| parse_num_in(name, text, lo, hi);
         match name {
             "lx" | "ly" => {
                 let v = within(-1.0, 1.0)?;
@@ -254,12 +249,7 @@ impl Lesson for GouraudPhong {
             "rings" => self.rings = parse_int(name, text, 1..=12)?,
             "segments" => self.segments = parse_int(name, text, 3..=48)?,
             "renormalise" => self.renormalise = parse_choice(name, text, ON_OFF)? == "on",
-            _ => {
-                return Err(unknown_param(
-                    name,
-                    "lx ly m ka kd ks s rings segments renormalise width height",
-                ))
-            }
+            _ => return Err(unknown_param(name, TAKES)),
         }
         Ok(())
     }

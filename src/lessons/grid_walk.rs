@@ -1,10 +1,10 @@
 //! Lesson `grid-walk`: §1.4.2, DDA grid walking, corrected.
 
 use super::dda_line::SETUP;
-use super::line_inputs::{dda_marks, delegate_to_line_inputs, xy, LineInputs};
+use super::line_inputs::{dda_marks, line_lesson, major_axis, xy, LineInputs};
 use super::{fixed, join, line, About, Lesson, ListingLine, Mark, Role, Version};
 use crate::algo::grid_walk::grid_walk;
-use crate::trace::{Step, Trace, Value};
+use crate::trace::{Step, Value};
 
 /// Algorithm 1.1 with line 16 replaced as §1.4.2 describes, corrected. Lines 1–11 are
 /// Algorithm 1.1's; the numbers after them are the app's own.
@@ -100,25 +100,14 @@ const ABOUT: About = About {
 };
 
 impl Lesson for GridWalk {
-    fn about(&self) -> &'static About {
-        &ABOUT
-    }
-    delegate_to_line_inputs!();
-    fn record(&self, mut trace: Trace) -> Trace {
-        let (p1, p2) = self.inputs.points();
-        grid_walk(p1, p2, self.screen(), &mut trace);
-        trace
-    }
+    line_lesson!(ABOUT, grid_walk);
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let mut marks = dda_marks(&self.inputs, step);
         marks.insert(0, extension(&self.inputs));
         let Some(q) = xy(step, "q") else {
             return marks;
         };
-        let i = match step.var("i") {
-            Some(Value::Text("y")) => 1,
-            _ => 0,
-        };
+        let i = major_axis(step);
         let j = 1 - i;
         let Some(dp) = xy(step, "dp") else {
             return marks;

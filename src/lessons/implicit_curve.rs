@@ -180,6 +180,8 @@ Version { caption: "§1.6.3 — following (x² + y²)² − 2c²(x² − y²) �
     ],
 };
 
+/// The inputs `set_param` takes, for its refusal of any other name.
+const TAKES: &str = "curve r a b c cx cy width height";
 impl Lesson for ImplicitCurve {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -255,7 +257,7 @@ impl Lesson for ImplicitCurve {
             "c" => self.c = parse_int(name, text, size)?,
             "cx" => self.centre.0 = parse_int(name, text, -100_000..=100_000)?,
             "cy" => self.centre.1 = parse_int(name, text, -100_000..=100_000)?,
-            _ => return Err(unknown_param(name, "curve r a b c cx cy width height")),
+            _ => return Err(unknown_param(name, TAKES)),
         }
         Ok(())
     }

@@ -272,6 +272,8 @@ Version { caption: "§2.4.1 — inverse sphere mapping", listing: &SPHERE },
     ],
 };
 
+/// The inputs `set_param` takes, for its refusal of any other name.
+const TAKES: &str = "shape x0 y0 x1 y1 x2 y2 px py cx cy r sx sy width height";
 impl Lesson for InverseMapping {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -348,10 +350,7 @@ impl Lesson for InverseMapping {
             self.shape = parse_choice(name, text, SHAPES)?;
             return Ok(());
         }
-        let v = super::params::parse_num(name, text)?;
-        if v.abs() > 1e6 {
-            return Err(format!("{name}: {v} is outside ±1e6"));
-        }
+        let v = super::params::parse_coord(name, text)?;
         match name {
             "x0" => self.corners[0].x = v,
             "y0" => self.corners[0].y = v,
@@ -367,12 +366,7 @@ impl Lesson for InverseMapping {
             "r" => return Err(format!("r: {v} must be > 0")),
             "sx" => self.seen[0] = v,
             "sy" => self.seen[1] = v,
-            _ => {
-                return Err(unknown_param(
-                    name,
-                    "shape x0 y0 x1 y1 x2 y2 px py cx cy r sx sy width height",
-                ))
-            }
+            _ => return Err(unknown_param(name, TAKES)),
         }
         Ok(())
     }

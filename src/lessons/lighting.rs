@@ -4,7 +4,7 @@
 use glam::DVec3;
 
 use super::params::{
-    parse_choice, parse_color, parse_num, screen_params, set_screen, unknown_param,
+    parse_choice, parse_color, parse_num_in, screen_params, set_screen, unknown_param,
 };
 use super::{
     fixed, full_view_factor, full_view_of, line, About, FullView, Handle, Lesson, ListingLine,
@@ -348,6 +348,9 @@ const ABOUT: About = About {
     ],
 };
 
+/// The inputs `set_param` takes, for its refusal of any other name.
+const TAKES: &str =
+    "diffuse specular toon k sigma hardness m f0 cutoff ambient lx ly colour px py width height";
 impl Lesson for Lighting {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -444,14 +447,7 @@ impl Lesson for Lighting {
         if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
             return done;
         }
-        let within = |lo: f64, hi: f64| -> Result<f64, String> {
-            let v = parse_num(name, text)?;
-            if (lo..=hi).contains(&v) {
-                Ok(v)
-            } else {
-                Err(format!("{name}: {v} is outside {lo}..{hi}"))
-            }
-        };
+        let within = |lo: f64, hi: f64| parse_num_in(name, text, lo, hi);
         match name {
             "diffuse" => self.diffuse = parse_choice(name, text, DIFFUSES)?,
             "specular" => self.specular = parse_choice(name, text, SPECULARS)?,
@@ -475,7 +471,7 @@ impl Lesson for Lighting {
             "colour" => self.colour = parse_color(name, text)?,
             "px" => self.pixel.0 = super::params::parse_int(name, text, 0..=1023)?,
             "py" => self.pixel.1 = super::params::parse_int(name, text, 0..=1023)?,
-            _ => return Err(unknown_param(name, "diffuse specular toon k sigma hardness m f0 cutoff ambient lx ly colour px py width height")),
+            _ => return Err(unknown_param(name, TAKES)),
         }
         Ok(())
     }

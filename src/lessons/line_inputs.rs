@@ -38,6 +38,8 @@ impl Default for LineInputs {
     }
 }
 
+/// The inputs `set_param` takes, for its refusal of any other name.
+const TAKES: &str = "x0 y0 x1 y1 c0 c1 width height";
 impl LineInputs {
     /// The inputs in their fixed order: `x0 y0 x1 y1 c0 c1 width height`.
     pub fn params(&self) -> Vec<Param> {
@@ -90,7 +92,7 @@ impl LineInputs {
             "y1" => self.p1[1] = parse_num(name, text)?,
             "c0" => self.c0 = parse_color(name, text)?,
             "c1" => self.c1 = parse_color(name, text)?,
-            _ => return Err(unknown_param(name, "x0 y0 x1 y1 c0 c1 width height")),
+            _ => return Err(unknown_param(name, TAKES)),
         }
         Ok(())
     }
@@ -162,21 +164,7 @@ pub fn dda_marks(inputs: &LineInputs, step: &Step) -> Vec<Mark> {
             role: Role::StartOffset,
         });
     }
-    if let Some(q) = xy(step, "q") {
-        if let Some(dp) = xy(step, "dp") {
-            marks.push(Mark::Arrow {
-                from: q,
-                to: [q[0] + dp[0], q[1] + dp[1]],
-                label: "dp",
-                role: Role::Increment,
-            });
-        }
-        marks.push(Mark::Point {
-            at: q,
-            label: "q",
-            role: Role::Current,
-        });
-    }
+    marks.extend(current_point_marks(step));
     match step.var("pixel").or(step.var("pixels")) {
         Some(Value::Pixel(x, y)) => marks.push(Mark::PixelOutline { x: *x, y: *y }),
         Some(Value::Pixels(list)) => {
@@ -187,9 +175,45 @@ pub fn dda_marks(inputs: &LineInputs, step: &Step) -> Vec<Mark> {
     marks
 }
 
-/// The [`Lesson`](super::Lesson) methods that a line lesson hands to its `inputs: LineInputs`.
-macro_rules! delegate_to_line_inputs {
-    () => {
+/// The DDA's current point `q` with, where the step has one, its step `dp` drawn from it.
+pub fn current_point_marks(step: &Step) -> Vec<Mark> {
+    let Some(q) = xy(step, "q") else {
+        return Vec::new();
+    };
+    let mut marks = Vec::new();
+    if let Some(dp) = xy(step, "dp") {
+        marks.push(Mark::Arrow {
+            from: q,
+            to: [q[0] + dp[0], q[1] + dp[1]],
+            label: "dp",
+            role: Role::Increment,
+        });
+    }
+    marks.push(Mark::Point {
+        at: q,
+        label: "q",
+        role: Role::Current,
+    });
+    marks
+}
+
+/// The axis a DDA step walks along, as the step's variable `i` names it: 0 for x, 1 for y.
+pub fn major_axis(step: &Step) -> usize {
+    usize::from(matches!(step.var("i"), Some(Value::Text("y"))))
+}
+
+/// The [`Lesson`](super::Lesson) methods of a line lesson: its fixed facts `$about`, the inputs
+/// it hands to its `inputs: LineInputs`, and its run, `$algorithm(p1, p2, screen, recorder)`.
+macro_rules! line_lesson {
+    ($about:expr, $algorithm:path) => {
+        fn about(&self) -> &'static $crate::lessons::About {
+            &$about
+        }
+        fn record(&self, mut trace: $crate::trace::Trace) -> $crate::trace::Trace {
+            let (p1, p2) = self.inputs.points();
+            $algorithm(p1, p2, self.inputs.screen(), &mut trace);
+            trace
+        }
         fn params(&self) -> Vec<$crate::lessons::Param> {
             self.inputs.params()
         }
@@ -207,4 +231,4 @@ macro_rules! delegate_to_line_inputs {
         }
     };
 }
-pub(crate) use delegate_to_line_inputs;
+pub(crate) use line_lesson;

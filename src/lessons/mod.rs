@@ -72,6 +72,24 @@ pub fn pixel_handle(pixel: (i64, i64)) -> Handle {
     }
 }
 
+/// The first marks of a lesson with a panel beside its image: the chosen `pixel` outlined,
+/// and the line between the image's last column (`image_w − 1`) and the panel, `height` rows
+/// high.
+pub fn beside_panel_marks(pixel: (i64, i64), image_w: i64, height: i64) -> Vec<Mark> {
+    let x = image_w as f64 + 0.5;
+    vec![
+        Mark::PixelOutline {
+            x: pixel.0,
+            y: pixel.1,
+        },
+        Mark::Segment {
+            from: [x, -0.5],
+            to: [x, height as f64 - 0.5],
+            role: Role::Ideal,
+        },
+    ]
+}
+
 /// The pixel of a `w × h` image nearest device point `to`, clamped onto the image; `None` for a
 /// point that is not finite.
 pub fn clamped_pixel(to: [f64; 2], w: i64, h: i64) -> Option<(i64, i64)> {

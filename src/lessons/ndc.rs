@@ -1,7 +1,7 @@
 //! Lesson `ndc`: §1.2, from normalized device coordinates to device coordinates, drawn as two
 //! pairs of linked axes, with the pixel-centre and pixel-edge choice (ERRATA 1–3).
 
-use super::params::{parse_choice, parse_num, screen_params, set_screen, unknown_param};
+use super::params::{parse_choice, parse_coord, screen_params, set_screen, unknown_param};
 use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::{round_half_up, to_pixel, Screen};
 use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
@@ -292,6 +292,8 @@ const ABOUT: About = About {
     ],
 };
 
+/// The inputs `set_param` takes, for its refusal of any other name.
+const TAKES: &str = "xn yn range convention width height";
 impl Lesson for Ndc {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -314,20 +316,13 @@ impl Lesson for Ndc {
         if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
             return done;
         }
-        let coord = |t: &str| -> Result<f64, String> {
-            let v = parse_num(name, t)?;
-            if v.abs() > 1e6 {
-                Err(format!("{name}: {v} is outside ±1e6"))
-            } else {
-                Ok(v)
-            }
-        };
+        let coord = |t: &str| parse_coord(name, t);
         match name {
             "xn" => self.p[0] = coord(text)?,
             "yn" => self.p[1] = coord(text)?,
             "range" => self.range = parse_choice(name, text, RANGES)?,
             "convention" => self.convention = parse_choice(name, text, CONVENTIONS)?,
-            _ => return Err(unknown_param(name, "xn yn range convention width height")),
+            _ => return Err(unknown_param(name, TAKES)),
         }
         Ok(())
     }

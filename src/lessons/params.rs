@@ -171,6 +171,26 @@ pub fn parse_num(name: &str, text: &str) -> Result<f64, String> {
     }
 }
 
+/// Reads a finite real number in `lo..=hi`; the refusal names the range as `lo..hi`.
+pub fn parse_num_in(name: &str, text: &str, lo: f64, hi: f64) -> Result<f64, String> {
+    let v = parse_num(name, text)?;
+    if (lo..=hi).contains(&v) {
+        Ok(v)
+    } else {
+        Err(format!("{name}: {v} is outside {lo}..{hi}"))
+    }
+}
+
+/// Reads a finite real number of magnitude at most 1e6, the coordinates' bound.
+pub fn parse_coord(name: &str, text: &str) -> Result<f64, String> {
+    let v = parse_num(name, text)?;
+    if v.abs() > 1e6 {
+        Err(format!("{name}: {v} is outside ±1e6"))
+    } else {
+        Ok(v)
+    }
+}
+
 /// Reads a whole number in `range`.
 pub fn parse_int(
     name: &str,

@@ -124,6 +124,8 @@ const ABOUT: About = About {
     ],
 };
 
+/// The inputs `set_param` takes, for its refusal of any other name.
+const TAKES: &str = "x0 y0 w0 c0 x1 y1 w1 c1 width height";
 impl Lesson for Perspective {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -174,7 +176,7 @@ impl Lesson for Perspective {
                 return Ok(());
             }
         }
-        Err(unknown_param(name, "x0 y0 w0 c0 x1 y1 w1 c1 width height"))
+        Err(unknown_param(name, TAKES))
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

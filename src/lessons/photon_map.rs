@@ -351,6 +351,8 @@ const ABOUT: About = About {
     ],
 };
 
+/// The inputs `set_param` takes, for its refusal of any other name.
+const TAKES: &str = "photons radius index show seed lx ly cx cy px py";
 impl Lesson for PhotonMapLesson {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -441,12 +443,7 @@ impl Lesson for PhotonMapLesson {
             "cy" => next.centre[1] = within(parse_num(name, text)?, SPHERE_R, 5.0)?,
             "px" => next.pixel.0 = parse_int(name, text, 0..=SIDE - 1)?,
             "py" => next.pixel.1 = parse_int(name, text, 0..=SIDE - 1)?,
-            _ => {
-                return Err(unknown_param(
-                    name,
-                    "photons radius index show seed lx ly cx cy px py",
-                ))
-            }
+            _ => return Err(unknown_param(name, TAKES)),
         }
         if let Some(why) = problem(&next.setup()) {
             return Err(format!("{name}: {why}"));

@@ -124,6 +124,8 @@ const ABOUT: About = About {
     ],
 };
 
+/// The inputs `set_param` takes, for its refusal of any other name.
+const TAKES: &str = "points=x,y;x,y;… width height";
 impl Lesson for PolygonFill {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -145,7 +147,7 @@ impl Lesson for PolygonFill {
         }
         match name {
             "points" => self.points = parse_points(text)?,
-            _ => return Err(unknown_param(name, "points=x,y;x,y;… width height")),
+            _ => return Err(unknown_param(name, TAKES)),
         }
         Ok(())
     }

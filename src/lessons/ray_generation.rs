@@ -230,6 +230,8 @@ const ABOUT: About = About {
     ],
 };
 
+/// The inputs `set_param` takes, for its refusal of any other name.
+const TAKES: &str = "projection theta px py width height";
 impl Lesson for RayGeneration {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -295,7 +297,7 @@ impl Lesson for RayGeneration {
             }
             "px" => self.pixel.0 = super::params::parse_int(name, text, 0..=1023)?,
             "py" => self.pixel.1 = super::params::parse_int(name, text, 0..=1023)?,
-            _ => return Err(unknown_param(name, "projection theta px py width height")),
+            _ => return Err(unknown_param(name, TAKES)),
         }
         Ok(())
     }

@@ -227,6 +227,8 @@ const ABOUT: About = About {
     ],
 };
 
+/// The inputs `set_param` takes, for its refusal of any other name.
+const TAKES: &str = "scene px py offset";
 impl Lesson for Raytrace {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -245,7 +247,7 @@ impl Lesson for Raytrace {
             "px" => self.pixel.0 = parse_int(name, text, 0..=IMAGE_W - 1)?,
             "py" => self.pixel.1 = parse_int(name, text, 0..=SCREEN_H - 1)?,
             "offset" => self.offset = parse_choice(name, text, OFFSETS)? == "on",
-            _ => return Err(unknown_param(name, "scene px py offset")),
+            _ => return Err(unknown_param(name, TAKES)),
         }
         Ok(())
     }
@@ -313,21 +315,11 @@ impl Lesson for Raytrace {
         super::quiz::first_hit_question(trace, k, &names)
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
-        let mut marks = vec![
-            Mark::PixelOutline {
-                x: self.pixel.0,
-                y: self.pixel.1,
-            },
-            Mark::Segment {
-                from: [IMAGE_W as f64 + 0.5, -0.5],
-                to: [IMAGE_W as f64 + 0.5, SCREEN_H as f64 - 0.5],
-                role: Role::Ideal,
-            },
-            Mark::Label {
-                at: [MAP_X0, SCREEN_H as f64 - 1.0],
-                text: "seen from above (x ←, z ↑)".into(),
-            },
-        ];
+        let mut marks = super::beside_panel_marks(self.pixel, IMAGE_W, SCREEN_H);
+        marks.push(Mark::Label {
+            at: [MAP_X0, SCREEN_H as f64 - 1.0],
+            text: "seen from above (x ←, z ↑)".into(),
+        });
         let scene = self.world();
         for o in &scene.objects {
             match o.shape {

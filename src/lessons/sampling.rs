@@ -408,6 +408,8 @@ const ABOUT: About = About {
     ],
 };
 
+/// The inputs `set_param` takes, for its refusal of any other name.
+const TAKES: &str = "method k n threshold seed show px py";
 impl Lesson for Sampling {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -495,7 +497,7 @@ impl Lesson for Sampling {
             "show" => self.show = parse_choice(name, text, SHOWS)?,
             "px" => self.pixel.0 = parse_int(name, text, 0..=W - 1)?,
             "py" => self.pixel.1 = parse_int(name, text, 0..=H - 1)?,
-            _ => return Err(unknown_param(name, "method k n threshold seed show px py")),
+            _ => return Err(unknown_param(name, TAKES)),
         }
         Ok(())
     }

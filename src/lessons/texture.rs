@@ -224,6 +224,8 @@ const ABOUT: About = About {
     ],
 };
 
+/// The inputs `set_param` takes, for its refusal of any other name.
+const TAKES: &str = "corners repeat texture filter interp overlay bump width height";
 impl Lesson for Texture {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -323,12 +325,7 @@ impl Lesson for Texture {
             "bump" => {
                 o.bump = pick(parse_choice(name, text, BUMPS)?, &BUMP_NAMES).unwrap_or(Bump::Off);
             }
-            _ => {
-                return Err(unknown_param(
-                    name,
-                    "corners repeat texture filter interp overlay bump width height",
-                ))
-            }
+            _ => return Err(unknown_param(name, TAKES)),
         }
         Ok(())
     }

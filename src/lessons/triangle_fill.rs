@@ -1,6 +1,6 @@
 //! Lesson `triangle-fill`: §1.5, Algorithm 1.2, the double-DDA triangle fill.
 
-use super::line_inputs::xy;
+use super::line_inputs::{current_point_marks, xy};
 use super::params::{
     parse_choice, parse_color, parse_num, screen_params, set_screen, unknown_param,
 };
@@ -164,6 +164,8 @@ const ABOUT: About = About {
     ],
 };
 
+/// The inputs `set_param` takes, for its refusal of any other name.
+const TAKES: &str = "x0 y0 c0 … x3 y3 c3, second, width, height";
 impl Lesson for TriangleFill {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -226,12 +228,7 @@ impl Lesson for TriangleFill {
         }
         match name {
             "second" => self.second = parse_choice(name, text, SECOND)? == "on",
-            _ => {
-                return Err(unknown_param(
-                    name,
-                    "x0 y0 c0 … x3 y3 c3, second, width, height",
-                ))
-            }
+            _ => return Err(unknown_param(name, TAKES)),
         }
         Ok(())
     }
@@ -314,21 +311,7 @@ impl Lesson for TriangleFill {
                 });
             }
         }
-        if let Some(q) = xy(step, "q") {
-            if let Some(dp) = xy(step, "dp") {
-                marks.push(Mark::Arrow {
-                    from: q,
-                    to: [q[0] + dp[0], q[1] + dp[1]],
-                    label: "dp",
-                    role: Role::Increment,
-                });
-            }
-            marks.push(Mark::Point {
-                at: q,
-                label: "q",
-                role: Role::Current,
-            });
-        }
+        marks.extend(current_point_marks(step));
         if let Some(Value::Pixel(x, y)) = step.var("pixel") {
             marks.push(Mark::PixelOutline { x: *x, y: *y });
         }

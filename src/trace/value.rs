@@ -200,3 +200,18 @@ pub fn num_json(v: f64) -> Json {
 
 /// One named variable of a step.
 pub type Var = (&'static str, Value);
+
+/// A step's variables built one optional field at a time: a variable the run has not reached
+/// yet (`None`) is left out.
+pub trait PushSome {
+    /// Adds `name = value(x)` when there is an `x`.
+    fn push_some<T>(&mut self, name: &'static str, x: Option<T>, value: impl FnOnce(T) -> Value);
+}
+
+impl PushSome for Vec<Var> {
+    fn push_some<T>(&mut self, name: &'static str, x: Option<T>, value: impl FnOnce(T) -> Value) {
+        if let Some(x) = x {
+            self.push((name, value(x)));
+        }
+    }
+}
