@@ -77,7 +77,7 @@ pub struct About {
 
 impl About {
     /// Version `k`, or the first for an index past the end (never for a lesson in the
-    /// registry: tests/lessons.rs checks each lesson's versions).
+    /// registry: the test below checks each lesson's versions).
     pub fn version(&self, k: usize) -> Version {
         self.versions
             .get(k)
@@ -87,5 +87,55 @@ impl About {
                 caption: "",
                 listing: &[],
             })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::lessons::{all, ParamValue};
+
+    /// Every lesson, on its defaults and with every combination of its choice inputs, picks one
+    /// of its own versions; each version has a caption and a listing, and each is shown by
+    /// some inputs.
+    #[test]
+    fn every_lesson_shows_one_of_its_versions() {
+        for mut lesson in all() {
+            let about = lesson.about();
+            assert!(!about.versions.is_empty(), "{}: no version", about.id);
+            for v in about.versions {
+                assert!(!v.caption.is_empty() && !v.listing.is_empty(), "{}", about.id);
+            }
+            let mut seen = vec![false; about.versions.len()];
+            let choices: Vec<(&str, Vec<&str>)> = lesson
+                .params()
+                .into_iter()
+                .filter_map(|p| match p.value {
+                    ParamValue::Choice { options, .. } => Some((p.name, options.to_vec())),
+                    _ => None,
+                })
+                .collect();
+            // Every combination of the choices (a version may depend on two of them).
+            let combinations: usize = choices.iter().map(|(_, o)| o.len()).product();
+            for mut n in 0..combinations {
+                lesson.reset();
+                for (name, options) in &choices {
+                    let option = options[n % options.len()];
+                    n /= options.len();
+                    lesson.set_param(name, option).expect("a listed choice is taken");
+                }
+                let k = lesson.version();
+                assert!(k < about.versions.len(), "{}: {:?}", about.id, lesson.params());
+                seen[k] = true;
+            }
+            lesson.reset();
+            let k = lesson.version();
+            assert!(k < about.versions.len(), "{}: on its defaults", about.id);
+            seen[k] = true;
+            assert!(
+                seen.iter().all(|&s| s),
+                "{}: a version no input shows: {seen:?}",
+                about.id
+            );
+        }
     }
 }

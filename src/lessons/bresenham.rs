@@ -1,6 +1,6 @@
 //! Lesson `bresenham`: §1.6.4, the DDA with integers only, in both of the booklet's forms.
 
-use super::params::{parse_choice, parse_int, screen_params, set_screen, unknown_param};
+use super::params::{parse_choice, parse_int, screen_params, set_screen, unknown_input};
 use super::{fixed, join, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::bresenham::{bresenham, Variant, MAX_COORD};
 use crate::algo::dda_line::{dda_line, line_point};
@@ -155,9 +155,6 @@ const ABOUT: About = About {
         "End points snap to pixel centres: this algorithm takes whole numbers only.",
     ],
 };
-
-/// The inputs `set_param` takes, for its refusal of any other name.
-const TAKES: &str = "x0 y0 x1 y1 variant float width height";
 impl Lesson for Bresenham {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -200,7 +197,7 @@ impl Lesson for Bresenham {
                 }
             }
             "float" => self.float = parse_choice(name, text, ON_OFF)? == "on",
-            _ => return Err(unknown_param(name, TAKES)),
+            _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())
     }

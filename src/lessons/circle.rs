@@ -1,6 +1,6 @@
 //! Lesson `circle`: §1.6.6, Algorithm 1.3, the midpoint circle, in both variants.
 
-use super::params::{parse_choice, parse_int, screen_params, set_screen, unknown_param};
+use super::params::{parse_choice, parse_int, screen_params, set_screen, unknown_input};
 use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::circle::{circle_read, Reading, Variant, MAX_RADIUS};
 use crate::algo::Screen;
@@ -190,9 +190,6 @@ const ABOUT: About = About {
          listing = corrected puts the two side by side.",
     ],
 };
-
-/// The inputs `set_param` takes, for its refusal of any other name.
-const TAKES: &str = "r variant listing cx cy width height";
 impl Lesson for Circle {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -249,7 +246,7 @@ impl Lesson for Circle {
             }
             "cx" => self.centre.0 = parse_int(name, text, -100_000..=100_000)?,
             "cy" => self.centre.1 = parse_int(name, text, -100_000..=100_000)?,
-            _ => return Err(unknown_param(name, TAKES)),
+            _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())
     }

@@ -1,6 +1,6 @@
 //! Lesson `forward-diff`: §1.6.2, a cubic plotted by forward differences.
 
-use super::params::{parse_coord, parse_int, screen_params, set_screen, unknown_param};
+use super::params::{parse_coord, parse_int, screen_params, set_screen, unknown_input};
 use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::forward_diff::{forward_diff, Cubic};
 use crate::algo::Screen;
@@ -98,9 +98,6 @@ const ABOUT: About = About {
         "Drag the two handles: the curve's value at xs and at xe − 1 (they change d and c).",
     ],
 };
-
-/// The inputs `set_param` takes, for its refusal of any other name.
-const TAKES: &str = "a b c d xs xe width height";
 impl Lesson for ForwardDiff {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -148,7 +145,7 @@ impl Lesson for ForwardDiff {
             "d" => self.cubic.d = coef(text)?,
             "xs" => self.xs = parse_int(name, text, column)?,
             "xe" => self.xe = parse_int(name, text, column)?,
-            _ => return Err(unknown_param(name, TAKES)),
+            _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())
     }

@@ -6,9 +6,10 @@
 //! where it leaves the disc, coloured by the light it brought back), and the running estimate
 //! against the number of rays, with its standard error and a reference from many more rays.
 
-use super::params::{parse_choice, parse_int, unknown_param};
+use super::params::{parse_choice, parse_int, unknown_input};
 use super::{
-    full_view_of, line, About, FullView, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
+    chosen_pixel_handle, full_view_of, line, About, FullView, Lesson, ListingLine, Mark, Param,
+    Role, Version,
 };
 use crate::algo::global::{
     direct, display, estimate, luminance, samples, surface, Distribution, Sample, Settings, Surface,
@@ -464,9 +465,6 @@ const ABOUT: About = About {
          Click a pixel, or drag its handle, to step through its estimate.",
     ],
 };
-
-/// The inputs `set_param` takes, for its refusal of any other name.
-const TAKES: &str = "samples bounces distribution seed px py";
 impl Lesson for GlobalIllumination {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -535,7 +533,7 @@ impl Lesson for GlobalIllumination {
             "seed" => self.seed = parse_int(name, text, 0..=1_000_000)?,
             "px" => self.pixel.0 = parse_int(name, text, 0..=W - 1)?,
             "py" => self.pixel.1 = parse_int(name, text, 0..=H - 1)?,
-            _ => return Err(unknown_param(name, TAKES)),
+            _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())
     }
@@ -583,22 +581,12 @@ impl Lesson for GlobalIllumination {
         self.image(w, h, None, &mut out);
         Some(full_view_of(Screen::new(w, h), &out, [0.0; 3], k))
     }
-    fn pick(&self) -> Option<usize> {
-        Some(0)
-    }
+    chosen_pixel_handle!(W, H, pixel_within);
     fn backdrop(&self) -> bool {
         true
     }
     fn outline_overdraw(&self) -> bool {
         false
-    }
-    fn handles(&self) -> Vec<Handle> {
-        vec![super::pixel_handle(self.pixel)]
-    }
-    fn drag(&mut self, index: usize, to: [f64; 2]) {
-        if let (0, Some(p)) = (index, super::pixel_within(to, W, H)) {
-            self.pixel = p;
-        }
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let mut marks = super::beside_panel_marks(self.pixel, W, H);

@@ -4,7 +4,7 @@
 use glam::DVec3;
 
 use super::params::{
-    parse_choice, parse_color, parse_int, parse_num_in, screen_params, set_screen, unknown_param,
+    parse_choice, parse_color, parse_int, parse_num_in, screen_params, set_screen, unknown_input,
 };
 use super::{
     fixed, full_view_factor, full_view_of, line, About, FullView, Handle, Lesson, ListingLine,
@@ -164,9 +164,6 @@ const ABOUT: About = About {
         "Arrows at the current fragment show n, l and r seen from the eye (their x and y).",
     ],
 };
-
-/// The inputs `set_param` takes, for its refusal of any other name.
-const TAKES: &str = "lx ly m ka kd ks s rings segments renormalise width height";
 impl Lesson for GouraudPhong {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -249,7 +246,7 @@ impl Lesson for GouraudPhong {
             "rings" => self.rings = parse_int(name, text, 1..=12)?,
             "segments" => self.segments = parse_int(name, text, 3..=48)?,
             "renormalise" => self.renormalise = parse_choice(name, text, ON_OFF)? == "on",
-            _ => return Err(unknown_param(name, TAKES)),
+            _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())
     }

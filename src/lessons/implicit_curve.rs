@@ -1,7 +1,7 @@
 //! Lesson `implicit-curve`: §1.6.3, an implicit curve followed across the lattice by forward
 //! differences, the sign test choosing each move.
 
-use super::params::{parse_choice, parse_int, screen_params, set_screen, unknown_param};
+use super::params::{parse_choice, parse_int, screen_params, set_screen, unknown_input};
 use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::implicit::{implicit_curve, Curve, DEVICE_XY, MAX_SIZE};
 use crate::algo::Screen;
@@ -179,9 +179,6 @@ Version { caption: "§1.6.3 — following (x² + y²)² − 2c²(x² − y²) �
         "Drag the centre and the size handles on the axes.",
     ],
 };
-
-/// The inputs `set_param` takes, for its refusal of any other name.
-const TAKES: &str = "curve r a b c cx cy width height";
 impl Lesson for ImplicitCurve {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -257,7 +254,7 @@ impl Lesson for ImplicitCurve {
             "c" => self.c = parse_int(name, text, size)?,
             "cx" => self.centre.0 = parse_int(name, text, -100_000..=100_000)?,
             "cy" => self.centre.1 = parse_int(name, text, -100_000..=100_000)?,
-            _ => return Err(unknown_param(name, TAKES)),
+            _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())
     }

@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 
-use super::params::{parse_choice, screen_params, set_screen, unknown_param};
+use super::params::{parse_choice, screen_params, set_screen, unknown_input};
 use super::ray_inputs::dragged;
 use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::inverse::{sphere_point, Barycentric, PlaneTriangle};
@@ -271,9 +271,6 @@ Version { caption: "§2.4.1 — inverse sphere mapping", listing: &SPHERE },
          toward the rim and the poles.",
     ],
 };
-
-/// The inputs `set_param` takes, for its refusal of any other name.
-const TAKES: &str = "shape x0 y0 x1 y1 x2 y2 px py cx cy r sx sy width height";
 impl Lesson for InverseMapping {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -366,7 +363,7 @@ impl Lesson for InverseMapping {
             "r" => return Err(format!("r: {v} must be > 0")),
             "sx" => self.seen[0] = v,
             "sy" => self.seen[1] = v,
-            _ => return Err(unknown_param(name, TAKES)),
+            _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())
     }

@@ -4,7 +4,7 @@
 use glam::DVec3;
 
 use super::params::{
-    parse_choice, parse_color, parse_num_in, screen_params, set_screen, unknown_param,
+    parse_choice, parse_color, parse_num_in, screen_params, set_screen, unknown_input,
 };
 use super::{
     fixed, full_view_factor, full_view_of, line, About, FullView, Handle, Lesson, ListingLine,
@@ -347,10 +347,6 @@ const ABOUT: About = About {
          calls n, is written s here (the input hardness), as in gouraud-phong.",
     ],
 };
-
-/// The inputs `set_param` takes, for its refusal of any other name.
-const TAKES: &str =
-    "diffuse specular toon k sigma hardness m f0 cutoff ambient lx ly colour px py width height";
 impl Lesson for Lighting {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -471,7 +467,7 @@ impl Lesson for Lighting {
             "colour" => self.colour = parse_color(name, text)?,
             "px" => self.pixel.0 = super::params::parse_int(name, text, 0..=1023)?,
             "py" => self.pixel.1 = super::params::parse_int(name, text, 0..=1023)?,
-            _ => return Err(unknown_param(name, TAKES)),
+            _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())
     }

@@ -1,6 +1,6 @@
 //! The inputs the line lessons share: two end points with colours, on a screen.
 
-use super::params::{parse_color, parse_num, screen_params, set_screen, unknown_param};
+use super::params::{parse_color, parse_num, screen_params, set_screen, unknown_input};
 use super::{Handle, Mark, Param, Role};
 use crate::algo::dda_line::{line_point, LinePoint};
 use crate::algo::Screen;
@@ -37,9 +37,6 @@ impl Default for LineInputs {
         }
     }
 }
-
-/// The inputs `set_param` takes, for its refusal of any other name.
-const TAKES: &str = "x0 y0 x1 y1 c0 c1 width height";
 impl LineInputs {
     /// The inputs in their fixed order: `x0 y0 x1 y1 c0 c1 width height`.
     pub fn params(&self) -> Vec<Param> {
@@ -92,7 +89,7 @@ impl LineInputs {
             "y1" => self.p1[1] = parse_num(name, text)?,
             "c0" => self.c0 = parse_color(name, text)?,
             "c1" => self.c1 = parse_color(name, text)?,
-            _ => return Err(unknown_param(name, TAKES)),
+            _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())
     }

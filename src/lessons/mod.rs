@@ -90,6 +90,39 @@ pub fn beside_panel_marks(pixel: (i64, i64), image_w: i64, height: i64) -> Vec<M
     ]
 }
 
+/// The [`Lesson`] methods of a lesson whose one handle is its chosen pixel, `self.pixel`, on a
+/// `$w × $h` image (or the whole `screen`): a click picks it, and a drag moves it onto the pixel
+/// `$onto` gives ([`clamped_pixel`] keeps it on the image; [`pixel_within`] ignores a drop
+/// beside it).
+macro_rules! chosen_pixel_handle {
+    (screen, $onto:ident) => {
+        $crate::lessons::chosen_pixel_handle!(@pick);
+        fn drag(&mut self, index: usize, to: [f64; 2]) {
+            let screen = self.screen();
+            if let (0, Some(p)) = (index, $crate::lessons::$onto(to, screen.width, screen.height)) {
+                self.pixel = p;
+            }
+        }
+    };
+    ($w:expr, $h:expr, $onto:ident) => {
+        $crate::lessons::chosen_pixel_handle!(@pick);
+        fn drag(&mut self, index: usize, to: [f64; 2]) {
+            if let (0, Some(p)) = (index, $crate::lessons::$onto(to, $w, $h)) {
+                self.pixel = p;
+            }
+        }
+    };
+    (@pick) => {
+        fn pick(&self) -> Option<usize> {
+            Some(0)
+        }
+        fn handles(&self) -> Vec<$crate::lessons::Handle> {
+            vec![$crate::lessons::pixel_handle(self.pixel)]
+        }
+    };
+}
+pub(crate) use chosen_pixel_handle;
+
 /// The pixel of a `w × h` image nearest device point `to`, clamped onto the image; `None` for a
 /// point that is not finite.
 pub fn clamped_pixel(to: [f64; 2], w: i64, h: i64) -> Option<(i64, i64)> {

@@ -1,7 +1,7 @@
 //! Lesson `ndc`: §1.2, from normalized device coordinates to device coordinates, drawn as two
 //! pairs of linked axes, with the pixel-centre and pixel-edge choice (ERRATA 1–3).
 
-use super::params::{parse_choice, parse_coord, screen_params, set_screen, unknown_param};
+use super::params::{parse_choice, parse_coord, screen_params, set_screen, unknown_input};
 use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::{round_half_up, to_pixel, Screen};
 use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
@@ -291,9 +291,6 @@ const ABOUT: About = About {
         "Drag p on the grid; its NDC coordinates follow.",
     ],
 };
-
-/// The inputs `set_param` takes, for its refusal of any other name.
-const TAKES: &str = "xn yn range convention width height";
 impl Lesson for Ndc {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -322,7 +319,7 @@ impl Lesson for Ndc {
             "yn" => self.p[1] = coord(text)?,
             "range" => self.range = parse_choice(name, text, RANGES)?,
             "convention" => self.convention = parse_choice(name, text, CONVENTIONS)?,
-            _ => return Err(unknown_param(name, TAKES)),
+            _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())
     }

@@ -1,6 +1,6 @@
 //! Lesson `perspective`: §1.6.1, perspective-correct (hyperbolic) interpolation.
 
-use super::params::{parse_color, parse_num, screen_params, set_screen, unknown_param};
+use super::params::{parse_color, parse_num, screen_params, set_screen, unknown_input};
 use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::perspective::{perspective_line, HPoint};
 use crate::algo::{PVec, Screen};
@@ -123,9 +123,6 @@ const ABOUT: About = About {
          Algorithm 1.1 does, p1′ the end with the smaller i.",
     ],
 };
-
-/// The inputs `set_param` takes, for its refusal of any other name.
-const TAKES: &str = "x0 y0 w0 c0 x1 y1 w1 c1 width height";
 impl Lesson for Perspective {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -176,7 +173,7 @@ impl Lesson for Perspective {
                 return Ok(());
             }
         }
-        Err(unknown_param(name, TAKES))
+        Err(unknown_input(name, &self.params()))
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)

@@ -6,7 +6,7 @@
 
 use glam::DVec3;
 
-use super::params::{parse_choice, parse_int, parse_num, unknown_param};
+use super::params::{parse_choice, parse_int, parse_num, unknown_input};
 use super::{
     full_view_of, line, About, FullView, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
 };
@@ -350,9 +350,6 @@ const ABOUT: About = About {
          with intensity I = 40 in every direction; each photon carries I·Ω / N.",
     ],
 };
-
-/// The inputs `set_param` takes, for its refusal of any other name.
-const TAKES: &str = "photons radius index show seed lx ly cx cy px py";
 impl Lesson for PhotonMapLesson {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -443,7 +440,7 @@ impl Lesson for PhotonMapLesson {
             "cy" => next.centre[1] = within(parse_num(name, text)?, SPHERE_R, 5.0)?,
             "px" => next.pixel.0 = parse_int(name, text, 0..=SIDE - 1)?,
             "py" => next.pixel.1 = parse_int(name, text, 0..=SIDE - 1)?,
-            _ => return Err(unknown_param(name, TAKES)),
+            _ => return Err(unknown_input(name, &self.params())),
         }
         if let Some(why) = problem(&next.setup()) {
             return Err(format!("{name}: {why}"));

@@ -1,6 +1,6 @@
 //! Lesson `polygon-fill`: §1.5, the edge-table polygon fill (even-odd).
 
-use super::params::{parse_num, screen_params, set_screen, unknown_param};
+use super::params::{parse_num, screen_params, set_screen, unknown_input};
 use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::polygon::{polygon_fill, MAX_VERTICES};
 use crate::algo::Screen;
@@ -123,9 +123,6 @@ const ABOUT: About = About {
         "The default star crosses itself: the even-odd rule leaves its centre empty.",
     ],
 };
-
-/// The inputs `set_param` takes, for its refusal of any other name.
-const TAKES: &str = "points=x,y;x,y;… width height";
 impl Lesson for PolygonFill {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -147,7 +144,7 @@ impl Lesson for PolygonFill {
         }
         match name {
             "points" => self.points = parse_points(text)?,
-            _ => return Err(unknown_param(name, TAKES)),
+            _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())
     }

@@ -3,10 +3,10 @@
 
 use glam::DVec3;
 
-use super::params::{parse_choice, parse_num, screen_params, set_screen, unknown_param};
+use super::params::{parse_choice, parse_num, screen_params, set_screen, unknown_input};
 use super::{
-    fixed, full_view_factor, full_view_of, line, About, FullView, Handle, Lesson, ListingLine,
-    Mark, Param, Version,
+    chosen_pixel_handle, fixed, full_view_factor, full_view_of, line, About, FullView, Lesson,
+    ListingLine, Mark, Param, Version,
 };
 use crate::algo::camera::{shade, Camera, Projection};
 use crate::algo::rays::Ray;
@@ -229,9 +229,6 @@ const ABOUT: About = About {
          180° across the disc).",
     ],
 };
-
-/// The inputs `set_param` takes, for its refusal of any other name.
-const TAKES: &str = "projection theta px py width height";
 impl Lesson for RayGeneration {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -297,7 +294,7 @@ impl Lesson for RayGeneration {
             }
             "px" => self.pixel.0 = super::params::parse_int(name, text, 0..=1023)?,
             "py" => self.pixel.1 = super::params::parse_int(name, text, 0..=1023)?,
-            _ => return Err(unknown_param(name, TAKES)),
+            _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())
     }
@@ -315,17 +312,7 @@ impl Lesson for RayGeneration {
         self.render(big, (-1, -1), &mut out);
         Some(full_view_of(big, &out, UNDEFINED, k))
     }
-    fn pick(&self) -> Option<usize> {
-        Some(0)
-    }
-    fn handles(&self) -> Vec<Handle> {
-        vec![super::pixel_handle(self.pixel)]
-    }
-    fn drag(&mut self, index: usize, to: [f64; 2]) {
-        if let (0, Some(p)) = (index, super::clamped_pixel(to, self.width, self.height)) {
-            self.pixel = p;
-        }
-    }
+    chosen_pixel_handle!(screen, clamped_pixel);
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let mut marks = vec![Mark::PixelOutline {
             x: self.pixel.0,

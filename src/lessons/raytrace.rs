@@ -4,10 +4,10 @@
 
 use glam::DVec3;
 
-use super::params::{parse_choice, parse_int, unknown_param};
+use super::params::{parse_choice, parse_int, unknown_input};
 use super::{
-    fixed, full_view_factor, full_view_of, line, About, FullView, Handle, Lesson, ListingLine,
-    Mark, Param, Role, Version,
+    chosen_pixel_handle, fixed, full_view_factor, full_view_of, line, About, FullView, Lesson,
+    ListingLine, Mark, Param, Role, Version,
 };
 use crate::algo::camera::Camera;
 use crate::algo::raytrace::{
@@ -226,9 +226,6 @@ const ABOUT: About = About {
          traces.",
     ],
 };
-
-/// The inputs `set_param` takes, for its refusal of any other name.
-const TAKES: &str = "scene px py offset";
 impl Lesson for Raytrace {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -247,7 +244,7 @@ impl Lesson for Raytrace {
             "px" => self.pixel.0 = parse_int(name, text, 0..=IMAGE_W - 1)?,
             "py" => self.pixel.1 = parse_int(name, text, 0..=SCREEN_H - 1)?,
             "offset" => self.offset = parse_choice(name, text, OFFSETS)? == "on",
-            _ => return Err(unknown_param(name, TAKES)),
+            _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())
     }
@@ -292,19 +289,9 @@ impl Lesson for Raytrace {
         self.render(w, h, None, &mut out);
         Some(full_view_of(Screen::new(w, h), &out, [1.0, 1.0, 1.0], k))
     }
-    fn pick(&self) -> Option<usize> {
-        Some(0)
-    }
+    chosen_pixel_handle!(IMAGE_W, SCREEN_H, clamped_pixel);
     fn backdrop(&self) -> bool {
         true
-    }
-    fn handles(&self) -> Vec<Handle> {
-        vec![super::pixel_handle(self.pixel)]
-    }
-    fn drag(&mut self, index: usize, to: [f64; 2]) {
-        if let (0, Some(p)) = (index, super::clamped_pixel(to, IMAGE_W, SCREEN_H)) {
-            self.pixel = p;
-        }
     }
     fn question(&self, trace: &Trace, k: usize) -> Option<super::quiz::Question> {
         // What each of the chosen pixel's rays meets first; the image's pixels are not asked.

@@ -1,10 +1,10 @@
 //! Lesson `sampling`: §2.8, sub-sampling, super-sampling and image-space importance sampling
 //! of the ray-traced scene, with the rays spent per pixel.
 
-use super::params::{parse_choice, parse_int, parse_num, unknown_param};
+use super::params::{parse_choice, parse_int, parse_num, unknown_input};
 use super::{
-    full_view_factor, full_view_of, line, About, FullView, Handle, Lesson, ListingLine, Mark,
-    Param, Role, Version,
+    chosen_pixel_handle, full_view_factor, full_view_of, line, About, FullView, Lesson,
+    ListingLine, Mark, Param, Role, Version,
 };
 use crate::algo::camera::Camera;
 use crate::algo::raytrace::{demo_camera, demo_scene, trace, Kind, Scene};
@@ -407,9 +407,6 @@ const ABOUT: About = About {
          and the seed, so a permalink gives the same image.",
     ],
 };
-
-/// The inputs `set_param` takes, for its refusal of any other name.
-const TAKES: &str = "method k n threshold seed show px py";
 impl Lesson for Sampling {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -497,7 +494,7 @@ impl Lesson for Sampling {
             "show" => self.show = parse_choice(name, text, SHOWS)?,
             "px" => self.pixel.0 = parse_int(name, text, 0..=W - 1)?,
             "py" => self.pixel.1 = parse_int(name, text, 0..=H - 1)?,
-            _ => return Err(unknown_param(name, TAKES)),
+            _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())
     }
@@ -525,19 +522,9 @@ impl Lesson for Sampling {
         one.render(W * k, H * k, false, &mut out);
         Some(full_view_of(Screen::new(W * k, H * k), &out, [1.0; 3], k))
     }
-    fn pick(&self) -> Option<usize> {
-        Some(0)
-    }
+    chosen_pixel_handle!(W, H, clamped_pixel);
     fn backdrop(&self) -> bool {
         true
-    }
-    fn handles(&self) -> Vec<Handle> {
-        vec![super::pixel_handle(self.pixel)]
-    }
-    fn drag(&mut self, index: usize, to: [f64; 2]) {
-        if let (0, Some(p)) = (index, super::clamped_pixel(to, W, H)) {
-            self.pixel = p;
-        }
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let mut marks = vec![Mark::PixelOutline {

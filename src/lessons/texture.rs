@@ -2,7 +2,7 @@
 //! the texel looked up, filtering and mip-mapping, procedural textures and bump mapping.
 
 use super::params::{
-    parse_choice, parse_num, parse_numbers, screen_params, set_screen, unknown_param,
+    parse_choice, parse_num, parse_numbers, screen_params, set_screen, unknown_input,
 };
 use super::{
     fixed, full_view_factor, full_view_of, line, upscale_corners, About, FullView, Handle, Lesson,
@@ -223,9 +223,6 @@ const ABOUT: About = About {
          only the four corners, where the flat normal sees no bumps: they vanish.",
     ],
 };
-
-/// The inputs `set_param` takes, for its refusal of any other name.
-const TAKES: &str = "corners repeat texture filter interp overlay bump width height";
 impl Lesson for Texture {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -325,7 +322,7 @@ impl Lesson for Texture {
             "bump" => {
                 o.bump = pick(parse_choice(name, text, BUMPS)?, &BUMP_NAMES).unwrap_or(Bump::Off);
             }
-            _ => return Err(unknown_param(name, TAKES)),
+            _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())
     }

@@ -2,7 +2,7 @@
 
 use super::line_inputs::{current_point_marks, xy};
 use super::params::{
-    parse_choice, parse_color, parse_num, screen_params, set_screen, unknown_param,
+    parse_choice, parse_color, parse_num, screen_params, set_screen, unknown_input,
 };
 use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::dda_line::line_point;
@@ -163,9 +163,6 @@ const ABOUT: About = About {
          interpolated up the edges and then along the span.",
     ],
 };
-
-/// The inputs `set_param` takes, for its refusal of any other name.
-const TAKES: &str = "x0 y0 c0 … x3 y3 c3, second, width, height";
 impl Lesson for TriangleFill {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -228,7 +225,7 @@ impl Lesson for TriangleFill {
         }
         match name {
             "second" => self.second = parse_choice(name, text, SECOND)? == "on",
-            _ => return Err(unknown_param(name, TAKES)),
+            _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())
     }
