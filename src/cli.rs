@@ -422,7 +422,8 @@ fn render(args: &[String]) -> Result<Command, String> {
     })
 }
 
-#[cfg(not(target_arch = "wasm32"))]
+/// The PNG of one step: written by the native command line only (the web build has no PNG
+/// encoder).
 fn png_bytes(
     lesson: &dyn lessons::Lesson,
     trace: &crate::trace::Trace,
@@ -430,18 +431,13 @@ fn png_bytes(
     cell: f64,
     scale: f64,
 ) -> Result<Vec<u8>, String> {
-    crate::export::png(lesson, trace, step, cell, scale)
-}
-
-#[cfg(target_arch = "wasm32")]
-fn png_bytes(
-    _: &dyn lessons::Lesson,
-    _: &crate::trace::Trace,
-    _: usize,
-    _: f64,
-    _: f64,
-) -> Result<Vec<u8>, String> {
-    Err("PNG figures are written by the native command line".to_owned())
+    #[cfg(not(target_arch = "wasm32"))]
+    return crate::export::png(lesson, trace, step, cell, scale);
+    #[cfg(target_arch = "wasm32")]
+    {
+        let _ = (lesson, trace, step, cell, scale);
+        Err("PNG figures are written by the native command line".to_owned())
+    }
 }
 
 fn trace(args: &[String]) -> Result<String, String> {

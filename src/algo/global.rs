@@ -58,12 +58,7 @@ pub fn surface(scene: &Scene, ray: Ray) -> Option<Surface> {
     let albedo = match obj.material {
         Material::Diffuse(c) => c,
         Material::Checker => {
-            let p = hit.point;
-            if (p.x.floor() + p.z.floor()).rem_euclid(2.0) == 0.0 {
-                [0.75, 0.75, 0.7]
-            } else {
-                [0.25, 0.25, 0.3]
-            }
+            super::raytrace::checker(hit.point, [0.75, 0.75, 0.7], [0.25, 0.25, 0.3])
         }
         // This estimator treats every surface as diffuse; mirrors and glass are grey here.
         Material::Mirror | Material::Glass(_) => [0.7, 0.7, 0.7],

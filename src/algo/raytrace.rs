@@ -61,6 +61,16 @@ pub enum Material {
     Glass(f64),
 }
 
+/// The colour of a [`Material::Checker`] at `p`: `even` on the unit squares of x and z whose
+/// corner indices add up to an even number, `odd` on the others.
+pub fn checker(p: DVec3, even: [f64; 3], odd: [f64; 3]) -> [f64; 3] {
+    if (p.x.floor() + p.z.floor()).rem_euclid(2.0) == 0.0 {
+        even
+    } else {
+        odd
+    }
+}
+
 /// One object.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Object {
@@ -270,14 +280,7 @@ pub fn trace(
     }
     let base = match obj.material {
         Material::Diffuse(c) => c,
-        Material::Checker => {
-            let p = hit.point;
-            if (p.x.floor() + p.z.floor()).rem_euclid(2.0) == 0.0 {
-                [0.9, 0.9, 0.85]
-            } else {
-                [0.3, 0.3, 0.35]
-            }
-        }
+        Material::Checker => checker(hit.point, [0.9, 0.9, 0.85], [0.3, 0.3, 0.35]),
         Material::Mirror => [0.9, 0.9, 0.9],
         Material::Glass(_) => [1.0, 1.0, 1.0],
     };
