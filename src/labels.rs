@@ -18,6 +18,11 @@
 //! Candidates that stick out of the bounds are also tried moved just inside them before that.
 //!
 //! Coordinates are the painter's: any unit, y down.
+//!
+//! What label a mark carries, in which size and colour and where it is tried first, is
+//! written once too ([`mark_label`]); each painter measures the text with its own fonts.
+
+use crate::lessons::{Mark, Role};
 
 /// An axis-aligned box, y down.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -315,6 +320,177 @@ pub fn place(labels: &[Label], obstacles: &[Bbox], bounds: Bbox) -> Vec<Bbox> {
     placed
 }
 
+/// Room between a label's text and the edge of its backing, x and y, in the painter's units.
+pub const PADDING: [f64; 2] = [2.0, 1.0];
+
+/// The size of a handle's, an arrow's or a point's name.
+pub const NAME_SIZE: f64 = 15.0;
+
+/// The size of free text on the grid (`Mark::Label`).
+pub const TEXT_SIZE: f64 = 14.0;
+
+/// Whether a mark's point can be drawn and labelled: finite, and not absurdly far off (a
+/// mark at infinity is left out).
+pub fn finite(p: [f64; 2]) -> bool {
+    p[0].is_finite() && p[1].is_finite() && p[0].abs() < 1e7 && p[1].abs() < 1e7
+}
+
+/// Which of its palette's colours a painter draws a mark's label in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Tone {
+    /// The ink: free text, and an arrow of no particular role.
+    Ink,
+    /// An arrow that is a start offset ([`Role::StartOffset`]).
+    StartOffset,
+    /// An arrow that is an increment ([`Role::Increment`]).
+    Increment,
+    /// A boundary point ([`Role::Boundary`]).
+    Boundary,
+    /// Any other point: the current one.
+    Current,
+}
+
+/// Which side of an arrow, looking along it, its label is tried first. The figure export puts
+/// it on the right, the canvas on the left (as each always has).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ArrowSide {
+    /// On the arrow's left (the canvas).
+    Left,
+    /// On the arrow's right (the figure export).
+    Right,
+}
+
+/// How a mark's label is tried first.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum First {
+    /// An arrow's: centred on this point, 14 units beside the arrow's middle.
+    Centred([f64; 2]),
+    /// A point's: on this side of its dot.
+    Beside(Side),
+    /// Free text's: starting at its point, centred on it vertically (where it always was).
+    Right,
+}
+
+/// A mark's label, to be measured by its painter ([`MarkLabel::request`] then asks the
+/// placer for a box of that size).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MarkLabel<'a> {
+    /// Its text.
+    pub text: &'a str,
+    /// Its size ([`NAME_SIZE`] or [`TEXT_SIZE`]).
+    pub size: f64,
+    /// Its colour.
+    pub tone: Tone,
+    /// What it names: an arrow's middle, a point's dot, free text's point.
+    anchor: Bbox,
+    first: First,
+}
+
+impl MarkLabel<'_> {
+    /// The label to place, its text measured `size` (with the backing's padding, [`PADDING`]).
+    pub fn request(&self, size: [f64; 2]) -> Label {
+        let anchor = self.anchor;
+        match self.first {
+            First::Centred(at) => Label::at(anchor, size, 6.0, Bbox::centred(at, size[0], size[1])),
+            First::Beside(side) => Label::beside(anchor, size, 2.0, side),
+            First::Right => Label::at(anchor, size, 2.0, side_box(&anchor, size, 0.0, Side::Right)),
+        }
+    }
+}
+
+/// The label `mark` carries, if it has one and it is shown, and a point's dot (an obstacle to
+/// every label), for either painter: `screen` maps device coordinates to the painter's,
+/// `shown` says whether a painter's point is on what is shown of the grid, `dot` is a point
+/// mark's radius there, and `side` is the side of an arrow its label is tried first on.
+pub fn mark_label<'a>(
+    mark: &'a Mark,
+    screen: impl Fn([f64; 2]) -> [f64; 2],
+    shown: impl Fn([f64; 2]) -> bool,
+    dot: f64,
+    side: ArrowSide,
+) -> (Option<MarkLabel<'a>>, Option<Bbox>) {
+    let label = |text, size, tone, anchor, first| MarkLabel {
+        text,
+        size,
+        tone,
+        anchor,
+        first,
+    };
+    match *mark {
+        Mark::Arrow {
+            from,
+            to,
+            label: text,
+            role,
+        } => {
+            if text.is_empty() || !(finite(from) && finite(to)) {
+                return (None, None);
+            }
+            let (a, b) = (screen(from), screen(to));
+            let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+            let len = dx.hypot(dy);
+            let mid = [a[0] + dx / 2.0, a[1] + dy / 2.0];
+            if len < 1.0 || !shown(mid) {
+                return (None, None);
+            }
+            let (ux, uy) = (dx / len, dy / len);
+            let at = match side {
+                ArrowSide::Right => [mid[0] - uy * 14.0, mid[1] + ux * 14.0],
+                ArrowSide::Left => [mid[0] + uy * 14.0, mid[1] - ux * 14.0],
+            };
+            let tone = match role {
+                Role::StartOffset => Tone::StartOffset,
+                Role::Increment => Tone::Increment,
+                _ => Tone::Ink,
+            };
+            let anchor = Bbox::around(mid, 0.0);
+            (
+                Some(label(text, NAME_SIZE, tone, anchor, First::Centred(at))),
+                None,
+            )
+        }
+        Mark::Point {
+            at,
+            label: text,
+            role,
+        } => {
+            if !finite(at) {
+                return (None, None);
+            }
+            let c = screen(at);
+            if !shown(c) {
+                return (None, None);
+            }
+            let dot = Bbox::around(c, dot);
+            if text.is_empty() {
+                return (None, Some(dot));
+            }
+            let (side, tone) = if role == Role::Boundary {
+                (Side::RightAbove, Tone::Boundary)
+            } else {
+                (Side::RightBelow, Tone::Current)
+            };
+            let first = First::Beside(side);
+            (Some(label(text, NAME_SIZE, tone, dot, first)), Some(dot))
+        }
+        Mark::Label { at, ref text } => {
+            if text.is_empty() || !finite(at) {
+                return (None, None);
+            }
+            let c = screen(at);
+            if !shown(c) {
+                return (None, None);
+            }
+            let anchor = Bbox::around(c, 0.0);
+            (
+                Some(label(text, TEXT_SIZE, Tone::Ink, anchor, First::Right)),
+                None,
+            )
+        }
+        _ => (None, None),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     #[test]
@@ -424,5 +600,41 @@ mod tests {
     fn moved_into_keeps_the_size() {
         let b = Bbox::new(190.0, -5.0, 30.0, 12.0).moved_into(&BOUNDS);
         assert_eq!(b, Bbox::new(170.0, 0.0, 30.0, 12.0));
+    }
+
+    #[test]
+    fn a_marks_label_is_tried_first_beside_it_and_a_points_dot_is_an_obstacle() {
+        use crate::lessons::{Mark, Role};
+        let screen = |p: [f64; 2]| [p[0] * 10.0, 100.0 - p[1] * 10.0];
+        let shown = |p: [f64; 2]| BOUNDS.contains(p);
+        // An arrow to the right (on the screen too): 14 units below its middle for the figure,
+        // above it for the canvas.
+        let arrow = Mark::Arrow {
+            from: [1.0, 5.0],
+            to: [5.0, 5.0],
+            label: "dx",
+            role: Role::Increment,
+        };
+        let first = |side| {
+            let (label, dot) = mark_label(&arrow, screen, shown, 4.0, side);
+            assert_eq!(dot, None);
+            let label = label.expect("a label");
+            assert_eq!((label.text, label.tone), ("dx", Tone::Increment));
+            label.request([20.0, 10.0]).first.centre()
+        };
+        assert_eq!(first(ArrowSide::Right), [30.0, 64.0]);
+        assert_eq!(first(ArrowSide::Left), [30.0, 36.0]);
+        // A point: its dot is an obstacle even when it has no label, and one off the grid has
+        // neither.
+        let point = |at, label| Mark::Point {
+            at,
+            label,
+            role: Role::Current,
+        };
+        let (bare, off) = (point([2.0, 2.0], ""), point([2.0, 20.0], "p"));
+        let (label, dot) = mark_label(&bare, screen, shown, 4.0, ArrowSide::Right);
+        assert_eq!((label, dot), (None, Some(Bbox::around([20.0, 80.0], 4.0))));
+        let (label, dot) = mark_label(&off, screen, shown, 4.0, ArrowSide::Right);
+        assert_eq!((label, dot), (None, None));
     }
 }

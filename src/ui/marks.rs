@@ -5,7 +5,7 @@ use egui::{Color32, FontId, Pos2, Rect, Shape, Stroke, StrokeKind, Vec2};
 
 use super::view::View;
 use crate::algo::clip_segment;
-use crate::labels::{side_box, Bbox, Label, Side};
+use crate::labels::{mark_label, ArrowSide, Bbox, Label, Tone, PADDING};
 use crate::lessons::{Mark, Role};
 
 /// Colours for the marks, chosen from the Okabe–Ito palette (safe for colour-blind viewers).
@@ -52,10 +52,21 @@ impl Palette {
             }
         }
     }
+
+    /// The colour of a mark's label.
+    pub(super) fn tone(&self, tone: Tone) -> Color32 {
+        match tone {
+            Tone::Ink => self.ink,
+            Tone::StartOffset => self.start_offset,
+            Tone::Increment => self.increment,
+            Tone::Boundary => self.boundary,
+            Tone::Current => self.current,
+        }
+    }
 }
 
 /// Room between a label's text and the edge of its backing, as in the export.
-pub(super) const LABEL_PAD: Vec2 = Vec2::new(2.0, 1.0);
+pub(super) const LABEL_PAD: Vec2 = Vec2::new(PADDING[0] as f32, PADDING[1] as f32);
 
 /// A label waiting for its place: what [`place`] is asked, and the text to draw there.
 pub(super) struct PendingLabel {
@@ -87,8 +98,8 @@ pub(super) fn point_radius(view: &View) -> f32 {
     (view.scale * 0.14).clamp(4.0, 8.0)
 }
 
-/// The label `mark` carries (if it is shown), laid out, with the candidates the export uses;
-/// a point's dot becomes an obstacle.
+/// The label `mark` carries (if it is shown), laid out, with the candidates the export uses
+/// ([`mark_label`]); a point's dot becomes an obstacle.
 pub(super) fn label_of_mark(
     painter: &egui::Painter,
     view: &View,
@@ -97,91 +108,28 @@ pub(super) fn label_of_mark(
     labels: &mut Vec<PendingLabel>,
     obstacles: &mut Vec<Bbox>,
 ) {
-    let shown = |p: Pos2| p.is_finite() && painter.clip_rect().contains(p);
-    let finite =
-        |p: [f64; 2]| p[0].is_finite() && p[1].is_finite() && p[0].abs() < 1e7 && p[1].abs() < 1e7;
-    let mut push = |label: &dyn Fn([f64; 2]) -> Label, text: &str, size: f32, color: Color32| {
-        let galley = painter.layout_no_wrap(text.to_owned(), FontId::proportional(size), color);
-        let size = padded(galley.size());
-        labels.push(PendingLabel {
-            label: label(size),
-            galley,
-            color,
-        });
+    let screen = |p: [f64; 2]| {
+        let p = view.to_screen(p);
+        [f64::from(p.x), f64::from(p.y)]
     };
-    match *mark {
-        Mark::Arrow {
-            from,
-            to,
-            label,
-            role,
-        } => {
-            if label.is_empty() || !(finite(from) && finite(to)) {
-                return;
-            }
-            let (a, b) = (view.to_screen(from), view.to_screen(to));
-            let mid = a + (b - a) * 0.5;
-            if (b - a).length() < 1.0 || !shown(mid) {
-                return;
-            }
-            let at = mid + (b - a).normalized().rot90() * 14.0;
-            let color = match role {
-                Role::StartOffset => pal.start_offset,
-                Role::Increment => pal.increment,
-                _ => pal.ink,
-            };
-            let anchor = Bbox::around([f64::from(mid.x), f64::from(mid.y)], 0.0);
-            let first = |size: [f64; 2]| {
-                let c = [f64::from(at.x), f64::from(at.y)];
-                Label::at(anchor, size, 6.0, Bbox::centred(c, size[0], size[1]))
-            };
-            push(&first, label, 15.0, color);
-        }
-        Mark::Point { at, label, role } => {
-            if !finite(at) {
-                return;
-            }
-            let p = view.to_screen(at);
-            if !shown(p) {
-                return;
-            }
-            let dot = Bbox::around(
-                [f64::from(p.x), f64::from(p.y)],
-                f64::from(point_radius(view)),
-            );
-            obstacles.push(dot);
-            if label.is_empty() {
-                return;
-            }
-            let (side, color) = if role == Role::Boundary {
-                (Side::RightAbove, pal.boundary)
-            } else {
-                (Side::RightBelow, pal.current)
-            };
-            push(
-                &|size| Label::beside(dot, size, 2.0, side),
-                label,
-                15.0,
-                color,
-            );
-        }
-        Mark::Label { at, ref text } => {
-            if text.is_empty() || !finite(at) {
-                return;
-            }
-            let p = view.to_screen(at);
-            if !shown(p) {
-                return;
-            }
-            // Left-aligned at the point, centred on it vertically (where it always was).
-            let anchor = Bbox::around([f64::from(p.x), f64::from(p.y)], 0.0);
-            let first = |size: [f64; 2]| {
-                Label::at(anchor, size, 2.0, side_box(&anchor, size, 0.0, Side::Right))
-            };
-            push(&first, text, 14.0, pal.ink);
-        }
-        _ => {}
-    }
+    let shown = |p: [f64; 2]| {
+        let p = Pos2::new(p[0] as f32, p[1] as f32);
+        p.is_finite() && painter.clip_rect().contains(p)
+    };
+    let radius = f64::from(point_radius(view));
+    let (label, dot) = mark_label(mark, screen, shown, radius, ArrowSide::Left);
+    obstacles.extend(dot);
+    let Some(label) = label else {
+        return;
+    };
+    let color = pal.tone(label.tone);
+    let font = FontId::proportional(label.size as f32);
+    let galley = painter.layout_no_wrap(label.text.to_owned(), font, color);
+    labels.push(PendingLabel {
+        label: label.request(padded(galley.size())),
+        galley,
+        color,
+    });
 }
 
 pub(super) fn draw_mark(
