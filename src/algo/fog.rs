@@ -11,10 +11,10 @@
 //!
 //! `f` is clamped to `[0, 1]`.
 
-use super::triangle::fragments;
+use super::depth_test::{depth_fragments, plot_rgb, DepthBuffer, DepthTest};
 use super::zbuffer::DepthTriangle;
-use super::{PVec, Screen};
-use crate::trace::{Fragment, Recorder, Value, Var};
+use super::Screen;
+use crate::trace::{Recorder, Value, Var};
 
 /// How the fog thickens with depth.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -69,11 +69,7 @@ pub fn blend(f: f64, own: [f64; 3], fog: [f64; 3]) -> [f64; 3] {
 
 #[derive(Default)]
 struct State {
-    triangle: Option<&'static str>,
-    pixel: Option<(i64, i64)>,
-    z: Option<f64>,
-    stored: Option<f64>,
-    nearer: Option<bool>,
+    at: DepthTest,
     f: Option<f64>,
     own: Option<[f64; 3]>,
     result: Option<[f64; 3]>,
@@ -81,32 +77,17 @@ struct State {
 
 impl State {
     fn vars(&self, fog: [f64; 3]) -> Vec<Var> {
-        let vector = |c: [f64; 3]| Value::rgb(c);
         let mut v = Vec::with_capacity(10);
-        v.push(("fog colour", vector(fog)));
-        if let Some(t) = self.triangle {
-            v.push(("triangle", Value::Text(t)));
-        }
-        if let Some((x, y)) = self.pixel {
-            v.push(("pixel", Value::Pixel(x, y)));
-        }
-        if let Some(z) = self.z {
-            v.push(("z", Value::Num(z)));
-        }
-        if let Some(d) = self.stored {
-            v.push(("depth[x, y]", Value::Num(d)));
-        }
-        if let Some(b) = self.nearer {
-            v.push(("z < depth[x, y]", Value::Bool(b)));
-        }
+        v.push(("fog colour", Value::rgb(fog)));
+        self.at.push_vars(&mut v);
         if let Some(f) = self.f {
             v.push(("f", Value::Num(f)));
         }
         if let Some(c) = self.own {
-            v.push(("own colour", vector(c)));
+            v.push(("own colour", Value::rgb(c)));
         }
         if let Some(c) = self.result {
-            v.push(("colour[x, y]", vector(c)));
+            v.push(("colour[x, y]", Value::rgb(c)));
         }
         v
     }
@@ -121,52 +102,40 @@ pub fn fog<R: Recorder>(
     rec: &mut R,
 ) {
     let mut st = State::default();
-    let w = screen.width;
-    let mut depth = vec![f64::INFINITY; (w * screen.height) as usize];
+    let mut depth = DepthBuffer::new(screen);
     rec.step(1, || st.vars(fog));
     for t in triangles {
         if rec.is_full() {
             break;
         }
         st = State {
-            triangle: Some(t.name),
+            at: DepthTest::triangle(t.name),
             ..State::default()
         };
         rec.step(2, || st.vars(fog));
-        let corners = t.corners.map(|[x, y, z]| PVec([x, y, z]));
-        for (x, y, q) in fragments(corners, screen) {
+        for (x, y, z) in depth_fragments(t.corners, screen) {
             if rec.is_full() {
                 break;
             }
-            let z = q[2];
             st = State {
-                triangle: Some(t.name),
-                pixel: Some((x, y)),
-                z: Some(z),
+                at: DepthTest::fragment(t.name, x, y, z),
                 ..State::default()
             };
             rec.step(3, || st.vars(fog));
-            let slot = &mut depth[(y * w + x) as usize];
-            let nearer = z < *slot;
-            st.stored = Some(*slot);
-            st.nearer = Some(nearer);
+            let nearer = depth.test(x, y, z, &mut st.at);
             rec.step(4, || st.vars(fog));
             if !nearer {
                 rec.step(7, || st.vars(fog));
                 continue;
             }
-            *slot = z;
+            depth.write(x, y, z);
             let f = law.factor(z);
             st.f = Some(f);
             st.own = Some(t.rgb);
             rec.step(5, || st.vars(fog));
             let c = blend(f, t.rgb, fog);
             st.result = Some(c);
-            rec.plot(Fragment {
-                x,
-                y,
-                rgba: [c[0], c[1], c[2], 1.0],
-            });
+            plot_rgb(rec, x, y, c);
             rec.step(6, || st.vars(fog));
         }
     }

@@ -41,6 +41,7 @@ pub mod bresenham;
 pub mod camera;
 pub mod circle;
 pub mod dda_line;
+pub mod depth_test;
 pub mod fog;
 pub mod forward_diff;
 pub mod global;

@@ -15,9 +15,9 @@
 //!
 //! The screen is cleared to white, so blending over empty pixels has a defined destination.
 
-use super::triangle::fragments;
-use super::{PVec, Screen};
-use crate::trace::{Fragment, Recorder, Value, Var};
+use super::depth_test::{depth_fragments, plot_rgb, DepthBuffer, DepthTest};
+use super::Screen;
+use crate::trace::{Recorder, Value, Var};
 
 /// A triangle with a depth per corner, a colour and an opacity.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -40,8 +40,13 @@ impl Surface {
 
     /// The mean of its corners' depths, the key the sorted method orders by.
     pub fn mean_depth(&self) -> f64 {
-        self.corners.iter().map(|c| c[2]).sum::<f64>() / 3.0
+        mean_depth(&self.corners)
     }
+}
+
+/// The mean of the depths of `corners` (`x, y, z` each).
+pub fn mean_depth(corners: &[[f64; 3]; 3]) -> f64 {
+    corners.iter().map(|c| c[2]).sum::<f64>() / 3.0
 }
 
 /// How the transparent triangles are ordered.
@@ -67,11 +72,7 @@ pub fn over(src: [f64; 3], alpha: f64, dst: [f64; 3]) -> [f64; 3] {
 struct State {
     phase: Option<&'static str>,
     order: Option<Vec<f64>>,
-    triangle: Option<&'static str>,
-    pixel: Option<(i64, i64)>,
-    z: Option<f64>,
-    stored: Option<f64>,
-    nearer: Option<bool>,
+    at: DepthTest,
     src: Option<[f64; 3]>,
     alpha: Option<f64>,
     dst: Option<[f64; 3]>,
@@ -81,7 +82,6 @@ struct State {
 
 impl State {
     fn vars(&self) -> Vec<Var> {
-        let vector = |c: [f64; 3]| Value::rgb(c);
         let mut v = Vec::with_capacity(12);
         if let Some(p) = self.phase {
             v.push(("phase", Value::Text(p)));
@@ -89,35 +89,21 @@ impl State {
         if let Some(o) = &self.order {
             v.push(("mean depths, in drawing order", Value::Numbers(o.clone())));
         }
-        if let Some(t) = self.triangle {
-            v.push(("triangle", Value::Text(t)));
-        }
-        if let Some((x, y)) = self.pixel {
-            v.push(("pixel", Value::Pixel(x, y)));
-        }
-        if let Some(z) = self.z {
-            v.push(("z", Value::Num(z)));
-        }
-        if let Some(d) = self.stored {
-            v.push(("depth[x, y]", Value::Num(d)));
-        }
-        if let Some(b) = self.nearer {
-            v.push(("z < depth[x, y]", Value::Bool(b)));
-        }
+        self.at.push_vars(&mut v);
         if let Some(l) = &self.list {
             v.push(("list[x, y] depths, far to near", Value::Numbers(l.clone())));
         }
         if let Some(c) = self.src {
-            v.push(("src", vector(c)));
+            v.push(("src", Value::rgb(c)));
         }
         if let Some(a) = self.alpha {
             v.push(("α", Value::Num(a)));
         }
         if let Some(c) = self.dst {
-            v.push(("dst", vector(c)));
+            v.push(("dst", Value::rgb(c)));
         }
         if let Some(c) = self.result {
-            v.push(("colour[x, y]", vector(c)));
+            v.push(("colour[x, y]", Value::rgb(c)));
         }
         v
     }
@@ -126,20 +112,20 @@ impl State {
         *self = Self {
             phase: self.phase,
             order: self.order.clone(),
-            triangle: Some(name),
-            pixel: Some((x, y)),
-            z: Some(z),
+            at: DepthTest::fragment(name, x, y, z),
             ..Self::default()
         };
     }
-}
 
-fn plot<R: Recorder>(rec: &mut R, x: i64, y: i64, c: [f64; 3]) {
-    rec.plot(Fragment {
-        x,
-        y,
-        rgba: [c[0], c[1], c[2], 1.0],
-    });
+    /// Blends `s` over `colour[x, y]`, its `slot`, noting the blend's terms; gives the result.
+    fn blend(&mut self, s: &Surface, slot: &mut [f64; 3]) -> [f64; 3] {
+        self.src = Some(s.rgb);
+        self.alpha = Some(s.alpha);
+        self.dst = Some(*slot);
+        *slot = over(s.rgb, s.alpha, *slot);
+        self.result = Some(*slot);
+        *slot
+    }
 }
 
 /// Draws `surfaces` (opaque and transparent, in the order given) by `method` on `screen`.
@@ -149,32 +135,26 @@ pub fn transparency<R: Recorder>(
     screen: Screen,
     rec: &mut R,
 ) {
-    let w = screen.width;
-    let n = (w * screen.height) as usize;
-    let mut depth = vec![f64::INFINITY; n];
-    let mut colour = vec![BACKGROUND; n];
+    let mut depth = DepthBuffer::new(screen);
+    let mut colour = vec![BACKGROUND; (screen.width * screen.height) as usize];
     let mut st = State::default();
     rec.step(1, || st.vars());
 
     // Lines 2–3: the opaque triangles with the depth buffer.
     st.phase = Some("opaque");
     for s in surfaces.iter().filter(|s| s.opaque()) {
-        let corners = s.corners.map(|[x, y, z]| PVec([x, y, z]));
-        for (x, y, q) in fragments(corners, screen) {
+        for (x, y, z) in depth_fragments(s.corners, screen) {
             if rec.is_full() {
                 return;
             }
-            let k = (y * w + x) as usize;
-            st.fragment(s.name, x, y, q[2]);
-            st.stored = Some(depth[k]);
+            st.fragment(s.name, x, y, z);
+            st.at.stored = Some(depth.at(x, y));
             rec.step(2, || st.vars());
-            let nearer = q[2] < depth[k];
-            st.nearer = Some(nearer);
-            if nearer {
-                depth[k] = q[2];
-                colour[k] = s.rgb;
+            if depth.test(x, y, z, &mut st.at) {
+                depth.write(x, y, z);
+                colour[depth.index(x, y)] = s.rgb;
                 st.result = Some(s.rgb);
-                plot(rec, x, y, s.rgb);
+                plot_rgb(rec, x, y, s.rgb);
             }
             rec.step(3, || st.vars());
         }
@@ -192,19 +172,15 @@ pub fn transparency<R: Recorder>(
     };
     rec.step(4, || st.vars());
 
-    let mut lists: Vec<Vec<(f64, usize)>> = vec![Vec::new(); n];
+    let mut lists: Vec<Vec<(f64, usize)>> = vec![Vec::new(); colour.len()];
     for (index, s) in clear.iter().enumerate() {
-        let corners = s.corners.map(|[x, y, z]| PVec([x, y, z]));
-        for (x, y, q) in fragments(corners, screen) {
+        for (x, y, z) in depth_fragments(s.corners, screen) {
             if rec.is_full() {
                 return;
             }
-            let k = (y * w + x) as usize;
-            let z = q[2];
+            let k = depth.index(x, y);
             st.fragment(s.name, x, y, z);
-            st.stored = Some(depth[k]);
-            let nearer = z < depth[k];
-            st.nearer = Some(nearer);
+            let nearer = depth.test(x, y, z, &mut st.at);
             rec.step(5, || st.vars());
             if !nearer {
                 rec.step(7, || st.vars());
@@ -218,13 +194,8 @@ pub fn transparency<R: Recorder>(
                 rec.step(6, || st.vars());
                 continue;
             }
-            st.src = Some(s.rgb);
-            st.alpha = Some(s.alpha);
-            st.dst = Some(colour[k]);
-            let c = over(s.rgb, s.alpha, colour[k]);
-            colour[k] = c;
-            st.result = Some(c);
-            plot(rec, x, y, c);
+            let c = st.blend(s, &mut colour[k]);
+            plot_rgb(rec, x, y, c);
             rec.step(6, || st.vars());
         }
     }
@@ -239,8 +210,8 @@ pub fn transparency<R: Recorder>(
         ..State::default()
     };
     for y in 0..screen.height {
-        for x in 0..w {
-            let k = (y * w + x) as usize;
+        for x in 0..screen.width {
+            let k = depth.index(x, y);
             if lists[k].is_empty() {
                 continue;
             }
@@ -249,9 +220,9 @@ pub fn transparency<R: Recorder>(
             }
             let list = &mut lists[k];
             list.sort_by(|a, b| b.0.total_cmp(&a.0));
-            st.pixel = Some((x, y));
+            st.at.pixel = Some((x, y));
             st.list = Some(list.iter().map(|e| e.0).collect());
-            st.triangle = None;
+            st.at.triangle = None;
             st.src = None;
             st.alpha = None;
             st.dst = None;
@@ -259,19 +230,14 @@ pub fn transparency<R: Recorder>(
             rec.step(8, || st.vars());
             for &(z, index) in list.iter() {
                 let s = clear[index];
-                st.triangle = Some(s.name);
-                st.z = Some(z);
-                st.src = Some(s.rgb);
-                st.alpha = Some(s.alpha);
-                st.dst = Some(colour[k]);
-                let c = over(s.rgb, s.alpha, colour[k]);
-                colour[k] = c;
-                st.result = Some(c);
+                st.at.triangle = Some(s.name);
+                st.at.z = Some(z);
+                st.blend(s, &mut colour[k]);
                 rec.step(9, || st.vars());
             }
-            plot(rec, x, y, colour[k]);
+            plot_rgb(rec, x, y, colour[k]);
             rec.step(10, || st.vars());
-            st.z = None;
+            st.at.z = None;
         }
     }
 }

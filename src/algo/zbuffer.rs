@@ -12,9 +12,9 @@
 //!   stays. Apart from exact ties the picture does not depend on the order the triangles are
 //!   drawn in; the tests check that on random scenes.
 
-use super::triangle::fragments;
-use super::{PVec, Screen};
-use crate::trace::{Fragment, Recorder, Value, Var};
+use super::depth_test::{depth_fragments, plot_rgb, DepthBuffer, DepthTest};
+use super::Screen;
+use crate::trace::{Recorder, Value, Var};
 
 /// A triangle with a depth at each corner and one colour.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -46,11 +46,7 @@ pub fn shown_rgb(show: Show, z: f64, rgb: [f64; 3]) -> [f64; 3] {
 
 #[derive(Default)]
 struct State {
-    triangle: Option<&'static str>,
-    pixel: Option<(i64, i64)>,
-    z: Option<f64>,
-    stored: Option<f64>,
-    nearer: Option<bool>,
+    at: DepthTest,
     outcome: Option<&'static str>,
     written: i64,
     discarded: i64,
@@ -60,27 +56,19 @@ impl State {
     fn vars(&self, order: &'static str) -> Vec<Var> {
         let mut v = Vec::with_capacity(10);
         v.push(("draw order", Value::Text(order)));
-        if let Some(t) = self.triangle {
-            v.push(("triangle", Value::Text(t)));
-        }
-        if let Some((x, y)) = self.pixel {
-            v.push(("pixel", Value::Pixel(x, y)));
-        }
-        if let Some(z) = self.z {
-            v.push(("z", Value::Num(z)));
-        }
-        if let Some(d) = self.stored {
-            v.push(("depth[x, y]", Value::Num(d)));
-        }
-        if let Some(b) = self.nearer {
-            v.push(("z < depth[x, y]", Value::Bool(b)));
-        }
+        self.at.push_vars(&mut v);
         if let Some(o) = self.outcome {
             v.push(("fragment", Value::Text(o)));
         }
         v.push(("written", Value::Int(self.written)));
         v.push(("discarded", Value::Int(self.discarded)));
         v
+    }
+
+    /// Moves on to `at`, its outcome not known yet.
+    fn reach(&mut self, at: DepthTest) {
+        self.at = at;
+        self.outcome = None;
     }
 }
 
@@ -93,62 +81,36 @@ pub fn zbuffer<R: Recorder>(
     screen: Screen,
     rec: &mut R,
 ) {
-    let labels = order;
     let mut st = State::default();
-    let w = screen.width;
-    let mut depth = vec![f64::INFINITY; (w * screen.height) as usize];
-    rec.step(1, || st.vars(labels));
+    let mut depth = DepthBuffer::new(screen);
+    rec.step(1, || st.vars(order));
     for t in triangles {
         if rec.is_full() {
             break;
         }
-        st.triangle = Some(t.name);
-        st.pixel = None;
-        st.z = None;
-        st.stored = None;
-        st.nearer = None;
-        st.outcome = None;
-        rec.step(2, || st.vars(labels));
-        let corners = t.corners.map(|[x, y, z]| PVec([x, y, z]));
-        for (x, y, q) in fragments(corners, screen) {
+        st.reach(DepthTest::triangle(t.name));
+        rec.step(2, || st.vars(order));
+        for (x, y, z) in depth_fragments(t.corners, screen) {
             if rec.is_full() {
                 break;
             }
-            let z = q[2];
-            st.pixel = Some((x, y));
-            st.z = Some(z);
-            st.stored = None;
-            st.nearer = None;
-            st.outcome = None;
-            rec.step(3, || st.vars(labels));
-            let slot = &mut depth[(y * w + x) as usize];
-            let nearer = z < *slot;
-            st.stored = Some(*slot);
-            st.nearer = Some(nearer);
-            rec.step(4, || st.vars(labels));
+            st.reach(DepthTest::fragment(t.name, x, y, z));
+            rec.step(3, || st.vars(order));
+            let nearer = depth.test(x, y, z, &mut st.at);
+            rec.step(4, || st.vars(order));
             if nearer {
-                *slot = z;
+                depth.write(x, y, z);
                 st.written += 1;
                 st.outcome = Some("written");
-                let [r, g, b] = shown_rgb(show, z, t.rgb);
-                rec.plot(Fragment {
-                    x,
-                    y,
-                    rgba: [r, g, b, 1.0],
-                });
-                rec.step(5, || st.vars(labels));
+                plot_rgb(rec, x, y, shown_rgb(show, z, t.rgb));
+                rec.step(5, || st.vars(order));
             } else {
                 st.discarded += 1;
                 st.outcome = Some("discarded");
-                rec.step(6, || st.vars(labels));
+                rec.step(6, || st.vars(order));
             }
         }
     }
-    st.triangle = None;
-    st.pixel = None;
-    st.z = None;
-    st.stored = None;
-    st.nearer = None;
-    st.outcome = None;
-    rec.step(7, || st.vars(labels));
+    st.reach(DepthTest::default());
+    rec.step(7, || st.vars(order));
 }

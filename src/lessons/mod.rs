@@ -11,6 +11,7 @@ pub mod bresenham;
 pub mod circle;
 pub mod clipping;
 pub mod dda_line;
+pub mod depth_scene;
 pub mod fog;
 pub mod forward_diff;
 pub mod global_illumination;

@@ -1,16 +1,13 @@
 //! Lesson `transparency`: §1.7, blending transparent triangles, sorted, unsorted or by
 //! per-pixel lists.
 
-use super::params::{
-    parse_choice, parse_num, parse_numbers, screen_params, set_screen, unknown_param,
+use super::depth_scene::{
+    centroid_label, depth_scene_methods, marks, outline, DepthLesson, DepthScene, TriangleInput,
 };
-use super::{
-    fixed, full_view_factor, full_view_of, join, line, upscale_corners, About, FullView, Handle,
-    Lesson, ListingLine, Mark, Param, Role, Version,
-};
-use crate::algo::transparency::{transparency, Method, Surface, BACKGROUND};
-use crate::algo::Screen;
-use crate::trace::{Fragment, Step, Trace, Value};
+use super::params::{parse_choice, parse_num, unknown_param};
+use super::{fixed, join, line, About, Lesson, ListingLine, Mark, Param, Version};
+use crate::algo::transparency::{mean_depth, transparency, Method, Surface, BACKGROUND};
+use crate::trace::{Recorder, Step};
 
 const OPAQUE: [ListingLine; 3] = [
     line(1, 0, "every pixel: depth ⇐ ∞, colour ⇐ white"),
@@ -84,41 +81,67 @@ pub const PER_PIXEL: [ListingLine; 10] = join(
 );
 
 const METHODS: &[&str] = &["sorted", "unsorted", "per-pixel"];
-const CLEAR_NAMES: [&str; 3] = ["R", "G", "B"];
-const CLEAR_RGB: [[f64; 3]; 3] = [[0.9, 0.1, 0.1], [0.1, 0.75, 0.2], [0.1, 0.3, 0.95]];
-const OPAQUE_RGB: [f64; 3] = [0.902, 0.624, 0.0];
+/// The transparent triangles R, G, B, then the opaque one O: the inputs' order.
+const TRIANGLES: [TriangleInput; 4] = [
+    TriangleInput {
+        name: "R",
+        input: "r",
+        doc: "the red transparent triangle's corners, x,y,z ×3 (z 0 nearest); unsorted \
+              draws r, g, b in that order",
+        handles: ["R0", "R1", "R2"],
+        rgb: [0.9, 0.1, 0.1],
+    },
+    TriangleInput {
+        name: "G",
+        input: "g",
+        doc: "the green transparent triangle's corners, x,y,z ×3",
+        handles: ["G0", "G1", "G2"],
+        rgb: [0.1, 0.75, 0.2],
+    },
+    TriangleInput {
+        name: "B",
+        input: "b",
+        doc: "the blue transparent triangle's corners, x,y,z ×3",
+        handles: ["B0", "B1", "B2"],
+        rgb: [0.1, 0.3, 0.95],
+    },
+    TriangleInput {
+        name: "O (opaque)",
+        input: "o",
+        doc: "the opaque triangle's corners, x,y,z ×3",
+        handles: ["O0", "O1", "O2"],
+        rgb: [0.902, 0.624, 0.0],
+    },
+];
+/// Where the opaque O is in [`TRIANGLES`], after the transparent ones.
+const O: usize = 3;
 const WALL_RGB: [f64; 3] = [0.6, 0.6, 0.6];
 
 /// The transparency lesson: a wall, an opaque triangle, three transparent ones.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Transparency {
-    /// The transparent triangles' corners, `x, y, z`, in the order given.
-    pub clear: [[[f64; 3]; 3]; 3],
-    /// The opaque triangle's corners.
-    pub opaque: [[f64; 3]; 3],
+    /// The transparent triangles R, G, B (in the order given), the opaque O, and the screen.
+    pub scene: DepthScene<4>,
     /// The transparent triangles' opacity.
     pub alpha: f64,
     /// How the transparent triangles are ordered.
     pub method: Method,
-    /// Screen columns.
-    pub width: i64,
-    /// Screen rows.
-    pub height: i64,
 }
 
 impl Default for Transparency {
     fn default() -> Self {
         Self {
-            clear: [
-                [[5.0, 2.0, 0.2], [15.0, 2.0, 0.2], [10.0, 11.0, 0.2]],
-                [[2.0, 6.0, 0.6], [12.0, 6.0, 0.6], [7.0, 15.0, 0.6]],
-                [[9.0, 6.0, 0.4], [19.0, 6.0, 0.4], [14.0, 15.0, 0.4]],
-            ],
-            opaque: [[13.0, 0.5, 0.5], [23.0, 3.0, 0.5], [18.0, 12.0, 0.5]],
+            scene: DepthScene::new(
+                &TRIANGLES,
+                [
+                    [[5.0, 2.0, 0.2], [15.0, 2.0, 0.2], [10.0, 11.0, 0.2]],
+                    [[2.0, 6.0, 0.6], [12.0, 6.0, 0.6], [7.0, 15.0, 0.6]],
+                    [[9.0, 6.0, 0.4], [19.0, 6.0, 0.4], [14.0, 15.0, 0.4]],
+                    [[13.0, 0.5, 0.5], [23.0, 3.0, 0.5], [18.0, 12.0, 0.5]],
+                ],
+            ),
             alpha: 0.5,
             method: Method::Sorted,
-            width: 24,
-            height: 16,
         }
     }
 }
@@ -126,7 +149,16 @@ impl Default for Transparency {
 impl Transparency {
     /// Every surface, in the order given: the wall, the opaque triangle, R, G, B.
     pub fn surfaces(&self) -> Vec<Surface> {
-        let (w, h) = (self.width as f64 - 0.5, self.height as f64 - 0.5);
+        let (w, h) = (
+            self.scene.width as f64 - 0.5,
+            self.scene.height as f64 - 0.5,
+        );
+        let surface = |k: usize, alpha| Surface {
+            name: TRIANGLES[k].name,
+            corners: self.scene.corners[k],
+            rgb: TRIANGLES[k].rgb,
+            alpha,
+        };
         let mut s = vec![
             Surface {
                 name: "wall",
@@ -134,28 +166,10 @@ impl Transparency {
                 rgb: WALL_RGB,
                 alpha: 1.0,
             },
-            Surface {
-                name: "O (opaque)",
-                corners: self.opaque,
-                rgb: OPAQUE_RGB,
-                alpha: 1.0,
-            },
+            surface(O, 1.0),
         ];
-        s.extend((0..3).map(|k| Surface {
-            name: CLEAR_NAMES[k],
-            corners: self.clear[k],
-            rgb: CLEAR_RGB[k],
-            alpha: self.alpha,
-        }));
+        s.extend((0..O).map(|k| surface(k, self.alpha)));
         s
-    }
-
-    fn corners_mut(&mut self, index: usize) -> Option<&mut [[f64; 3]; 3]> {
-        match index {
-            0..=2 => Some(&mut self.clear[index]),
-            3 => Some(&mut self.opaque),
-            _ => None,
-        }
     }
 }
 
@@ -191,6 +205,15 @@ const ABOUT: About = About {
     ],
 };
 
+impl DepthLesson for Transparency {
+    fn draw<R: Recorder>(&self, rec: &mut R) {
+        transparency(&self.surfaces(), self.method, self.scene.screen(), rec);
+    }
+    fn background(&self) -> [f64; 3] {
+        BACKGROUND
+    }
+}
+
 impl Lesson for Transparency {
     fn about(&self) -> &'static About {
         &ABOUT
@@ -206,16 +229,13 @@ impl Lesson for Transparency {
         false
     }
     fn params(&self) -> Vec<Param> {
-        let corners = "9 numbers; x, y in -1e6..1e6, z in 0..1";
-        let numbers = |name, c: &[[f64; 3]; 3], doc| {
-            Param::numbers(name, c.iter().flatten().copied().collect(), corners, doc)
-        };
-        vec![
-            numbers("r", &self.clear[0], "the red transparent triangle's corners, x,y,z ×3 (z 0 nearest); unsorted draws r, g, b in that order"),
-            numbers("g", &self.clear[1], "the green transparent triangle's corners, x,y,z ×3"),
-            numbers("b", &self.clear[2], "the blue transparent triangle's corners, x,y,z ×3"),
-            numbers("o", &self.opaque, "the opaque triangle's corners, x,y,z ×3"),
-            Param::num("alpha", self.alpha, "≥ 0, < 1", "the transparent triangles' opacity α (1 would be opaque)"),
+        self.scene.params([
+            Param::num(
+                "alpha",
+                self.alpha,
+                "≥ 0, < 1",
+                "the transparent triangles' opacity α (1 would be opaque)",
+            ),
             Param::choice(
                 "order",
                 match self.method {
@@ -224,30 +244,16 @@ impl Lesson for Transparency {
                     Method::PerPixel => "per-pixel",
                 },
                 METHODS,
-                "sorted: opaque first, then far to near; unsorted: as given (wrong); per-pixel: lists sorted afterwards",
+                "sorted: opaque first, then far to near; unsorted: as given (wrong); \
+                 per-pixel: lists sorted afterwards",
             ),
-        ]
-        .into_iter()
-        .chain(screen_params(self.width, self.height))
-        .collect()
+        ])
     }
     fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
+        if let Some(done) = self.scene.set_param(name, text) {
             return done;
         }
         match name {
-            "r" | "g" | "b" | "o" => {
-                let v = parse_numbers(name, text, 9, -1e6..=1e6)?;
-                if let Some(z) = v.chunks(3).map(|c| c[2]).find(|z| !(0.0..=1.0).contains(z)) {
-                    return Err(format!("{name}: depth {z} is outside 0..1"));
-                }
-                let index = ["r", "g", "b", "o"].iter().position(|n| *n == name);
-                if let Some(c) = index.and_then(|k| self.corners_mut(k)) {
-                    for (corner, chunk) in c.iter_mut().zip(v.chunks(3)) {
-                        corner.copy_from_slice(chunk);
-                    }
-                }
-            }
             "alpha" => {
                 let v = parse_num(name, text)?;
                 if !(0.0..1.0).contains(&v) {
@@ -268,81 +274,16 @@ impl Lesson for Transparency {
         }
         Ok(())
     }
-    fn screen(&self) -> Screen {
-        Screen::new(self.width, self.height)
-    }
-    fn record(&self, mut trace: Trace) -> Trace {
-        transparency(&self.surfaces(), self.method, self.screen(), &mut trace);
-        trace
-    }
-    fn handles(&self) -> Vec<Handle> {
-        const NAMES: [[&str; 3]; 4] = [
-            ["R0", "R1", "R2"],
-            ["G0", "G1", "G2"],
-            ["B0", "B1", "B2"],
-            ["O0", "O1", "O2"],
-        ];
-        let all = [self.clear[0], self.clear[1], self.clear[2], self.opaque];
-        let rgb = [CLEAR_RGB[0], CLEAR_RGB[1], CLEAR_RGB[2], OPAQUE_RGB];
-        (0..4)
-            .flat_map(|k| {
-                (0..3).map(move |c| Handle {
-                    name: NAMES[k][c],
-                    at: [all[k][c][0], all[k][c][1]],
-                    rgb: rgb[k],
-                })
-            })
-            .collect()
-    }
-    fn drag(&mut self, index: usize, to: [f64; 2]) {
-        if !(to[0].is_finite() && to[1].is_finite()) {
-            return;
-        }
-        if let Some(c) = self.corners_mut(index / 3) {
-            c[index % 3][0] = to[0].clamp(-1e6, 1e6);
-            c[index % 3][1] = to[1].clamp(-1e6, 1e6);
-        }
-    }
-    fn full_view(&self) -> Option<FullView> {
-        let k = full_view_factor(self.screen());
-        let mut big = self.clone();
-        (big.width, big.height) = (self.width * k, self.height * k);
-        upscale_corners(
-            big.clear.iter_mut().flatten().chain(big.opaque.iter_mut()),
-            k,
-        );
-        let mut out: Vec<Fragment> = Vec::new();
-        transparency(&big.surfaces(), big.method, big.screen(), &mut out);
-        Some(full_view_of(big.screen(), &out, BACKGROUND, k))
-    }
+    depth_scene_methods!();
     fn marks(&self, step: &Step) -> Vec<Mark> {
-        let current = match step.var("triangle") {
-            Some(Value::Text(t)) => Some(*t),
-            _ => None,
-        };
-        let mut marks = Vec::new();
-        for s in self.surfaces().iter().skip(1) {
-            let c = s.corners;
-            marks.push(Mark::Polyline {
-                points: [0, 1, 2, 0].iter().map(|&i| [c[i][0], c[i][1]]).collect(),
-                role: if current == Some(s.name) {
-                    Role::Focus
-                } else {
-                    Role::Ideal
-                },
-            });
-            let centroid = [
-                (c[0][0] + c[1][0] + c[2][0]) / 3.0,
-                (c[0][1] + c[1][1] + c[2][1]) / 3.0,
-            ];
-            marks.push(Mark::Label {
-                at: centroid,
-                text: format!("{} z {:.2}", &s.name[..1], s.mean_depth()).into(),
-            });
-        }
-        if let Some(Value::Pixel(x, y)) = step.var("pixel") {
-            marks.push(Mark::PixelOutline { x: *x, y: *y });
-        }
-        marks
+        let surfaces = self.surfaces();
+        // O, R, G, B: the wall is the backdrop, not an input.
+        let triangles = surfaces.iter().skip(1).map(|s| (s.name, s.corners));
+        marks(step, triangles, |name, c, current| {
+            vec![
+                outline(c, current),
+                centroid_label(c, format!("{} z {:.2}", &name[..1], mean_depth(c))),
+            ]
+        })
     }
 }
