@@ -103,7 +103,11 @@ mod tests {
             let about = lesson.about();
             assert!(!about.versions.is_empty(), "{}: no version", about.id);
             for v in about.versions {
-                assert!(!v.caption.is_empty() && !v.listing.is_empty(), "{}", about.id);
+                assert!(
+                    !v.caption.is_empty() && !v.listing.is_empty(),
+                    "{}",
+                    about.id
+                );
             }
             let mut seen = vec![false; about.versions.len()];
             let choices: Vec<(&str, Vec<&str>)> = lesson
@@ -121,10 +125,17 @@ mod tests {
                 for (name, options) in &choices {
                     let option = options[n % options.len()];
                     n /= options.len();
-                    lesson.set_param(name, option).expect("a listed choice is taken");
+                    lesson
+                        .set_param(name, option)
+                        .expect("a listed choice is taken");
                 }
                 let k = lesson.version();
-                assert!(k < about.versions.len(), "{}: {:?}", about.id, lesson.params());
+                assert!(
+                    k < about.versions.len(),
+                    "{}: {:?}",
+                    about.id,
+                    lesson.params()
+                );
                 seen[k] = true;
             }
             lesson.reset();
