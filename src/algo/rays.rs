@@ -47,24 +47,46 @@ impl Ray {
 /// Why a ray missed, or `None` when it hit.
 pub type Outcome = Result<f64, &'static str>;
 
-/// Ray–plane intersection with the plane through `p` with normal `n`.
-pub fn ray_plane<R: Recorder>(ray: Ray, p: DVec3, n: DVec3, rec: &mut R) -> Outcome {
+/// Ends a test that misses at listing `line`: the step says `why`, which is given back.
+fn miss<R: Recorder>(v: &mut Vars, rec: &mut R, line: u32, why: &'static str) -> &'static str {
+    v.add("result", || Value::Text(why));
+    rec.step(line, || v.get());
+    why
+}
+
+/// Starts an intersection test: the variables `ro`, `rd` and the target's `inputs`; or, when
+/// the ray cannot be used or the target is `unusable` (the ray is checked first), the miss
+/// at line 1 that says why.
+#[inline]
+fn start<R: Recorder>(
+    ray: Ray,
+    inputs: impl FnOnce() -> [Var; 2],
+    unusable: Option<&'static str>,
+    rec: &mut R,
+) -> Result<Vars, &'static str> {
     let mut v = Vars::new(rec);
     v.add("ro", || Value::dvec3(ray.origin));
     v.add("rd", || Value::dvec3(ray.dir));
-    v.add("p", || Value::dvec3(p));
-    v.add("n", || Value::dvec3(n));
-    if let Some(why) = ray.problem() {
-        v.add("result", || Value::Text(why));
-        rec.step(1, || v.get());
-        return Err(why);
+    if v.kept() {
+        for (name, value) in inputs() {
+            v.add(name, || value);
+        }
     }
-    if !(p.is_finite() && n.is_finite()) || n.length_squared() == 0.0 {
-        let why = "the plane needs a finite point and a non-zero normal";
-        v.add("result", || Value::Text(why));
-        rec.step(1, || v.get());
-        return Err(why);
+    match ray.problem().or(unusable) {
+        Some(why) => Err(miss(&mut v, rec, 1, why)),
+        None => Ok(v),
     }
+}
+
+/// Ray–plane intersection with the plane through `p` with normal `n`.
+pub fn ray_plane<R: Recorder>(ray: Ray, p: DVec3, n: DVec3, rec: &mut R) -> Outcome {
+    let unusable = !(p.is_finite() && n.is_finite()) || n.length_squared() == 0.0;
+    let mut v = start(
+        ray,
+        || [("p", Value::dvec3(p)), ("n", Value::dvec3(n))],
+        unusable.then_some("the plane needs a finite point and a non-zero normal"),
+        rec,
+    )?;
     let len = n.length();
     let denom = ray.dir.dot(n);
     let num = (p - ray.origin).dot(n);
@@ -81,9 +103,7 @@ pub fn ray_plane<R: Recorder>(ray: Ray, p: DVec3, n: DVec3, rec: &mut R) -> Outc
         } else {
             "parallel: the ray never meets the plane"
         };
-        v.add("result", || Value::Text(why));
-        rec.step(3, || v.get());
-        return Err(why);
+        return Err(miss(&mut v, rec, 3, why));
     }
     v.add("(p − ro)·n", || Value::Num(num));
     let t = num / denom;
@@ -94,9 +114,7 @@ pub fn ray_plane<R: Recorder>(ray: Ray, p: DVec3, n: DVec3, rec: &mut R) -> Outc
     rec.step(5, || v.get());
     if behind {
         let why = "behind the origin: the line meets the plane at t < 0";
-        v.add("result", || Value::Text(why));
-        rec.step(6, || v.get());
-        return Err(why);
+        return Err(miss(&mut v, rec, 6, why));
     }
     v.add("hit", || Value::dvec3(ray.at(t)));
     rec.step(7, || v.get());
@@ -118,22 +136,13 @@ pub fn ray_sphere_read<R: Recorder>(
     reading: super::Reading,
     rec: &mut R,
 ) -> Outcome {
-    let mut v = Vars::new(rec);
-    v.add("ro", || Value::dvec3(ray.origin));
-    v.add("rd", || Value::dvec3(ray.dir));
-    v.add("c", || Value::dvec3(c));
-    v.add("r", || Value::Num(r));
-    if let Some(why) = ray.problem() {
-        v.add("result", || Value::Text(why));
-        rec.step(1, || v.get());
-        return Err(why);
-    }
-    if !(c.is_finite() && r.is_finite() && r >= 0.0) {
-        let why = "the sphere needs a finite centre and a radius ≥ 0";
-        v.add("result", || Value::Text(why));
-        rec.step(1, || v.get());
-        return Err(why);
-    }
+    let unusable = !(c.is_finite() && r.is_finite() && r >= 0.0);
+    let mut v = start(
+        ray,
+        || [("c", Value::dvec3(c)), ("r", Value::Num(r))],
+        unusable.then_some("the sphere needs a finite centre and a radius ≥ 0"),
+        rec,
+    )?;
     let oc = c - ray.origin;
     let inside = oc.length_squared() < r * r;
     v.add("‖c − ro‖²", || Value::Num(oc.length_squared()));
@@ -159,9 +168,7 @@ pub fn ray_sphere_read<R: Recorder>(
     rec.step(3, || v.get());
     if behind {
         let why = "the sphere is behind the origin";
-        v.add("result", || Value::Text(why));
-        rec.step(4, || v.get());
-        return Err(why);
+        return Err(miss(&mut v, rec, 4, why));
     }
     let closest = ray.at(tc);
     let d2 = (closest - c).length_squared();
@@ -173,9 +180,7 @@ pub fn ray_sphere_read<R: Recorder>(
     rec.step(6, || v.get());
     if wide {
         let why = "the ray passes the sphere by: d² > r²";
-        v.add("result", || Value::Text(why));
-        rec.step(7, || v.get());
-        return Err(why);
+        return Err(miss(&mut v, rec, 7, why));
     }
     // Inside, d² ≤ r² holds in exact arithmetic; round-off can push it a hair over.
     let toffset = (r * r - d2).max(0.0).sqrt() / len2.sqrt();
@@ -237,22 +242,13 @@ pub fn ray_aabb_read<R: Recorder>(
     reading: super::Reading,
     rec: &mut R,
 ) -> Outcome {
-    let mut v = Vars::new(rec);
-    v.add("ro", || Value::dvec3(ray.origin));
-    v.add("rd", || Value::dvec3(ray.dir));
-    v.add("min", || Value::dvec3(min));
-    v.add("max", || Value::dvec3(max));
-    if let Some(why) = ray.problem() {
-        v.add("result", || Value::Text(why));
-        rec.step(1, || v.get());
-        return Err(why);
-    }
-    if !(min.is_finite() && max.is_finite()) || min.cmpgt(max).any() {
-        let why = "the box needs finite corners with min ≤ max on every axis";
-        v.add("result", || Value::Text(why));
-        rec.step(1, || v.get());
-        return Err(why);
-    }
+    let unusable = !(min.is_finite() && max.is_finite()) || min.cmpgt(max).any();
+    let v = start(
+        ray,
+        || [("min", Value::dvec3(min)), ("max", Value::dvec3(max))],
+        unusable.then_some("the box needs finite corners with min ≤ max on every axis"),
+        rec,
+    )?;
     let (mut lo, mut hi) = (0.0_f64, f64::INFINITY);
     let interval = |lo: f64, hi: f64| Value::Numbers(vec![lo, hi]);
     rec.step(1, || {
@@ -331,67 +327,26 @@ mod tests {
 
     #[test]
     fn the_erratas_sphere_example() {
+        let unit = |o, d| ray_sphere(ray(o, d), DVec3::ZERO, 1.0, &mut ());
         // ro = (0, 0, −5), rd = (0, 0, 2), the unit sphere: t = 2 (the printed tc misses).
-        let t = ray_sphere(
-            ray([0.0, 0.0, -5.0], [0.0, 0.0, 2.0]),
-            DVec3::ZERO,
-            1.0,
-            &mut (),
-        );
-        assert_eq!(t, Ok(2.0));
+        assert_eq!(unit([0.0, 0.0, -5.0], [0.0, 0.0, 2.0]), Ok(2.0));
         // From the centre, the exit at t = r / ‖rd‖.
         let t = ray_sphere(ray([0.0; 3], [0.0, 4.0, 0.0]), DVec3::ZERO, 2.0, &mut ());
         assert_eq!(t, Ok(0.5));
         // Tangent: one touching point.
-        let t = ray_sphere(
-            ray([-3.0, 1.0, 0.0], [1.0, 0.0, 0.0]),
-            DVec3::ZERO,
-            1.0,
-            &mut (),
-        );
-        assert_eq!(t, Ok(3.0));
-        assert!(ray_sphere(
-            ray([-3.0, 1.5, 0.0], [1.0, 0.0, 0.0]),
-            DVec3::ZERO,
-            1.0,
-            &mut ()
-        )
-        .is_err());
-        assert!(ray_sphere(
-            ray([3.0, 0.0, 0.0], [1.0, 0.0, 0.0]),
-            DVec3::ZERO,
-            1.0,
-            &mut ()
-        )
-        .is_err());
+        assert_eq!(unit([-3.0, 1.0, 0.0], [1.0, 0.0, 0.0]), Ok(3.0));
+        // Passing by, and behind the origin.
+        assert!(unit([-3.0, 1.5, 0.0], [1.0, 0.0, 0.0]).is_err());
+        assert!(unit([3.0, 0.0, 0.0], [1.0, 0.0, 0.0]).is_err());
     }
 
     #[test]
     fn planes_by_hand() {
-        let up = DVec3::Y;
-        assert_eq!(
-            ray_plane(
-                ray([0.0, 4.0, 0.0], [0.0, -2.0, 0.0]),
-                DVec3::ZERO,
-                up,
-                &mut ()
-            ),
-            Ok(2.0)
-        );
-        assert!(ray_plane(
-            ray([0.0, 4.0, 0.0], [1.0, 0.0, 0.0]),
-            DVec3::ZERO,
-            up,
-            &mut ()
-        )
-        .is_err());
-        assert!(ray_plane(
-            ray([0.0, 4.0, 0.0], [0.0, 1.0, 0.0]),
-            DVec3::ZERO,
-            up,
-            &mut ()
-        )
-        .is_err());
+        // From (0, 4) toward the plane y = 0: straight down, parallel to it, away from it.
+        let toward = |d| ray_plane(ray([0.0, 4.0, 0.0], d), DVec3::ZERO, DVec3::Y, &mut ());
+        assert_eq!(toward([0.0, -2.0, 0.0]), Ok(2.0));
+        assert!(toward([1.0, 0.0, 0.0]).is_err());
+        assert!(toward([0.0, 1.0, 0.0]).is_err());
     }
 
     #[test]

@@ -2,14 +2,11 @@
 
 use glam::DVec3;
 
-use super::params::{screen_params, set_screen, unknown_param};
-use super::ray_inputs::{
-    drag_ray, dragged, ray_handles, ray_marks, set_vec3, t_result, vec3_params, xy, DIR, ORIGIN,
-};
-use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
-use crate::algo::rays::{ray_aabb_read, Ray};
-use crate::algo::{Reading, Screen};
-use crate::trace::{Step, Trace, Value};
+use super::ray_inputs::{dragged, RayLesson, Target, Vec3Input};
+use super::{fixed, line, About, Handle, ListingLine, Mark, Param, Role, Version};
+use crate::algo::rays::{ray_aabb_read, Outcome, Ray};
+use crate::algo::Reading;
+use crate::trace::{Recorder, Step, Value};
 
 /// The slab method, corrected.
 pub const LISTING: [ListingLine; 8] = [
@@ -51,45 +48,40 @@ pub const PRINTED: [ListingLine; 8] = {
     l
 };
 
-const MIN: [&str; 3] = ["minx", "miny", "minz"];
-const MAX: [&str; 3] = ["maxx", "maxy", "maxz"];
-const PRESETS: &[&str] = &[
-    "Preset: hit",
-    "Preset: backwards",
-    "Preset: zero component",
-    "Preset: inside",
-    "Preset: miss",
-];
+const MIN: Vec3Input = Vec3Input {
+    names: ["minx", "miny", "minz"],
+    docs: [
+        "the box's least x",
+        "the box's least y",
+        "the box's least z",
+    ],
+};
+const MAX: Vec3Input = Vec3Input {
+    names: ["maxx", "maxy", "maxz"],
+    docs: [
+        "the box's greatest x",
+        "the box's greatest y",
+        "the box's greatest z",
+    ],
+};
 
-/// The ray–box lesson.
+/// The ray–box lesson: a ray aimed at an [`Aabb`].
+pub type RayAabb = RayLesson<Aabb>;
+
+/// The axis-aligned box a ray is aimed at.
 #[derive(Clone, Debug, PartialEq)]
-pub struct RayAabb {
-    /// The ray.
-    pub ray: Ray,
+pub struct Aabb {
     /// The box's minimum corner.
     pub min: DVec3,
     /// The box's maximum corner.
     pub max: DVec3,
-    /// Screen columns.
-    pub width: i64,
-    /// The corrected listing, or the booklet's as printed.
-    pub reading: Reading,
-    /// Screen rows.
-    pub height: i64,
 }
 
-impl Default for RayAabb {
+impl Default for Aabb {
     fn default() -> Self {
         Self {
-            ray: Ray {
-                origin: DVec3::new(2.0, 2.0, 0.0),
-                dir: DVec3::new(2.0, 1.0, 0.0),
-            },
             min: DVec3::new(10.0, 5.0, -2.0),
             max: DVec3::new(18.0, 11.0, 2.0),
-            width: 24,
-            reading: Reading::Corrected,
-            height: 16,
         }
     }
 }
@@ -120,109 +112,56 @@ const ABOUT: About = About {
     ],
 };
 
-impl Lesson for RayAabb {
-    fn about(&self) -> &'static About {
-        &ABOUT
-    }
-    fn version(&self) -> usize {
-        match self.reading {
-            Reading::Corrected => 0,
-            Reading::Printed => 1,
-        }
-    }
+impl Target for Aabb {
+    const ABOUT: &'static About = &ABOUT;
+    const LISTING_INPUT: Option<&'static str> =
+        Some("corrected, or printed: the printed interval order (ERRATA 27)");
+    const PRESETS: &'static [&'static str] = &[
+        "Preset: hit",
+        "Preset: backwards",
+        "Preset: zero component",
+        "Preset: inside",
+        "Preset: miss",
+    ];
+    const NOUN: &'static str = "box";
+    const RAY: Ray = Ray {
+        origin: DVec3::new(2.0, 2.0, 0.0),
+        dir: DVec3::new(2.0, 1.0, 0.0),
+    };
+
     fn params(&self) -> Vec<Param> {
-        let mut p = super::ray_inputs::ray_params(&self.ray);
-        p.extend(vec3_params(
-            MIN,
-            self.min,
-            [
-                "the box's least x",
-                "the box's least y",
-                "the box's least z",
-            ],
-        ));
-        p.extend(vec3_params(
-            MAX,
-            self.max,
-            [
-                "the box's greatest x",
-                "the box's greatest y",
-                "the box's greatest z",
-            ],
-        ));
-        p.push(Param::choice(
-            "listing",
-            self.reading.name(),
-            Reading::NAMES,
-            "corrected, or printed: the printed interval order (ERRATA 27)",
-        ));
-        p.into_iter()
-            .chain(screen_params(self.width, self.height))
-            .collect()
+        [MIN.params(self.min), MAX.params(self.max)].concat()
     }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
-            return done;
-        }
-        for (names, v) in [
-            (ORIGIN, &mut self.ray.origin),
-            (DIR, &mut self.ray.dir),
-            (MIN, &mut self.min),
-            (MAX, &mut self.max),
-        ] {
-            if let Some(done) = set_vec3(name, text, names, v) {
-                return done;
-            }
-        }
-        if name == "listing" {
-            self.reading =
-                Reading::from_name(super::params::parse_choice(name, text, Reading::NAMES)?);
-            return Ok(());
-        }
-        Err(unknown_param(
-            name,
-            "ox oy oz dx dy dz minx miny minz maxx maxy maxz listing width height",
-        ))
+    fn set(&mut self, name: &str, text: &str) -> Option<Result<(), String>> {
+        MIN.set(name, text, &mut self.min)
+            .or_else(|| MAX.set(name, text, &mut self.max))
     }
-    fn screen(&self) -> Screen {
-        Screen::new(self.width, self.height)
-    }
-    fn record(&self, mut trace: Trace) -> Trace {
-        let _ = ray_aabb_read(self.ray, self.min, self.max, self.reading, &mut trace);
-        trace
-    }
-    fn result(&self) -> Option<serde_json::Value> {
-        Some(t_result(ray_aabb_read(
-            self.ray,
-            self.min,
-            self.max,
-            self.reading,
-            &mut (),
-        )))
+    fn intersect<R: Recorder>(&self, ray: Ray, reading: Reading, rec: &mut R) -> Outcome {
+        ray_aabb_read(ray, self.min, self.max, reading, rec)
     }
     fn handles(&self) -> Vec<Handle> {
-        let mut h = ray_handles(&self.ray).to_vec();
-        h.push(Handle {
-            name: "min",
-            at: [self.min.x, self.min.y],
-            rgb: [0.0, 0.620, 0.451],
-        });
-        h.push(Handle {
-            name: "max",
-            at: [self.max.x, self.max.y],
-            rgb: [0.0, 0.620, 0.451],
-        });
-        h
+        vec![
+            Handle {
+                name: "min",
+                at: [self.min.x, self.min.y],
+                rgb: [0.0, 0.620, 0.451],
+            },
+            Handle {
+                name: "max",
+                at: [self.max.x, self.max.y],
+                rgb: [0.0, 0.620, 0.451],
+            },
+        ]
     }
+    /// A corner dragged past the other stops at it: min ≤ max stays true.
     fn drag(&mut self, index: usize, to: [f64; 2]) {
         match index {
-            0 | 1 => drag_ray(&mut self.ray, index, to),
-            2 => {
+            0 => {
                 if let Some(p) = dragged(to, self.min.z) {
                     self.min = p.min(DVec3::new(self.max.x, self.max.y, self.min.z));
                 }
             }
-            3 => {
+            1 => {
                 if let Some(p) = dragged(to, self.max.z) {
                     self.max = p.max(DVec3::new(self.min.x, self.min.y, self.max.z));
                 }
@@ -230,44 +169,28 @@ impl Lesson for RayAabb {
             _ => {}
         }
     }
-    fn actions(&self) -> &'static [&'static str] {
-        PRESETS
-    }
-    fn act(&mut self, name: &str) -> bool {
-        let keep = |s: &Self| Self {
-            width: s.width,
-            height: s.height,
-            reading: s.reading,
-            ..Self::default()
-        };
-        let (o, d) = match name {
-            "Preset: hit" => {
-                *self = keep(self);
-                return true;
-            }
+    fn preset(name: &str) -> Option<(Ray, Self)> {
+        let (origin, dir) = match name {
+            "Preset: hit" => (Self::RAY.origin, Self::RAY.dir),
             "Preset: backwards" => (DVec3::new(22.0, 13.0, 0.0), DVec3::new(-2.0, -0.8, 0.0)),
             "Preset: zero component" => (DVec3::new(2.0, 8.0, 0.0), DVec3::new(2.0, 0.0, 0.0)),
             "Preset: inside" => (DVec3::new(13.0, 7.0, 0.0), DVec3::new(1.0, 1.5, 0.0)),
             "Preset: miss" => (DVec3::new(2.0, 6.0, 0.0), DVec3::new(1.0, 2.0, 0.0)),
-            _ => return false,
+            _ => return None,
         };
-        *self = keep(self);
-        self.ray = Ray { origin: o, dir: d };
-        true
+        Some((Ray { origin, dir }, Self::default()))
     }
-    fn question(&self, trace: &Trace, k: usize) -> Option<super::quiz::Question> {
-        super::quiz::hit_question(trace, k, "box")
-    }
-    fn marks(&self, step: &Step) -> Vec<Mark> {
-        let reach = (self.width + self.height) as f64 * 2.0;
+    fn marks_under(&self, _ray: &Ray, _step: &Step, _reach: f64) -> Vec<Mark> {
         let (a, b) = (self.min, self.max);
-        let mut marks = vec![Mark::Polyline {
+        vec![Mark::Polyline {
             points: vec![[a.x, a.y], [b.x, a.y], [b.x, b.y], [a.x, b.y], [a.x, a.y]],
             role: Role::Ideal,
-        }];
-        marks.extend(ray_marks(&self.ray, reach));
-        let o = self.ray.origin;
-        let d = self.ray.dir;
+        }]
+    }
+    fn marks_over(&self, ray: &Ray, step: &Step, reach: f64) -> Vec<Mark> {
+        let mut marks = Vec::new();
+        let o = ray.origin;
+        let d = ray.dir;
         let len = d.truncate().length();
         if len > 0.0 {
             // A bar along the ray for interval [t0, t1], offset sideways by `side` cells.
@@ -320,17 +243,10 @@ impl Lesson for RayAabb {
                 }
             }
         }
-        if let Some(h) = xy(step, "hit") {
-            marks.push(Mark::Point {
-                at: h,
-                label: "hit",
-                role: Role::Current,
-            });
-        }
-        let off = self.ray.origin.z != 0.0
-            || self.ray.dir.z != 0.0
-            || !(self.min.z <= 0.0 && 0.0 <= self.max.z);
-        marks.extend(super::ray_inputs::off_plane_note(off, self.height));
         marks
+    }
+    /// The box leaves the plane z = 0 when it does not reach across it.
+    fn off_plane(&self) -> bool {
+        !(self.min.z <= 0.0 && 0.0 <= self.max.z)
     }
 }

@@ -2,15 +2,11 @@
 
 use glam::DVec3;
 
-use super::params::{screen_params, set_screen, unknown_param};
-use super::ray_inputs::{
-    drag_ray, dragged, num, ray_handles, ray_marks, set_vec3, t_result, vec3_params, xy, DIR,
-    ORIGIN,
-};
-use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
-use crate::algo::rays::{ray_plane, Ray};
-use crate::algo::Screen;
-use crate::trace::{Step, Trace};
+use super::ray_inputs::{dragged, num, xy, RayLesson, Target, Vec3Input};
+use super::{fixed, line, About, Handle, ListingLine, Mark, Param, Role, Version};
+use crate::algo::rays::{ray_plane, Outcome, Ray};
+use crate::algo::Reading;
+use crate::trace::{Recorder, Step};
 
 /// The ray–plane intersection, as §2.3.1 derives it, with its two misses named.
 pub const LISTING: [ListingLine; 7] = [
@@ -46,36 +42,40 @@ pub const LISTING: [ListingLine; 7] = [
     line(7, 0, "return t"),
 ];
 
-const POINT: [&str; 3] = ["px", "py", "pz"];
-const NORMAL: [&str; 3] = ["nx", "ny", "nz"];
-const PRESETS: &[&str] = &["Preset: hit", "Preset: parallel", "Preset: behind"];
+const POINT: Vec3Input = Vec3Input {
+    names: ["px", "py", "pz"],
+    docs: [
+        "x of a point on the plane",
+        "y of a point on the plane",
+        "z of a point on the plane",
+    ],
+};
+const NORMAL: Vec3Input = Vec3Input {
+    names: ["nx", "ny", "nz"],
+    docs: [
+        "x of the plane's normal n (any length)",
+        "y of the plane's normal n",
+        "z of the plane's normal n",
+    ],
+};
 
-/// The ray–plane lesson.
+/// The ray–plane lesson: a ray aimed at a [`Plane`].
+pub type RayPlane = RayLesson<Plane>;
+
+/// The plane a ray is aimed at.
 #[derive(Clone, Debug, PartialEq)]
-pub struct RayPlane {
-    /// The ray.
-    pub ray: Ray,
+pub struct Plane {
     /// A point on the plane.
     pub p: DVec3,
     /// The plane's normal (any length but zero).
     pub n: DVec3,
-    /// Screen columns.
-    pub width: i64,
-    /// Screen rows.
-    pub height: i64,
 }
 
-impl Default for RayPlane {
+impl Default for Plane {
     fn default() -> Self {
         Self {
-            ray: Ray {
-                origin: DVec3::new(3.0, 12.0, 0.0),
-                dir: DVec3::new(2.0, -1.0, 0.0),
-            },
             p: DVec3::new(14.0, 4.0, 0.0),
             n: DVec3::new(-1.0, 2.0, 0.0),
-            width: 24,
-            height: 16,
         }
     }
 }
@@ -99,139 +99,72 @@ const ABOUT: About = About {
     ],
 };
 
-impl Lesson for RayPlane {
-    fn about(&self) -> &'static About {
-        &ABOUT
-    }
+impl Target for Plane {
+    const ABOUT: &'static About = &ABOUT;
+    const LISTING_INPUT: Option<&'static str> = None;
+    const PRESETS: &'static [&'static str] = &["Preset: hit", "Preset: parallel", "Preset: behind"];
+    const NOUN: &'static str = "plane";
+    const RAY: Ray = Ray {
+        origin: DVec3::new(3.0, 12.0, 0.0),
+        dir: DVec3::new(2.0, -1.0, 0.0),
+    };
+
     fn params(&self) -> Vec<Param> {
-        let mut p = super::ray_inputs::ray_params(&self.ray);
-        p.extend(vec3_params(
-            POINT,
-            self.p,
-            [
-                "x of a point on the plane",
-                "y of a point on the plane",
-                "z of a point on the plane",
-            ],
-        ));
-        p.extend(vec3_params(
-            NORMAL,
-            self.n,
-            [
-                "x of the plane's normal n (any length)",
-                "y of the plane's normal n",
-                "z of the plane's normal n",
-            ],
-        ));
-        p.into_iter()
-            .chain(screen_params(self.width, self.height))
-            .collect()
+        [POINT.params(self.p), NORMAL.params(self.n)].concat()
     }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
-            return done;
-        }
-        for (names, v) in [
-            (ORIGIN, &mut self.ray.origin),
-            (DIR, &mut self.ray.dir),
-            (POINT, &mut self.p),
-            (NORMAL, &mut self.n),
-        ] {
-            if let Some(done) = set_vec3(name, text, names, v) {
-                return done;
-            }
-        }
-        Err(unknown_param(
-            name,
-            "ox oy oz dx dy dz px py pz nx ny nz width height",
-        ))
+    fn set(&mut self, name: &str, text: &str) -> Option<Result<(), String>> {
+        POINT
+            .set(name, text, &mut self.p)
+            .or_else(|| NORMAL.set(name, text, &mut self.n))
     }
-    fn screen(&self) -> Screen {
-        Screen::new(self.width, self.height)
-    }
-    fn record(&self, mut trace: Trace) -> Trace {
-        let _ = ray_plane(self.ray, self.p, self.n, &mut trace);
-        trace
-    }
-    fn result(&self) -> Option<serde_json::Value> {
-        Some(t_result(ray_plane(self.ray, self.p, self.n, &mut ())))
+    /// §2.3.1 has one listing: `reading` changes nothing.
+    fn intersect<R: Recorder>(&self, ray: Ray, _reading: Reading, rec: &mut R) -> Outcome {
+        ray_plane(ray, self.p, self.n, rec)
     }
     fn handles(&self) -> Vec<Handle> {
-        let mut h = ray_handles(&self.ray).to_vec();
-        h.push(Handle {
-            name: "p",
-            at: [self.p.x, self.p.y],
-            rgb: [0.0, 0.620, 0.451],
-        });
         let len = self.n.truncate().length().max(1e-9);
         let tip = [
             self.p.x + 2.0 * self.n.x / len,
             self.p.y + 2.0 * self.n.y / len,
         ];
-        h.push(Handle {
-            name: "n",
-            at: tip,
-            rgb: [0.337, 0.706, 0.914],
-        });
-        h
+        vec![
+            Handle {
+                name: "p",
+                at: [self.p.x, self.p.y],
+                rgb: [0.0, 0.620, 0.451],
+            },
+            Handle {
+                name: "n",
+                at: tip,
+                rgb: [0.337, 0.706, 0.914],
+            },
+        ]
     }
     fn drag(&mut self, index: usize, to: [f64; 2]) {
+        let Some(p) = dragged(to, self.p.z) else {
+            return;
+        };
         match index {
-            0 | 1 => drag_ray(&mut self.ray, index, to),
-            2 => {
-                if let Some(p) = dragged(to, self.p.z) {
-                    self.p = p;
-                }
-            }
-            3 => {
-                if let Some(tip) = dragged(to, self.p.z) {
-                    let n = tip - self.p;
-                    if n.truncate().length() > 1e-3 {
-                        self.n = DVec3::new(n.x, n.y, self.n.z);
-                    }
+            0 => self.p = p,
+            1 => {
+                let n = p - self.p;
+                if n.truncate().length() > 1e-3 {
+                    self.n = DVec3::new(n.x, n.y, self.n.z);
                 }
             }
             _ => {}
         }
     }
-    fn actions(&self) -> &'static [&'static str] {
-        PRESETS
+    fn preset(name: &str) -> Option<(Ray, Self)> {
+        let dir = match name {
+            "Preset: hit" => Self::RAY.dir,
+            "Preset: parallel" => DVec3::new(2.0, 1.0, 0.0),
+            "Preset: behind" => DVec3::new(-2.0, 1.0, 0.0),
+            _ => return None,
+        };
+        Some((Ray { dir, ..Self::RAY }, Self::default()))
     }
-    fn act(&mut self, name: &str) -> bool {
-        let d = Self::default();
-        match name {
-            "Preset: hit" => {
-                *self = Self {
-                    width: self.width,
-                    height: self.height,
-                    ..d
-                }
-            }
-            "Preset: parallel" => {
-                *self = Self {
-                    width: self.width,
-                    height: self.height,
-                    ..d
-                };
-                self.ray.dir = DVec3::new(2.0, 1.0, 0.0);
-            }
-            "Preset: behind" => {
-                *self = Self {
-                    width: self.width,
-                    height: self.height,
-                    ..d
-                };
-                self.ray.dir = DVec3::new(-2.0, 1.0, 0.0);
-            }
-            _ => return false,
-        }
-        true
-    }
-    fn question(&self, trace: &Trace, k: usize) -> Option<super::quiz::Question> {
-        super::quiz::hit_question(trace, k, "plane")
-    }
-    fn marks(&self, step: &Step) -> Vec<Mark> {
-        let reach = (self.width + self.height) as f64 * 2.0;
+    fn marks_under(&self, ray: &Ray, step: &Step, reach: f64) -> Vec<Mark> {
         let mut marks = Vec::new();
         // The plane's trace in z = 0: through p, across n.
         let (nx, ny) = (self.n.x, self.n.y);
@@ -251,7 +184,7 @@ impl Lesson for RayPlane {
             });
             // ro's foot on the plane: its distance, drawn.
             if let Some(dist) = num(step, "dist") {
-                let o = [self.ray.origin.x, self.ray.origin.y];
+                let o = [ray.origin.x, ray.origin.y];
                 marks.push(Mark::Segment {
                     from: o,
                     to: [o[0] - dist * nx / len, o[1] - dist * ny / len],
@@ -259,24 +192,20 @@ impl Lesson for RayPlane {
                 });
             }
         }
-        marks.extend(ray_marks(&self.ray, reach));
-        if let Some(h) = xy(step, "hit") {
-            marks.push(Mark::Point {
-                at: h,
-                label: "hit",
-                role: Role::Current,
-            });
-        } else if let Some(t) = num(step, "t") {
-            let o = self.ray.origin;
-            marks.push(Mark::Point {
-                at: [o.x + t * self.ray.dir.x, o.y + t * self.ray.dir.y],
+        marks
+    }
+    fn marks_over(&self, ray: &Ray, step: &Step, _reach: f64) -> Vec<Mark> {
+        // Where the line meets the plane, until it is the hit (or is behind the origin).
+        match (xy(step, "hit"), num(step, "t")) {
+            (None, Some(t)) => vec![Mark::Point {
+                at: [ray.origin.x + t * ray.dir.x, ray.origin.y + t * ray.dir.y],
                 label: "ro + t·rd",
                 role: Role::Boundary,
-            });
+            }],
+            _ => Vec::new(),
         }
-        let off =
-            self.ray.origin.z != 0.0 || self.ray.dir.z != 0.0 || self.p.z != 0.0 || self.n.z != 0.0;
-        marks.extend(super::ray_inputs::off_plane_note(off, self.height));
-        marks
+    }
+    fn off_plane(&self) -> bool {
+        self.p.z != 0.0 || self.n.z != 0.0
     }
 }

@@ -2,15 +2,12 @@
 
 use glam::DVec3;
 
-use super::params::{parse_num, screen_params, set_screen, unknown_param};
-use super::ray_inputs::{
-    drag_ray, dragged, num, ray_handles, ray_marks, set_vec3, t_result, vec3_params, xy, DIR,
-    ORIGIN,
-};
-use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
-use crate::algo::rays::{ray_sphere_read, Ray};
-use crate::algo::{Reading, Screen};
-use crate::trace::{Step, Trace};
+use super::params::parse_num;
+use super::ray_inputs::{dragged, num, xy, RayLesson, Target, Vec3Input};
+use super::{fixed, line, About, Handle, ListingLine, Mark, Param, Role, Version};
+use crate::algo::rays::{ray_sphere_read, Outcome, Ray};
+use crate::algo::Reading;
+use crate::trace::{Recorder, Step};
 
 /// Algorithm 2.1, line 2 corrected.
 pub const LISTING: [ListingLine; 12] = [
@@ -49,45 +46,34 @@ pub const PRINTED: [ListingLine; 12] = {
     l
 };
 
-const CENTRE: [&str; 3] = ["cx", "cy", "cz"];
+const CENTRE: Vec3Input = Vec3Input {
+    names: ["cx", "cy", "cz"],
+    docs: [
+        "x of the sphere's centre c",
+        "y of the sphere's centre c",
+        "z of the sphere's centre c",
+    ],
+};
+/// The radius's range, as `r`'s input writes it.
+const RADIUS: &str = "0..1e6";
 
-/// The presets the lesson offers as buttons.
-const PRESETS: &[&str] = &[
-    "Preset: hit",
-    "Preset: inside",
-    "Preset: tangent",
-    "Preset: miss",
-];
+/// The ray–sphere lesson: a ray aimed at a [`Sphere`].
+pub type RaySphere = RayLesson<Sphere>;
 
-/// The ray–sphere lesson.
+/// The sphere a ray is aimed at.
 #[derive(Clone, Debug, PartialEq)]
-pub struct RaySphere {
-    /// The ray.
-    pub ray: Ray,
+pub struct Sphere {
     /// The sphere's centre.
     pub c: DVec3,
     /// The sphere's radius.
     pub r: f64,
-    /// The corrected listing, or the booklet's as printed.
-    pub reading: Reading,
-    /// Screen columns (world units across the cross-section).
-    pub width: i64,
-    /// Screen rows.
-    pub height: i64,
 }
 
-impl Default for RaySphere {
+impl Default for Sphere {
     fn default() -> Self {
         Self {
-            ray: Ray {
-                origin: DVec3::new(2.0, 3.0, 0.0),
-                dir: DVec3::new(2.0, 0.8, 0.0),
-            },
             c: DVec3::new(15.0, 10.0, 0.0),
             r: 4.5,
-            reading: Reading::Corrected,
-            width: 24,
-            height: 16,
         }
     }
 }
@@ -119,126 +105,70 @@ const ABOUT: About = About {
     ],
 };
 
-impl Lesson for RaySphere {
-    fn about(&self) -> &'static About {
-        &ABOUT
-    }
-    fn version(&self) -> usize {
-        match self.reading {
-            Reading::Corrected => 0,
-            Reading::Printed => 1,
-        }
-    }
+impl Target for Sphere {
+    const ABOUT: &'static About = &ABOUT;
+    const LISTING_INPUT: Option<&'static str> =
+        Some("corrected (tc ÷ ‖rd‖²), or printed: ÷ ‖rd‖ as the booklet prints (ERRATA 26)");
+    const PRESETS: &'static [&'static str] = &[
+        "Preset: hit",
+        "Preset: inside",
+        "Preset: tangent",
+        "Preset: miss",
+    ];
+    const NOUN: &'static str = "sphere";
+    const RAY: Ray = Ray {
+        origin: DVec3::new(2.0, 3.0, 0.0),
+        dir: DVec3::new(2.0, 0.8, 0.0),
+    };
+
     fn params(&self) -> Vec<Param> {
-        let mut p = super::ray_inputs::ray_params(&self.ray);
-        p.extend(vec3_params(
-            CENTRE,
-            self.c,
-            [
-                "x of the sphere's centre c",
-                "y of the sphere's centre c",
-                "z of the sphere's centre c",
-            ],
-        ));
-        p.push(Param::num("r", self.r, "0..1e6", "the sphere's radius"));
-        p.push(Param::choice(
-            "listing",
-            self.reading.name(),
-            Reading::NAMES,
-            "corrected (tc ÷ ‖rd‖²), or printed: ÷ ‖rd‖ as the booklet prints (ERRATA 26)",
-        ));
-        p.into_iter()
-            .chain(screen_params(self.width, self.height))
-            .collect()
+        let mut p = Vec::from(CENTRE.params(self.c));
+        p.push(Param::num("r", self.r, RADIUS, "the sphere's radius"));
+        p
     }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
-            return done;
-        }
-        if let Some(done) = set_vec3(name, text, ORIGIN, &mut self.ray.origin) {
-            return done;
-        }
-        if let Some(done) = set_vec3(name, text, DIR, &mut self.ray.dir) {
-            return done;
-        }
-        if let Some(done) = set_vec3(name, text, CENTRE, &mut self.c) {
-            return done;
-        }
-        match name {
-            "r" => {
-                let v = parse_num(name, text)?;
-                if !(0.0..=1e6).contains(&v) {
-                    return Err(format!("r: {v} is outside 0..1e6"));
+    fn set(&mut self, name: &str, text: &str) -> Option<Result<(), String>> {
+        if name == "r" {
+            let r = parse_num(name, text).and_then(|v| {
+                if (0.0..=1e6).contains(&v) {
+                    Ok(v)
+                } else {
+                    Err(format!("r: {v} is outside {RADIUS}"))
                 }
-                self.r = v;
-                Ok(())
-            }
-            "listing" => {
-                self.reading =
-                    Reading::from_name(super::params::parse_choice(name, text, Reading::NAMES)?);
-                Ok(())
-            }
-            _ => Err(unknown_param(
-                name,
-                "ox oy oz dx dy dz cx cy cz r listing width height",
-            )),
+            });
+            return Some(r.map(|r| self.r = r));
         }
+        CENTRE.set(name, text, &mut self.c)
     }
-    fn screen(&self) -> Screen {
-        Screen::new(self.width, self.height)
-    }
-    fn record(&self, mut trace: Trace) -> Trace {
-        let _ = ray_sphere_read(self.ray, self.c, self.r, self.reading, &mut trace);
-        trace
-    }
-    fn result(&self) -> Option<serde_json::Value> {
-        Some(t_result(ray_sphere_read(
-            self.ray,
-            self.c,
-            self.r,
-            self.reading,
-            &mut (),
-        )))
+    fn intersect<R: Recorder>(&self, ray: Ray, reading: Reading, rec: &mut R) -> Outcome {
+        ray_sphere_read(ray, self.c, self.r, reading, rec)
     }
     fn handles(&self) -> Vec<Handle> {
-        let mut h = ray_handles(&self.ray).to_vec();
-        h.push(Handle {
-            name: "c",
-            at: [self.c.x, self.c.y],
-            rgb: [0.0, 0.447, 0.698],
-        });
-        h.push(Handle {
-            name: "r",
-            at: [self.c.x + self.r, self.c.y],
-            rgb: [0.337, 0.706, 0.914],
-        });
-        h
+        vec![
+            Handle {
+                name: "c",
+                at: [self.c.x, self.c.y],
+                rgb: [0.0, 0.447, 0.698],
+            },
+            Handle {
+                name: "r",
+                at: [self.c.x + self.r, self.c.y],
+                rgb: [0.337, 0.706, 0.914],
+            },
+        ]
     }
     fn drag(&mut self, index: usize, to: [f64; 2]) {
+        let Some(p) = dragged(to, self.c.z) else {
+            return;
+        };
         match index {
-            0 | 1 => drag_ray(&mut self.ray, index, to),
-            2 => {
-                if let Some(p) = dragged(to, self.c.z) {
-                    self.c = p;
-                }
-            }
-            3 => {
-                if let Some(p) = dragged(to, self.c.z) {
-                    self.r = ((p - self.c).truncate().length() * 100.0).round() / 100.0;
-                }
-            }
+            0 => self.c = p,
+            1 => self.r = ((p - self.c).truncate().length() * 100.0).round() / 100.0,
             _ => {}
         }
     }
-    fn actions(&self) -> &'static [&'static str] {
-        PRESETS
-    }
-    fn act(&mut self, name: &str) -> bool {
-        let (o, d, c, r) = match name {
-            "Preset: hit" => {
-                let s = Self::default();
-                (s.ray.origin, s.ray.dir, s.c, s.r)
-            }
+    fn preset(name: &str) -> Option<(Ray, Self)> {
+        let (origin, dir, c, r) = match name {
+            "Preset: hit" => return Some((Self::RAY, Self::default())),
             "Preset: inside" => (
                 DVec3::new(13.0, 7.0, 0.0),
                 DVec3::new(1.5, 1.0, 0.0),
@@ -257,30 +187,25 @@ impl Lesson for RaySphere {
                 DVec3::new(16.0, 6.0, 0.0),
                 3.5,
             ),
-            _ => return false,
+            _ => return None,
         };
-        self.ray = Ray { origin: o, dir: d };
-        self.c = c;
-        self.r = r;
-        true
+        Some((Ray { origin, dir }, Self { c, r }))
     }
-    fn question(&self, trace: &Trace, k: usize) -> Option<super::quiz::Question> {
-        super::quiz::hit_question(trace, k, "sphere")
-    }
-    fn marks(&self, step: &Step) -> Vec<Mark> {
-        let reach = (self.width + self.height) as f64 * 2.0;
-        let c = [self.c.x, self.c.y];
-        let mut marks = vec![Mark::Circle {
-            center: c,
+    fn marks_under(&self, _ray: &Ray, _step: &Step, _reach: f64) -> Vec<Mark> {
+        vec![Mark::Circle {
+            center: [self.c.x, self.c.y],
             radius: self.r,
             role: Role::Ideal,
-        }];
-        marks.extend(ray_marks(&self.ray, reach));
-        marks.push(Mark::Point {
+        }]
+    }
+    fn marks_over(&self, ray: &Ray, step: &Step, _reach: f64) -> Vec<Mark> {
+        let c = [self.c.x, self.c.y];
+        let along = |t: f64| [ray.origin.x + t * ray.dir.x, ray.origin.y + t * ray.dir.y];
+        let mut marks = vec![Mark::Point {
             at: c,
             label: "c",
             role: Role::Current,
-        });
+        }];
         if let Some(p) = xy(step, "closest point") {
             marks.push(Mark::Segment {
                 from: c,
@@ -293,7 +218,7 @@ impl Lesson for RaySphere {
                 role: Role::Boundary,
             });
             if let Some(t_off) = num(step, "toffset") {
-                let d = [self.ray.dir.x * t_off, self.ray.dir.y * t_off];
+                let d = [ray.dir.x * t_off, ray.dir.y * t_off];
                 marks.push(Mark::Segment {
                     from: [p[0] - d[0], p[1] - d[1]],
                     to: [p[0] + d[0], p[1] + d[1]],
@@ -301,40 +226,29 @@ impl Lesson for RaySphere {
                 });
             }
         } else if let Some(tc) = num(step, "tc") {
-            let o = self.ray.origin;
-            let p = [o.x + tc * self.ray.dir.x, o.y + tc * self.ray.dir.y];
             marks.push(Mark::Point {
-                at: p,
+                at: along(tc),
                 label: "ro + tc·rd",
                 role: Role::Boundary,
             });
         }
         if let Some(tb) = num(step, "booklet's tc, ÷ ‖rd‖") {
             if num(step, "toffset").is_none() {
-                let o = self.ray.origin;
+                let at = along(tb);
                 marks.push(Mark::Label {
-                    at: [
-                        o.x + tb * self.ray.dir.x + 0.3,
-                        o.y + tb * self.ray.dir.y - 0.6,
-                    ],
+                    at: [at[0] + 0.3, at[1] - 0.6],
                     text: "booklet's tc".into(),
                 });
                 marks.push(Mark::Circle {
-                    center: [o.x + tb * self.ray.dir.x, o.y + tb * self.ray.dir.y],
+                    center: at,
                     radius: 0.2,
                     role: Role::Focus,
                 });
             }
         }
-        if let Some(h) = xy(step, "hit") {
-            marks.push(Mark::Point {
-                at: h,
-                label: "hit",
-                role: Role::Current,
-            });
-        }
-        let off = self.ray.origin.z != 0.0 || self.ray.dir.z != 0.0 || self.c.z != 0.0;
-        marks.extend(super::ray_inputs::off_plane_note(off, self.height));
         marks
+    }
+    fn off_plane(&self) -> bool {
+        self.c.z != 0.0
     }
 }

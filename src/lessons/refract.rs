@@ -2,12 +2,11 @@
 
 use glam::DVec3;
 
-use super::params::{parse_num, screen_params, set_screen, unknown_param};
-use super::ray_inputs::{dragged, set_vec3, vec3_params, xy};
+use super::params::{parse_num_in, unknown_input};
+use super::ray_inputs::{dragged, frame_and_run, xy, Frame, Vec3Input};
 use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::refract::{refract_read, Bent};
-use crate::algo::{Reading, Screen};
-use crate::trace::{Step, Trace, Value};
+use crate::trace::{Recorder, Step, Value};
 
 /// The listing of §2.6.3, corrected.
 pub const LISTING: [ListingLine; 7] = [
@@ -75,8 +74,26 @@ pub const PRINTED: [ListingLine; 7] = {
     l
 };
 
-const EYE: [&str; 3] = ["ex", "ey", "ez"];
-const NORMAL: [&str; 3] = ["nx", "ny", "nz"];
+const EYE: Vec3Input = Vec3Input {
+    names: ["ex", "ey", "ez"],
+    docs: [
+        "x of e, the direction toward the eye",
+        "y of e, the direction toward the eye",
+        "z of e, the direction toward the eye",
+    ],
+};
+const NORMAL: Vec3Input = Vec3Input {
+    names: ["nx", "ny", "nz"],
+    docs: [
+        "x of the surface normal n",
+        "y of the surface normal n",
+        "z of the surface normal n",
+    ],
+};
+/// The indices' range, as their inputs write it.
+const INDEX: &str = "0.01..100";
+/// What `listing=printed` changes.
+const LISTING_DOC: &str = "corrected, or the booklet's printed listing (ERRATA 41 b–d)";
 const PRESETS: &[&str] = &[
     "Preset: air → glass 30°",
     "Preset: glass → air 50°",
@@ -85,6 +102,12 @@ const PRESETS: &[&str] = &[
 /// Where the surface point sits on the canvas, and how long the drawn rays are.
 const O: [f64; 2] = [12.0, 8.0];
 const LEN: f64 = 6.0;
+
+/// The unit vector along the x and y of `v`, or `None` when they are both zero.
+fn unit_xy(v: DVec3) -> Option<[f64; 2]> {
+    let l = v.truncate().length();
+    (l > 0.0).then(|| [v.x / l, v.y / l])
+}
 
 /// The refraction lesson.
 #[derive(Clone, Debug, PartialEq)]
@@ -97,12 +120,8 @@ pub struct Refract {
     pub n1: f64,
     /// The index of the medium beyond the surface.
     pub n2: f64,
-    /// The corrected listing, or the booklet's as printed.
-    pub reading: Reading,
-    /// Screen columns.
-    pub width: i64,
-    /// Screen rows.
-    pub height: i64,
+    /// The listing read, and the screen.
+    pub frame: Frame,
 }
 
 impl Default for Refract {
@@ -113,16 +132,15 @@ impl Default for Refract {
             n: DVec3::Y,
             n1: 1.0,
             n2: 1.5,
-            reading: Reading::Corrected,
-            width: 24,
-            height: 16,
+            frame: Frame::default(),
         }
     }
 }
 
 impl Refract {
-    fn run(&self) -> Result<Bent, &'static str> {
-        refract_read(self.e, self.n, self.n1, self.n2, self.reading, &mut ())
+    /// The listing run on the current inputs into `rec`.
+    fn run<R: Recorder>(&self, rec: &mut R) -> Result<Bent, &'static str> {
+        refract_read(self.e, self.n, self.n1, self.n2, self.frame.reading, rec)
     }
 }
 
@@ -156,97 +174,31 @@ impl Lesson for Refract {
     fn about(&self) -> &'static About {
         &ABOUT
     }
-    fn version(&self) -> usize {
-        match self.reading {
-            Reading::Corrected => 0,
-            Reading::Printed => 1,
-        }
-    }
+    frame_and_run!();
     fn params(&self) -> Vec<Param> {
-        let mut p: Vec<Param> = Vec::new();
-        p.extend(vec3_params(
-            EYE,
-            self.e,
-            [
-                "x of e, the direction toward the eye",
-                "y of e, the direction toward the eye",
-                "z of e, the direction toward the eye",
-            ],
-        ));
-        p.extend(vec3_params(
-            NORMAL,
-            self.n,
-            [
-                "x of the surface normal n",
-                "y of the surface normal n",
-                "z of the surface normal n",
-            ],
-        ));
-        p.push(Param::num(
-            "n1",
-            self.n1,
-            "0.01..100",
-            "the index of refraction on the eye's side",
-        ));
-        p.push(Param::num(
-            "n2",
-            self.n2,
-            "0.01..100",
-            "the index of refraction on the other side",
-        ));
-        p.push(Param::choice(
-            "listing",
-            self.reading.name(),
-            Reading::NAMES,
-            "corrected, or the booklet's printed listing (ERRATA 41 b–d)",
-        ));
-        p.into_iter()
-            .chain(screen_params(self.width, self.height))
-            .collect()
+        let mut p = [EYE.params(self.e), NORMAL.params(self.n)].concat();
+        let indices = [
+            ("n1", self.n1, "the index of refraction on the eye's side"),
+            ("n2", self.n2, "the index of refraction on the other side"),
+        ];
+        p.extend(indices.map(|(name, v, doc)| Param::num(name, v, INDEX, doc)));
+        p.extend(self.frame.params(Some(LISTING_DOC)));
+        p
     }
     fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
-            return done;
-        }
-        if let Some(done) = set_vec3(name, text, EYE, &mut self.e) {
-            return done;
-        }
-        if let Some(done) = set_vec3(name, text, NORMAL, &mut self.n) {
-            return done;
-        }
-        let index = |t: &str| -> Result<f64, String> {
-            let v = parse_num(name, t)?;
-            if (0.01..=100.0).contains(&v) {
-                Ok(v)
-            } else {
-                Err(format!("{name}: {v} is outside 0.01..100"))
-            }
+        let index = |slot: &mut f64| parse_num_in(name, text, 0.01, 100.0).map(|v| *slot = v);
+        let done = match name {
+            "n1" => Some(index(&mut self.n1)),
+            "n2" => Some(index(&mut self.n2)),
+            _ => EYE
+                .set(name, text, &mut self.e)
+                .or_else(|| NORMAL.set(name, text, &mut self.n))
+                .or_else(|| self.frame.set(name, text, true)),
         };
-        match name {
-            "n1" => self.n1 = index(text)?,
-            "n2" => self.n2 = index(text)?,
-            "listing" => {
-                self.reading =
-                    Reading::from_name(super::params::parse_choice(name, text, Reading::NAMES)?)
-            }
-            _ => {
-                return Err(unknown_param(
-                    name,
-                    "ex ey ez nx ny nz n1 n2 listing width height",
-                ))
-            }
-        }
-        Ok(())
-    }
-    fn screen(&self) -> Screen {
-        Screen::new(self.width, self.height)
-    }
-    fn record(&self, mut trace: Trace) -> Trace {
-        let _ = refract_read(self.e, self.n, self.n1, self.n2, self.reading, &mut trace);
-        trace
+        done.unwrap_or_else(|| Err(unknown_input(name, &self.params())))
     }
     fn result(&self) -> Option<serde_json::Value> {
-        Some(match self.run() {
+        Some(match self.run(&mut ()) {
             Ok(b) => serde_json::json!({
                 "direction": b.direction.to_array(),
                 "reflected": b.reflected,
@@ -255,14 +207,7 @@ impl Lesson for Refract {
         })
     }
     fn handles(&self) -> Vec<Handle> {
-        let unit = |v: DVec3| {
-            let l = v.truncate().length();
-            if l > 0.0 {
-                [v.x / l, v.y / l]
-            } else {
-                [0.0, 1.0]
-            }
-        };
+        let unit = |v: DVec3| unit_xy(v).unwrap_or([0.0, 1.0]);
         let (e, n) = (unit(self.e), unit(self.n));
         vec![
             Handle {
@@ -310,15 +255,8 @@ impl Lesson for Refract {
         true
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
-        let reach = (self.width + self.height) as f64;
-        let nn = {
-            let l = self.n.truncate().length();
-            if l > 0.0 {
-                [self.n.x / l, self.n.y / l]
-            } else {
-                [0.0, 1.0]
-            }
-        };
+        let reach = (self.frame.width + self.frame.height) as f64;
+        let nn = unit_xy(self.n).unwrap_or([0.0, 1.0]);
         let along = [-nn[1], nn[0]];
         let at = |d: [f64; 2], k: f64| [O[0] + k * d[0], O[1] + k * d[1]];
         let mut marks = vec![
@@ -342,9 +280,7 @@ impl Lesson for Refract {
                 text: format!("n2 = {}", self.n2).into(),
             },
         ];
-        let el = self.e.truncate().length();
-        if el > 0.0 {
-            let e = [self.e.x / el, self.e.y / el];
+        if let Some(e) = unit_xy(self.e) {
             // The head stops a little short of the surface, so that its barbs do not lie
             // along the surface line like a third ray.
             marks.push(Mark::Arrow {
