@@ -15,7 +15,8 @@
 use std::hint::black_box;
 use std::time::Duration;
 
-use criterion::{criterion_group, Criterion};
+use criterion::measurement::WallTime;
+use criterion::{criterion_group, BenchmarkGroup, Criterion};
 use glam::DVec3;
 use imageproc::drawing::{draw_hollow_circle_mut, draw_line_segment_mut, draw_polygon_mut};
 use imageproc::image::{GrayImage, Luma};
@@ -31,8 +32,12 @@ use pixelstep::trace::{walk_span, Fragment, Recorder, Trace, Var};
 
 /// The two ways a trace is recorded: with every step's variables (the command line's JSON,
 /// the tests), and as the app records it, with the variables of a window of steps only (here
-/// the window around step 0, as after an input changes on the first step).
-const TRACES: [(&str, MakeTrace); 2] = [("", Trace::default), (", app's window", app_window)];
+/// the window around step 0, as after an input changes on the first step). Each with what its
+/// benches' names end with, and its name in the report.
+const TRACES: [(&str, &str, MakeTrace); 2] = [
+    ("", "tracing", Trace::default),
+    (", app's window", "app", app_window),
+];
 
 /// How a bench makes an empty trace.
 type MakeTrace = fn() -> Trace;
@@ -57,16 +62,19 @@ impl Frame {
     }
 }
 
+/// Steps are taken as the crate's fast path `()` takes them (not at all); pixels are stored.
 impl Recorder for Frame {
     #[inline(always)]
-    fn step(&mut self, _line: u32, _vars: impl FnOnce() -> Vec<Var>) {}
+    fn step(&mut self, line: u32, vars: impl FnOnce() -> Vec<Var>) {
+        ().step(line, vars);
+    }
     #[inline(always)]
     fn keeps_steps(&self) -> bool {
-        false
+        ().keeps_steps()
     }
     #[inline(always)]
     fn records_steps(&self) -> bool {
-        false
+        ().records_steps()
     }
     #[inline(always)]
     fn plot(&mut self, f: Fragment) {
@@ -93,10 +101,12 @@ struct Walked(Frame);
 
 impl Recorder for Walked {
     #[inline(always)]
-    fn step(&mut self, _line: u32, _vars: impl FnOnce() -> Vec<Var>) {}
+    fn step(&mut self, line: u32, vars: impl FnOnce() -> Vec<Var>) {
+        self.0.step(line, vars);
+    }
     #[inline(always)]
     fn keeps_steps(&self) -> bool {
-        false
+        self.0.keeps_steps()
     }
     #[inline(always)]
     fn plot(&mut self, f: Fragment) {
@@ -143,71 +153,105 @@ fn triangles() -> Vec<[[f64; 2]; 3]> {
         .collect()
 }
 
-fn bench_lines(c: &mut Criterion) {
-    let lines = lines();
+/// Line `[p, q]` in white, by the DDA (Algorithm 1.1).
+fn dda<R: Recorder>([p, q]: &[[f64; 2]; 2], rec: &mut R) {
     let white = [1.0; 3];
-    let mut g = c.benchmark_group("lines");
-    g.bench_function("ours: DDA (Algorithm 1.1)", |b| {
-        let mut fb = Frame::new();
+    dda_line(
+        line_point(p[0], p[1], white),
+        line_point(q[0], q[1], white),
+        SCREEN,
+        rec,
+    );
+}
+
+/// Triangle `t` filled white, by the double DDA (Algorithm 1.2).
+fn fill<R: Recorder>(t: &[[f64; 2]; 3], rec: &mut R) {
+    triangle(t.map(|p| line_point(p[0], p[1], [1.0; 3])), 0, SCREEN, rec);
+}
+
+/// The midpoint circle (Algorithm 1.3) of radius `r` about the framebuffer's middle.
+fn ring<R: Recorder>(r: &i64, rec: &mut R) {
+    circle(*r, (512, 512), Variant::Midpoint, SCREEN, rec);
+}
+
+/// The benches' group type.
+type Group<'a> = BenchmarkGroup<'a, WallTime>;
+
+/// Benches `name`: `draw` of every one of `items` into the one framebuffer `fb`, kept from
+/// one iteration to the next.
+fn untraced<T, R: Recorder>(
+    g: &mut Group,
+    name: &str,
+    items: &[T],
+    mut fb: R,
+    draw: impl Fn(&T, &mut R),
+) {
+    g.bench_function(name, |b| {
         b.iter(|| {
-            for [p, q] in &lines {
-                dda_line(
-                    line_point(p[0], p[1], white),
-                    line_point(q[0], q[1], white),
-                    SCREEN,
-                    &mut fb,
-                );
+            for item in items {
+                draw(item, &mut fb);
             }
-            black_box(&fb.0);
+            black_box(&fb);
         })
     });
-    let round = |v: f64| (v + 0.5).floor() as i64;
-    g.bench_function("ours: integer DDA (§1.6.4)", |b| {
-        let mut fb = Frame::new();
-        b.iter(|| {
-            for [p, q] in &lines {
-                bresenham(
-                    (round(p[0]), round(p[1])),
-                    (round(q[0]), round(q[1])),
-                    Integer::Divide,
-                    SCREEN,
-                    &mut fb,
-                );
-            }
-            black_box(&fb.0);
-        })
-    });
-    g.bench_function("ours: DDA, first 200 lines", |b| {
-        let mut fb = Frame::new();
-        b.iter(|| {
-            for [p, q] in &lines[..200] {
-                dda_line(
-                    line_point(p[0], p[1], white),
-                    line_point(q[0], q[1], white),
-                    SCREEN,
-                    &mut fb,
-                );
-            }
-            black_box(&fb.0);
-        })
-    });
-    for (kind, make) in TRACES {
-        g.bench_function(format!("ours: DDA, first 200 lines traced{kind}"), |b| {
+}
+
+/// Benches `{name} traced{kind}` for each of the [`TRACES`]: `draw` of each of `items` into a
+/// new trace of its own, as the app keeps one per run.
+fn traced<T>(g: &mut Group, name: &str, items: &[T], draw: impl Fn(&T, &mut Trace)) {
+    for (kind, _, make) in TRACES {
+        g.bench_function(format!("{name} traced{kind}"), |b| {
             b.iter(|| {
-                // A trace per line, as the app keeps one per run.
-                for [p, q] in &lines[..200] {
+                for item in items {
                     let mut t = make();
-                    dda_line(
-                        line_point(p[0], p[1], white),
-                        line_point(q[0], q[1], white),
-                        SCREEN,
-                        &mut t,
-                    );
+                    draw(item, &mut t);
                     black_box(&t);
                 }
             })
         });
     }
+}
+
+/// A tiny-skia pixmap of the framebuffer's size, and a paint without anti-aliasing.
+fn skia() -> (tiny_skia::Pixmap, tiny_skia::Paint<'static>) {
+    let pixmap = tiny_skia::Pixmap::new(SIDE as u32, SIDE as u32).expect("a pixmap");
+    let paint = tiny_skia::Paint {
+        anti_alias: false,
+        ..Default::default()
+    };
+    (pixmap, paint)
+}
+
+fn bench_lines(c: &mut Criterion) {
+    let lines = lines();
+    let mut g = c.benchmark_group("lines");
+    let name = "ours: DDA (Algorithm 1.1)";
+    untraced(&mut g, name, &lines, Frame::new(), dda);
+    let round = |v: f64| (v + 0.5).floor() as i64;
+    untraced(
+        &mut g,
+        "ours: integer DDA (§1.6.4)",
+        &lines,
+        Frame::new(),
+        |[p, q], fb| {
+            bresenham(
+                (round(p[0]), round(p[1])),
+                (round(q[0]), round(q[1])),
+                Integer::Divide,
+                SCREEN,
+                fb,
+            )
+        },
+    );
+    let first = &lines[..200];
+    untraced(
+        &mut g,
+        "ours: DDA, first 200 lines",
+        first,
+        Frame::new(),
+        dda,
+    );
+    traced(&mut g, "ours: DDA, first 200 lines", first, dda);
     g.bench_function("imageproc: draw_line_segment_mut", |b| {
         let mut img = GrayImage::new(SIDE as u32, SIDE as u32);
         b.iter(|| {
@@ -237,11 +281,7 @@ fn bench_lines(c: &mut Criterion) {
         })
     });
     g.bench_function("tiny-skia: hairline, no anti-aliasing", |b| {
-        let mut pixmap = tiny_skia::Pixmap::new(SIDE as u32, SIDE as u32).expect("a pixmap");
-        let paint = tiny_skia::Paint {
-            anti_alias: false,
-            ..Default::default()
-        };
+        let (mut pixmap, paint) = skia();
         let stroke = tiny_skia::Stroke {
             width: 0.0,
             ..Default::default()
@@ -269,49 +309,19 @@ fn bench_lines(c: &mut Criterion) {
 
 fn bench_circles(c: &mut Criterion) {
     let mut g = c.benchmark_group("circles");
-    g.bench_function("ours: midpoint circle (Algorithm 1.3)", |b| {
-        let mut fb = Frame::new();
-        b.iter(|| {
-            for r in 1..=1000 {
-                circle(
-                    1 + (r - 1) % 500,
-                    (512, 512),
-                    Variant::Midpoint,
-                    SCREEN,
-                    &mut fb,
-                );
-            }
-            black_box(&fb.0);
-        })
-    });
-    g.bench_function("ours: midpoint circle, r = 1..100", |b| {
-        let mut fb = Frame::new();
-        b.iter(|| {
-            for r in 1..=100 {
-                circle(r, (512, 512), Variant::Midpoint, SCREEN, &mut fb);
-            }
-            black_box(&fb.0);
-        })
-    });
-    for (kind, make) in TRACES {
-        g.bench_function(
-            format!("ours: midpoint circle, r = 1..100 traced{kind}"),
-            |b| {
-                b.iter(|| {
-                    for r in 1..=100 {
-                        let mut t = make();
-                        circle(r, (512, 512), Variant::Midpoint, SCREEN, &mut t);
-                        black_box(&t);
-                    }
-                })
-            },
-        );
-    }
+    // A thousand circles, of radius 1 to 500 twice over.
+    let radii: Vec<i64> = (1..=1000).map(|r| 1 + (r - 1) % 500).collect();
+    let name = "ours: midpoint circle (Algorithm 1.3)";
+    untraced(&mut g, name, &radii, Frame::new(), ring);
+    let small = &radii[..100];
+    let name = "ours: midpoint circle, r = 1..100";
+    untraced(&mut g, name, small, Frame::new(), ring);
+    traced(&mut g, name, small, ring);
     g.bench_function("imageproc: draw_hollow_circle_mut", |b| {
         let mut img = GrayImage::new(SIDE as u32, SIDE as u32);
         b.iter(|| {
-            for r in 1..=1000 {
-                draw_hollow_circle_mut(&mut img, (512, 512), 1 + (r - 1) % 500, Luma([255]));
+            for &r in &radii {
+                draw_hollow_circle_mut(&mut img, (512, 512), r as i32, Luma([255]));
             }
             black_box(&img);
         })
@@ -322,113 +332,24 @@ fn bench_circles(c: &mut Criterion) {
 fn bench_triangles(c: &mut Criterion) {
     let tris = triangles();
     let mut g = c.benchmark_group("triangles");
-    g.bench_function("ours: double DDA (Algorithm 1.2)", |b| {
-        let mut fb = Frame::new();
-        b.iter(|| {
-            for t in &tris {
-                triangle(
-                    t.map(|p| line_point(p[0], p[1], [1.0; 3])),
-                    0,
-                    SCREEN,
-                    &mut fb,
-                );
-            }
-            black_box(&fb.0);
-        })
-    });
+    let name = "ours: double DDA (Algorithm 1.2)";
+    untraced(&mut g, name, &tris, Frame::new(), fill);
     // Traced, small ones only: a large one runs into the trace's step cap.
     let small: Vec<[[f64; 2]; 3]> = tris.iter().skip(1).step_by(2).take(200).copied().collect();
-    g.bench_function("ours: double DDA, 200 small", |b| {
-        let mut fb = Frame::new();
-        b.iter(|| {
-            for t in &small {
-                triangle(
-                    t.map(|p| line_point(p[0], p[1], [1.0; 3])),
-                    0,
-                    SCREEN,
-                    &mut fb,
-                );
-            }
-            black_box(&fb.0);
-        })
-    });
-    g.bench_function("ours: double DDA, 200 small, pixel by pixel", |b| {
-        let mut fb = Walked(Frame::new());
-        b.iter(|| {
-            for t in &small {
-                triangle(
-                    t.map(|p| line_point(p[0], p[1], [1.0; 3])),
-                    0,
-                    SCREEN,
-                    &mut fb,
-                );
-            }
-            black_box(&fb.0 .0);
-        })
-    });
-    for (kind, make) in TRACES {
-        g.bench_function(format!("ours: double DDA, 200 small traced{kind}"), |b| {
-            b.iter(|| {
-                for t in &small {
-                    let mut trace = make();
-                    triangle(
-                        t.map(|p| line_point(p[0], p[1], [1.0; 3])),
-                        0,
-                        SCREEN,
-                        &mut trace,
-                    );
-                    black_box(&trace);
-                }
-            })
-        });
-    }
     // One large triangle (about 45,000 pixels, under the step cap): most of its steps lie
     // outside the app's window, so this measures what a step costs without its variables.
-    let large = [[100.5, 100.5], [400.5, 130.5], [220.5, 420.5]];
-    g.bench_function("ours: double DDA, one large", |b| {
-        let mut fb = Frame::new();
-        b.iter(|| {
-            triangle(
-                large.map(|p| line_point(p[0], p[1], [1.0; 3])),
-                0,
-                SCREEN,
-                &mut fb,
-            );
-            black_box(&fb.0);
-        })
-    });
-    g.bench_function("ours: double DDA, one large, pixel by pixel", |b| {
-        let mut fb = Walked(Frame::new());
-        b.iter(|| {
-            triangle(
-                large.map(|p| line_point(p[0], p[1], [1.0; 3])),
-                0,
-                SCREEN,
-                &mut fb,
-            );
-            black_box(&fb.0 .0);
-        })
-    });
-    for (kind, make) in TRACES {
-        g.bench_function(format!("ours: double DDA, one large traced{kind}"), |b| {
-            b.iter(|| {
-                let mut trace = make();
-                triangle(
-                    large.map(|p| line_point(p[0], p[1], [1.0; 3])),
-                    0,
-                    SCREEN,
-                    &mut trace,
-                );
-                black_box(&trace);
-            })
-        });
+    let large = [[[100.5, 100.5], [400.5, 130.5], [220.5, 420.5]]];
+    for (name, some) in [
+        ("ours: double DDA, 200 small", &small[..]),
+        ("ours: double DDA, one large", &large[..]),
+    ] {
+        untraced(&mut g, name, some, Frame::new(), fill);
+        let walked = format!("{name}, pixel by pixel");
+        untraced(&mut g, &walked, some, Walked(Frame::new()), fill);
+        traced(&mut g, name, some, fill);
     }
     g.bench_function("tiny-skia: fill_path, no anti-aliasing", |b| {
-        let mut pixmap = tiny_skia::Pixmap::new(SIDE as u32, SIDE as u32).expect("a pixmap");
-        let paint = tiny_skia::Paint {
-            anti_alias: false,
-            ..Default::default()
-        };
+        let (mut pixmap, paint) = skia();
         b.iter(|| {
             for t in &tris {
                 let mut pb = tiny_skia::PathBuilder::new();
@@ -476,36 +397,20 @@ fn bench_rays(c: &mut Criterion) {
             dir: DVec3::new(u(k, 2, 4) - 0.5, u(k, 3, 4) - 0.5, 1.0),
         })
         .collect();
+    let hits = |rays: &[Ray]| -> u32 {
+        rays.iter()
+            .map(|ray| u32::from(ray_sphere(*ray, DVec3::ZERO, 1.0, &mut ()).is_ok()))
+            .sum()
+    };
     let mut g = c.benchmark_group("rays");
     g.bench_function("ours: 10^6 ray–sphere tests (Algorithm 2.1)", |b| {
-        b.iter(|| {
-            let mut hits = 0_u32;
-            for ray in &rays {
-                hits += u32::from(ray_sphere(*ray, DVec3::ZERO, 1.0, &mut ()).is_ok());
-            }
-            black_box(hits)
-        })
+        b.iter(|| black_box(hits(&rays)))
     });
-    g.bench_function("ours: 10^4 ray–sphere tests", |b| {
-        b.iter(|| {
-            let mut hits = 0_u32;
-            for ray in &rays[..10_000] {
-                hits += u32::from(ray_sphere(*ray, DVec3::ZERO, 1.0, &mut ()).is_ok());
-            }
-            black_box(hits)
-        })
+    let name = "ours: 10^4 ray–sphere tests";
+    g.bench_function(name, |b| b.iter(|| black_box(hits(&rays[..10_000]))));
+    traced(&mut g, name, &rays[..10_000], |ray, t| {
+        let _ = ray_sphere(*ray, DVec3::ZERO, 1.0, t);
     });
-    for (kind, make) in TRACES {
-        g.bench_function(format!("ours: 10^4 ray–sphere tests traced{kind}"), |b| {
-            b.iter(|| {
-                for ray in &rays[..10_000] {
-                    let mut t = make();
-                    let _ = ray_sphere(*ray, DVec3::ZERO, 1.0, &mut t);
-                    black_box(&t);
-                }
-            })
-        });
-    }
     let (scene, camera) = (demo_scene(), demo_camera());
     g.bench_function("ours: a 320×240 frame of the ray tracer (§2.6)", |b| {
         b.iter(|| black_box(render_frame(&scene, &camera, 320, 240, true)))
@@ -541,141 +446,76 @@ fn mean_ns(group: &str, name: &str) -> Option<f64> {
     json["mean"]["point_estimate"].as_f64()
 }
 
+/// Ours against the peers, for speed: the group, our bench, and the peers' benches.
+const SPEED: [(&str, &str, &[&str]); 4] = [
+    (
+        "lines",
+        "ours: DDA (Algorithm 1.1)",
+        &[
+            "imageproc: draw_line_segment_mut",
+            "tiny-skia: hairline, no anti-aliasing",
+        ],
+    ),
+    (
+        "lines",
+        "ours: integer DDA (§1.6.4)",
+        &["line_drawing: Midpoint", "imageproc: draw_line_segment_mut"],
+    ),
+    (
+        "circles",
+        "ours: midpoint circle (Algorithm 1.3)",
+        &["imageproc: draw_hollow_circle_mut"],
+    ),
+    (
+        "triangles",
+        "ours: double DDA (Algorithm 1.2)",
+        &[
+            "tiny-skia: fill_path, no anti-aliasing",
+            "imageproc: draw_polygon_mut",
+        ],
+    ),
+];
+
+/// Traced against untraced, each way of [`TRACES`]: the group, the name the traced benches
+/// start with (see [`traced`]), and whether the untraced bench they are set against is the
+/// one that walks every span pixel by pixel (its name then ends ", pixel by pixel").
+const TRACING: [(&str, &str, bool); 7] = [
+    ("lines", "ours: DDA, first 200 lines", false),
+    ("circles", "ours: midpoint circle, r = 1..100", false),
+    ("triangles", "ours: double DDA, 200 small", false),
+    ("triangles", "ours: double DDA, one large", false),
+    ("triangles", "ours: double DDA, 200 small", true),
+    ("triangles", "ours: double DDA, one large", true),
+    ("rays", "ours: 10^4 ray–sphere tests", false),
+];
+
 /// The ratios the issue asks for: peer ÷ ours for speed, traced ÷ untraced for recording.
 fn report() {
-    let rows: &[(&str, &str, &str, &str)] = &[
-        (
-            "lines",
-            "ours: DDA (Algorithm 1.1)",
-            "imageproc: draw_line_segment_mut",
-            "speed",
-        ),
-        (
-            "lines",
-            "ours: DDA (Algorithm 1.1)",
-            "tiny-skia: hairline, no anti-aliasing",
-            "speed",
-        ),
-        (
-            "lines",
-            "ours: integer DDA (§1.6.4)",
-            "line_drawing: Midpoint",
-            "speed",
-        ),
-        (
-            "lines",
-            "ours: integer DDA (§1.6.4)",
-            "imageproc: draw_line_segment_mut",
-            "speed",
-        ),
-        (
-            "circles",
-            "ours: midpoint circle (Algorithm 1.3)",
-            "imageproc: draw_hollow_circle_mut",
-            "speed",
-        ),
-        (
-            "triangles",
-            "ours: double DDA (Algorithm 1.2)",
-            "tiny-skia: fill_path, no anti-aliasing",
-            "speed",
-        ),
-        (
-            "triangles",
-            "ours: double DDA (Algorithm 1.2)",
-            "imageproc: draw_polygon_mut",
-            "speed",
-        ),
-        (
-            "lines",
-            "ours: DDA, first 200 lines",
-            "ours: DDA, first 200 lines traced",
-            "tracing",
-        ),
-        (
-            "lines",
-            "ours: DDA, first 200 lines",
-            "ours: DDA, first 200 lines traced, app's window",
-            "app",
-        ),
-        (
-            "circles",
-            "ours: midpoint circle, r = 1..100",
-            "ours: midpoint circle, r = 1..100 traced",
-            "tracing",
-        ),
-        (
-            "circles",
-            "ours: midpoint circle, r = 1..100",
-            "ours: midpoint circle, r = 1..100 traced, app's window",
-            "app",
-        ),
-        (
-            "triangles",
-            "ours: double DDA, 200 small",
-            "ours: double DDA, 200 small traced",
-            "tracing",
-        ),
-        (
-            "triangles",
-            "ours: double DDA, 200 small",
-            "ours: double DDA, 200 small traced, app's window",
-            "app",
-        ),
-        (
-            "triangles",
-            "ours: double DDA, one large",
-            "ours: double DDA, one large traced",
-            "tracing",
-        ),
-        (
-            "triangles",
-            "ours: double DDA, one large",
-            "ours: double DDA, one large traced, app's window",
-            "app",
-        ),
-        (
-            "triangles",
-            "ours: double DDA, 200 small, pixel by pixel",
-            "ours: double DDA, 200 small traced",
-            "tracing*",
-        ),
-        (
-            "triangles",
-            "ours: double DDA, 200 small, pixel by pixel",
-            "ours: double DDA, 200 small traced, app's window",
-            "app*",
-        ),
-        (
-            "triangles",
-            "ours: double DDA, one large, pixel by pixel",
-            "ours: double DDA, one large traced",
-            "tracing*",
-        ),
-        (
-            "triangles",
-            "ours: double DDA, one large, pixel by pixel",
-            "ours: double DDA, one large traced, app's window",
-            "app*",
-        ),
-        (
-            "rays",
-            "ours: 10^4 ray–sphere tests",
-            "ours: 10^4 ray–sphere tests traced",
-            "tracing",
-        ),
-        (
-            "rays",
-            "ours: 10^4 ray–sphere tests",
-            "ours: 10^4 ray–sphere tests traced, app's window",
-            "app",
-        ),
-    ];
+    let speed = SPEED.iter().flat_map(|&(group, ours, peers)| {
+        peers
+            .iter()
+            .map(move |&peer| (group, ours.to_owned(), peer.to_owned(), "speed".to_owned()))
+    });
+    let tracing = TRACING.iter().flat_map(|&(group, name, walked)| {
+        TRACES.iter().map(move |&(kind, label, _)| {
+            let (untraced, mark) = if walked {
+                (format!("{name}, pixel by pixel"), "*")
+            } else {
+                (name.to_owned(), "")
+            };
+            (
+                group,
+                untraced,
+                format!("{name} traced{kind}"),
+                format!("{label}{mark}"),
+            )
+        })
+    });
     println!(
         "\nratios (speed: peer time ÷ our time, above 1 we are faster; tracing: traced ÷ untraced, every step's variables; app: traced ÷ untraced, as the app records; *: against the untraced run walking every span pixel by pixel)"
     );
-    for (group, ours, other, kind) in rows {
-        match (mean_ns(group, ours), mean_ns(group, other)) {
+    for (group, ours, other, kind) in speed.chain(tracing) {
+        match (mean_ns(group, &ours), mean_ns(group, &other)) {
             (Some(a), Some(b)) => println!(
                 "  {kind:8} {group:10} {:>8.2}  {other} ({:.2} ms) vs {ours} ({:.2} ms)",
                 b / a,

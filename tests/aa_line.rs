@@ -3,24 +3,15 @@
 use std::collections::BTreeMap;
 
 use pixelstep::algo::aa_line::aa_line;
-use pixelstep::algo::dda_line::line_point;
 use pixelstep::algo::Screen;
 use pixelstep::trace::{Fragment, Trace};
 use proptest::prelude::*;
 
 mod common;
-use common::{dda, BIG};
-
-const GREY: [f64; 3] = [0.5, 0.5, 0.5];
+use common::{dda, run_line, BIG};
 
 fn coverage(a: [f64; 2], b: [f64; 2], screen: Screen) -> BTreeMap<(i64, i64), f64> {
-    let mut out: Vec<Fragment> = Vec::new();
-    aa_line(
-        line_point(a[0], a[1], GREY),
-        line_point(b[0], b[1], GREY),
-        screen,
-        &mut out,
-    );
+    let out: Vec<Fragment> = run_line(aa_line, a, b, screen);
     let mut map = BTreeMap::new();
     for f in out {
         assert!(
@@ -108,20 +99,8 @@ fn a_zero_length_line_has_no_coverage() {
 #[test]
 fn traced_equals_untraced() {
     let (a, b) = ([1.3, 2.7], [20.2, 11.9]);
-    let mut t = Trace::default();
-    aa_line(
-        line_point(a[0], a[1], GREY),
-        line_point(b[0], b[1], GREY),
-        BIG,
-        &mut t,
-    );
-    let mut plain: Vec<Fragment> = Vec::new();
-    aa_line(
-        line_point(a[0], a[1], GREY),
-        line_point(b[0], b[1], GREY),
-        BIG,
-        &mut plain,
-    );
+    let t: Trace = run_line(aa_line, a, b, BIG);
+    let plain: Vec<Fragment> = run_line(aa_line, a, b, BIG);
     assert_eq!(t.pixels, plain);
 }
 

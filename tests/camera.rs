@@ -8,6 +8,9 @@ use pixelstep::lessons::ray_generation::RayGeneration;
 use pixelstep::lessons::Lesson;
 use proptest::prelude::*;
 
+mod common;
+use common::set_inputs;
+
 fn camera(theta: f64) -> Camera {
     Camera::looking_at(
         DVec3::new(0.3, 1.0, -4.0),
@@ -70,14 +73,7 @@ fn every_pixel_gets_one_ray_and_the_chosen_one_comes_first() {
 #[test]
 fn the_middle_pixel_looks_straight_ahead() {
     let mut l = RayGeneration::default();
-    for (k, v) in [
-        ("width", "33"),
-        ("height", "25"),
-        ("px", "16"),
-        ("py", "12"),
-    ] {
-        l.set_param(k, v).expect("set");
-    }
+    set_inputs(&mut l, "width=33 height=25 px=16 py=12");
     let cam = l.camera();
     let [x, y] = Camera::ndc(16, 12, 33, 25);
     assert!(x.abs() < 1e-12 && y.abs() < 1e-12);

@@ -18,6 +18,16 @@ fn json(out: &Output) -> serde_json::Value {
     serde_json::from_slice(&out.stdout).expect("stdout is JSON")
 }
 
+/// The positions of the pixels a trace's JSON `v` lists, in order.
+fn positions(v: &serde_json::Value) -> Vec<(i64, i64)> {
+    v["pixels"]
+        .as_array()
+        .expect("pixels")
+        .iter()
+        .map(|p| (p["x"].as_i64().expect("x"), p["y"].as_i64().expect("y")))
+        .collect()
+}
+
 #[test]
 fn list_names_every_lesson_with_its_section() {
     let out = pixelstep(&["list"]);
@@ -56,12 +66,7 @@ fn trace_prints_the_documented_shape() {
     assert_eq!(v["params"]["x1"], 6.0);
     assert_eq!(v["params"]["c0"], serde_json::json!([1.0, 0.0, 0.0]));
     assert_eq!(v["capped"], false);
-    let pixels: Vec<(i64, i64)> = v["pixels"]
-        .as_array()
-        .expect("pixels")
-        .iter()
-        .map(|p| (p["x"].as_i64().expect("x"), p["y"].as_i64().expect("y")))
-        .collect();
+    let pixels = positions(&v);
     assert_eq!(pixels, [(0, 0), (1, 1), (2, 1), (3, 2), (4, 2), (5, 3)]);
     assert_eq!(
         v["pixels"][0]["rgba"],
@@ -94,37 +99,43 @@ fn grid_walk_trace_runs_with_defaults() {
 
 #[test]
 fn bad_input_exits_2_with_one_line_on_stderr() {
-    let cases: &[&[&str]] = &[
+    // Each lesson's refused `--set` values, one at a time.
+    let refused: &[(&str, &[&str])] = &[
+        (
+            "dda-line",
+            &["z=1", "x0=abc", "x0", "x0=NaN", "y1=inf", "y1=-infinity"],
+        ),
+        (
+            "grid-walk",
+            &[
+                "c0=1,0",
+                "c1=2,0,0",
+                "width=0",
+                "height=99999999999999999999",
+            ],
+        ),
+        ("circle", &["variant=fancy", "r=-1", "r=1e9"]),
+        ("bresenham", &["x0=1.5", "variant=c"]),
+        ("triangle-fill", &["y2=nan", "second=maybe", "c3=0,0"]),
+        ("forward-diff", &["a=1e9", "xs=0.5"]),
+        ("perspective", &["w0=0", "w1=-2"]),
+        (
+            "polygon-fill",
+            &["points=0,0;1,1", "points=0,0;4,0;x,3", "points=0,0;4,0;4"],
+        ),
+        ("clipping", &["variant=partly"]),
+    ];
+    let sets = refused.iter().flat_map(|&(lesson, values)| {
+        values
+            .iter()
+            .map(move |&v| vec!["trace", lesson, "--set", v])
+    });
+    // And the other refusals: unknown names, missing or stray arguments.
+    let others: &[&[&str]] = &[
         &["trace", "no-such-lesson"],
         &["trace"],
-        &["trace", "dda-line", "--set", "z=1"],
-        &["trace", "dda-line", "--set", "x0=abc"],
-        &["trace", "dda-line", "--set", "x0"],
         &["trace", "dda-line", "--set"],
-        &["trace", "dda-line", "--set", "x0=NaN"],
-        &["trace", "dda-line", "--set", "y1=inf"],
-        &["trace", "dda-line", "--set", "y1=-infinity"],
-        &["trace", "grid-walk", "--set", "c0=1,0"],
-        &["trace", "grid-walk", "--set", "c1=2,0,0"],
-        &["trace", "grid-walk", "--set", "width=0"],
-        &["trace", "grid-walk", "--set", "height=99999999999999999999"],
         &["trace", "dda-line", "stray"],
-        &["trace", "circle", "--set", "variant=fancy"],
-        &["trace", "circle", "--set", "r=-1"],
-        &["trace", "circle", "--set", "r=1e9"],
-        &["trace", "bresenham", "--set", "x0=1.5"],
-        &["trace", "bresenham", "--set", "variant=c"],
-        &["trace", "triangle-fill", "--set", "y2=nan"],
-        &["trace", "triangle-fill", "--set", "second=maybe"],
-        &["trace", "triangle-fill", "--set", "c3=0,0"],
-        &["trace", "forward-diff", "--set", "a=1e9"],
-        &["trace", "forward-diff", "--set", "xs=0.5"],
-        &["trace", "perspective", "--set", "w0=0"],
-        &["trace", "perspective", "--set", "w1=-2"],
-        &["trace", "polygon-fill", "--set", "points=0,0;1,1"],
-        &["trace", "polygon-fill", "--set", "points=0,0;4,0;x,3"],
-        &["trace", "polygon-fill", "--set", "points=0,0;4,0;4"],
-        &["trace", "clipping", "--set", "variant=partly"],
         &["list", "extra"],
         &["params", "no-such-lesson"],
         &["params"],
@@ -133,8 +144,9 @@ fn bad_input_exits_2_with_one_line_on_stderr() {
         &["list", "--params", "extra"],
         &["frobnicate"],
     ];
+    let cases = sets.chain(others.iter().map(|args| args.to_vec()));
     for args in cases {
-        let out = pixelstep(args);
+        let out = pixelstep(&args);
         assert_eq!(out.status.code(), Some(2), "{args:?}");
         assert!(out.stdout.is_empty(), "{args:?}");
         let err = String::from_utf8(out.stderr).expect("utf-8");
@@ -200,13 +212,7 @@ fn bresenham_trace_matches_the_dda_on_integer_input() {
         let mut all = vec!["trace", lesson];
         all.extend_from_slice(&args);
         all.extend_from_slice(extra);
-        let v = json(&pixelstep(&all));
-        v["pixels"]
-            .as_array()
-            .expect("pixels")
-            .iter()
-            .map(|p| (p["x"].as_i64().expect("x"), p["y"].as_i64().expect("y")))
-            .collect()
+        positions(&json(&pixelstep(&all)))
     };
     let dda = pixels("dda-line", &[]);
     assert_eq!(pixels("bresenham", &[]), dda);
@@ -222,12 +228,7 @@ fn triangle_pair_shares_its_edge_without_overlap() {
         "second=on",
     ]));
     assert_eq!(v["section"], "1.5");
-    let pixels: Vec<(i64, i64)> = v["pixels"]
-        .as_array()
-        .expect("pixels")
-        .iter()
-        .map(|p| (p["x"].as_i64().expect("x"), p["y"].as_i64().expect("y")))
-        .collect();
+    let pixels = positions(&v);
     let distinct: std::collections::BTreeSet<_> = pixels.iter().collect();
     assert_eq!(distinct.len(), pixels.len(), "no pixel written twice");
     let second = v["steps"]

@@ -3,7 +3,16 @@
 
 use pixelstep::cli::{run, Command};
 use pixelstep::export::{pixmap, png, svg};
-use pixelstep::lessons;
+use pixelstep::lessons::{self, Lesson};
+use pixelstep::trace::Trace;
+
+/// Lesson `id` on its defaults, its trace, and the trace's last step.
+fn at_the_end(id: &str) -> (Box<dyn Lesson>, Trace, usize) {
+    let lesson = lessons::by_id(id).expect("registered");
+    let trace = lesson.trace();
+    let last = trace.len() - 1;
+    (lesson, trace, last)
+}
 
 fn count(haystack: &str, needle: &str) -> usize {
     haystack.matches(needle).count()
@@ -53,9 +62,7 @@ fn every_lesson_draws_its_written_pixels_and_nothing_infinite() {
 
 #[test]
 fn a_written_pixel_keeps_its_colour() {
-    let lesson = lessons::by_id("dda-line").expect("registered");
-    let trace = lesson.trace();
-    let last = trace.len() - 1;
+    let (lesson, trace, last) = at_the_end("dda-line");
     let doc = svg(lesson.as_ref(), &trace, last, 24.0);
     let p = trace.pixels[0];
     let hex = |v: f64| (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
@@ -115,9 +122,7 @@ fn figure_at(p: [f64; 2], cell: f64, h: f64) -> (f64, f64) {
 
 #[test]
 fn a_png_has_the_size_asked_for_and_the_colours_of_its_pixels() {
-    let lesson = lessons::by_id("dda-line").expect("registered");
-    let trace = lesson.trace();
-    let last = trace.len() - 1;
+    let (lesson, trace, last) = at_the_end("dda-line");
     let (cell, scale) = (24.0, 2.0);
     let bytes = png(lesson.as_ref(), &trace, last, cell, scale).expect("encodes");
     assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
@@ -174,8 +179,7 @@ fn every_lesson_paints_a_png_with_text_and_huge_figures_are_cut_down() {
             .count();
         assert!(dark > 50, "{}: {dark} dark caption pixels", lesson.id());
     }
-    let lesson = lessons::by_id("dda-line").expect("registered");
-    let trace = lesson.trace();
+    let (lesson, trace, _) = at_the_end("dda-line");
     let big = pixmap(lesson.as_ref(), &trace, 0, 200.0, 8.0).expect("paints");
     let pixels = big.width() as f64 * big.height() as f64;
     assert!(
@@ -189,9 +193,7 @@ fn labels_sit_on_a_light_backing_even_over_dark_pixels() {
     // raytrace's chosen pixel sits among dark (shadowed) pixels: its name used to be black
     // on black. Every label's box is now mostly light: the backing is the figure's white at
     // 85 %, and the glyphs cover only part of it.
-    let lesson = lessons::by_id("raytrace").expect("registered");
-    let trace = lesson.trace();
-    let last = trace.len() - 1;
+    let (lesson, trace, last) = at_the_end("raytrace");
     let image = pixmap(lesson.as_ref(), &trace, last, 24.0, 1.0).expect("paints");
     let boxes = pixelstep::export::label_boxes(lesson.as_ref(), &trace, last, 24.0);
     assert!(boxes.labels.iter().any(|(t, _)| t == "pixel"), "{boxes:?}");
@@ -215,9 +217,7 @@ fn pixels_written_twice_are_counted_in_the_figure() {
     // circle, r = 7 about (12, 8), the whole run: the mirror images coincide at the octant's
     // ends — (±7, 0) and (0, ±7) at its start (y = 0), (±5, ±5) at its end (x = −y; 25 + 25 =
     // 50 is the point nearest r² = 49) — so 8 pixels are written twice, each labelled "×2".
-    let lesson = lessons::by_id("circle").expect("registered");
-    let trace = lesson.trace();
-    let last = trace.len() - 1;
+    let (lesson, trace, last) = at_the_end("circle");
     let mut seen = std::collections::HashMap::new();
     for f in trace.pixels_at(last) {
         *seen.entry((f.x, f.y)).or_insert(0) += 1;

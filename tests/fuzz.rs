@@ -193,19 +193,20 @@ fn fuzz<I: std::fmt::Debug>(
 /// Capped runs seen so far (see [`both`]).
 static CAPPED: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
 
-/// Runs `f` with the recorder as traced and as untraced. The untraced twin of a capped run is
-/// long by design (the naive clip makes up to 10^6 fragments and throws them away) and there is
-/// nothing to compare it with: it runs for one capped input in a hundred, to show it ends.
+/// Runs `f` with the recorder as traced and as untraced; what `f` returns (a ray test's
+/// outcome) is not looked at here. The untraced twin of a capped run is long by design (the
+/// naive clip makes up to 10^6 fragments and throws them away) and there is nothing to compare
+/// it with: it runs for one capped input in a hundred, to show it ends.
 macro_rules! both {
     ($trace:expr, $untraced:expr, |$rec:ident| $body:expr) => {{
         {
             let $rec = &mut *$trace;
-            $body;
+            let _ = $body;
         }
         let sample = || CAPPED.fetch_add(1, std::sync::atomic::Ordering::Relaxed) % 100 == 0;
         if !$trace.capped || sample() {
             let $rec = &mut *$untraced;
-            $body;
+            let _ = $body;
         }
     }};
 }
@@ -380,11 +381,7 @@ fn ray_tests_never_panic() {
         30,
         n,
         |g| (ray(g), g.vec3(), g.vec3()),
-        |(ray, p, normal), _, t, u| {
-            both!(t, u, |r| {
-                let _ = ray_plane(*ray, *p, *normal, r);
-            })
-        },
+        |(ray, p, normal), _, t, u| both!(t, u, |r| ray_plane(*ray, *p, *normal, r)),
     );
     for (k, reading) in [Reading::Corrected, Reading::Printed]
         .into_iter()
@@ -396,9 +393,7 @@ fn ray_tests_never_panic() {
             n,
             |g| (ray(g), g.vec3(), g.real()),
             |(ray, c, radius), _, t, u| {
-                both!(t, u, |r| {
-                    let _ = ray_sphere_read(*ray, *c, *radius, reading, r);
-                })
+                both!(t, u, |r| ray_sphere_read(*ray, *c, *radius, reading, r))
             },
         );
         total += fuzz(
@@ -406,11 +401,7 @@ fn ray_tests_never_panic() {
             33 + k as u64,
             n,
             |g| (ray(g), g.vec3(), g.vec3()),
-            |(ray, lo, hi), _, t, u| {
-                both!(t, u, |r| {
-                    let _ = ray_aabb_read(*ray, *lo, *hi, reading, r);
-                })
-            },
+            |(ray, lo, hi), _, t, u| both!(t, u, |r| ray_aabb_read(*ray, *lo, *hi, reading, r)),
         );
         total += fuzz(
             "refract",
@@ -418,9 +409,7 @@ fn ray_tests_never_panic() {
             n,
             |g| (g.vec3(), g.vec3(), g.real(), g.real()),
             |(e, normal, n1, n2), _, t, u| {
-                both!(t, u, |r| {
-                    let _ = refract_read(*e, *normal, *n1, *n2, reading, r);
-                })
+                both!(t, u, |r| refract_read(*e, *normal, *n1, *n2, reading, r))
             },
         );
     }

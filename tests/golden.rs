@@ -9,34 +9,31 @@ use pixelstep::algo::dda_line::{dda_line, line_point};
 use pixelstep::algo::Screen;
 use pixelstep::trace::{Fragment, Trace, Value};
 
-#[test]
-fn dda_horizontal_leaves_out_the_far_end() {
-    // i = x, dp = (1, 0); q_x = 0, 1, 2, 3; 4 is p2 and excluded.
-    assert_eq!(
-        dda([0.0, 0.0], [4.0, 0.0], BIG),
-        [(0, 0), (1, 0), (2, 0), (3, 0)]
-    );
-}
+/// A hand-worked line: its ends, and the pixels written, in order.
+type Worked = ([f64; 2], [f64; 2], &'static [(i64, i64)]);
+
+/// The DDA's hand-worked lines that need nothing but their pixels checked.
+const DDA_LINES: [Worked; 5] = [
+    // Horizontal, the far end left out. i = x, dp = (1, 0); q_x = 0, 1, 2, 3; 4 is p2.
+    ([0.0, 0.0], [4.0, 0.0], &[(0, 0), (1, 0), (2, 0), (3, 0)]),
+    // Vertical, stepping rows: |Δx| > |Δy| is false, so i = y.
+    ([1.0, 0.0], [1.0, 3.0], &[(1, 0), (1, 1), (1, 2)]),
+    // 45°, stepping rows: |Δx| = |Δy|, the test is ">", so i = y; one pixel per row.
+    ([0.0, 0.0], [3.0, 3.0], &[(0, 0), (1, 1), (2, 2)]),
+    // Steep, halves rounded up. i = y, dp = (¼, 1): q_x = 0, ¼, ½, ¾ → 0, 0, 1 (½ rounds
+    // up), 1.
+    ([0.0, 0.0], [1.0, 4.0], &[(0, 0), (0, 1), (1, 2), (1, 3)]),
+    // Fractional end points, starting at the ceiling. Δp = (3.2, 1.6), dp = (1, ½),
+    // dp0 = (⌈0.5⌉ − 0.5)·dp = (½, ¼): q = (1, 0.45), then (2, 0.95), (3, 1.45); q_x = 4 is
+    // not < 3.7.
+    ([0.5, 0.2], [3.7, 1.8], &[(1, 0), (2, 1), (3, 1)]),
+];
 
 #[test]
-fn dda_vertical_steps_rows() {
-    // |Δx| > |Δy| is false, so i = y.
-    assert_eq!(dda([1.0, 0.0], [1.0, 3.0], BIG), [(1, 0), (1, 1), (1, 2)]);
-}
-
-#[test]
-fn dda_45_degrees_steps_rows() {
-    // |Δx| = |Δy|: the test is ">", so i = y; one pixel per row.
-    assert_eq!(dda([0.0, 0.0], [3.0, 3.0], BIG), [(0, 0), (1, 1), (2, 2)]);
-}
-
-#[test]
-fn dda_steep_rounds_halves_up() {
-    // i = y, dp = (¼, 1): q_x = 0, ¼, ½, ¾ → 0, 0, 1 (½ rounds up), 1.
-    assert_eq!(
-        dda([0.0, 0.0], [1.0, 4.0], BIG),
-        [(0, 0), (0, 1), (1, 2), (1, 3)]
-    );
+fn dda_hand_worked_lines() {
+    for (a, b, want) in DDA_LINES {
+        assert_eq!(dda(a, b, BIG), want, "{a:?} → {b:?}");
+    }
 }
 
 #[test]
@@ -46,13 +43,6 @@ fn dda_negative_slope_and_either_order() {
     assert_eq!(dda([0.0, 3.0], [6.0, 0.0], BIG), expected);
     // Given the other way round, lines 8–10 swap the ends: the same pixels, (6, 0) still out.
     assert_eq!(dda([6.0, 0.0], [0.0, 3.0], BIG), expected);
-}
-
-#[test]
-fn dda_fractional_end_points_start_at_the_ceiling() {
-    // Δp = (3.2, 1.6), dp = (1, ½), dp0 = (⌈0.5⌉ − 0.5)·dp = (½, ¼): q = (1, 0.45), then
-    // (2, 0.95), (3, 1.45); q_x = 4 is not < 3.7.
-    assert_eq!(dda([0.5, 0.2], [3.7, 1.8], BIG), [(1, 0), (2, 1), (3, 1)]);
 }
 
 #[test]

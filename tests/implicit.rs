@@ -38,44 +38,35 @@ fn border(curve: Curve) -> BTreeSet<(i64, i64)> {
     set
 }
 
-fn check(curve: Curve) {
-    let pixels = walk(curve);
-    let set: BTreeSet<_> = pixels.iter().copied().collect();
-    assert_eq!(set, border(curve), "{curve:?}");
-    // Consecutive writes never repeat a pixel, and the loop closes on the first pixel.
-    assert!(pixels.windows(2).all(|w| w[0] != w[1]), "{curve:?}");
+/// Each of `curves` is its interior border, its pixels written once each in turn.
+fn check(curves: impl IntoIterator<Item = Curve>) {
+    for curve in curves {
+        let pixels = walk(curve);
+        let set: BTreeSet<_> = pixels.iter().copied().collect();
+        assert_eq!(set, border(curve), "{curve:?}");
+        // Consecutive writes never repeat a pixel, and the loop closes on the first pixel.
+        assert!(pixels.windows(2).all(|w| w[0] != w[1]), "{curve:?}");
+    }
 }
 
 #[test]
 fn circles_are_their_interior_border() {
-    for r in 0..=120 {
-        check(Curve::Circle { r });
-    }
+    check((0..=120).map(|r| Curve::Circle { r }));
 }
 
 #[test]
 fn ellipses_are_their_interior_border() {
-    for a in 1..=24 {
-        for b in 1..=24 {
-            check(Curve::Ellipse { a, b });
-        }
-    }
+    check((1..=24).flat_map(|a| (1..=24).map(move |b| Curve::Ellipse { a, b })));
 }
 
 #[test]
 fn squircles_are_their_interior_border() {
-    for r in 0..=80 {
-        check(Curve::Squircle { r });
-    }
+    check((0..=80).map(|r| Curve::Squircle { r }));
 }
 
 #[test]
 fn cassini_ovals_are_their_interior_border() {
-    for c in 0..=20 {
-        for a in c + 1..=c + 25 {
-            check(Curve::Cassini { a, c });
-        }
-    }
+    check((0..=20).flat_map(|c| (c + 1..=c + 25).map(move |a| Curve::Cassini { a, c })));
 }
 
 #[test]

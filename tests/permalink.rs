@@ -231,22 +231,23 @@ fn a_deck_steps_from_one_view_to_the_next_with_the_clicker_keys() {
 
 #[test]
 fn a_deck_title_says_what_is_beside_the_lesson() {
-    assert_eq!(
-        permalink::title("lesson=dda-line&x0=1&step=4"),
-        "dda-line, step 5"
-    );
-    assert_eq!(
-        permalink::title("lesson=circle&r=6&step=3&vs=circle&vs.listing=corrected"),
-        "circle, step 4, vs circle (listing = corrected)"
-    );
-    assert_eq!(
-        permalink::title("lesson=bresenham&step=0&vs=dda-line"),
-        "bresenham, step 1, vs dda-line"
-    );
-    assert_eq!(
-        permalink::title("lesson=circle&step=2&zoom=4,3.5,7"),
-        "circle, step 3, zoomed 4×"
-    );
+    for (link, title) in [
+        ("lesson=dda-line&x0=1&step=4", "dda-line, step 5"),
+        (
+            "lesson=circle&r=6&step=3&vs=circle&vs.listing=corrected",
+            "circle, step 4, vs circle (listing = corrected)",
+        ),
+        (
+            "lesson=bresenham&step=0&vs=dda-line",
+            "bresenham, step 1, vs dda-line",
+        ),
+        (
+            "lesson=circle&step=2&zoom=4,3.5,7",
+            "circle, step 3, zoomed 4×",
+        ),
+    ] {
+        assert_eq!(permalink::title(link), title, "{link}");
+    }
 }
 
 #[test]

@@ -31,20 +31,33 @@ fn accepted(verdict: Option<(bool, String)>) -> bool {
     verdict.expect("the right kind of question").0
 }
 
-#[test]
-fn the_sign_of_p_is_asked_at_every_test_and_checked() {
-    let lesson = lessons::by_id("circle").expect("registered");
+/// Lesson `id` on its defaults, its trace, and the choice questions it asks of that trace.
+fn choices(id: &str) -> (Box<dyn Lesson>, Trace, Vec<(usize, Question)>) {
+    let lesson = lessons::by_id(id).expect("registered");
     let trace = lesson.trace();
-    let signs: Vec<(usize, Question)> = questions(lesson.as_ref(), &trace)
+    let asked = questions(lesson.as_ref(), &trace)
         .into_iter()
         .filter(|(_, q)| q.kind() == "choice")
         .collect();
+    (lesson, trace, asked)
+}
+
+/// The right option of choice `q`, once it is accepted and a wrong one refused (`at` says
+/// which lesson and step, should either fail).
+fn checked_right(q: &Question, at: &str) -> usize {
+    let (right, wrong) = right_and_wrong(q);
+    assert!(accepted(q.check_choice(right)), "{at}: the right option");
+    assert!(!accepted(q.check_choice(wrong)), "{at}: a wrong option");
+    right
+}
+
+#[test]
+fn the_sign_of_p_is_asked_at_every_test_and_checked() {
+    let (lesson, trace, signs) = choices("circle");
     let tests = trace.steps.iter().filter(|s| s.line == 10).count();
     assert_eq!(signs.len(), tests, "one question per `if P > 0`");
     for (k, q) in &signs {
-        let (right, wrong) = right_and_wrong(q);
-        assert!(accepted(q.check_choice(right)), "step {k}");
-        assert!(!accepted(q.check_choice(wrong)), "step {k}");
+        let right = checked_right(q, &format!("step {k}"));
         // Its own check: P as the step before shows it decides the branch.
         let Some(Value::Int(p)) = trace.steps[k - 1].var("P") else {
             panic!("P is shown before step {k}");
@@ -59,12 +72,7 @@ fn the_sign_of_p_is_asked_at_every_test_and_checked() {
 
 #[test]
 fn the_next_active_edge_table_is_the_edges_spanning_the_scanline() {
-    let lesson = lessons::by_id("polygon-fill").expect("registered");
-    let trace = lesson.trace();
-    let tables: Vec<(usize, Question)> = questions(lesson.as_ref(), &trace)
-        .into_iter()
-        .filter(|(_, q)| q.kind() == "choice")
-        .collect();
+    let (_, trace, tables) = choices("polygon-fill");
     assert!(tables.len() >= 2, "edges enter and leave: {}", tables.len());
     let Some(Value::Table { columns, rows }) = trace.steps[1].var("global edge table") else {
         panic!("the global edge table");
@@ -72,9 +80,7 @@ fn the_next_active_edge_table_is_the_edges_spanning_the_scanline() {
     let col = |name: &str| columns.iter().position(|c| *c == name).expect("column");
     let (ylo, yhi, from, to) = (col("ylo"), col("yhi"), col("from"), col("to"));
     for (k, q) in &tables {
-        let (right, wrong) = right_and_wrong(q);
-        assert!(accepted(q.check_choice(right)));
-        assert!(!accepted(q.check_choice(wrong)));
+        let right = checked_right(q, &format!("step {k}"));
         // After edges leave (line 5), the table holds exactly the edges with ylo ≤ Y < yhi.
         if trace.steps[*k].line != 5 {
             continue;
@@ -165,7 +171,7 @@ fn what_each_ray_of_the_tree_meets_first_is_asked() {
         "the image's pixels are not asked"
     );
     for (k, q) in &asked {
-        let (right, wrong) = right_and_wrong(q);
+        let right = checked_right(q, &format!("step {k}"));
         let Question::Choice { options, .. } = q else {
             unreachable!()
         };
@@ -173,28 +179,20 @@ fn what_each_ray_of_the_tree_meets_first_is_asked() {
             panic!("hit at step {k}");
         };
         assert_eq!(options[right], *hit);
-        assert!(accepted(q.check_choice(right)));
-        assert!(!accepted(q.check_choice(wrong)));
     }
 }
 
 #[test]
 fn the_integer_dda_and_the_implicit_curve_ask_their_tests() {
     for (id, test_var) in [("bresenham", "b ≥ Δy"), ("implicit-curve", "f ≤ 0")] {
-        let lesson = lessons::by_id(id).expect("registered");
-        let trace = lesson.trace();
-        let choices: Vec<(usize, Question)> = questions(lesson.as_ref(), &trace)
-            .into_iter()
-            .filter(|(_, q)| q.kind() == "choice")
-            .collect();
-        assert!(!choices.is_empty(), "{id}");
-        for (k, q) in &choices {
-            let (right, wrong) = right_and_wrong(q);
+        let (_, trace, asked) = choices(id);
+        assert!(!asked.is_empty(), "{id}");
+        for (k, q) in &asked {
+            let right = checked_right(q, &format!("{id} step {k}"));
             let Some(Value::Bool(outcome)) = trace.steps[*k].var(test_var) else {
                 panic!("{id}: {test_var} at step {k}");
             };
             assert_eq!(right == 0, *outcome, "{id} step {k}");
-            assert!(!accepted(q.check_choice(wrong)));
         }
     }
 }

@@ -5,6 +5,9 @@ use glam::DVec3;
 use pixelstep::algo::rays::{ray_aabb, ray_plane, ray_sphere, Ray};
 use proptest::prelude::*;
 
+mod common;
+use common::set_inputs;
+
 fn v3() -> impl Strategy<Value = DVec3> {
     [-10.0..10.0_f64, -10.0..10.0_f64, -10.0..10.0_f64].prop_map(DVec3::from_array)
 }
@@ -127,19 +130,8 @@ fn bad_input_is_a_miss_not_a_panic() {
 fn the_command_line_gives_t_or_null() {
     use pixelstep::lessons::by_id;
     let mut l = by_id("ray-sphere").expect("registered");
-    for (k, v) in [
-        ("ox", "0"),
-        ("oy", "0"),
-        ("oz", "-5"),
-        ("dx", "0"),
-        ("dy", "0"),
-        ("dz", "2"),
-    ] {
-        l.set_param(k, v).expect("set");
-    }
-    for (k, v) in [("cx", "0"), ("cy", "0"), ("cz", "0"), ("r", "1")] {
-        l.set_param(k, v).expect("set");
-    }
+    set_inputs(l.as_mut(), "ox=0 oy=0 oz=-5 dx=0 dy=0 dz=2");
+    set_inputs(l.as_mut(), "cx=0 cy=0 cz=0 r=1");
     assert_eq!(l.result(), Some(serde_json::json!({"t": 2.0})));
     l.set_param("dz", "-2").expect("set");
     assert_eq!(

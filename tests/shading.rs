@@ -31,6 +31,19 @@ fn brightest(px: &[Fragment]) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// The brightest pixel of each sphere `lesson` draws: Gouraud's on the left, Phong's on the
+/// right.
+fn brightest_each(lesson: &GouraudPhong) -> (f64, f64) {
+    let trace = lesson.trace();
+    let half = trace
+        .pixels
+        .iter()
+        .position(|f| f.x >= lesson.width / 2)
+        .expect("both spheres drawn");
+    let (left, right) = trace.pixels.split_at(half);
+    (brightest(left), brightest(right))
+}
+
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(100))]
 
@@ -95,28 +108,17 @@ fn with_equal_normals_phong_and_gouraud_agree() {
 #[test]
 fn gouraud_loses_the_highlight_that_phong_finds() {
     // The default light puts the highlight inside the central fan, far from any vertex.
-    let lesson = GouraudPhong::default();
-    let trace = lesson.trace();
-    let half = trace
-        .pixels
-        .iter()
-        .position(|f| f.x >= lesson.width / 2)
-        .expect("both spheres drawn");
-    let (left, right) = trace.pixels.split_at(half);
-    let (g, p) = (brightest(left), brightest(right));
+    let (g, p) = brightest_each(&GouraudPhong::default());
     assert!(p > g + 0.3, "Phong's brightest {p} vs Gouraud's {g}");
     // With a fine mesh the two converge.
     let mut fine = GouraudPhong::default();
     fine.set_param("rings", "12").expect("rings");
     fine.set_param("segments", "48").expect("segments");
-    let trace = fine.trace();
-    let half = trace
-        .pixels
-        .iter()
-        .position(|f| f.x >= fine.width / 2)
-        .expect("both spheres drawn");
-    let (left, right) = trace.pixels.split_at(half);
-    assert!((brightest(left) - brightest(right)).abs() < 0.25);
+    let (g, p) = brightest_each(&fine);
+    assert!(
+        (g - p).abs() < 0.25,
+        "Phong's brightest {p} vs Gouraud's {g}"
+    );
 }
 
 #[test]

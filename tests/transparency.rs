@@ -30,68 +30,44 @@ fn flat(name: &'static str, c: [[f64; 2]; 3], z: f64, rgb: [f64; 3], alpha: f64)
     }
 }
 
+/// The right triangle with its right angle at the origin and both legs `leg` long.
+fn at_origin(leg: f64) -> [[f64; 2]; 3] {
+    [[0.0, 0.0], [leg, 0.0], [0.0, leg]]
+}
+
 fn close(a: [f64; 3], b: [f64; 3]) -> bool {
     (0..3).all(|k| (a[k] - b[k]).abs() < 1e-12)
 }
 
 #[test]
 fn two_layers_by_hand() {
-    let red = flat(
-        "R",
-        [[0.0, 0.0], [12.0, 0.0], [0.0, 12.0]],
-        0.2,
-        [1.0, 0.0, 0.0],
-        0.5,
-    );
-    let green = flat(
-        "G",
-        [[0.0, 0.0], [12.0, 0.0], [0.0, 12.0]],
-        0.6,
-        [0.0, 1.0, 0.0],
-        0.5,
-    );
+    let red = flat("R", at_origin(12.0), 0.2, [1.0, 0.0, 0.0], 0.5);
+    let green = flat("G", at_origin(12.0), 0.6, [0.0, 1.0, 0.0], 0.5);
     // Right: green over white first, then red over that.
     let right = over([1.0, 0.0, 0.0], 0.5, over([0.0, 1.0, 0.0], 0.5, BACKGROUND));
     assert!(close(right, [0.75, 0.5, 0.25]));
     let wrong = over([0.0, 1.0, 0.0], 0.5, over([1.0, 0.0, 0.0], 0.5, BACKGROUND));
     assert!(close(wrong, [0.5, 0.75, 0.25]));
-    for m in [Method::Sorted, Method::PerPixel] {
-        assert!(close(picture(&[red, green], m)[&(2, 2)], right), "{m:?}");
+    for (given, m, want) in [
+        ([red, green], Method::Sorted, right),
+        ([red, green], Method::PerPixel, right),
+        ([red, green], Method::Unsorted, wrong),
+        // Given far to near already, unsorted is right too.
+        ([green, red], Method::Unsorted, right),
+    ] {
+        let first = given[0].name;
+        assert!(
+            close(picture(&given, m)[&(2, 2)], want),
+            "{m:?}, {first} given first"
+        );
     }
-    assert!(close(
-        picture(&[red, green], Method::Unsorted)[&(2, 2)],
-        wrong
-    ));
-    // Given far to near already, unsorted is right too.
-    assert!(close(
-        picture(&[green, red], Method::Unsorted)[&(2, 2)],
-        right
-    ));
 }
 
 #[test]
 fn an_opaque_triangle_in_front_hides_transparent_ones_behind_it() {
-    let wall = flat(
-        "O",
-        [[0.0, 0.0], [20.0, 0.0], [0.0, 20.0]],
-        0.3,
-        [0.2, 0.2, 0.2],
-        1.0,
-    );
-    let behind = flat(
-        "G",
-        [[0.0, 0.0], [8.0, 0.0], [0.0, 8.0]],
-        0.6,
-        [0.0, 1.0, 0.0],
-        0.5,
-    );
-    let front = flat(
-        "R",
-        [[0.0, 0.0], [8.0, 0.0], [0.0, 8.0]],
-        0.1,
-        [1.0, 0.0, 0.0],
-        0.5,
-    );
+    let wall = flat("O", at_origin(20.0), 0.3, [0.2, 0.2, 0.2], 1.0);
+    let behind = flat("G", at_origin(8.0), 0.6, [0.0, 1.0, 0.0], 0.5);
+    let front = flat("R", at_origin(8.0), 0.1, [1.0, 0.0, 0.0], 0.5);
     for m in [Method::Sorted, Method::Unsorted, Method::PerPixel] {
         let p = picture(&[behind, wall, front], m);
         assert!(

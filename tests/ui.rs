@@ -15,6 +15,30 @@ fn harness(app: PixelstepApp) -> Harness<'static, PixelstepApp> {
     h
 }
 
+/// Presses `keys` in one frame (a burst, as a clicker sends), then runs that frame.
+fn press(h: &mut Harness<'_, PixelstepApp>, keys: &[Key]) {
+    for &key in keys {
+        h.key_press(key);
+    }
+    h.run();
+}
+
+/// Drags from `at` by `by`, a frame at each of the press, the move and the release.
+fn drag(h: &mut Harness<'_, PixelstepApp>, at: egui::Pos2, by: egui::Vec2) {
+    h.drag_at(at);
+    h.run();
+    h.hover_at(at + by);
+    h.run();
+    h.drop_at(at + by);
+    h.run();
+}
+
+/// Asserts that the timeline shows step `n` (counting from 1); `at` says where, if it fails.
+fn assert_shows_step(h: &Harness<'_, PixelstepApp>, n: usize, at: &str) {
+    let label = step_label(h);
+    assert!(label.starts_with(&format!("Step {n} of")), "{at}: {label}");
+}
+
 /// The timeline's "Step k of n · line l" (the sentence under the canvas starts with "Step "
 /// too, but has no "·").
 fn step_label(h: &Harness<'_, PixelstepApp>) -> String {
@@ -38,8 +62,7 @@ fn step_label(h: &Harness<'_, PixelstepApp>) -> String {
 #[test]
 fn the_sentence_under_the_canvas_says_the_step() {
     let mut h = harness(PixelstepApp::default());
-    h.key_press(Key::ArrowRight);
-    h.run();
+    press(&mut h, &[Key::ArrowRight]);
     let said = h.state().description();
     assert!(said.starts_with("Step 2 of "), "{said}");
     assert!(
@@ -56,11 +79,7 @@ fn every_lesson_steps_with_the_keys_and_reruns_on_drag() {
         h.state_mut().select(k);
         h.run();
         let id = h.state().lesson().id();
-        assert!(
-            step_label(&h).starts_with("Step 1 of"),
-            "{id}: {}",
-            step_label(&h)
-        );
+        assert_shows_step(&h, 1, id);
         // The first step with a variable that step 1 does not have: its row appears when the
         // timeline reaches it.
         let steps = &h.state().trace().steps;
@@ -81,14 +100,9 @@ fn every_lesson_steps_with_the_keys_and_reruns_on_drag() {
             "{id}: {new_var} not set yet"
         );
 
-        h.key_press(Key::ArrowRight);
-        h.run();
+        press(&mut h, &[Key::ArrowRight]);
         assert_eq!(h.state().step(), 1, "{id}");
-        assert!(
-            step_label(&h).starts_with("Step 2 of"),
-            "{id}: {}",
-            step_label(&h)
-        );
+        assert_shows_step(&h, 2, id);
         for _ in 1..first_new {
             h.key_press(Key::ArrowRight);
         }
@@ -99,25 +113,18 @@ fn every_lesson_steps_with_the_keys_and_reruns_on_drag() {
             "{id}: {new_var} appears at step {}",
             first_new + 1
         );
-        h.key_press(Key::Home);
-        h.key_press(Key::ArrowRight);
-        h.run();
+        press(&mut h, &[Key::Home, Key::ArrowRight]);
         assert_eq!(h.state().step(), 1, "{id}");
 
         // Two presses in one frame are two steps (clickers send bursts).
-        h.key_press(Key::PageDown);
-        h.key_press(Key::PageDown);
-        h.run();
+        press(&mut h, &[Key::PageDown, Key::PageDown]);
         assert_eq!(h.state().step(), 3, "{id}");
-        h.key_press(Key::ArrowLeft);
-        h.run();
+        press(&mut h, &[Key::ArrowLeft]);
         assert_eq!(h.state().step(), 2, "{id}");
-        h.key_press(Key::End);
-        h.run();
+        press(&mut h, &[Key::End]);
         let last = h.state().trace().len() - 1;
         assert_eq!(h.state().step(), last, "{id}");
-        h.key_press(Key::Home);
-        h.run();
+        press(&mut h, &[Key::Home]);
         assert_eq!(h.state().step(), 0, "{id}");
 
         // Drag the last handle and check that the algorithm ran again on the new input.
@@ -125,12 +132,7 @@ fn every_lesson_steps_with_the_keys_and_reruns_on_drag() {
         let trace_before = h.state().trace().clone();
         let name = h.state().lesson().handles().last().expect("a handle").name;
         let handle = h.get_by_label(&format!("Drag {name}")).rect().center();
-        h.drag_at(handle);
-        h.run();
-        h.hover_at(handle + egui::vec2(-120.0, 90.0));
-        h.run();
-        h.drop_at(handle + egui::vec2(-120.0, 90.0));
-        h.run();
+        drag(&mut h, handle, egui::vec2(-120.0, 90.0));
         let after = h.state().lesson().params();
         assert_ne!(before, after, "{id}: the drag moved {name}");
         // A new run: new pixels, or (for the ray lessons, which write none) new steps.
@@ -220,8 +222,7 @@ fn polygon_vertices_are_added_and_removed_with_buttons() {
 fn lecture_keys_blank_hide_and_enlarge() {
     let mut h = harness(PixelstepApp::default());
     assert!(h.query_by_label("Variables").is_some());
-    h.key_press(Key::L);
-    h.run();
+    press(&mut h, &[Key::L]);
     assert!(h.state().lecture());
     assert!(h.state().permalink().ends_with("&lecture=1"));
     assert!((h.ctx.zoom_factor() - pixelstep::ui::app::LECTURE_ZOOM).abs() < 1e-6);
@@ -239,28 +240,18 @@ fn lecture_keys_blank_hide_and_enlarge() {
         h.query_by_label(&text).is_some(),
         "no {text:?} under the canvas"
     );
-    h.key_press(Key::H);
-    h.run();
+    press(&mut h, &[Key::H]);
     assert!(h.query_by_label("Variables").is_some());
-    h.key_press(Key::H);
-    h.run();
+    press(&mut h, &[Key::H]);
     assert!(h.query_by_label("Variables").is_none());
     // B blanks everything but a hint; B again restores the lesson at the same step.
-    h.key_press(Key::ArrowRight);
-    h.run();
-    h.key_press(Key::B);
-    h.run();
+    press(&mut h, &[Key::ArrowRight]);
+    press(&mut h, &[Key::B]);
     assert!(h.query_by_label_contains("Step ").is_none());
     assert!(h.query_by_label("B: back to the lesson").is_some());
-    h.key_press(Key::B);
-    h.run();
-    assert!(
-        step_label(&h).starts_with("Step 2 of"),
-        "{}",
-        step_label(&h)
-    );
-    h.key_press(Key::L);
-    h.run();
+    press(&mut h, &[Key::B]);
+    assert_shows_step(&h, 2, "B again");
+    press(&mut h, &[Key::L]);
     assert!(!h.state().lecture());
     assert!((h.ctx.zoom_factor() - 1.0).abs() < 1e-6);
 }
@@ -274,19 +265,12 @@ fn the_clicker_goes_on_to_the_next_view_of_the_deck() {
         encode("lesson=dda-line&step=0")
     );
     let mut h = harness(PixelstepApp::new(Some(&link)));
-    h.key_press(Key::End);
-    h.run();
-    h.key_press(Key::PageDown);
-    h.run();
+    press(&mut h, &[Key::End]);
+    press(&mut h, &[Key::PageDown]);
     assert_eq!(h.state().lesson().id(), "dda-line");
-    assert!(
-        step_label(&h).starts_with("Step 1 of"),
-        "{}",
-        step_label(&h)
-    );
+    assert_shows_step(&h, 1, "the next view");
     // Back before the first step: the previous view, at the step its link gives.
-    h.key_press(Key::PageUp);
-    h.run();
+    press(&mut h, &[Key::PageUp]);
     assert_eq!(h.state().lesson().id(), "circle");
     assert_eq!(h.state().deck().1, 0);
 }
@@ -294,16 +278,14 @@ fn the_clicker_goes_on_to_the_next_view_of_the_deck() {
 #[test]
 fn the_quiz_stops_before_each_pixel_and_checks_the_click() {
     let mut h = harness(PixelstepApp::new(Some("lesson=dda-line&step=0")));
-    h.key_press(Key::Q);
-    h.run();
+    press(&mut h, &[Key::Q]);
     assert!(h.state().quiz().on);
     // Step on until the app holds before the first pixel-writing step.
     for _ in 0..40 {
         if h.state().quiz().awaiting.is_some() {
             break;
         }
-        h.key_press(Key::ArrowRight);
-        h.run();
+        press(&mut h, &[Key::ArrowRight]);
     }
     let k = h
         .state()
@@ -314,8 +296,7 @@ fn the_quiz_stops_before_each_pixel_and_checks_the_click() {
     assert!(steps[k].pixels() > steps[k - 1].pixels());
     assert_eq!(h.state().timeline().step, k - 1, "held before the step");
     // Pressing on does not get past the question.
-    h.key_press(Key::ArrowRight);
-    h.run();
+    press(&mut h, &[Key::ArrowRight]);
     assert_eq!(h.state().timeline().step, k - 1);
     assert!(h
         .query_by_label_contains("Predict: click the pixel")
@@ -336,8 +317,7 @@ fn the_quiz_stops_before_each_pixel_and_checks_the_click() {
         if h.state().quiz().awaiting.is_some() {
             break;
         }
-        h.key_press(Key::ArrowRight);
-        h.run();
+        press(&mut h, &[Key::ArrowRight]);
     }
     let k2 = h.state().quiz().awaiting.expect("a second question");
     let steps = h.state().trace().steps.clone();
@@ -354,8 +334,7 @@ fn the_quiz_stops_before_each_pixel_and_checks_the_click() {
     );
     assert!(h.query_by_label_contains("Quiz: 1 right of 2").is_some());
     // Q again ends it.
-    h.key_press(Key::Q);
-    h.run();
+    press(&mut h, &[Key::Q]);
     assert!(!h.state().quiz().on);
 }
 
@@ -380,8 +359,7 @@ fn side_by_side_steps_both_on_one_timeline_and_a_drag_moves_both() {
     // The sentence says both steps.
     assert!(h.state().description_beside().is_some());
     // End: each side at its own last step.
-    h.key_press(Key::End);
-    h.run();
+    press(&mut h, &[Key::End]);
     let app = h.state();
     let c = app.comparison().expect("still beside");
     assert_eq!(app.step(), c.len() - 1);
@@ -409,12 +387,7 @@ fn side_by_side_steps_both_on_one_timeline_and_a_drag_moves_both() {
     } else {
         centres[1]
     };
-    h.drag_at(right_centre);
-    h.run();
-    h.hover_at(right_centre + egui::vec2(-60.0, 0.0));
-    h.run();
-    h.drop_at(right_centre + egui::vec2(-60.0, 0.0));
-    h.run();
+    drag(&mut h, right_centre, egui::vec2(-60.0, 0.0));
     let cx = |l: &dyn pixelstep::lessons::Lesson| {
         l.params()
             .into_iter()
@@ -434,8 +407,7 @@ fn side_by_side_steps_both_on_one_timeline_and_a_drag_moves_both() {
         "both centres agree"
     );
     // The quiz asks about one lesson: refused while comparing.
-    h.key_press(Key::Q);
-    h.run();
+    press(&mut h, &[Key::Q]);
     assert!(!h.state().quiz().on);
     assert!(h
         .state()
@@ -488,8 +460,7 @@ fn the_quiz_asks_the_sign_of_p_with_buttons_and_keeps_a_practice_seed() {
                 break;
             }
             None => {
-                h.key_press(Key::ArrowRight);
-                h.run();
+                press(&mut h, &[Key::ArrowRight]);
             }
         }
     }
@@ -568,8 +539,7 @@ fn the_step_shown_always_has_its_variables() {
         shows(&h);
         let len = h.state().span();
         assert!(len > 64, "{link}: {len} steps, longer than a window");
-        h.key_press(Key::End);
-        h.run();
+        press(&mut h, &[Key::End]);
         shows(&h);
         assert_eq!(h.state().step(), len - 1);
         // The end of a long trace is outside the first window: the sentence under the canvas
@@ -582,8 +552,7 @@ fn the_step_shown_always_has_its_variables() {
         h.run();
         shows(&h);
         assert_eq!(h.state().step(), len - 41);
-        h.key_press(Key::Home);
-        h.run();
+        press(&mut h, &[Key::Home]);
         shows(&h);
     }
 }
@@ -603,8 +572,7 @@ fn the_canvas_zooms_pans_and_keeps_its_zoom_in_the_link() {
     assert_eq!(handles(&h), 2, "both end points are shown at the fit");
 
     // + zooms in about the middle of the grid, and the link says so.
-    h.key_press(Key::Plus);
-    h.run();
+    press(&mut h, &[Key::Plus]);
     let zoom = h.state().zoom();
     assert_eq!(zoom.factor, 2.0);
     assert_eq!(zoom.centre, [31.5, 23.5], "the middle of a 64 × 48 grid");
@@ -616,8 +584,7 @@ fn the_canvas_zooms_pans_and_keeps_its_zoom_in_the_link() {
     assert!(h.query_by_label_contains("Zoom 2×").is_some());
     // Zoomed in 4× on the middle, the end points (1, 1) and (62, 40) are off the frame: they
     // are neither drawn nor draggable.
-    h.key_press(Key::Plus);
-    h.run();
+    press(&mut h, &[Key::Plus]);
     assert_eq!(h.state().zoom().factor, 4.0);
     assert_eq!(handles(&h), 0, "the end points are off the frame");
 
@@ -627,12 +594,7 @@ fn the_canvas_zooms_pans_and_keeps_its_zoom_in_the_link() {
         .expect("the zoom label")
         .rect();
     let at = egui::pos2(300.0, canvas.top() - 300.0);
-    h.drag_at(at);
-    h.run();
-    h.hover_at(at + egui::vec2(80.0, 0.0));
-    h.run();
-    h.drop_at(at + egui::vec2(80.0, 0.0));
-    h.run();
+    drag(&mut h, at, egui::vec2(80.0, 0.0));
     let panned = h.state().zoom();
     assert_eq!(panned.factor, 4.0);
     assert!(
@@ -648,8 +610,7 @@ fn the_canvas_zooms_pans_and_keeps_its_zoom_in_the_link() {
         .any(|p| p.name == "x0" && p.value.to_text() == "1"));
 
     // The wheel zooms about the pointer: wheeling over the lower left zooms in on it.
-    h.key_press(Key::Num0);
-    h.run();
+    press(&mut h, &[Key::Num0]);
     assert!(h.state().zoom().is_fit(), "0 shows the whole grid");
     assert!(!h.state().permalink().contains("zoom="));
     let lower_left = egui::pos2(120.0, canvas.top() - 120.0);

@@ -1,10 +1,11 @@
 //! Helpers shared by the integration tests.
 #![allow(dead_code)]
 
-use pixelstep::algo::dda_line::{dda_line, line_point};
+use pixelstep::algo::dda_line::{dda_line, line_point, LinePoint};
 use pixelstep::algo::grid_walk::grid_walk;
 use pixelstep::algo::Screen;
-use pixelstep::trace::{Fragment, Trace};
+use pixelstep::lessons::Lesson;
+use pixelstep::trace::{Fragment, Recorder, Trace};
 
 /// A screen big enough that the golden cases are never clipped.
 pub const BIG: Screen = Screen {
@@ -14,52 +15,61 @@ pub const BIG: Screen = Screen {
 
 const GREY: [f64; 3] = [0.5, 0.5, 0.5];
 
-/// The pixels the DDA writes for `a → b`, untraced, in order.
-pub fn dda(a: [f64; 2], b: [f64; 2], screen: Screen) -> Vec<(i64, i64)> {
-    let mut out: Vec<Fragment> = Vec::new();
-    dda_line(
+/// A line algorithm (the DDA, the grid walk, the anti-aliased line) for one recorder.
+pub type LineAlgorithm<R> = fn(LinePoint, LinePoint, Screen, &mut R);
+
+/// What `line` records for the grey line `a → b` into a new recorder: a `Vec<Fragment>`
+/// (untraced, the pixels in order) or a full [`Trace`].
+pub fn run_line<R: Recorder + Default>(
+    line: LineAlgorithm<R>,
+    a: [f64; 2],
+    b: [f64; 2],
+    screen: Screen,
+) -> R {
+    let mut rec = R::default();
+    line(
         line_point(a[0], a[1], GREY),
         line_point(b[0], b[1], GREY),
         screen,
-        &mut out,
+        &mut rec,
     );
-    out.iter().map(|f| (f.x, f.y)).collect()
+    rec
+}
+
+/// The positions of `pixels`, in order.
+fn positions(pixels: &[Fragment]) -> Vec<(i64, i64)> {
+    pixels.iter().map(|f| (f.x, f.y)).collect()
+}
+
+/// The pixels the DDA writes for `a → b`, untraced, in order.
+pub fn dda(a: [f64; 2], b: [f64; 2], screen: Screen) -> Vec<(i64, i64)> {
+    positions(&run_line::<Vec<Fragment>>(dda_line, a, b, screen))
 }
 
 /// The pixels the grid walk writes for `a → b`, untraced, in order.
 pub fn walk(a: [f64; 2], b: [f64; 2], screen: Screen) -> Vec<(i64, i64)> {
-    let mut out: Vec<Fragment> = Vec::new();
-    grid_walk(
-        line_point(a[0], a[1], GREY),
-        line_point(b[0], b[1], GREY),
-        screen,
-        &mut out,
-    );
-    out.iter().map(|f| (f.x, f.y)).collect()
+    positions(&run_line::<Vec<Fragment>>(grid_walk, a, b, screen))
 }
 
 /// The DDA's full trace for `a → b`.
 pub fn dda_trace(a: [f64; 2], b: [f64; 2], screen: Screen) -> Trace {
-    let mut t = Trace::default();
-    dda_line(
-        line_point(a[0], a[1], GREY),
-        line_point(b[0], b[1], GREY),
-        screen,
-        &mut t,
-    );
-    t
+    run_line(dda_line, a, b, screen)
 }
 
 /// The grid walk's full trace for `a → b`.
 pub fn walk_trace(a: [f64; 2], b: [f64; 2], screen: Screen) -> Trace {
-    let mut t = Trace::default();
-    grid_walk(
-        line_point(a[0], a[1], GREY),
-        line_point(b[0], b[1], GREY),
-        screen,
-        &mut t,
-    );
-    t
+    run_line(grid_walk, a, b, screen)
+}
+
+/// Sets each of `inputs`, `name=text` pairs apart by spaces as the command line's `--set`
+/// takes them, on `lesson` in turn; each must be accepted.
+pub fn set_inputs<L: Lesson + ?Sized>(lesson: &mut L, inputs: &str) {
+    for pair in inputs.split_whitespace() {
+        let (name, text) = pair.split_once('=').expect("name=text");
+        if let Err(e) = lesson.set_param(name, text) {
+            panic!("{name} = {text}: {e}");
+        }
+    }
 }
 
 /// SplitMix64: a small, fast, seedable generator (the same seed gives the same inputs), for

@@ -12,9 +12,8 @@ import zlib from 'node:zlib';
 import fs from 'node:fs';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
-import { CHROMIUM, CHROMIUM_ARGS, DIST, MIME, ROOT, SHOTS, appStarted, check, ok, run, startServer, tally } from './harness.mjs';
+import { CHROMIUM, CHROMIUM_ARGS, SHOTS, alarm, check, inputsChange, inputsOf, ok, run, serveDist, waitReady } from './harness.mjs';
 
-const READY_TIMEOUT_MS = 60_000;
 const KEY_TIMEOUT_MS = 10_000;
 // Every lesson id (`pixelstep list`); the first one gets the keyboard walk-through.
 const LESSONS = ['ndc', 'dda-line', 'grid-walk', 'aa-line', 'triangle-fill', 'polygon-fill', 'perspective', 'forward-diff', 'implicit-curve', 'bresenham', 'circle', 'zbuffer', 'gouraud-phong', 'texture', 'fog', 'transparency', 'clipping', 'ray-generation', 'ray-plane', 'ray-sphere', 'ray-aabb', 'inverse-mapping', 'lighting', 'refract', 'raytrace', 'global-illumination', 'photon-map', 'sampling'];
@@ -36,13 +35,9 @@ const stepOf = async (page) => {
 
 // Watch a page for console errors, uncaught exceptions and failed requests.
 function watch(page, label) {
-  const problems = { console: [], page: [], requests: [] };
-  // Rejects at the first problem, so that waiting for the app to start can stop early.
-  let fail;
-  problems.fatal = new Promise((_, reject) => {
-    fail = (what) => reject(new Error(what));
-  });
-  problems.fatal.catch(() => {});
+  // `fatal` rejects at the first problem, so that waiting for the app to start can stop early.
+  const { fatal, fail } = alarm();
+  const problems = { console: [], page: [], requests: [], fatal };
   page.on('console', (msg) => {
     const t = msg.type();
     // Errors, and warnings from the app or the page (Chromium's own note that reading pixels
@@ -82,18 +77,16 @@ function checkProblems(label, problems) {
   ok(`${label}: no failed requests`, problems.requests.length === 0, problems.requests.join(' | '));
 }
 
-// The app runs when init() has resolved (index.html then removes the loading text), eframe has
-// sized the canvas's drawing buffer (from the default 300x150) and the hash has a step. The hash
-// alone is no signal: the URL we open may already have step= in it.
-async function waitReady(page, problems) {
-  await Promise.race([
-    page.waitForFunction(
-      appStarted,
-      null,
-      { timeout: READY_TIMEOUT_MS, polling: 100 },
-    ),
-    problems.fatal,
+// Open the top bar's Export menu (where it sits for dda-line at 1280 px), click its item at
+// height `y`, and return the download that starts.
+async function exported(page, y) {
+  await page.mouse.click(922, 16);
+  await page.waitForTimeout(300);
+  const [download] = await Promise.all([
+    page.waitForEvent('download', { timeout: KEY_TIMEOUT_MS }),
+    page.mouse.click(950, y),
   ]);
+  return download;
 }
 
 // Press a key and wait until the hash's step differs from the step before the press.
@@ -187,13 +180,6 @@ async function handlesOf(page) {
 }
 
 // The hash without its step (the inputs and the view).
-const inputsOf = (page) =>
-  page.evaluate(() => {
-    const q = new URLSearchParams(location.hash.slice(1));
-    q.delete('step');
-    return q.toString();
-  });
-
 async function focusCanvas(page) {
   const canvas = page.locator('#pixelstep_canvas');
   await canvas.focus();
@@ -228,15 +214,7 @@ async function tour(page, id, base, context) {
         await frame();
       }
       await page.mouse.up();
-      await page.waitForFunction(
-        (b) => {
-          const q = new URLSearchParams(location.hash.slice(1));
-          q.delete('step');
-          return q.toString() !== b;
-        },
-        before,
-        { timeout: KEY_TIMEOUT_MS },
-      );
+      await inputsChange(page, before, KEY_TIMEOUT_MS);
       return true;
     });
   } else {
@@ -275,14 +253,9 @@ async function tour(page, id, base, context) {
 
 // ---- the test -----------------------------------------------------------------------------------
 async function main() {
-  if (!fs.existsSync(path.join(DIST, 'index.html'))) {
-    ok('dist/index.html exists', false, `${DIST}/index.html missing: run web/build.sh first`);
-    return;
-  }
-  fs.mkdirSync(SHOTS, { recursive: true });
-  const server = await startServer();
-  const base = `http://127.0.0.1:${server.address().port}`;
-  console.log(`e2e: serving ${DIST} at ${base}`);
+  const served = await serveDist('e2e');
+  if (!served) return;
+  const { server, base } = served;
 
   const t0 = Date.now();
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
@@ -342,25 +315,14 @@ async function main() {
           return /^Step 1 of \d+, line \d+/.test(text) || `live region: "${text}"`;
         });
         await check('dda-line: Export > This step as SVG downloads the figure', async () => {
-          // The top bar's Export menu, where it sits for this lesson at 1280 px.
-          await page.mouse.click(922, 16);
-          await page.waitForTimeout(300);
-          const [download] = await Promise.all([
-            page.waitForEvent('download', { timeout: KEY_TIMEOUT_MS }),
-            page.mouse.click(950, 45),
-          ]);
+          const download = await exported(page, 45);
           const name = download.suggestedFilename();
           const text = fs.readFileSync(await download.path(), 'utf8');
           return (name === 'pixelstep-dda-line-step1.svg' && text.startsWith('<svg') && text.includes('Step 1 of')) ||
             `${name}: ${text.slice(0, 80)}`;
         });
         await check('dda-line: Export > This step as PNG downloads a picture of the right size', async () => {
-          await page.mouse.click(922, 16);
-          await page.waitForTimeout(300);
-          const [download] = await Promise.all([
-            page.waitForEvent('download', { timeout: KEY_TIMEOUT_MS }),
-            page.mouse.click(950, 67),
-          ]);
+          const download = await exported(page, 67);
           const name = download.suggestedFilename();
           const bytes = fs.readFileSync(await download.path());
           const magic = bytes.subarray(0, 8).toString('hex') === '89504e470d0a1a0a';

@@ -1,5 +1,6 @@
 // What the browser tests share (e2e.mjs, nowebgl.mjs, screens.mjs): where the bundle is, how
-// Chromium is started, a static server for dist/, and the `ok` / `check` lines with their tally.
+// Chromium is started, a static server for dist/, waiting for the app to start, and the `ok` /
+// `check` lines with their tally.
 // Env: PIXELSTEP_ROOT (project dir; default two levels up), PIXELSTEP_DIST (default $ROOT/dist),
 // CHROMIUM (default /usr/bin/chromium).
 
@@ -59,6 +60,52 @@ export const appStarted = () => {
   );
 };
 
+/** How long the app may take to start (the wasm compiled, the first frame drawn). */
+export const READY_TIMEOUT_MS = 60_000;
+
+/**
+ * Waits until the app has started in `target` (a Page, or an iframe's Frame), see `appStarted`;
+ * with `problems` (from a test's `watch`), it stops early at the first problem the page shows.
+ * Resolves to nothing (so that `check` counts it as passed), throws on a timeout or a problem.
+ */
+export async function waitReady(target, problems = null) {
+  const started = target.waitForFunction(appStarted, null, { timeout: READY_TIMEOUT_MS, polling: 100 });
+  await (problems ? Promise.race([started, problems.fatal]) : started);
+}
+
+/** The link in `target`'s address without its step: the inputs and the view. */
+export const inputsOf = (target) =>
+  target.evaluate(() => {
+    const q = new URLSearchParams(location.hash.slice(1));
+    q.delete('step');
+    return q.toString();
+  });
+
+/** Waits, up to `timeout` ms, until `target`'s inputs (see `inputsOf`) are other than `before`. */
+export const inputsChange = (target, before, timeout) =>
+  target.waitForFunction(
+    (b) => {
+      const q = new URLSearchParams(location.hash.slice(1));
+      q.delete('step');
+      return q.toString() !== b;
+    },
+    before,
+    { timeout },
+  );
+
+/**
+ * A test's alarm for a page's first problem: `fatal` rejects with the first `what` that `fail`
+ * is called with (and is never an unhandled rejection), so that `waitReady` can stop early.
+ */
+export function alarm() {
+  let fail;
+  const fatal = new Promise((_, reject) => {
+    fail = (what) => reject(new Error(what));
+  });
+  fatal.catch(() => {});
+  return { fatal, fail };
+}
+
 // ---- assertions ---------------------------------------------------------------------------------
 /** How many checks passed and failed so far. */
 export const tally = { passed: 0, failed: 0 };
@@ -102,6 +149,23 @@ export function finish(what) {
 }
 
 // ---- static server ------------------------------------------------------------------------------
+/**
+ * How a test `what` starts: with the bundle built (else a failed check, and null), the
+ * screenshot folder made, and dist/ served (with `extra`, as `startServer` takes it). The
+ * server and its address, `http://127.0.0.1:<port>`.
+ */
+export async function serveDist(what, extra = {}) {
+  if (!fs.existsSync(path.join(DIST, 'index.html'))) {
+    ok('dist/index.html exists', false, `${DIST}/index.html missing: run web/build.sh first`);
+    return null;
+  }
+  fs.mkdirSync(SHOTS, { recursive: true });
+  const server = await startServer(extra);
+  const base = `http://127.0.0.1:${server.address().port}`;
+  console.log(`${what}: serving ${DIST} at ${base}`);
+  return { server, base };
+}
+
 /**
  * Serves dist/ on 127.0.0.1 at a free port; `extra` maps a path to [content type, body] for
  * pages of the test's own (e.g. a page that embeds the app).

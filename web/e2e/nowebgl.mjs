@@ -11,10 +11,9 @@
 // CHROMIUM (default /usr/bin/chromium). Screenshots: target/e2e/nowebgl*.png.
 // Last line: "nowebgl: N passed, M failed"; exit code 1 when M > 0.
 
-import fs from 'node:fs';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
-import { CHROMIUM, CHROMIUM_ARGS, DIST, MIME, ROOT, SHOTS, appStarted, check, ok, run, startServer, tally } from './harness.mjs';
+import { CHROMIUM, CHROMIUM_ARGS, SHOTS, check, ok, run, serveDist, waitReady } from './harness.mjs';
 
 const TIMEOUT_MS = 60_000;
 const VIEWPORT = { width: 1280, height: 800 };
@@ -96,26 +95,13 @@ function contrast(a, b) {
   return (hi + 0.05) / (lo + 0.05);
 }
 
-// The app's ready signals (as in e2e.mjs): the status gone, the canvas sized, a step in the hash.
-const waitReady = (page) =>
-  page.waitForFunction(
-    appStarted,
-    null,
-    { timeout: TIMEOUT_MS, polling: 100 },
-  );
-
 const wasmAsked = (seen) => seen.requests.some((p) => p.endsWith('.wasm'));
 
 // ---- the test -----------------------------------------------------------------------------------
 async function main() {
-  if (!fs.existsSync(path.join(DIST, 'index.html'))) {
-    ok('dist/index.html exists', false, `${DIST}/index.html missing: run web/build.sh first`);
-    return;
-  }
-  fs.mkdirSync(SHOTS, { recursive: true });
-  const server = await startServer();
-  const base = `http://127.0.0.1:${server.address().port}`;
-  console.log(`nowebgl: serving ${DIST} at ${base}`);
+  const served = await serveDist('nowebgl');
+  if (!served) return;
+  const { server, base } = served;
   const t0 = Date.now();
   try {
     // -- WebGL turned off --

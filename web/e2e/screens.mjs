@@ -21,9 +21,8 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
-import { CHROMIUM, CHROMIUM_ARGS, DIST, MIME, ROOT, SHOTS, appStarted, check, ok, run, startServer, tally } from './harness.mjs';
+import { CHROMIUM, CHROMIUM_ARGS, MIME, ROOT, SHOTS, alarm, check, inputsChange, inputsOf, ok, run, serveDist, waitReady } from './harness.mjs';
 
-const READY_TIMEOUT_MS = 60_000;
 const OPEN_TIMEOUT_MS = 30_000;
 const KEY_TIMEOUT_MS = 10_000;
 // Every lesson id, as in e2e.mjs's LESSONS (checked below: the two lists must stay equal).
@@ -86,12 +85,8 @@ const HOST_SCRIPT = `document.getElementById('app').src = 'index.html' + locatio
 // Watch a page (and its frames) for console errors and uncaught exceptions; warnings and failed
 // requests are printed, not counted.
 function watch(page, label) {
-  const problems = { errors: [] };
-  let fail;
-  problems.fatal = new Promise((_, reject) => {
-    fail = (what) => reject(new Error(what));
-  });
-  problems.fatal.catch(() => {});
+  const { fatal, fail } = alarm();
+  const problems = { errors: [], fatal };
   page.on('console', (msg) => {
     const t = msg.type();
     if (t === 'error') {
@@ -114,27 +109,8 @@ function watch(page, label) {
   return problems;
 }
 
-// As e2e.mjs: init() done (the loading text gone), the drawing buffer sized, a step in the hash.
-async function waitReady(target, problems) {
-  await Promise.race([
-    target.waitForFunction(
-      appStarted,
-      null,
-      { timeout: READY_TIMEOUT_MS, polling: 100 },
-    ),
-    problems.fatal,
-  ]);
-}
-
 const hashOf = (target) => target.evaluate(() => location.hash);
 const hashParam = (target, key) => target.evaluate((k) => new URLSearchParams(location.hash.slice(1)).get(k), key);
-// The hash without its step (the inputs and the view).
-const inputsOf = (target) =>
-  target.evaluate(() => {
-    const q = new URLSearchParams(location.hash.slice(1));
-    q.delete('step');
-    return q.toString();
-  });
 const frames = (target, n = 2) =>
   target.evaluate(
     (k) =>
@@ -359,15 +335,7 @@ async function touchTests(page, context, size, problems, formsBySize) {
     }
     await t.end();
     try {
-      await page.waitForFunction(
-        (b) => {
-          const q = new URLSearchParams(location.hash.slice(1));
-          q.delete('step');
-          return q.toString() !== b;
-        },
-        before,
-        { timeout: KEY_TIMEOUT_MS },
-      );
+      await inputsChange(page, before, KEY_TIMEOUT_MS);
     } catch {
       return `the inputs stayed ${before} (handle 0 at ${rect([hx, hy])}, dragged toward ${rect([mx, my])})`;
     }
@@ -545,10 +513,12 @@ async function runSize(browser, base, size, lessons, formsBySize) {
 
 // ---- the test -----------------------------------------------------------------------------------
 async function main() {
-  if (!fs.existsSync(path.join(DIST, 'index.html'))) {
-    ok('dist/index.html exists', false, `${DIST}/index.html missing: run web/build.sh first`);
-    return;
-  }
+  const served = await serveDist('screens', {
+    '/__host.html': [MIME['.html'], HOST_PAGE],
+    '/__host.js': [MIME['.js'], HOST_SCRIPT],
+  });
+  if (!served) return;
+  const { server, base } = served;
   await check('the lesson list is e2e.mjs\'s', () => {
     const src = fs.readFileSync(path.join(ROOT, 'web', 'e2e', 'e2e.mjs'), 'utf8');
     const m = /const LESSONS = (\[[^\]]*\]);/.exec(src);
@@ -556,19 +526,12 @@ async function main() {
     const theirs = JSON.parse(m[1].replace(/'/g, '"'));
     return JSON.stringify(theirs) === JSON.stringify(LESSONS) || `e2e.mjs has ${theirs.join(', ')}`;
   });
-  fs.mkdirSync(SHOTS, { recursive: true });
   const pick = (env, all, key) => (process.env[env] ? all.filter((x) => process.env[env].split(',').includes(key(x))) : all);
   const sizes = pick('PIXELSTEP_SCREENS', SIZES, (s) => s.name);
   const lessons = pick('PIXELSTEP_SCREENS_LESSONS', LESSONS, (l) => l);
   if (sizes.length < SIZES.length || lessons.length < LESSONS.length) {
     console.log(`screens: only ${sizes.map((s) => s.name).join(', ')}; lessons ${lessons.join(', ')}`);
   }
-  const server = await startServer({
-    '/__host.html': [MIME['.html'], HOST_PAGE],
-    '/__host.js': [MIME['.js'], HOST_SCRIPT],
-  });
-  const base = `http://127.0.0.1:${server.address().port}`;
-  console.log(`screens: serving ${DIST} at ${base}`);
   const t0 = Date.now();
   // One browser per device pixel ratio, started with --force-device-scale-factor: with the
   // context's deviceScaleFactor alone, headless Chromium emulates window.devicePixelRatio but its
