@@ -3,7 +3,7 @@
 use super::depth_scene::{
     depth_scene_methods, lettered, marks, DepthLesson, DepthScene, TriangleInput,
 };
-use super::params::{parse_choice, parse_color, parse_num, unknown_param};
+use super::params::{parse_choice, parse_color, parse_num, unknown_input};
 use super::{depth_triangle_marks, line, About, Lesson, ListingLine, Mark, Param, Version};
 use crate::algo::fog::{fog, FogLaw};
 use crate::algo::zbuffer::DepthTriangle;
@@ -213,12 +213,7 @@ impl Lesson for Fog {
                 self.density = v;
             }
             "fog" => self.colour = parse_color(name, text)?,
-            _ => {
-                return Err(unknown_param(
-                    name,
-                    "a b law start end density fog width height",
-                ))
-            }
+            _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())
     }

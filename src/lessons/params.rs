@@ -301,15 +301,12 @@ pub fn set_screen(
     Some(parse_int(name, text, 1..=MAX_SIDE).map(|v| *slot = v))
 }
 
-/// The refusal of a name that is not one of the lesson's inputs, listing the ones it `takes`
-/// ("x0 y0 x1 y1 width height"). (Being replaced by [`unknown_input`].)
-pub fn unknown_param(name: &str, takes: &str) -> String {
-    format!("unknown parameter '{name}' (this lesson takes {takes})")
-}
-
 /// The refusal of a name that is not one of the lesson's inputs, `params` (its current
 /// [`Lesson::params`](super::Lesson::params)), listing their names.
 pub fn unknown_input(name: &str, params: &[Param]) -> String {
     let names: Vec<&str> = params.iter().map(|p| p.name).collect();
-    unknown_param(name, &names.join(" "))
+    format!(
+        "unknown parameter '{name}' (this lesson takes {})",
+        names.join(" ")
+    )
 }

@@ -4,7 +4,7 @@
 use super::depth_scene::{
     centroid_label, depth_scene_methods, marks, outline, DepthLesson, DepthScene, TriangleInput,
 };
-use super::params::{parse_choice, parse_num, unknown_param};
+use super::params::{parse_choice, parse_num, unknown_input};
 use super::{fixed, join, line, About, Lesson, ListingLine, Mark, Param, Version};
 use crate::algo::transparency::{mean_depth, transparency, Method, Surface, BACKGROUND};
 use crate::trace::{Recorder, Step};
@@ -270,7 +270,7 @@ impl Lesson for Transparency {
                     _ => Method::Sorted,
                 }
             }
-            _ => return Err(unknown_param(name, "r g b o alpha order width height")),
+            _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())
     }

@@ -3,7 +3,7 @@
 use super::depth_scene::{
     centroid_label, depth_scene_methods, lettered, marks, DepthLesson, DepthScene, TriangleInput,
 };
-use super::params::{parse_choice, unknown_param};
+use super::params::{parse_choice, unknown_input};
 use super::{depth_triangle_marks, fixed, line, About, Lesson, ListingLine, Mark, Param, Version};
 use crate::algo::zbuffer::{zbuffer, DepthTriangle, Show};
 use crate::trace::{Recorder, Step};
@@ -172,7 +172,7 @@ impl Lesson for ZBuffer {
                     _ => Show::Colour,
                 }
             }
-            _ => return Err(unknown_param(name, "a b c count order show width height")),
+            _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())
     }
