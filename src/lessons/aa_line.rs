@@ -49,6 +49,7 @@ const ABOUT: About = About {
     id: "aa-line",
     section: "1.4.2",
     title: "Anti-aliased line (exercise)",
+    resizable: true,
     versions: &[Version {
         caption: "§1.4.2's exercise: coverage from the grid walk's offsets",
         listing: &LISTING,

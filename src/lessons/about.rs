@@ -69,6 +69,9 @@ pub struct About {
     pub section: &'static str,
     /// The title shown in the lesson picker.
     pub title: &'static str,
+    /// Whether the student may set the screen's size: then the inputs `width` and `height`
+    /// follow the lesson's own (see `Lesson::params`).
+    pub resizable: bool,
     /// The forms its listing takes; the lesson's `version` picks one, the first by default.
     pub versions: &'static [Version],
     /// Short notes on the conventions and corrections the lesson follows, in order.
@@ -102,6 +105,14 @@ mod tests {
         for mut lesson in all() {
             let about = lesson.about();
             assert!(!about.versions.is_empty(), "{}: no version", about.id);
+            let sized =
+                |l: &dyn crate::lessons::Lesson| l.params().iter().any(|p| p.name == "width");
+            assert_eq!(
+                about.resizable,
+                sized(lesson.as_ref()),
+                "{}: resizable",
+                about.id
+            );
             for v in about.versions {
                 assert!(
                     !v.caption.is_empty() && !v.listing.is_empty(),

@@ -1,6 +1,6 @@
 //! Lesson `bresenham`: §1.6.4, the DDA with integers only, in both of the booklet's forms.
 
-use super::params::{parse_choice, parse_int, screen_params, set_screen, unknown_input};
+use super::params::{parse_choice, parse_int, unknown_input};
 use super::{fixed, join, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::bresenham::{bresenham, Variant, MAX_COORD};
 use crate::algo::dda_line::{dda_line, line_point};
@@ -136,6 +136,7 @@ const ABOUT: About = About {
     id: "bresenham",
     section: "1.6.4",
     title: "Integer-only DDA (Bresenham)",
+    resizable: true,
     versions: &[
         Version {
             caption: "§1.6.4, first listing: divide once",
@@ -165,7 +166,10 @@ impl Lesson for Bresenham {
             Variant::NoDivide => 1,
         }
     }
-    fn params(&self) -> Vec<Param> {
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
+    }
+    fn inputs(&self) -> Vec<Param> {
         let coord = "-16777216..16777216";
         vec![
             Param::int("x0", self.p0.0, coord, "x of the first end point (device coordinates, a whole number)"),
@@ -175,14 +179,8 @@ impl Lesson for Bresenham {
             Param::choice("variant", self.variant.name(), VARIANTS, "the first listing (divide once) or the second (no division at all)"),
             Param::choice("float", if self.float { "on" } else { "off" }, ON_OFF, "the float DDA beside it: its q_j in the variables, its pixels as rings, a cross where they differ"),
         ]
-        .into_iter()
-        .chain(screen_params(self.width, self.height))
-        .collect()
     }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
-            return done;
-        }
+    fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
         let coord = -MAX_COORD..=MAX_COORD;
         let _side = 1..=super::line_inputs::MAX_SIDE;
         match name {

@@ -1,6 +1,6 @@
 //! Lesson `circle`: §1.6.6, Algorithm 1.3, the midpoint circle, in both variants.
 
-use super::params::{parse_choice, parse_int, screen_params, set_screen, unknown_input};
+use super::params::{parse_choice, parse_int, unknown_input};
 use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::circle::{circle_read, Reading, Variant, MAX_RADIUS};
 use crate::algo::Screen;
@@ -159,6 +159,7 @@ const ABOUT: About = About {
     id: "circle",
     section: "1.6.6",
     title: "Midpoint circle",
+    resizable: true,
     versions: &[
         Version {
             caption: "Algorithm 1.3, midpoint variant (corrected)",
@@ -202,7 +203,10 @@ impl Lesson for Circle {
             (Variant::Interior, Reading::Printed) => 3,
         }
     }
-    fn params(&self) -> Vec<Param> {
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
+    }
+    fn inputs(&self) -> Vec<Param> {
         let centre = "-100000..100000";
         vec![
             Param::int("r", self.r, "0..4096", "the radius, in pixels"),
@@ -221,14 +225,8 @@ impl Lesson for Circle {
             Param::int("cx", self.centre.0, centre, "x of the centre pixel"),
             Param::int("cy", self.centre.1, centre, "y of the centre pixel"),
         ]
-        .into_iter()
-        .chain(screen_params(self.width, self.height))
-        .collect()
     }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
-            return done;
-        }
+    fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
         let _side = 1..=super::line_inputs::MAX_SIDE;
         match name {
             "r" => self.r = parse_int(name, text, 0..=MAX_RADIUS)?,

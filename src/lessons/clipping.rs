@@ -67,6 +67,7 @@ const ABOUT: About = About {
     id: "clipping",
     section: "1.8",
     title: "Rasterization-time clipping",
+    resizable: true,
     versions: &[
         Version {
             caption: "Algorithm 1.1, unclipped (§1.4.1)",

@@ -69,6 +69,7 @@ const ABOUT: About = About {
     id: "dda-line",
     section: "1.4.1",
     title: "DDA line drawing",
+    resizable: true,
     versions: &[Version {
         caption: "Algorithm 1.1 — basic DDA",
         listing: &LISTING,

@@ -111,6 +111,7 @@ const ABOUT: About = About {
     id: "fog",
     section: "1.7",
     title: "Fog",
+    resizable: true,
     versions: &[
         Version {
             caption: "§1.7 — fog, f = (end − z) ÷ (end − start)",

@@ -1,6 +1,6 @@
 //! Lesson `forward-diff`: §1.6.2, a cubic plotted by forward differences.
 
-use super::params::{parse_coord, parse_int, screen_params, set_screen, unknown_input};
+use super::params::{parse_coord, parse_int, unknown_input};
 use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::forward_diff::{forward_diff, Cubic};
 use crate::algo::Screen;
@@ -83,6 +83,7 @@ const ABOUT: About = About {
     id: "forward-diff",
     section: "1.6.2",
     title: "Polynomials by forward differences",
+    resizable: true,
     versions: &[Version {
         caption: "§1.6.2 — a cubic by forward differences",
         listing: &LISTING,
@@ -102,7 +103,10 @@ impl Lesson for ForwardDiff {
     fn about(&self) -> &'static About {
         &ABOUT
     }
-    fn params(&self) -> Vec<Param> {
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
+    }
+    fn inputs(&self) -> Vec<Param> {
         let coef = "-1e6..1e6";
         let column = "-100000..100000";
         vec![
@@ -128,14 +132,8 @@ impl Lesson for ForwardDiff {
                 "the column the curve stops before (x < xe)",
             ),
         ]
-        .into_iter()
-        .chain(screen_params(self.width, self.height))
-        .collect()
     }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
-            return done;
-        }
+    fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
         let coef = |t: &str| parse_coord(name, t);
         let column = -100_000..=100_000;
         match name {

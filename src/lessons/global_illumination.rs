@@ -436,6 +436,7 @@ const ABOUT: About = About {
     id: "global-illumination",
     section: "2.6.4",
     title: "Global illumination: diffuse bounces",
+    resizable: false,
     versions: &[
         Version {
             caption: "§2.6.4 — the light from other surfaces, by secondary rays",
@@ -475,7 +476,7 @@ impl Lesson for GlobalIllumination {
             Distribution::Uniform => 1,
         }
     }
-    fn params(&self) -> Vec<Param> {
+    fn inputs(&self) -> Vec<Param> {
         vec![
             Param::int(
                 "samples",
@@ -513,7 +514,7 @@ impl Lesson for GlobalIllumination {
             ),
         ]
     }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+    fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
         match name {
             "samples" => self.samples = parse_int(name, text, 1..=256)?,
             "bounces" => {

@@ -3,9 +3,7 @@
 
 use glam::DVec3;
 
-use super::params::{
-    parse_choice, parse_color, parse_int, parse_num_in, screen_params, set_screen, unknown_input,
-};
+use super::params::{parse_choice, parse_color, parse_int, parse_num_in, unknown_input};
 use super::{
     fixed, full_view_factor, full_view_of, line, About, FullView, Handle, Lesson, ListingLine,
     Mark, Param, Role, Version,
@@ -141,6 +139,7 @@ const ABOUT: About = About {
     id: "gouraud-phong",
     section: "1.7",
     title: "Gouraud vs Phong shading",
+    resizable: true,
     versions: &[
         Version {
             caption: "§1.7 — Gouraud (per vertex) and Phong (per fragment) shading",
@@ -171,7 +170,10 @@ impl Lesson for GouraudPhong {
     fn version(&self) -> usize {
         usize::from(!self.renormalise)
     }
-    fn params(&self) -> Vec<Param> {
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
+    }
+    fn inputs(&self) -> Vec<Param> {
         let unit = "0..1";
         vec![
             Param::num(
@@ -215,14 +217,8 @@ impl Lesson for GouraudPhong {
                 "whether Phong shading renormalises the interpolated normal",
             ),
         ]
-        .into_iter()
-        .chain(screen_params(self.width, self.height))
-        .collect()
     }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
-            return done;
-        }
+    fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
         let within = |lo: f64, hi: f64| parse_num_in(name, text, lo, hi);
         match name {
             "lx" | "ly" => {

@@ -85,6 +85,7 @@ const ABOUT: About = About {
     id: "grid-walk",
     section: "1.4.2",
     title: "DDA grid walking",
+    resizable: true,
     versions: &[Version {
         caption: "Algorithm 1.1 with line 16 replaced (§1.4.2), corrected",
         listing: &LISTING,

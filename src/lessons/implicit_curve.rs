@@ -1,7 +1,7 @@
 //! Lesson `implicit-curve`: §1.6.3, an implicit curve followed across the lattice by forward
 //! differences, the sign test choosing each move.
 
-use super::params::{parse_choice, parse_int, screen_params, set_screen, unknown_input};
+use super::params::{parse_choice, parse_int, unknown_input};
 use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::implicit::{implicit_curve, Curve, DEVICE_XY, MAX_SIZE};
 use crate::algo::Screen;
@@ -153,6 +153,7 @@ const ABOUT: About = About {
     id: "implicit-curve",
     section: "1.6.3",
     title: "Implicit curves",
+    resizable: true,
     versions: &[
 Version { caption: "§1.6.3 — following b²x² + a²y² − a²b² = 0, x and y measured from the centre", listing: &LISTING },
 Version { caption: "§1.6.3 — following x² + y² − r² = 0, x and y measured from the centre", listing: &LISTING },
@@ -186,7 +187,10 @@ impl Lesson for ImplicitCurve {
     fn version(&self) -> usize {
         CURVES.iter().position(|&c| c == self.curve).unwrap_or(0)
     }
-    fn params(&self) -> Vec<Param> {
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
+    }
+    fn inputs(&self) -> Vec<Param> {
         let size = "0..1000";
         let mut p = vec![Param::choice(
             "curve",
@@ -237,14 +241,9 @@ impl Lesson for ImplicitCurve {
             "-100000..100000",
             "y of the centre pixel",
         ));
-        p.into_iter()
-            .chain(screen_params(self.width, self.height))
-            .collect()
+        p
     }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
-            return done;
-        }
+    fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
         let size = 0..=MAX_SIZE;
         match name {
             "curve" => self.curve = parse_choice(name, text, CURVES)?,

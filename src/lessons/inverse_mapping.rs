@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 
-use super::params::{parse_choice, screen_params, set_screen, unknown_input};
+use super::params::{parse_choice, unknown_input};
 use super::ray_inputs::dragged;
 use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::inverse::{sphere_point, Barycentric, PlaneTriangle};
@@ -252,6 +252,7 @@ const ABOUT: About = About {
     id: "inverse-mapping",
     section: "2.4",
     title: "Inverse mapping and barycentrics",
+    resizable: true,
     versions: &[
 Version { caption: "§2.4.2 — inverse triangle mapping (barycentrics)", listing: &TRIANGLE },
 Version { caption: "§2.4.1 — inverse sphere mapping", listing: &SPHERE },
@@ -278,7 +279,10 @@ impl Lesson for InverseMapping {
     fn version(&self) -> usize {
         usize::from(self.shape == "sphere")
     }
-    fn params(&self) -> Vec<Param> {
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
+    }
+    fn inputs(&self) -> Vec<Param> {
         let coord = "-1e6..1e6";
         let mut p = vec![Param::choice(
             "shape",
@@ -335,14 +339,9 @@ impl Lesson for InverseMapping {
             ));
             p.push(Param::num("py", self.p.y, coord, "y of the point p"));
         }
-        p.into_iter()
-            .chain(screen_params(self.width, self.height))
-            .collect()
+        p
     }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
-            return done;
-        }
+    fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
         if name == "shape" {
             self.shape = parse_choice(name, text, SHAPES)?;
             return Ok(());

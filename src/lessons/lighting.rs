@@ -3,9 +3,7 @@
 
 use glam::DVec3;
 
-use super::params::{
-    parse_choice, parse_color, parse_num_in, screen_params, set_screen, unknown_input,
-};
+use super::params::{parse_choice, parse_color, parse_num_in, unknown_input};
 use super::{
     fixed, full_view_factor, full_view_of, line, About, FullView, Handle, Lesson, ListingLine,
     Mark, Param, Role, Version,
@@ -328,6 +326,7 @@ const ABOUT: About = About {
     id: "lighting",
     section: "2.5",
     title: "Lighting models",
+    resizable: true,
     versions: &[Version {
         caption: "§2.5 — direct illumination: ambient, diffuse, specular",
         listing: &LISTING,
@@ -351,7 +350,10 @@ impl Lesson for Lighting {
     fn about(&self) -> &'static About {
         &ABOUT
     }
-    fn params(&self) -> Vec<Param> {
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
+    }
+    fn inputs(&self) -> Vec<Param> {
         let unit = "0..1";
         let num = |name, v, range, doc| Param::num(name, v, range, doc);
         let mut p = vec![
@@ -435,14 +437,9 @@ impl Lesson for Lighting {
                 "y of the chosen pixel, whose row is plotted",
             ),
         ]);
-        p.into_iter()
-            .chain(screen_params(self.width, self.height))
-            .collect()
+        p
     }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
-            return done;
-        }
+    fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
         let within = |lo: f64, hi: f64| parse_num_in(name, text, lo, hi);
         match name {
             "diffuse" => self.diffuse = parse_choice(name, text, DIFFUSES)?,

@@ -363,10 +363,42 @@ pub trait Lesson: Defaults {
         self.about().notes
     }
 
-    /// The inputs, in a fixed order, with their current values.
-    fn params(&self) -> Vec<Param>;
-    /// Sets input `name` from its text form; on error the lesson is unchanged.
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String>;
+    /// The inputs, in a fixed order, with their current values: the lesson's own
+    /// ([`Self::inputs`]), then the screen's `width` and `height` where the student may set
+    /// them ([`About::resizable`]). A scaffold that owns the screen's size as well (the line,
+    /// ray and depth-tested lessons') gives the whole list itself.
+    fn params(&self) -> Vec<Param> {
+        let mut params = self.inputs();
+        if self.about().resizable {
+            let screen = self.screen();
+            params.extend(params::screen_params(screen.width, screen.height));
+        }
+        params
+    }
+    /// Sets input `name` from its text form (the screen's size through [`Self::size_mut`], the
+    /// lesson's own through [`Self::set_input`]); on error the lesson is unchanged.
+    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+        if let Some((width, height)) = self.size_mut() {
+            if let Some(done) = params::set_screen(name, text, width, height) {
+                return done;
+            }
+        }
+        self.set_input(name, text)
+    }
+    /// The lesson's own inputs, in a fixed order, with their current values.
+    fn inputs(&self) -> Vec<Param> {
+        Vec::new()
+    }
+    /// Sets the lesson's own input `name` from its text form; on error the lesson is
+    /// unchanged.
+    fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
+        let _ = text;
+        Err(params::unknown_input(name, &self.params()))
+    }
+    /// The screen's width and height, for a [resizable](About::resizable) lesson.
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        None
+    }
     /// Puts every input back to its default.
     fn reset(&mut self) {
         self.restore_defaults();

@@ -1,7 +1,7 @@
 //! Lesson `ndc`: §1.2, from normalized device coordinates to device coordinates, drawn as two
 //! pairs of linked axes, with the pixel-centre and pixel-edge choice (ERRATA 1–3).
 
-use super::params::{parse_choice, parse_coord, screen_params, set_screen, unknown_input};
+use super::params::{parse_choice, parse_coord, unknown_input};
 use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::{round_half_up, to_pixel, Screen};
 use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
@@ -255,6 +255,7 @@ const ABOUT: About = About {
     id: "ndc",
     section: "1.2",
     title: "Normalized device coordinates",
+    resizable: true,
     versions: &[
         Version {
             caption: "§1.2 — NDC to device, ends on the screen's edges (corrected)",
@@ -298,21 +299,18 @@ impl Lesson for Ndc {
     fn version(&self) -> usize {
         usize::from(self.convention == "edges")
     }
-    fn params(&self) -> Vec<Param> {
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
+    }
+    fn inputs(&self) -> Vec<Param> {
         vec![
             Param::num("xn", self.p[0], "-1e6..1e6", "x of the point, in normalized device coordinates"),
             Param::num("yn", self.p[1], "-1e6..1e6", "y of the point, in normalized device coordinates"),
             Param::choice("range", self.range, RANGES, "the NDC range that maps onto the screen"),
             Param::choice("convention", self.convention, CONVENTIONS, "centres: pixel centres at integers, NDC's ends on the outer edges; edges: the booklet's ys0 = 0, ys1 = height"),
         ]
-        .into_iter()
-        .chain(screen_params(self.width, self.height))
-        .collect()
     }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
-            return done;
-        }
+    fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
         let coord = |t: &str| parse_coord(name, t);
         match name {
             "xn" => self.p[0] = coord(text)?,

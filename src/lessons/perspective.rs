@@ -1,6 +1,6 @@
 //! Lesson `perspective`: §1.6.1, perspective-correct (hyperbolic) interpolation.
 
-use super::params::{parse_color, parse_num, screen_params, set_screen, unknown_input};
+use super::params::{parse_color, parse_num, unknown_input};
 use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::perspective::{perspective_line, HPoint};
 use crate::algo::{PVec, Screen};
@@ -106,6 +106,7 @@ const ABOUT: About = About {
     id: "perspective",
     section: "1.6.1",
     title: "Perspective-correct interpolation",
+    resizable: true,
     versions: &[Version {
         caption: "§1.6.1 — hyperbolic interpolation along a line",
         listing: &LISTING,
@@ -127,7 +128,10 @@ impl Lesson for Perspective {
     fn about(&self) -> &'static About {
         &ABOUT
     }
-    fn params(&self) -> Vec<Param> {
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
+    }
+    fn inputs(&self) -> Vec<Param> {
         const DOCS: [[&str; 4]; 2] = [
             [
                 "x of the first end point before the divide (drawn at x/w)",
@@ -150,13 +154,9 @@ impl Lesson for Perspective {
             }
             out.push(Param::color(names[3], self.c[k], DOCS[k][3]));
         }
-        out.extend(screen_params(self.width, self.height));
         out
     }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
-            return done;
-        }
+    fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
         for (k, names) in NAMES.iter().enumerate() {
             if let Some(n) = names.iter().position(|m| *m == name) {
                 if n == 3 {

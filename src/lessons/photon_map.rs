@@ -331,6 +331,7 @@ const ABOUT: About = About {
     id: "photon-map",
     section: "2.7",
     title: "Photon mapping and caustics",
+    resizable: false,
     versions: &[Version {
         caption: "§2.7 — photons from the light, through glass, onto the floor",
         listing: &LISTING,
@@ -354,7 +355,7 @@ impl Lesson for PhotonMapLesson {
     fn about(&self) -> &'static About {
         &ABOUT
     }
-    fn params(&self) -> Vec<Param> {
+    fn inputs(&self) -> Vec<Param> {
         vec![
             Param::int(
                 "photons",
@@ -419,7 +420,7 @@ impl Lesson for PhotonMapLesson {
             ),
         ]
     }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+    fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
         let mut next = self.clone();
         let within = |v: f64, lo: f64, hi: f64| {
             if (lo..=hi).contains(&v) {

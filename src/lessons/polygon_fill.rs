@@ -1,6 +1,6 @@
 //! Lesson `polygon-fill`: §1.5, the edge-table polygon fill (even-odd).
 
-use super::params::{parse_num, screen_params, set_screen, unknown_input};
+use super::params::{parse_num, unknown_input};
 use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::polygon::{polygon_fill, MAX_VERTICES};
 use crate::algo::Screen;
@@ -111,6 +111,7 @@ const ABOUT: About = About {
     id: "polygon-fill",
     section: "1.5",
     title: "Polygon fill with an edge table",
+    resizable: true,
     versions: &[Version {
         caption: "§1.5 — edge-table scanline fill (even-odd)",
         listing: &LISTING,
@@ -127,21 +128,18 @@ impl Lesson for PolygonFill {
     fn about(&self) -> &'static About {
         &ABOUT
     }
-    fn params(&self) -> Vec<Param> {
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
+    }
+    fn inputs(&self) -> Vec<Param> {
         vec![Param::points(
             "points",
             self.points.clone(),
             "3 to 64 vertices",
             "the polygon's vertices in order, x,y;x,y;… (device coordinates)",
         )]
-        .into_iter()
-        .chain(screen_params(self.width, self.height))
-        .collect()
     }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
-            return done;
-        }
+    fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
         match name {
             "points" => self.points = parse_points(text)?,
             _ => return Err(unknown_input(name, &self.params())),

@@ -91,6 +91,7 @@ const ABOUT: About = About {
     id: "ray-aabb",
     section: "2.3.3",
     title: "Ray–box (AABB) intersection",
+    resizable: true,
     versions: &[
         Version {
             caption: "§2.3.3 — ray–AABB by slabs (corrected)",

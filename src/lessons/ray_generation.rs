@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 
-use super::params::{parse_choice, parse_num, screen_params, set_screen, unknown_input};
+use super::params::{parse_choice, parse_num, unknown_input};
 use super::{
     chosen_pixel_handle, fixed, full_view_factor, full_view_of, line, About, FullView, Lesson,
     ListingLine, Mark, Param, Version,
@@ -204,6 +204,7 @@ const ABOUT: About = About {
     id: "ray-generation",
     section: "2.2",
     title: "Primary rays and projections",
+    resizable: true,
     versions: &[
         Version {
             caption: "§2.2 — perspective rays",
@@ -240,7 +241,10 @@ impl Lesson for RayGeneration {
             Projection::Cylindrical => 2,
         }
     }
-    fn params(&self) -> Vec<Param> {
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
+    }
+    fn inputs(&self) -> Vec<Param> {
         vec![
             Param::choice(
                 "projection",
@@ -267,14 +271,8 @@ impl Lesson for RayGeneration {
                 "y of the pixel whose ray is followed first",
             ),
         ]
-        .into_iter()
-        .chain(screen_params(self.width, self.height))
-        .collect()
     }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
-            return done;
-        }
+    fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
         match name {
             "projection" => {
                 self.projection = match parse_choice(name, text, PROJECTIONS)? {

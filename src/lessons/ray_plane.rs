@@ -85,6 +85,7 @@ const ABOUT: About = About {
     id: "ray-plane",
     section: "2.3.1",
     title: "Ray–plane intersection",
+    resizable: true,
     versions: &[Version {
         caption: "§2.3.1 — ray–plane intersection",
         listing: &LISTING,

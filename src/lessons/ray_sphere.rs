@@ -83,6 +83,7 @@ const ABOUT: About = About {
     id: "ray-sphere",
     section: "2.3.2",
     title: "Ray–sphere intersection",
+    resizable: true,
     versions: &[
         Version {
             caption: "Algorithm 2.1 — ray–sphere intersection (corrected)",

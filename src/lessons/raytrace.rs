@@ -210,6 +210,7 @@ const ABOUT: About = About {
     id: "raytrace",
     section: "2.6",
     title: "Ray tracing: shadows, mirrors, glass",
+    resizable: false,
     versions: &[Version { caption: "§2.6 — recursive ray tracing", listing: &LISTING }],
     notes: &[
         "Left, the image (one ray tree per pixel); right, the scene seen from above (z \
@@ -230,7 +231,7 @@ impl Lesson for Raytrace {
     fn about(&self) -> &'static About {
         &ABOUT
     }
-    fn params(&self) -> Vec<Param> {
+    fn inputs(&self) -> Vec<Param> {
         vec![
             Param::choice("scene", self.scene, SCENES, "demo: ground, mirror, glass and matte spheres, a box; room: the global-illumination room"),
             Param::int("px", self.pixel.0, "0..23", "x of the pixel whose ray tree is followed"),
@@ -238,7 +239,7 @@ impl Lesson for Raytrace {
             Param::choice("offset", if self.offset { "on" } else { "off" }, OFFSETS, "whether secondary rays start a little off the surface (off shows shadow acne)"),
         ]
     }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+    fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
         match name {
             "scene" => self.scene = parse_choice(name, text, SCENES)?,
             "px" => self.pixel.0 = parse_int(name, text, 0..=IMAGE_W - 1)?,

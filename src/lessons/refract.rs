@@ -149,6 +149,7 @@ const ABOUT: About = About {
     id: "refract",
     section: "2.6.3",
     title: "Refraction (Snell's law)",
+    resizable: true,
     versions: &[
         Version {
             caption: "§2.6.3 — the transmitted ray, corrected",

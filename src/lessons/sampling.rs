@@ -379,6 +379,7 @@ const ABOUT: About = About {
     id: "sampling",
     section: "2.8",
     title: "Sub-, super- and importance sampling",
+    resizable: false,
     versions: &[
         Version {
             caption: "§2.8 — one ray per pixel",
@@ -414,7 +415,7 @@ impl Lesson for Sampling {
     fn version(&self) -> usize {
         METHODS.iter().position(|&m| m == self.method).unwrap_or(0)
     }
-    fn params(&self) -> Vec<Param> {
+    fn inputs(&self) -> Vec<Param> {
         let mut p = vec![Param::choice(
             "method",
             self.method,
@@ -478,7 +479,7 @@ impl Lesson for Sampling {
         ));
         p
     }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
+    fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
         match name {
             "method" => self.method = parse_choice(name, text, METHODS)?,
             "k" => self.k = parse_int(name, text, 1..=8)?,

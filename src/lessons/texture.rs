@@ -1,9 +1,7 @@
 //! Lesson `texture`: §1.7, a textured quad in perspective: texture coordinates per fragment,
 //! the texel looked up, filtering and mip-mapping, procedural textures and bump mapping.
 
-use super::params::{
-    parse_choice, parse_num, parse_numbers, screen_params, set_screen, unknown_input,
-};
+use super::params::{parse_choice, parse_num, parse_numbers, unknown_input};
 use super::{
     fixed, full_view_factor, full_view_of, line, upscale_corners, About, FullView, Handle, Lesson,
     ListingLine, Mark, Param, Role, Version,
@@ -202,6 +200,7 @@ const ABOUT: About = About {
     id: "texture",
     section: "1.7",
     title: "Texture mapping and mip-maps",
+    resizable: true,
     versions: &[Version {
         caption: "§1.7 — texture mapping in perspective",
         listing: &LISTING,
@@ -227,7 +226,10 @@ impl Lesson for Texture {
     fn about(&self) -> &'static About {
         &ABOUT
     }
-    fn params(&self) -> Vec<Param> {
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
+    }
+    fn inputs(&self) -> Vec<Param> {
         let o = self.options;
         vec![
             Param::numbers(
@@ -273,14 +275,8 @@ impl Lesson for Texture {
                 "a bump map, lit per fragment (phong: it shows) or per vertex (gouraud: it cannot)",
             ),
         ]
-        .into_iter()
-        .chain(screen_params(self.width, self.height))
-        .collect()
     }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
-            return done;
-        }
+    fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
         let o = &mut self.options;
         match name {
             "corners" => {

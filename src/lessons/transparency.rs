@@ -178,6 +178,7 @@ const ABOUT: About = About {
     id: "transparency",
     section: "1.7",
     title: "Transparency",
+    resizable: true,
     versions: &[
         Version {
             caption: "§1.7 — transparency: opaque first, then far to near",

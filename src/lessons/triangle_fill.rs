@@ -1,9 +1,7 @@
 //! Lesson `triangle-fill`: §1.5, Algorithm 1.2, the double-DDA triangle fill.
 
 use super::line_inputs::{current_point_marks, xy};
-use super::params::{
-    parse_choice, parse_color, parse_num, screen_params, set_screen, unknown_input,
-};
+use super::params::{parse_choice, parse_color, parse_num, unknown_input};
 use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::dda_line::line_point;
 use crate::algo::triangle::triangle;
@@ -147,6 +145,7 @@ const ABOUT: About = About {
     id: "triangle-fill",
     section: "1.5",
     title: "Triangle fill (double DDA)",
+    resizable: true,
     versions: &[Version {
         caption: "Algorithm 1.2 — double-DDA triangle fill",
         listing: &LISTING,
@@ -167,7 +166,10 @@ impl Lesson for TriangleFill {
     fn about(&self) -> &'static About {
         &ABOUT
     }
-    fn params(&self) -> Vec<Param> {
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
+    }
+    fn inputs(&self) -> Vec<Param> {
         const DOCS: [(&str, &str, &str); 4] = [
             (
                 "x of corner 0 (device coordinates)",
@@ -202,13 +204,9 @@ impl Lesson for TriangleFill {
             SECOND,
             "a second triangle beside the first, sharing an edge: no pixel written twice, none missed",
         ));
-        out.extend(screen_params(self.width, self.height));
         out
     }
-    fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
-            return done;
-        }
+    fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
         for (k, (xn, yn, cn)) in NAMES.iter().enumerate() {
             if name == *xn {
                 self.p[k][0] = parse_num(name, text)?;

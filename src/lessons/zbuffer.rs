@@ -91,6 +91,7 @@ const ABOUT: About = About {
     id: "zbuffer",
     section: "1.7",
     title: "Depth buffer",
+    resizable: true,
     versions: &[Version {
         caption: "§1.7 — depth buffering (z-buffering)",
         listing: &LISTING,
