@@ -8,7 +8,7 @@
 
 use super::triangle::fragments;
 use super::{PVec, Screen};
-use crate::trace::{Fragment, Recorder, Value, Var};
+use crate::trace::{Fragment, PushSome, Recorder, Value, Var};
 
 /// The fragments `(x, y, z)` of the triangle with corners `x, y, z`, in the order Algorithm
 /// 1.2 makes them, the depth `z` interpolated along with the position.
@@ -100,21 +100,11 @@ impl DepthTest {
 
     /// Appends the variables that are known to `v`.
     pub fn push_vars(&self, v: &mut Vec<Var>) {
-        if let Some(t) = self.triangle {
-            v.push(("triangle", Value::Text(t)));
-        }
-        if let Some((x, y)) = self.pixel {
-            v.push(("pixel", Value::Pixel(x, y)));
-        }
-        if let Some(z) = self.z {
-            v.push(("z", Value::Num(z)));
-        }
-        if let Some(d) = self.stored {
-            v.push(("depth[x, y]", Value::Num(d)));
-        }
-        if let Some(b) = self.nearer {
-            v.push(("z < depth[x, y]", Value::Bool(b)));
-        }
+        v.push_some("triangle", self.triangle, Value::Text);
+        v.push_some("pixel", self.pixel, |(x, y)| Value::Pixel(x, y));
+        v.push_some("z", self.z, Value::Num);
+        v.push_some("depth[x, y]", self.stored, Value::Num);
+        v.push_some("z < depth[x, y]", self.nearer, Value::Bool);
     }
 }
 

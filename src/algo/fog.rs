@@ -14,7 +14,7 @@
 use super::depth_test::{depth_fragments, plot_rgb, DepthBuffer, DepthTest};
 use super::zbuffer::DepthTriangle;
 use super::Screen;
-use crate::trace::{Recorder, Value, Var};
+use crate::trace::{PushSome, Recorder, Value, Var};
 
 /// How the fog thickens with depth.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -80,15 +80,9 @@ impl State {
         let mut v = Vec::with_capacity(10);
         v.push(("fog colour", Value::rgb(fog)));
         self.at.push_vars(&mut v);
-        if let Some(f) = self.f {
-            v.push(("f", Value::Num(f)));
-        }
-        if let Some(c) = self.own {
-            v.push(("own colour", Value::rgb(c)));
-        }
-        if let Some(c) = self.result {
-            v.push(("colour[x, y]", Value::rgb(c)));
-        }
+        v.push_some("f", self.f, Value::Num);
+        v.push_some("own colour", self.own, Value::rgb);
+        v.push_some("colour[x, y]", self.result, Value::rgb);
         v
     }
 }

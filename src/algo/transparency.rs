@@ -17,7 +17,7 @@
 
 use super::depth_test::{depth_fragments, plot_rgb, DepthBuffer, DepthTest};
 use super::Screen;
-use crate::trace::{Recorder, Value, Var};
+use crate::trace::{PushSome, Recorder, Value, Var};
 
 /// A triangle with a depth per corner, a colour and an opacity.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -83,28 +83,18 @@ struct State {
 impl State {
     fn vars(&self) -> Vec<Var> {
         let mut v = Vec::with_capacity(12);
-        if let Some(p) = self.phase {
-            v.push(("phase", Value::Text(p)));
-        }
-        if let Some(o) = &self.order {
-            v.push(("mean depths, in drawing order", Value::Numbers(o.clone())));
-        }
+        v.push_some("phase", self.phase, Value::Text);
+        v.push_some("mean depths, in drawing order", self.order.as_ref(), |o| {
+            Value::Numbers(o.clone())
+        });
         self.at.push_vars(&mut v);
-        if let Some(l) = &self.list {
-            v.push(("list[x, y] depths, far to near", Value::Numbers(l.clone())));
-        }
-        if let Some(c) = self.src {
-            v.push(("src", Value::rgb(c)));
-        }
-        if let Some(a) = self.alpha {
-            v.push(("α", Value::Num(a)));
-        }
-        if let Some(c) = self.dst {
-            v.push(("dst", Value::rgb(c)));
-        }
-        if let Some(c) = self.result {
-            v.push(("colour[x, y]", Value::rgb(c)));
-        }
+        v.push_some("list[x, y] depths, far to near", self.list.as_ref(), |l| {
+            Value::Numbers(l.clone())
+        });
+        v.push_some("src", self.src, Value::rgb);
+        v.push_some("α", self.alpha, Value::Num);
+        v.push_some("dst", self.dst, Value::rgb);
+        v.push_some("colour[x, y]", self.result, Value::rgb);
         v
     }
 

@@ -14,7 +14,7 @@
 
 use super::depth_test::{depth_fragments, plot_rgb, DepthBuffer, DepthTest};
 use super::Screen;
-use crate::trace::{Recorder, Value, Var};
+use crate::trace::{PushSome, Recorder, Value, Var};
 
 /// A triangle with a depth at each corner and one colour.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -57,9 +57,7 @@ impl State {
         let mut v = Vec::with_capacity(10);
         v.push(("draw order", Value::Text(order)));
         self.at.push_vars(&mut v);
-        if let Some(o) = self.outcome {
-            v.push(("fragment", Value::Text(o)));
-        }
+        v.push_some("fragment", self.outcome, Value::Text);
         v.push(("written", Value::Int(self.written)));
         v.push(("discarded", Value::Int(self.discarded)));
         v

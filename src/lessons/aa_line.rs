@@ -50,6 +50,7 @@ const ABOUT: About = About {
     section: "1.4.2",
     title: "Anti-aliased line (exercise)",
     resizable: true,
+    listed_by: &[],
     versions: &[Version {
         caption: "§1.4.2's exercise: coverage from the grid walk's offsets",
         listing: &LISTING,

@@ -74,6 +74,11 @@ pub struct About {
     pub resizable: bool,
     /// The forms its listing takes; the lesson's `version` picks one, the first by default.
     pub versions: &'static [Version],
+    /// The choice inputs whose values pick the version: its index counts through their
+    /// options, the first input's fastest (with two inputs of two options each: 0 for both
+    /// first options, 1 for the first input's second, 2 for the second input's second, 3 for
+    /// both second). Empty where the listing does not change or the lesson picks it itself.
+    pub listed_by: &'static [&'static str],
     /// Short notes on the conventions and corrections the lesson follows, in order.
     pub notes: &'static [&'static str],
 }

@@ -137,6 +137,7 @@ const ABOUT: About = About {
     section: "1.6.4",
     title: "Integer-only DDA (Bresenham)",
     resizable: true,
+    listed_by: &["variant"],
     versions: &[
         Version {
             caption: "§1.6.4, first listing: divide once",
@@ -159,15 +160,6 @@ const ABOUT: About = About {
 impl Lesson for Bresenham {
     fn about(&self) -> &'static About {
         &ABOUT
-    }
-    fn version(&self) -> usize {
-        match self.variant {
-            Variant::Divide => 0,
-            Variant::NoDivide => 1,
-        }
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
     }
     fn inputs(&self) -> Vec<Param> {
         let coord = "-16777216..16777216";
@@ -201,6 +193,9 @@ impl Lesson for Bresenham {
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
+    }
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         bresenham(self.p0, self.p1, self.variant, self.screen(), &mut trace);

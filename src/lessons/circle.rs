@@ -160,6 +160,7 @@ const ABOUT: About = About {
     section: "1.6.6",
     title: "Midpoint circle",
     resizable: true,
+    listed_by: &["variant", "listing"],
     versions: &[
         Version {
             caption: "Algorithm 1.3, midpoint variant (corrected)",
@@ -194,17 +195,6 @@ const ABOUT: About = About {
 impl Lesson for Circle {
     fn about(&self) -> &'static About {
         &ABOUT
-    }
-    fn version(&self) -> usize {
-        match (self.variant, self.reading) {
-            (Variant::Midpoint, Reading::Corrected) => 0,
-            (Variant::Interior, Reading::Corrected) => 1,
-            (Variant::Midpoint, Reading::Printed) => 2,
-            (Variant::Interior, Reading::Printed) => 3,
-        }
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
     }
     fn inputs(&self) -> Vec<Param> {
         let centre = "-100000..100000";
@@ -250,6 +240,9 @@ impl Lesson for Circle {
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
+    }
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         circle_read(

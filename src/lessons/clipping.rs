@@ -68,6 +68,7 @@ const ABOUT: About = About {
     section: "1.8",
     title: "Rasterization-time clipping",
     resizable: true,
+    listed_by: &["variant"],
     versions: &[
         Version {
             caption: "Algorithm 1.1, unclipped (§1.4.1)",
@@ -92,12 +93,6 @@ const ABOUT: About = About {
 impl Lesson for Clipping {
     fn about(&self) -> &'static About {
         &ABOUT
-    }
-    fn version(&self) -> usize {
-        match self.clip {
-            Clip::Naive => 0,
-            Clip::Screen => 1,
-        }
     }
     fn params(&self) -> Vec<Param> {
         let mut p = self.inputs.params();

@@ -70,6 +70,7 @@ const ABOUT: About = About {
     section: "1.4.1",
     title: "DDA line drawing",
     resizable: true,
+    listed_by: &[],
     versions: &[Version {
         caption: "Algorithm 1.1 — basic DDA",
         listing: &LISTING,

@@ -112,6 +112,7 @@ const ABOUT: About = About {
     section: "1.7",
     title: "Fog",
     resizable: true,
+    listed_by: &["law"],
     versions: &[
         Version {
             caption: "§1.7 — fog, f = (end − z) ÷ (end − start)",
@@ -155,9 +156,6 @@ impl DepthLesson for Fog {
 impl Lesson for Fog {
     fn about(&self) -> &'static About {
         &ABOUT
-    }
-    fn version(&self) -> usize {
-        LAWS.iter().position(|&l| l == self.law).unwrap_or(0)
     }
     fn params(&self) -> Vec<Param> {
         let mut own = vec![Param::choice(

@@ -84,6 +84,7 @@ const ABOUT: About = About {
     section: "1.6.2",
     title: "Polynomials by forward differences",
     resizable: true,
+    listed_by: &[],
     versions: &[Version {
         caption: "§1.6.2 — a cubic by forward differences",
         listing: &LISTING,
@@ -102,9 +103,6 @@ const ABOUT: About = About {
 impl Lesson for ForwardDiff {
     fn about(&self) -> &'static About {
         &ABOUT
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
     }
     fn inputs(&self) -> Vec<Param> {
         let coef = "-1e6..1e6";
@@ -149,6 +147,9 @@ impl Lesson for ForwardDiff {
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
+    }
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         forward_diff(self.cubic, self.xs, self.xe, self.screen(), &mut trace);

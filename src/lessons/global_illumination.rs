@@ -437,6 +437,7 @@ const ABOUT: About = About {
     section: "2.6.4",
     title: "Global illumination: diffuse bounces",
     resizable: false,
+    listed_by: &["distribution"],
     versions: &[
         Version {
             caption: "§2.6.4 — the light from other surfaces, by secondary rays",
@@ -469,12 +470,6 @@ const ABOUT: About = About {
 impl Lesson for GlobalIllumination {
     fn about(&self) -> &'static About {
         &ABOUT
-    }
-    fn version(&self) -> usize {
-        match self.dist {
-            Distribution::Cosine => 0,
-            Distribution::Uniform => 1,
-        }
     }
     fn inputs(&self) -> Vec<Param> {
         vec![

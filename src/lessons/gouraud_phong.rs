@@ -140,6 +140,7 @@ const ABOUT: About = About {
     section: "1.7",
     title: "Gouraud vs Phong shading",
     resizable: true,
+    listed_by: &["renormalise"],
     versions: &[
         Version {
             caption: "§1.7 — Gouraud (per vertex) and Phong (per fragment) shading",
@@ -166,12 +167,6 @@ const ABOUT: About = About {
 impl Lesson for GouraudPhong {
     fn about(&self) -> &'static About {
         &ABOUT
-    }
-    fn version(&self) -> usize {
-        usize::from(!self.renormalise)
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
     }
     fn inputs(&self) -> Vec<Param> {
         let unit = "0..1";
@@ -248,6 +243,9 @@ impl Lesson for GouraudPhong {
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
+    }
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         let light = self.lighting();

@@ -86,6 +86,7 @@ const ABOUT: About = About {
     section: "1.4.2",
     title: "DDA grid walking",
     resizable: true,
+    listed_by: &[],
     versions: &[Version {
         caption: "Algorithm 1.1 with line 16 replaced (§1.4.2), corrected",
         listing: &LISTING,

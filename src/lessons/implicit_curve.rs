@@ -154,6 +154,7 @@ const ABOUT: About = About {
     section: "1.6.3",
     title: "Implicit curves",
     resizable: true,
+    listed_by: &["curve"],
     versions: &[
 Version { caption: "§1.6.3 — following b²x² + a²y² − a²b² = 0, x and y measured from the centre", listing: &LISTING },
 Version { caption: "§1.6.3 — following x² + y² − r² = 0, x and y measured from the centre", listing: &LISTING },
@@ -183,12 +184,6 @@ Version { caption: "§1.6.3 — following (x² + y²)² − 2c²(x² − y²) �
 impl Lesson for ImplicitCurve {
     fn about(&self) -> &'static About {
         &ABOUT
-    }
-    fn version(&self) -> usize {
-        CURVES.iter().position(|&c| c == self.curve).unwrap_or(0)
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
     }
     fn inputs(&self) -> Vec<Param> {
         let size = "0..1000";
@@ -259,6 +254,9 @@ impl Lesson for ImplicitCurve {
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
+    }
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         implicit_curve(self.shape(), self.centre, self.screen(), &mut trace);

@@ -253,6 +253,7 @@ const ABOUT: About = About {
     section: "2.4",
     title: "Inverse mapping and barycentrics",
     resizable: true,
+    listed_by: &["shape"],
     versions: &[
 Version { caption: "§2.4.2 — inverse triangle mapping (barycentrics)", listing: &TRIANGLE },
 Version { caption: "§2.4.1 — inverse sphere mapping", listing: &SPHERE },
@@ -275,12 +276,6 @@ Version { caption: "§2.4.1 — inverse sphere mapping", listing: &SPHERE },
 impl Lesson for InverseMapping {
     fn about(&self) -> &'static About {
         &ABOUT
-    }
-    fn version(&self) -> usize {
-        usize::from(self.shape == "sphere")
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
     }
     fn inputs(&self) -> Vec<Param> {
         let coord = "-1e6..1e6";
@@ -368,6 +363,9 @@ impl Lesson for InverseMapping {
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
+    }
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         if self.shape == "sphere" {

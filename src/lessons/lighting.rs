@@ -327,6 +327,7 @@ const ABOUT: About = About {
     section: "2.5",
     title: "Lighting models",
     resizable: true,
+    listed_by: &[],
     versions: &[Version {
         caption: "§2.5 — direct illumination: ambient, diffuse, specular",
         listing: &LISTING,
@@ -349,9 +350,6 @@ const ABOUT: About = About {
 impl Lesson for Lighting {
     fn about(&self) -> &'static About {
         &ABOUT
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
     }
     fn inputs(&self) -> Vec<Param> {
         let unit = "0..1";
@@ -470,6 +468,9 @@ impl Lesson for Lighting {
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
+    }
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
     }
     /// The sphere's image; right of it (when there is room), the plot of the terms.
     fn grid_columns(&self) -> i64 {

@@ -332,10 +332,19 @@ impl<T: Default> Defaults for T {
 pub trait Lesson: Defaults {
     /// The lesson's fixed facts: id, section, title, listings and notes.
     fn about(&self) -> &'static About;
-    /// Which of [`About::versions`] the current inputs show (a variant's listing); the first
-    /// by default.
+    /// Which of [`About::versions`] the current inputs show (a variant's listing): by default,
+    /// the one the values of [`About::listed_by`] pick.
     fn version(&self) -> usize {
-        0
+        let params = self.params();
+        let (mut version, mut place) = (0, 1);
+        for name in self.about().listed_by {
+            let chosen = params.iter().find(|p| p.name == *name).map(|p| &p.value);
+            if let Some(ParamValue::Choice { value, options }) = chosen {
+                version += place * options.iter().position(|o| o == value).unwrap_or(0);
+                place *= options.len();
+            }
+        }
+        version
     }
 
     /// The id used on the command line and in permalinks (`dda-line`).

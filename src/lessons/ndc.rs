@@ -256,6 +256,7 @@ const ABOUT: About = About {
     section: "1.2",
     title: "Normalized device coordinates",
     resizable: true,
+    listed_by: &["convention"],
     versions: &[
         Version {
             caption: "§1.2 — NDC to device, ends on the screen's edges (corrected)",
@@ -296,12 +297,6 @@ impl Lesson for Ndc {
     fn about(&self) -> &'static About {
         &ABOUT
     }
-    fn version(&self) -> usize {
-        usize::from(self.convention == "edges")
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
-    }
     fn inputs(&self) -> Vec<Param> {
         vec![
             Param::num("xn", self.p[0], "-1e6..1e6", "x of the point, in normalized device coordinates"),
@@ -323,6 +318,9 @@ impl Lesson for Ndc {
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
+    }
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         let screen = self.screen();

@@ -107,6 +107,7 @@ const ABOUT: About = About {
     section: "1.6.1",
     title: "Perspective-correct interpolation",
     resizable: true,
+    listed_by: &[],
     versions: &[Version {
         caption: "§1.6.1 — hyperbolic interpolation along a line",
         listing: &LISTING,
@@ -127,9 +128,6 @@ const ABOUT: About = About {
 impl Lesson for Perspective {
     fn about(&self) -> &'static About {
         &ABOUT
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
     }
     fn inputs(&self) -> Vec<Param> {
         const DOCS: [[&str; 4]; 2] = [
@@ -177,6 +175,9 @@ impl Lesson for Perspective {
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
+    }
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         perspective_line(self.point(0), self.point(1), self.screen(), &mut trace);

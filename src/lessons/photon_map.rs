@@ -332,6 +332,7 @@ const ABOUT: About = About {
     section: "2.7",
     title: "Photon mapping and caustics",
     resizable: false,
+    listed_by: &[],
     versions: &[Version {
         caption: "§2.7 — photons from the light, through glass, onto the floor",
         listing: &LISTING,

@@ -112,6 +112,7 @@ const ABOUT: About = About {
     section: "1.5",
     title: "Polygon fill with an edge table",
     resizable: true,
+    listed_by: &[],
     versions: &[Version {
         caption: "§1.5 — edge-table scanline fill (even-odd)",
         listing: &LISTING,
@@ -127,9 +128,6 @@ const ABOUT: About = About {
 impl Lesson for PolygonFill {
     fn about(&self) -> &'static About {
         &ABOUT
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
     }
     fn inputs(&self) -> Vec<Param> {
         vec![Param::points(
@@ -148,6 +146,9 @@ impl Lesson for PolygonFill {
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
+    }
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         polygon_fill(&self.points, self.screen(), &mut trace);

@@ -92,6 +92,7 @@ const ABOUT: About = About {
     section: "2.3.3",
     title: "Ray–box (AABB) intersection",
     resizable: true,
+    listed_by: &[],
     versions: &[
         Version {
             caption: "§2.3.3 — ray–AABB by slabs (corrected)",

@@ -205,6 +205,7 @@ const ABOUT: About = About {
     section: "2.2",
     title: "Primary rays and projections",
     resizable: true,
+    listed_by: &["projection"],
     versions: &[
         Version {
             caption: "§2.2 — perspective rays",
@@ -233,16 +234,6 @@ const ABOUT: About = About {
 impl Lesson for RayGeneration {
     fn about(&self) -> &'static About {
         &ABOUT
-    }
-    fn version(&self) -> usize {
-        match self.projection {
-            Projection::Perspective => 0,
-            Projection::FishEye => 1,
-            Projection::Cylindrical => 2,
-        }
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
     }
     fn inputs(&self) -> Vec<Param> {
         vec![
@@ -298,6 +289,9 @@ impl Lesson for RayGeneration {
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
+    }
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         self.render(self.screen(), self.pixel, &mut trace);

@@ -86,6 +86,7 @@ const ABOUT: About = About {
     section: "2.3.1",
     title: "Ray–plane intersection",
     resizable: true,
+    listed_by: &[],
     versions: &[Version {
         caption: "§2.3.1 — ray–plane intersection",
         listing: &LISTING,

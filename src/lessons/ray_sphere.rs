@@ -84,6 +84,7 @@ const ABOUT: About = About {
     section: "2.3.2",
     title: "Ray–sphere intersection",
     resizable: true,
+    listed_by: &[],
     versions: &[
         Version {
             caption: "Algorithm 2.1 — ray–sphere intersection (corrected)",

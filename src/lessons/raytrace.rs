@@ -211,6 +211,7 @@ const ABOUT: About = About {
     section: "2.6",
     title: "Ray tracing: shadows, mirrors, glass",
     resizable: false,
+    listed_by: &[],
     versions: &[Version { caption: "§2.6 — recursive ray tracing", listing: &LISTING }],
     notes: &[
         "Left, the image (one ray tree per pixel); right, the scene seen from above (z \

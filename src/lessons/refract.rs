@@ -150,6 +150,7 @@ const ABOUT: About = About {
     section: "2.6.3",
     title: "Refraction (Snell's law)",
     resizable: true,
+    listed_by: &[],
     versions: &[
         Version {
             caption: "§2.6.3 — the transmitted ray, corrected",

@@ -380,6 +380,7 @@ const ABOUT: About = About {
     section: "2.8",
     title: "Sub-, super- and importance sampling",
     resizable: false,
+    listed_by: &["method"],
     versions: &[
         Version {
             caption: "§2.8 — one ray per pixel",
@@ -411,9 +412,6 @@ const ABOUT: About = About {
 impl Lesson for Sampling {
     fn about(&self) -> &'static About {
         &ABOUT
-    }
-    fn version(&self) -> usize {
-        METHODS.iter().position(|&m| m == self.method).unwrap_or(0)
     }
     fn inputs(&self) -> Vec<Param> {
         let mut p = vec![Param::choice(

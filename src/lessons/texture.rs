@@ -201,6 +201,7 @@ const ABOUT: About = About {
     section: "1.7",
     title: "Texture mapping and mip-maps",
     resizable: true,
+    listed_by: &[],
     versions: &[Version {
         caption: "§1.7 — texture mapping in perspective",
         listing: &LISTING,
@@ -225,9 +226,6 @@ const ABOUT: About = About {
 impl Lesson for Texture {
     fn about(&self) -> &'static About {
         &ABOUT
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
     }
     fn inputs(&self) -> Vec<Param> {
         let o = self.options;
@@ -324,6 +322,9 @@ impl Lesson for Texture {
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
+    }
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
     }
     /// The floor; right of it, the texture panel, which has texels, not pixels.
     fn grid_columns(&self) -> i64 {

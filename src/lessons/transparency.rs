@@ -179,6 +179,7 @@ const ABOUT: About = About {
     section: "1.7",
     title: "Transparency",
     resizable: true,
+    listed_by: &["order"],
     versions: &[
         Version {
             caption: "§1.7 — transparency: opaque first, then far to near",
@@ -218,13 +219,6 @@ impl DepthLesson for Transparency {
 impl Lesson for Transparency {
     fn about(&self) -> &'static About {
         &ABOUT
-    }
-    fn version(&self) -> usize {
-        match self.method {
-            Method::Sorted => 0,
-            Method::Unsorted => 1,
-            Method::PerPixel => 2,
-        }
     }
     fn outline_overdraw(&self) -> bool {
         false

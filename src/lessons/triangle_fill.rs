@@ -146,6 +146,7 @@ const ABOUT: About = About {
     section: "1.5",
     title: "Triangle fill (double DDA)",
     resizable: true,
+    listed_by: &[],
     versions: &[Version {
         caption: "Algorithm 1.2 — double-DDA triangle fill",
         listing: &LISTING,
@@ -165,9 +166,6 @@ const ABOUT: About = About {
 impl Lesson for TriangleFill {
     fn about(&self) -> &'static About {
         &ABOUT
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
     }
     fn inputs(&self) -> Vec<Param> {
         const DOCS: [(&str, &str, &str); 4] = [
@@ -229,6 +227,9 @@ impl Lesson for TriangleFill {
     }
     fn screen(&self) -> Screen {
         Screen::new(self.width, self.height)
+    }
+    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+        Some((&mut self.width, &mut self.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         let screen = self.screen();

@@ -92,6 +92,7 @@ const ABOUT: About = About {
     section: "1.7",
     title: "Depth buffer",
     resizable: true,
+    listed_by: &[],
     versions: &[Version {
         caption: "§1.7 — depth buffering (z-buffering)",
         listing: &LISTING,
