@@ -379,20 +379,8 @@ fn render(args: &[String]) -> Result<Command, String> {
                         .map_err(|_| format!("--step {value}: expected a whole number ≥ 0"))?,
                 )
             }
-            "cell" => {
-                cell = value
-                    .parse::<f64>()
-                    .ok()
-                    .filter(|c| (2.0..=200.0).contains(c))
-                    .ok_or_else(|| format!("--cell {value}: expected a number in 2..200"))?
-            }
-            "scale" => {
-                scale = value
-                    .parse::<f64>()
-                    .ok()
-                    .filter(|s| (0.25..=8.0).contains(s))
-                    .ok_or_else(|| format!("--scale {value}: expected a number in 0.25..8"))?
-            }
+            "cell" => cell = number_in("cell", &value, 2.0, 200.0)?,
+            "scale" => scale = number_in("scale", &value, 0.25, 8.0)?,
             _ => out = Some(value),
         }
     }
@@ -420,6 +408,15 @@ fn render(args: &[String]) -> Result<Command, String> {
         path,
         contents,
     })
+}
+
+/// The number given to option `--{flag}`, which must lie in `lo..=hi`.
+fn number_in(flag: &str, value: &str, lo: f64, hi: f64) -> Result<f64, String> {
+    value
+        .parse::<f64>()
+        .ok()
+        .filter(|v| (lo..=hi).contains(v))
+        .ok_or_else(|| format!("--{flag} {value}: expected a number in {lo}..{hi}"))
 }
 
 /// The PNG of one step: written by the native command line only (the web build has no PNG

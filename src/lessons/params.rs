@@ -228,18 +228,7 @@ pub fn parse_numbers(
     }
     parts
         .iter()
-        .map(|t| {
-            let v = parse_num(name, t)?;
-            if range.contains(&v) {
-                Ok(v)
-            } else {
-                Err(format!(
-                    "{name}: {v} is outside {}..{}",
-                    range.start(),
-                    range.end()
-                ))
-            }
-        })
+        .map(|t| parse_num_in(name, t, *range.start(), *range.end()))
         .collect()
 }
 

@@ -161,30 +161,14 @@ impl Value {
             Self::Num(v) => num_json(*v),
             Self::Bool(v) => json!(v),
             Self::Text(v) => json!(v),
-            Self::Vector { labels, values } => {
-                let map: Map<String, Json> = labels
-                    .iter()
-                    .zip(values)
-                    .map(|(label, v)| ((*label).to_owned(), num_json(*v)))
-                    .collect();
-                Json::Object(map)
-            }
+            Self::Vector { labels, values } => labelled(labels, values),
             Self::Pixel(x, y) => json!([x, y]),
             Self::Tie(v) => num_json(*v),
             Self::Pixels(list) => Json::Array(list.iter().map(|(x, y)| json!([x, y])).collect()),
             Self::Numbers(list) => Json::Array(list.iter().map(|v| num_json(*v)).collect()),
-            Self::Table { columns, rows } => Json::Array(
-                rows.iter()
-                    .map(|row| {
-                        let map: Map<String, Json> = columns
-                            .iter()
-                            .zip(row)
-                            .map(|(c, v)| ((*c).to_owned(), num_json(*v)))
-                            .collect();
-                        Json::Object(map)
-                    })
-                    .collect(),
-            ),
+            Self::Table { columns, rows } => {
+                Json::Array(rows.iter().map(|row| labelled(columns, row)).collect())
+            }
         }
     }
 }
@@ -196,6 +180,16 @@ pub fn num_json(v: f64) -> Json {
     } else {
         json!(v.to_string())
     }
+}
+
+/// Numbers under their labels, as a JSON object (a vector's components, a table's row).
+fn labelled(labels: &[&str], values: &[f64]) -> Json {
+    let map: Map<String, Json> = labels
+        .iter()
+        .zip(values)
+        .map(|(label, v)| ((*label).to_owned(), num_json(*v)))
+        .collect();
+    Json::Object(map)
 }
 
 /// One named variable of a step.
