@@ -2,7 +2,7 @@
 
 use glam::DVec3;
 
-use super::ray_inputs::{dragged, RayLesson, Target, Vec3Input};
+use super::ray_inputs::{dragged, vec3_input, RayLesson, Target, Vec3Input};
 use super::{fixed, line, About, Handle, ListingLine, Mark, Param, Role, Version};
 use crate::algo::rays::{ray_aabb_read, Outcome, Ray};
 use crate::algo::Reading;
@@ -48,22 +48,8 @@ pub const PRINTED: [ListingLine; 8] = {
     l
 };
 
-const MIN: Vec3Input = Vec3Input {
-    names: ["minx", "miny", "minz"],
-    docs: [
-        "the box's least x",
-        "the box's least y",
-        "the box's least z",
-    ],
-};
-const MAX: Vec3Input = Vec3Input {
-    names: ["maxx", "maxy", "maxz"],
-    docs: [
-        "the box's greatest x",
-        "the box's greatest y",
-        "the box's greatest z",
-    ],
-};
+const MIN: Vec3Input = vec3_input!(["minx", "miny", "minz"] ending "the box's least");
+const MAX: Vec3Input = vec3_input!(["maxx", "maxy", "maxz"] ending "the box's greatest");
 
 /// The ray–box lesson: a ray aimed at an [`Aabb`].
 pub type RayAabb = RayLesson<Aabb>;

@@ -44,25 +44,35 @@ impl Vec3Input {
     }
 }
 
+/// A [`Vec3Input`] of inputs `[$x, $y, $z]`, each component's meaning written from one
+/// phrase: `of "the ray's origin ro"` gives "x of the ray's origin ro", "y of …", "z of …"
+/// (the x's may add a note); `ending "the box's least"` gives "the box's least x", ….
+macro_rules! vec3_input {
+    ([$x:literal, $y:literal, $z:literal] of $what:literal $(, $note:literal)?) => {
+        $crate::lessons::ray_inputs::Vec3Input {
+            names: [$x, $y, $z],
+            docs: [
+                concat!("x of ", $what $(, " ", $note)?),
+                concat!("y of ", $what),
+                concat!("z of ", $what),
+            ],
+        }
+    };
+    ([$x:literal, $y:literal, $z:literal] ending $what:literal) => {
+        $crate::lessons::ray_inputs::Vec3Input {
+            names: [$x, $y, $z],
+            docs: [concat!($what, " x"), concat!($what, " y"), concat!($what, " z")],
+        }
+    };
+}
+pub(crate) use vec3_input;
+
 /// The ray's origin `ro`, as an input.
-pub const RAY_ORIGIN: Vec3Input = Vec3Input {
-    names: ["ox", "oy", "oz"],
-    docs: [
-        "x of the ray's origin ro",
-        "y of the ray's origin ro",
-        "z of the ray's origin ro",
-    ],
-};
+pub const RAY_ORIGIN: Vec3Input = vec3_input!(["ox", "oy", "oz"] of "the ray's origin ro");
 
 /// The ray's direction `rd`, as an input.
-pub const RAY_DIR: Vec3Input = Vec3Input {
-    names: ["dx", "dy", "dz"],
-    docs: [
-        "x of the ray's direction rd (need not be unit length)",
-        "y of the ray's direction rd",
-        "z of the ray's direction rd",
-    ],
-};
+pub const RAY_DIR: Vec3Input =
+    vec3_input!(["dx", "dy", "dz"] of "the ray's direction rd", "(need not be unit length)");
 
 /// A dragged position in the cross-section, rounded to hundredths; its z stays.
 pub fn dragged(to: [f64; 2], z: f64) -> Option<DVec3> {

@@ -2,7 +2,7 @@
 
 use glam::DVec3;
 
-use super::ray_inputs::{dragged, num, xy, RayLesson, Target, Vec3Input};
+use super::ray_inputs::{dragged, num, vec3_input, xy, RayLesson, Target, Vec3Input};
 use super::{fixed, line, About, Handle, ListingLine, Mark, Param, Role, Version};
 use crate::algo::rays::{ray_plane, Outcome, Ray};
 use crate::algo::Reading;
@@ -42,22 +42,8 @@ pub const LISTING: [ListingLine; 7] = [
     line(7, 0, "return t"),
 ];
 
-const POINT: Vec3Input = Vec3Input {
-    names: ["px", "py", "pz"],
-    docs: [
-        "x of a point on the plane",
-        "y of a point on the plane",
-        "z of a point on the plane",
-    ],
-};
-const NORMAL: Vec3Input = Vec3Input {
-    names: ["nx", "ny", "nz"],
-    docs: [
-        "x of the plane's normal n (any length)",
-        "y of the plane's normal n",
-        "z of the plane's normal n",
-    ],
-};
+const POINT: Vec3Input = vec3_input!(["px", "py", "pz"] of "a point on the plane");
+const NORMAL: Vec3Input = vec3_input!(["nx", "ny", "nz"] of "the plane's normal n", "(any length)");
 
 /// The ray–plane lesson: a ray aimed at a [`Plane`].
 pub type RayPlane = RayLesson<Plane>;

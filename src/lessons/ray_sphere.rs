@@ -3,7 +3,7 @@
 use glam::DVec3;
 
 use super::params::parse_num;
-use super::ray_inputs::{dragged, num, xy, RayLesson, Target, Vec3Input};
+use super::ray_inputs::{dragged, num, vec3_input, xy, RayLesson, Target, Vec3Input};
 use super::{fixed, line, About, Handle, ListingLine, Mark, Param, Role, Version};
 use crate::algo::rays::{ray_sphere_read, Outcome, Ray};
 use crate::algo::Reading;
@@ -46,14 +46,7 @@ pub const PRINTED: [ListingLine; 12] = {
     l
 };
 
-const CENTRE: Vec3Input = Vec3Input {
-    names: ["cx", "cy", "cz"],
-    docs: [
-        "x of the sphere's centre c",
-        "y of the sphere's centre c",
-        "z of the sphere's centre c",
-    ],
-};
+const CENTRE: Vec3Input = vec3_input!(["cx", "cy", "cz"] of "the sphere's centre c");
 /// The radius's range, as `r`'s input writes it.
 const RADIUS: &str = "0..1e6";
 

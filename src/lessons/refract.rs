@@ -3,7 +3,7 @@
 use glam::DVec3;
 
 use super::params::{parse_num_in, unknown_input};
-use super::ray_inputs::{dragged, frame_and_run, xy, Frame, Vec3Input};
+use super::ray_inputs::{dragged, frame_and_run, vec3_input, xy, Frame, Vec3Input};
 use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::refract::{refract_read, Bent};
 use crate::trace::{Recorder, Step, Value};
@@ -74,22 +74,8 @@ pub const PRINTED: [ListingLine; 7] = {
     l
 };
 
-const EYE: Vec3Input = Vec3Input {
-    names: ["ex", "ey", "ez"],
-    docs: [
-        "x of e, the direction toward the eye",
-        "y of e, the direction toward the eye",
-        "z of e, the direction toward the eye",
-    ],
-};
-const NORMAL: Vec3Input = Vec3Input {
-    names: ["nx", "ny", "nz"],
-    docs: [
-        "x of the surface normal n",
-        "y of the surface normal n",
-        "z of the surface normal n",
-    ],
-};
+const EYE: Vec3Input = vec3_input!(["ex", "ey", "ez"] of "e, the direction toward the eye");
+const NORMAL: Vec3Input = vec3_input!(["nx", "ny", "nz"] of "the surface normal n");
 /// The indices' range, as their inputs write it.
 const INDEX: &str = "0.01..100";
 /// What `listing=printed` changes.
