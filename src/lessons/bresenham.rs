@@ -1,7 +1,10 @@
 //! Lesson `bresenham`: §1.6.4, the DDA with integers only, in both of the booklet's forms.
 
 use super::params::{parse_choice, parse_int, unknown_input};
-use super::{fixed, join, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
+use super::{
+    fixed, join, line, step_pixel_mark, About, Handle, Lesson, ListingLine, Mark, Param, Role,
+    Version,
+};
 use crate::algo::bresenham::{bresenham, Variant, MAX_COORD};
 use crate::algo::dda_line::{dda_line, line_point};
 use crate::algo::Screen;
@@ -205,16 +208,8 @@ impl Lesson for Bresenham {
         let at = |p: (i64, i64)| [p.0 as f64, p.1 as f64];
         // Named as the listing names the ends ("Δy = p2_y − p1_y"): p1 the first given.
         vec![
-            Handle {
-                name: "p1",
-                at: at(self.p0),
-                rgb: [0.9, 0.15, 0.1],
-            },
-            Handle {
-                name: "p2",
-                at: at(self.p1),
-                rgb: [0.1, 0.3, 0.95],
-            },
+            Handle::new("p1", at(self.p0), [0.9, 0.15, 0.1]),
+            Handle::new("p2", at(self.p1), [0.1, 0.3, 0.95]),
         ]
     }
     fn drag(&mut self, index: usize, to: [f64; 2]) {
@@ -273,9 +268,7 @@ impl Lesson for Bresenham {
         if self.float {
             marks.extend(self.float_marks());
         }
-        if let Some(Value::Pixel(x, y)) = step.var("pixel") {
-            marks.push(Mark::PixelOutline { x: *x, y: *y });
-        }
+        marks.extend(step_pixel_mark(step));
         marks
     }
 }

@@ -258,16 +258,8 @@ impl Lesson for Circle {
     fn handles(&self) -> Vec<Handle> {
         let (cx, cy) = (self.centre.0 as f64, self.centre.1 as f64);
         vec![
-            Handle {
-                name: "centre",
-                at: [cx, cy],
-                rgb: [0.6, 0.6, 0.6],
-            },
-            Handle {
-                name: "(−r, 0)",
-                at: [cx - self.r as f64, cy],
-                rgb: [0.902, 0.624, 0.0],
-            },
+            Handle::new("centre", [cx, cy], [0.6, 0.6, 0.6]),
+            Handle::new("(−r, 0)", [cx - self.r as f64, cy], [0.902, 0.624, 0.0]),
         ]
     }
     fn drag(&mut self, index: usize, to: [f64; 2]) {

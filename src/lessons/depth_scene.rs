@@ -8,7 +8,10 @@
 use std::borrow::Cow;
 
 use super::params::{parse_numbers, screen_params, set_screen};
-use super::{full_view_factor, full_view_of, upscale_corners, FullView, Handle, Mark, Param, Role};
+use super::{
+    full_view_factor, full_view_of, step_pixel_mark, upscale_corners, FullView, Handle, Mark,
+    Param, Role,
+};
 use crate::algo::zbuffer::DepthTriangle;
 use crate::algo::Screen;
 use crate::trace::{Fragment, Recorder, Step, Value};
@@ -135,11 +138,7 @@ impl<const N: usize> DepthScene<N> {
     pub fn handles(&self) -> Vec<Handle> {
         self.shown()
             .flat_map(|(t, c)| {
-                (0..3).map(move |i| Handle {
-                    name: t.handles[i],
-                    at: [c[i][0], c[i][1]],
-                    rgb: t.rgb,
-                })
+                (0..3).map(move |i| Handle::new(t.handles[i], [c[i][0], c[i][1]], t.rgb))
             })
             .collect()
     }
@@ -245,9 +244,7 @@ pub fn marks<'a>(
         .into_iter()
         .flat_map(|(name, c)| each(name, &c, current == Some(name)))
         .collect();
-    if let Some(Value::Pixel(x, y)) = step.var("pixel") {
-        marks.push(Mark::PixelOutline { x: *x, y: *y });
-    }
+    marks.extend(step_pixel_mark(step));
     marks
 }
 

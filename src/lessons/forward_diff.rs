@@ -1,7 +1,9 @@
 //! Lesson `forward-diff`: §1.6.2, a cubic plotted by forward differences.
 
 use super::params::{parse_coord, parse_int, unknown_input};
-use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
+use super::{
+    fixed, line, step_pixel_mark, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
+};
 use crate::algo::forward_diff::{forward_diff, Cubic};
 use crate::algo::Screen;
 use crate::trace::{Step, Trace, Value};
@@ -159,16 +161,8 @@ impl Lesson for ForwardDiff {
         let x0 = self.xs as f64;
         let x1 = (self.xe - 1) as f64;
         vec![
-            Handle {
-                name: "y(xs)",
-                at: [x0, self.cubic.at(x0)],
-                rgb: [0.8, 0.475, 0.655],
-            },
-            Handle {
-                name: "y(xe − 1)",
-                at: [x1, self.cubic.at(x1)],
-                rgb: [0.8, 0.475, 0.655],
-            },
+            Handle::new("y(xs)", [x0, self.cubic.at(x0)], [0.8, 0.475, 0.655]),
+            Handle::new("y(xe − 1)", [x1, self.cubic.at(x1)], [0.8, 0.475, 0.655]),
         ]
     }
     fn drag(&mut self, index: usize, to: [f64; 2]) {
@@ -226,9 +220,7 @@ impl Lesson for ForwardDiff {
                 role: Role::Current,
             });
         }
-        if let Some(Value::Pixel(x, y)) = step.var("pixel") {
-            marks.push(Mark::PixelOutline { x: *x, y: *y });
-        }
+        marks.extend(step_pixel_mark(step));
         marks
     }
 }

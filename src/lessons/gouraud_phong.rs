@@ -5,8 +5,8 @@ use glam::DVec3;
 
 use super::params::{parse_choice, parse_color, parse_int, parse_num_in, unknown_input};
 use super::{
-    fixed, full_view_factor, full_view_of, line, About, FullView, Handle, Lesson, ListingLine,
-    Mark, Param, Role, Version,
+    fixed, full_view_factor, full_view_of, line, step_pixel_mark, About, FullView, Handle, Lesson,
+    ListingLine, Mark, Param, Role, Version,
 };
 use crate::algo::shading::{gouraud, phong, sphere_mesh, Lighting, Vertex};
 use crate::algo::Screen;
@@ -355,9 +355,7 @@ impl Lesson for GouraudPhong {
                 }
             }
         }
-        if let Some(Value::Pixel(x, y)) = step.var("pixel") {
-            marks.push(Mark::PixelOutline { x: *x, y: *y });
-        }
+        marks.extend(step_pixel_mark(step));
         marks
     }
 }

@@ -266,41 +266,21 @@ impl Lesson for ImplicitCurve {
         let (cx, cy) = (self.centre.0 as f64, self.centre.1 as f64);
         let grey = [0.6, 0.6, 0.6];
         let orange = [0.902, 0.624, 0.0];
-        let mut h = vec![Handle {
-            name: "centre",
-            at: [cx, cy],
-            rgb: grey,
-        }];
+        let mut h = vec![Handle::new("centre", [cx, cy], grey)];
         match self.curve {
-            "circle" | "squircle" => h.push(Handle {
-                name: "r",
-                at: [cx + self.r as f64, cy],
-                rgb: orange,
-            }),
+            "circle" | "squircle" => h.push(Handle::new("r", [cx + self.r as f64, cy], orange)),
             "cassini" => {
                 let reach = (self.a as f64).hypot(self.c as f64);
-                h.push(Handle {
-                    name: "a",
-                    at: [cx + reach, cy],
-                    rgb: orange,
-                });
-                h.push(Handle {
-                    name: "focus (c, 0)",
-                    at: [cx + self.c as f64, cy],
-                    rgb: [0.337, 0.706, 0.914],
-                });
+                h.push(Handle::new("a", [cx + reach, cy], orange));
+                h.push(Handle::new(
+                    "focus (c, 0)",
+                    [cx + self.c as f64, cy],
+                    [0.337, 0.706, 0.914],
+                ));
             }
             _ => {
-                h.push(Handle {
-                    name: "a",
-                    at: [cx + self.a as f64, cy],
-                    rgb: orange,
-                });
-                h.push(Handle {
-                    name: "b",
-                    at: [cx, cy + self.b as f64],
-                    rgb: orange,
-                });
+                h.push(Handle::new("a", [cx + self.a as f64, cy], orange));
+                h.push(Handle::new("b", [cx, cy + self.b as f64], orange));
             }
         }
         h

@@ -5,7 +5,9 @@ use glam::DVec3;
 
 use super::params::{parse_choice, unknown_input};
 use super::ray_inputs::dragged;
-use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
+use super::{
+    fixed, line, step_pixel_mark, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
+};
 use crate::algo::inverse::{sphere_point, Barycentric, PlaneTriangle};
 use crate::algo::Screen;
 use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
@@ -379,16 +381,12 @@ impl Lesson for InverseMapping {
         if self.shape == "sphere" {
             return vec![
                 // The hit point is the listing's p ("n ⇐ (p − c) ÷ r"), seen at its (x, y).
-                Handle {
-                    name: "p",
-                    at: self.seen,
-                    rgb: [0.941, 0.894, 0.259],
-                },
-                Handle {
-                    name: "r",
-                    at: [self.centre.x + self.radius, self.centre.y],
-                    rgb: [0.337, 0.706, 0.914],
-                },
+                Handle::new("p", self.seen, [0.941, 0.894, 0.259]),
+                Handle::new(
+                    "r",
+                    [self.centre.x + self.radius, self.centre.y],
+                    [0.337, 0.706, 0.914],
+                ),
             ];
         }
         let mut h: Vec<Handle> = ["p0", "p1", "p2"]
@@ -401,11 +399,11 @@ impl Lesson for InverseMapping {
                 rgb,
             })
             .collect();
-        h.push(Handle {
-            name: "p",
-            at: [self.p.x, self.p.y],
-            rgb: [0.941, 0.894, 0.259],
-        });
+        h.push(Handle::new(
+            "p",
+            [self.p.x, self.p.y],
+            [0.941, 0.894, 0.259],
+        ));
         h
     }
     fn drag(&mut self, index: usize, to: [f64; 2]) {
@@ -447,9 +445,7 @@ impl Lesson for InverseMapping {
                 radius: self.radius,
                 role: Role::Ideal,
             });
-            if let Some(Value::Pixel(x, y)) = step.var("pixel") {
-                marks.push(Mark::PixelOutline { x: *x, y: *y });
-            }
+            marks.extend(step_pixel_mark(step));
             return marks;
         }
         let [p0, p1, p2] = self.corners;

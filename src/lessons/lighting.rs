@@ -5,8 +5,8 @@ use glam::DVec3;
 
 use super::params::{parse_choice, parse_color, parse_num_in, unknown_input};
 use super::{
-    fixed, full_view_factor, full_view_of, line, About, FullView, Handle, Lesson, ListingLine,
-    Mark, Param, Role, Version,
+    fixed, full_view_factor, full_view_of, line, step_pixel_mark, About, FullView, Handle, Lesson,
+    ListingLine, Mark, Param, Role, Version,
 };
 use crate::algo::lighting::{
     diffuse, gaussian_as_printed, minnaert_as_printed, specular, Diffuse, Geometry, Specular,
@@ -499,16 +499,16 @@ impl Lesson for Lighting {
     fn handles(&self) -> Vec<Handle> {
         let (c, r) = self.sphere();
         vec![
-            Handle {
-                name: "light",
-                at: [c[0] + r * self.light[0], c[1] + r * self.light[1]],
-                rgb: [0.941, 0.894, 0.259],
-            },
-            Handle {
-                name: "pixel",
-                at: [self.pixel.0 as f64, self.pixel.1 as f64],
-                rgb: [0.8, 0.475, 0.655],
-            },
+            Handle::new(
+                "light",
+                [c[0] + r * self.light[0], c[1] + r * self.light[1]],
+                [0.941, 0.894, 0.259],
+            ),
+            Handle::new(
+                "pixel",
+                [self.pixel.0 as f64, self.pixel.1 as f64],
+                [0.8, 0.475, 0.655],
+            ),
         ]
     }
     fn drag(&mut self, index: usize, to: [f64; 2]) {
@@ -547,9 +547,7 @@ impl Lesson for Lighting {
                 y: self.pixel.1,
             },
         ];
-        if let Some(Value::Pixel(x, y)) = step.var("pixel") {
-            marks.push(Mark::PixelOutline { x: *x, y: *y });
-        }
+        marks.extend(step_pixel_mark(step));
         // The plot: each term along the chosen row, x from the left rim to the right.
         let (x0, x1) = (c[0] + r + 2.5, self.width as f64 - 1.5);
         let (y0, y1) = (1.0, self.height as f64 - 2.5);

@@ -111,16 +111,8 @@ impl LineInputs {
     /// given (`x0 y0`), `p2` the second (`x1 y1`), as in "Δp ⇐ p2 − p1".
     pub fn handles(&self) -> Vec<Handle> {
         vec![
-            Handle {
-                name: "p1",
-                at: self.p0,
-                rgb: self.c0,
-            },
-            Handle {
-                name: "p2",
-                at: self.p1,
-                rgb: self.c1,
-            },
+            Handle::new("p1", self.p0, self.c0),
+            Handle::new("p2", self.p1, self.c1),
         ]
     }
 

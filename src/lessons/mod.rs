@@ -66,10 +66,23 @@ pub struct FullView {
 
 /// The handle of a lesson's chosen pixel (the one whose rays or estimate are stepped first).
 pub fn pixel_handle(pixel: (i64, i64)) -> Handle {
-    Handle {
-        name: "pixel",
-        at: [pixel.0 as f64, pixel.1 as f64],
-        rgb: [0.941, 0.894, 0.259],
+    Handle::new(
+        "pixel",
+        [pixel.0 as f64, pixel.1 as f64],
+        [0.941, 0.894, 0.259],
+    )
+}
+
+/// The outline of pixel `(x, y)`.
+pub fn pixel_outline((x, y): (i64, i64)) -> Mark {
+    Mark::PixelOutline { x, y }
+}
+
+/// The outline of the pixel the step names in its variable `pixel`, if it names one.
+pub fn step_pixel_mark(step: &Step) -> Option<Mark> {
+    match step.var("pixel") {
+        Some(crate::trace::Value::Pixel(x, y)) => Some(pixel_outline((*x, *y))),
+        _ => None,
     }
 }
 
@@ -79,10 +92,7 @@ pub fn pixel_handle(pixel: (i64, i64)) -> Handle {
 pub fn beside_panel_marks(pixel: (i64, i64), image_w: i64, height: i64) -> Vec<Mark> {
     let x = image_w as f64 + 0.5;
     vec![
-        Mark::PixelOutline {
-            x: pixel.0,
-            y: pixel.1,
-        },
+        pixel_outline(pixel),
         Mark::Segment {
             from: [x, -0.5],
             to: [x, height as f64 - 0.5],
@@ -313,6 +323,13 @@ pub struct Handle {
     pub at: [f64; 2],
     /// Its colour (an end point's colour), each channel in `[0, 1]`.
     pub rgb: [f64; 3],
+}
+
+impl Handle {
+    /// The handle `name` at `at`, drawn in `rgb`.
+    pub const fn new(name: &'static str, at: [f64; 2], rgb: [f64; 3]) -> Self {
+        Self { name, at, rgb }
+    }
 }
 
 /// What [`Lesson::reset`] does: every lesson is its inputs, so its defaults are its

@@ -2,7 +2,9 @@
 //! pairs of linked axes, with the pixel-centre and pixel-edge choice (ERRATA 1–3).
 
 use super::params::{parse_choice, parse_coord, unknown_input};
-use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
+use super::{
+    fixed, line, step_pixel_mark, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
+};
 use crate::algo::{round_half_up, to_pixel, Screen};
 use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
 
@@ -497,9 +499,7 @@ impl Lesson for Ndc {
                 }
             }
         }
-        if let Some(Value::Pixel(x, y)) = step.var("pixel") {
-            marks.push(Mark::PixelOutline { x: *x, y: *y });
-        }
+        marks.extend(step_pixel_mark(step));
         marks
     }
 }

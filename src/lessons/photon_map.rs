@@ -503,16 +503,8 @@ impl Lesson for PhotonMapLesson {
     fn handles(&self) -> Vec<Handle> {
         let s = self.setup();
         vec![
-            Handle {
-                name: "light",
-                at: side(s.light),
-                rgb: [1.0, 0.85, 0.3],
-            },
-            Handle {
-                name: "sphere",
-                at: side(s.centre),
-                rgb: [0.6, 0.85, 0.95],
-            },
+            Handle::new("light", side(s.light), [1.0, 0.85, 0.3]),
+            Handle::new("sphere", side(s.centre), [0.6, 0.85, 0.95]),
             super::pixel_handle(self.pixel),
         ]
     }

@@ -1,7 +1,9 @@
 //! Lesson `polygon-fill`: §1.5, the edge-table polygon fill (even-odd).
 
 use super::params::{parse_num, unknown_input};
-use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
+use super::{
+    fixed, line, step_pixel_mark, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
+};
 use crate::algo::polygon::{polygon_fill, MAX_VERTICES};
 use crate::algo::Screen;
 use crate::trace::{Step, Trace, Value};
@@ -227,9 +229,7 @@ impl Lesson for PolygonFill {
                 });
             }
         }
-        if let Some(Value::Pixel(x, y)) = step.var("pixel") {
-            marks.push(Mark::PixelOutline { x: *x, y: *y });
-        }
+        marks.extend(step_pixel_mark(step));
         marks
     }
     fn actions(&self) -> &'static [&'static str] {

@@ -129,16 +129,8 @@ impl Target for Aabb {
     }
     fn handles(&self) -> Vec<Handle> {
         vec![
-            Handle {
-                name: "min",
-                at: [self.min.x, self.min.y],
-                rgb: [0.0, 0.620, 0.451],
-            },
-            Handle {
-                name: "max",
-                at: [self.max.x, self.max.y],
-                rgb: [0.0, 0.620, 0.451],
-            },
+            Handle::new("min", [self.min.x, self.min.y], [0.0, 0.620, 0.451]),
+            Handle::new("max", [self.max.x, self.max.y], [0.0, 0.620, 0.451]),
         ]
     }
     /// A corner dragged past the other stops at it: min ≤ max stays true.

@@ -5,8 +5,8 @@ use glam::DVec3;
 
 use super::params::{parse_choice, parse_num, unknown_input};
 use super::{
-    chosen_pixel_handle, fixed, full_view_factor, full_view_of, line, About, FullView, Lesson,
-    ListingLine, Mark, Param, Version,
+    chosen_pixel_handle, fixed, full_view_factor, full_view_of, line, pixel_outline,
+    step_pixel_mark, About, FullView, Lesson, ListingLine, Mark, Param, Version,
 };
 use crate::algo::camera::{shade, Camera, Projection};
 use crate::algo::rays::Ray;
@@ -306,13 +306,8 @@ impl Lesson for RayGeneration {
     }
     chosen_pixel_handle!(screen, clamped_pixel);
     fn marks(&self, step: &Step) -> Vec<Mark> {
-        let mut marks = vec![Mark::PixelOutline {
-            x: self.pixel.0,
-            y: self.pixel.1,
-        }];
-        if let Some(Value::Pixel(x, y)) = step.var("pixel") {
-            marks.push(Mark::PixelOutline { x: *x, y: *y });
-        }
+        let mut marks = vec![pixel_outline(self.pixel)];
+        marks.extend(step_pixel_mark(step));
         marks
     }
 }

@@ -181,16 +181,12 @@ pub(crate) use frame_and_run;
 /// The ray's two handles: its origin and the tip of `rd` (one unit of t along).
 fn ray_handles(ray: &Ray) -> [Handle; 2] {
     [
-        Handle {
-            name: "ro",
-            at: [ray.origin.x, ray.origin.y],
-            rgb: [0.9, 0.15, 0.1],
-        },
-        Handle {
-            name: "ro + rd",
-            at: [ray.origin.x + ray.dir.x, ray.origin.y + ray.dir.y],
-            rgb: [0.902, 0.624, 0.0],
-        },
+        Handle::new("ro", [ray.origin.x, ray.origin.y], [0.9, 0.15, 0.1]),
+        Handle::new(
+            "ro + rd",
+            [ray.origin.x + ray.dir.x, ray.origin.y + ray.dir.y],
+            [0.902, 0.624, 0.0],
+        ),
     ]
 }
 

@@ -116,16 +116,8 @@ impl Target for Plane {
             self.p.y + 2.0 * self.n.y / len,
         ];
         vec![
-            Handle {
-                name: "p",
-                at: [self.p.x, self.p.y],
-                rgb: [0.0, 0.620, 0.451],
-            },
-            Handle {
-                name: "n",
-                at: tip,
-                rgb: [0.337, 0.706, 0.914],
-            },
+            Handle::new("p", [self.p.x, self.p.y], [0.0, 0.620, 0.451]),
+            Handle::new("n", tip, [0.337, 0.706, 0.914]),
         ]
     }
     fn drag(&mut self, index: usize, to: [f64; 2]) {

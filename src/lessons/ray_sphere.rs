@@ -139,16 +139,8 @@ impl Target for Sphere {
     }
     fn handles(&self) -> Vec<Handle> {
         vec![
-            Handle {
-                name: "c",
-                at: [self.c.x, self.c.y],
-                rgb: [0.0, 0.447, 0.698],
-            },
-            Handle {
-                name: "r",
-                at: [self.c.x + self.r, self.c.y],
-                rgb: [0.337, 0.706, 0.914],
-            },
+            Handle::new("c", [self.c.x, self.c.y], [0.0, 0.447, 0.698]),
+            Handle::new("r", [self.c.x + self.r, self.c.y], [0.337, 0.706, 0.914]),
         ]
     }
     fn drag(&mut self, index: usize, to: [f64; 2]) {

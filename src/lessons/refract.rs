@@ -198,16 +198,16 @@ impl Lesson for Refract {
         let unit = |v: DVec3| unit_xy(v).unwrap_or([0.0, 1.0]);
         let (e, n) = (unit(self.e), unit(self.n));
         vec![
-            Handle {
-                name: "eye side (e)",
-                at: [O[0] + LEN * e[0], O[1] + LEN * e[1]],
-                rgb: [0.9, 0.15, 0.1],
-            },
-            Handle {
-                name: "normal (n)",
-                at: [O[0] + 3.0 * n[0], O[1] + 3.0 * n[1]],
-                rgb: [0.337, 0.706, 0.914],
-            },
+            Handle::new(
+                "eye side (e)",
+                [O[0] + LEN * e[0], O[1] + LEN * e[1]],
+                [0.9, 0.15, 0.1],
+            ),
+            Handle::new(
+                "normal (n)",
+                [O[0] + 3.0 * n[0], O[1] + 3.0 * n[1]],
+                [0.337, 0.706, 0.914],
+            ),
         ]
     }
     fn drag(&mut self, index: usize, to: [f64; 2]) {

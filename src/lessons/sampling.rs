@@ -3,8 +3,8 @@
 
 use super::params::{parse_choice, parse_int, parse_num, unknown_input};
 use super::{
-    chosen_pixel_handle, full_view_factor, full_view_of, line, About, FullView, Lesson,
-    ListingLine, Mark, Param, Role, Version,
+    chosen_pixel_handle, full_view_factor, full_view_of, line, pixel_outline, step_pixel_mark,
+    About, FullView, Lesson, ListingLine, Mark, Param, Role, Version,
 };
 use crate::algo::camera::Camera;
 use crate::algo::raytrace::{demo_camera, demo_scene, trace, Kind, Scene};
@@ -526,13 +526,8 @@ impl Lesson for Sampling {
         true
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
-        let mut marks = vec![Mark::PixelOutline {
-            x: self.pixel.0,
-            y: self.pixel.1,
-        }];
-        if let Some(Value::Pixel(x, y)) = step.var("pixel") {
-            marks.push(Mark::PixelOutline { x: *x, y: *y });
-        }
+        let mut marks = vec![pixel_outline(self.pixel)];
+        marks.extend(step_pixel_mark(step));
         // Where the chosen pixel's rays go.
         let (px, py) = self.pixel;
         let rays = self.rays_at(px, py);

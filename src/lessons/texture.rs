@@ -3,8 +3,8 @@
 
 use super::params::{parse_choice, parse_num, parse_numbers, unknown_input};
 use super::{
-    fixed, full_view_factor, full_view_of, line, upscale_corners, About, FullView, Handle, Lesson,
-    ListingLine, Mark, Param, Role, Version,
+    fixed, full_view_factor, full_view_of, line, step_pixel_mark, upscale_corners, About, FullView,
+    Handle, Lesson, ListingLine, Mark, Param, Role, Version,
 };
 use crate::algo::texture::{
     texture, Bump, Filter, Interp, MipChain, Options, Source, TexVertex, LEVEL_BLEND, LEVEL_RGB,
@@ -375,9 +375,7 @@ impl Lesson for Texture {
             to: [self.corners[2][0], self.corners[2][1]],
             role: Role::Extension,
         });
-        if let Some(Value::Pixel(x, y)) = step.var("pixel") {
-            marks.push(Mark::PixelOutline { x: *x, y: *y });
-        }
+        marks.extend(step_pixel_mark(step));
         // The texture panel: the image at one level read, one cell per texel of level 0 (a
         // texel of level k covers 2ᵏ × 2ᵏ cells), with the texels read there outlined.
         let image = matches!(

@@ -2,11 +2,13 @@
 
 use super::line_inputs::{current_point_marks, xy};
 use super::params::{parse_choice, parse_color, parse_num, unknown_input};
-use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
+use super::{
+    fixed, line, step_pixel_mark, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
+};
 use crate::algo::dda_line::line_point;
 use crate::algo::triangle::triangle;
 use crate::algo::Screen;
-use crate::trace::{Step, Trace, Value};
+use crate::trace::{Step, Trace};
 
 /// Algorithm 1.2 (lines 1–10) and the span DDA it calls (lines 11–16).
 pub const LISTING: [ListingLine; 18] = [
@@ -308,9 +310,7 @@ impl Lesson for TriangleFill {
             }
         }
         marks.extend(current_point_marks(step));
-        if let Some(Value::Pixel(x, y)) = step.var("pixel") {
-            marks.push(Mark::PixelOutline { x: *x, y: *y });
-        }
+        marks.extend(step_pixel_mark(step));
         marks
     }
 }
