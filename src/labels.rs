@@ -609,12 +609,7 @@ mod tests {
         let shown = |p: [f64; 2]| BOUNDS.contains(p);
         // An arrow to the right (on the screen too): 14 units below its middle for the figure,
         // above it for the canvas.
-        let arrow = Mark::Arrow {
-            from: [1.0, 5.0],
-            to: [5.0, 5.0],
-            label: "dx",
-            role: Role::Increment,
-        };
+        let arrow = Mark::arrow([1.0, 5.0], [5.0, 5.0], "dx", Role::Increment);
         let first = |side| {
             let (label, dot) = mark_label(&arrow, screen, shown, 4.0, side);
             assert_eq!(dot, None);

@@ -78,21 +78,20 @@ impl Lesson for AaLine {
         let steep = (p1[1] - p0[1]).abs() >= (p1[0] - p0[0]).abs();
         for s in [-0.5, 0.5] {
             let shift = if steep { [s, 0.0] } else { [0.0, s] };
-            marks.push(Mark::Segment {
-                from: [p0[0] + shift[0], p0[1] + shift[1]],
-                to: [p1[0] + shift[0], p1[1] + shift[1]],
-                role: Role::Extension,
-            });
+            marks.push(Mark::segment(
+                [p0[0] + shift[0], p0[1] + shift[1]],
+                [p1[0] + shift[0], p1[1] + shift[1]],
+                Role::Extension,
+            ));
         }
         // The aliased DDA's pixels, for comparison.
         let (a, b) = self.inputs.points();
         let mut dda: Vec<Fragment> = Vec::new();
         dda_line(a, b, self.screen(), &mut dda);
-        marks.extend(dda.iter().map(|f| Mark::Circle {
-            center: [f.x as f64, f.y as f64],
-            radius: 0.16,
-            role: Role::Ideal,
-        }));
+        marks.extend(
+            dda.iter()
+                .map(|f| Mark::circle([f.x as f64, f.y as f64], 0.16, Role::Ideal)),
+        );
         marks.extend(dda_marks(&self.inputs, step));
 
         let (Some(q), Some(dp)) = (xy(step, "q"), xy(step, "dp")) else {
@@ -107,19 +106,11 @@ impl Lesson for AaLine {
             p
         };
         if let (Some(Value::Num(lo)), Some(Value::Num(hi))) = (step.var("lo"), step.var("hi")) {
-            marks.push(Mark::Segment {
-                from: at(*lo),
-                to: at(*hi),
-                role: Role::Focus,
-            });
+            marks.push(Mark::segment(at(*lo), at(*hi), Role::Focus));
         }
         if let Some(Value::Numbers(pieces)) = step.var("pieces") {
             if let [_, cut, _] = pieces.as_slice() {
-                marks.push(Mark::Point {
-                    at: at(*cut),
-                    label: "cut",
-                    role: Role::Boundary,
-                });
+                marks.push(Mark::point(at(*cut), "cut", Role::Boundary));
             }
         }
         marks

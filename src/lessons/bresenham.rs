@@ -235,11 +235,7 @@ impl Lesson for Bresenham {
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let at = |p: (i64, i64)| [p.0 as f64, p.1 as f64];
-        let mut marks = vec![Mark::Segment {
-            from: at(self.p0),
-            to: at(self.p1),
-            role: Role::Ideal,
-        }];
+        let mut marks = vec![Mark::segment(at(self.p0), at(self.p1), Role::Ideal)];
         let steps_in_x = (self.p1.0 - self.p0.0).abs() > (self.p1.1 - self.p0.1).abs();
         if let (
             Some(Value::Int(major)),
@@ -259,11 +255,7 @@ impl Lesson for Bresenham {
             } else {
                 [minor, *major as f64]
             };
-            marks.push(Mark::Point {
-                at: q,
-                label: "a + b/Δy",
-                role: Role::Current,
-            });
+            marks.push(Mark::point(q, "a + b/Δy", Role::Current));
         }
         if self.float {
             marks.extend(self.float_marks());
@@ -287,11 +279,7 @@ impl Bresenham {
         let mut marks = Vec::with_capacity(float.len());
         for f in &float {
             let at = [f.x as f64, f.y as f64];
-            marks.push(Mark::Circle {
-                center: at,
-                radius: 0.16,
-                role: Role::Ideal,
-            });
+            marks.push(Mark::circle(at, 0.16, Role::Ideal));
             if !exact.contains(&(f.x, f.y)) {
                 marks.push(Mark::Point {
                     at,

@@ -308,21 +308,13 @@ impl Lesson for Circle {
         let reach = r + 1.5;
         let mut marks = vec![
             // The octant the walk covers: from the negative x axis to the diagonal y = −x.
-            Mark::Segment {
-                from: c,
-                to: [c[0] - reach, c[1]],
-                role: Role::Extension,
-            },
-            Mark::Segment {
-                from: c,
-                to: [c[0] - reach / 2_f64.sqrt(), c[1] + reach / 2_f64.sqrt()],
-                role: Role::Extension,
-            },
-            Mark::Circle {
-                center: c,
-                radius: r,
-                role: Role::Ideal,
-            },
+            Mark::segment(c, [c[0] - reach, c[1]], Role::Extension),
+            Mark::segment(
+                c,
+                [c[0] - reach / 2_f64.sqrt(), c[1] + reach / 2_f64.sqrt()],
+                Role::Extension,
+            ),
+            Mark::circle(c, r, Role::Ideal),
         ];
         let int = |name| match step.var(name) {
             Some(Value::Int(v)) => Some(*v as f64),
@@ -330,17 +322,13 @@ impl Lesson for Circle {
         };
         if let (Some(x), Some(y)) = (int("x"), int("y")) {
             if self.variant == Variant::Midpoint {
-                marks.push(Mark::Point {
-                    at: [c[0] + x + 0.5, c[1] + y],
-                    label: "midpoint",
-                    role: Role::Boundary,
-                });
+                marks.push(Mark::point(
+                    [c[0] + x + 0.5, c[1] + y],
+                    "midpoint",
+                    Role::Boundary,
+                ));
             }
-            marks.push(Mark::Point {
-                at: [c[0] + x, c[1] + y],
-                label: "(x, y)",
-                role: Role::Current,
-            });
+            marks.push(Mark::point([c[0] + x, c[1] + y], "(x, y)", Role::Current));
         }
         if step.line == 6 {
             if let Some(Value::Pixels(list)) = step.var("pixels") {

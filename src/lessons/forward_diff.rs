@@ -207,18 +207,14 @@ impl Lesson for ForwardDiff {
         if let (Some(Value::Int(x)), Some(y0)) = (step.var("x"), num("y0")) {
             let p = [*x as f64, y0];
             if let Some(y1) = num("y′0") {
-                marks.push(Mark::Arrow {
-                    from: p,
-                    to: [p[0] + 1.0, y0 + y1],
-                    label: "y′0",
-                    role: Role::Increment,
-                });
+                marks.push(Mark::arrow(
+                    p,
+                    [p[0] + 1.0, y0 + y1],
+                    "y′0",
+                    Role::Increment,
+                ));
             }
-            marks.push(Mark::Point {
-                at: p,
-                label: "(x, y0)",
-                role: Role::Current,
-            });
+            marks.push(Mark::point(p, "(x, y0)", Role::Current));
         }
         marks.extend(step_pixel_mark(step));
         marks

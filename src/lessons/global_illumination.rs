@@ -188,28 +188,20 @@ impl GlobalIllumination {
     /// Every pixel of a `w × h` image, untraced.
     fn image(&self, w: i64, h: i64, skip: Option<(i64, i64)>, rec: &mut impl Recorder) {
         let scene = room_scene();
-        for py in 0..h {
-            for px in 0..w {
-                if rec.is_full() {
-                    return;
-                }
-                if Some((px, py)) == skip {
-                    continue;
-                }
-                let c = Self::seen(&scene, px, py, w, h).map_or(scene.sky, |s| {
-                    estimate(&scene, &s, self.count(), self.settings(), key(px, py, w))
-                });
-                let shown = display(c);
-                rec.step(9, || {
-                    vec![("pixel", Value::Pixel(px, py)), ("colour", Value::rgb(c))]
-                });
-                rec.plot(Fragment {
-                    x: px,
-                    y: py,
-                    rgba: [shown[0], shown[1], shown[2], 1.0],
-                });
-            }
-        }
+        super::each_pixel_but(w, h, skip, rec, |rec, px, py| {
+            let c = Self::seen(&scene, px, py, w, h).map_or(scene.sky, |s| {
+                estimate(&scene, &s, self.count(), self.settings(), key(px, py, w))
+            });
+            let shown = display(c);
+            rec.step(9, || {
+                vec![("pixel", Value::Pixel(px, py)), ("colour", Value::rgb(c))]
+            });
+            rec.plot(Fragment {
+                x: px,
+                y: py,
+                rgba: [shown[0], shown[1], shown[2], 1.0],
+            });
+        });
     }
 
     /// The indirect light's luminance at `s` by [`REFERENCE_RAYS`] other rays.
@@ -352,24 +344,18 @@ impl GlobalIllumination {
                 ],
                 role: Role::Ideal,
             },
-            Mark::Label {
-                at: [PLOT_X[0], PLOT_Y[1] + 1.7],
-                text: "indirect vs rays (log)".into(),
-            },
-            Mark::Label {
-                at: [PLOT_X[0] - 0.2, PLOT_Y[0] - 0.8],
-                text: "1".into(),
-            },
-            Mark::Label {
-                at: [PLOT_X[1] - 1.2, PLOT_Y[0] - 0.8],
-                text: format!("{n}").into(),
-            },
+            Mark::label(
+                [PLOT_X[0], PLOT_Y[1] + 1.7],
+                "indirect vs rays (log)".into(),
+            ),
+            Mark::label([PLOT_X[0] - 0.2, PLOT_Y[0] - 0.8], "1".into()),
+            Mark::label([PLOT_X[1] - 1.2, PLOT_Y[0] - 0.8], format!("{n}").into()),
         ];
         if n == 0 {
-            marks.push(Mark::Label {
-                at: [PLOT_X[0] + 0.5, (PLOT_Y[0] + PLOT_Y[1]) / 2.0],
-                text: "bounces = 0: no secondary rays".into(),
-            });
+            marks.push(Mark::label(
+                [PLOT_X[0] + 0.5, (PLOT_Y[0] + PLOT_Y[1]) / 2.0],
+                "bounces = 0: no secondary rays".into(),
+            ));
             return marks;
         }
         let top = run
@@ -386,20 +372,20 @@ impl GlobalIllumination {
             }
         };
         let y = |v: f64| PLOT_Y[0] + (PLOT_Y[1] - PLOT_Y[0]) * (v / top).clamp(0.0, 1.0);
-        marks.push(Mark::Label {
-            at: [PLOT_X[0] - 1.6, PLOT_Y[1]],
-            text: format!("{top:.2}").into(),
-        });
+        marks.push(Mark::label(
+            [PLOT_X[0] - 1.6, PLOT_Y[1]],
+            format!("{top:.2}").into(),
+        ));
         if let Some(r) = reference {
-            marks.push(Mark::Segment {
-                from: [PLOT_X[0], y(r)],
-                to: [PLOT_X[1], y(r)],
-                role: Role::Extension,
-            });
-            marks.push(Mark::Label {
-                at: [PLOT_X[1] - 4.2, y(r) + 0.5],
-                text: format!("{REFERENCE_RAYS} rays").into(),
-            });
+            marks.push(Mark::segment(
+                [PLOT_X[0], y(r)],
+                [PLOT_X[1], y(r)],
+                Role::Extension,
+            ));
+            marks.push(Mark::label(
+                [PLOT_X[1] - 4.2, y(r) + 0.5],
+                format!("{REFERENCE_RAYS} rays").into(),
+            ));
         }
         let shown = &run[..upto.min(n)];
         marks.push(Mark::Polyline {
@@ -421,11 +407,7 @@ impl GlobalIllumination {
             });
         }
         if let Some((m, _)) = shown.last() {
-            marks.push(Mark::Point {
-                at: [x(shown.len() - 1), y(*m)],
-                label: "",
-                role: Role::Current,
-            });
+            marks.push(Mark::point([x(shown.len() - 1), y(*m)], "", Role::Current));
         }
         marks
     }
@@ -587,23 +569,13 @@ impl Lesson for GlobalIllumination {
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let mut marks = super::beside_panel_marks(self.pixel, W, H);
         marks.extend([
-            Mark::Circle {
-                center: DISC,
-                radius: DISC_R,
-                role: Role::Ideal,
-            },
-            Mark::Label {
-                at: [DISC[0] - DISC_R, H as f64 - 1.3],
-                text: "hemisphere over p, along n".into(),
-            },
-            Mark::Label {
-                at: [DISC[0] + DISC_R + 0.2, DISC[1]],
-                text: "t".into(),
-            },
-            Mark::Label {
-                at: [DISC[0] - 0.2, DISC[1] + DISC_R + 0.6],
-                text: "b".into(),
-            },
+            Mark::circle(DISC, DISC_R, Role::Ideal),
+            Mark::label(
+                [DISC[0] - DISC_R, H as f64 - 1.3],
+                "hemisphere over p, along n".into(),
+            ),
+            Mark::label([DISC[0] + DISC_R + 0.2, DISC[1]], "t".into()),
+            Mark::label([DISC[0] - 0.2, DISC[1] + DISC_R + 0.6], "b".into()),
         ]);
         let scene = room_scene();
         let Some((s, all)) = self.chosen(&scene) else {
@@ -628,11 +600,7 @@ impl Lesson for GlobalIllumination {
                 DISC[1] + DISC_R * smp.disc[1],
             ];
             if focus {
-                marks.push(Mark::Segment {
-                    from: DISC,
-                    to: at,
-                    role: Role::Focus,
-                });
+                marks.push(Mark::segment(DISC, at, Role::Focus));
             }
             marks.push(Mark::Dot {
                 at,
@@ -647,11 +615,7 @@ impl Lesson for GlobalIllumination {
             if focus {
                 let p = [self.pixel.0 as f64, self.pixel.1 as f64];
                 if let Some((a, b)) = clip_to_image(p, q) {
-                    marks.push(Mark::Segment {
-                        from: a,
-                        to: b,
-                        role: Role::Focus,
-                    });
+                    marks.push(Mark::segment(a, b, Role::Focus));
                 }
             }
             if smp.hit.is_some() && clip_to_image(q, q).is_some() {
@@ -666,17 +630,9 @@ impl Lesson for GlobalIllumination {
             if let Some(l) = cam.project(scene.light, W, H) {
                 let p = [self.pixel.0 as f64, self.pixel.1 as f64];
                 if let Some((a, b)) = clip_to_image(p, l) {
-                    marks.push(Mark::Segment {
-                        from: a,
-                        to: b,
-                        role: Role::Extension,
-                    });
+                    marks.push(Mark::segment(a, b, Role::Extension));
                 }
-                marks.push(Mark::Point {
-                    at: l,
-                    label: "light",
-                    role: Role::Boundary,
-                });
+                marks.push(Mark::point(l, "light", Role::Boundary));
             }
         }
         let reference = self.reference(&scene, &s);

@@ -324,10 +324,7 @@ impl Lesson for GouraudPhong {
                 });
             }
             let c = centres[which];
-            marks.push(Mark::Label {
-                at: [c[0] - 2.0, c[1] + r + 0.7],
-                text: name.into(),
-            });
+            marks.push(Mark::label([c[0] - 2.0, c[1] + r + 0.7], name.into()));
         }
         let vec2 = |name: &str| match step.var(name) {
             Some(Value::Vector { values, .. }) if values.len() >= 2 => Some([values[0], values[1]]),

@@ -122,11 +122,7 @@ impl Lesson for GridWalk {
             p
         };
         if let (Some(Value::Num(lo)), Some(Value::Num(hi))) = (step.var("lo"), step.var("hi")) {
-            marks.push(Mark::Segment {
-                from: at(*lo),
-                to: at(*hi),
-                role: Role::Focus,
-            });
+            marks.push(Mark::segment(at(*lo), at(*hi), Role::Focus));
         }
         if let Some(Value::Num(offset)) = step.var("offset") {
             if offset.is_finite() {
@@ -143,11 +139,7 @@ impl Lesson for GridWalk {
                     to,
                     role: Role::Boundary,
                 });
-                marks.push(Mark::Point {
-                    at: at(q[i] + offset),
-                    label: "crossing",
-                    role: Role::Boundary,
-                });
+                marks.push(Mark::point(at(q[i] + offset), "crossing", Role::Boundary));
             }
         }
         marks
@@ -161,16 +153,12 @@ fn extension(inputs: &LineInputs) -> Mark {
     let reach = (inputs.width.max(inputs.height) as f64) * 2.0;
     let len = d[0].hypot(d[1]);
     if !(len.is_finite() && len > 0.0) {
-        return Mark::Segment {
-            from: p0,
-            to: p1,
-            role: Role::Extension,
-        };
+        return Mark::segment(p0, p1, Role::Extension);
     }
     let u = [d[0] / len * reach, d[1] / len * reach];
-    Mark::Segment {
-        from: [p0[0] - u[0], p0[1] - u[1]],
-        to: [p1[0] + u[0], p1[1] + u[1]],
-        role: Role::Extension,
-    }
+    Mark::segment(
+        [p0[0] - u[0], p0[1] - u[1]],
+        [p1[0] + u[0], p1[1] + u[1]],
+        Role::Extension,
+    )
 }

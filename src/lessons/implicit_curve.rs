@@ -345,10 +345,10 @@ impl Lesson for ImplicitCurve {
                     if k % 2 == 0 { -0.3 } else { 0.1 },
                     if k < 2 { -0.1 } else { 0.3 },
                 ];
-                marks.push(Mark::Label {
-                    at: [at[0] + off[0], at[1] + off[1]],
-                    text: sign_label(f).into(),
-                });
+                marks.push(Mark::label(
+                    [at[0] + off[0], at[1] + off[1]],
+                    sign_label(f).into(),
+                ));
             }
             let mid = |name: &str| match name {
                 "bottom" => Some([x + 0.5, y]),
@@ -382,15 +382,8 @@ impl Lesson for ImplicitCurve {
         // The point's name goes above it and to its left: the centre handle's name sits below
         // it and to its right (where a point's own label would go), and the current point is
         // at the centre at line 1. Above-left is clear of the corner signs and the cell too.
-        marks.push(Mark::Point {
-            at: [x, y],
-            label: "",
-            role: Role::Current,
-        });
-        marks.push(Mark::Label {
-            at: [x - 1.25, y + 0.45],
-            text: "(x, y)".into(),
-        });
+        marks.push(Mark::point([x, y], "", Role::Current));
+        marks.push(Mark::label([x - 1.25, y + 0.45], "(x, y)".into()));
         if let Some(Value::Pixel(px, py)) = step.var("pixel") {
             marks.push(Mark::PixelOutline { x: *px, y: *py });
         }

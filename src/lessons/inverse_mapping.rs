@@ -440,11 +440,11 @@ impl Lesson for InverseMapping {
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let mut marks = Vec::new();
         if self.shape == "sphere" {
-            marks.push(Mark::Circle {
-                center: [self.centre.x, self.centre.y],
-                radius: self.radius,
-                role: Role::Ideal,
-            });
+            marks.push(Mark::circle(
+                [self.centre.x, self.centre.y],
+                self.radius,
+                Role::Ideal,
+            ));
             marks.extend(step_pixel_mark(step));
             return marks;
         }
@@ -455,16 +455,16 @@ impl Lesson for InverseMapping {
         });
         // The lines b1 = ½ and b2 = ½: halfway between an edge and the opposite corner.
         let mid = |a: DVec3, b: DVec3| (a + b) / 2.0;
-        marks.push(Mark::Segment {
-            from: [mid(p0, p1).x, mid(p0, p1).y],
-            to: [mid(p2, p1).x, mid(p2, p1).y],
-            role: Role::Extension,
-        });
-        marks.push(Mark::Segment {
-            from: [mid(p0, p2).x, mid(p0, p2).y],
-            to: [mid(p1, p2).x, mid(p1, p2).y],
-            role: Role::Extension,
-        });
+        marks.push(Mark::segment(
+            [mid(p0, p1).x, mid(p0, p1).y],
+            [mid(p2, p1).x, mid(p2, p1).y],
+            Role::Extension,
+        ));
+        marks.push(Mark::segment(
+            [mid(p0, p2).x, mid(p0, p2).y],
+            [mid(p1, p2).x, mid(p1, p2).y],
+            Role::Extension,
+        ));
         for (name, label) in [("e1", "e1"), ("e2", "e2")] {
             if let Some(Value::Vector { values, .. }) = step.var(name) {
                 // e is short (one over the corner's height above the edge): drawn here as
@@ -483,11 +483,7 @@ impl Lesson for InverseMapping {
             }
         }
         // Unlabelled: the handle at the same place already says "p".
-        marks.push(Mark::Point {
-            at: [self.p.x, self.p.y],
-            label: "",
-            role: Role::Current,
-        });
+        marks.push(Mark::point([self.p.x, self.p.y], "", Role::Current));
         marks
     }
 }

@@ -537,11 +537,7 @@ impl Lesson for Lighting {
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let (c, r) = self.sphere();
         let mut marks = vec![
-            Mark::Circle {
-                center: c,
-                radius: r,
-                role: Role::Ideal,
-            },
+            Mark::circle(c, r, Role::Ideal),
             Mark::PixelOutline {
                 x: self.pixel.0,
                 y: self.pixel.1,
@@ -567,19 +563,16 @@ impl Lesson for Lighting {
             points: vec![to_plot(-1.0, top), to_plot(-1.0, 0.0), to_plot(1.0, 0.0)],
             role: Role::Ideal,
         });
-        marks.push(Mark::Segment {
-            from: to_plot(-1.0, 1.0),
-            to: to_plot(1.0, 1.0),
-            role: Role::Extension,
-        });
-        marks.push(Mark::Label {
-            at: [x0 - 1.2, y0 + (y1 - y0) / top],
-            text: "1".into(),
-        });
-        marks.push(Mark::Label {
-            at: [x0, y1 + 1.0],
-            text: format!("terms along row {} (left rim → right rim)", self.pixel.1).into(),
-        });
+        marks.push(Mark::segment(
+            to_plot(-1.0, 1.0),
+            to_plot(1.0, 1.0),
+            Role::Extension,
+        ));
+        marks.push(Mark::label([x0 - 1.2, y0 + (y1 - y0) / top], "1".into()));
+        marks.push(Mark::label(
+            [x0, y1 + 1.0],
+            format!("terms along row {} (left rim → right rim)", self.pixel.1).into(),
+        ));
         if half > 0.0 {
             let mut curves: [Vec<[f64; 2]>; 4] = Default::default();
             for k in 0..=120 {
@@ -597,11 +590,11 @@ impl Lesson for Lighting {
             }
             // Where the chosen pixel sits on the row.
             let s = ((self.pixel.0 as f64 - c[0]) / r / half).clamp(-1.0, 1.0);
-            marks.push(Mark::Segment {
-                from: to_plot(s, 0.0),
-                to: to_plot(s, top),
-                role: Role::Extension,
-            });
+            marks.push(Mark::segment(
+                to_plot(s, 0.0),
+                to_plot(s, top),
+                Role::Extension,
+            ));
         }
         marks
     }

@@ -140,18 +140,14 @@ pub fn xy(step: &Step, name: &str) -> Option<[f64; 2]> {
 /// The marks every DDA-family lesson shows: the segment, `dp0` from `p1`, `q` and `dp`, and
 /// the pixels the step wrote.
 pub fn dda_marks(inputs: &LineInputs, step: &Step) -> Vec<Mark> {
-    let mut marks = vec![Mark::Segment {
-        from: inputs.p0,
-        to: inputs.p1,
-        role: Role::Ideal,
-    }];
+    let mut marks = vec![Mark::segment(inputs.p0, inputs.p1, Role::Ideal)];
     if let (Some(p1), Some(dp0)) = (xy(step, "p1"), xy(step, "dp0")) {
-        marks.push(Mark::Arrow {
-            from: p1,
-            to: [p1[0] + dp0[0], p1[1] + dp0[1]],
-            label: "dp0",
-            role: Role::StartOffset,
-        });
+        marks.push(Mark::arrow(
+            p1,
+            [p1[0] + dp0[0], p1[1] + dp0[1]],
+            "dp0",
+            Role::StartOffset,
+        ));
     }
     marks.extend(current_point_marks(step));
     match step.var("pixel").or(step.var("pixels")) {
@@ -171,18 +167,14 @@ pub fn current_point_marks(step: &Step) -> Vec<Mark> {
     };
     let mut marks = Vec::new();
     if let Some(dp) = xy(step, "dp") {
-        marks.push(Mark::Arrow {
-            from: q,
-            to: [q[0] + dp[0], q[1] + dp[1]],
-            label: "dp",
-            role: Role::Increment,
-        });
+        marks.push(Mark::arrow(
+            q,
+            [q[0] + dp[0], q[1] + dp[1]],
+            "dp",
+            Role::Increment,
+        ));
     }
-    marks.push(Mark::Point {
-        at: q,
-        label: "q",
-        role: Role::Current,
-    });
+    marks.push(Mark::point(q, "q", Role::Current));
     marks
 }
 

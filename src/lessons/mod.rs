@@ -73,6 +73,28 @@ pub fn pixel_handle(pixel: (i64, i64)) -> Handle {
     )
 }
 
+/// Every pixel of a `w × h` image, row by row from the bottom, but `skip` (the chosen pixel,
+/// whose steps came first): `each` is called with the recorder and the pixel until the
+/// recorder is full.
+pub fn each_pixel_but<R: crate::trace::Recorder>(
+    w: i64,
+    h: i64,
+    skip: Option<(i64, i64)>,
+    rec: &mut R,
+    mut each: impl FnMut(&mut R, i64, i64),
+) {
+    for py in 0..h {
+        for px in 0..w {
+            if rec.is_full() {
+                return;
+            }
+            if Some((px, py)) != skip {
+                each(rec, px, py);
+            }
+        }
+    }
+}
+
 /// The outline of pixel `(x, y)`.
 pub fn pixel_outline((x, y): (i64, i64)) -> Mark {
     Mark::PixelOutline { x, y }
@@ -93,11 +115,7 @@ pub fn beside_panel_marks(pixel: (i64, i64), image_w: i64, height: i64) -> Vec<M
     let x = image_w as f64 + 0.5;
     vec![
         pixel_outline(pixel),
-        Mark::Segment {
-            from: [x, -0.5],
-            to: [x, height as f64 - 0.5],
-            role: Role::Ideal,
-        },
+        Mark::segment([x, -0.5], [x, height as f64 - 0.5], Role::Ideal),
     ]
 }
 
@@ -180,9 +198,11 @@ pub fn depth_triangle_marks(c: &[[f64; 3]; 3], current: bool) -> Vec<Mark> {
         points: [0, 1, 2, 0].iter().map(|&i| [c[i][0], c[i][1]]).collect(),
         role: if current { Role::Focus } else { Role::Ideal },
     }];
-    marks.extend(c.iter().map(|corner| Mark::Label {
-        at: [corner[0] + 0.45, corner[1] + 0.45],
-        text: format!("z {}", corner[2]).into(),
+    marks.extend(c.iter().map(|corner| {
+        Mark::label(
+            [corner[0] + 0.45, corner[1] + 0.45],
+            format!("z {}", corner[2]).into(),
+        )
     }));
     marks
 }
@@ -312,6 +332,38 @@ pub enum Mark {
         /// Row.
         y: i64,
     },
+}
+
+impl Mark {
+    /// A [`Mark::Segment`] from `from` to `to`.
+    pub const fn segment(from: [f64; 2], to: [f64; 2], role: Role) -> Self {
+        Self::Segment { from, to, role }
+    }
+    /// A [`Mark::Point`] named `label`.
+    pub const fn point(at: [f64; 2], label: &'static str, role: Role) -> Self {
+        Self::Point { at, label, role }
+    }
+    /// A [`Mark::Arrow`] from `from` to `to`, named `label`.
+    pub const fn arrow(from: [f64; 2], to: [f64; 2], label: &'static str, role: Role) -> Self {
+        Self::Arrow {
+            from,
+            to,
+            label,
+            role,
+        }
+    }
+    /// A [`Mark::Circle`] about `center`.
+    pub const fn circle(center: [f64; 2], radius: f64, role: Role) -> Self {
+        Self::Circle {
+            center,
+            radius,
+            role,
+        }
+    }
+    /// A [`Mark::Label`] saying `text`, left-aligned at `at`.
+    pub const fn label(at: [f64; 2], text: std::borrow::Cow<'static, str>) -> Self {
+        Self::Label { at, text }
+    }
 }
 
 /// A draggable input on the canvas.

@@ -406,56 +406,28 @@ impl Lesson for Ndc {
         let surface = |n: f64, size: f64| -0.5 + (n - n0) / (n1 - n0) * size;
         let (ax_y, ax_x) = (-0.5 - AXIS_GAP, -0.5 - AXIS_GAP);
         let mut marks = vec![
-            Mark::Segment {
-                from: [-0.5, ax_y],
-                to: [w - 0.5, ax_y],
-                role: Role::Ideal,
-            },
-            Mark::Segment {
-                from: [ax_x, -0.5],
-                to: [ax_x, h - 0.5],
-                role: Role::Ideal,
-            },
-            Mark::Label {
-                at: [w - 0.4, ax_y],
-                text: "xn".into(),
-            },
-            Mark::Label {
-                at: [ax_x - 0.2, h - 0.1],
-                text: "yn".into(),
-            },
+            Mark::segment([-0.5, ax_y], [w - 0.5, ax_y], Role::Ideal),
+            Mark::segment([ax_x, -0.5], [ax_x, h - 0.5], Role::Ideal),
+            Mark::label([w - 0.4, ax_y], "xn".into()),
+            Mark::label([ax_x - 0.2, h - 0.1], "yn".into()),
         ];
         for (n, label) in self.ticks() {
             let (sx, sy) = (surface(n, w), surface(n, h));
             let (dx, dy) = (self.to_device(n, s.width), self.to_device(n, s.height));
-            marks.push(Mark::Segment {
-                from: [sx, ax_y - 0.15],
-                to: [sx, ax_y + 0.15],
-                role: Role::Ideal,
-            });
-            marks.push(Mark::Label {
-                at: [sx - 0.1, ax_y - 0.45],
-                text: label.into(),
-            });
-            marks.push(Mark::Segment {
-                from: [sx, ax_y],
-                to: [dx, -0.5],
-                role: Role::Extension,
-            });
-            marks.push(Mark::Segment {
-                from: [ax_x - 0.15, sy],
-                to: [ax_x + 0.15, sy],
-                role: Role::Ideal,
-            });
-            marks.push(Mark::Label {
-                at: [ax_x - 0.85, sy],
-                text: label.into(),
-            });
-            marks.push(Mark::Segment {
-                from: [ax_x, sy],
-                to: [-0.5, dy],
-                role: Role::Extension,
-            });
+            marks.push(Mark::segment(
+                [sx, ax_y - 0.15],
+                [sx, ax_y + 0.15],
+                Role::Ideal,
+            ));
+            marks.push(Mark::label([sx - 0.1, ax_y - 0.45], label.into()));
+            marks.push(Mark::segment([sx, ax_y], [dx, -0.5], Role::Extension));
+            marks.push(Mark::segment(
+                [ax_x - 0.15, sy],
+                [ax_x + 0.15, sy],
+                Role::Ideal,
+            ));
+            marks.push(Mark::label([ax_x - 0.85, sy], label.into()));
+            marks.push(Mark::segment([ax_x, sy], [-0.5, dy], Role::Extension));
         }
         // The NDC square's image.
         let (a, b) = (self.to_device(n0, s.width), self.to_device(n1, s.width));
@@ -472,30 +444,19 @@ impl Lesson for Ndc {
         if let (Some(xn), Some(xs)) = (num("xn"), num("xs")) {
             let ys = num("ys");
             let at = [xs, ys.unwrap_or(-0.5)];
-            marks.push(Mark::Segment {
-                from: [surface(xn, w), ax_y],
-                to: at,
-                role: Role::Focus,
-            });
+            marks.push(Mark::segment([surface(xn, w), ax_y], at, Role::Focus));
             if let (Some(yn), Some(ys)) = (num("yn"), ys) {
-                marks.push(Mark::Segment {
-                    from: [ax_x, surface(yn, h)],
-                    to: [xs, ys],
-                    role: Role::Focus,
-                });
+                marks.push(Mark::segment([ax_x, surface(yn, h)], [xs, ys], Role::Focus));
                 // p's own handle is named below and right of it: the point's name goes above
                 // it then, so that the two names do not print over each other.
                 let on_handle = step.var("point") == Some(&Value::Text(POINTS[0]));
-                marks.push(Mark::Point {
-                    at: [xs, ys],
-                    label: if on_handle { "" } else { "(xs, ys)" },
-                    role: Role::Current,
-                });
+                marks.push(Mark::point(
+                    [xs, ys],
+                    if on_handle { "" } else { "(xs, ys)" },
+                    Role::Current,
+                ));
                 if on_handle {
-                    marks.push(Mark::Label {
-                        at: [xs + 0.2, ys + 0.8],
-                        text: "(xs, ys)".into(),
-                    });
+                    marks.push(Mark::label([xs + 0.2, ys + 0.8], "(xs, ys)".into()));
                 }
             }
         }

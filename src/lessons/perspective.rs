@@ -207,11 +207,7 @@ impl Lesson for Perspective {
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let (a, b) = (self.screen_at(0), self.screen_at(1));
-        let mut marks = vec![Mark::Segment {
-            from: a,
-            to: b,
-            role: Role::Ideal,
-        }];
+        let mut marks = vec![Mark::segment(a, b, Role::Ideal)];
         // The comparison strip: linear colours for the columns done so far, two rows below.
         if let Some(Value::Pixel(px, py)) = step.var("pixel") {
             let strip = if *py >= 2 { py - 2 } else { py + 2 };
@@ -246,11 +242,11 @@ impl Lesson for Perspective {
             let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
             let len = dx.hypot(dy);
             let crowded = (near(a) || near(b)) && len > 0.0;
-            marks.push(Mark::Point {
-                at: q,
-                label: if crowded { "" } else { "q" },
-                role: Role::Current,
-            });
+            marks.push(Mark::point(
+                q,
+                if crowded { "" } else { "q" },
+                Role::Current,
+            ));
             if crowded {
                 let strip_above = matches!(step.var("pixel"), Some(Value::Pixel(_, py)) if *py < 2);
                 // A normal of the line: up (or down, when the strip is above) for a shallow
@@ -264,10 +260,10 @@ impl Lesson for Perspective {
                 if flip {
                     (nx, ny) = (-nx, -ny);
                 }
-                marks.push(Mark::Label {
-                    at: [q[0] + 0.9 * nx - 0.15, q[1] + 0.9 * ny],
-                    text: "q".into(),
-                });
+                marks.push(Mark::label(
+                    [q[0] + 0.9 * nx - 0.15, q[1] + 0.9 * ny],
+                    "q".into(),
+                ));
             }
         }
         marks

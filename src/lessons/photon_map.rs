@@ -538,16 +538,12 @@ impl Lesson for PhotonMapLesson {
         let s = self.setup();
         let r_px = s.radius / CELL;
         let mut marks = vec![
-            Mark::Segment {
-                from: [SIDE as f64 + 0.5, -0.5],
-                to: [SIDE as f64 + 0.5, SIDE as f64 - 0.5],
-                role: Role::Ideal,
-            },
-            Mark::Circle {
-                center: top([s.centre.x, s.centre.z]),
-                radius: r_px,
-                role: Role::Boundary,
-            },
+            Mark::segment(
+                [SIDE as f64 + 0.5, -0.5],
+                [SIDE as f64 + 0.5, SIDE as f64 - 0.5],
+                Role::Ideal,
+            ),
+            Mark::circle(top([s.centre.x, s.centre.z]), r_px, Role::Boundary),
             // Named, so that it is not taken for the gathering radius R.
             Mark::Label {
                 at: {
@@ -556,30 +552,20 @@ impl Lesson for PhotonMapLesson {
                 },
                 text: "the sphere, from above".into(),
             },
-            Mark::Point {
-                at: top([s.light.x, s.light.z]),
-                label: "under the light",
-                role: Role::Boundary,
-            },
+            Mark::point(
+                top([s.light.x, s.light.z]),
+                "under the light",
+                Role::Boundary,
+            ),
             // The side view.
-            Mark::Segment {
-                from: side(DVec3::new(-HALF, 0.0, 0.0)),
-                to: side(DVec3::new(HALF, 0.0, 0.0)),
-                role: Role::Ideal,
-            },
-            Mark::Circle {
-                center: side(s.centre),
-                radius: s.radius * SIDE_SCALE,
-                role: Role::Ideal,
-            },
-            Mark::Label {
-                at: [SIDE_X0, SIDE as f64 - 1.0],
-                text: "side view (x →, y ↑)".into(),
-            },
-            Mark::Label {
-                at: [SIDE_X0 + 0.3, 0.6],
-                text: "floor".into(),
-            },
+            Mark::segment(
+                side(DVec3::new(-HALF, 0.0, 0.0)),
+                side(DVec3::new(HALF, 0.0, 0.0)),
+                Role::Ideal,
+            ),
+            Mark::circle(side(s.centre), s.radius * SIDE_SCALE, Role::Ideal),
+            Mark::label([SIDE_X0, SIDE as f64 - 1.0], "side view (x →, y ↑)".into()),
+            Mark::label([SIDE_X0 + 0.3, 0.6], "floor".into()),
         ];
         let (map, flights) = self.map();
         let shot = self.shot_at(step).min(flights.len());
@@ -642,11 +628,11 @@ impl Lesson for PhotonMapLesson {
         if (5..=8).contains(&step.line) {
             let at = floor_at(self.pixel.0, self.pixel.1, 1);
             let r_gather = self.r() / CELL;
-            marks.push(Mark::Circle {
-                center: [self.pixel.0 as f64, self.pixel.1 as f64],
-                radius: r_gather,
-                role: Role::Ideal,
-            });
+            marks.push(Mark::circle(
+                [self.pixel.0 as f64, self.pixel.1 as f64],
+                r_gather,
+                Role::Ideal,
+            ));
             marks.push(Mark::Label {
                 at: [
                     self.pixel.0 as f64 + 0.75 * r_gather,
@@ -662,11 +648,11 @@ impl Lesson for PhotonMapLesson {
                 });
             }
             if step.line == 7 {
-                marks.push(Mark::Segment {
-                    from: side(DVec3::new(at[0], 0.0, 0.0)),
-                    to: side(s.light),
-                    role: Role::Boundary,
-                });
+                marks.push(Mark::segment(
+                    side(DVec3::new(at[0], 0.0, 0.0)),
+                    side(s.light),
+                    Role::Boundary,
+                ));
             }
         }
         marks.push(Mark::PixelOutline {

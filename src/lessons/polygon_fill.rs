@@ -185,48 +185,32 @@ impl Lesson for PolygonFill {
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let n = self.points.len();
         let mut marks: Vec<Mark> = (0..n)
-            .map(|k| Mark::Segment {
-                from: self.points[k],
-                to: self.points[(k + 1) % n],
-                role: Role::Ideal,
-            })
+            .map(|k| Mark::segment(self.points[k], self.points[(k + 1) % n], Role::Ideal))
             .collect();
         let Some(Value::Int(y)) = step.var("Y") else {
             return marks;
         };
         let y = *y as f64;
         // The scanline, and the active edges lit.
-        marks.push(Mark::Segment {
-            from: [-0.5, y],
-            to: [self.width as f64 - 0.5, y],
-            role: Role::Boundary,
-        });
+        marks.push(Mark::segment(
+            [-0.5, y],
+            [self.width as f64 - 0.5, y],
+            Role::Boundary,
+        ));
         if let Some(Value::Table { rows, .. }) = step.var("active edge table") {
             for row in rows {
                 let (from, to) = (row[4] as usize, row[5] as usize);
                 if let (Some(a), Some(b)) = (self.points.get(from), self.points.get(to)) {
-                    marks.push(Mark::Segment {
-                        from: *a,
-                        to: *b,
-                        role: Role::Focus,
-                    });
+                    marks.push(Mark::segment(*a, *b, Role::Focus));
                 }
             }
         }
         if let Some(Value::Numbers(xs)) = step.var("crossings (sorted)") {
-            marks.extend(xs.iter().map(|&x| Mark::Point {
-                at: [x, y],
-                label: "",
-                role: Role::Boundary,
-            }));
+            marks.extend(xs.iter().map(|&x| Mark::point([x, y], "", Role::Boundary)));
         }
         if let Some(Value::Numbers(span)) = step.var("span [xa, xb)") {
             if let [a, b] = span.as_slice() {
-                marks.push(Mark::Segment {
-                    from: [*a, y],
-                    to: [*b, y],
-                    role: Role::Focus,
-                });
+                marks.push(Mark::segment([*a, y], [*b, y], Role::Focus));
             }
         }
         marks.extend(step_pixel_mark(step));

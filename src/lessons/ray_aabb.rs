@@ -197,16 +197,16 @@ impl Target for Aabb {
                         // End ticks across the bar, so that it reads as an interval of t
                         // (|——|) beside the ray, not as a second ray.
                         for end in [from, to] {
-                            marks.push(Mark::Segment {
-                                from: [end[0] - 0.2 * normal[0], end[1] - 0.2 * normal[1]],
-                                to: [end[0] + 0.2 * normal[0], end[1] + 0.2 * normal[1]],
-                                role: Role::Boundary,
-                            });
+                            marks.push(Mark::segment(
+                                [end[0] - 0.2 * normal[0], end[1] - 0.2 * normal[1]],
+                                [end[0] + 0.2 * normal[0], end[1] + 0.2 * normal[1]],
+                                Role::Boundary,
+                            ));
                         }
-                        marks.push(Mark::Label {
-                            at: [from[0] + 0.2 * normal[0], from[1] + 0.2 * normal[1]],
-                            text: name.into(),
-                        });
+                        marks.push(Mark::label(
+                            [from[0] + 0.2 * normal[0], from[1] + 0.2 * normal[1]],
+                            name.into(),
+                        ));
                     }
                 }
             }

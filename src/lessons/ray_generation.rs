@@ -186,16 +186,9 @@ impl RayGeneration {
         if screen.contains(pixel.0, pixel.1) {
             pixel_at(pixel.0, pixel.1, rec, true);
         }
-        for py in 0..h {
-            for px in 0..w {
-                if rec.is_full() {
-                    return;
-                }
-                if (px, py) != pixel {
-                    pixel_at(px, py, rec, false);
-                }
-            }
-        }
+        super::each_pixel_but(w, h, Some(pixel), rec, |rec, px, py| {
+            pixel_at(px, py, rec, false)
+        });
     }
 }
 

@@ -218,18 +218,18 @@ fn ray_marks(ray: &Ray, reach: f64) -> Vec<Mark> {
     let mut marks = Vec::new();
     if len > 0.0 && len.is_finite() {
         let far = reach / len;
-        marks.push(Mark::Segment {
-            from: o,
-            to: [o[0] + far * d[0], o[1] + far * d[1]],
-            role: Role::Extension,
-        });
+        marks.push(Mark::segment(
+            o,
+            [o[0] + far * d[0], o[1] + far * d[1]],
+            Role::Extension,
+        ));
     }
-    marks.push(Mark::Arrow {
-        from: o,
-        to: [o[0] + d[0], o[1] + d[1]],
-        label: "rd",
-        role: Role::Increment,
-    });
+    marks.push(Mark::arrow(
+        o,
+        [o[0] + d[0], o[1] + d[1]],
+        "rd",
+        Role::Increment,
+    ));
     marks
 }
 
@@ -375,11 +375,7 @@ impl<T: Target> Lesson for RayLesson<T> {
         marks.extend(ray_marks(&self.ray, reach));
         marks.extend(self.target.marks_over(&self.ray, step, reach));
         if let Some(h) = xy(step, "hit") {
-            marks.push(Mark::Point {
-                at: h,
-                label: "hit",
-                role: Role::Current,
-            });
+            marks.push(Mark::point(h, "hit", Role::Current));
         }
         let off = self.ray.origin.z != 0.0 || self.ray.dir.z != 0.0 || self.target.off_plane();
         marks.extend(off_plane_note(off, self.frame.height));

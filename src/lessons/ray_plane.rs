@@ -151,25 +151,25 @@ impl Target for Plane {
         let len = nx.hypot(ny);
         if len > 0.0 {
             let along = [-ny / len * reach, nx / len * reach];
-            marks.push(Mark::Segment {
-                from: [self.p.x - along[0], self.p.y - along[1]],
-                to: [self.p.x + along[0], self.p.y + along[1]],
-                role: Role::Ideal,
-            });
-            marks.push(Mark::Arrow {
-                from: [self.p.x, self.p.y],
-                to: [self.p.x + 2.0 * nx / len, self.p.y + 2.0 * ny / len],
-                label: "n",
-                role: Role::StartOffset,
-            });
+            marks.push(Mark::segment(
+                [self.p.x - along[0], self.p.y - along[1]],
+                [self.p.x + along[0], self.p.y + along[1]],
+                Role::Ideal,
+            ));
+            marks.push(Mark::arrow(
+                [self.p.x, self.p.y],
+                [self.p.x + 2.0 * nx / len, self.p.y + 2.0 * ny / len],
+                "n",
+                Role::StartOffset,
+            ));
             // ro's foot on the plane: its distance, drawn.
             if let Some(dist) = num(step, "dist") {
                 let o = [ray.origin.x, ray.origin.y];
-                marks.push(Mark::Segment {
-                    from: o,
-                    to: [o[0] - dist * nx / len, o[1] - dist * ny / len],
-                    role: Role::Boundary,
-                });
+                marks.push(Mark::segment(
+                    o,
+                    [o[0] - dist * nx / len, o[1] - dist * ny / len],
+                    Role::Boundary,
+                ));
             }
         }
         marks
@@ -177,11 +177,11 @@ impl Target for Plane {
     fn marks_over(&self, ray: &Ray, step: &Step, _reach: f64) -> Vec<Mark> {
         // Where the line meets the plane, until it is the hit (or is behind the origin).
         match (xy(step, "hit"), num(step, "t")) {
-            (None, Some(t)) => vec![Mark::Point {
-                at: [ray.origin.x + t * ray.dir.x, ray.origin.y + t * ray.dir.y],
-                label: "ro + t·rd",
-                role: Role::Boundary,
-            }],
+            (None, Some(t)) => vec![Mark::point(
+                [ray.origin.x + t * ray.dir.x, ray.origin.y + t * ray.dir.y],
+                "ro + t·rd",
+                Role::Boundary,
+            )],
             _ => Vec::new(),
         }
     }

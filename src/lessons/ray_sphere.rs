@@ -179,58 +179,34 @@ impl Target for Sphere {
         Some((Ray { origin, dir }, Self { c, r }))
     }
     fn marks_under(&self, _ray: &Ray, _step: &Step, _reach: f64) -> Vec<Mark> {
-        vec![Mark::Circle {
-            center: [self.c.x, self.c.y],
-            radius: self.r,
-            role: Role::Ideal,
-        }]
+        vec![Mark::circle([self.c.x, self.c.y], self.r, Role::Ideal)]
     }
     fn marks_over(&self, ray: &Ray, step: &Step, _reach: f64) -> Vec<Mark> {
         let c = [self.c.x, self.c.y];
         let along = |t: f64| [ray.origin.x + t * ray.dir.x, ray.origin.y + t * ray.dir.y];
-        let mut marks = vec![Mark::Point {
-            at: c,
-            label: "c",
-            role: Role::Current,
-        }];
+        let mut marks = vec![Mark::point(c, "c", Role::Current)];
         if let Some(p) = xy(step, "closest point") {
-            marks.push(Mark::Segment {
-                from: c,
-                to: p,
-                role: Role::Boundary,
-            });
-            marks.push(Mark::Point {
-                at: p,
-                label: "ro + tc·rd",
-                role: Role::Boundary,
-            });
+            marks.push(Mark::segment(c, p, Role::Boundary));
+            marks.push(Mark::point(p, "ro + tc·rd", Role::Boundary));
             if let Some(t_off) = num(step, "toffset") {
                 let d = [ray.dir.x * t_off, ray.dir.y * t_off];
-                marks.push(Mark::Segment {
-                    from: [p[0] - d[0], p[1] - d[1]],
-                    to: [p[0] + d[0], p[1] + d[1]],
-                    role: Role::Focus,
-                });
+                marks.push(Mark::segment(
+                    [p[0] - d[0], p[1] - d[1]],
+                    [p[0] + d[0], p[1] + d[1]],
+                    Role::Focus,
+                ));
             }
         } else if let Some(tc) = num(step, "tc") {
-            marks.push(Mark::Point {
-                at: along(tc),
-                label: "ro + tc·rd",
-                role: Role::Boundary,
-            });
+            marks.push(Mark::point(along(tc), "ro + tc·rd", Role::Boundary));
         }
         if let Some(tb) = num(step, "booklet's tc, ÷ ‖rd‖") {
             if num(step, "toffset").is_none() {
                 let at = along(tb);
-                marks.push(Mark::Label {
-                    at: [at[0] + 0.3, at[1] - 0.6],
-                    text: "booklet's tc".into(),
-                });
-                marks.push(Mark::Circle {
-                    center: at,
-                    radius: 0.2,
-                    role: Role::Focus,
-                });
+                marks.push(Mark::label(
+                    [at[0] + 0.3, at[1] - 0.6],
+                    "booklet's tc".into(),
+                ));
+                marks.push(Mark::circle(at, 0.2, Role::Focus));
             }
         }
         marks

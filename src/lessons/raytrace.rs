@@ -160,28 +160,20 @@ impl Raytrace {
             });
             plot(rec, px, py, colour);
         }
-        for py in 0..h {
-            for px in 0..w {
-                if rec.is_full() {
-                    return;
-                }
-                if Some((px, py)) == detail {
-                    continue;
-                }
-                let c = trace(
-                    &scene,
-                    cam.ray_through(px as f64, py as f64, w, h),
-                    Kind::Primary,
-                    0,
-                    self.offset,
-                    &mut None,
-                );
-                rec.step(7, || {
-                    vec![("pixel", Value::Pixel(px, py)), ("colour", Value::rgb(c))]
-                });
-                plot(rec, px, py, c);
-            }
-        }
+        super::each_pixel_but(w, h, detail, rec, |rec, px, py| {
+            let c = trace(
+                &scene,
+                cam.ray_through(px as f64, py as f64, w, h),
+                Kind::Primary,
+                0,
+                self.offset,
+                &mut None,
+            );
+            rec.step(7, || {
+                vec![("pixel", Value::Pixel(px, py)), ("colour", Value::rgb(c))]
+            });
+            plot(rec, px, py, c);
+        });
     }
 }
 
@@ -305,18 +297,16 @@ impl Lesson for Raytrace {
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let mut marks = super::beside_panel_marks(self.pixel, IMAGE_W, SCREEN_H);
-        marks.push(Mark::Label {
-            at: [MAP_X0, SCREEN_H as f64 - 1.0],
-            text: "seen from above (x ←, z ↑)".into(),
-        });
+        marks.push(Mark::label(
+            [MAP_X0, SCREEN_H as f64 - 1.0],
+            "seen from above (x ←, z ↑)".into(),
+        ));
         let scene = self.world();
         for o in &scene.objects {
             match o.shape {
-                Shape::Sphere { c, r } => marks.push(Mark::Circle {
-                    center: map(c),
-                    radius: r * MAP_SCALE,
-                    role: Role::Ideal,
-                }),
+                Shape::Sphere { c, r } => {
+                    marks.push(Mark::circle(map(c), r * MAP_SCALE, Role::Ideal))
+                }
                 Shape::Box { min, max } => {
                     let (a, b) = (map(min), map(max));
                     marks.push(Mark::Polyline {
@@ -332,16 +322,8 @@ impl Lesson for Raytrace {
             }
         }
         let eye = self.camera().eye;
-        marks.push(Mark::Point {
-            at: map(eye),
-            label: "eye",
-            role: Role::Current,
-        });
-        marks.push(Mark::Point {
-            at: map(scene.light),
-            label: "light",
-            role: Role::Boundary,
-        });
+        marks.push(Mark::point(map(eye), "eye", Role::Current));
+        marks.push(Mark::point(map(scene.light), "light", Role::Boundary));
         let current = match step.var("ray #") {
             Some(Value::Int(k)) => Some(*k as usize - 1),
             _ => None,

@@ -248,35 +248,21 @@ impl Lesson for Refract {
         let along = [-nn[1], nn[0]];
         let at = |d: [f64; 2], k: f64| [O[0] + k * d[0], O[1] + k * d[1]];
         let mut marks = vec![
-            Mark::Segment {
-                from: at(along, -reach),
-                to: at(along, reach),
-                role: Role::Ideal,
-            },
-            Mark::Arrow {
-                from: O,
-                to: at(nn, 3.0),
-                label: "n",
-                role: Role::StartOffset,
-            },
-            Mark::Label {
-                at: at([nn[0] + 0.7 * along[0], nn[1] + 0.7 * along[1]], 5.0),
-                text: format!("n1 = {}", self.n1).into(),
-            },
-            Mark::Label {
-                at: at([-nn[0] + 0.7 * along[0], -nn[1] + 0.7 * along[1]], 5.0),
-                text: format!("n2 = {}", self.n2).into(),
-            },
+            Mark::segment(at(along, -reach), at(along, reach), Role::Ideal),
+            Mark::arrow(O, at(nn, 3.0), "n", Role::StartOffset),
+            Mark::label(
+                at([nn[0] + 0.7 * along[0], nn[1] + 0.7 * along[1]], 5.0),
+                format!("n1 = {}", self.n1).into(),
+            ),
+            Mark::label(
+                at([-nn[0] + 0.7 * along[0], -nn[1] + 0.7 * along[1]], 5.0),
+                format!("n2 = {}", self.n2).into(),
+            ),
         ];
         if let Some(e) = unit_xy(self.e) {
             // The head stops a little short of the surface, so that its barbs do not lie
             // along the surface line like a third ray.
-            marks.push(Mark::Arrow {
-                from: at(e, LEN),
-                to: at(e, 0.35),
-                label: "−e",
-                role: Role::Increment,
-            });
+            marks.push(Mark::arrow(at(e, LEN), at(e, 0.35), "−e", Role::Increment));
         }
         for (name, label) in [("T", "T"), ("reflected", "reflected")] {
             if let Some(d) = xy(step, name) {
@@ -297,21 +283,14 @@ impl Lesson for Refract {
             }
         }
         if let Some(d) = xy(step, "booklet's T") {
-            marks.push(Mark::Segment {
-                from: O,
-                to: at(d, LEN),
-                role: Role::Boundary,
-            });
-            marks.push(Mark::Label {
-                at: at(d, LEN + 0.3),
-                text: "booklet's T".into(),
-            });
+            marks.push(Mark::segment(O, at(d, LEN), Role::Boundary));
+            marks.push(Mark::label(at(d, LEN + 0.3), "booklet's T".into()));
         }
         if let Some(Value::Num(b)) = step.var("b = sin θ2") {
-            marks.push(Mark::Label {
-                at: [O[0] + 0.5, O[1] - 0.6],
-                text: format!("sin θ2 = {b:.3}").into(),
-            });
+            marks.push(Mark::label(
+                [O[0] + 0.5, O[1] - 0.6],
+                format!("sin θ2 = {b:.3}").into(),
+            ));
         }
         marks
     }

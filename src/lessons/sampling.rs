@@ -532,11 +532,7 @@ impl Lesson for Sampling {
         let (px, py) = self.pixel;
         let rays = self.rays_at(px, py);
         let centre = [px as f64, py as f64];
-        let dot = |at: [f64; 2]| Mark::Circle {
-            center: at,
-            radius: 0.06,
-            role: Role::Ideal,
-        };
+        let dot = |at: [f64; 2]| Mark::circle(at, 0.06, Role::Ideal);
         match self.method {
             "super" => marks.extend(self.jittered_points(px, py).into_iter().map(dot)),
             "adaptive" if rays > 1 => {
@@ -548,11 +544,7 @@ impl Lesson for Sampling {
                 let (x0, y0) = ((px / k) * k, (py / k) * k);
                 for (a, b) in [(x0, y0), (x0 + k, y0), (x0, y0 + k), (x0 + k, y0 + k)] {
                     if a < W && b < H {
-                        marks.push(Mark::Segment {
-                            from: centre,
-                            to: [a as f64, b as f64],
-                            role: Role::Extension,
-                        });
+                        marks.push(Mark::segment(centre, [a as f64, b as f64], Role::Extension));
                     }
                 }
             }

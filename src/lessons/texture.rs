@@ -370,11 +370,11 @@ impl Lesson for Texture {
                 .collect(),
             role: Role::Ideal,
         }];
-        marks.push(Mark::Segment {
-            from: [self.corners[0][0], self.corners[0][1]],
-            to: [self.corners[2][0], self.corners[2][1]],
-            role: Role::Extension,
-        });
+        marks.push(Mark::segment(
+            [self.corners[0][0], self.corners[0][1]],
+            [self.corners[2][0], self.corners[2][1]],
+            Role::Extension,
+        ));
         marks.extend(step_pixel_mark(step));
         // The texture panel: the image at one level read, one cell per texel of level 0 (a
         // texel of level k covers 2ᵏ × 2ᵏ cells), with the texels read there outlined.
@@ -430,10 +430,10 @@ impl Lesson for Texture {
                 fmt_num(reads[k].weight)
             ),
         };
-        marks.push(Mark::Label {
-            at: [px - 0.5, py + SIDE as f64 + 0.2],
-            text: title.into(),
-        });
+        marks.push(Mark::label(
+            [px - 0.5, py + SIDE as f64 + 0.2],
+            title.into(),
+        ));
         if let Some(k) = shown {
             for (_, other) in reads.iter().enumerate().filter(|&(m, _)| m != k) {
                 marks.push(Mark::Label {
@@ -467,10 +467,10 @@ impl Lesson for Texture {
                     y: row,
                     rgb: *rgb,
                 });
-                marks.push(Mark::Label {
-                    at: [px + 3.0 * k as f64 + 0.6, row as f64],
-                    text: format!("{k}").into(),
-                });
+                marks.push(Mark::label(
+                    [px + 3.0 * k as f64 + 0.6, row as f64],
+                    format!("{k}").into(),
+                ));
             }
         }
         marks

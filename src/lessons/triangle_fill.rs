@@ -283,22 +283,14 @@ impl Lesson for TriangleFill {
         }
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
-        let outline = |a: usize, b: usize| Mark::Segment {
-            from: self.p[a],
-            to: self.p[b],
-            role: Role::Ideal,
-        };
+        let outline = |a: usize, b: usize| Mark::segment(self.p[a], self.p[b], Role::Ideal);
         let mut marks = vec![outline(0, 1), outline(1, 2), outline(2, 0)];
         if self.second {
             marks.push(outline(2, 3));
             marks.push(outline(3, 1));
         }
         if let (Some(l), Some(r)) = (xy(step, "span l"), xy(step, "span r")) {
-            marks.push(Mark::Segment {
-                from: l,
-                to: r,
-                role: Role::Focus,
-            });
+            marks.push(Mark::segment(l, r, Role::Focus));
         }
         for (name, label) in [("qa", "qa"), ("qc", "qc"), ("qe", "qe")] {
             if let Some(p) = xy(step, name) {

@@ -518,11 +518,7 @@ pub fn canvas_ui(
     } else {
         let h = lesson.handles();
         if let [a, b, ..] = h.as_slice() {
-            let mark = Mark::Segment {
-                from: a.at,
-                to: b.at,
-                role: Role::Ideal,
-            };
+            let mark = Mark::segment(a.at, b.at, Role::Ideal);
             draw_mark(&clipped, &view, &pal, wide, &mark);
         }
     }
