@@ -38,7 +38,7 @@ fn brightest_each(lesson: &GouraudPhong) -> (f64, f64) {
     let half = trace
         .pixels
         .iter()
-        .position(|f| f.x >= lesson.width / 2)
+        .position(|f| f.x >= lesson.screen.width / 2)
         .expect("both spheres drawn");
     let (left, right) = trace.pixels.split_at(half);
     (brightest(left), brightest(right))

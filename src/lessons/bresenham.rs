@@ -115,10 +115,8 @@ pub struct Bresenham {
     pub variant: Variant,
     /// Whether the float DDA's pixels are drawn beside it, as rings.
     pub float: bool,
-    /// Screen columns.
-    pub width: i64,
-    /// Screen rows.
-    pub height: i64,
+    /// The screen (its width and height are inputs).
+    pub screen: Screen,
 }
 
 impl Default for Bresenham {
@@ -128,8 +126,7 @@ impl Default for Bresenham {
             p1: (19, 10),
             variant: Variant::Divide,
             float: true,
-            width: 24,
-            height: 16,
+            screen: Screen::new(24, 16),
         }
     }
 }
@@ -195,10 +192,10 @@ impl Lesson for Bresenham {
         Ok(())
     }
     fn screen(&self) -> Screen {
-        Screen::new(self.width, self.height)
+        self.screen
     }
     fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
+        Some((&mut self.screen.width, &mut self.screen.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         bresenham(self.p0, self.p1, self.variant, self.screen(), &mut trace);

@@ -135,10 +135,8 @@ pub struct Circle {
     pub variant: Variant,
     /// The corrected listing, or the booklet's as printed.
     pub reading: Reading,
-    /// Screen columns.
-    pub width: i64,
-    /// Screen rows.
-    pub height: i64,
+    /// The screen (its width and height are inputs).
+    pub screen: Screen,
 }
 
 impl Default for Circle {
@@ -148,8 +146,7 @@ impl Default for Circle {
             centre: (12, 8),
             variant: Variant::Midpoint,
             reading: Reading::Corrected,
-            width: 25,
-            height: 17,
+            screen: Screen::new(25, 17),
         }
     }
 }
@@ -239,10 +236,10 @@ impl Lesson for Circle {
         Ok(())
     }
     fn screen(&self) -> Screen {
-        Screen::new(self.width, self.height)
+        self.screen
     }
     fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
+        Some((&mut self.screen.width, &mut self.screen.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         circle_read(
@@ -278,7 +275,7 @@ impl Lesson for Circle {
     fn practise(&mut self, seed: u32) {
         // A circle that fits on the grid: r from 2 up to what the smaller side allows, and a
         // centre that keeps it inside.
-        let (w, h) = (self.width, self.height);
+        let (w, h) = (self.screen.width, self.screen.height);
         let most = ((w.min(h) - 1) / 2).max(2);
         let pick = |k: i64, lo: i64, hi: i64| {
             let u = super::practice_draw(seed, k, 0);

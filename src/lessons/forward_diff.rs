@@ -55,10 +55,8 @@ pub struct ForwardDiff {
     pub xs: i64,
     /// The column after the last.
     pub xe: i64,
-    /// Screen columns.
-    pub width: i64,
-    /// Screen rows.
-    pub height: i64,
+    /// The screen (its width and height are inputs).
+    pub screen: Screen,
 }
 
 impl Default for ForwardDiff {
@@ -74,8 +72,7 @@ impl Default for ForwardDiff {
             },
             xs: 0,
             xe: 23,
-            width: 24,
-            height: 16,
+            screen: Screen::new(24, 16),
         }
     }
 }
@@ -148,10 +145,10 @@ impl Lesson for ForwardDiff {
         Ok(())
     }
     fn screen(&self) -> Screen {
-        Screen::new(self.width, self.height)
+        self.screen
     }
     fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
+        Some((&mut self.screen.width, &mut self.screen.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         forward_diff(self.cubic, self.xs, self.xe, self.screen(), &mut trace);
@@ -188,7 +185,7 @@ impl Lesson for ForwardDiff {
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let lo = self.xs.max(0) as f64 - 0.5;
-        let hi = (self.xe.min(self.width) as f64 - 0.5).max(lo);
+        let hi = (self.xe.min(self.screen.width) as f64 - 0.5).max(lo);
         let n = 200;
         let points = (0..=n)
             .map(|k| {

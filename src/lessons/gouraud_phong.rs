@@ -83,10 +83,8 @@ pub struct GouraudPhong {
     pub segments: i64,
     /// Whether Phong shading renormalises the interpolated normal.
     pub renormalise: bool,
-    /// Screen columns.
-    pub width: i64,
-    /// Screen rows.
-    pub height: i64,
+    /// The screen (its width and height are inputs).
+    pub screen: Screen,
 }
 
 impl Default for GouraudPhong {
@@ -99,8 +97,7 @@ impl Default for GouraudPhong {
             rings: 3,
             segments: 8,
             renormalise: true,
-            width: 44,
-            height: 22,
+            screen: Screen::new(44, 22),
         }
     }
 }
@@ -108,7 +105,7 @@ impl Default for GouraudPhong {
 impl GouraudPhong {
     /// The two spheres' centres and their common radius.
     fn spheres(&self) -> ([[f64; 2]; 2], f64) {
-        let (w, h) = (self.width as f64, self.height as f64);
+        let (w, h) = (self.screen.width as f64, self.screen.height as f64);
         let r = (w / 4.0).min(h / 2.0) - 1.5;
         let y = (h - 1.0) / 2.0 - 0.5;
         ([[w / 4.0 - 0.5, y], [3.0 * w / 4.0 - 0.5, y]], r.max(1.0))
@@ -242,10 +239,10 @@ impl Lesson for GouraudPhong {
         Ok(())
     }
     fn screen(&self) -> Screen {
-        Screen::new(self.width, self.height)
+        self.screen
     }
     fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
+        Some((&mut self.screen.width, &mut self.screen.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         let light = self.lighting();
@@ -286,7 +283,7 @@ impl Lesson for GouraudPhong {
     fn full_view(&self) -> Option<FullView> {
         let k = full_view_factor(self.screen());
         let mut big = self.clone();
-        (big.width, big.height) = (self.width * k, self.height * k);
+        big.screen = Screen::new(self.screen.width * k, self.screen.height * k);
         let light = big.lighting();
         let mut out: Vec<Fragment> = Vec::new();
         gouraud(&big.mesh(0), &light, big.screen(), &mut out);

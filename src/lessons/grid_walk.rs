@@ -150,7 +150,7 @@ impl Lesson for GridWalk {
 fn extension(inputs: &LineInputs) -> Mark {
     let (p0, p1) = (inputs.p0, inputs.p1);
     let d = [p1[0] - p0[0], p1[1] - p0[1]];
-    let reach = (inputs.width.max(inputs.height) as f64) * 2.0;
+    let reach = (inputs.screen.width.max(inputs.screen.height) as f64) * 2.0;
     let len = d[0].hypot(d[1]);
     if !(len.is_finite() && len > 0.0) {
         return Mark::segment(p0, p1, Role::Extension);

@@ -72,10 +72,8 @@ pub struct ImplicitCurve {
     pub c: i64,
     /// The centre, a pixel.
     pub centre: (i64, i64),
-    /// Screen columns.
-    pub width: i64,
-    /// Screen rows.
-    pub height: i64,
+    /// The screen (its width and height are inputs).
+    pub screen: Screen,
 }
 
 impl Default for ImplicitCurve {
@@ -87,8 +85,7 @@ impl Default for ImplicitCurve {
             b: 6,
             c: 8,
             centre: (12, 8),
-            width: 25,
-            height: 17,
+            screen: Screen::new(25, 17),
         }
     }
 }
@@ -253,10 +250,10 @@ impl Lesson for ImplicitCurve {
         Ok(())
     }
     fn screen(&self) -> Screen {
-        Screen::new(self.width, self.height)
+        self.screen
     }
     fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
+        Some((&mut self.screen.width, &mut self.screen.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         implicit_curve(self.shape(), self.centre, self.screen(), &mut trace);

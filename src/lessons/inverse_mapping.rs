@@ -90,10 +90,8 @@ pub struct InverseMapping {
     pub radius: f64,
     /// The hit on the sphere, as the point of the visible disc it is seen at.
     pub seen: [f64; 2],
-    /// Screen columns.
-    pub width: i64,
-    /// Screen rows.
-    pub height: i64,
+    /// The screen (its width and height are inputs).
+    pub screen: Screen,
 }
 
 impl Default for InverseMapping {
@@ -109,8 +107,7 @@ impl Default for InverseMapping {
             centre: DVec3::new(12.0, 8.0, 0.0),
             radius: 7.0,
             seen: [15.0, 10.0],
-            width: 24,
-            height: 16,
+            screen: Screen::new(24, 16),
         }
     }
 }
@@ -364,10 +361,10 @@ impl Lesson for InverseMapping {
         Ok(())
     }
     fn screen(&self) -> Screen {
-        Screen::new(self.width, self.height)
+        self.screen
     }
     fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
+        Some((&mut self.screen.width, &mut self.screen.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         if self.shape == "sphere" {

@@ -139,10 +139,8 @@ pub struct Lighting {
     pub colour: [f64; 3],
     /// The pixel examined first.
     pub pixel: (i64, i64),
-    /// Screen columns.
-    pub width: i64,
-    /// Screen rows.
-    pub height: i64,
+    /// The screen (its width and height are inputs).
+    pub screen: Screen,
 }
 
 impl Default for Lighting {
@@ -161,15 +159,14 @@ impl Default for Lighting {
             light: [-0.35, 0.45],
             colour: [0.85, 0.4, 0.25],
             pixel: (8, 12),
-            width: 44,
-            height: 22,
+            screen: Screen::new(44, 22),
         }
     }
 }
 
 impl Lighting {
     fn sphere(&self) -> ([f64; 2], f64) {
-        let h = self.height as f64;
+        let h = self.screen.height as f64;
         let r = (h / 2.0 - 1.5).max(1.0);
         ([r + 1.0, (h - 1.0) / 2.0], r)
     }
@@ -467,19 +464,19 @@ impl Lesson for Lighting {
         Ok(())
     }
     fn screen(&self) -> Screen {
-        Screen::new(self.width, self.height)
+        self.screen
     }
     fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
+        Some((&mut self.screen.width, &mut self.screen.height))
     }
     /// The sphere's image; right of it (when there is room), the plot of the terms.
     fn grid_columns(&self) -> i64 {
         let (c, r) = self.sphere();
         let plot_from = c[0] + r + 2.5;
-        if self.width as f64 - 1.5 - plot_from < 4.0 {
-            self.width
+        if self.screen.width as f64 - 1.5 - plot_from < 4.0 {
+            self.screen.width
         } else {
-            ((c[0] + r + 1.5).ceil() as i64).clamp(1, self.width)
+            ((c[0] + r + 1.5).ceil() as i64).clamp(1, self.screen.width)
         }
     }
     fn record(&self, mut trace: Trace) -> Trace {
@@ -488,7 +485,7 @@ impl Lesson for Lighting {
     }
     fn full_view(&self) -> Option<FullView> {
         let k = full_view_factor(self.screen());
-        let big = Screen::new(self.width * k, self.height * k);
+        let big = Screen::new(self.screen.width * k, self.screen.height * k);
         let mut out: Vec<Fragment> = Vec::new();
         self.render(big, k as f64, None, &mut out);
         Some(full_view_of(big, &out, [1.0, 1.0, 1.0], k))
@@ -527,7 +524,7 @@ impl Lesson for Lighting {
                 self.light = [round(l[0]), round(l[1])];
             }
             1 => {
-                if let Some(p) = super::clamped_pixel(to, self.width, self.height) {
+                if let Some(p) = super::clamped_pixel(to, self.screen.width, self.screen.height) {
                     self.pixel = p;
                 }
             }
@@ -545,8 +542,8 @@ impl Lesson for Lighting {
         ];
         marks.extend(step_pixel_mark(step));
         // The plot: each term along the chosen row, x from the left rim to the right.
-        let (x0, x1) = (c[0] + r + 2.5, self.width as f64 - 1.5);
-        let (y0, y1) = (1.0, self.height as f64 - 2.5);
+        let (x0, x1) = (c[0] + r + 2.5, self.screen.width as f64 - 1.5);
+        let (y0, y1) = (1.0, self.screen.height as f64 - 2.5);
         if x1 - x0 < 4.0 {
             return marks;
         }

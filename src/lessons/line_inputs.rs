@@ -19,10 +19,8 @@ pub struct LineInputs {
     pub c0: [f64; 3],
     /// The second end point's colour.
     pub c1: [f64; 3],
-    /// Screen columns.
-    pub width: i64,
-    /// Screen rows.
-    pub height: i64,
+    /// The screen (its width and height are inputs).
+    pub screen: Screen,
 }
 
 impl Default for LineInputs {
@@ -32,8 +30,7 @@ impl Default for LineInputs {
             p1: [17.5, 9.0],
             c0: [0.9, 0.15, 0.1],
             c1: [0.1, 0.3, 0.95],
-            width: 24,
-            height: 16,
+            screen: Screen::new(24, 16),
         }
     }
 }
@@ -73,13 +70,14 @@ impl LineInputs {
             ),
         ]
         .into_iter()
-        .chain(screen_params(self.width, self.height))
+        .chain(screen_params(self.screen.width, self.screen.height))
         .collect()
     }
 
     /// Sets one input from its text; unknown names and bad values are errors.
     pub fn set(&mut self, name: &str, text: &str) -> Result<(), String> {
-        if let Some(done) = set_screen(name, text, &mut self.width, &mut self.height) {
+        if let Some(done) = set_screen(name, text, &mut self.screen.width, &mut self.screen.height)
+        {
             return done;
         }
         match name {
@@ -96,7 +94,7 @@ impl LineInputs {
 
     /// The screen.
     pub fn screen(&self) -> Screen {
-        Screen::new(self.width, self.height)
+        self.screen
     }
 
     /// The end points as the algorithm's big vectors, in input order.

@@ -165,10 +165,8 @@ pub struct Ndc {
     pub range: &'static str,
     /// Where NDC's ends land (one of [`CONVENTIONS`]).
     pub convention: &'static str,
-    /// Screen columns.
-    pub width: i64,
-    /// Screen rows.
-    pub height: i64,
+    /// The screen (its width and height are inputs).
+    pub screen: Screen,
 }
 
 impl Default for Ndc {
@@ -177,8 +175,7 @@ impl Default for Ndc {
             p: [0.3, -0.45],
             range: "-1..1",
             convention: "centres",
-            width: 8,
-            height: 6,
+            screen: Screen::new(8, 6),
         }
     }
 }
@@ -319,10 +316,10 @@ impl Lesson for Ndc {
         Ok(())
     }
     fn screen(&self) -> Screen {
-        Screen::new(self.width, self.height)
+        self.screen
     }
     fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
+        Some((&mut self.screen.width, &mut self.screen.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         let screen = self.screen();

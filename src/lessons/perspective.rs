@@ -67,10 +67,8 @@ pub struct Perspective {
     pub p: [[f64; 3]; 2],
     /// Their colours.
     pub c: [[f64; 3]; 2],
-    /// Screen columns.
-    pub width: i64,
-    /// Screen rows.
-    pub height: i64,
+    /// The screen (its width and height are inputs).
+    pub screen: Screen,
 }
 
 impl Default for Perspective {
@@ -80,8 +78,7 @@ impl Default for Perspective {
         Self {
             p: [[2.0, 4.0, 1.0], [54.0, 12.0, 3.0]],
             c: [[1.0, 1.0, 0.0], [1.0, 0.0, 1.0]],
-            width: 24,
-            height: 9,
+            screen: Screen::new(24, 9),
         }
     }
 }
@@ -174,10 +171,10 @@ impl Lesson for Perspective {
         Err(unknown_input(name, &self.params()))
     }
     fn screen(&self) -> Screen {
-        Screen::new(self.width, self.height)
+        self.screen
     }
     fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
+        Some((&mut self.screen.width, &mut self.screen.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         perspective_line(self.point(0), self.point(1), self.screen(), &mut trace);

@@ -61,10 +61,8 @@ pub const LISTING: [ListingLine; 10] = [
 pub struct PolygonFill {
     /// The vertices, in order; the last joins the first.
     pub points: Vec<[f64; 2]>,
-    /// Screen columns.
-    pub width: i64,
-    /// Screen rows.
-    pub height: i64,
+    /// The screen (its width and height are inputs).
+    pub screen: Screen,
 }
 
 impl Default for PolygonFill {
@@ -81,8 +79,7 @@ impl Default for PolygonFill {
             .collect();
         Self {
             points,
-            width: 24,
-            height: 16,
+            screen: Screen::new(24, 16),
         }
     }
 }
@@ -147,10 +144,10 @@ impl Lesson for PolygonFill {
         Ok(())
     }
     fn screen(&self) -> Screen {
-        Screen::new(self.width, self.height)
+        self.screen
     }
     fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
+        Some((&mut self.screen.width, &mut self.screen.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         polygon_fill(&self.points, self.screen(), &mut trace);
@@ -194,7 +191,7 @@ impl Lesson for PolygonFill {
         // The scanline, and the active edges lit.
         marks.push(Mark::segment(
             [-0.5, y],
-            [self.width as f64 - 0.5, y],
+            [self.screen.width as f64 - 0.5, y],
             Role::Boundary,
         ));
         if let Some(Value::Table { rows, .. }) = step.var("active edge table") {

@@ -88,10 +88,8 @@ pub struct RayGeneration {
     pub theta: f64,
     /// The pixel whose ray is followed first.
     pub pixel: (i64, i64),
-    /// Image columns.
-    pub width: i64,
-    /// Image rows.
-    pub height: i64,
+    /// The screen (its width and height are inputs).
+    pub screen: Screen,
 }
 
 impl Default for RayGeneration {
@@ -100,8 +98,7 @@ impl Default for RayGeneration {
             projection: Projection::Perspective,
             theta: 30.0,
             pixel: (20, 9),
-            width: 32,
-            height: 24,
+            screen: Screen::new(32, 24),
         }
     }
 }
@@ -281,10 +278,10 @@ impl Lesson for RayGeneration {
         Ok(())
     }
     fn screen(&self) -> Screen {
-        Screen::new(self.width, self.height)
+        self.screen
     }
     fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
+        Some((&mut self.screen.width, &mut self.screen.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         self.render(self.screen(), self.pixel, &mut trace);
@@ -292,7 +289,7 @@ impl Lesson for RayGeneration {
     }
     fn full_view(&self) -> Option<FullView> {
         let k = full_view_factor(self.screen());
-        let big = Screen::new(self.width * k, self.height * k);
+        let big = Screen::new(self.screen.width * k, self.screen.height * k);
         let mut out: Vec<Fragment> = Vec::new();
         self.render(big, (-1, -1), &mut out);
         Some(full_view_of(big, &out, UNDEFINED, k))

@@ -117,10 +117,8 @@ pub struct Texture {
     pub repeat: f64,
     /// The lesson's choices.
     pub options: Options,
-    /// Screen columns.
-    pub width: i64,
-    /// Screen rows.
-    pub height: i64,
+    /// The screen (its width and height are inputs).
+    pub screen: Screen,
 }
 
 impl Default for Texture {
@@ -142,8 +140,7 @@ impl Default for Texture {
                 overlay: false,
                 bump: Bump::Off,
             },
-            width: 50,
-            height: 22,
+            screen: Screen::new(50, 22),
         }
     }
 }
@@ -191,7 +188,7 @@ impl Texture {
     /// Where the texture panel's lower-left cell is: right of the quad's default area, above
     /// the near right corner's name. Its title goes on the two rows above it.
     fn panel(&self) -> [f64; 2] {
-        [self.width as f64 - SIDE as f64 - 1.0, 3.0]
+        [self.screen.width as f64 - SIDE as f64 - 1.0, 3.0]
     }
 }
 
@@ -321,14 +318,14 @@ impl Lesson for Texture {
         Ok(())
     }
     fn screen(&self) -> Screen {
-        Screen::new(self.width, self.height)
+        self.screen
     }
     fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
+        Some((&mut self.screen.width, &mut self.screen.height))
     }
     /// The floor; right of it, the texture panel, which has texels, not pixels.
     fn grid_columns(&self) -> i64 {
-        (self.panel()[0] as i64).clamp(1, self.width)
+        (self.panel()[0] as i64).clamp(1, self.screen.width)
     }
     fn record(&self, mut trace: Trace) -> Trace {
         texture(self.quad(), self.options, self.screen(), &mut trace);
@@ -356,7 +353,7 @@ impl Lesson for Texture {
     fn full_view(&self) -> Option<FullView> {
         let k = full_view_factor(self.screen());
         let mut big = self.clone();
-        (big.width, big.height) = (self.width * k, self.height * k);
+        big.screen = Screen::new(self.screen.width * k, self.screen.height * k);
         upscale_corners(big.corners.iter_mut(), k);
         let mut out: Vec<Fragment> = Vec::new();
         texture(big.quad(), big.options, big.screen(), &mut out);
@@ -460,7 +457,7 @@ impl Lesson for Texture {
         if self.options.overlay {
             // The overlay's key, on the top row: clear of the near corners' names (below
             // the panel) and of the axis numbers.
-            let row = self.height - 1;
+            let row = self.screen.height - 1;
             for (k, rgb) in LEVEL_RGB.iter().enumerate() {
                 marks.push(Mark::PixelFill {
                     x: px as i64 + 3 * k as i64,

@@ -106,10 +106,8 @@ pub struct TriangleFill {
     pub c: [[f64; 3]; 4],
     /// When true, the neighbour (p1, p2, p3) is filled too; it shares the edge p1–p2.
     pub second: bool,
-    /// Screen columns.
-    pub width: i64,
-    /// Screen rows.
-    pub height: i64,
+    /// The screen (its width and height are inputs).
+    pub screen: Screen,
 }
 
 impl Default for TriangleFill {
@@ -123,8 +121,7 @@ impl Default for TriangleFill {
                 [0.95, 0.8, 0.1],
             ],
             second: false,
-            width: 24,
-            height: 16,
+            screen: Screen::new(24, 16),
         }
     }
 }
@@ -228,10 +225,10 @@ impl Lesson for TriangleFill {
         Ok(())
     }
     fn screen(&self) -> Screen {
-        Screen::new(self.width, self.height)
+        self.screen
     }
     fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.width, &mut self.height))
+        Some((&mut self.screen.width, &mut self.screen.height))
     }
     fn record(&self, mut trace: Trace) -> Trace {
         let screen = self.screen();
