@@ -269,20 +269,28 @@ impl Vars {
     }
 }
 
+/// The [`Recorder`] methods of a recorder that keeps no steps: each step is skipped before
+/// its variables are built.
+macro_rules! no_steps {
+    () => {
+        #[inline(always)]
+        fn step(&mut self, _line: u32, _vars: impl FnOnce() -> Vec<Var>) {}
+
+        #[inline(always)]
+        fn keeps_steps(&self) -> bool {
+            false
+        }
+
+        #[inline(always)]
+        fn records_steps(&self) -> bool {
+            false
+        }
+    };
+}
+
 /// The fast path: records nothing.
 impl Recorder for () {
-    #[inline(always)]
-    fn step(&mut self, _line: u32, _vars: impl FnOnce() -> Vec<Var>) {}
-
-    #[inline(always)]
-    fn keeps_steps(&self) -> bool {
-        false
-    }
-
-    #[inline(always)]
-    fn records_steps(&self) -> bool {
-        false
-    }
+    no_steps!();
 
     #[inline(always)]
     fn plot(&mut self, _fragment: Fragment) {}
@@ -293,18 +301,7 @@ impl Recorder for () {
 
 /// Keeps the pixels, in the order they are written, and no steps.
 impl Recorder for Vec<Fragment> {
-    #[inline(always)]
-    fn step(&mut self, _line: u32, _vars: impl FnOnce() -> Vec<Var>) {}
-
-    #[inline(always)]
-    fn keeps_steps(&self) -> bool {
-        false
-    }
-
-    #[inline(always)]
-    fn records_steps(&self) -> bool {
-        false
-    }
+    no_steps!();
 
     #[inline(always)]
     fn plot(&mut self, fragment: Fragment) {

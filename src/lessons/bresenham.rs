@@ -2,8 +2,8 @@
 
 use super::params::{parse_choice, parse_int, unknown_input};
 use super::{
-    fixed, join, line, step_pixel_mark, About, Handle, Lesson, ListingLine, Mark, Param, Role,
-    Version,
+    fixed, join, line, screen_field, step_pixel_mark, About, Handle, Lesson, ListingLine, Mark,
+    Param, Role, Version,
 };
 use crate::algo::bresenham::{bresenham, Variant, MAX_COORD};
 use crate::algo::dda_line::{dda_line, line_point};
@@ -191,12 +191,7 @@ impl Lesson for Bresenham {
         }
         Ok(())
     }
-    fn screen(&self) -> Screen {
-        self.screen
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.screen.width, &mut self.screen.height))
-    }
+    screen_field!();
     fn record(&self, mut trace: Trace) -> Trace {
         bresenham(self.p0, self.p1, self.variant, self.screen(), &mut trace);
         trace

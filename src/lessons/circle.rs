@@ -1,7 +1,9 @@
 //! Lesson `circle`: §1.6.6, Algorithm 1.3, the midpoint circle, in both variants.
 
 use super::params::{parse_choice, parse_int, unknown_input};
-use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
+use super::{
+    fixed, line, screen_field, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
+};
 use crate::algo::circle::{circle_read, Reading, Variant, MAX_RADIUS};
 use crate::algo::Screen;
 use crate::trace::{Step, Trace, Value};
@@ -235,12 +237,7 @@ impl Lesson for Circle {
         }
         Ok(())
     }
-    fn screen(&self) -> Screen {
-        self.screen
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.screen.width, &mut self.screen.height))
-    }
+    screen_field!();
     fn record(&self, mut trace: Trace) -> Trace {
         circle_read(
             self.r,

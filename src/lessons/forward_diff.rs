@@ -2,7 +2,8 @@
 
 use super::params::{parse_coord, parse_int, unknown_input};
 use super::{
-    fixed, line, step_pixel_mark, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
+    fixed, line, screen_field, step_pixel_mark, About, Handle, Lesson, ListingLine, Mark, Param,
+    Role, Version,
 };
 use crate::algo::forward_diff::{forward_diff, Cubic};
 use crate::algo::Screen;
@@ -144,12 +145,7 @@ impl Lesson for ForwardDiff {
         }
         Ok(())
     }
-    fn screen(&self) -> Screen {
-        self.screen
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.screen.width, &mut self.screen.height))
-    }
+    screen_field!();
     fn record(&self, mut trace: Trace) -> Trace {
         forward_diff(self.cubic, self.xs, self.xe, self.screen(), &mut trace);
         trace

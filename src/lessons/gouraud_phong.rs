@@ -5,8 +5,8 @@ use glam::DVec3;
 
 use super::params::{parse_choice, parse_color, parse_int, parse_num_in, unknown_input};
 use super::{
-    fixed, full_view_factor, full_view_of, line, step_pixel_mark, About, FullView, Handle, Lesson,
-    ListingLine, Mark, Param, Role, Version,
+    fixed, full_view_factor, full_view_of, line, screen_field, step_pixel_mark, About, FullView,
+    Handle, Lesson, ListingLine, Mark, Param, Role, Version,
 };
 use crate::algo::shading::{gouraud, phong, sphere_mesh, Lighting, Vertex};
 use crate::algo::Screen;
@@ -238,12 +238,7 @@ impl Lesson for GouraudPhong {
         }
         Ok(())
     }
-    fn screen(&self) -> Screen {
-        self.screen
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.screen.width, &mut self.screen.height))
-    }
+    screen_field!();
     fn record(&self, mut trace: Trace) -> Trace {
         let light = self.lighting();
         gouraud(&self.mesh(0), &light, self.screen(), &mut trace);

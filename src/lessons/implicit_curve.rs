@@ -2,7 +2,9 @@
 //! differences, the sign test choosing each move.
 
 use super::params::{parse_choice, parse_int, unknown_input};
-use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
+use super::{
+    fixed, line, screen_field, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
+};
 use crate::algo::implicit::{implicit_curve, Curve, DEVICE_XY, MAX_SIZE};
 use crate::algo::Screen;
 use crate::trace::{Step, Trace, Value};
@@ -249,12 +251,7 @@ impl Lesson for ImplicitCurve {
         }
         Ok(())
     }
-    fn screen(&self) -> Screen {
-        self.screen
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.screen.width, &mut self.screen.height))
-    }
+    screen_field!();
     fn record(&self, mut trace: Trace) -> Trace {
         implicit_curve(self.shape(), self.centre, self.screen(), &mut trace);
         trace

@@ -6,7 +6,8 @@ use glam::DVec3;
 use super::params::{parse_choice, unknown_input};
 use super::ray_inputs::dragged;
 use super::{
-    fixed, line, step_pixel_mark, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
+    fixed, line, screen_field, step_pixel_mark, About, Handle, Lesson, ListingLine, Mark, Param,
+    Role, Version,
 };
 use crate::algo::inverse::{sphere_point, Barycentric, PlaneTriangle};
 use crate::algo::Screen;
@@ -360,12 +361,7 @@ impl Lesson for InverseMapping {
         }
         Ok(())
     }
-    fn screen(&self) -> Screen {
-        self.screen
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.screen.width, &mut self.screen.height))
-    }
+    screen_field!();
     fn record(&self, mut trace: Trace) -> Trace {
         if self.shape == "sphere" {
             self.sphere_trace(self.screen(), &mut trace);

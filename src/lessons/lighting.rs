@@ -5,8 +5,8 @@ use glam::DVec3;
 
 use super::params::{parse_choice, parse_color, parse_num_in, unknown_input};
 use super::{
-    fixed, full_view_factor, full_view_of, line, step_pixel_mark, About, FullView, Handle, Lesson,
-    ListingLine, Mark, Param, Role, Version,
+    fixed, full_view_factor, full_view_of, line, screen_field, step_pixel_mark, About, FullView,
+    Handle, Lesson, ListingLine, Mark, Param, Role, Version,
 };
 use crate::algo::lighting::{
     diffuse, gaussian_as_printed, minnaert_as_printed, specular, Diffuse, Geometry, Specular,
@@ -463,12 +463,7 @@ impl Lesson for Lighting {
         }
         Ok(())
     }
-    fn screen(&self) -> Screen {
-        self.screen
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.screen.width, &mut self.screen.height))
-    }
+    screen_field!();
     /// The sphere's image; right of it (when there is room), the plot of the terms.
     fn grid_columns(&self) -> i64 {
         let (c, r) = self.sphere();

@@ -119,6 +119,20 @@ pub fn beside_panel_marks(pixel: (i64, i64), image_w: i64, height: i64) -> Vec<M
     ]
 }
 
+/// The [`Lesson`] methods of a [resizable](About::resizable) lesson whose screen is its field
+/// `screen`: reading it, and its width and height as the inputs set them.
+macro_rules! screen_field {
+    () => {
+        fn screen(&self) -> $crate::algo::Screen {
+            self.screen
+        }
+        fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
+            Some((&mut self.screen.width, &mut self.screen.height))
+        }
+    };
+}
+pub(crate) use screen_field;
+
 /// The [`Lesson`] methods of a lesson whose one handle is its chosen pixel, `self.pixel`, on a
 /// `$w × $h` image (or the whole `screen`): a click picks it, and a drag moves it onto the pixel
 /// `$onto` gives ([`clamped_pixel`] keeps it on the image; [`pixel_within`] ignores a drop

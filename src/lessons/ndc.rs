@@ -3,7 +3,8 @@
 
 use super::params::{parse_choice, parse_coord, unknown_input};
 use super::{
-    fixed, line, step_pixel_mark, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
+    fixed, line, screen_field, step_pixel_mark, About, Handle, Lesson, ListingLine, Mark, Param,
+    Role, Version,
 };
 use crate::algo::{round_half_up, to_pixel, Screen};
 use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
@@ -315,12 +316,7 @@ impl Lesson for Ndc {
         }
         Ok(())
     }
-    fn screen(&self) -> Screen {
-        self.screen
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.screen.width, &mut self.screen.height))
-    }
+    screen_field!();
     fn record(&self, mut trace: Trace) -> Trace {
         let screen = self.screen();
         for (k, name) in POINTS.iter().enumerate() {

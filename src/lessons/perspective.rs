@@ -1,7 +1,9 @@
 //! Lesson `perspective`: §1.6.1, perspective-correct (hyperbolic) interpolation.
 
 use super::params::{parse_color, parse_num, unknown_input};
-use super::{fixed, line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
+use super::{
+    fixed, line, screen_field, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
+};
 use crate::algo::perspective::{perspective_line, HPoint};
 use crate::algo::{PVec, Screen};
 use crate::trace::{Step, Trace, Value};
@@ -170,12 +172,7 @@ impl Lesson for Perspective {
         }
         Err(unknown_input(name, &self.params()))
     }
-    fn screen(&self) -> Screen {
-        self.screen
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.screen.width, &mut self.screen.height))
-    }
+    screen_field!();
     fn record(&self, mut trace: Trace) -> Trace {
         perspective_line(self.point(0), self.point(1), self.screen(), &mut trace);
         trace

@@ -2,7 +2,8 @@
 
 use super::params::{parse_num, unknown_input};
 use super::{
-    fixed, line, step_pixel_mark, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
+    fixed, line, screen_field, step_pixel_mark, About, Handle, Lesson, ListingLine, Mark, Param,
+    Role, Version,
 };
 use crate::algo::polygon::{polygon_fill, MAX_VERTICES};
 use crate::algo::Screen;
@@ -143,12 +144,7 @@ impl Lesson for PolygonFill {
         }
         Ok(())
     }
-    fn screen(&self) -> Screen {
-        self.screen
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.screen.width, &mut self.screen.height))
-    }
+    screen_field!();
     fn record(&self, mut trace: Trace) -> Trace {
         polygon_fill(&self.points, self.screen(), &mut trace);
         trace

@@ -5,7 +5,7 @@ use glam::DVec3;
 
 use super::params::{parse_choice, parse_num, unknown_input};
 use super::{
-    chosen_pixel_handle, fixed, full_view_factor, full_view_of, line, pixel_outline,
+    chosen_pixel_handle, fixed, full_view_factor, full_view_of, line, pixel_outline, screen_field,
     step_pixel_mark, About, FullView, Lesson, ListingLine, Mark, Param, Version,
 };
 use crate::algo::camera::{shade, Camera, Projection};
@@ -277,12 +277,7 @@ impl Lesson for RayGeneration {
         }
         Ok(())
     }
-    fn screen(&self) -> Screen {
-        self.screen
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.screen.width, &mut self.screen.height))
-    }
+    screen_field!();
     fn record(&self, mut trace: Trace) -> Trace {
         self.render(self.screen(), self.pixel, &mut trace);
         trace

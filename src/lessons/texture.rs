@@ -3,8 +3,8 @@
 
 use super::params::{parse_choice, parse_num, parse_numbers, unknown_input};
 use super::{
-    fixed, full_view_factor, full_view_of, line, step_pixel_mark, upscale_corners, About, FullView,
-    Handle, Lesson, ListingLine, Mark, Param, Role, Version,
+    fixed, full_view_factor, full_view_of, line, screen_field, step_pixel_mark, upscale_corners,
+    About, FullView, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
 };
 use crate::algo::texture::{
     texture, Bump, Filter, Interp, MipChain, Options, Source, TexVertex, LEVEL_BLEND, LEVEL_RGB,
@@ -317,12 +317,7 @@ impl Lesson for Texture {
         }
         Ok(())
     }
-    fn screen(&self) -> Screen {
-        self.screen
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.screen.width, &mut self.screen.height))
-    }
+    screen_field!();
     /// The floor; right of it, the texture panel, which has texels, not pixels.
     fn grid_columns(&self) -> i64 {
         (self.panel()[0] as i64).clamp(1, self.screen.width)

@@ -3,7 +3,8 @@
 use super::line_inputs::{current_point_marks, xy};
 use super::params::{parse_choice, parse_color, parse_num, unknown_input};
 use super::{
-    fixed, line, step_pixel_mark, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
+    fixed, line, screen_field, step_pixel_mark, About, Handle, Lesson, ListingLine, Mark, Param,
+    Role, Version,
 };
 use crate::algo::dda_line::line_point;
 use crate::algo::triangle::triangle;
@@ -224,12 +225,7 @@ impl Lesson for TriangleFill {
         }
         Ok(())
     }
-    fn screen(&self) -> Screen {
-        self.screen
-    }
-    fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
-        Some((&mut self.screen.width, &mut self.screen.height))
-    }
+    screen_field!();
     fn record(&self, mut trace: Trace) -> Trace {
         let screen = self.screen();
         triangle(
