@@ -57,16 +57,7 @@ pub use super::Reading;
 pub const MAX_RADIUS: i64 = 4096;
 
 /// The colour of each octant's mirror image, in the order the listing plots them (Okabe–Ito).
-pub const OCTANT_RGB: [[f64; 3]; 8] = [
-    [0.902, 0.624, 0.0],
-    [0.337, 0.706, 0.914],
-    [0.0, 0.620, 0.451],
-    [0.941, 0.894, 0.259],
-    [0.0, 0.447, 0.698],
-    [0.835, 0.369, 0.0],
-    [0.800, 0.475, 0.655],
-    [0.6, 0.6, 0.6],
-];
+pub const OCTANT_RGB: [[f64; 3]; 8] = super::okabe_ito::ALL;
 
 /// The eight mirror images of `(x, y)` relative to the centre, in plotting order:
 /// `(x, y), (−x, y), (x, −y), (−x, −y), (y, x), (−y, x), (y, −x), (−y, −x)`.

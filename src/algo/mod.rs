@@ -64,6 +64,38 @@ pub mod zbuffer;
 /// The booklet's "one big vector" lives on the trace model's floor (a line point is one).
 pub use crate::trace::pvec::{self, PVec};
 
+/// The Okabe–Ito colours, told apart with any colour vision; the lessons colour their
+/// figures' parts with them.
+pub mod okabe_ito {
+    /// Orange.
+    pub const ORANGE: [f64; 3] = [0.902, 0.624, 0.0];
+    /// Sky blue.
+    pub const SKY_BLUE: [f64; 3] = [0.337, 0.706, 0.914];
+    /// Bluish green.
+    pub const BLUISH_GREEN: [f64; 3] = [0.0, 0.620, 0.451];
+    /// Yellow.
+    pub const YELLOW: [f64; 3] = [0.941, 0.894, 0.259];
+    /// Blue.
+    pub const BLUE: [f64; 3] = [0.0, 0.447, 0.698];
+    /// Vermillion.
+    pub const VERMILLION: [f64; 3] = [0.835, 0.369, 0.0];
+    /// Reddish purple.
+    pub const PURPLE: [f64; 3] = [0.800, 0.475, 0.655];
+    /// Grey.
+    pub const GREY: [f64; 3] = [0.6, 0.6, 0.6];
+    /// All eight, in that order.
+    pub const ALL: [[f64; 3]; 8] = [
+        ORANGE,
+        SKY_BLUE,
+        BLUISH_GREEN,
+        YELLOW,
+        BLUE,
+        VERMILLION,
+        PURPLE,
+        GREY,
+    ];
+}
+
 /// The pixel grid an algorithm may write to: centres `0..width` by `0..height`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Screen {

@@ -325,13 +325,10 @@ pub struct Options {
 }
 
 /// The overlay colour of mip level `k` (Okabe–Ito, level 0 first).
-pub const LEVEL_RGB: [[f64; 3]; 5] = [
-    [0.835, 0.369, 0.0],
-    [0.902, 0.624, 0.0],
-    [0.941, 0.894, 0.259],
-    [0.0, 0.620, 0.451],
-    [0.0, 0.447, 0.698],
-];
+pub const LEVEL_RGB: [[f64; 3]; 5] = {
+    use super::okabe_ito::{BLUE, BLUISH_GREEN, ORANGE, VERMILLION, YELLOW};
+    [VERMILLION, ORANGE, YELLOW, BLUISH_GREEN, BLUE]
+};
 
 const P_LABELS: &[&str] = &["x", "y", "1/w", "u/w", "v/w"];
 const UV: &[&str] = &["∂/∂x", "∂/∂y"];

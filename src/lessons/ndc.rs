@@ -119,14 +119,10 @@ pub const POINTS: [&str; 6] = [
     "lower-left pixel's centre",
     "upper-right pixel's centre",
 ];
-const POINT_RGB: [[f64; 3]; 6] = [
-    [0.0, 0.447, 0.698],
-    [0.6, 0.6, 0.6],
-    [0.902, 0.624, 0.0],
-    [0.835, 0.369, 0.0],
-    [0.8, 0.475, 0.655],
-    [0.337, 0.706, 0.914],
-];
+const POINT_RGB: [[f64; 3]; 6] = {
+    use crate::algo::okabe_ito::{BLUE, GREY, ORANGE, PURPLE, SKY_BLUE, VERMILLION};
+    [BLUE, GREY, ORANGE, VERMILLION, PURPLE, SKY_BLUE]
+};
 
 /// What line 4 finds for the corners and corner pixels' centres (points 2–5), and why, with
 /// pixel centres at integers (`centres`).
