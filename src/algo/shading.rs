@@ -231,30 +231,30 @@ pub fn phong<R: Recorder>(
                 v.push(("pixel", Value::Pixel(x, y)));
                 v.push(("n (interpolated)", Value::dvec3(raw)));
                 v.push(("|n|", Value::Num(len)));
+                v.push(("n", Value::dvec3(n)));
+            };
+            // Lines 4 and 5 light the fragment: its head, then the light and eye directions.
+            let lighting = |v: &mut Vec<Var>| {
+                head(v);
+                v.push(("l", Value::dvec3(light.light)));
+                v.push(("e", Value::dvec3(EYE)));
             };
             rec.step(3, || {
                 let mut v = Vec::with_capacity(16);
                 head(&mut v);
-                v.push(("n", Value::dvec3(n)));
                 v
             });
             let lit = light.at(n);
             rec.step(4, || {
                 let mut v = Vec::with_capacity(16);
-                head(&mut v);
-                v.push(("n", Value::dvec3(n)));
-                v.push(("l", Value::dvec3(light.light)));
-                v.push(("e", Value::dvec3(EYE)));
+                lighting(&mut v);
                 v.push(("n·l", Value::Num(lit.n_dot_l)));
                 v.push(("r = 2(n·l)n − l", Value::dvec3(lit.r)));
                 v
             });
             rec.step(5, || {
                 let mut v = Vec::with_capacity(16);
-                head(&mut v);
-                v.push(("n", Value::dvec3(n)));
-                v.push(("l", Value::dvec3(light.light)));
-                v.push(("e", Value::dvec3(EYE)));
+                lighting(&mut v);
                 lit_vars(&mut v, &lit);
                 v
             });
