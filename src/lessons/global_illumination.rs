@@ -6,7 +6,7 @@
 //! where it leaves the disc, coloured by the light it brought back), and the running estimate
 //! against the number of rays, with its standard error and a reference from many more rays.
 
-use super::params::{parse_choice, parse_int, unknown_input};
+use super::params::{parse_choice, parse_int, set_xy, unknown_input};
 use super::{
     chosen_pixel_handle, full_view_of, line, About, FullView, Lesson, ListingLine, Mark, Param,
     Role, Version,
@@ -509,8 +509,7 @@ impl Lesson for GlobalIllumination {
                 }
             }
             "seed" => self.seed = parse_int(name, text, 0..=1_000_000)?,
-            "px" => self.pixel.0 = parse_int(name, text, 0..=W - 1)?,
-            "py" => self.pixel.1 = parse_int(name, text, 0..=H - 1)?,
+            "px" | "py" => set_xy(name, text, &mut self.pixel, 0..=W - 1, 0..=H - 1)?,
             _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())

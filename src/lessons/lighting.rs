@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 
-use super::params::{parse_choice, parse_color, parse_num_in, unknown_input};
+use super::params::{parse_choice, parse_color, parse_num_in, set_xy, unknown_input};
 use super::{
     fixed, full_view_factor, full_view_of, line, screen_field, step_pixel_mark, About, FullView,
     Handle, Lesson, ListingLine, Mark, Param, Role, Version,
@@ -457,8 +457,7 @@ impl Lesson for Lighting {
                 self.light = l;
             }
             "colour" => self.colour = parse_color(name, text)?,
-            "px" => self.pixel.0 = super::params::parse_int(name, text, 0..=1023)?,
-            "py" => self.pixel.1 = super::params::parse_int(name, text, 0..=1023)?,
+            "px" | "py" => set_xy(name, text, &mut self.pixel, 0..=1023, 0..=1023)?,
             _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())

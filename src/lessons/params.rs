@@ -212,6 +212,23 @@ pub fn parse_int(
     }
 }
 
+/// Sets the x or the y (as `name` ends in x or y: `px`, `py`) of the whole-number point `p`
+/// from `text`, within `xs` or `ys`.
+pub fn set_xy(
+    name: &str,
+    text: &str,
+    p: &mut (i64, i64),
+    xs: std::ops::RangeInclusive<i64>,
+    ys: std::ops::RangeInclusive<i64>,
+) -> Result<(), String> {
+    if name.ends_with('y') {
+        p.1 = parse_int(name, text, ys)?;
+    } else {
+        p.0 = parse_int(name, text, xs)?;
+    }
+    Ok(())
+}
+
 /// Reads exactly `n` comma-separated numbers, each in `range`.
 pub fn parse_numbers(
     name: &str,

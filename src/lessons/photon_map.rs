@@ -6,7 +6,7 @@
 
 use glam::DVec3;
 
-use super::params::{parse_choice, parse_int, parse_num, unknown_input};
+use super::params::{parse_choice, parse_int, parse_num, set_xy, unknown_input};
 use super::{
     full_view_of, line, About, FullView, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
 };
@@ -440,8 +440,7 @@ impl Lesson for PhotonMapLesson {
             "ly" => next.light[1] = within(parse_num(name, text)?, 0.1, 6.0)?,
             "cx" => next.centre[0] = within(parse_num(name, text)?, -HALF, HALF)?,
             "cy" => next.centre[1] = within(parse_num(name, text)?, SPHERE_R, 5.0)?,
-            "px" => next.pixel.0 = parse_int(name, text, 0..=SIDE - 1)?,
-            "py" => next.pixel.1 = parse_int(name, text, 0..=SIDE - 1)?,
+            "px" | "py" => set_xy(name, text, &mut next.pixel, 0..=SIDE - 1, 0..=SIDE - 1)?,
             _ => return Err(unknown_input(name, &self.params())),
         }
         if let Some(why) = problem(&next.setup()) {

@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 
-use super::params::{parse_choice, parse_num, unknown_input};
+use super::params::{parse_choice, parse_num, set_xy, unknown_input};
 use super::{
     chosen_pixel_handle, fixed, full_view_factor, full_view_of, line, pixel_outline, screen_field,
     step_pixel_mark, About, FullView, Lesson, ListingLine, Mark, Param, Version,
@@ -271,8 +271,7 @@ impl Lesson for RayGeneration {
                 }
                 self.theta = v;
             }
-            "px" => self.pixel.0 = super::params::parse_int(name, text, 0..=1023)?,
-            "py" => self.pixel.1 = super::params::parse_int(name, text, 0..=1023)?,
+            "px" | "py" => set_xy(name, text, &mut self.pixel, 0..=1023, 0..=1023)?,
             _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())

@@ -4,7 +4,7 @@
 
 use glam::DVec3;
 
-use super::params::{parse_choice, parse_int, unknown_input};
+use super::params::{parse_choice, set_xy, unknown_input};
 use super::{
     chosen_pixel_handle, fixed, full_view_factor, full_view_of, line, About, FullView, Lesson,
     ListingLine, Mark, Param, Role, Version,
@@ -235,8 +235,13 @@ impl Lesson for Raytrace {
     fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
         match name {
             "scene" => self.scene = parse_choice(name, text, SCENES)?,
-            "px" => self.pixel.0 = parse_int(name, text, 0..=IMAGE_W - 1)?,
-            "py" => self.pixel.1 = parse_int(name, text, 0..=SCREEN_H - 1)?,
+            "px" | "py" => set_xy(
+                name,
+                text,
+                &mut self.pixel,
+                0..=IMAGE_W - 1,
+                0..=SCREEN_H - 1,
+            )?,
             "offset" => self.offset = parse_choice(name, text, OFFSETS)? == "on",
             _ => return Err(unknown_input(name, &self.params())),
         }

@@ -1,7 +1,7 @@
 //! Lesson `sampling`: §2.8, sub-sampling, super-sampling and image-space importance sampling
 //! of the ray-traced scene, with the rays spent per pixel.
 
-use super::params::{parse_choice, parse_int, parse_num, unknown_input};
+use super::params::{parse_choice, parse_int, parse_num, set_xy, unknown_input};
 use super::{
     chosen_pixel_handle, full_view_factor, full_view_of, line, pixel_outline, step_pixel_mark,
     About, FullView, Lesson, ListingLine, Mark, Param, Role, Version,
@@ -491,8 +491,7 @@ impl Lesson for Sampling {
                 self.threshold = v;
             }
             "show" => self.show = parse_choice(name, text, SHOWS)?,
-            "px" => self.pixel.0 = parse_int(name, text, 0..=W - 1)?,
-            "py" => self.pixel.1 = parse_int(name, text, 0..=H - 1)?,
+            "px" | "py" => set_xy(name, text, &mut self.pixel, 0..=W - 1, 0..=H - 1)?,
             _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())
