@@ -1,8 +1,11 @@
-//! The command line: `pixelstep list`, `pixelstep params <lesson-id>` and
-//! `pixelstep trace <lesson-id> [--set name=value]...`.
+//! The command line: `pixelstep list`, `pixelstep params <lesson-id>`,
+//! `pixelstep trace <lesson-id> [--set name=value]...`, `render` and `check` (a student's
+//! script judged, in [`check`]).
 //!
 //! [`run`] does the work and returns what to print, so it is tested in-process; `main` prints
 //! it and exits with status 2 and one line on stderr when it fails.
+
+pub mod check;
 
 use crate::lessons;
 
@@ -26,6 +29,13 @@ usage:
                                               pixel, default 24; S image pixels per unit for a
                                               PNG, 0.25..8, default 2; N past the end is the
                                               last step)
+  pixelstep check <lesson-id> <file.rhai> [--set name=value]... [--random N] [--seed S] [--json]
+                                              a student's script (Rhai) against the lesson's
+                                              algorithm: on its input, then on N random
+                                              practice inputs; exit 0 when it agrees, 1 at the
+                                              first difference (said on stdout, with the input
+                                              as --set arguments), 2 for a script that does
+                                              not parse or fails (line and column on stderr)
   pixelstep --help                            this text
 
 example:
@@ -39,6 +49,14 @@ pub enum Command {
     Window(Option<String>),
     /// Print `text` and exit 0.
     Print(String),
+    /// Print `text` and exit with `status` (`check`'s verdict: 1 for a difference, 2 for a
+    /// script that failed, as JSON).
+    Verdict {
+        /// What to print on stdout.
+        text: String,
+        /// The exit status.
+        status: u8,
+    },
     /// Write `contents` to the file `path`, then print `note`.
     Write {
         /// Where.
@@ -68,6 +86,7 @@ pub fn run(args: &[String]) -> Result<Command, String> {
         "params" => params_command(&args[1..]).map(Command::Print),
         "trace" => trace(&args[1..]).map(Command::Print),
         "render" => render(&args[1..]),
+        "check" => check::check(&args[1..]),
         "open" => match &args[1..] {
             [link] => Ok(Command::Window(Some(link.trim_start_matches('#').to_owned()))),
             _ => Err("open takes one permalink, such as 'lesson=circle&r=5'".to_owned()),

@@ -7,6 +7,8 @@
 //! - [`algo`]: the algorithms themselves, free of any UI; they build with
 //!   `--no-default-features`.
 //! - [`lessons`]: one lesson per booklet section — inputs, listing, trace, canvas marks.
+//! - [`student`]: students' own code — what a script is given and must produce, and the verdict
+//!   that compares it with the lesson's algorithm; `script` (feature `script`) runs it (Rhai).
 //! - `ui` (feature `app`): the egui app that draws and steps a lesson.
 
 pub mod algo;
@@ -15,6 +17,9 @@ pub mod compare;
 pub mod export;
 pub mod labels;
 pub mod lessons;
+#[cfg(feature = "script")]
+pub mod script;
+pub mod student;
 pub mod trace;
 #[cfg(feature = "app")]
 pub mod ui;

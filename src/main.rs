@@ -21,6 +21,10 @@ fn main() -> std::process::ExitCode {
             let _ = std::io::stdout().lock().write_all(text.as_bytes());
             ExitCode::SUCCESS
         }
+        Ok(Command::Verdict { text, status }) => {
+            let _ = std::io::stdout().lock().write_all(text.as_bytes());
+            ExitCode::from(status)
+        }
         Ok(Command::Window(link)) => window(link),
         Ok(Command::Write {
             path,

@@ -275,6 +275,10 @@ impl Lesson for Circle {
         }
     }
     fn practise(&mut self, seed: u32) {
+        // The variant and the listing stay as the student chose them.
+        self.scatter(seed);
+    }
+    fn scatter(&mut self, seed: u32) {
         // A circle that fits on the grid: r from 2 up to what the smaller side allows, and a
         // centre that keeps it inside.
         let (w, h) = (self.screen.width, self.screen.height);

@@ -411,6 +411,12 @@ pub trait Lesson: Defaults {
     /// and whole-number inputs land on whole numbers.
     fn practise(&mut self, seed: u32) {
         self.reset();
+        self.scatter(seed);
+    }
+
+    /// [`Self::practise`]'s random drags from the current inputs rather than the defaults (a
+    /// variant chosen, a screen resized), the same for the same `seed`.
+    fn scatter(&mut self, seed: u32) {
         let screen = self.screen();
         let (w, h) = (screen.width.max(1) as f64, screen.height.max(1) as f64);
         for i in 0..self.handles().len() {

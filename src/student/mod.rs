@@ -1,0 +1,202 @@
+//! Students' own code ("Your code"): what a student's script is given and must produce for each
+//! lesson that takes one, the starter it begins from, and the app's own version of it.
+//!
+//! Nothing here runs a script: [`crate::script`] (the `script` feature, the Rhai engine) turns
+//! a script and its [`Input`]s into a [`Run`]; [`verdict`] compares a run with the lesson's own
+//! trace, and [`practice`] does that on random inputs. So the app's main web bundle, which has
+//! no script engine, still judges a run that its script module (a Web Worker) sends back.
+
+pub mod practice;
+pub mod run;
+pub mod verdict;
+
+use crate::lessons::{Lesson, ParamValue};
+pub use run::{Input, Run, ScriptError};
+
+/// What a lesson's script must produce.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Produces {
+    /// Pixels, through `plot(x, y)`; with `colours`, `plot(x, y, r, g, b)` is compared in
+    /// colour too (the lesson interpolates colours, so a wrong colour is a wrong pixel).
+    Pixels {
+        /// Whether the lesson's pixels carry the algorithm's colours.
+        colours: bool,
+    },
+    /// A ray parameter: the script ends with `t`, or `()` for a miss.
+    RayT,
+    /// A refracted direction: the script ends with `#{ direction: [x, y, z], reflected: b }`.
+    Refraction,
+}
+
+/// One lesson a student can write: its id and what its script produces.
+#[derive(Clone, Copy, Debug)]
+pub struct Contract {
+    /// The lesson's id.
+    pub id: &'static str,
+    /// What the script produces.
+    pub produces: Produces,
+    /// The app's own version of the script (a correct one, written from the booklet).
+    pub solution: &'static str,
+}
+
+/// Every lesson that takes a student's code, in the registry's order.
+pub const CONTRACTS: &[Contract] = &[
+    pixels("dda-line", true, include_str!("solutions/dda-line.rhai")),
+    pixels("grid-walk", true, include_str!("solutions/grid-walk.rhai")),
+    pixels(
+        "triangle-fill",
+        true,
+        include_str!("solutions/triangle-fill.rhai"),
+    ),
+    pixels(
+        "polygon-fill",
+        false,
+        include_str!("solutions/polygon-fill.rhai"),
+    ),
+    pixels(
+        "forward-diff",
+        false,
+        include_str!("solutions/forward-diff.rhai"),
+    ),
+    pixels("bresenham", false, include_str!("solutions/bresenham.rhai")),
+    pixels("circle", false, include_str!("solutions/circle.rhai")),
+    Contract {
+        id: "ray-plane",
+        produces: Produces::RayT,
+        solution: include_str!("solutions/ray-plane.rhai"),
+    },
+    Contract {
+        id: "ray-sphere",
+        produces: Produces::RayT,
+        solution: include_str!("solutions/ray-sphere.rhai"),
+    },
+    Contract {
+        id: "ray-aabb",
+        produces: Produces::RayT,
+        solution: include_str!("solutions/ray-aabb.rhai"),
+    },
+    Contract {
+        id: "refract",
+        produces: Produces::Refraction,
+        solution: include_str!("solutions/refract.rhai"),
+    },
+];
+
+/// A pixel lesson's contract.
+const fn pixels(id: &'static str, colours: bool, solution: &'static str) -> Contract {
+    Contract {
+        id,
+        produces: Produces::Pixels { colours },
+        solution,
+    }
+}
+
+/// The contract of lesson `id`, if it takes a student's code.
+pub fn contract(id: &str) -> Option<&'static Contract> {
+    CONTRACTS.iter().find(|c| c.id == id)
+}
+
+/// The helpers every script has, beside Rhai's own (`floor`, `ceiling`, `round`, `abs`,
+/// `sqrt`, `min`, `max`, `to_int`, `to_float`, …), with what each does: the editor lists them.
+pub const HELPERS: &[(&str, &str)] = &[
+    (
+        "plot(x, y)",
+        "writes pixel (x, y); x and y whole numbers (round first: the app rounds v to floor(v + 0.5))",
+    ),
+    (
+        "plot(x, y, r, g, b)",
+        "writes pixel (x, y) in colour (r, g, b), each channel clamped to 0..1 as the screen does",
+    ),
+    ("dot(a, b)", "the dot product of two vectors [x, y, z]"),
+    ("cross(a, b)", "the cross product a × b"),
+    ("length(a)", "the length ‖a‖"),
+    ("normalize(a)", "a ÷ ‖a‖"),
+    ("add(a, b), sub(a, b)", "a + b and a − b, component by component"),
+    ("scale(a, k)", "each component of a times the number k"),
+];
+
+/// The variables a script of `lesson` starts with: each input under its command-line name
+/// (`--set` names), numbers as floats, whole numbers as integers, a colour as `[r, g, b]`, a
+/// polygon's vertices as `[[x, y], …]`, a choice as its word.
+pub fn inputs(lesson: &dyn Lesson) -> Vec<(String, Input)> {
+    lesson
+        .params()
+        .into_iter()
+        .map(|p| {
+            let input = match p.value {
+                ParamValue::Num(v) => Input::Num(v),
+                ParamValue::Int(v) => Input::Int(v),
+                ParamValue::Color(c) => Input::Colour(c),
+                ParamValue::Points(ps) => Input::Points(ps),
+                ParamValue::Numbers(ns) => Input::Numbers(ns),
+                ParamValue::Choice { value, .. } => Input::Word(value.to_owned()),
+            };
+            (p.name.to_owned(), input)
+        })
+        .collect()
+}
+
+/// What a kind of input is, in the starter's words.
+fn kind_of(input: &Input) -> &'static str {
+    match input {
+        Input::Int(_) => "whole numbers",
+        Input::Num(_) => "numbers",
+        Input::Colour(_) => "colours [r, g, b]",
+        Input::Points(_) => "a list of points [[x, y], …]",
+        Input::Numbers(_) => "lists of numbers",
+        Input::Word(_) => "words",
+    }
+}
+
+/// The code a student starts from: what the script is given and must do, and the booklet's
+/// listing as comments, line by line with its numbers.
+pub fn starter(lesson: &dyn Lesson) -> String {
+    let Some(contract) = contract(lesson.id()) else {
+        return String::new();
+    };
+    let mut out = format!(
+        "// {} (§{}): {}\n",
+        lesson.title(),
+        lesson.section(),
+        lesson.caption()
+    );
+    // The inputs, grouped by kind in the order they come.
+    let inputs = inputs(lesson);
+    let mut groups: Vec<(&'static str, Vec<&str>)> = Vec::new();
+    for (name, input) in &inputs {
+        let kind = kind_of(input);
+        match groups.iter_mut().find(|(k, _)| *k == kind) {
+            Some((_, names)) => names.push(name),
+            None => groups.push((kind, vec![name])),
+        }
+    }
+    out.push_str("// Given: ");
+    let given: Vec<String> = groups
+        .iter()
+        .map(|(kind, names)| format!("{} ({kind})", names.join(", ")))
+        .collect();
+    out.push_str(&given.join("; "));
+    out.push_str(".\n");
+    out.push_str(match contract.produces {
+        Produces::Pixels { colours: true } => {
+            "// Do: plot(x, y, r, g, b) each pixel, in order (plot(x, y) compares the pixels only).\n"
+        }
+        Produces::Pixels { colours: false } => "// Do: plot(x, y) each pixel, in order.\n",
+        Produces::RayT => "// End with: t, the ray's parameter at the hit, or () for a miss.\n",
+        Produces::Refraction => {
+            "// End with: #{ direction: [x, y, z], reflected: false } (true where it reflects).\n"
+        }
+    });
+    out.push_str("// Helpers: dot, cross, length, normalize, add, sub, scale; floor, ceiling, abs, sqrt, min, max.\n");
+    out.push_str("//\n// The booklet's listing:\n");
+    for l in lesson.listing() {
+        let indent = "  ".repeat(l.indent as usize);
+        if l.number == 0 {
+            out.push_str(&format!("//      {indent}{}\n", l.text));
+        } else {
+            out.push_str(&format!("// {:>3}  {indent}{}\n", l.number, l.text));
+        }
+    }
+    out.push('\n');
+    out
+}
