@@ -1,0 +1,86 @@
+// Mistake: line 5 drops an edge only once Y is past its top (yhi < Y, not yhi <= Y): an edge keeps its top row, so a vertex on a whole row where one edge ends and the next begins is counted by both, and the crossings pair up wrongly.
+// Polygon fill with an edge table (§1.5), made precise by ERRATA 7: an edge holds its bottom
+// y and not its top y, horizontal edges are left out, rows start at ceil(ymin) (and §1.8: on
+// the screen), and each pair of crossings fills ceil(xa) <= X < xb: the even-odd rule.
+
+// 1: the global edge table: every edge that is not horizontal, from its bottom end.
+let n = points.len();
+let global = [];
+for k in 0..n {
+    let a = points[k];
+    let b = points[(k + 1) % n];
+    if b[1] - a[1] == 0.0 {
+        continue; // a horizontal edge is left out
+    }
+    let lo = a;
+    let hi = b;
+    if b[1] < a[1] {
+        lo = b;
+        hi = a;
+    }
+    global.push(#{
+        ylo: lo[1],
+        yhi: hi[1],
+        x: lo[0],
+        dxdy: (hi[0] - lo[0]) / (hi[1] - lo[1]),
+    });
+}
+if global.is_empty() {
+    return; // every edge is horizontal: no area
+}
+let ymin = global[0].ylo;
+let ymax = global[0].yhi;
+for e in global {
+    ymin = min(ymin, e.ylo);
+    ymax = max(ymax, e.yhi);
+}
+
+// 2: Y <= max(ceil(ymin), 0); the active edge table starts empty
+let Y = max(ceiling(ymin), 0.0);
+let active = [];
+// 3: while Y < min(ymax, height)
+while Y < min(ymax, height) {
+    // 4: the edges with ylo <= Y become active, their x stepped up to row Y
+    let waiting = [];
+    for e in global {
+        if Y < e.ylo {
+            waiting.push(e);
+        } else {
+            e.x = e.x + (Y - e.ylo) * e.dxdy;
+            active.push(e);
+        }
+    }
+    global = waiting;
+    // 5: drop the active edges with yhi < Y
+    let still = [];
+    for e in active {
+        if Y <= e.yhi { // MISTAKE: keeps the edge on its top row
+            still.push(e);
+        }
+    }
+    active = still;
+    // 6: the crossings: the active edges' x, sorted
+    let crossings = [];
+    for e in active {
+        crossings.push(e.x);
+    }
+    crossings.sort();
+    // 7: each pair (xa, xb): 1st and 2nd, 3rd and 4th, ...
+    let k = 0;
+    while k + 1 < crossings.len() {
+        let xa = crossings[k];
+        let xb = crossings[k + 1];
+        // 8: plotPixel(X, Y) for ceil(xa) <= X < min(xb, width)
+        let X = max(ceiling(xa), 0.0);
+        while X < min(xb, width) {
+            plot(X, Y);
+            X += 1.0;
+        }
+        k += 2;
+    }
+    // 9: Y <= Y + 1; each active edge's x <= x + dx/dy
+    Y += 1.0;
+    for i in 0..active.len() {
+        active[i].x += active[i].dxdy;
+    }
+}
