@@ -23,8 +23,10 @@ timed() { echo "build: $1 took $((SECONDS - step_start)) s"; step_start=$SECONDS
 "$WEB_DIR/setup.sh"
 timed "setup"
 
-echo "build: cargo build --profile web --target wasm32-unknown-unknown --bin $BIN"
-cargo build --profile web --target wasm32-unknown-unknown --bin "$BIN"
+# The main bundle has no script engine (feature `script`): the page does not run students' code
+# yet, and when it does the engine comes as a module of its own, so the first load stays small.
+echo "build: cargo build --profile web --target wasm32-unknown-unknown --bin $BIN --no-default-features --features app"
+cargo build --profile web --target wasm32-unknown-unknown --bin "$BIN" --no-default-features --features app
 timed "cargo build"
 
 rm -rf "$DIST"

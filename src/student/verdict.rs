@@ -338,8 +338,20 @@ fn first_difference(
         // (No difference at k: `first` never picks such a k.)
         _ => (String::new(), (0, 0)),
     };
+    // A rounding tie where the booklet's algorithm decides: the same maths in another order
+    // can round the other way, and a student checking by hand should know it.
+    let tie = reference
+        .steps
+        .get(lesson_step)
+        .and_then(|s| {
+            s.vars.iter().find_map(|(name, v)| match v {
+                Value::Tie(v) => Some(format!(" {}", crate::trace::tie_sentence(name, *v))),
+                _ => None,
+            })
+        })
+        .unwrap_or_default();
     Difference {
-        sentence: format!("{sentence}{tally}"),
+        sentence: format!("{sentence}{tally}{tie}"),
         student_step,
         lesson_step,
         pixel: Some(pixel),
@@ -369,7 +381,7 @@ fn at_that_point(reference: &Trace, step: usize) -> String {
     let mut vars: Vec<(bool, &crate::trace::Var)> = s
         .vars
         .iter()
-        .filter(|(_, v)| !matches!(v, Value::Table { .. } | Value::Text(_)))
+        .filter(|(_, v)| !matches!(v, Value::Table { .. } | Value::Text(_) | Value::Tie(_)))
         .filter(|(name, v)| changed(since, name, v))
         .map(|var| (!changed(before, var.0, &var.1), var))
         .collect();

@@ -7,47 +7,9 @@
 //! x_r(Y), the even-odd pairs for the polygon; the difference table of y = x² by integers).
 
 use super::{
-    agrees_everywhere, caught_at_random, differs, lesson, runner, script, solution, verdict,
+    agrees, agrees_at_random_with, agrees_everywhere, caught_at_random, caught_at_random_with,
+    differs, script, solution,
 };
-use pixelstep::student::practice;
-use pixelstep::student::verdict::Verdict;
-
-/// Asserts that `code` agrees with lesson `id` set by `sets`, and gives the remarks.
-fn agrees(id: &str, code: &str, sets: &[(&str, &str)]) -> Vec<String> {
-    match verdict(id, code, sets) {
-        Verdict::Agrees { remarks } => remarks,
-        other => panic!("{id} {sets:?}: {}", other.sentence()),
-    }
-}
-
-/// Asserts that `code` agrees with lesson `id` set by `sets` on 200 random practice inputs
-/// (seed 1): the choices in `sets` stay, the handles move.
-fn agrees_at_random_with(id: &str, code: &str, sets: &[(&str, &str)]) {
-    let l = lesson(id, sets);
-    let mut runner = runner(code);
-    let report = practice::check_random(l.as_ref(), 200, 1, &mut runner);
-    assert_eq!(
-        report.agreed,
-        200,
-        "{id} {sets:?}: {:?}",
-        report
-            .failure
-            .as_ref()
-            .map(|f| (f.verdict.sentence(), f.set_arguments()))
-    );
-}
-
-/// Asserts that `code` is caught on some of 200 random inputs of lesson `id` set by `sets`
-/// (seed 1); gives the shrunk failing input's verdict and `--set` arguments.
-fn caught_at_random_with(id: &str, code: &str, sets: &[(&str, &str)]) -> (Verdict, String) {
-    let l = lesson(id, sets);
-    let mut runner = runner(code);
-    let report = practice::check_random(l.as_ref(), 200, 1, &mut runner);
-    let f = report
-        .failure
-        .unwrap_or_else(|| panic!("{id} {sets:?}: the mistake agreed on all 200 random inputs"));
-    (f.verdict.clone(), f.set_arguments())
-}
 
 // ---- triangle-fill -------------------------------------------------------------------------
 
@@ -455,7 +417,7 @@ fn forward_diff_round_half_away_from_zero_loses_a_row_0_tie() {
         ],
         &[
             "plotted (1, 1); the booklet's algorithm plots (0, 0), which your code never plots",
-            "y0 near a half",
+            "y0 = −0.5 is exactly halfway between two pixels",
             "1 pixel of its missing from yours",
         ],
     );

@@ -7,45 +7,9 @@
 //! `⌊√(r² − y²)⌋` row by row for the circle).
 
 use super::{
-    agrees_everywhere, caught_at_random, differs, lesson, runner, script, solution, verdict,
+    agrees, agrees_at_random_with, agrees_everywhere, caught_at_random, caught_at_random_with,
+    differs, script, solution,
 };
-use pixelstep::student::practice;
-use pixelstep::student::verdict::Verdict;
-
-/// Asserts that `code` agrees with lesson `id` set by `sets` on 200 random practice inputs
-/// (seed 1): the choices in `sets` stay, the end points move.
-fn agrees_at_random_with(id: &str, code: &str, sets: &[(&str, &str)]) {
-    let l = lesson(id, sets);
-    let mut runner = runner(code);
-    let report = practice::check_random(l.as_ref(), 200, 1, &mut runner);
-    assert_eq!(
-        report.agreed,
-        200,
-        "{id} {sets:?}: {:?}",
-        report
-            .failure
-            .as_ref()
-            .map(|f| (f.verdict.sentence(), f.set_arguments()))
-    );
-}
-
-/// Asserts that `code` is caught on some of 200 random inputs of lesson `id` set by `sets`
-/// (seed 1); gives the shrunk failing input's verdict and `--set` arguments.
-fn caught_at_random_with(id: &str, code: &str, sets: &[(&str, &str)]) -> (Verdict, String) {
-    let l = lesson(id, sets);
-    let mut runner = runner(code);
-    let report = practice::check_random(l.as_ref(), 200, 1, &mut runner);
-    let f = report
-        .failure
-        .unwrap_or_else(|| panic!("{id} {sets:?}: the mistake agreed on all 200 random inputs"));
-    (f.verdict.clone(), f.set_arguments())
-}
-
-/// Asserts that `code` agrees with lesson `id` set by `sets`.
-fn agrees(id: &str, code: &str, sets: &[(&str, &str)]) {
-    let v = verdict(id, code, sets);
-    assert!(v.agrees(), "{id} {sets:?}: {}", v.sentence());
-}
 
 // ---- dda-line ------------------------------------------------------------------------------
 
@@ -89,7 +53,11 @@ fn dda_line_bankers_rounding_rounds_a_tie_of_q_y_down() {
         "dda-line",
         &code,
         &[("x0", "0"), ("y0", "0"), ("x1", "4"), ("y1", "2")],
-        &["plotted (1, 0)", "plots (1, 1)", "q_j near a half = 0.5"],
+        &[
+            "plotted (1, 0)",
+            "plots (1, 1)",
+            "q_j = 0.5 is exactly halfway between two pixels",
+        ],
     );
     assert_eq!(d.pixel, Some((1, 0)));
     // The practice inputs lie on a quarter-pixel lattice, so ties come up.

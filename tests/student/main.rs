@@ -61,24 +61,37 @@ pub fn script(id: &str, name: &str) -> String {
     std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{path}: {e}"))
 }
 
-/// Asserts that `code` agrees with lesson `id` on its defaults and on 200 random practice
-/// inputs (seed 1), and gives the report.
-pub fn agrees_everywhere(id: &str, code: &str) -> Report {
-    let l = lesson(id, &[]);
-    let v = verdict(id, code, &[]);
-    assert!(v.agrees(), "{id} on its defaults: {}", v.sentence());
+/// Asserts that `code` agrees with lesson `id` set by `sets`, and gives the remarks.
+pub fn agrees(id: &str, code: &str, sets: &[(&str, &str)]) -> Vec<String> {
+    match verdict(id, code, sets) {
+        Verdict::Agrees { remarks } => remarks,
+        other => panic!("{id} {sets:?}: {}", other.sentence()),
+    }
+}
+
+/// Asserts that `code` agrees with lesson `id` set by `sets`, there and on 200 random
+/// practice inputs (seed 1): the choices in `sets` stay, the handles move. Gives the report.
+pub fn agrees_at_random_with(id: &str, code: &str, sets: &[(&str, &str)]) -> Report {
+    agrees(id, code, sets);
+    let l = lesson(id, sets);
     let mut runner = runner(code);
     let report = practice::check_random(l.as_ref(), 200, 1, &mut runner);
     assert_eq!(
         report.agreed,
         200,
-        "{id}: {:?}",
+        "{id} {sets:?}: {:?}",
         report
             .failure
             .as_ref()
             .map(|f| (f.verdict.sentence(), f.set_arguments()))
     );
     report
+}
+
+/// Asserts that `code` agrees with lesson `id` on its defaults and on 200 random practice
+/// inputs (seed 1), and gives the report.
+pub fn agrees_everywhere(id: &str, code: &str) -> Report {
+    agrees_at_random_with(id, code, &[])
 }
 
 /// Asserts that `code` differs from lesson `id` with `sets`, and that the sentence holds
@@ -99,14 +112,19 @@ pub fn differs(id: &str, code: &str, sets: &[(&str, &str)], expected: &[&str]) -
     }
 }
 
-/// Asserts that `code` is caught on some of 200 random inputs of lesson `id` (seed 1), and
-/// gives the shrunk failing input's verdict and `--set` arguments.
-pub fn caught_at_random(id: &str, code: &str) -> (Verdict, String) {
-    let l = lesson(id, &[]);
+/// Asserts that `code` is caught on some of 200 random inputs of lesson `id` set by `sets`
+/// (seed 1), and gives the shrunk failing input's verdict and `--set` arguments.
+pub fn caught_at_random_with(id: &str, code: &str, sets: &[(&str, &str)]) -> (Verdict, String) {
+    let l = lesson(id, sets);
     let mut runner = runner(code);
     let report = practice::check_random(l.as_ref(), 200, 1, &mut runner);
     let f = report
         .failure
-        .unwrap_or_else(|| panic!("{id}: the mistake agreed on all 200 random inputs"));
+        .unwrap_or_else(|| panic!("{id} {sets:?}: the mistake agreed on all 200 random inputs"));
     (f.verdict.clone(), f.set_arguments())
+}
+
+/// [`caught_at_random_with`] on the lesson's defaults.
+pub fn caught_at_random(id: &str, code: &str) -> (Verdict, String) {
+    caught_at_random_with(id, code, &[])
 }

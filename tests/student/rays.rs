@@ -10,47 +10,10 @@
 //! with the minus sign −) and a direction as (x, y, z).
 
 use super::{
-    agrees_everywhere, caught_at_random, differs, lesson, run, runner, script, solution, verdict,
+    agrees, agrees_at_random_with, agrees_everywhere, caught_at_random, caught_at_random_with,
+    differs, lesson, run, script, solution,
 };
-use pixelstep::student::practice;
-use pixelstep::student::verdict::Verdict;
 use pixelstep::trace::{Trace, Value};
-
-/// Asserts that `code` agrees with lesson `id` set by `sets`, there and on 200 random practice
-/// inputs (seed 1): the choices in `sets` stay (the listing read), the handles move.
-fn agrees_at_random_with(id: &str, code: &str, sets: &[(&str, &str)]) {
-    agrees(id, code, sets);
-    let l = lesson(id, sets);
-    let mut runner = runner(code);
-    let report = practice::check_random(l.as_ref(), 200, 1, &mut runner);
-    assert_eq!(
-        report.agreed,
-        200,
-        "{id} {sets:?}: {:?}",
-        report
-            .failure
-            .as_ref()
-            .map(|f| (f.verdict.sentence(), f.set_arguments()))
-    );
-}
-
-/// Asserts that `code` is caught on some of 200 random inputs of lesson `id` set by `sets`
-/// (seed 1); gives the shrunk failing input's verdict and `--set` arguments.
-fn caught_at_random_with(id: &str, code: &str, sets: &[(&str, &str)]) -> (Verdict, String) {
-    let l = lesson(id, sets);
-    let mut runner = runner(code);
-    let report = practice::check_random(l.as_ref(), 200, 1, &mut runner);
-    let f = report
-        .failure
-        .unwrap_or_else(|| panic!("{id} {sets:?}: the mistake agreed on all 200 random inputs"));
-    (f.verdict.clone(), f.set_arguments())
-}
-
-/// Asserts that `code` agrees with lesson `id` set by `sets`.
-fn agrees(id: &str, code: &str, sets: &[(&str, &str)]) {
-    let v = verdict(id, code, sets);
-    assert!(v.agrees(), "{id} {sets:?}: {}", v.sentence());
-}
 
 /// The last value of number variable `name` in `trace`.
 fn last_num(trace: &Trace, name: &str) -> Option<f64> {
