@@ -36,6 +36,10 @@ usage:
                                               first difference (said on stdout, with the input
                                               as --set arguments), 2 for a script that does
                                               not parse or fails (line and column on stderr)
+  pixelstep starter <lesson-id> [--solution]  the code a student starts from for check: what
+                                              the script is given and must do, the helpers,
+                                              the booklet's listing as comments (with
+                                              --solution: the app's own script instead)
   pixelstep --help                            this text
 
 example:
@@ -87,6 +91,7 @@ pub fn run(args: &[String]) -> Result<Command, String> {
         "trace" => trace(&args[1..]).map(Command::Print),
         "render" => render(&args[1..]),
         "check" => check::check(&args[1..]),
+        "starter" => check::starter(&args[1..]).map(Command::Print),
         "open" => match &args[1..] {
             [link] => Ok(Command::Window(Some(link.trim_start_matches('#').to_owned()))),
             _ => Err("open takes one permalink, such as 'lesson=circle&r=5'".to_owned()),

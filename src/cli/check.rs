@@ -5,6 +5,9 @@
 //! `--random N` on N practice inputs after it. Exit 0 when it agrees everywhere; 1 at the first
 //! difference (one line on stdout: the verdict and the input as `--set` arguments); 2 for bad
 //! usage, or a script that does not parse or fails (one line on stderr, with line and column).
+//!
+//! `pixelstep starter <lesson-id> [--solution]` prints the code a student starts from (or the
+//! app's own script).
 
 use super::Command;
 use crate::lessons::Lesson;
@@ -190,5 +193,32 @@ fn outcome(
             failure.verdict.sentence()
         ),
         status: 1,
+    })
+}
+
+/// `pixelstep starter <lesson-id> [--solution]`.
+pub fn starter(args: &[String]) -> Result<String, String> {
+    let (id, solution) = match args {
+        [id] => (id, false),
+        [id, flag] if flag == "--solution" => (id, true),
+        _ => {
+            return Err(
+                "starter takes a lesson id, and --solution for the app's own script".to_owned(),
+            )
+        }
+    };
+    let lesson = crate::lessons::by_id(id)
+        .ok_or_else(|| format!("unknown lesson '{id}' (see: pixelstep list)"))?;
+    let Some(contract) = crate::student::contract(id) else {
+        let ids: Vec<&str> = crate::student::CONTRACTS.iter().map(|c| c.id).collect();
+        return Err(format!(
+            "the lesson '{id}' takes no code of yours (these do: {})",
+            ids.join(", ")
+        ));
+    };
+    Ok(if solution {
+        contract.solution.to_owned()
+    } else {
+        crate::student::starter(lesson.as_ref())
     })
 }

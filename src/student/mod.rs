@@ -160,14 +160,23 @@ pub fn starter(lesson: &dyn Lesson) -> String {
         lesson.section(),
         lesson.caption()
     );
-    // The inputs, grouped by kind in the order they come.
-    let inputs = inputs(lesson);
-    let mut groups: Vec<(&'static str, Vec<&str>)> = Vec::new();
-    for (name, input) in &inputs {
-        let kind = kind_of(input);
-        match groups.iter_mut().find(|(k, _)| *k == kind) {
-            Some((_, names)) => names.push(name),
-            None => groups.push((kind, vec![name])),
+    // The inputs, grouped by kind in the order they come; a choice on its own, with its words.
+    let mut groups: Vec<(String, Vec<&str>)> = Vec::new();
+    let params = lesson.params();
+    for (p, (_, input)) in params.iter().zip(inputs(lesson).iter()) {
+        let kind = match &p.value {
+            ParamValue::Choice { options, .. } => {
+                let words: Vec<String> = options.iter().map(|o| format!("{o:?}")).collect();
+                format!("a word: {}", words.join(" or "))
+            }
+            _ => kind_of(input).to_owned(),
+        };
+        match groups
+            .iter_mut()
+            .find(|(k, _)| *k == kind && !k.starts_with("a word"))
+        {
+            Some((_, names)) => names.push(p.name),
+            None => groups.push((kind, vec![p.name])),
         }
     }
     out.push_str("// Given: ");
@@ -179,9 +188,11 @@ pub fn starter(lesson: &dyn Lesson) -> String {
     out.push_str(".\n");
     out.push_str(match contract.produces {
         Produces::Pixels { colours: true } => {
-            "// Do: plot(x, y, r, g, b) each pixel, in order (plot(x, y) compares the pixels only).\n"
+            "// Do: plot(x, y, r, g, b) each pixel, in order (plot(x, y) compares the pixels only).\n// The booklet's round(v) is floor(v + 0.5).\n"
         }
-        Produces::Pixels { colours: false } => "// Do: plot(x, y) each pixel, in order.\n",
+        Produces::Pixels { colours: false } => {
+            "// Do: plot(x, y) each pixel, in order. The booklet's round(v) is floor(v + 0.5).\n"
+        }
         Produces::RayT => "// End with: t, the ray's parameter at the hit, or () for a miss.\n",
         Produces::Refraction => {
             "// End with: #{ direction: [x, y, z], reflected: false } (true where it reflects).\n"

@@ -123,3 +123,38 @@ fn bad_usage_exits_2() {
         .expect("runs");
     assert_eq!(out.status.code(), Some(2));
 }
+
+#[test]
+fn the_starter_names_every_input_and_runs_and_the_solution_is_the_apps_own() {
+    for c in pixelstep::student::CONTRACTS {
+        let out = Command::new(env!("CARGO_BIN_EXE_pixelstep"))
+            .args(["starter", c.id])
+            .output()
+            .expect("runs");
+        assert_eq!(out.status.code(), Some(0), "{}", c.id);
+        let starter = String::from_utf8_lossy(&out.stdout);
+        let lesson = super::lesson(c.id, &[]);
+        for p in lesson.params() {
+            assert!(
+                starter.contains(p.name),
+                "{}: {} unnamed in\n{starter}",
+                c.id,
+                p.name
+            );
+        }
+        // All comments: it runs, and plots nothing.
+        let run = super::run(lesson.as_ref(), &starter);
+        assert_eq!(run.error, None, "{}", c.id);
+        assert!(run.trace.pixels.is_empty(), "{}", c.id);
+        let out = Command::new(env!("CARGO_BIN_EXE_pixelstep"))
+            .args(["starter", c.id, "--solution"])
+            .output()
+            .expect("runs");
+        assert_eq!(String::from_utf8_lossy(&out.stdout), c.solution, "{}", c.id);
+    }
+    let out = Command::new(env!("CARGO_BIN_EXE_pixelstep"))
+        .args(["starter", "zbuffer"])
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(2));
+}
