@@ -77,7 +77,7 @@ fn judge_script(
     let mut runner = |inputs: &[(String, crate::student::Input)], screen: (i64, i64)| {
         crate::script::run(code, inputs, screen, &limits)
     };
-    let (verdict, _) = practice::check_one(lesson, &mut runner);
+    let (verdict, run) = practice::check_one(lesson, &mut runner);
     let here = Failure {
         inputs: practice::assignments(lesson),
         verdict,
@@ -85,11 +85,11 @@ fn judge_script(
         tries: 0,
     };
     if !here.verdict.agrees() {
-        return outcome(lesson, file, &here, None, json);
+        return outcome(lesson, file, &here, None, json, &run.printed);
     }
     let report = practice::check_random(lesson, random, seed, &mut runner);
     match &report.failure {
-        Some(f) => outcome(lesson, file, f, Some((&report, seed)), json),
+        Some(f) => outcome(lesson, file, f, Some((&report, seed)), json, &[]),
         None => {
             let mut text = format!(
                 "{file}: {} {}",
@@ -112,6 +112,7 @@ fn judge_script(
                     map.insert("random".into(), random.into());
                     map.insert("agreed".into(), (report.agreed + 1).into());
                     map.insert("seed".into(), seed.into());
+                    map.insert("printed".into(), run.printed.clone().into());
                 }
                 text = doc.to_string();
             }
@@ -133,7 +134,8 @@ fn judge_script(
     Err("this build has no script engine: build pixelstep with --features script".to_owned())
 }
 
-/// What a failing input prints: exit 1 for a difference, 2 for a script that stopped.
+/// What a failing input prints: exit 1 for a difference, 2 for a script that stopped (with
+/// `--json`, what the script printed on the given input too: `printed`).
 #[cfg_attr(not(feature = "script"), allow(dead_code))]
 fn outcome(
     lesson: &dyn Lesson,
@@ -141,6 +143,7 @@ fn outcome(
     failure: &Failure,
     random: Option<(&Report, u32)>,
     json: bool,
+    printed: &[String],
 ) -> Result<Command, String> {
     let on = match random {
         None => "on the given input".to_owned(),
@@ -165,6 +168,7 @@ fn outcome(
         let mut doc = failure.verdict.to_json();
         if let Some(map) = doc.as_object_mut() {
             map.insert("lesson".into(), lesson.id().into());
+            map.insert("printed".into(), printed.to_vec().into());
             map.insert(
                 "inputs".into(),
                 failure

@@ -366,15 +366,16 @@ fn at_that_point(reference: &Trace, step: usize) -> String {
         return String::new();
     };
     let before = step.checked_sub(1).and_then(|j| reference.steps.get(j));
-    // The step that wrote the pixel before this one (none for the first).
+    // The step that wrote the pixel before this one; for the first, the first step (what
+    // the inputs set there, the end points, is not news at the first pixel).
     let k = s.pixels().saturating_sub(1);
-    let since = (k > 0)
-        .then(|| {
-            reference
-                .steps
-                .get(reference.steps[..step].partition_point(|p| p.pixels() < k))
-        })
-        .flatten();
+    let since = if k > 0 {
+        reference
+            .steps
+            .get(reference.steps[..step].partition_point(|p| p.pixels() < k))
+    } else {
+        reference.steps.first().filter(|_| step > 0)
+    };
     let changed = |from: Option<&crate::trace::Step>, name: &str, v: &Value| {
         from.is_none_or(|p| p.var(name) != Some(v))
     };
@@ -385,7 +386,8 @@ fn at_that_point(reference: &Trace, step: usize) -> String {
         .filter(|(name, v)| changed(since, name, v))
         .map(|var| (!changed(before, var.0, &var.1), var))
         .collect();
-    vars.sort_by_key(|(unchanged_here, _)| *unchanged_here);
+    // What this step changed, then values before truth values (a condition of an earlier line).
+    vars.sort_by_key(|(unchanged_here, (_, v))| (*unchanged_here, matches!(v, Value::Bool(_))));
     let shown: Vec<String> = vars
         .iter()
         .take(3)

@@ -20,10 +20,21 @@ pub fn tie_var(name: &'static str, v: f64) -> Option<Var> {
     near_tie(v).then_some((name, Value::Tie(v)))
 }
 
+/// `v` with every digit it has (the shortest text that reads back as `v`), its sign the minus
+/// sign − as everywhere else on screen.
+fn every_digit(v: f64) -> String {
+    if v.is_sign_negative() && v != 0.0 {
+        format!("−{:?}", -v)
+    } else {
+        format!("{v:?}")
+    }
+}
+
 /// What the sentence under the canvas says of a [`Value::Tie`] `v` named `name` (see
 /// [`tie_var`]).
 pub fn tie_sentence(name: &str, v: f64) -> String {
     let what = name.split_whitespace().next().unwrap_or("the value");
+    let all = every_digit(v);
     let half = v.floor() + 0.5;
     let (down, up) = (fmt_num(half - 0.5), fmt_num(half + 0.5));
     let half_text = fmt_num(half);
@@ -34,13 +45,13 @@ pub fn tie_sentence(name: &str, v: f64) -> String {
         )
     } else if v < half {
         format!(
-            "{what} is {v:?}, not {half_text}: it lies within 1e-9 below the half, so \
+            "{what} is {all}, not {half_text}: it lies within 1e-9 below the half, so \
              floating-point round-off, not the rule ⌊v + ½⌋, sent it down to {down}; exactly \
              {half_text} would round to {up}."
         )
     } else {
         format!(
-            "{what} is {v:?}, within 1e-9 above the half {half_text}: it rounds to {up}, as \
+            "{what} is {all}, within 1e-9 above the half {half_text}: it rounds to {up}, as \
              exactly {half_text} would, but round-off the other way would have given {down}."
         )
     }
@@ -125,7 +136,11 @@ pub fn fmt_value(value: &Value) -> String {
             s
         }
         Value::Pixel(x, y) => fmt_pixel(*x, *y),
-        Value::Tie(v) => format!("{v:?} (within 1e-9 of {})", fmt_num(v.floor() + 0.5)),
+        Value::Tie(v) => format!(
+            "{} (within 1e-9 of {})",
+            every_digit(*v),
+            fmt_num(v.floor() + 0.5)
+        ),
         Value::Numbers(list) => list
             .iter()
             .map(|v| fmt_num(*v))
@@ -156,5 +171,22 @@ pub fn fmt_value(value: &Value) -> String {
             })
             .collect::<Vec<_>>()
             .join("\n"),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A tie's every digit is written with the minus sign the rest of the screen uses.
+    #[test]
+    fn a_negative_tie_has_the_minus_sign() {
+        let v = -0.5 - 1e-12;
+        let text = fmt_value(&Value::Tie(v));
+        assert!(text.starts_with("−0.500000000001"), "{text}");
+        assert!(!text.replace("1e-9", "").contains('-'), "{text}");
+        let s = tie_sentence("y near a half", v);
+        assert!(s.starts_with("y is −0.500000000001,"), "{s}");
+        assert_eq!(every_digit(0.25), "0.25");
     }
 }
