@@ -39,57 +39,31 @@ pub struct Contract {
     pub solution: &'static str,
 }
 
+/// A lesson's contract, its solution read from `solutions/<id>.rhai`.
+macro_rules! takes {
+    ($id:literal, $produces:expr) => {
+        Contract {
+            id: $id,
+            produces: $produces,
+            solution: include_str!(concat!("solutions/", $id, ".rhai")),
+        }
+    };
+}
+
 /// Every lesson that takes a student's code, in the registry's order.
 pub const CONTRACTS: &[Contract] = &[
-    pixels("dda-line", true, include_str!("solutions/dda-line.rhai")),
-    pixels("grid-walk", true, include_str!("solutions/grid-walk.rhai")),
-    pixels(
-        "triangle-fill",
-        true,
-        include_str!("solutions/triangle-fill.rhai"),
-    ),
-    pixels(
-        "polygon-fill",
-        false,
-        include_str!("solutions/polygon-fill.rhai"),
-    ),
-    pixels(
-        "forward-diff",
-        false,
-        include_str!("solutions/forward-diff.rhai"),
-    ),
-    pixels("bresenham", false, include_str!("solutions/bresenham.rhai")),
-    pixels("circle", false, include_str!("solutions/circle.rhai")),
-    Contract {
-        id: "ray-plane",
-        produces: Produces::RayT,
-        solution: include_str!("solutions/ray-plane.rhai"),
-    },
-    Contract {
-        id: "ray-sphere",
-        produces: Produces::RayT,
-        solution: include_str!("solutions/ray-sphere.rhai"),
-    },
-    Contract {
-        id: "ray-aabb",
-        produces: Produces::RayT,
-        solution: include_str!("solutions/ray-aabb.rhai"),
-    },
-    Contract {
-        id: "refract",
-        produces: Produces::Refraction,
-        solution: include_str!("solutions/refract.rhai"),
-    },
+    takes!("dda-line", Produces::Pixels { colours: true }),
+    takes!("grid-walk", Produces::Pixels { colours: true }),
+    takes!("triangle-fill", Produces::Pixels { colours: true }),
+    takes!("polygon-fill", Produces::Pixels { colours: false }),
+    takes!("forward-diff", Produces::Pixels { colours: false }),
+    takes!("bresenham", Produces::Pixels { colours: false }),
+    takes!("circle", Produces::Pixels { colours: false }),
+    takes!("ray-plane", Produces::RayT),
+    takes!("ray-sphere", Produces::RayT),
+    takes!("ray-aabb", Produces::RayT),
+    takes!("refract", Produces::Refraction),
 ];
-
-/// A pixel lesson's contract.
-const fn pixels(id: &'static str, colours: bool, solution: &'static str) -> Contract {
-    Contract {
-        id,
-        produces: Produces::Pixels { colours },
-        solution,
-    }
-}
 
 /// The contract of lesson `id`, if it takes a student's code.
 pub fn contract(id: &str) -> Option<&'static Contract> {

@@ -114,12 +114,7 @@ fn triangle_fill_less_or_equal_at_the_top_writes_the_flat_top_row() {
     assert_eq!(d.pixel, Some((0, 4)));
     // A pointed top adds only an empty span (l_x = r_x at pt): the defaults agree.
     agrees("triangle-fill", &code, &[]);
-    let (v, at) = caught_at_random("triangle-fill", &code);
-    assert!(
-        v.sentence().contains("never plots"),
-        "{at}: {}",
-        v.sentence()
-    );
+    caught_at_random("triangle-fill", &code, "never plots");
 }
 
 #[test]
@@ -140,8 +135,7 @@ fn triangle_fill_less_or_equal_at_the_right_writes_the_hypotenuse_pixel() {
         ],
     );
     assert_eq!(d.pixel, Some((4, 0)));
-    let (v, at) = caught_at_random("triangle-fill", &code);
-    assert!(!v.agrees(), "{at}");
+    caught_at_random("triangle-fill", &code, "");
 }
 
 #[test]
@@ -228,12 +222,7 @@ fn triangle_fill_ignoring_second_misses_the_neighbour() {
     assert_eq!(d.pixel, Some((3, 1)));
     // With second=off there is nothing to miss; with it on, random neighbours are missed.
     agrees("triangle-fill", &code, &RIGHT_TRIANGLE);
-    let (v, at) = caught_at_random_with("triangle-fill", &code, &[("second", "on")]);
-    assert!(
-        v.sentence().contains("triangle = 2"),
-        "{at}: {}",
-        v.sentence()
-    );
+    caught_at_random_with("triangle-fill", &code, &[("second", "on")], "triangle = 2");
 }
 
 // ---- polygon-fill --------------------------------------------------------------------------
@@ -280,12 +269,7 @@ fn polygon_fill_vertex_counted_twice_breaks_the_pairs_on_its_row() {
         ],
     );
     assert_eq!(d.pixel, Some((0, 2)));
-    let (v, at) = caught_at_random("polygon-fill", &code);
-    assert!(
-        v.sentence().contains("never plots"),
-        "{at}: {}",
-        v.sentence()
-    );
+    caught_at_random("polygon-fill", &code, "never plots");
 }
 
 #[test]
@@ -305,8 +289,7 @@ fn polygon_fill_less_or_equal_along_the_scanline_writes_the_right_edge() {
         ],
     );
     assert_eq!(d.pixel, Some((6, 0)));
-    let (v, at) = caught_at_random("polygon-fill", &code);
-    assert!(!v.agrees(), "{at}");
+    caught_at_random("polygon-fill", &code, "");
 }
 
 #[test]
@@ -390,12 +373,7 @@ fn forward_diff_less_or_equal_plots_column_xe() {
     assert_eq!(d.pixel, Some((3, 9)));
     // On the defaults the extra column x = 23 has y = 16.7, row 17: off the 16-row screen.
     agrees("forward-diff", &code, &[]);
-    let (v, at) = caught_at_random("forward-diff", &code);
-    assert!(
-        v.sentence().contains("never plots"),
-        "{at}: {}",
-        v.sentence()
-    );
+    caught_at_random("forward-diff", &code, "never plots");
 }
 
 #[test]

@@ -35,12 +35,7 @@ fn dda_line_less_or_equal_plots_the_excluded_end_when_p2_i_is_whole() {
     // On the default end (17.5, 9) q_x = 17 < 17.5 is a column both loops visit and 18 is
     // past both ends: the mistake does not show.
     agrees("dda-line", &code, &[]);
-    let (v, at) = caught_at_random("dda-line", &code);
-    assert!(
-        v.sentence().contains("never plots"),
-        "{at}: {}",
-        v.sentence()
-    );
+    caught_at_random("dda-line", &code, "never plots");
 }
 
 #[test]
@@ -61,8 +56,7 @@ fn dda_line_bankers_rounding_rounds_a_tie_of_q_y_down() {
     );
     assert_eq!(d.pixel, Some((1, 0)));
     // The practice inputs lie on a quarter-pixel lattice, so ties come up.
-    let (v, at) = caught_at_random("dda-line", &code);
-    assert!(!v.agrees(), "{at}");
+    caught_at_random("dda-line", &code, "");
 }
 
 #[test]
@@ -116,8 +110,7 @@ fn grid_walk_booklet_test_reports_a_pixel_only_the_extension_enters() {
         &["plotted (2, 0)", "1 pixel of yours not in its picture"],
     );
     assert_eq!(d.pixel, Some((2, 0)));
-    let (v, at) = caught_at_random("grid-walk", &code);
-    assert!(!v.agrees(), "{at}");
+    caught_at_random("grid-walk", &code, "");
 }
 
 #[test]
@@ -134,8 +127,7 @@ fn grid_walk_missing_end_column_stops_a_column_short() {
         &["stopped after 5 plots", "goes on to plot (4, 1)"],
     );
     assert_eq!(d.pixel, Some((4, 1)));
-    let (v, at) = caught_at_random("grid-walk", &code);
-    assert!(!v.agrees(), "{at}");
+    caught_at_random("grid-walk", &code, "");
 }
 
 #[test]
@@ -207,8 +199,7 @@ fn bresenham_truncating_division_goes_wrong_on_a_falling_line() {
         &["plotted (5, 2)", "plots (4, 2)"],
     );
     assert_eq!(d.pixel, Some((5, 2)));
-    let (v, at) = caught_at_random("bresenham", &code);
-    assert!(!v.agrees(), "{at}");
+    caught_at_random("bresenham", &code, "");
 }
 
 #[test]
@@ -224,8 +215,7 @@ fn bresenham_printed_no_divide_moves_a_whole_dx_a_row() {
         &["plotted (3, 10)", "plots (3, 3)"],
     );
     assert_eq!(d.pixel, Some((3, 10)));
-    let (v, at) = caught_at_random_with("bresenham", &code, &[("variant", "no-divide")]);
-    assert!(!v.agrees(), "{at}");
+    caught_at_random_with("bresenham", &code, &[("variant", "no-divide")], "");
 }
 
 #[test]
@@ -247,8 +237,7 @@ fn bresenham_no_divide_without_the_borrow_loop_goes_wrong_on_a_falling_line() {
         &["plotted (5, 2)", "plots (4, 2)"],
     );
     assert_eq!(d.pixel, Some((5, 2)));
-    let (v, at) = caught_at_random_with("bresenham", &code, &[("variant", "no-divide")]);
-    assert!(!v.agrees(), "{at}");
+    caught_at_random_with("bresenham", &code, &[("variant", "no-divide")], "");
 }
 
 #[test]

@@ -113,18 +113,30 @@ pub fn differs(id: &str, code: &str, sets: &[(&str, &str)], expected: &[&str]) -
 }
 
 /// Asserts that `code` is caught on some of 200 random inputs of lesson `id` set by `sets`
-/// (seed 1), and gives the shrunk failing input's verdict and `--set` arguments.
-pub fn caught_at_random_with(id: &str, code: &str, sets: &[(&str, &str)]) -> (Verdict, String) {
+/// (seed 1), with a verdict that says `saying` (anything, for ""); gives the shrunk failing
+/// input's verdict and `--set` arguments.
+pub fn caught_at_random_with(
+    id: &str,
+    code: &str,
+    sets: &[(&str, &str)],
+    saying: &str,
+) -> (Verdict, String) {
     let l = lesson(id, sets);
     let mut runner = runner(code);
     let report = practice::check_random(l.as_ref(), 200, 1, &mut runner);
     let f = report
         .failure
         .unwrap_or_else(|| panic!("{id} {sets:?}: the mistake agreed on all 200 random inputs"));
-    (f.verdict.clone(), f.set_arguments())
+    let (sentence, at) = (f.verdict.sentence(), f.set_arguments());
+    assert!(!f.verdict.agrees(), "{id}: {at}");
+    assert!(
+        sentence.contains(saying),
+        "{id}: expected {saying:?} at {at} in: {sentence}"
+    );
+    (f.verdict.clone(), at)
 }
 
 /// [`caught_at_random_with`] on the lesson's defaults.
-pub fn caught_at_random(id: &str, code: &str) -> (Verdict, String) {
-    caught_at_random_with(id, code, &[])
+pub fn caught_at_random(id: &str, code: &str, saying: &str) -> (Verdict, String) {
+    caught_at_random_with(id, code, &[], saying)
 }

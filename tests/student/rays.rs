@@ -104,12 +104,7 @@ fn ray_plane_without_the_behind_test_returns_a_negative_t() {
     assert_eq!(d.pixel, None);
     // On the defaults t = 6.75 ≥ 0: nothing to reject, the mistake does not show.
     agrees("ray-plane", &code, &[]);
-    let (v, at) = caught_at_random("ray-plane", &code);
-    assert!(
-        v.sentence().contains("behind the origin"),
-        "{at}: {}",
-        v.sentence()
-    );
+    caught_at_random("ray-plane", &code, "behind the origin");
 }
 
 #[test]
@@ -253,12 +248,7 @@ fn ray_sphere_without_the_inside_test_returns_the_entry_behind_the_origin() {
     }
     // From outside (the defaults) nothing changes.
     agrees("ray-sphere", &code, &[]);
-    let (v, at) = caught_at_random("ray-sphere", &code);
-    assert!(
-        v.sentence().contains("your t = −"),
-        "{at}: {}",
-        v.sentence()
-    );
+    caught_at_random("ray-sphere", &code, "your t = −");
 }
 
 #[test]
@@ -279,12 +269,7 @@ fn ray_sphere_without_the_behind_test_returns_a_negative_t() {
     );
     assert_eq!(d.pixel, None);
     agrees("ray-sphere", &code, &[]);
-    let (v, at) = caught_at_random("ray-sphere", &code);
-    assert!(
-        v.sentence().contains("the sphere is behind the origin"),
-        "{at}: {}",
-        v.sentence()
-    );
+    caught_at_random("ray-sphere", &code, "the sphere is behind the origin");
 }
 
 // ---- ray-aabb ------------------------------------------------------------------------------
@@ -351,12 +336,7 @@ fn ray_aabb_printed_interval_order_misses_a_backward_ray() {
             ("listing", "printed"),
         ],
     );
-    let (v, at) = caught_at_random("ray-aabb", &code);
-    assert!(
-        v.sentence().contains("your script says the ray misses"),
-        "{at}: {}",
-        v.sentence()
-    );
+    caught_at_random("ray-aabb", &code, "your script says the ray misses");
 }
 
 #[test]
@@ -384,12 +364,7 @@ fn ray_aabb_swap_for_x_only_misses_a_ray_going_down() {
         &[("ox", "22"), ("oy", "4"), ("dx", "-2"), ("dy", "1")],
     );
     agrees("ray-aabb", &code, &[]);
-    let (v, at) = caught_at_random("ray-aabb", &code);
-    assert!(
-        v.sentence().contains("your script says the ray misses"),
-        "{at}: {}",
-        v.sentence()
-    );
+    caught_at_random("ray-aabb", &code, "your script says the ray misses");
 }
 
 #[test]
@@ -414,12 +389,7 @@ fn ray_aabb_interval_from_minus_infinity_hits_behind_the_origin() {
     );
     // From outside, in front of the box (the defaults), the entry is at t = 4 > 0 either way.
     agrees("ray-aabb", &code, &[]);
-    let (v, at) = caught_at_random("ray-aabb", &code);
-    assert!(
-        v.sentence().contains("your t = −"),
-        "{at}: {}",
-        v.sentence()
-    );
+    caught_at_random("ray-aabb", &code, "your t = −");
 }
 
 // ---- refract -------------------------------------------------------------------------------
@@ -490,12 +460,7 @@ fn refract_printed_listing_gives_a_long_t() {
     agrees("refract", &code, &[("ex", "1"), ("ey", "0")]);
     // It is the lesson's own printed listing.
     agrees("refract", &code, &[("listing", "printed")]);
-    let (v, at) = caught_at_random("refract", &code);
-    assert!(
-        v.sentence().contains("your direction is"),
-        "{at}: {}",
-        v.sentence()
-    );
+    caught_at_random("refract", &code, "your direction is");
 }
 
 #[test]
@@ -553,11 +518,11 @@ fn refract_without_total_internal_reflection_refracts_past_the_critical_angle() 
     assert!((r[1] - 0.6427876096865394).abs() < 1e-12, "{r:?}");
     // From air into glass (the defaults) b < 1 always: the mistake cannot show.
     agrees("refract", &code, &[]);
-    let (v, at) = caught_at_random_with("refract", &code, &[("n1", "1.5"), ("n2", "1")]);
-    assert!(
-        v.sentence().contains("your ray refracts"),
-        "{at}: {}",
-        v.sentence()
+    caught_at_random_with(
+        "refract",
+        &code,
+        &[("n1", "1.5"), ("n2", "1")],
+        "your ray refracts",
     );
 }
 
