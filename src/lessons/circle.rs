@@ -1,6 +1,6 @@
 //! Lesson `circle`: §1.6.6, Algorithm 1.3, the midpoint circle, in both variants.
 
-use super::params::{parse_choice, parse_int, set_xy, unknown_input};
+use super::params::{parse_choice, parse_int, set_centre, unknown_input};
 use super::{
     fixed, line, screen_field, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
 };
@@ -231,13 +231,7 @@ impl Lesson for Circle {
                     _ => Reading::Corrected,
                 }
             }
-            "cx" | "cy" => set_xy(
-                name,
-                text,
-                &mut self.centre,
-                -100_000..=100_000,
-                -100_000..=100_000,
-            )?,
+            "cx" | "cy" => set_centre(name, text, &mut self.centre)?,
             _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())

@@ -1,7 +1,7 @@
 //! Lesson `implicit-curve`: §1.6.3, an implicit curve followed across the lattice by forward
 //! differences, the sign test choosing each move.
 
-use super::params::{parse_choice, parse_int, set_xy, unknown_input};
+use super::params::{parse_choice, parse_int, set_centre, unknown_input};
 use super::{
     fixed, line, screen_field, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
 };
@@ -245,13 +245,7 @@ impl Lesson for ImplicitCurve {
             "a" => self.a = parse_int(name, text, size)?,
             "b" => self.b = parse_int(name, text, size)?,
             "c" => self.c = parse_int(name, text, size)?,
-            "cx" | "cy" => set_xy(
-                name,
-                text,
-                &mut self.centre,
-                -100_000..=100_000,
-                -100_000..=100_000,
-            )?,
+            "cx" | "cy" => set_centre(name, text, &mut self.centre)?,
             _ => return Err(unknown_input(name, &self.params())),
         }
         Ok(())

@@ -229,6 +229,12 @@ pub fn set_xy(
     Ok(())
 }
 
+/// Sets a centre pixel's `cx` or `cy` (the circle's, the implicit curve's), each whole and
+/// within ±100,000.
+pub fn set_centre(name: &str, text: &str, centre: &mut (i64, i64)) -> Result<(), String> {
+    set_xy(name, text, centre, -100_000..=100_000, -100_000..=100_000)
+}
+
 /// Reads exactly `n` comma-separated numbers, each in `range`.
 pub fn parse_numbers(
     name: &str,

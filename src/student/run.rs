@@ -280,6 +280,57 @@ mod tests {
         assert_eq!(inputs_from_json(&json!([1, 2])), None);
     }
 
+    /// A run read back from its JSON (as the page will get it from its worker) is the run.
+    #[test]
+    fn a_run_survives_json() {
+        use crate::trace::Recorder as _;
+        let mut trace = Trace::default();
+        trace.step(1, || {
+            vec![("x", Value::Int(3)), ("q", Value::Numbers(vec![1.0, 2.5]))]
+        });
+        trace.plot(Fragment {
+            x: 3,
+            y: 4,
+            rgba: [0.5, 0.25, 0.0, 1.0],
+        });
+        trace.step(2, || {
+            vec![("ok", Value::Bool(true)), ("w", Value::Text("\"a\""))]
+        });
+        let run = Run {
+            trace,
+            result: json!({ "t": 1.5 }),
+            printed: vec!["hello".to_owned()],
+            off_screen: 2,
+            plain_plots: 1,
+            error: Some(ScriptError {
+                message: "stopped".to_owned(),
+                line: 2,
+                column: 5,
+                syntax: false,
+            }),
+        };
+        let back = Run::from_json(&run.to_json()).expect("well formed");
+        assert_eq!(back.trace.steps, run.trace.steps);
+        assert_eq!(back.trace.pixels, run.trace.pixels);
+        assert_eq!(
+            (
+                &back.result,
+                &back.printed,
+                back.off_screen,
+                back.plain_plots,
+                &back.error
+            ),
+            (
+                &run.result,
+                &run.printed,
+                run.off_screen,
+                run.plain_plots,
+                &run.error
+            )
+        );
+        assert_eq!(Run::from_json(&json!({ "steps": [] })), None);
+    }
+
     #[test]
     fn interned_strings_are_shared_and_cut() {
         let a = intern("dp0");

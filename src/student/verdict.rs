@@ -282,56 +282,52 @@ fn first_difference(
     let tally = format!(" In all: {}.", tally.join(", "));
     let point = at_that_point(reference, lesson_step);
     let plotted = |n: usize| count(n, "plot");
+    // "your step 18 plotted (12, 6)", and the booklet's pixel, for the sentences below.
+    let yours = s.map(|s| {
+        format!(
+            "your step {} plotted {}",
+            student_step + 1,
+            fmt_pixel(s.0, s.1)
+        )
+    });
+    let yours = yours.unwrap_or_default();
+    let its = l.map_or(String::new(), |l| fmt_pixel(l.0, l.1));
     let (sentence, pixel) = match (s, l) {
         // A pixel of the student's that the booklet's picture lacks, where the booklet's
         // write at the same point is one the student makes too (or there is none).
-        (Some(s), l) if !their_picture.contains_key(&s) && l.is_none_or(|l| my_picture.contains_key(&l)) => (
-            format!(
-                "your step {} plotted {}, which the booklet's algorithm never plots{}.",
-                student_step + 1,
-                fmt_pixel(s.0, s.1),
-                match theirs.len() {
-                    0 => ": it plots no pixel at all here".to_owned(),
-                    n if k >= n => format!(": it stops after {}", plotted(n)),
-                    _ => point.clone(),
-                }
-            ),
+        (Some(s), l)
+            if !their_picture.contains_key(&s) && l.is_none_or(|l| my_picture.contains_key(&l)) =>
+        {
+            let then = match theirs.len() {
+                0 => ": it plots no pixel at all here".to_owned(),
+                n if k >= n => format!(": it stops after {}", plotted(n)),
+                _ => point.clone(),
+            };
+            (
+                format!("{yours}, which the booklet's algorithm never plots{then}."),
+                s,
+            )
+        }
+        (Some(s), Some(_)) if !their_picture.contains_key(&s) => (
+            format!("{yours}; the booklet's algorithm plots {its}{point}."),
             s,
         ),
-        (Some(s), Some(l)) if !their_picture.contains_key(&s) => (
+        (Some(_), Some(l)) => (
             format!(
-                "your step {} plotted {}; the booklet's algorithm plots {}{}.",
-                student_step + 1,
-                fmt_pixel(s.0, s.1),
-                fmt_pixel(l.0, l.1),
-                point
-            ),
-            s,
-        ),
-        (Some(s), Some(l)) => (
-            format!(
-                "your step {} plotted {}; the booklet's algorithm plots {}, which your code never plots{}.",
-                student_step + 1,
-                fmt_pixel(s.0, s.1),
-                fmt_pixel(l.0, l.1),
-                point
+                "{yours}; the booklet's algorithm plots {its}, which your code never plots{point}."
             ),
             l,
         ),
         (None, Some(l)) if mine.is_empty() => (
             format!(
-                "your code plotted no pixel; the booklet's algorithm plots {} first{}.",
-                fmt_pixel(l.0, l.1),
-                point
+                "your code plotted no pixel; the booklet's algorithm plots {its} first{point}."
             ),
             l,
         ),
         (None, Some(l)) => (
             format!(
-                "your code stopped after {}; the booklet's algorithm goes on to plot {}{}.",
-                plotted(mine.len()),
-                fmt_pixel(l.0, l.1),
-                point
+                "your code stopped after {}; the booklet's algorithm goes on to plot {its}{point}.",
+                plotted(mine.len())
             ),
             l,
         ),
