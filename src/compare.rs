@@ -271,6 +271,9 @@ pub struct Comparison {
     pub joint: Vec<(usize, usize)>,
     /// B's step shown last, around which its trace keeps its variables.
     shown: usize,
+    /// B's trace is a student's run of their own code on A's inputs (see [`Self::of_run`]),
+    /// not recorded from B's lesson, which only holds the inputs.
+    pub student: bool,
 }
 
 impl Comparison {
@@ -298,13 +301,45 @@ impl Comparison {
             trace: Trace::default(),
             joint: Vec::new(),
             shown: 0,
+            student: false,
         };
         made.follow(a, a_trace);
         Ok((made, problems))
     }
 
-    /// Takes `a`'s inputs again (after they changed) and re-runs B.
+    /// A student's run of their own code for lesson `a` (its trace `run`, every step kept),
+    /// beside `a`'s trace on one timeline. Its lesson is `a` again, holding the inputs the run
+    /// was given.
+    pub fn of_run(a: &dyn Lesson, a_trace: &Trace, run: Trace) -> Option<Self> {
+        let mut lesson = lessons::by_id(a.id())?;
+        carry(a, lesson.as_mut(), &[]);
+        let joint = align(a_trace, &run);
+        Some(Self {
+            lesson,
+            own: Vec::new(),
+            trace: run,
+            joint,
+            shown: 0,
+            student: true,
+        })
+    }
+
+    /// A new run of the student's code, on `a`'s inputs as they are now (`a_trace`).
+    pub fn set_run(&mut self, a: &dyn Lesson, a_trace: &Trace, run: Trace) {
+        carry(a, self.lesson.as_mut(), &[]);
+        self.trace = run;
+        self.joint = align(a_trace, &self.trace);
+    }
+
+    /// Takes `a`'s inputs again (after they changed) and re-runs B. A student's run stays as it
+    /// was until the app runs their code again on the new inputs ([`Self::set_run`]); the
+    /// joint timeline follows `a`'s new trace meanwhile.
     pub fn follow(&mut self, a: &dyn Lesson, a_trace: &Trace) {
+        if self.student {
+            carry(a, self.lesson.as_mut(), &[]);
+            self.joint = align(a_trace, &self.trace);
+            return;
+        }
         carry(a, self.lesson.as_mut(), &self.own);
         // B's own inputs win over anything carried (a choice both lessons have).
         for (name, value) in &self.own {
@@ -319,6 +354,9 @@ impl Comparison {
     /// Records B again if its step at position `k` has left its trace's window.
     pub fn keep_window(&mut self, k: usize) {
         self.shown = self.steps(k).1;
+        if self.student {
+            return;
+        }
         self.lesson.show_step(&mut self.trace, self.shown);
     }
 
@@ -354,8 +392,25 @@ impl Comparison {
             .unwrap_or(self.joint.len().saturating_sub(1))
     }
 
+    /// Where a first difference between the two is seen: the first position that shows B's
+    /// step `sb`, moved on (while B stays at that step) toward A's step `sa`; the last
+    /// position if B never gets there.
+    pub fn position_of_both(&self, sa: usize, sb: usize) -> usize {
+        let last = self.joint.len().saturating_sub(1);
+        let Some(mut k) = self.joint.iter().position(|&(_, b)| b >= sb) else {
+            return last;
+        };
+        while k < last && self.joint[k].0 < sa && self.joint[k + 1].1 == self.joint[k].1 {
+            k += 1;
+        }
+        k
+    }
+
     /// What B is: its lesson and its own inputs (`circle, listing = corrected`).
     pub fn label(&self) -> String {
+        if self.student {
+            return "Your code".to_owned();
+        }
         let mut out = format!("§{} {}", self.lesson.section(), self.lesson.title());
         for (name, value) in &self.own {
             out.push_str(&format!(", {name} = {value}"));
@@ -365,6 +420,10 @@ impl Comparison {
 
     /// The permalink's fields for B (`&vs=circle&vs.listing=corrected`).
     pub fn link_fields(&self) -> String {
+        // A student's code is the app's to write in the link (`code=`), compressed.
+        if self.student {
+            return String::new();
+        }
         let mut out = format!("&vs={}", self.lesson.id());
         for (name, value) in &self.own {
             out.push_str(&format!("&vs.{name}={value}"));

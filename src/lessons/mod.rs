@@ -546,12 +546,29 @@ pub fn at_least_one_step(listing: &[ListingLine], mut trace: Trace) -> Trace {
 /// The head of step `k`'s sentence: its number, its listing line and that line's text, ended
 /// with a full stop (none after a question); `None` past the trace's end.
 pub fn describe_line(lesson: &dyn Lesson, trace: &crate::trace::Trace, k: usize) -> Option<String> {
+    describe_line_in(&listing_text(lesson), trace, k)
+}
+
+/// The text of each line of `lesson`'s listing, by its number ("" for none).
+fn listing_text(lesson: &dyn Lesson) -> impl Fn(u32) -> &'static str + '_ {
+    |number| {
+        lesson
+            .listing()
+            .iter()
+            .find(|l| l.number == number)
+            .map_or("", |l| l.text)
+    }
+}
+
+/// [`describe_line`] for a trace of any listing (a student's own code): `text_of` gives line
+/// `n`'s text.
+pub fn describe_line_in<'a>(
+    text_of: &dyn Fn(u32) -> &'a str,
+    trace: &crate::trace::Trace,
+    k: usize,
+) -> Option<String> {
     let step = trace.steps.get(k)?;
-    let text = lesson
-        .listing()
-        .iter()
-        .find(|l| l.number == step.line)
-        .map_or("", |l| l.text)
+    let text = text_of(step.line)
         .trim_end_matches([':', '.'])
         .split_whitespace()
         .collect::<Vec<_>>()
@@ -572,7 +589,17 @@ pub fn describe_line(lesson: &dyn Lesson, trace: &crate::trace::Trace, k: usize)
 /// canvas and for screen readers): where the listing is, the step's first variables, and the
 /// pixels it wrote.
 pub fn describe(lesson: &dyn Lesson, trace: &crate::trace::Trace, k: usize) -> String {
-    let Some(mut out) = describe_line(lesson, trace, k) else {
+    describe_in(&listing_text(lesson), trace, k)
+}
+
+/// [`describe`] for a trace of any listing (a student's own code): `text_of` gives line `n`'s
+/// text.
+pub fn describe_in<'a>(
+    text_of: &dyn Fn(u32) -> &'a str,
+    trace: &crate::trace::Trace,
+    k: usize,
+) -> String {
+    let Some(mut out) = describe_line_in(text_of, trace, k) else {
         return "Nothing to step through: this run recorded no steps.".to_owned();
     };
     let Some(step) = trace.steps.get(k) else {

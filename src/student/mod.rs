@@ -6,6 +6,7 @@
 //! trace, and [`practice`] does that on random inputs. So the app's main web bundle, which has
 //! no script engine, still judges a run that its script module (a Web Worker) sends back.
 
+pub mod packed;
 pub mod practice;
 pub mod run;
 pub mod verdict;

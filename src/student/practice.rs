@@ -9,6 +9,9 @@ use crate::lessons::{self, Lesson, ParamValue};
 /// Runs a student's script on inputs (its variables, and the screen's width and height).
 pub type Runner<'a> = dyn FnMut(&[(String, Input)], (i64, i64)) -> Run + 'a;
 
+/// A run a check needs: the script's inputs, and the screen's width and height.
+pub type Job = (Vec<(String, Input)>, (i64, i64));
+
 /// The lesson's inputs as `--set` assignments, in order.
 pub fn assignments(lesson: &dyn Lesson) -> Vec<(String, String)> {
     lesson
@@ -77,37 +80,213 @@ const SHRINK_TRIES: usize = 300;
 /// (the lesson as the student set it: its choices and screen stay). Stops at the first input
 /// where it differs, and shrinks that.
 pub fn check_random(base: &dyn Lesson, n: usize, seed: u32, runner: &mut Runner) -> Report {
-    let start = assignments(base);
-    let mut agreed = 0;
-    for i in 0..n {
-        let Some(mut lesson) = lessons::by_id(base.id()) else {
-            break;
+    let mut check = Checking::new(base, n, seed);
+    loop {
+        if let Some(report) = check.report() {
+            return report.clone();
+        }
+        if let Some((inputs, screen)) = check.need() {
+            let run = runner(&inputs, screen);
+            check.give(&run);
+        }
+    }
+}
+
+/// [`check_random`] one run at a time, for a caller whose runs come back later (the web page's
+/// script worker): ask [`Self::need`] for the next run's inputs, [`Self::give`] it the run,
+/// until [`Self::report`] has the report.
+pub struct Checking {
+    /// The lesson as the student set it, as assignments.
+    start: Vec<(String, String)>,
+    /// The lesson's id.
+    id: &'static str,
+    /// How many practice inputs to try, and from which seed.
+    n: usize,
+    seed: u32,
+    /// On how many the student's code agreed so far.
+    agreed: usize,
+    /// Where the check is.
+    phase: Phase,
+}
+
+/// Where a [`Checking`] is.
+enum Phase {
+    /// Waiting for the run on practice input `i`, which `lesson` holds.
+    Trying { i: usize, lesson: Box<dyn Lesson> },
+    /// Shrinking the failure found at practice input `index`.
+    Shrinking(Box<Shrinking>),
+    /// Finished.
+    Done(Report),
+}
+
+/// A failing input being shrunk: waiting for the run on a candidate that `lesson` holds.
+struct Shrinking {
+    index: usize,
+    lesson: Box<dyn Lesson>,
+    /// The smallest failing input's size so far, and its verdict.
+    best: (usize, usize, usize),
+    verdict: Verdict,
+    /// Candidates tried so far, in all.
+    tries: usize,
+    /// The candidates from the smallest failing input, and which is being tried.
+    candidates: Vec<(String, String)>,
+    at: usize,
+    /// The candidate's size, and the assignments that put the lesson back without it.
+    size: (usize, usize, usize),
+    before: Vec<(String, String)>,
+}
+
+impl Checking {
+    /// A check of `n` practice inputs from `seed`, starting from `base` (see [`check_random`]).
+    pub fn new(base: &dyn Lesson, n: usize, seed: u32) -> Self {
+        let mut check = Self {
+            start: assignments(base),
+            id: base.id(),
+            n,
+            seed,
+            agreed: 0,
+            phase: Phase::Done(Report {
+                tried: 0,
+                agreed: 0,
+                failure: None,
+            }),
         };
-        for (name, value) in &start {
-            let _ = lesson.set_param(name, value);
+        check.try_input(0);
+        check
+    }
+
+    /// The inputs and the screen of the run the check needs next, until it is done.
+    pub fn need(&self) -> Option<Job> {
+        let lesson = match &self.phase {
+            Phase::Trying { lesson, .. } => lesson.as_ref(),
+            Phase::Shrinking(s) => s.lesson.as_ref(),
+            Phase::Done(_) => return None,
+        };
+        let screen = lesson.screen();
+        Some((inputs(lesson), (screen.width, screen.height)))
+    }
+
+    /// How far it is: practice inputs tried (the one being run included) and agreed, and, while
+    /// shrinking, the smaller inputs tried.
+    pub fn progress(&self) -> (usize, usize, Option<usize>) {
+        match &self.phase {
+            Phase::Trying { i, .. } => (i + 1, self.agreed, None),
+            Phase::Shrinking(s) => (s.index + 1, self.agreed, Some(s.tries)),
+            Phase::Done(r) => (r.tried, r.agreed, r.failure.as_ref().map(|f| f.tries)),
         }
-        lesson.scatter(seed.wrapping_add(i as u32));
-        let (verdict, _) = check_one(lesson.as_ref(), runner);
-        if verdict.agrees() {
-            agreed += 1;
-            continue;
+    }
+
+    /// The report, once the check is done.
+    pub fn report(&self) -> Option<&Report> {
+        match &self.phase {
+            Phase::Done(r) => Some(r),
+            _ => None,
         }
-        let (inputs, verdict, tries) = shrink(lesson.as_mut(), verdict, runner);
-        return Report {
-            tried: i + 1,
-            agreed,
-            failure: Some(Failure {
-                inputs,
-                verdict,
-                index: i,
-                tries,
+    }
+
+    /// The student's run on the inputs [`Self::need`] gave.
+    pub fn give(&mut self, run: &Run) {
+        let phase = std::mem::replace(
+            &mut self.phase,
+            Phase::Done(Report {
+                tried: 0,
+                agreed: 0,
+                failure: None,
+            }),
+        );
+        match phase {
+            Phase::Done(r) => self.phase = Phase::Done(r),
+            Phase::Trying { i, lesson } => {
+                let verdict = judge(lesson.as_ref(), &lesson.trace(), run);
+                if verdict.agrees() {
+                    self.agreed += 1;
+                    self.try_input(i + 1);
+                } else {
+                    let candidates = candidates(lesson.as_ref());
+                    let best = size(lesson.as_ref());
+                    self.shrink(Box::new(Shrinking {
+                        index: i,
+                        lesson,
+                        best,
+                        verdict,
+                        tries: 0,
+                        candidates,
+                        at: 0,
+                        size: best,
+                        before: Vec::new(),
+                    }));
+                }
+            }
+            Phase::Shrinking(mut s) => {
+                let verdict = judge(s.lesson.as_ref(), &s.lesson.trace(), run);
+                if verdict.agrees() {
+                    // Back to where it was, and on to the next candidate.
+                    for (n, v) in &s.before {
+                        let _ = s.lesson.set_param(n, v);
+                    }
+                    s.at += 1;
+                } else {
+                    // Smaller and still failing: shrink from here.
+                    (s.best, s.verdict) = (s.size, verdict);
+                    s.candidates = candidates(s.lesson.as_ref());
+                    s.at = 0;
+                }
+                self.shrink(s);
+            }
+        }
+    }
+
+    /// Waits for the run on practice input `i`, or finishes when there are no more.
+    fn try_input(&mut self, i: usize) {
+        let lesson = (i < self.n).then(|| lessons::by_id(self.id)).flatten();
+        self.phase = match lesson {
+            Some(mut lesson) => {
+                for (name, value) in &self.start {
+                    let _ = lesson.set_param(name, value);
+                }
+                lesson.scatter(self.seed.wrapping_add(i as u32));
+                Phase::Trying { i, lesson }
+            }
+            None => Phase::Done(Report {
+                tried: i.min(self.n),
+                agreed: self.agreed,
+                failure: None,
             }),
         };
     }
-    Report {
-        tried: n,
-        agreed,
-        failure: None,
+
+    /// Takes the next candidate that is smaller than the failure so far and waits for its run;
+    /// with none left (or the tries used up), finishes with the smallest failure found.
+    fn shrink(&mut self, mut s: Box<Shrinking>) {
+        while s.tries < SHRINK_TRIES && s.at < s.candidates.len() {
+            let (name, value) = &s.candidates[s.at];
+            let before = assignments(s.lesson.as_ref());
+            if s.lesson.set_param(name, value).is_err() {
+                s.at += 1;
+                continue;
+            }
+            s.tries += 1;
+            let smaller = size(s.lesson.as_ref());
+            if smaller < s.best {
+                (s.size, s.before) = (smaller, before);
+                self.phase = Phase::Shrinking(s);
+                return;
+            }
+            for (n, v) in &before {
+                let _ = s.lesson.set_param(n, v);
+            }
+            s.at += 1;
+        }
+        self.phase = Phase::Done(Report {
+            tried: s.index + 1,
+            agreed: self.agreed,
+            failure: Some(Failure {
+                inputs: assignments(s.lesson.as_ref()),
+                verdict: s.verdict,
+                index: s.index,
+                tries: s.tries,
+            }),
+        });
     }
 }
 
@@ -189,41 +368,4 @@ fn candidates(lesson: &dyn Lesson) -> Vec<(String, String)> {
         }
     }
     out
-}
-
-/// Shrinks a failing input: takes any candidate that still fails and is smaller, until none
-/// is or the tries run out. Gives the input, its verdict and the number of tries.
-fn shrink(
-    lesson: &mut dyn Lesson,
-    mut verdict: Verdict,
-    runner: &mut Runner,
-) -> (Vec<(String, String)>, Verdict, usize) {
-    let mut tries = 0;
-    let mut best = size(lesson);
-    'better: while tries < SHRINK_TRIES {
-        for (name, value) in candidates(lesson) {
-            if tries >= SHRINK_TRIES {
-                break 'better;
-            }
-            let before = assignments(lesson);
-            if lesson.set_param(&name, &value).is_err() {
-                continue;
-            }
-            tries += 1;
-            let smaller = size(lesson);
-            if smaller < best {
-                let (v, _) = check_one(lesson, runner);
-                if !v.agrees() {
-                    (best, verdict) = (smaller, v);
-                    continue 'better;
-                }
-            }
-            // Back to where it was.
-            for (n, v) in &before {
-                let _ = lesson.set_param(n, v);
-            }
-        }
-        break;
-    }
-    (assignments(lesson), verdict, tries)
 }
