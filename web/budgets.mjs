@@ -33,17 +33,31 @@ function gzipSize(file) {
 }
 
 async function main() {
-  const files = fs.readdirSync(DIST).filter((f) => fs.statSync(path.join(DIST, f)).isFile());
+  // The script module (students' code) loads only when Your code is opened: it is reported on
+  // its own, and the first load's aim is the rest.
+  const later = (f) => /^pixelstep-script|^script-worker/.test(f);
+  const all = fs.readdirSync(DIST).filter((f) => fs.statSync(path.join(DIST, f)).isFile());
+  const files = all.filter((f) => !later(f));
   const wasm = path.join(DIST, 'pixelstep_bg.wasm');
   if (!fs.existsSync(wasm)) throw new Error(`${wasm} is missing: run web/build.sh first`);
   const raw = fs.statSync(wasm).size;
   const gz = gzipSize(wasm);
-  const all = files.reduce((sum, f) => sum + gzipSize(path.join(DIST, f)), 0);
+  const first = files.reduce((sum, f) => sum + gzipSize(path.join(DIST, f)), 0);
   console.log(`budgets: wasm ${raw.toLocaleString('en')} bytes raw, ${gz.toLocaleString('en')} bytes gzip -9`);
   console.log(
-    `budgets: the whole bundle (${files.length} files) ${all.toLocaleString('en')} bytes gzip -9: ` +
-      (all <= AIM_GZIP ? 'within' : 'OVER') + ` the ${AIM_GZIP.toLocaleString('en')}-byte aim`,
+    `budgets: the first load (${files.length} files) ${first.toLocaleString('en')} bytes gzip -9: ` +
+      (first <= AIM_GZIP ? 'within' : 'OVER') + ` the ${AIM_GZIP.toLocaleString('en')}-byte aim`,
   );
+  const script = path.join(DIST, 'pixelstep-script_bg.wasm');
+  if (fs.existsSync(script)) {
+    const module = all.filter(later).reduce((sum, f) => sum + gzipSize(path.join(DIST, f)), 0);
+    console.log(
+      `budgets: the script module (Your code, loaded when opened): wasm ` +
+        `${fs.statSync(script).size.toLocaleString('en')} bytes raw, ` +
+        `${gzipSize(script).toLocaleString('en')} bytes gzip -9; ` +
+        `with its JavaScript ${module.toLocaleString('en')} bytes gzip -9`,
+    );
+  }
 
   const server = http.createServer((req, res) => {
     let p = path.join(DIST, decodeURIComponent(new URL(req.url, 'http://x').pathname));

@@ -2,6 +2,10 @@
 // The build stamps VERSION with a hash of the bundle, so a new build replaces the old cache.
 const VERSION = 'pixelstep-dev';
 const FILES = ['./', 'index.html', 'boot.js', 'pixelstep.js', 'pixelstep_bg.wasm', 'style.css'];
+// The script module (students' code) is not fetched with the rest, so that a first visit does
+// not load it: it is kept when the page first asks for it (Your code opened), and from then on
+// Your code works offline too.
+const LATER = ['script-worker.js', 'pixelstep-script.js', 'pixelstep-script_bg.wasm'];
 
 self.addEventListener('install', (event) => {
   event.waitUntil(
@@ -23,9 +27,17 @@ self.addEventListener('activate', (event) => {
 self.addEventListener('fetch', (event) => {
   const url = new URL(event.request.url);
   if (event.request.method !== 'GET' || url.origin !== self.location.origin) return;
+  const later = LATER.some((f) => url.pathname.endsWith('/' + f));
   event.respondWith(
     caches.open(VERSION).then((cache) =>
-      cache.match(event.request, { ignoreSearch: true }).then((hit) => hit || fetch(event.request)),
+      cache.match(event.request, { ignoreSearch: true }).then(
+        (hit) =>
+          hit ||
+          fetch(event.request).then((response) => {
+            if (later && response.ok) cache.put(event.request, response.clone());
+            return response;
+          }),
+      ),
     ),
   );
 });
