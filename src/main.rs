@@ -60,7 +60,11 @@ fn window(link: Option<String>) -> std::process::ExitCode {
     let result = eframe::run_native(
         "pixelstep",
         options,
-        Box::new(move |_cc| Ok(Box::new(pixelstep::ui::PixelstepApp::new(link.as_deref())))),
+        Box::new(move |_cc| {
+            let mut app = pixelstep::ui::PixelstepApp::new(link.as_deref());
+            app.keep_code_in(pixelstep::ui::kept::Kept::native());
+            Ok(Box::new(app))
+        }),
     );
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

@@ -5,7 +5,7 @@
 # chromium, and for the Firefox tour Debian's firefox-esr, xvfb and Mesa, geckodriver 0.37.1
 # (cargo install --locked) and Selenium (web/e2e/requirements.txt, in web/e2e/.venv).
 # Then: format, clippy, cargo test, the web bundle, and in the browser: the end-to-end test in
-# headless Chromium, the page without WebGL (headless Chromium with WebGL off), the screen
+# headless Chromium, students' code (Your code) in headless Chromium, the page without WebGL (headless Chromium with WebGL off), the screen
 # matrix (headless Chromium), and a tour of every lesson in Firefox ESR under Xvfb (WebDriver).
 #
 #   bash tests/run.sh
@@ -30,8 +30,8 @@ phase "clippy: native, all targets"
 cargo clippy --all-targets --locked -- -D warnings
 phase "clippy: the core and the command line without the app feature (no egui)"
 cargo clippy --lib --bins --no-default-features --locked -- -D warnings
-phase "clippy: the web build"
-cargo clippy --target wasm32-unknown-unknown --bin pixelstep --locked -- -D warnings
+phase "clippy: the web build (the app and the script module)"
+cargo clippy --target wasm32-unknown-unknown --bins --locked -- -D warnings
 
 phase "cargo test (core, lessons, command line, UI)"
 cargo test --locked
@@ -42,6 +42,9 @@ bash web/build.sh
 
 phase "browser end-to-end test (headless Chromium)"
 node web/e2e/e2e.mjs
+
+phase "Your code in the browser: type, run, first difference, reload (headless Chromium)"
+node web/e2e/your_code.mjs
 
 phase "no WebGL: the page explains, the wasm is not loaded (headless Chromium)"
 node web/e2e/nowebgl.mjs

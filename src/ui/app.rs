@@ -75,6 +75,8 @@ pub struct PixelstepApp {
     pub(super) practice: Option<u32>,
     /// How far the canvas is zoomed in, and on what (both canvases, side by side).
     pub(super) zoom: Zoom,
+    /// Your code: the student's own script, run beside the lesson.
+    pub(super) yours: super::your_code::YourCode,
 }
 
 /// How much bigger everything is in lecture mode.
@@ -123,6 +125,7 @@ impl PixelstepApp {
             compare: None,
             practice: None,
             zoom: Zoom::FIT,
+            yours: super::your_code::YourCode::default(),
         };
         if let Some(hash) = hash.filter(|h| !h.trim_start_matches('#').is_empty()) {
             app.open_link(hash);
@@ -227,6 +230,7 @@ impl PixelstepApp {
         }
         self.current = index;
         self.compare = None;
+        self.lesson_changed_for_code();
         self.zoom = Zoom::FIT;
         let speed = self.timeline.speed;
         self.timeline = Timeline::default();
@@ -274,6 +278,7 @@ impl PixelstepApp {
         if let Some(c) = self.compare.as_mut() {
             c.follow(self.lessons[self.current].as_ref(), &self.trace);
         }
+        self.inputs_changed_for_code();
         self.timeline.rerun(old_len, self.span());
         self.keep_window();
     }
@@ -285,6 +290,7 @@ impl PixelstepApp {
         if let Some(c) = &self.compare {
             out.push_str(&c.link_fields());
         }
+        out.push_str(&self.code_link_fields());
         match self.theme {
             Some(egui::Theme::Light) => out.push_str("&theme=light"),
             Some(egui::Theme::Dark) => out.push_str("&theme=dark"),
@@ -539,7 +545,20 @@ impl PixelstepApp {
     pub fn description_beside(&self) -> Option<String> {
         self.compare.as_ref().map(|c| {
             let step = c.steps(self.timeline.step).1;
-            lessons::describe(c.lesson.as_ref(), &c.trace, step)
+            match self.code_run_shown().filter(|_| c.student) {
+                // A student's steps are at the lines of the code that ran.
+                Some(code) => {
+                    let lines: Vec<&str> = code.lines().collect();
+                    let text_of = |n: u32| -> &str {
+                        (n as usize)
+                            .checked_sub(1)
+                            .and_then(|k| lines.get(k))
+                            .map_or("", |l| l.trim_end().trim_end_matches(';'))
+                    };
+                    lessons::describe_in(&text_of, &c.trace, step)
+                }
+                None => lessons::describe(c.lesson.as_ref(), &c.trace, step),
+            }
         })
     }
 
@@ -569,6 +588,7 @@ impl PixelstepApp {
         let mut beside: Option<String> = None;
         let mut own = Vec::new();
         let mut quiz = false;
+        let (mut yours, mut code) = (false, None);
         for (name, value) in view {
             if let Some(input) = name.strip_prefix("vs.") {
                 own.push((input.to_owned(), value.clone()));
@@ -593,6 +613,11 @@ impl PixelstepApp {
                 ("embed", _) => flag.map(|on| self.embed = on).is_some(),
                 ("lecture", _) => flag.map(|on| self.lecture = on).is_some(),
                 ("quiz", _) => flag.map(|on| quiz = on).is_some(),
+                ("yours", _) => flag.map(|on| yours = on).is_some(),
+                ("code", packed) => {
+                    code = Some(packed.to_owned());
+                    true
+                }
                 // Applied before the link's inputs, by `open_link`.
                 ("practice", seed) => seed.parse::<u32>().is_ok(),
                 ("vs", id) => {
@@ -640,6 +665,13 @@ impl PixelstepApp {
             None => {}
         }
         self.set_quiz(quiz);
+        if yours || code.is_some() {
+            if let Err(e) = self.open_code_link(code.as_deref()) {
+                problems.push(e);
+            }
+        } else if self.your_code() {
+            self.set_your_code(false);
+        }
         if let Some(k) = slide {
             if k < self.deck.len() {
                 self.slide = k;
@@ -684,7 +716,10 @@ impl PixelstepApp {
         self.select(index);
         problems.extend(self.apply_view(&link.view));
         self.practice = seed;
-        if let Some(step) = link.step {
+        // With a student's code the joint timeline comes with its run: the step waits for it.
+        let waits = self.your_code() && self.yours.again;
+        self.yours.link_step = link.step.filter(|_| waits);
+        if let Some(step) = link.step.filter(|_| !waits) {
             let last = self.span().saturating_sub(1);
             if step > last {
                 problems.push(format!("step {step} is past the last step, {last}"));

@@ -198,6 +198,8 @@ pub struct CanvasOptions {
     pub answering: bool,
     /// How far the grid is zoomed in, and on what.
     pub zoom: Zoom,
+    /// A pixel to ring: where a student's code first differs from the lesson's.
+    pub ring: Option<(i64, i64)>,
 }
 
 /// What the user did on the canvas this frame.
@@ -231,6 +233,7 @@ pub fn canvas_ui(
         thick,
         answering,
         mut zoom,
+        ring,
     } = options;
     let screen = lesson.screen();
     // Clicks pick or answer; zoomed in, a drag on the grid, away from the handles, pans it.
@@ -521,6 +524,19 @@ pub fn canvas_ui(
             let mark = Mark::segment(a.at, b.at, Role::Ideal);
             draw_mark(&clipped, &view, &pal, wide, &mark);
         }
+    }
+
+    // The first difference from the lesson, ringed (over the marks, under the handles).
+    if let Some((x, y)) = ring {
+        // As wide as a line mark, but never so wide that it hides a small pixel.
+        let width = (view.scale * 0.12).clamp(1.5, 4.0) * thick.min(1.4);
+        let r = view.pixel_rect(x, y).expand(1.0);
+        clipped.rect_stroke(
+            r,
+            0.0,
+            egui::Stroke::new(width, pal.differs),
+            egui::StrokeKind::Outside,
+        );
     }
 
     // Handles last, so they sit on top and win the pointer.

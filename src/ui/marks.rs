@@ -20,6 +20,8 @@ pub(super) struct Palette {
     pub(super) focus: Color32,
     pub(super) boundary: Color32,
     pub(super) outline: Color32,
+    /// The ring around the pixel where a student's code first differs from the lesson's.
+    pub(super) differs: Color32,
 }
 
 impl Palette {
@@ -36,6 +38,7 @@ impl Palette {
                 focus: Color32::from_rgba_unmultiplied(240, 170, 0, 150),
                 boundary: Color32::from_rgb(86, 180, 233),
                 outline: Color32::from_rgb(255, 220, 0),
+                differs: Color32::from_rgb(255, 95, 110),
             }
         } else {
             Self {
@@ -49,6 +52,7 @@ impl Palette {
                 focus: Color32::from_rgba_unmultiplied(230, 159, 0, 170),
                 boundary: Color32::from_rgb(0, 114, 178),
                 outline: Color32::from_rgb(20, 20, 20),
+                differs: Color32::from_rgb(200, 0, 60),
             }
         }
     }

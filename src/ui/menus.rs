@@ -104,6 +104,18 @@ impl PixelstepApp {
         {
             self.set_quiz(!self.quiz.on);
         }
+        let takes = crate::student::contract(self.lesson().id()).is_some();
+        let hint = if takes {
+            "Write this algorithm yourself and run it beside the lesson's"
+        } else {
+            "This lesson does not take your code yet (the line, fill, curve and ray lessons do)"
+        };
+        if controls::toggle(ui, self.your_code(), "Your code")
+            .on_hover_text(hint)
+            .clicked()
+        {
+            self.set_your_code(!self.your_code());
+        }
         self.deck_menu_ui(ui);
         self.compare_menu_ui(ui);
         if self.layout(ui).compact_steps {

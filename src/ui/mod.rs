@@ -4,17 +4,20 @@ pub mod app;
 pub mod canvas;
 pub mod controls;
 pub mod fonts;
+pub mod kept;
 pub mod layout;
 mod marks;
 mod menus;
 pub mod panels;
 pub mod permalink;
 pub mod quiz;
+mod runner;
 mod shell;
 pub mod side;
 pub mod timeline;
 pub mod view;
 #[cfg(target_arch = "wasm32")]
 pub mod web;
+pub mod your_code;
 
 pub use app::PixelstepApp;

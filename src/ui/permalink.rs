@@ -24,7 +24,8 @@ pub struct Link {
 
 /// Field names that belong to the view, not to a lesson's inputs.
 pub const VIEW_FIELDS: &[&str] = &[
-    "theme", "snap", "speed", "embed", "lecture", "deck", "slide", "vs", "quiz", "practice", "zoom",
+    "theme", "snap", "speed", "embed", "lecture", "deck", "slide", "vs", "quiz", "practice",
+    "zoom", "yours", "code",
 ];
 
 /// Reads a hash (with or without the leading `#`). Never fails: what it cannot read it lists in

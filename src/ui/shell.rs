@@ -47,6 +47,7 @@ impl PixelstepApp {
             ui.ctx().request_repaint();
             return;
         }
+        self.poll_code(ui.ctx());
         self.view_keys(ui);
         if self.blank {
             egui::CentralPanel::default()
@@ -160,6 +161,7 @@ impl PixelstepApp {
         if self.compare.is_some() {
             centre.show(ui, |ui| self.side_by_side_ui(ui));
             self.sync_hash();
+            self.note_code();
             return;
         }
         centre.show(ui, |ui| {
@@ -179,6 +181,7 @@ impl PixelstepApp {
                 thick,
                 answering,
                 zoom: self.zoom,
+                ring: None,
             };
             let events = canvas_ui(ui, lesson, pixels, last, step, options);
             self.zoom = events.zoom;
@@ -193,6 +196,7 @@ impl PixelstepApp {
         });
 
         self.sync_hash();
+        self.note_code();
     }
 
     /// How high the open tabs are, at most `most`: what the canvas leaves when it has the
@@ -309,6 +313,7 @@ impl PixelstepApp {
     /// The two canvases side by side, each headed by what it shows; a drag on either moves the
     /// inputs of both.
     fn side_by_side_ui(&mut self, ui: &mut Ui) {
+        let ring = self.code_ring();
         let Some(c) = self.compare.as_mut() else {
             return;
         };
@@ -318,6 +323,7 @@ impl PixelstepApp {
             thick: if self.lecture { 1.8 } else { 1.0 },
             answering: false,
             zoom: self.zoom,
+            ring,
         };
         let a = self.lessons[self.current].as_mut();
         // A's values of the inputs that make B differ, so both headings say what differs.
@@ -350,12 +356,15 @@ impl PixelstepApp {
             (moved_a, zoom_a) = (events.changed, events.zoom);
             cols[1].label(RichText::new(b_title).strong());
             let last = c.trace.pixels_at(c.trace.len().saturating_sub(1));
+            // A student's steps hold their own variables, which the lesson's marks do not
+            // read: their canvas shows the pixels, the inputs and the handles.
+            let step = c.trace.steps.get(sb).filter(|_| !c.student);
             let events = canvas_ui(
                 &mut cols[1],
                 c.lesson.as_mut(),
                 c.trace.pixels_at(sb),
                 last,
-                c.trace.steps.get(sb),
+                step,
                 options,
             );
             (moved_b, zoom_b) = (events.changed, events.zoom);

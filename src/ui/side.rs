@@ -22,11 +22,19 @@ pub enum Tab {
     Notes,
     /// The lesson's inputs.
     Inputs,
+    /// The student's own code (while Your code is open).
+    Code,
 }
 
 impl Tab {
-    /// Every tab, in the order shown.
-    pub const ALL: [Tab; 4] = [Tab::Listing, Tab::Variables, Tab::Notes, Tab::Inputs];
+    /// Every tab, in the order shown (Your code's only while it is open).
+    pub const ALL: [Tab; 5] = [
+        Tab::Code,
+        Tab::Listing,
+        Tab::Variables,
+        Tab::Notes,
+        Tab::Inputs,
+    ];
 
     /// The tab's name on its button.
     pub fn name(self) -> &'static str {
@@ -35,6 +43,7 @@ impl Tab {
             Tab::Variables => "Variables",
             Tab::Notes => "Notes",
             Tab::Inputs => "Inputs",
+            Tab::Code => "Your code",
         }
     }
 }
@@ -53,8 +62,13 @@ impl PixelstepApp {
 
     /// The tab open under the canvas, if any.
     pub fn open_tab(&self, layout: &Layout) -> Option<Tab> {
-        (matches!(layout.panels, Panels::Tabs { .. }) && self.panels_shown(layout))
-            .then_some(self.tab)
+        (matches!(layout.panels, Panels::Tabs { .. }) && self.panels_shown(layout)).then_some(
+            if self.tab == Tab::Code && !self.your_code() {
+                Tab::Listing
+            } else {
+                self.tab
+            },
+        )
     }
 
     /// Opens `tab` (or, when it is open, closes the tabs).
@@ -135,10 +149,25 @@ impl PixelstepApp {
         }
     }
 
-    /// The lesson's listing, and the listing of the lesson beside it.
-    fn listings_ui(&self, ui: &mut Ui) {
+    /// The lesson's listing, and the listing of the lesson beside it (a student's code, where
+    /// the editor is not `beside` it, read only with the step's line lit).
+    fn listings_ui(&self, ui: &mut Ui, editor_beside: bool) {
         let step = self.trace.steps.get(self.lesson_step());
         listing_ui(ui, self.lesson(), step);
+        if let Some(c) = self.compare.as_ref().filter(|c| c.student) {
+            if let Some(code) = self.code_run_shown().filter(|_| !editor_beside) {
+                let line = c
+                    .trace
+                    .steps
+                    .get(c.steps(self.timeline.step).1)
+                    .map(|s| s.line);
+                ui.add_space(8.0);
+                ui.separator();
+                ui.label(RichText::new("Beside it: your code").strong());
+                ui.push_id("beside listing", |ui| code_listing_ui(ui, code, line));
+            }
+            return;
+        }
         if let Some(c) = &self.compare {
             let step = c.trace.steps.get(c.steps(self.timeline.step).1);
             ui.add_space(8.0);
@@ -197,7 +226,14 @@ impl PixelstepApp {
                     .default_open(false)
                     .show(ui, |ui| self.inputs_ui(ui));
             }
-            self.listings_ui(ui);
+            if self.your_code() {
+                ui.add_space(4.0);
+                ui.label(RichText::new("Your code").strong());
+                self.your_code_ui(ui);
+                ui.add_space(8.0);
+                ui.separator();
+            }
+            self.listings_ui(ui, self.your_code());
             ui.add_space(8.0);
             ui.label(RichText::new("Variables").strong());
             self.variables_ui(ui);
@@ -214,6 +250,9 @@ impl PixelstepApp {
         let open = self.open_tab(&layout);
         let row = ui.horizontal(|ui| {
             for tab in Tab::ALL {
+                if tab == Tab::Code && !self.your_code() {
+                    continue;
+                }
                 if controls::toggle(ui, open == Some(tab), tab.name()).clicked() {
                     self.choose_tab(tab, &layout);
                 }
@@ -229,11 +268,31 @@ impl PixelstepApp {
             .max_height(below.max(80.0))
             .auto_shrink([false, true])
             .show(ui, |ui| match tab {
-                Tab::Listing => self.listings_ui(ui),
+                Tab::Listing => self.listings_ui(ui, false),
+                Tab::Code => self.your_code_ui(ui),
                 Tab::Variables => self.variables_ui(ui),
                 Tab::Notes => self.notes_ui(ui),
                 Tab::Inputs => self.inputs_ui(ui),
             });
         controls::note_sheet(ui.ctx(), shown.inner_rect);
+    }
+}
+
+/// A student's code, read only, with line numbers and line `lit` (the step's) marked.
+fn code_listing_ui(ui: &mut Ui, code: &str, lit: Option<u32>) {
+    let fill = ui.visuals().selection.bg_fill.gamma_multiply(0.45);
+    for (k, text) in code.lines().enumerate() {
+        let number = k as u32 + 1;
+        let row = RichText::new(format!("{number:>3}  {text}")).monospace();
+        let frame = egui::Frame::NONE.inner_margin(egui::Margin::symmetric(2, 0));
+        let frame = if lit == Some(number) {
+            frame.fill(fill)
+        } else {
+            frame
+        };
+        frame.show(ui, |ui| {
+            ui.set_min_width(ui.available_width());
+            ui.add(egui::Label::new(row).extend());
+        });
     }
 }

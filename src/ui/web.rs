@@ -492,3 +492,22 @@ pub fn fix_canvas_backing(ctx: &egui::Context) {
         ctx.request_repaint();
     }
 }
+
+/// Your code's state as JSON, as the last frame left it (see [`pixelstep_your_code`]).
+static YOUR_CODE: std::sync::Mutex<String> = std::sync::Mutex::new(String::new());
+
+/// Notes Your code's state for [`pixelstep_your_code`].
+pub fn note_your_code(json: String) {
+    if let Ok(mut state) = YOUR_CODE.lock() {
+        *state = json;
+    }
+}
+
+/// Your code's state, as JSON, for the browser test: `on`, `running`, the lesson's `code`, the
+/// `verdict` (as `pixelstep check --json` gives it), the random `check`'s report, a
+/// `problem`, whether the run is `side_by_side`, and the `student_step` and `lesson_step`
+/// shown.
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub fn pixelstep_your_code() -> String {
+    YOUR_CODE.lock().map(|s| s.clone()).unwrap_or_default()
+}

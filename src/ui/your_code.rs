@@ -1,0 +1,791 @@
+//! *Your code*: a student writes the lesson's algorithm as a script, runs it off the UI thread
+//! ([`super::runner`]) and sees their run beside the lesson's own on one timeline, with the
+//! verdict in words: it agrees, or here is the first difference, with both timelines at that
+//! point and the pixel ringed. *Check on random inputs* does the same on practice inputs and
+//! opens the first failing one, shrunk. The code is kept per lesson ([`super::kept`]) and in
+//! the link (compressed), so a reload or a crash loses nothing.
+
+use std::collections::HashMap;
+
+use egui::{RichText, Ui};
+
+use super::controls;
+use super::kept::Kept;
+use super::runner::{Reply, ScriptRunner};
+use super::PixelstepApp;
+use crate::compare::Comparison;
+use crate::student::practice::{Checking, Report};
+use crate::student::verdict::{judge, Verdict};
+use crate::student::{self, packed, Run};
+
+/// How many practice inputs *Check on random inputs* tries, and from which seed (the same as
+/// `pixelstep check --random N` without `--seed`, so a grader sees what the student saw).
+pub const RANDOM_INPUTS: usize = 200;
+const RANDOM_SEED: u32 = 1;
+
+/// Your code's state.
+#[derive(Default)]
+pub struct YourCode {
+    /// The editor is open and runs show beside the lesson.
+    pub(super) on: bool,
+    /// Each lesson's code as the student left it, by lesson id.
+    codes: HashMap<&'static str, String>,
+    /// Where the code is kept across reloads.
+    pub(super) kept: Kept,
+    /// Runs the scripts.
+    runner: ScriptRunner,
+    /// What the run in flight is for.
+    asked: Option<Asked>,
+    /// The last run's verdict, for the lesson and code it ran.
+    shown: Option<Shown>,
+    /// The check on random inputs, while it runs and after.
+    check: Option<Check>,
+    /// The app's own version is shown.
+    reveal: bool,
+    /// The inputs changed since the run shown: run again when the runner is free.
+    pub(super) again: bool,
+    /// What went wrong that is not the script's doing (the engine, local storage).
+    problem: Option<String>,
+    /// The code that a reset or a link replaced in the editor, to go back to.
+    replaced: Option<(&'static str, String)>,
+    /// The step a link asked for: a position of the joint timeline, taken when the run comes.
+    pub(super) link_step: Option<usize>,
+}
+
+/// What a run is for.
+enum Asked {
+    /// Showing it beside the lesson; `jump`: moving the timeline to its first difference.
+    Show { code: String, jump: bool },
+    /// The next input of the check on random inputs.
+    Check,
+}
+
+/// A verdict shown, and what it is of.
+struct Shown {
+    lesson: &'static str,
+    /// The code that ran (the lit line is of this code).
+    code: String,
+    verdict: Verdict,
+    /// What the script printed.
+    printed: Vec<String>,
+    /// The inputs changed after it ran.
+    stale: bool,
+}
+
+/// A check on random inputs.
+struct Check {
+    lesson: &'static str,
+    code: String,
+    checking: Checking,
+    /// Why it stopped before its end, if it did.
+    stopped: Option<String>,
+}
+
+impl PixelstepApp {
+    /// Whether Your code is open.
+    pub fn your_code(&self) -> bool {
+        self.yours.on
+    }
+
+    /// Opens or closes Your code. It opens on a lesson that takes a student's code only (see
+    /// [`student::CONTRACTS`]); closing puts the student's run away.
+    pub fn set_your_code(&mut self, on: bool) {
+        if on && student::contract(self.lesson().id()).is_none() {
+            let ids: Vec<&str> = student::CONTRACTS.iter().map(|c| c.id).collect();
+            self.message = Some(format!(
+                "This lesson does not take your code yet; these do: {}.",
+                ids.join(", ")
+            ));
+            return;
+        }
+        if on {
+            self.set_quiz(false);
+            if self.compare.as_ref().is_some_and(|c| !c.student) {
+                self.stop_comparing();
+            }
+            let _ = self.code();
+            // Where the panels are tabs, the editor's tab opens.
+            self.tab = super::side::Tab::Code;
+            self.panels_open = Some(true);
+        } else {
+            self.yours.runner.stop();
+            self.yours.asked = None;
+            self.yours.check = None;
+            if self.compare.as_ref().is_some_and(|c| c.student) {
+                self.stop_comparing();
+            }
+        }
+        self.yours.on = on;
+    }
+
+    /// Where Your code keeps the students' code (a native window's folder; tests keep none).
+    pub fn keep_code_in(&mut self, kept: Kept) {
+        self.yours.kept = kept;
+    }
+
+    /// The current lesson's code: as the student left it, else as kept from before, else the
+    /// lesson's starter.
+    pub fn code(&mut self) -> String {
+        let id = self.lesson().id();
+        if let Some(code) = self.yours.codes.get(id) {
+            return code.clone();
+        }
+        let code = self
+            .yours
+            .kept
+            .load(id)
+            .unwrap_or_else(|| student::starter(self.lesson()));
+        self.yours.codes.insert(id, code.clone());
+        code
+    }
+
+    /// Replaces the current lesson's code (and keeps it).
+    pub fn set_code(&mut self, code: String) {
+        let id = self.lesson().id();
+        if let Err(e) = self.yours.kept.save(id, &code) {
+            self.yours.problem = Some(e);
+        }
+        self.yours.codes.insert(id, code);
+    }
+
+    /// The verdict on the last run, if one is shown.
+    pub fn verdict(&self) -> Option<&Verdict> {
+        self.yours
+            .shown
+            .as_ref()
+            .filter(|s| s.lesson == self.lesson().id())
+            .map(|s| &s.verdict)
+    }
+
+    /// The check on random inputs: its report once it is done.
+    pub fn check_report(&self) -> Option<&Report> {
+        self.yours.check.as_ref()?.checking.report()
+    }
+
+    /// Whether a script is running (a run, or the check on random inputs).
+    pub fn code_running(&self) -> bool {
+        self.yours.runner.busy() || self.yours.asked.is_some()
+    }
+
+    /// Runs the current lesson's code on its inputs, to show beside it; `jump` moves the
+    /// timeline to the first difference when it comes back.
+    pub fn run_code(&mut self, ctx: &egui::Context, jump: bool) {
+        let code = self.code();
+        self.yours.check = None;
+        self.yours.again = false;
+        self.yours.problem = None;
+        let lesson = self.lesson();
+        let screen = lesson.screen();
+        let inputs = student::inputs(lesson);
+        self.yours
+            .runner
+            .start(ctx, &code, &inputs, (screen.width, screen.height));
+        self.yours.asked = Some(Asked::Show { code, jump });
+    }
+
+    /// Checks the current lesson's code on [`RANDOM_INPUTS`] practice inputs, one run at a
+    /// time (see [`Self::poll_code`]).
+    pub fn check_code(&mut self, ctx: &egui::Context) {
+        let code = self.code();
+        self.yours.problem = None;
+        let checking = Checking::new(self.lesson(), RANDOM_INPUTS, RANDOM_SEED);
+        self.yours.check = Some(Check {
+            lesson: self.lesson().id(),
+            code,
+            checking,
+            stopped: None,
+        });
+        self.next_check_run(ctx);
+    }
+
+    /// Stops the run in flight (and the check on random inputs).
+    pub fn stop_code(&mut self) {
+        self.yours.runner.stop();
+        if let (Some(Asked::Check), Some(check)) = (&self.yours.asked, &mut self.yours.check) {
+            check.stopped = Some("stopped".to_owned());
+        }
+        self.yours.asked = None;
+        self.yours.again = false;
+    }
+
+    /// Called once a frame: takes a run that came back, goes on with the check on random
+    /// inputs, and runs the code again on inputs that changed.
+    pub(super) fn poll_code(&mut self, ctx: &egui::Context) {
+        let now = ctx.input(|i| i.time);
+        if let Some(reply) = self.yours.runner.poll(now) {
+            match self.yours.asked.take() {
+                Some(Asked::Show { code, jump }) => self.show_run(reply, code, jump),
+                Some(Asked::Check) => self.take_check_run(ctx, reply),
+                None => {}
+            }
+        }
+        if self.yours.on && self.yours.again && !self.code_running() {
+            self.run_code(ctx, false);
+        }
+        if self.code_running() {
+            // The timeout is checked each frame, however quiet the page.
+            ctx.request_repaint_after(std::time::Duration::from_millis(250));
+        }
+    }
+
+    /// Stops what runs for the lesson shown before; Your code closes on a lesson that takes
+    /// no code.
+    pub(super) fn lesson_changed_for_code(&mut self) {
+        self.yours.runner.stop();
+        self.yours.asked = None;
+        self.yours.again = false;
+        if student::contract(self.lesson().id()).is_none() {
+            self.yours.on = false;
+        }
+    }
+
+    /// Notes that the inputs changed: the run shown is of the old ones, and runs again.
+    pub(super) fn inputs_changed_for_code(&mut self) {
+        if self.compare.as_ref().is_some_and(|c| c.student) {
+            self.yours.again = true;
+            if let Some(s) = &mut self.yours.shown {
+                s.stale = true;
+            }
+        }
+    }
+
+    /// Shows a run that came back beside the lesson, with its verdict.
+    fn show_run(&mut self, reply: Reply, code: String, jump: bool) {
+        let run = match reply {
+            Reply::Run(run) => run,
+            Reply::Failed(why) => {
+                self.yours.problem = Some(why);
+                return;
+            }
+        };
+        let Run {
+            trace,
+            printed,
+            error,
+            ..
+        } = run.as_ref();
+        let lesson = self.lessons[self.current].as_ref();
+        let verdict = judge(lesson, &lesson.trace(), &run);
+        let syntax = error.as_ref().is_some_and(|e| e.syntax);
+        self.yours.shown = Some(Shown {
+            lesson: lesson.id(),
+            code,
+            verdict,
+            printed: printed.clone(),
+            stale: false,
+        });
+        if syntax || trace.is_empty() {
+            // Nothing ran: nothing to show beside the lesson.
+            if self.compare.as_ref().is_some_and(|c| c.student) {
+                self.stop_comparing();
+            }
+            return;
+        }
+        let step = self.lesson_step();
+        let asked = self.yours.link_step.take();
+        match self.compare.as_mut().filter(|c| c.student) {
+            Some(c) => c.set_run(lesson, &self.trace, trace.clone()),
+            None => {
+                self.compare = Comparison::of_run(lesson, &self.trace, trace.clone());
+                self.timeline.playing = false;
+            }
+        }
+        let Some(c) = &self.compare else {
+            return;
+        };
+        self.timeline.step = match self.yours.shown.as_ref().map(|s| &s.verdict) {
+            Some(Verdict::Differs(d)) if jump => c.position_of_both(d.lesson_step, d.student_step),
+            // A script that stopped: where it stopped.
+            Some(Verdict::Failed(_)) if jump => c.position_of_both(0, c.trace.len() - 1),
+            _ => asked.map_or_else(|| c.position_of(step), |k| k.min(c.len() - 1)),
+        };
+        self.keep_window();
+    }
+
+    /// Asks for the check's next run, or leaves it done.
+    fn next_check_run(&mut self, ctx: &egui::Context) {
+        let Some(check) = &self.yours.check else {
+            return;
+        };
+        match check.checking.need() {
+            Some((inputs, screen)) => {
+                let code = check.code.clone();
+                self.yours.runner.start(ctx, &code, &inputs, screen);
+                self.yours.asked = Some(Asked::Check);
+            }
+            None => self.yours.asked = None,
+        }
+    }
+
+    /// Gives the check a run that came back, and asks for the next.
+    fn take_check_run(&mut self, ctx: &egui::Context, reply: Reply) {
+        let Some(check) = &mut self.yours.check else {
+            return;
+        };
+        match reply {
+            Reply::Run(run) => {
+                check.checking.give(&run);
+                self.next_check_run(ctx);
+            }
+            Reply::Failed(why) => check.stopped = Some(why),
+        }
+    }
+
+    /// Opens the check's failing input (shrunk) and runs the code on it, at its difference.
+    fn open_failure(&mut self, ctx: &egui::Context) {
+        let Some(failure) = self.check_report().and_then(|r| r.failure.clone()) else {
+            return;
+        };
+        for (name, value) in &failure.inputs {
+            let _ = self.lesson_mut().set_param(name, value);
+        }
+        self.rerun();
+        self.run_code(ctx, true);
+    }
+
+    /// The permalink's fields for Your code: `yours=1`, and `code=` (packed) when the code is
+    /// not the starter.
+    pub(super) fn code_link_fields(&self) -> String {
+        if !self.yours.on {
+            return String::new();
+        }
+        let id = self.lesson().id();
+        match self.yours.codes.get(id) {
+            Some(code) if *code != student::starter(self.lesson()) => {
+                format!("&yours=1&code={}", packed::pack(code))
+            }
+            _ => "&yours=1".to_owned(),
+        }
+    }
+
+    /// Opens Your code from a link: `packed` is its `code=` field, if any. The code the student
+    /// had for this lesson is kept, to go back to. Gives what could not be read.
+    pub(super) fn open_code_link(&mut self, packed: Option<&str>) -> Result<(), String> {
+        self.set_your_code(true);
+        if !self.yours.on {
+            return Err("yours=1: this lesson does not take your code".to_owned());
+        }
+        self.yours.shown = None;
+        let Some(text) = packed else {
+            return Ok(());
+        };
+        let code = packed::unpack(text).map_err(|e| format!("code=…: {e}"))?;
+        let mine = self.code();
+        let starter = student::starter(self.lesson());
+        if mine != code {
+            if mine != starter {
+                self.yours.replaced = Some((self.lesson().id(), mine));
+            }
+            self.set_code(code.clone());
+        }
+        // The code a link brings runs at once (the starter has nothing to show).
+        self.yours.again = code != starter;
+        Ok(())
+    }
+
+    /// The ring on the canvases: the pixel of the first difference shown, if any.
+    pub(super) fn code_ring(&self) -> Option<(i64, i64)> {
+        match self.verdict()? {
+            Verdict::Differs(d) if self.compare.as_ref().is_some_and(|c| c.student) => d.pixel,
+            _ => None,
+        }
+    }
+
+    /// The code whose lines a student's trace names: the code of the run shown.
+    pub(super) fn code_run_shown(&self) -> Option<&str> {
+        self.yours.shown.as_ref().map(|s| s.code.as_str())
+    }
+
+    /// The Your code panel: the buttons, the editor, the verdict, the helpers and the app's
+    /// own version.
+    pub(super) fn your_code_ui(&mut self, ui: &mut Ui) {
+        let ctx = ui.ctx().clone();
+        let id = self.lesson().id();
+        let running = self.code_running();
+        ui.horizontal_wrapped(|ui| {
+            let run = controls::button(ui, !running, "▶ Run").on_hover_text(
+                "Run your code on the lesson's inputs, beside the lesson (Ctrl+Enter)",
+            );
+            if run.clicked() {
+                self.run_code(&ctx, true);
+            }
+            if controls::button(ui, running, "Stop")
+                .on_hover_text("Stop your code")
+                .clicked()
+            {
+                self.stop_code();
+            }
+            let check =
+                controls::button(ui, !running, "Check on random inputs").on_hover_text(format!(
+                    "Run your code and the lesson's on {RANDOM_INPUTS} practice inputs; the \
+                     first where they differ opens, made as small as it can be"
+                ));
+            if check.clicked() {
+                self.check_code(&ctx);
+            }
+            if controls::button(ui, true, "Reset")
+                .on_hover_text("Start again from the starter (your code can be brought back)")
+                .clicked()
+            {
+                let mine = self.code();
+                let starter = student::starter(self.lesson());
+                if mine != starter {
+                    self.yours.replaced = Some((id, mine));
+                    self.set_code(starter);
+                }
+            }
+            if controls::toggle(ui, self.yours.reveal, "Show the app's version")
+                .on_hover_text("The app's own script for this lesson: try yours first")
+                .clicked()
+            {
+                self.yours.reveal = !self.yours.reveal;
+            }
+        });
+        if let Some((_, before)) = self.yours.replaced.clone().filter(|(l, _)| *l == id) {
+            ui.horizontal_wrapped(|ui| {
+                ui.label(RichText::new("The editor holds other code than yours.").weak());
+                if controls::button(ui, true, "Back to my code").clicked() {
+                    self.yours.replaced = None;
+                    self.set_code(before);
+                }
+            });
+        }
+        self.verdict_ui(ui);
+        self.check_ui(ui);
+        if let Some(problem) = &self.yours.problem {
+            ui.colored_label(ui.visuals().warn_fg_color, format!("▲ {problem}"));
+        }
+        let ctrl_enter =
+            ui.input_mut(|i| i.consume_key(egui::Modifiers::COMMAND, egui::Key::Enter));
+        let mut code = self.code();
+        let lit = self.lit_line(&code);
+        let error = self.error_at(&code);
+        let name = ui.label(
+            RichText::new(format!(
+                "Your script for {id} (Rhai); the lesson's inputs are its variables"
+            ))
+            .small()
+            .weak(),
+        );
+        let edited = editor_ui(ui, &mut code, lit, error, ("your code", id), name.id);
+        if edited {
+            self.set_code(code);
+        }
+        if ctrl_enter && !self.code_running() {
+            self.run_code(&ctx, true);
+        }
+        if self.yours.reveal {
+            if let Some(contract) = student::contract(id) {
+                let name = ui.label(
+                    RichText::new("The app's version (read only; Copy puts it on the clipboard):")
+                        .strong(),
+                );
+                if controls::button(ui, true, "Copy").clicked() {
+                    ui.ctx().copy_text(contract.solution.to_owned());
+                }
+                let mut text = contract.solution;
+                ui.add(
+                    egui::TextEdit::multiline(&mut text)
+                        .code_editor()
+                        .desired_width(f32::INFINITY),
+                )
+                .labelled_by(name.id);
+            }
+        }
+        egui::CollapsingHeader::new("Helpers your code can call")
+            .id_salt("helpers")
+            .show(ui, |ui| {
+                ui.label(
+                    RichText::new(
+                        "Rhai's own too: floor, ceiling, round, abs, sqrt, min, max, to_int, \
+                         to_float, and more.",
+                    )
+                    .weak(),
+                );
+                egui::Grid::new("helper list")
+                    .num_columns(2)
+                    .show(ui, |ui| {
+                        for (name, what) in student::HELPERS {
+                            ui.label(RichText::new(*name).monospace());
+                            ui.add(egui::Label::new(*what).wrap());
+                            ui.end_row();
+                        }
+                    });
+            });
+    }
+
+    /// The line of `code` the step shown is at, when the run shown is of this code.
+    fn lit_line(&self, code: &str) -> Option<u32> {
+        let c = self.compare.as_ref().filter(|c| c.student)?;
+        if self.code_run_shown()? != code {
+            return None;
+        }
+        let (_, sb) = c.steps(self.timeline.step);
+        c.trace.steps.get(sb).map(|s| s.line)
+    }
+
+    /// Where the run shown stopped with an error, when it is of this code: line and column.
+    fn error_at(&self, code: &str) -> Option<(u32, u32)> {
+        let shown = self.yours.shown.as_ref()?;
+        match &shown.verdict {
+            Verdict::Failed(e) if shown.code == code && e.line > 0 => Some((e.line, e.column)),
+            _ => None,
+        }
+    }
+
+    /// The verdict on the run shown, in words, with what it printed.
+    fn verdict_ui(&mut self, ui: &mut Ui) {
+        let id = self.lesson().id();
+        let running = matches!(self.yours.asked, Some(Asked::Show { .. }));
+        if running {
+            ui.horizontal(|ui| {
+                ui.spinner();
+                ui.label("Running your code…");
+            });
+        }
+        let Some(shown) = self.yours.shown.as_ref().filter(|s| s.lesson == id) else {
+            if !running {
+                ui.label(
+                    RichText::new(
+                        "Write the algorithm, then Run: your run plays beside the lesson's, and \
+                         the first difference is named here.",
+                    )
+                    .weak(),
+                );
+            }
+            return;
+        };
+        let (mark, colour, text) = match &shown.verdict {
+            Verdict::Agrees { .. } => (
+                "",
+                ui.visuals().text_color(),
+                format!("Your code {}", shown.verdict.sentence()),
+            ),
+            Verdict::Differs(d) => (
+                "",
+                ui.visuals().warn_fg_color,
+                format!("First difference: {}", d.sentence),
+            ),
+            Verdict::Failed(_) => (
+                "▲ ",
+                ui.visuals().error_fg_color,
+                capitalised(&shown.verdict.sentence()),
+            ),
+        };
+        let text = format!("{mark}{text}");
+        ui.add(egui::Label::new(RichText::new(text).color(colour).strong()).wrap());
+        if shown.stale {
+            ui.label(
+                RichText::new("(That was on the inputs before they changed; running again.)")
+                    .weak(),
+            );
+        } else if self.yours.codes.get(id).is_some_and(|c| *c != shown.code) {
+            ui.label(
+                RichText::new("(That was your code before your last edits: Run it again.)").weak(),
+            );
+        }
+        if !shown.printed.is_empty() {
+            egui::CollapsingHeader::new(format!("Printed ({} lines)", shown.printed.len()))
+                .id_salt("printed")
+                .show(ui, |ui| {
+                    for line in &shown.printed {
+                        ui.label(RichText::new(line).monospace());
+                    }
+                });
+        }
+        let go = match &shown.verdict {
+            Verdict::Differs(d) if !shown.stale => Some((d.lesson_step, d.student_step)),
+            _ => None,
+        };
+        if let Some((sa, sb)) = go {
+            if controls::button(ui, true, "Go to the difference").clicked() {
+                if let Some(c) = &self.compare {
+                    self.timeline.step = c.position_of_both(sa, sb);
+                    self.timeline.playing = false;
+                    self.keep_window();
+                }
+            }
+        }
+    }
+
+    /// The check on random inputs: how far it is, and what it found.
+    fn check_ui(&mut self, ui: &mut Ui) {
+        let ctx = ui.ctx().clone();
+        let id = self.lesson().id();
+        let Some(check) = self.yours.check.as_ref().filter(|c| c.lesson == id) else {
+            return;
+        };
+        let (tried, agreed, shrinking) = check.checking.progress();
+        if let Some(why) = &check.stopped {
+            ui.label(format!(
+                "Check on random inputs {why} at input {tried} of {RANDOM_INPUTS} ({agreed} \
+                 agreed)."
+            ));
+            return;
+        }
+        let Some(report) = check.checking.report() else {
+            ui.horizontal_wrapped(|ui| {
+                ui.spinner();
+                match shrinking {
+                    None => ui.label(format!(
+                        "Checking random input {tried} of {RANDOM_INPUTS}: {agreed} agree so far…"
+                    )),
+                    Some(tries) => ui.label(format!(
+                        "Input {tried} differs; making it smaller ({tries} tried)…"
+                    )),
+                };
+            });
+            return;
+        };
+        match &report.failure {
+            None => {
+                ui.label(
+                    RichText::new(format!(
+                        "Agrees on all {} random inputs (seed {RANDOM_SEED}).",
+                        report.tried
+                    ))
+                    .strong(),
+                );
+            }
+            Some(f) => {
+                let text = format!(
+                    "Agreed on {} of {} random inputs; input {} differs. Made as small as it \
+                     could be ({} tried): {}",
+                    report.agreed,
+                    report.tried,
+                    f.index + 1,
+                    f.tries,
+                    f.verdict.sentence()
+                );
+                ui.add(
+                    egui::Label::new(RichText::new(text).color(ui.visuals().warn_fg_color)).wrap(),
+                );
+                ui.label(RichText::new(f.link_fields()).monospace().weak());
+                if controls::button(ui, true, "Open that input").clicked() {
+                    self.open_failure(&ctx);
+                }
+            }
+        }
+    }
+
+    /// Your code's state for the browser test (see `web::pixelstep_your_code`).
+    pub(super) fn note_code(&self) {
+        #[cfg(target_arch = "wasm32")]
+        {
+            let id = self.lesson().id();
+            let code = self.yours.codes.get(id).cloned().unwrap_or_default();
+            let verdict = self.verdict().map(Verdict::to_json);
+            let check = self.check_report().map(|r| {
+                serde_json::json!({
+                    "tried": r.tried,
+                    "agreed": r.agreed,
+                    "failure": r.failure.as_ref().map(|f| f.link_fields()),
+                })
+            });
+            let state = serde_json::json!({
+                "on": self.yours.on,
+                "running": self.code_running(),
+                "code": code,
+                "verdict": verdict,
+                "check": check,
+                "problem": self.yours.problem,
+                "side_by_side": self.compare.as_ref().is_some_and(|c| c.student),
+                "student_step": self.compare.as_ref().filter(|c| c.student).map(|c| c.steps(self.timeline.step).1),
+                "lesson_step": self.lesson_step(),
+            });
+            super::web::note_your_code(state.to_string());
+        }
+    }
+}
+
+/// `text` with its first letter a capital.
+fn capitalised(text: &str) -> String {
+    let mut chars = text.chars();
+    chars
+        .next()
+        .map(|c| c.to_uppercase().chain(chars).collect())
+        .unwrap_or_default()
+}
+
+/// The code editor: line numbers in its left margin, the line `lit` (the step shown) and the
+/// line of an `error` (line, column) marked behind the text. Gives whether the code changed.
+fn editor_ui(
+    ui: &mut Ui,
+    code: &mut String,
+    lit: Option<u32>,
+    error: Option<(u32, u32)>,
+    salt: impl std::hash::Hash + std::fmt::Debug,
+    named_by: egui::Id,
+) -> bool {
+    let font = egui::TextStyle::Monospace.resolve(ui.style());
+    let digits = code.lines().count().max(1).to_string().len().max(2);
+    let char_width = ui.fonts_mut(|f| f.glyph_width(&font, '0'));
+    let gutter = (char_width * digits as f32 + 10.0).min(120.0);
+    // The editor's background, and the lines marked on it, are painted here once the rows
+    // are known (the text edit's own background is left clear).
+    let behind = ui.painter().add(egui::Shape::Noop);
+    let output = egui::TextEdit::multiline(code)
+        .id_salt(salt)
+        .code_editor()
+        .background_color(egui::Color32::TRANSPARENT)
+        .desired_rows(12)
+        .desired_width(f32::INFINITY)
+        .margin(egui::Margin {
+            left: gutter.ceil() as i8,
+            right: 4,
+            top: 4,
+            bottom: 4,
+        })
+        .show(ui);
+    let response = output.response.response.labelled_by(named_by);
+    let rect = response.rect;
+    controls::note(ui, "Your code editor", response.clone());
+    let painter = ui.painter_at(rect);
+    let visuals = ui.visuals();
+    let lit_fill = visuals.selection.bg_fill.gamma_multiply(0.45);
+    let error_fill = visuals.error_fg_color.gamma_multiply(0.25);
+    let mut shapes = vec![egui::Shape::rect_filled(
+        rect,
+        visuals.widgets.inactive.corner_radius,
+        visuals.extreme_bg_color,
+    )];
+    let mut line = 1_u32;
+    let mut first_row = true;
+    for row in &output.galley.rows {
+        let r = row.rect().translate(output.galley_pos.to_vec2());
+        let band = egui::Rect::from_x_y_ranges(rect.x_range(), r.y_range());
+        if lit == Some(line) {
+            shapes.push(egui::Shape::rect_filled(band, 0.0, lit_fill));
+        }
+        if error.is_some_and(|(l, _)| l == line) {
+            shapes.push(egui::Shape::rect_filled(band, 0.0, error_fill));
+        }
+        if first_row {
+            let colour = if lit == Some(line) {
+                visuals.strong_text_color()
+            } else {
+                visuals.weak_text_color()
+            };
+            painter.text(
+                egui::pos2(rect.min.x + gutter - 6.0, r.min.y),
+                egui::Align2::RIGHT_TOP,
+                line,
+                font.clone(),
+                colour,
+            );
+        }
+        first_row = row.ends_with_newline;
+        if row.ends_with_newline {
+            line += 1;
+        }
+    }
+    ui.painter().set(behind, egui::Shape::Vec(shapes));
+    if let Some((l, c)) = error {
+        ui.label(
+            RichText::new(format!("▲ line {l}, column {c}"))
+                .color(ui.visuals().error_fg_color)
+                .small(),
+        );
+    }
+    response.changed()
+}
