@@ -12,7 +12,7 @@ import zlib from 'node:zlib';
 import fs from 'node:fs';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
-import { CHROMIUM, CHROMIUM_ARGS, SHOTS, alarm, check, inputsChange, inputsOf, ok, run, serveDist, waitReady } from './harness.mjs';
+import { CHROMIUM, CHROMIUM_ARGS, SHOTS, check, checkProblems, inputsChange, inputsOf, ok, run, serveDist, waitReady, watch } from './harness.mjs';
 
 const KEY_TIMEOUT_MS = 10_000;
 // Every lesson id (`pixelstep list`); the first one gets the keyboard walk-through.
@@ -32,50 +32,6 @@ const stepOf = async (page) => {
   const s = await hashParam(page, 'step');
   return s === null ? NaN : Number(s);
 };
-
-// Watch a page for console errors, uncaught exceptions and failed requests.
-function watch(page, label) {
-  // `fatal` rejects at the first problem, so that waiting for the app to start can stop early.
-  const { fatal, fail } = alarm();
-  const problems = { console: [], page: [], requests: [], fatal };
-  page.on('console', (msg) => {
-    const t = msg.type();
-    // Errors, and warnings from the app or the page (Chromium's own note that reading pixels
-    // back stalls the GPU, which headless SwiftShader prints, is not the app's).
-    const chromiums = t === 'warning' && /GPU stall due to ReadPixels/.test(msg.text());
-    if (t === 'error' || (t === 'warning' && !chromiums)) {
-      problems.console.push(`${t}: ${msg.text()}`);
-      fail(`console ${t}: ${msg.text()}`);
-    }
-    if (t === 'error' || t === 'warning') console.log(`  [${label} console.${t}] ${msg.text()}`);
-  });
-  page.on('pageerror', (err) => {
-    problems.page.push(String(err?.message ?? err));
-    fail(`page error: ${err?.message ?? err}`);
-    console.log(`  [${label} pageerror] ${err?.message ?? err}`);
-  });
-  page.on('requestfailed', (req) => {
-    const why = `${req.url()} (${req.failure()?.errorText ?? 'failed'})`;
-    problems.requests.push(why);
-    fail(`request failed: ${why}`);
-    console.log(`  [${label} requestfailed] ${why}`);
-  });
-  page.on('response', (res) => {
-    if (res.status() >= 400) {
-      const why = `${res.url()} (HTTP ${res.status()})`;
-      problems.requests.push(why);
-      fail(`request failed: ${why}`);
-      console.log(`  [${label} http error] ${why}`);
-    }
-  });
-  return problems;
-}
-
-function checkProblems(label, problems) {
-  ok(`${label}: no console errors or warnings`, problems.console.length === 0, problems.console.join(' | '));
-  ok(`${label}: no page errors`, problems.page.length === 0, problems.page.join(' | '));
-  ok(`${label}: no failed requests`, problems.requests.length === 0, problems.requests.join(' | '));
-}
 
 // Open the top bar's Export menu (where it sits for dda-line at 1280 px), click its item at
 // height `y`, and return the download that starts.
