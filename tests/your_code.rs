@@ -238,3 +238,25 @@ fn on_a_phone_your_code_is_a_tab_with_the_editor() {
     until_done(&mut h);
     assert!(h.state().verdict().is_some_and(Verdict::agrees));
 }
+
+#[test]
+fn a_deck_slide_keeps_a_student_s_code_run_beside_the_lesson() {
+    let broken = SOLUTION.replace("while q[i] < end {", "while q[i] <= end {");
+    let mut h = with_code("lesson=dda-line&x1=17", &broken, (1280.0, 800.0));
+    click(&mut h, "▶ Run");
+    until_done(&mut h);
+    h.state_mut().add_to_deck();
+    h.state_mut().set_your_code(false);
+    h.state_mut().select(0);
+    h.run();
+    assert!(!h.state().your_code());
+    h.state_mut().go_to_slide(0);
+    until_done(&mut h);
+    let app = h.state();
+    assert!(app.your_code());
+    assert!(
+        matches!(app.verdict(), Some(Verdict::Differs(d)) if d.pixel == Some((17, 9))),
+        "{:?}",
+        app.verdict()
+    );
+}

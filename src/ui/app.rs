@@ -340,6 +340,8 @@ impl PixelstepApp {
         if let Some(c) = &self.compare {
             link.push_str(&c.link_fields());
         }
+        // A slide can show a student's code run beside the lesson (a mistake to discuss).
+        link.push_str(&self.code_link_fields());
         // A slide can show a detail: it keeps the zoom too.
         if let Some(zoom) = self.zoom.to_link() {
             link.push_str(&format!("&zoom={zoom}"));

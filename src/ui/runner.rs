@@ -10,6 +10,22 @@ use crate::student::{Input, Run};
 /// stuck inside one operation.
 pub const TIMEOUT: f64 = 15.0;
 
+/// Wall-clock seconds from some fixed moment (not egui's time, which tests simulate).
+fn seconds() -> f64 {
+    #[cfg(target_arch = "wasm32")]
+    {
+        js_sys::Date::now() / 1000.0
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        static START: std::sync::OnceLock<std::time::Instant> = std::sync::OnceLock::new();
+        START
+            .get_or_init(std::time::Instant::now)
+            .elapsed()
+            .as_secs_f64()
+    }
+}
+
 /// What came back.
 #[derive(Debug)]
 pub enum Reply {
@@ -24,7 +40,7 @@ pub enum Reply {
 pub struct ScriptRunner {
     /// The number of the last run asked for.
     asked: u64,
-    /// When the run in flight started (egui's time, seconds), if one is.
+    /// When the run in flight started (see [`seconds`]), if one is.
     started: Option<f64>,
     /// Why the run asked last could not start, for the next poll.
     failed: Option<String>,
@@ -51,7 +67,7 @@ impl ScriptRunner {
     ) {
         self.stop();
         self.asked += 1;
-        self.started = Some(ctx.input(|i| i.time));
+        self.started = Some(seconds());
         #[cfg(target_arch = "wasm32")]
         {
             let worker = match self.worker.take() {
@@ -94,9 +110,10 @@ impl ScriptRunner {
     }
 
     /// The reply to the run in flight, once it has come (or the run has been stopped for
-    /// taking too long); `now` is egui's time.
-    pub fn poll(&mut self, now: f64) -> Option<Reply> {
+    /// taking too long).
+    pub fn poll(&mut self) -> Option<Reply> {
         let started = self.started?;
+        let now = seconds();
         let reply = self.take_reply();
         if reply.is_some() {
             self.started = None;

@@ -211,8 +211,7 @@ impl PixelstepApp {
     /// Called once a frame: takes a run that came back, goes on with the check on random
     /// inputs, and runs the code again on inputs that changed.
     pub(super) fn poll_code(&mut self, ctx: &egui::Context) {
-        let now = ctx.input(|i| i.time);
-        if let Some(reply) = self.yours.runner.poll(now) {
+        if let Some(reply) = self.yours.runner.poll() {
             match self.yours.asked.take() {
                 Some(Asked::Show { code, jump }) => self.show_run(reply, code, jump),
                 Some(Asked::Check) => self.take_check_run(ctx, reply),
