@@ -13,7 +13,9 @@ for the app's ready signals (those of e2e.mjs), checks that the canvas is drawn 
 with many colours), steps with Right and Left and checks the link's step= follows, and checks
 that nothing was logged as an error (the page's console reaches geckodriver's log through
 `devtools.console.stdout.content`; uncaught errors also come through WebDriver BiDi).
-Last, in a headless Firefox with `webgl.disabled`, the page must explain that WebGL is missing.
+Then Your code: a student's script from a link runs in the script worker and its verdict comes
+back. Last, in a headless Firefox with `webgl.disabled`, the page must explain that WebGL is
+missing.
 Screenshots of a few lessons go to target/e2e/firefox-<id>.png.
 Env: PIXELSTEP_ROOT (project dir; default two levels up), PIXELSTEP_DIST (default $ROOT/dist),
 FIREFOX (default /usr/bin/firefox-esr), GECKODRIVER (default: on PATH, else ~/.cargo/bin),
@@ -107,6 +109,14 @@ def check(name, fn):
 
 
 # ---- static server -------------------------------------------------------------------------------
+# A module the test adds to the page: it copies Your code's state into the page's DOM, where
+# WebDriver reads it (a script WebDriver runs imports the app's module afresh, uninitialised).
+PROBE_JS = """
+const m = await import('./pixelstep.js');
+setInterval(() => { document.documentElement.dataset.yours = m.pixelstep_your_code(); }, 100);
+"""
+
+
 class Handler(http.server.SimpleHTTPRequestHandler):
     extensions_map = {**http.server.SimpleHTTPRequestHandler.extensions_map, **MIME}
     bad = []  # requests answered with 4xx/5xx
@@ -114,6 +124,17 @@ class Handler(http.server.SimpleHTTPRequestHandler):
     def end_headers(self):
         self.send_header("Cache-Control", "no-store")
         super().end_headers()
+
+    def do_GET(self):  # noqa: N802 (the name http.server calls)
+        if self.path != "/__probe.js":
+            return super().do_GET()
+        body = PROBE_JS.encode()
+        self.send_response(200)
+        self.send_header("Content-Type", "text/javascript; charset=utf-8")
+        self.send_header("Content-Length", str(len(body)))
+        self.end_headers()
+        self.wfile.write(body)
+        return None
 
     def log_request(self, code="-", size="-"):
         if isinstance(code, int) and code >= 400 or str(code).startswith(("4", "5")):
@@ -420,6 +441,37 @@ def tour_lesson(driver, base, lesson, first, log, events):
     check(f"{lesson}: no failed requests", lambda: " | ".join(Handler.bad[bad_before:]) or None)
 
 
+def your_code(driver, base, events):
+    """Your code in Firefox: a student's DDA with one line broken, from a link, runs in the
+    script worker (a module worker) and the first difference comes back."""
+    import base64
+    solution = (ROOT / "src/student/solutions/dda-line.rhai").read_text()
+    broken = solution.replace("while q[i] < end {", "while q[i] <= end {")
+    packer = zlib.compressobj(9, zlib.DEFLATED, -15)
+    packed = base64.urlsafe_b64encode(packer.compress(broken.encode()) + packer.flush()).decode().rstrip("=")
+    events.clear()
+    driver.get(f"{base}/#lesson=dda-line&x1=17&yours=1&code={packed}")
+    wait_for(lambda: driver.execute_script(READY_JS), READY_S, what="ready signals")
+    driver.execute_script(
+        "const s = document.createElement('script'); s.type = 'module'; s.src = '/__probe.js';"
+        "document.head.appendChild(s);")
+
+    def verdict():
+        import json
+        text = driver.execute_script("return document.documentElement.dataset.yours || '';")
+        state = json.loads(text) if text and text.startswith("{") else {}
+        v = state.get("verdict")
+        return v if v and not state.get("running") else None
+
+    def differs():
+        v = wait_for(verdict, READY_S, what="the verdict on the student's code")
+        return (v.get("verdict") == "differs" and v.get("pixel") == [17, 9]) or str(v)
+
+    check("your code: a student's broken DDA runs in the worker and its first difference comes back", differs)
+    driver.save_screenshot(str(SHOTS / "firefox-yours.png"))
+    check("your code: no errors in the console", lambda: not events.errors() or "; ".join(events.errors()[:3]))
+
+
 def without_webgl(base):
     """Firefox with WebGL turned off (about:config webgl.disabled): the page must say so and how
     to turn it on (web/boot.js), not stay blank, and not download the wasm. Headless: no need to
@@ -499,6 +551,10 @@ def main():
                 tour_lesson(driver, base, lesson, n == 0, log, events)
             except Exception as e:  # noqa: BLE001
                 ok(f"{lesson}: tour", False, f"{type(e).__name__}: {str(e).strip().splitlines()[0] if str(e).strip() else ''}")
+        try:
+            your_code(driver, base, events)
+        except Exception as e:  # noqa: BLE001
+            ok("your code: in Firefox", False, f"{type(e).__name__}: {str(e).strip().splitlines()[0] if str(e).strip() else ''}")
         driver.quit()
         driver = None
         try:
