@@ -260,3 +260,32 @@ fn a_deck_slide_keeps_a_student_s_code_run_beside_the_lesson() {
         app.verdict()
     );
 }
+
+#[test]
+fn every_lesson_s_own_script_agrees_when_run_from_the_editor() {
+    for contract in pixelstep::student::CONTRACTS {
+        let mut h = with_code(
+            &format!("lesson={}", contract.id),
+            contract.solution,
+            (1280.0, 800.0),
+        );
+        click(&mut h, "▶ Run");
+        until_done(&mut h);
+        let app = h.state();
+        assert!(
+            app.verdict().is_some_and(Verdict::agrees),
+            "{}: {:?}",
+            contract.id,
+            app.verdict()
+        );
+        let c = app.comparison().expect("beside the lesson");
+        assert!(c.student && c.len() >= 1, "{}", contract.id);
+        // The sentence for the right-hand side names a line of the student's code.
+        let beside = app.description_beside().unwrap_or_default();
+        assert!(
+            beside.starts_with("Step 1 of "),
+            "{}: {beside}",
+            contract.id
+        );
+    }
+}
