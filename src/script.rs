@@ -544,6 +544,7 @@ fn to_dynamic(input: &Input) -> Dynamic {
         }
         Input::Numbers(ns) => Dynamic::from_array(array(ns)),
         Input::Word(w) => Dynamic::from(w.clone()),
+        Input::Nothing => Dynamic::UNIT,
     }
 }
 

@@ -279,7 +279,7 @@ fn every_lesson_s_own_script_agrees_when_run_from_the_editor() {
             app.verdict()
         );
         let c = app.comparison().expect("beside the lesson");
-        assert!(c.student && c.len() >= 1, "{}", contract.id);
+        assert!(c.student && !c.is_empty(), "{}", contract.id);
         // The sentence for the right-hand side names a line of the student's code.
         let beside = app.description_beside().unwrap_or_default();
         assert!(

@@ -477,6 +477,35 @@ impl Lesson for Lighting {
         self.render(self.screen(), 1.0, Some(self.pixel), &mut trace);
         trace
     }
+    /// The chosen pixel's geometry and specular term (what a student's script of the
+    /// specular term is given and must give back), or that it is off the sphere.
+    fn result(&self) -> Option<serde_json::Value> {
+        let (px, py) = self.pixel;
+        let (c, r) = self.sphere();
+        let n = self
+            .screen()
+            .contains(px, py)
+            .then(|| self.normal_at([px as f64, py as f64], c, r))
+            .flatten();
+        Some(match n {
+            Some(n) => {
+                let g = Geometry::new(n, self.l(), DVec3::Z);
+                let (_, _, ls, _) = self.terms(n);
+                serde_json::json!({
+                    "pixel": [px, py],
+                    "n": n.to_array(),
+                    "l": g.l.to_array(),
+                    "e": g.e.to_array(),
+                    "ls": ls,
+                })
+            }
+            None => serde_json::json!({
+                "pixel": [px, py],
+                "ls": null,
+                "miss": "the chosen pixel is off the sphere",
+            }),
+        })
+    }
     fn full_view(&self) -> Option<FullView> {
         let k = full_view_factor(self.screen());
         let big = Screen::new(self.screen.width * k, self.screen.height * k);
@@ -524,6 +553,16 @@ impl Lesson for Lighting {
             }
             _ => {}
         }
+    }
+    fn input_marks(&self) -> Vec<Mark> {
+        let (c, r) = self.sphere();
+        vec![
+            Mark::circle(c, r, Role::Ideal),
+            Mark::PixelOutline {
+                x: self.pixel.0,
+                y: self.pixel.1,
+            },
+        ]
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let (c, r) = self.sphere();

@@ -332,6 +332,15 @@ pub trait Lesson: Defaults {
     fn drag(&mut self, index: usize, to: [f64; 2]);
     /// The marks to draw over the grid at `step`.
     fn marks(&self, step: &Step) -> Vec<Mark>;
+    /// The marks that depend on the inputs only, drawn where no step of this lesson is shown
+    /// (beside a student's run of their own code): by default the segment between the first
+    /// two handles (a line's end points).
+    fn input_marks(&self) -> Vec<Mark> {
+        match self.handles().as_slice() {
+            [a, b, ..] => vec![Mark::segment(a.at, b.at, Role::Ideal)],
+            _ => Vec::new(),
+        }
+    }
 
     /// What the run computes, for the command line's `"result"` (a ray's `{"t": …}`); `None`
     /// where the pixels are the result.

@@ -27,6 +27,10 @@ pub enum Produces {
     RayT,
     /// A refracted direction: the script ends with `#{ direction: [x, y, z], reflected: b }`.
     Refraction,
+    /// The specular term `ls` at the lighting lesson's chosen pixel: the script is given the
+    /// normal, light and eye directions there (`n`, `l`, `e`) and ends with `ls`, or `()` where
+    /// the pixel is off the sphere (and `n`, `l`, `e` are `()`).
+    Specular,
 }
 
 /// One lesson a student can write: its id and what its script produces.
@@ -64,6 +68,7 @@ pub const CONTRACTS: &[Contract] = &[
     takes!("ray-sphere", Produces::RayT),
     takes!("ray-aabb", Produces::RayT),
     takes!("refract", Produces::Refraction),
+    takes!("lighting", Produces::Specular),
 ];
 
 /// The contract of lesson `id`, if it takes a student's code.
@@ -94,6 +99,41 @@ pub const HELPERS: &[(&str, &str)] = &[
 /// (`--set` names), numbers as floats, whole numbers as integers, a colour as `[r, g, b]`, a
 /// polygon's vertices as `[[x, y], …]`, a choice as its word.
 pub fn inputs(lesson: &dyn Lesson) -> Vec<(String, Input)> {
+    let mut out = params_as_inputs(lesson);
+    out.extend(givens(lesson));
+    out
+}
+
+/// The directions the specular term's script is given beside its inputs, from the lesson's
+/// result: `n`, `l`, `e` at the chosen pixel, each `()` where it is off the sphere.
+pub fn givens(lesson: &dyn Lesson) -> Vec<(String, Input)> {
+    if contract(lesson.id()).map(|c| c.produces) != Some(Produces::Specular) {
+        return Vec::new();
+    }
+    let result = lesson.result().unwrap_or_default();
+    SPECULAR_GIVENS
+        .iter()
+        .map(|&(name, _)| {
+            let v: Option<Vec<f64>> = result.get(name).and_then(|v| {
+                v.as_array()?
+                    .iter()
+                    .map(serde_json::Value::as_f64)
+                    .collect()
+            });
+            (name.to_owned(), v.map_or(Input::Nothing, Input::Numbers))
+        })
+        .collect()
+}
+
+/// The specular term's givens, with what each is.
+const SPECULAR_GIVENS: &[(&str, &str)] = &[
+    ("n", "the sphere's unit normal at the chosen pixel"),
+    ("l", "the unit direction toward the light"),
+    ("e", "the unit direction toward the eye"),
+];
+
+/// Each of the lesson's inputs, as a script's variable.
+fn params_as_inputs(lesson: &dyn Lesson) -> Vec<(String, Input)> {
     lesson
         .params()
         .into_iter()
@@ -120,6 +160,7 @@ fn kind_of(input: &Input) -> &'static str {
         Input::Points(_) => "a list of points [[x, y], …]",
         Input::Numbers(_) => "lists of numbers",
         Input::Word(_) => "words",
+        Input::Nothing => "nothing, ()",
     }
 }
 
@@ -138,7 +179,7 @@ pub fn starter(lesson: &dyn Lesson) -> String {
     // The inputs, grouped by kind in the order they come; a choice on its own, with its words.
     let mut groups: Vec<(String, Vec<&str>)> = Vec::new();
     let params = lesson.params();
-    for (p, (_, input)) in params.iter().zip(inputs(lesson).iter()) {
+    for (p, (_, input)) in params.iter().zip(params_as_inputs(lesson).iter()) {
         let kind = match &p.value {
             ParamValue::Choice { options, .. } => {
                 let words: Vec<String> = options.iter().map(|o| format!("{o:?}")).collect();
@@ -161,6 +202,16 @@ pub fn starter(lesson: &dyn Lesson) -> String {
         .collect();
     out.push_str(&given.join("; "));
     out.push_str(".\n");
+    if contract.produces == Produces::Specular {
+        let what: Vec<String> = SPECULAR_GIVENS
+            .iter()
+            .map(|(name, what)| format!("{name}, {what}"))
+            .collect();
+        out.push_str(&format!(
+            "// And [x, y, z]: {}; each () where the chosen pixel (px, py) is off the sphere.\n",
+            what.join("; ")
+        ));
+    }
     out.push_str(match contract.produces {
         Produces::Pixels { colours: true } => {
             "// Do: plot(x, y, r, g, b) each pixel, in order (plot(x, y) compares the pixels only).\n// The booklet's round(v) is floor(v + 0.5).\n"
@@ -171,6 +222,9 @@ pub fn starter(lesson: &dyn Lesson) -> String {
         Produces::RayT => "// End with: t, the ray's parameter at the hit, or () for a miss.\n",
         Produces::Refraction => {
             "// End with: #{ direction: [x, y, z], reflected: false } (true where it reflects).\n"
+        }
+        Produces::Specular => {
+            "// End with: ls, the specular term of the model `specular` names (0 for \"none\"), or ()\n// where the pixel is off the sphere: lines 8 to 12 below, each 0 where n·l <= 0.\n"
         }
     });
     out.push_str("// Helpers: dot, cross, length, normalize, add, sub, scale; floor, ceiling, abs, sqrt, min, max.\n");

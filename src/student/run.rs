@@ -20,11 +20,14 @@ pub enum Input {
     Numbers(Vec<f64>),
     /// A word (a choice), as a string.
     Word(String),
+    /// Nothing, `()` in the script (a given that does not exist, such as the normal at a pixel
+    /// off the sphere).
+    Nothing,
 }
 
 impl Input {
     /// As JSON: `{"int": 3}`, `{"num": 1.5}`, `{"colour": [r, g, b]}`, `{"points": [[x, y]…]}`,
-    /// `{"numbers": […]}`, `{"word": "…"}`.
+    /// `{"numbers": […]}`, `{"word": "…"}`, `{"nothing": null}`.
     pub fn to_json(&self) -> Json {
         match self {
             Self::Int(v) => json!({ "int": v }),
@@ -33,6 +36,7 @@ impl Input {
             Self::Points(p) => json!({ "points": p }),
             Self::Numbers(n) => json!({ "numbers": n }),
             Self::Word(w) => json!({ "word": w }),
+            Self::Nothing => json!({ "nothing": null }),
         }
     }
 
@@ -53,6 +57,7 @@ impl Input {
             ),
             "numbers" => Self::Numbers(nums(v)?),
             "word" => Self::Word(v.as_str()?.to_owned()),
+            "nothing" => Self::Nothing,
             _ => return None,
         })
     }

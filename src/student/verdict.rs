@@ -110,6 +110,7 @@ pub fn judge(lesson: &dyn Lesson, reference: &Trace, run: &Run) -> Verdict {
         Produces::Pixels { colours } => pixels(reference, run, colours),
         Produces::RayT => ray_t(lesson, reference, run),
         Produces::Refraction => refraction(lesson, reference, run),
+        Produces::Specular => specular(lesson, reference, run),
     }
 }
 
@@ -453,7 +454,17 @@ fn last_steps(reference: &Trace, run: &Run) -> (usize, usize) {
 /// The first variable both sides name whose last values differ, as " (your tc = …, its tc =
 /// …)", with the student's and the lesson's steps where those values were set.
 fn first_named_difference(reference: &Trace, run: &Run) -> Option<(String, usize, usize)> {
-    let theirs = reference.steps.last()?;
+    first_named_difference_at(reference, reference.len().checked_sub(1)?, run)
+}
+
+/// [`first_named_difference`] against the lesson's step `k` (where the lesson's result is
+/// complete, when steps about other things follow).
+fn first_named_difference_at(
+    reference: &Trace,
+    k: usize,
+    run: &Run,
+) -> Option<(String, usize, usize)> {
+    let theirs = reference.steps.get(k)?;
     let mine = run.trace.steps.last()?;
     for (name, v) in theirs.vars.iter() {
         let (Some(a), Some(b)) = (mine.var(name).and_then(scalar), scalar(v)) else {
@@ -551,6 +562,66 @@ fn ray_t(lesson: &dyn Lesson, reference: &Trace, run: &Run) -> Verdict {
             ),
             steps,
         ),
+    }
+}
+
+/// The specular term at the lighting lesson's chosen pixel: the script's last value against
+/// the lesson's `ls` there, within 1e-9 relative; `()` where the pixel is off the sphere.
+fn specular(lesson: &dyn Lesson, reference: &Trace, run: &Run) -> Verdict {
+    let expected = lesson.result().unwrap_or(Json::Null);
+    let want = expected.get("ls").and_then(json_num);
+    // The chosen pixel's steps come first; its last (line 13) holds every term.
+    let chosen = reference
+        .steps
+        .iter()
+        .rposition(|s| s.var("e").is_some())
+        .unwrap_or(0);
+    let student_step = run.trace.len().saturating_sub(1);
+    let named = first_named_difference_at(reference, chosen, run);
+    let why = named.as_ref().map_or("", |n| n.0.as_str());
+    let (s, l) = named
+        .as_ref()
+        .map_or((student_step, chosen), |n| (n.1, n.2));
+    let differs = |sentence: String| {
+        Verdict::Differs(Difference {
+            sentence,
+            student_step: s,
+            lesson_step: l,
+            pixel: None,
+        })
+    };
+    let got = match &run.result {
+        Json::Null => None,
+        v => match json_num(v) {
+            Some(ls) => Some(ls),
+            None => {
+                return differs(format!(
+                    "your script ended with {}: the specular term's script ends with ls (a number), or () where the pixel is off the sphere.",
+                    shown(v)
+                ))
+            }
+        },
+    };
+    match (got, want) {
+        (None, None) => Verdict::Agrees {
+            remarks: Vec::new(),
+        },
+        (Some(a), Some(b)) if close(a, b) => Verdict::Agrees {
+            remarks: Vec::new(),
+        },
+        (Some(a), Some(b)) => differs(format!(
+            "your ls = {}; the booklet's model gives ls = {}.{why}",
+            num(a),
+            num(b)
+        )),
+        (None, Some(b)) => differs(format!(
+            "your script gives no ls; the chosen pixel is on the sphere, where the booklet's model gives ls = {}.",
+            num(b)
+        )),
+        (Some(a), None) => differs(format!(
+            "your ls = {}; the chosen pixel is off the sphere, where there is no ls (end with ()).",
+            num(a)
+        )),
     }
 }
 

@@ -7,7 +7,7 @@ use super::marks::{bbox, draw_mark, label_of_mark, padded, Palette, PendingLabel
 use super::view::keeps;
 pub use super::view::{View, Zoom, MAX_POINTS_PER_PIXEL};
 use crate::labels::{leader, place, Bbox, Label, Side};
-use crate::lessons::{Lesson, Mark, Role};
+use crate::lessons::Lesson;
 use crate::trace::{Fragment, Step};
 
 pub use crate::algo::clip_segment;
@@ -519,9 +519,7 @@ pub fn canvas_ui(
             );
         }
     } else {
-        let h = lesson.handles();
-        if let [a, b, ..] = h.as_slice() {
-            let mark = Mark::segment(a.at, b.at, Role::Ideal);
+        for mark in lesson.input_marks() {
             draw_mark(&clipped, &view, &pal, wide, &mark);
         }
     }

@@ -108,7 +108,7 @@ impl PixelstepApp {
         let hint = if takes {
             "Write this algorithm yourself and run it beside the lesson's"
         } else {
-            "This lesson does not take your code yet (the line, fill, curve and ray lessons do)"
+            "This lesson does not take your code yet (the line, fill, curve and ray lessons and the specular term do)"
         };
         if controls::toggle(ui, self.your_code(), "Your code")
             .on_hover_text(hint)

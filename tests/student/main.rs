@@ -6,6 +6,7 @@
 mod cli;
 mod fills;
 mod interpreter;
+mod lighting;
 mod lines;
 mod rays;
 
