@@ -555,7 +555,7 @@ impl PixelstepApp {
                         (n as usize)
                             .checked_sub(1)
                             .and_then(|k| lines.get(k))
-                            .map_or("", |l| l.trim_end().trim_end_matches(';'))
+                            .map_or("", |l| l.trim_end().trim_end_matches([';', '{']).trim_end())
                     };
                     lessons::describe_in(&text_of, &c.trace, step)
                 }

@@ -200,6 +200,9 @@ pub struct CanvasOptions {
     pub zoom: Zoom,
     /// A pixel to ring: where a student's code first differs from the lesson's.
     pub ring: Option<(i64, i64)>,
+    /// Whether the lesson's full view (its finished picture, finer) may be shown: not beside
+    /// a student's run, whose picture is only the pixels it plotted.
+    pub full_view: bool,
 }
 
 /// What the user did on the canvas this frame.
@@ -234,6 +237,7 @@ pub fn canvas_ui(
         answering,
         mut zoom,
         ring,
+        full_view,
     } = options;
     let screen = lesson.screen();
     // Clicks pick or answer; zoomed in, a drag on the grid, away from the handles, pans it.
@@ -257,7 +261,12 @@ pub fn canvas_ui(
         * (screen.height as f32 + m)
         + 48.0;
     let mut wants_height = natural;
-    if let Some((texture, size, factor)) = full_view_texture(ui, lesson) {
+    let picture = if full_view {
+        full_view_texture(ui, lesson)
+    } else {
+        None
+    };
+    if let Some((texture, size, factor)) = picture {
         // The full view on top takes up to 0.3 of the height, at most 320 points.
         wants_height = (natural / 0.7).min(natural + 320.0);
         let r = response.rect;

@@ -182,6 +182,7 @@ impl PixelstepApp {
                 answering,
                 zoom: self.zoom,
                 ring: None,
+                full_view: true,
             };
             let events = canvas_ui(ui, lesson, pixels, last, step, options);
             self.zoom = events.zoom;
@@ -324,6 +325,7 @@ impl PixelstepApp {
             answering: false,
             zoom: self.zoom,
             ring,
+            full_view: true,
         };
         let a = self.lessons[self.current].as_mut();
         // A's values of the inputs that make B differ, so both headings say what differs.
@@ -359,6 +361,10 @@ impl PixelstepApp {
             // A student's steps hold their own variables, which the lesson's marks do not
             // read: their canvas shows the pixels, the inputs and the handles.
             let step = c.trace.steps.get(sb).filter(|_| !c.student);
+            let options = CanvasOptions {
+                full_view: !c.student,
+                ..options
+            };
             let events = canvas_ui(
                 &mut cols[1],
                 c.lesson.as_mut(),
