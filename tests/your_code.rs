@@ -289,3 +289,29 @@ fn every_lesson_s_own_script_agrees_when_run_from_the_editor() {
         );
     }
 }
+
+#[test]
+fn a_changed_input_runs_the_code_again_beside_the_lesson() {
+    let broken = SOLUTION.replace("while q[i] < end {", "while q[i] <= end {");
+    let mut h = with_code("lesson=dda-line", &broken, (1280.0, 800.0));
+    click(&mut h, "▶ Run");
+    until_done(&mut h);
+    // On the default x1 = 17.5 the mistake changes nothing (see tests/student).
+    assert!(h.state().verdict().is_some_and(Verdict::agrees));
+    // x1 = 17, as a drag would set it: the code runs again by itself, and now differs.
+    h.state_mut()
+        .lesson_mut()
+        .set_param("x1", "17")
+        .expect("a valid input");
+    h.state_mut().rerun();
+    h.step();
+    until_done(&mut h);
+    let app = h.state();
+    assert!(
+        matches!(app.verdict(), Some(Verdict::Differs(d)) if d.pixel == Some((17, 9))),
+        "{:?}",
+        app.verdict()
+    );
+    let c = app.comparison().expect("beside the lesson");
+    assert!(c.trace.pixels.iter().any(|f| (f.x, f.y) == (17, 9)));
+}

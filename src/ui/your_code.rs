@@ -16,7 +16,7 @@ use super::PixelstepApp;
 use crate::compare::Comparison;
 use crate::student::practice::{Checking, Report};
 use crate::student::verdict::{judge, Verdict};
-use crate::student::{self, packed, Run};
+use crate::student::{self, packed, Input, Run};
 
 /// How many practice inputs *Check on random inputs* tries, and from which seed (the same as
 /// `pixelstep check --random N` without `--seed`, so a grader sees what the student saw).
@@ -50,12 +50,20 @@ pub struct YourCode {
     replaced: Option<(&'static str, String)>,
     /// The step a link asked for: a position of the joint timeline, taken when the run comes.
     pub(super) link_step: Option<usize>,
+    /// The link's fields for the code last written there, by lesson and code, so that the
+    /// code is packed once, not every frame.
+    link: std::cell::RefCell<Option<(&'static str, String, String)>>,
 }
 
 /// What a run is for.
 enum Asked {
-    /// Showing it beside the lesson; `jump`: moving the timeline to its first difference.
-    Show { code: String, jump: bool },
+    /// Showing it beside the lesson, run on `inputs`; `jump`: moving the timeline to its
+    /// first difference.
+    Show {
+        code: String,
+        inputs: Vec<(String, Input)>,
+        jump: bool,
+    },
     /// The next input of the check on random inputs.
     Check,
 }
@@ -180,7 +188,7 @@ impl PixelstepApp {
         self.yours
             .runner
             .start(ctx, &code, &inputs, (screen.width, screen.height));
-        self.yours.asked = Some(Asked::Show { code, jump });
+        self.yours.asked = Some(Asked::Show { code, inputs, jump });
     }
 
     /// Checks the current lesson's code on [`RANDOM_INPUTS`] practice inputs, one run at a
@@ -213,7 +221,9 @@ impl PixelstepApp {
     pub(super) fn poll_code(&mut self, ctx: &egui::Context) {
         if let Some(reply) = self.yours.runner.poll() {
             match self.yours.asked.take() {
-                Some(Asked::Show { code, jump }) => self.show_run(reply, code, jump),
+                Some(Asked::Show { code, inputs, jump }) => {
+                    self.show_run(reply, code, &inputs, jump);
+                }
                 Some(Asked::Check) => self.take_check_run(ctx, reply),
                 None => {}
             }
@@ -249,7 +259,7 @@ impl PixelstepApp {
     }
 
     /// Shows a run that came back beside the lesson, with its verdict.
-    fn show_run(&mut self, reply: Reply, code: String, jump: bool) {
+    fn show_run(&mut self, reply: Reply, code: String, inputs: &[(String, Input)], jump: bool) {
         let run = match reply {
             Reply::Run(run) => run,
             Reply::Failed(why) => {
@@ -264,6 +274,12 @@ impl PixelstepApp {
             ..
         } = run.as_ref();
         let lesson = self.lessons[self.current].as_ref();
+        // The inputs changed while it ran (a drag goes on): the run is of inputs no longer
+        // shown, so it is dropped, and the code runs again on the new ones.
+        if student::inputs(lesson) != inputs {
+            self.yours.again = true;
+            return;
+        }
         let verdict = judge(lesson, &lesson.trace(), &run);
         let syntax = error.as_ref().is_some_and(|e| e.syntax);
         self.yours.shown = Some(Shown {
@@ -349,12 +365,20 @@ impl PixelstepApp {
             return String::new();
         }
         let id = self.lesson().id();
-        match self.yours.codes.get(id) {
-            Some(code) if *code != student::starter(self.lesson()) => {
-                format!("&yours=1&code={}", packed::pack(code))
-            }
-            _ => "&yours=1".to_owned(),
+        let Some(code) = self.yours.codes.get(id) else {
+            return "&yours=1".to_owned();
+        };
+        let mut kept = self.yours.link.borrow_mut();
+        if let Some((_, _, fields)) = kept.as_ref().filter(|(l, c, _)| *l == id && c == code) {
+            return fields.clone();
         }
+        let fields = if *code == student::starter(self.lesson()) {
+            "&yours=1".to_owned()
+        } else {
+            format!("&yours=1&code={}", packed::pack(code))
+        };
+        *kept = Some((id, code.clone(), fields.clone()));
+        fields
     }
 
     /// Opens Your code from a link: `packed` is its `code=` field, if any. The code the student
