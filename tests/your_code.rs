@@ -212,6 +212,8 @@ fn the_check_on_random_inputs_counts_and_opens_the_failing_input() {
     assert!(report.agreed < report.tried);
     click(&mut h, "Open that input");
     until_done(&mut h);
+    // The report stays, beside the run on its input.
+    assert!(h.state().check_report().is_some());
     let app = h.state();
     assert!(
         matches!(app.verdict(), Some(Verdict::Differs(_))),

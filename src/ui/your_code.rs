@@ -179,7 +179,7 @@ impl PixelstepApp {
     /// timeline to the first difference when it comes back.
     pub fn run_code(&mut self, ctx: &egui::Context, jump: bool) {
         let code = self.code();
-        self.yours.check = None;
+        // (A check's report stays: its failing input is opened by a run like this one.)
         self.yours.again = false;
         self.yours.problem = None;
         let lesson = self.lesson();
@@ -645,6 +645,11 @@ impl PixelstepApp {
                  agreed)."
             ));
             return;
+        }
+        if self.yours.codes.get(id).is_some_and(|c| *c != check.code) {
+            ui.label(
+                RichText::new("(The check below was of your code before your last edits.)").weak(),
+            );
         }
         let Some(report) = check.checking.report() else {
             ui.horizontal_wrapped(|ui| {
