@@ -55,6 +55,12 @@ async function until(page, test, what) {
   return s;
 }
 
+// Waits until the editor's code passes `test` (text typed and keys pressed can reach egui in
+// different frames, on different paths: each is waited for before the next).
+async function codeUntil(page, test, what) {
+  return (await until(page, (s) => typeof s.code === 'string' && test(s.code), what)).code;
+}
+
 // Replaces the editor's text by typing `code` into it, line by line (egui indents nothing
 // itself, so the lines go in as they are).
 async function typeCode(page, code) {
@@ -62,15 +68,22 @@ async function typeCode(page, code) {
   await page.mouse.click(at[0], at[1]);
   await page.keyboard.press('Control+A');
   await page.keyboard.press('Delete');
+  await codeUntil(page, (c) => c === '', 'the editor to empty');
   const lines = code.replace(/\n$/, '').split('\n');
+  let typed = '';
   for (const [k, line] of lines.entries()) {
     // The first line key by key, as a student types (the app's own keys, such as L for
     // lecture mode, must not fire in the editor); the rest as text.
     if (k === 0) await page.keyboard.type(line);
     else if (line) await page.keyboard.insertText(line);
-    if (k + 1 < lines.length) await page.keyboard.press('Enter');
+    typed += line;
+    await codeUntil(page, (c) => c === typed, `line ${k + 1} typed`);
+    if (k + 1 < lines.length) {
+      await page.keyboard.press('Enter');
+      typed += '\n';
+      await codeUntil(page, (c) => c === typed, `the end of line ${k + 1}`);
+    }
   }
-  await page.waitForTimeout(300);
 }
 
 // Which of the page's requests were for the script module.
@@ -125,16 +138,19 @@ async function main() {
       // probe typed and taken back says where it is.
       for (let k = 0; k < 12; k++) {
         await page.keyboard.press('ArrowUp');
+        await page.waitForTimeout(150);
         await page.keyboard.insertText('#');
-        await page.waitForTimeout(100);
-        const on = (await yours(page)).code.split('\n').findIndex((l) => l.includes('#'));
+        const probed = await codeUntil(page, (c) => c.includes('#'), 'the probe');
+        const on = probed.split('\n').findIndex((l) => l.includes('#'));
         await page.keyboard.press('Backspace');
+        await codeUntil(page, (c) => !c.includes('#'), 'the probe taken back');
         if (on === row) break;
       }
       await page.keyboard.press('End');
       for (let k = 0; k < ' end {'.length; k++) await page.keyboard.press('ArrowLeft');
-      await page.keyboard.insertText('=');
       await page.waitForTimeout(300);
+      await page.keyboard.insertText('=');
+      await codeUntil(page, (c) => c !== lines.join('\n'), 'the = typed');
       const edited = await yours(page);
       if (edited.code.trim() !== BROKEN.trim()) {
         const got = edited.code.split('\n');
