@@ -498,33 +498,42 @@ fn scalar(v: &Value) -> Option<f64> {
     }
 }
 
+/// A difference with no pixel, between the student's step `s` and the lesson's `l`.
+fn differs_at(sentence: String, (s, l): (usize, usize)) -> Verdict {
+    Verdict::Differs(Difference {
+        sentence,
+        student_step: s,
+        lesson_step: l,
+        pixel: None,
+    })
+}
+
+/// The script's last value as a number, `None` for `()`, or what else it was (shown) when it
+/// is neither.
+fn number_or_nothing(run: &Run) -> Result<Option<f64>, String> {
+    match &run.result {
+        Json::Null => Ok(None),
+        v => json_num(v).map(Some).ok_or_else(|| shown(v)),
+    }
+}
+
 fn ray_t(lesson: &dyn Lesson, reference: &Trace, run: &Run) -> Verdict {
     let expected = lesson.result().unwrap_or(Json::Null);
     let want = expected.get("t").and_then(json_num);
     let (student_step, lesson_step) = last_steps(reference, run);
     let differs = |sentence: String, steps: Option<(usize, usize)>| {
-        let (s, l) = steps.unwrap_or((student_step, lesson_step));
-        Verdict::Differs(Difference {
-            sentence,
-            student_step: s,
-            lesson_step: l,
-            pixel: None,
-        })
+        differs_at(sentence, steps.unwrap_or((student_step, lesson_step)))
     };
-    let got = match &run.result {
-        Json::Null => None,
-        v => match json_num(v) {
-            Some(t) => Some(t),
-            None => {
-                return differs(
-                    format!(
-                        "your script ended with {}: a ray's script ends with t (a number) or () for a miss.",
-                        shown(v)
-                    ),
-                    None,
-                )
-            }
-        },
+    let got = match number_or_nothing(run) {
+        Ok(t) => t,
+        Err(v) => {
+            return differs(
+                format!(
+                    "your script ended with {v}: a ray's script ends with t (a number) or () for a miss."
+                ),
+                None,
+            )
+        }
     };
     let named = first_named_difference(reference, run);
     let why = named.as_ref().map_or("", |n| n.0.as_str());
@@ -582,25 +591,14 @@ fn specular(lesson: &dyn Lesson, reference: &Trace, run: &Run) -> Verdict {
     let (s, l) = named
         .as_ref()
         .map_or((student_step, chosen), |n| (n.1, n.2));
-    let differs = |sentence: String| {
-        Verdict::Differs(Difference {
-            sentence,
-            student_step: s,
-            lesson_step: l,
-            pixel: None,
-        })
-    };
-    let got = match &run.result {
-        Json::Null => None,
-        v => match json_num(v) {
-            Some(ls) => Some(ls),
-            None => {
-                return differs(format!(
-                    "your script ended with {}: the specular term's script ends with ls (a number), or () where the pixel is off the sphere.",
-                    shown(v)
-                ))
-            }
-        },
+    let differs = |sentence: String| differs_at(sentence, (s, l));
+    let got = match number_or_nothing(run) {
+        Ok(ls) => ls,
+        Err(v) => {
+            return differs(format!(
+                "your script ended with {v}: the specular term's script ends with ls (a number), or () where the pixel is off the sphere."
+            ))
+        }
     };
     match (got, want) {
         (None, None) => Verdict::Agrees {
@@ -627,15 +625,8 @@ fn specular(lesson: &dyn Lesson, reference: &Trace, run: &Run) -> Verdict {
 
 fn refraction(lesson: &dyn Lesson, reference: &Trace, run: &Run) -> Verdict {
     let expected = lesson.result().unwrap_or(Json::Null);
-    let (student_step, lesson_step) = last_steps(reference, run);
-    let differs = |sentence: String| {
-        Verdict::Differs(Difference {
-            sentence,
-            student_step,
-            lesson_step,
-            pixel: None,
-        })
-    };
+    let steps = last_steps(reference, run);
+    let differs = |sentence: String| differs_at(sentence, steps);
     let vector = |v: Option<&Json>| -> Option<Vec<f64>> {
         let v: Vec<f64> = v?.as_array()?.iter().map(json_num).collect::<Option<_>>()?;
         (v.len() == 3).then_some(v)

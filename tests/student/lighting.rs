@@ -19,6 +19,15 @@ fn given(sets: &[(&str, &str)]) -> [[f64; 3]; 3] {
     [vector(0), vector(1), vector(2)]
 }
 
+/// The `name=value` pairs of `--set name=value …` arguments.
+fn assignments(arguments: &str) -> Vec<(&str, &str)> {
+    arguments
+        .split_whitespace()
+        .filter(|w| *w != "--set")
+        .filter_map(|w| w.split_once('='))
+        .collect()
+}
+
 fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
@@ -112,11 +121,7 @@ fn lighting_a_highlight_on_the_unlit_side_is_caught() {
         &[("specular", "blinn-phong")],
         "the booklet's model gives ls = 0.",
     );
-    let sets: Vec<(&str, &str)> = at
-        .split_whitespace()
-        .filter(|w| *w != "--set")
-        .filter_map(|w| w.split_once('='))
-        .collect();
+    let sets = assignments(&at);
     let [n, l, _] = given(&sets);
     assert!(dot(n, l) < 0.0, "n·l = {} at {at}", dot(n, l));
 }
@@ -127,11 +132,7 @@ fn lighting_phong_without_its_clamp_is_caught_where_r_e_is_negative() {
     // Hardness 20 is even: (r·e)^20 > 0 where r·e < 0, on the lit side (n·l > 0) away from
     // the highlight.
     let (_, at) = caught_at_random_with("lighting", &code, &[("specular", "phong")], "your ls = ");
-    let sets: Vec<(&str, &str)> = at
-        .split_whitespace()
-        .filter(|w| *w != "--set")
-        .filter_map(|w| w.split_once('='))
-        .collect();
+    let sets = assignments(&at);
     let [n, l, e] = given(&sets);
     let nl = dot(n, l);
     let r = [
