@@ -1,5 +1,6 @@
 //! The command line: `pixelstep list`, `pixelstep params <lesson-id>`,
-//! `pixelstep trace <lesson-id> [--set name=value]...`, `render` and `check` (a student's
+//! `pixelstep trace <lesson-id> [--set name=value]...`, `why` (the steps behind one pixel),
+//! `render` and `check` (a student's
 //! script judged, in [`check`]).
 //!
 //! [`run`] does the work and returns what to print, so it is tested in-process; `main` prints
@@ -24,6 +25,11 @@ usage:
   pixelstep list --params [--markdown]        the same for every lesson
   pixelstep trace <lesson-id> [--set name=value]...
                                               the whole trace of one run, as JSON on stdout
+  pixelstep why <lesson-id> <x> <y> [--set name=value]...
+                                              the steps that wrote pixel (x, y), or whose
+                                              variables name it (tested, rejected, a ray
+                                              through it), one per line: step, line, what it
+                                              did, its sentence
   pixelstep render <lesson-id> [--set name=value]... [--step N] [--cell PX] [--scale S]
                  --out FILE.svg|FILE.png      one step as a figure: SVG, or PNG (PX units per
                                               pixel, default 24; S image pixels per unit for a
@@ -89,6 +95,7 @@ pub fn run(args: &[String]) -> Result<Command, String> {
         },
         "params" => params_command(&args[1..]).map(Command::Print),
         "trace" => trace(&args[1..]).map(Command::Print),
+        "why" => why(&args[1..]).map(Command::Print),
         "render" => render(&args[1..]),
         "check" => check::check(&args[1..]),
         "starter" => check::starter(&args[1..]).map(Command::Print),
@@ -459,6 +466,53 @@ fn png_bytes(
         let _ = (lesson, trace, step, cell, scale);
         Err("PNG figures are written by the native command line".to_owned())
     }
+}
+
+/// `why <lesson-id> <x> <y> [--set name=value]...`: the steps behind one pixel, one per line.
+fn why(args: &[String]) -> Result<String, String> {
+    let usage = "why takes a lesson id and a pixel: pixelstep why <lesson-id> <x> <y> [--set name=value]...";
+    let (Some(id), Some(x), Some(y)) = (args.first(), args.get(1), args.get(2)) else {
+        return Err(usage.to_owned());
+    };
+    let coordinate = |name: &str, text: &str| {
+        text.trim()
+            .replace('−', "-")
+            .parse::<i64>()
+            .ok()
+            .filter(|v| v.abs() <= 1 << 20)
+            .ok_or_else(|| format!("{name} = '{text}' is not a whole pixel coordinate ({usage})"))
+    };
+    let (x, y) = (coordinate("x", x)?, coordinate("y", y)?);
+    let rest: Vec<String> = std::iter::once(id.clone())
+        .chain(args[3..].iter().cloned())
+        .collect();
+    let (lesson, _) = lesson_from(&rest, &[])?;
+    let trace = lesson.trace();
+    let causes = crate::stepping::why(lesson.as_ref(), &trace, x, y);
+    let pixel = crate::trace::fmt_pixel(x, y);
+    if causes.is_empty() {
+        let screen = lesson.screen();
+        let off = if screen.contains(x, y) {
+            ""
+        } else {
+            " (it is off the screen)"
+        };
+        return Ok(format!(
+            "No step of {} wrote pixel {pixel} or named it{off}.\n",
+            lesson.id()
+        ));
+    }
+    let mut out = String::new();
+    for c in causes {
+        out.push_str(&format!(
+            "step {}\tline {}\t{}\t{}\n",
+            c.step + 1,
+            c.line,
+            c.role_text(),
+            c.text()
+        ));
+    }
+    Ok(out)
 }
 
 fn trace(args: &[String]) -> Result<String, String> {

@@ -161,6 +161,21 @@ impl Step {
     }
 }
 
+/// The names of the variables `step` changed since `before` (the step before it, if any):
+/// those it has that `before` did not have, or had with another value. Two values are the
+/// same when they are equal or read the same in JSON (a NaN stays a NaN).
+pub fn changed(before: Option<&Step>, step: &Step) -> Vec<&'static str> {
+    step.vars
+        .iter()
+        .filter(|(name, v)| {
+            !before
+                .and_then(|b| b.var(name))
+                .is_some_and(|was| was == v || was.to_json() == v.to_json())
+        })
+        .map(|(name, _)| *name)
+        .collect()
+}
+
 /// Where an algorithm reports its steps and writes its pixels.
 pub trait Recorder {
     /// Records that the algorithm reached listing `line`; `vars` builds the snapshot and is only
@@ -170,6 +185,14 @@ pub trait Recorder {
     /// Writes one pixel. It counts to the latest step, so the step that writes it is recorded
     /// first (a pixel plotted before its step would show, and be said, one step early).
     fn plot(&mut self, fragment: Fragment);
+
+    /// Says that the steps from the next one on are at call `level` (0 at first): how much
+    /// deeper than its listing line's indentation a step is nested, for stepping *over* and
+    /// *out* (a child ray's steps sit inside the line that cast it). Algorithms whose nesting
+    /// the listing's indentation shows in full never call it.
+    fn level(&mut self, level: u8) {
+        let _ = level;
+    }
 
     /// True once the recorder has refused a step (its cap is reached); algorithms stop their
     /// loops then, so a capped run ends soon after the cap.
@@ -331,6 +354,10 @@ pub struct Trace {
     pub stop: usize,
     /// How many steps before `steps[0]` a part left out (zero for any other trace).
     pub skipped: usize,
+    /// Where the steps' call level changes, as (first step, level), in order: a step's
+    /// nesting beyond its listing line's indentation (a ray's place in its ray tree; see
+    /// [`Recorder::level`]). Empty when every step is at level 0.
+    pub levels: Vec<(u32, u8)>,
 }
 
 /// How many steps a new [`Trace`] has room for before it grows.
@@ -360,6 +387,7 @@ impl Trace {
             keep: KEEP_ALL,
             stop: usize::MAX,
             skipped: 0,
+            levels: Vec::new(),
         }
     }
 
@@ -437,18 +465,39 @@ impl Trace {
         &self.pixels[..n.min(self.pixels.len())]
     }
 
-    /// The steps and pixels as JSON (`steps[s].pixels` counts the fragments written by step s).
+    /// The call level of step `k` (see [`Recorder::level`]).
+    pub fn level_of(&self, k: usize) -> u8 {
+        let at = self
+            .levels
+            .partition_point(|&(first, _)| first as usize <= k);
+        at.checked_sub(1).map_or(0, |i| self.levels[i].1)
+    }
+
+    /// The names of the variables step `k` changed: those it has that the step before did not
+    /// have, or had with another value (every one of the first step's). Empty for a step whose
+    /// variables this trace does not keep.
+    pub fn changed(&self, k: usize) -> Vec<&'static str> {
+        let Some(step) = self.steps.get(k) else {
+            return Vec::new();
+        };
+        changed(k.checked_sub(1).and_then(|j| self.steps.get(j)), step)
+    }
+
+    /// The steps and pixels as JSON (`steps[s].pixels` counts the fragments written by step s,
+    /// `steps[s].changed` names the variables it changed).
     pub fn to_json(&self) -> (Json, Json) {
         let steps = self
             .steps
             .iter()
-            .map(|s| {
+            .enumerate()
+            .map(|(k, s)| {
                 let vars: Map<String, Json> = s
                     .vars
                     .iter()
                     .map(|(n, v)| ((*n).to_owned(), v.to_json()))
                     .collect();
-                json!({ "line": s.line, "vars": vars, "pixels": s.pixels() })
+                let changed = self.changed(k);
+                json!({ "line": s.line, "vars": vars, "pixels": s.pixels(), "changed": changed })
             })
             .collect();
         let pixels = self
@@ -522,6 +571,21 @@ impl Recorder for Trace {
     fn step(&mut self, line: u32, vars: impl FnOnce() -> Vec<Var>) {
         if self.admit(line) {
             self.push(line, vars());
+        }
+    }
+
+    fn level(&mut self, level: u8) {
+        let next = u32::try_from(self.skipped + self.steps.len()).unwrap_or(u32::MAX);
+        let now = self.levels.last().map_or(0, |&(_, l)| l);
+        if now == level {
+            return;
+        }
+        // A change before any step of its own replaces the one before it.
+        if self.levels.last().is_some_and(|&(first, _)| first == next) {
+            self.levels.pop();
+        }
+        if self.levels.last().map_or(0, |&(_, l)| l) != level {
+            self.levels.push((next, level));
         }
     }
 

@@ -418,3 +418,95 @@ fn an_argument_that_is_not_utf8_exits_2_with_one_line() {
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(err.starts_with("pixelstep: "), "{err}");
 }
+
+#[test]
+fn why_lists_the_steps_behind_a_pixel_one_per_line() {
+    // Pixel (10, 8) of the z-buffer: triangle A writes it, B is tested and discarded, C is
+    // nearer and writes it again: each fragment's three steps (lines 3, 4, then 5 or 6).
+    let out = pixelstep(&["why", "zbuffer", "10", "8"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let text = String::from_utf8(out.stdout).expect("utf-8");
+    let lines: Vec<&str> = text.lines().collect();
+    assert_eq!(lines.len(), 9, "{text}");
+    let trace = json(&pixelstep(&["trace", "zbuffer"]));
+    let steps = trace["steps"].as_array().expect("steps");
+    for line in &lines {
+        let fields: Vec<&str> = line.split('\t').collect();
+        assert_eq!(fields.len(), 4, "{line}");
+        let step: usize = fields[0]
+            .strip_prefix("step ")
+            .expect("step")
+            .parse()
+            .expect("n");
+        let listing: u64 = fields[1]
+            .strip_prefix("line ")
+            .expect("line")
+            .parse()
+            .expect("n");
+        assert_eq!(steps[step - 1]["line"].as_u64(), Some(listing), "{line}");
+        assert!(
+            steps[step - 1]["vars"]["pixel"] == serde_json::json!([10, 8]),
+            "{line}"
+        );
+    }
+    assert_eq!(
+        lines.iter().filter(|l| l.contains("\twrites it\t")).count(),
+        2
+    );
+    assert!(lines.iter().any(|l| l.contains("discard")), "{text}");
+    // --set changes the run asked about: drawn C, B, A, the pixel is written once (by C, the
+    // nearest) and the two farther fragments are discarded.
+    let out = pixelstep(&["why", "zbuffer", "10", "8", "--set", "order=CBA"]);
+    let text = String::from_utf8(out.stdout).expect("utf-8");
+    assert_eq!(
+        text.lines().filter(|l| l.contains("\twrites it\t")).count(),
+        1,
+        "{text}"
+    );
+    // Nobody wrote or named it: said, exit 0.
+    let out = pixelstep(&["why", "dda-line", "0", "15"]);
+    assert!(out.status.success());
+    let said = String::from_utf8(out.stdout).expect("utf-8");
+    assert!(said.starts_with("No step of dda-line"), "{said}");
+    let out = pixelstep(&["why", "dda-line", "500", "-3"]);
+    assert!(String::from_utf8_lossy(&out.stdout).contains("off the screen"));
+    // Bad input: one line on stderr, exit 2.
+    for args in [
+        &["why"][..],
+        &["why", "dda-line"],
+        &["why", "dda-line", "3"],
+        &["why", "dda-line", "x", "3"],
+        &["why", "dda-line", "3", "NaN"],
+        &["why", "dda-line", "3", "1e99"],
+        &["why", "nope", "3", "3"],
+        &["why", "dda-line", "3", "3", "--set", "x0=inf"],
+        &["why", "dda-line", "3", "3", "--frob"],
+    ] {
+        let out = pixelstep(args);
+        assert_eq!(out.status.code(), Some(2), "{args:?}");
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(err.lines().count(), 1, "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn the_trace_says_what_each_step_changed() {
+    let doc = json(&pixelstep(&["trace", "dda-line"]));
+    let steps = doc["steps"].as_array().expect("steps");
+    // Line 17, q ⇐ q + dp, changes q and nothing else.
+    let k = steps
+        .iter()
+        .position(|s| s["line"] == 17)
+        .expect("a step at line 17");
+    assert_eq!(steps[k]["changed"], serde_json::json!(["q"]));
+    // The first step's variables are all new.
+    let first: Vec<&String> = steps[0]["vars"].as_object().expect("vars").keys().collect();
+    assert_eq!(
+        steps[0]["changed"].as_array().expect("changed").len(),
+        first.len()
+    );
+}

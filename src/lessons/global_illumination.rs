@@ -220,16 +220,18 @@ impl GlobalIllumination {
     fn chosen_steps(&self, rec: &mut impl Recorder) {
         let scene = room_scene();
         let (px, py) = self.pixel;
+        // Every step of the chosen pixel names it: they are the pixel's rays.
+        let here = ("pixel", Value::Pixel(px, py));
         let ray = room_camera().ray_through(px as f64, py as f64, W, H);
         let mut v = vec![
-            ("pixel", Value::Pixel(px, py)),
+            here.clone(),
             ("ro", Value::dvec3(ray.origin)),
             ("rd", Value::dvec3(ray.dir)),
         ];
         let Some((s, all)) = self.chosen(&scene) else {
             v.push(("hit", Value::Text("nothing: out of the room")));
             rec.step(1, || v);
-            rec.step(8, || vec![("colour", Value::rgb(scene.sky))]);
+            rec.step(8, || vec![here.clone(), ("colour", Value::rgb(scene.sky))]);
             rec.plot(Fragment {
                 x: px,
                 y: py,
@@ -246,6 +248,7 @@ impl GlobalIllumination {
         let to_light = scene.light - s.hit.point;
         rec.step(2, || {
             vec![
+                here.clone(),
                 ("l", Value::dvec3(to_light.normalize())),
                 ("d", Value::Num(to_light.length())),
                 ("cos θl", Value::Num(s.n.dot(to_light.normalize()))),
@@ -263,6 +266,7 @@ impl GlobalIllumination {
             let i = Value::Int(k as i64 + 1);
             rec.step(4, || {
                 vec![
+                    here.clone(),
                     ("i", i.clone()),
                     ("u1, u2", Value::Numbers(smp.u.to_vec())),
                     ("(x, y)", Value::Numbers(smp.disc.to_vec())),
@@ -271,6 +275,7 @@ impl GlobalIllumination {
             let cos = smp.ray.dir.dot(s.n);
             rec.step(5, || {
                 vec![
+                    here.clone(),
                     ("i", i.clone()),
                     ("di", Value::dvec3(smp.ray.dir)),
                     ("cos θi", Value::Num(cos)),
@@ -284,7 +289,7 @@ impl GlobalIllumination {
                 ]
             });
             rec.step(6, || {
-                let mut v = vec![("i", i.clone())];
+                let mut v = vec![here.clone(), ("i", i.clone())];
                 match smp.hit {
                     Some(h) => {
                         v.push(("hit", Value::Text(h.object)));
@@ -301,6 +306,7 @@ impl GlobalIllumination {
             let n = (k + 1) as f64;
             rec.step(7, || {
                 vec![
+                    here.clone(),
                     ("i", i.clone()),
                     ("indirect", Value::rgb(sum.map(|x| x / n))),
                     ("its luminance", Value::Num(*mean)),
@@ -316,6 +322,7 @@ impl GlobalIllumination {
         let shown = display(colour);
         rec.step(8, || {
             vec![
+                here.clone(),
                 ("direct", Value::rgb(dir)),
                 ("colour", Value::rgb(colour)),
                 ("shown (γ 2.2)", Value::rgb(shown)),

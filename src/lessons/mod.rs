@@ -577,12 +577,22 @@ pub fn describe_line_in<'a>(
     k: usize,
 ) -> Option<String> {
     let step = trace.steps.get(k)?;
+    Some(line_head(text_of, k, trace.len(), step))
+}
+
+/// The head of the sentence of step `k` (of `len`): its number, line and that line's text.
+fn line_head<'a>(
+    text_of: &dyn Fn(u32) -> &'a str,
+    k: usize,
+    len: usize,
+    step: &crate::trace::Step,
+) -> String {
     let text = text_of(step.line)
         .trim_end_matches([':', '.'])
         .split_whitespace()
         .collect::<Vec<_>>()
         .join(" ");
-    let mut out = format!("Step {} of {}, line {}", k + 1, trace.len(), step.line);
+    let mut out = format!("Step {} of {len}, line {}", k + 1, step.line);
     if !text.is_empty() {
         out.push_str(": ");
         out.push_str(&text);
@@ -591,7 +601,7 @@ pub fn describe_line_in<'a>(
     if !out.ends_with('?') {
         out.push('.');
     }
-    Some(out)
+    out
 }
 
 /// One plain-language sentence or three for step `k` of `trace` (for the line under the
@@ -608,15 +618,29 @@ pub fn describe_in<'a>(
     trace: &crate::trace::Trace,
     k: usize,
 ) -> String {
-    let Some(mut out) = describe_line_in(text_of, trace, k) else {
+    let Some(step) = trace.steps.get(k) else {
         return "Nothing to step through: this run recorded no steps.".to_owned();
     };
-    let Some(step) = trace.steps.get(k) else {
-        return out;
-    };
-    // What this step changed comes first (q moving, P updated), then the rest in order.
     let prev = k.checked_sub(1).and_then(|j| trace.steps.get(j));
-    let changed = |name: &str, v: &crate::trace::Value| prev.is_none_or(|p| p.var(name) != Some(v));
+    let before = prev.map_or(0, |s| s.pixels());
+    let end = step.pixels().min(trace.pixels.len());
+    let written = &trace.pixels[before.min(end)..end];
+    describe_step(text_of, k, trace.len(), step, prev, written)
+}
+
+/// [`describe_in`] from the pieces of one step: step `k` of `len`, the step before it
+/// (`prev`) and the fragments the step wrote.
+pub fn describe_step<'a>(
+    text_of: &dyn Fn(u32) -> &'a str,
+    k: usize,
+    len: usize,
+    step: &crate::trace::Step,
+    prev: Option<&crate::trace::Step>,
+    written: &[crate::trace::Fragment],
+) -> String {
+    let mut out = line_head(text_of, k, len, step);
+    // What this step changed comes first (q moving, P updated), then the rest in order.
+    let changed = crate::trace::changed(prev, step);
     let mut order: Vec<&crate::trace::Var> = step
         .vars
         .iter()
@@ -627,7 +651,7 @@ pub fn describe_in<'a>(
             )
         })
         .collect();
-    order.sort_by_key(|(name, v)| !changed(name, v));
+    order.sort_by_key(|(name, _)| !changed.contains(name));
     let vars: Vec<String> = order
         .into_iter()
         .take(4)
@@ -641,12 +665,6 @@ pub fn describe_in<'a>(
         out.push_str(&vars.join("; "));
         out.push('.');
     }
-    let before = k
-        .checked_sub(1)
-        .and_then(|j| trace.steps.get(j))
-        .map_or(0, |s| s.pixels());
-    let written = &trace.pixels
-        [before.min(step.pixels()).min(trace.pixels.len())..step.pixels().min(trace.pixels.len())];
     match written {
         [] => {}
         [f] => out.push_str(&format!(

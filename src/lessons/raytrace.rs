@@ -136,7 +136,12 @@ impl Raytrace {
                     Kind::Reflection => 4,
                     Kind::Refraction => 5,
                 };
-                let vars = node_vars(k, node);
+                // A ray cast at depth d (line 4 or 5) sits inside its parent's lines (depth
+                // d − 1); its own shadow ray and lighting one level further in.
+                let level = node.depth.saturating_sub(1);
+                rec.level(u8::try_from(level).unwrap_or(u8::MAX));
+                let mut vars = vec![("pixel", Value::Pixel(px, py))];
+                vars.extend(node_vars(k, node));
                 rec.step(line, || vars.clone());
                 if node.kind == Kind::Shadow {
                     if let Some(parent) = nodes[..k].iter().rev().find(|n| n.kind != Kind::Shadow) {
@@ -151,6 +156,7 @@ impl Raytrace {
                     }
                 }
             }
+            rec.level(0);
             rec.step(6, || {
                 vec![
                     ("pixel", Value::Pixel(px, py)),
