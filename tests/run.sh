@@ -5,7 +5,8 @@
 # chromium, and for the Firefox tour Debian's firefox-esr, xvfb and Mesa, geckodriver 0.37.1
 # (cargo install --locked) and Selenium (web/e2e/requirements.txt, in web/e2e/.venv).
 # Then: format, clippy, cargo test, the web bundle, and in the browser: the end-to-end test in
-# headless Chromium, students' code (Your code) in headless Chromium, the page without WebGL (headless Chromium with WebGL off), the screen
+# headless Chromium, students' code (Your code) in headless Chromium, stepping like a debugger in
+# headless Chromium, the page without WebGL (headless Chromium with WebGL off), the screen
 # matrix (headless Chromium), and a tour of every lesson in Firefox ESR under Xvfb (WebDriver).
 #
 #   bash tests/run.sh
@@ -45,6 +46,9 @@ node web/e2e/e2e.mjs
 
 phase "Your code in the browser: type, run, first difference, reload (headless Chromium)"
 node web/e2e/your_code.mjs
+
+phase "stepping like a debugger in the browser: breakpoint, run to it, out, why this pixel (headless Chromium)"
+node web/e2e/stepping.mjs
 
 phase "no WebGL: the page explains, the wasm is not loaded (headless Chromium)"
 node web/e2e/nowebgl.mjs

@@ -77,6 +77,8 @@ pub struct PixelstepApp {
     pub(super) zoom: Zoom,
     /// Your code: the student's own script, run beside the lesson.
     pub(super) yours: super::your_code::YourCode,
+    /// Breakpoints, and the steps behind a clicked pixel.
+    pub(super) debug: super::debugger::Debugger,
 }
 
 /// How much bigger everything is in lecture mode.
@@ -126,6 +128,7 @@ impl PixelstepApp {
             practice: None,
             zoom: Zoom::FIT,
             yours: super::your_code::YourCode::default(),
+            debug: super::debugger::Debugger::default(),
         };
         if let Some(hash) = hash.filter(|h| !h.trim_start_matches('#').is_empty()) {
             app.open_link(hash);
@@ -230,6 +233,7 @@ impl PixelstepApp {
         }
         self.current = index;
         self.compare = None;
+        self.close_why();
         self.lesson_changed_for_code();
         self.zoom = Zoom::FIT;
         let speed = self.timeline.speed;
@@ -291,6 +295,7 @@ impl PixelstepApp {
             out.push_str(&c.link_fields());
         }
         out.push_str(&self.code_link_fields());
+        out.push_str(&self.breakpoints_link_field());
         match self.theme {
             Some(egui::Theme::Light) => out.push_str("&theme=light"),
             Some(egui::Theme::Dark) => out.push_str("&theme=dark"),
@@ -340,8 +345,10 @@ impl PixelstepApp {
         if let Some(c) = &self.compare {
             link.push_str(&c.link_fields());
         }
-        // A slide can show a student's code run beside the lesson (a mistake to discuss).
+        // A slide can show a student's code run beside the lesson (a mistake to discuss), and
+        // the breakpoints a lecturer set to run to.
         link.push_str(&self.code_link_fields());
+        link.push_str(&self.breakpoints_link_field());
         // A slide can show a detail: it keeps the zoom too.
         if let Some(zoom) = self.zoom.to_link() {
             link.push_str(&format!("&zoom={zoom}"));
@@ -591,6 +598,7 @@ impl PixelstepApp {
         let mut own = Vec::new();
         let mut quiz = false;
         let (mut yours, mut code) = (false, None);
+        let mut breaks = None;
         for (name, value) in view {
             if let Some(input) = name.strip_prefix("vs.") {
                 own.push((input.to_owned(), value.clone()));
@@ -618,6 +626,10 @@ impl PixelstepApp {
                 ("yours", _) => flag.map(|on| yours = on).is_some(),
                 ("code", packed) => {
                     code = Some(packed.to_owned());
+                    true
+                }
+                ("bp", lines) => {
+                    breaks = Some(lines.to_owned());
                     true
                 }
                 // Applied before the link's inputs, by `open_link`.
@@ -666,6 +678,7 @@ impl PixelstepApp {
             }
             None => {}
         }
+        problems.extend(self.breakpoints_from_link(breaks.as_deref()));
         self.set_quiz(quiz);
         if yours || code.is_some() {
             if let Err(e) = self.open_code_link(code.as_deref()) {
@@ -750,6 +763,8 @@ impl eframe::App for PixelstepApp {
         #[cfg(not(target_arch = "wasm32"))]
         let _ = frame;
         PixelstepApp::ui(self, ui);
+        #[cfg(target_arch = "wasm32")]
+        super::web::note_debug(self.debug_json());
         #[cfg(target_arch = "wasm32")]
         super::web::note_layout(
             ui.ctx(),

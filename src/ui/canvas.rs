@@ -200,6 +200,11 @@ pub struct CanvasOptions {
     pub zoom: Zoom,
     /// A pixel to ring: where a student's code first differs from the lesson's.
     pub ring: Option<(i64, i64)>,
+    /// The pixel whose steps are listed (*why is this pixel as it is?*), outlined.
+    pub asked: Option<(i64, i64)>,
+    /// The pixels the step shown wrote, marked for a moment: how many of the last pixels,
+    /// and how strongly (1 just shown, fading to 0).
+    pub flash: Option<(usize, f32)>,
     /// Whether the lesson's full view (its finished picture, finer) may be shown: not beside
     /// a student's run, whose picture is only the pixels it plotted.
     pub full_view: bool,
@@ -216,6 +221,9 @@ pub struct CanvasEvents {
     /// Where a click landed on the grid, device coordinates, when the caller asked for clicks
     /// (a quiz answer) instead of the lesson's pick.
     pub clicked: Option<[f64; 2]>,
+    /// The pixel of the grid a click (or a long press) asked about, when it was not a quiz
+    /// answer: *why is this pixel as it is?*
+    pub why: Option<(i64, i64)>,
     /// The height (points) at which the canvas, as wide as it is, would show the grid (and
     /// the full view, when there is one) as large as its width allows: more is left empty.
     pub wants_height: f32,
@@ -237,18 +245,18 @@ pub fn canvas_ui(
         answering,
         mut zoom,
         ring,
+        asked: asked_pixel,
+        flash,
         full_view,
     } = options;
     let screen = lesson.screen();
-    // Clicks pick or answer; zoomed in, a drag on the grid, away from the handles, pans it.
-    // (At the fit there is nothing to pan, and the canvas senses only what it did before it
-    // could zoom, so that nothing under the handles competes for their drags.)
-    let sense = if !zoom.is_fit() {
-        Sense::click_and_drag()
-    } else if lesson.pick().is_some() || answering {
+    // Clicks pick, answer or ask why a pixel is as it is; zoomed in, a drag on the grid, away
+    // from the handles, pans it. (At the fit there is nothing to pan, and the canvas senses
+    // no drag, so that nothing under the handles competes for theirs.)
+    let sense = if zoom.is_fit() {
         Sense::click()
     } else {
-        Sense::hover()
+        Sense::click_and_drag()
     };
     let (response, painter) = ui.allocate_painter(ui.available_size(), sense);
     super::controls::note_canvas(ui.ctx(), response.rect);
@@ -546,6 +554,53 @@ pub fn canvas_ui(
         );
     }
 
+    // The pixel asked about, in the selection's colour, dashed so that it reads over any mark.
+    if let Some((x, y)) = asked_pixel {
+        let r = view.pixel_rect(x, y).expand(3.0);
+        let width = (view.scale * 0.12).clamp(2.0, 4.0) * thick.min(1.4);
+        let colour = ui.visuals().selection.stroke.color;
+        let corners = [
+            r.left_top(),
+            r.right_top(),
+            r.right_bottom(),
+            r.left_bottom(),
+        ];
+        for k in 0..4 {
+            let (a, b) = (corners[k], corners[(k + 1) % 4]);
+            let dash = (r.width() / 5.0).max(3.0);
+            clipped.extend(egui::Shape::dashed_line(
+                &[a, b],
+                egui::Stroke::new(width, colour),
+                dash,
+                dash * 0.6,
+            ));
+        }
+    }
+
+    // Where the grid's first and last pixels are, for the browser test to find a pixel.
+    let last = (screen.width - 1, screen.height - 1);
+    for (x, y) in [(0, 0), last] {
+        super::controls::note_place(
+            ui.ctx(),
+            &format!("grid pixel {x} {y}"),
+            view.pixel_rect(x, y),
+        );
+    }
+
+    // The pixels the step wrote, outlined for a moment after it is shown.
+    if let Some((wrote, strength)) = flash {
+        let width = (view.scale * 0.16).clamp(2.0, 5.0) * thick.min(1.4);
+        let colour = pal.ink.gamma_multiply(strength.clamp(0.0, 1.0));
+        for f in pixels.iter().rev().take(wrote.min(256)) {
+            clipped.rect_stroke(
+                view.pixel_rect(f.x, f.y).expand(2.0),
+                0.0,
+                egui::Stroke::new(width, colour),
+                egui::StrokeKind::Outside,
+            );
+        }
+    }
+
     // Handles last, so they sit on top and win the pointer.
     let mut changed = false;
     let mut handle_labels: Vec<PendingLabel> = Vec::new();
@@ -668,18 +723,28 @@ pub fn canvas_ui(
         );
     }
 
-    // A click away from the handles answers the quiz, or moves the lesson's pick handle.
+    // A click away from the handles answers the quiz; otherwise it asks why the pixel is as
+    // it is (and moves the lesson's pick handle there, where it has one). A long press asks
+    // too, on a touch screen.
     let mut clicked = None;
-    if response.clicked() {
+    let mut why = None;
+    if response.clicked() || response.long_touched() {
         if let Some(pointer) = response.interact_pointer_pos() {
             let p = view.to_device(pointer);
             let on_grid = (lo[0]..=hi[0]).contains(&p[0]) && (lo[1]..=hi[1]).contains(&p[1]);
             if on_grid && shown.contains(pointer) {
                 if answering {
                     clicked = Some(p);
-                } else if let Some(k) = lesson.pick() {
-                    lesson.drag(k, p);
-                    changed = true;
+                } else {
+                    if let Some(k) = lesson.pick().filter(|_| response.clicked()) {
+                        lesson.drag(k, p);
+                        changed = true;
+                    }
+                    // (Not on a panel the lesson draws beside its grid: a plot, a top view.)
+                    let screen = lesson.screen();
+                    let (x, y) = crate::lessons::nearest_pixel(p, 1e6);
+                    why = (x >= 0 && y >= 0 && x < lesson.grid_columns() && y < screen.height)
+                        .then_some((x, y));
                 }
             }
         }
@@ -707,6 +772,7 @@ pub fn canvas_ui(
     CanvasEvents {
         changed,
         clicked,
+        why,
         wants_height,
         zoom: if moved || !keeps(asked, zoom, screen) {
             zoom

@@ -28,6 +28,10 @@ pub struct Drawn {
     pub canvases: Vec<Rect>,
     /// Where the open tab's contents were shown (points), when a tab is open.
     pub sheet: Option<Rect>,
+    /// Places that are not the shell's controls (points): a grid's corner pixels, a listing
+    /// line's number, a step in the list behind a pixel, which may be small or scrolled out
+    /// of view. The browser test finds them by name.
+    pub places: Vec<Control>,
 }
 
 fn key() -> Id {
@@ -41,6 +45,7 @@ pub fn begin(ctx: &Context, layout: Layout) {
         controls: Vec::new(),
         canvases: Vec::new(),
         sheet: None,
+        places: Vec::new(),
     };
     ctx.data_mut(|d| d.insert_temp(key(), drawn));
 }
@@ -87,18 +92,38 @@ pub fn drawn(ctx: &Context) -> Option<Drawn> {
 
 /// Notes control `name` drawn as `response`, and hands the response back.
 pub fn note(ui: &Ui, name: &str, response: Response) -> Response {
-    let control = Control {
-        name: name.to_owned(),
-        rect: response.rect,
-        enabled: response.enabled(),
-    };
-    ui.ctx().data_mut(|d| {
+    push(
+        ui.ctx(),
+        Control {
+            name: name.to_owned(),
+            rect: response.rect,
+            enabled: response.enabled(),
+        },
+    );
+    response
+}
+
+fn push(ctx: &Context, control: Control) {
+    ctx.data_mut(|d| {
         if let Some(mut drawn) = d.get_temp::<Drawn>(key()) {
             drawn.controls.push(control);
             d.insert_temp(key(), drawn);
         }
     });
-    response
+}
+
+/// Notes a place drawn in `rect` under `name` (see [`Drawn::places`]).
+pub fn note_place(ctx: &Context, name: &str, rect: Rect) {
+    ctx.data_mut(|d| {
+        if let Some(mut drawn) = d.get_temp::<Drawn>(key()) {
+            drawn.places.push(Control {
+                name: name.to_owned(),
+                rect,
+                enabled: true,
+            });
+            d.insert_temp(key(), drawn);
+        }
+    });
 }
 
 /// Notes a canvas drawn in `rect`.

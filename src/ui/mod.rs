@@ -3,6 +3,7 @@
 pub mod app;
 pub mod canvas;
 pub mod controls;
+mod debugger;
 pub mod fonts;
 pub mod kept;
 pub mod layout;

@@ -3,6 +3,7 @@
 use egui::{Color32, RichText, Ui};
 
 use crate::lessons::{Lesson, ListingLine};
+use crate::stepping::Breakpoints;
 use crate::trace::{Step, Value};
 
 pub use crate::trace::{fmt_num, fmt_value};
@@ -13,6 +14,15 @@ fn lit(ui: &Ui) -> Color32 {
         Color32::from_rgb(90, 70, 0)
     } else {
         Color32::from_rgb(255, 226, 140)
+    }
+}
+
+/// The colour of a breakpoint's dot.
+pub fn breakpoint_colour(ui: &Ui) -> Color32 {
+    if ui.visuals().dark_mode {
+        Color32::from_rgb(240, 90, 80)
+    } else {
+        Color32::from_rgb(200, 30, 30)
     }
 }
 
@@ -33,36 +43,102 @@ fn line_text(l: &ListingLine) -> String {
 
 /// The listing, with the line of `step` lit and the booklet corrections flagged. A ◆ line's
 /// note shows when the line is current, or when the line is clicked or tapped (nothing is
-/// left to hovering alone).
-pub fn listing_ui(ui: &mut Ui, lesson: &dyn Lesson, step: Option<&Step>) {
+/// left to hovering alone). With `breaks`, each numbered line's number can be clicked to set
+/// or clear a breakpoint there (a dot in the margin marks one): the line clicked is returned.
+pub fn listing_ui(
+    ui: &mut Ui,
+    lesson: &dyn Lesson,
+    step: Option<&Step>,
+    breaks: Option<&Breakpoints>,
+) -> Option<u32> {
     let current = step.map(|s| s.line);
     ui.label(RichText::new(lesson.caption()).strong());
     let lit = lit(ui);
     let opened_id = ui.make_persistent_id(("◆ opened", lesson.id()));
     let mut opened: Option<u32> = ui.data(|d| d.get_temp(opened_id));
+    let mut toggled = None;
     for l in lesson.listing() {
         let is_current = l.number != 0 && Some(l.number) == current;
-        let mut rich = RichText::new(line_text(l)).monospace();
-        if is_current {
-            rich = rich.background_color(lit).strong();
-        }
-        if l.number == 0 {
-            rich = rich.italics().weak();
-        }
-        if let Some(fix) = l.fix {
-            let response = ui
-                .add(egui::Label::new(rich).sense(egui::Sense::click()))
-                .on_hover_text(fix);
-            if response.clicked() {
-                opened = if opened == Some(l.number) {
-                    None
-                } else {
-                    Some(l.number)
-                };
+        let style = |rich: RichText| {
+            let rich = if is_current {
+                rich.background_color(lit).strong()
+            } else {
+                rich
+            };
+            if l.number == 0 {
+                rich.italics().weak()
+            } else {
+                rich
             }
-        } else {
-            ui.label(rich);
-        }
+        };
+        let text = line_text(l);
+        ui.horizontal(|ui| {
+            ui.spacing_mut().item_spacing.x = 0.0;
+            let body = match breaks {
+                Some(breaks) => {
+                    // The number, in a margin wide enough for the breakpoint's dot.
+                    let (number, body) = text.split_at(3);
+                    let margin = style(RichText::new(format!("  {number}")).monospace());
+                    if l.number == 0 {
+                        ui.label(margin);
+                    } else {
+                        let bp = breaks.on(l.number);
+                        let set = bp.is_some();
+                        let r = ui
+                            .add(egui::Label::new(margin).sense(egui::Sense::click()))
+                            .on_hover_text(if set {
+                                format!("Clear the breakpoint on line {}", l.number)
+                            } else {
+                                format!(
+                                    "Set a breakpoint on line {}: Run to it with Shift+→",
+                                    l.number
+                                )
+                            })
+                            .on_hover_cursor(egui::CursorIcon::PointingHand);
+                        if set {
+                            let rect = r.rect;
+                            let radius = (rect.height() * 0.28).min(6.0);
+                            let centre = egui::pos2(rect.left() + radius + 2.0, rect.center().y);
+                            let colour = breakpoint_colour(ui);
+                            // A ring for a breakpoint with a condition: it stops only sometimes.
+                            if bp.is_some_and(|b| b.condition.is_some()) {
+                                ui.painter()
+                                    .circle_stroke(centre, radius - 1.0, (2.0, colour));
+                            } else {
+                                ui.painter().circle_filled(centre, radius, colour);
+                            }
+                        }
+                        super::controls::note_place(
+                            ui.ctx(),
+                            &format!("line {} number", l.number),
+                            r.rect,
+                        );
+                        if r.clicked() {
+                            toggled = Some(l.number);
+                        }
+                    }
+                    body.to_owned()
+                }
+                None => text.clone(),
+            };
+            let rich = style(RichText::new(body).monospace());
+            // (A long line wraps at the panel's edge, as it did before the margin was there,
+            // rather than widen the panel.)
+            if let Some(fix) = l.fix {
+                let response = ui
+                    .add(egui::Label::new(rich).wrap().sense(egui::Sense::click()))
+                    .on_hover_text(fix);
+                if response.clicked() {
+                    opened = if opened == Some(l.number) {
+                        None
+                    } else {
+                        Some(l.number)
+                    };
+                }
+            } else {
+                ui.add(egui::Label::new(rich).wrap());
+            }
+        });
     }
     ui.data_mut(|d| {
         if let Some(n) = opened {
@@ -91,6 +167,7 @@ pub fn listing_ui(ui: &mut Ui, lesson: &dyn Lesson, step: Option<&Step>) {
             ui.label(fix);
         });
     }
+    toggled
 }
 
 /// The listing line of `step` on its own, lit, for when the listing is out of view (`large`
@@ -136,12 +213,15 @@ fn table_ui(ui: &mut Ui, name: &str, columns: &[&str], rows: &[Vec<f64>]) {
         });
 }
 
-/// The variables at `step`, one per row.
-pub fn vars_ui(ui: &mut Ui, step: Option<&Step>) {
+/// The variables at `step`, one per row; those the step changed since `before` (the step
+/// before it) are lit, with the value they had beside them (`← (6, 3.1)`, or `new`).
+pub fn vars_ui(ui: &mut Ui, step: Option<&Step>, before: Option<&Step>) {
     let Some(step) = step else {
         ui.label("Nothing has run yet.");
         return;
     };
+    let changed = crate::trace::changed(before, step);
+    let lit = lit(ui);
     // A value wider than the panel scrolls sideways here rather than widening the panel: the
     // panel's width, and so the grid's scale, must not change from one step to the next.
     egui::ScrollArea::horizontal()
@@ -153,9 +233,34 @@ pub fn vars_ui(ui: &mut Ui, step: Option<&Step>) {
                 .spacing([12.0, 3.0])
                 .show(ui, |ui| {
                     for (name, value) in &step.vars {
-                        ui.label(RichText::new(*name).monospace().strong());
+                        let is_changed = changed.contains(name);
+                        let mut label = RichText::new(*name).monospace().strong();
+                        if is_changed {
+                            label = label.background_color(lit);
+                        }
+                        ui.label(label).on_hover_text(if is_changed {
+                            "This step changed it"
+                        } else {
+                            "As the step before left it"
+                        });
                         if let Value::Table { columns, rows } = value {
                             table_ui(ui, name, columns, rows);
+                        } else if is_changed {
+                            ui.horizontal(|ui| {
+                                let now = RichText::new(fmt_value(value)).monospace().strong();
+                                ui.label(now.background_color(lit));
+                                // (On the first step everything is new: saying so
+                                // on every row would only be noise.)
+                                let was = match before.and_then(|b| b.var(name)) {
+                                    Some(Value::Table { .. }) => "← (a table)".to_owned(),
+                                    Some(was) => format!("← {}", fmt_value(was)),
+                                    None if before.is_some() => "new".to_owned(),
+                                    None => String::new(),
+                                };
+                                if !was.is_empty() {
+                                    ui.label(RichText::new(was).monospace().weak());
+                                }
+                            });
                         } else {
                             ui.label(RichText::new(fmt_value(value)).monospace());
                         }

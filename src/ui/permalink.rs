@@ -25,7 +25,7 @@ pub struct Link {
 /// Field names that belong to the view, not to a lesson's inputs.
 pub const VIEW_FIELDS: &[&str] = &[
     "theme", "snap", "speed", "embed", "lecture", "deck", "slide", "vs", "quiz", "practice",
-    "zoom", "yours", "code",
+    "zoom", "yours", "code", "bp",
 ];
 
 /// Reads a hash (with or without the leading `#`). Never fails: what it cannot read it lists in
@@ -125,6 +125,34 @@ pub fn encode(text: &str) -> String {
     out
 }
 
+/// Percent-encodes what a browser would encode in a page's hash (spaces, `<`, `>`, quotes,
+/// every character beyond ASCII), and what [`encode`] does, so that the hash the app writes
+/// is the hash the page then reads back, character for character (a breakpoint's condition,
+/// `P ≥ 0`).
+pub fn encode_for_hash(text: &str) -> String {
+    let mut out = String::with_capacity(text.len());
+    for c in encode(text).chars() {
+        match c {
+            'A'..='Z' | 'a'..='z' | '0'..='9' => out.push(c),
+            '-' | '_' | '.' | '~' | '!' | '$' | '\'' | '(' | ')' | '*' | '+' | ',' | ';' | ':'
+            | '@' | '/' | '?' | '[' | ']' | '%' => out.push(c),
+            c => {
+                let mut bytes = [0; 4];
+                for b in c.encode_utf8(&mut bytes).bytes() {
+                    out.push_str(&format!("%{b:02X}"));
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Whether two hashes are the same link once percent-encoding is undone (a browser may encode
+/// what the app wrote plainly).
+pub fn same_hash(a: &str, b: &str) -> bool {
+    a == b || decode(a) == decode(b)
+}
+
 /// Undoes percent-encoding (`%20`, `%2C`), which browsers may add; bad escapes stay as they are.
 fn decode(text: &str) -> String {
     let bytes = text.as_bytes();
@@ -161,6 +189,18 @@ mod tests {
         let mut fresh = lessons::by_id("grid-walk").expect("registered");
         assert!(apply_params(&link, fresh.as_mut()).is_empty());
         assert_eq!(fresh.params(), lesson.params());
+    }
+
+    #[test]
+    fn a_condition_goes_into_the_hash_as_a_browser_keeps_it() {
+        let text = "15[P ≥ 0],16[pixel = (5, 3)],4[ray # > 1]";
+        let hashed = encode_for_hash(text);
+        assert_eq!(
+            hashed,
+            "15[P%20%E2%89%A5%200],16[pixel%20%3D%20(5,%203)],4[ray%20%23%20%3E%201]"
+        );
+        assert!(hashed.is_ascii() && !hashed.contains(['&', '#', ' ', '<', '>', '|']));
+        assert_eq!(decode(&hashed), text);
     }
 
     #[test]

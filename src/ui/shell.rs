@@ -69,10 +69,15 @@ impl PixelstepApp {
         let layout = self.lay_out(ui);
         // The height of the top bar and of the step's panel, measured as they are drawn.
         let mut chrome = 0.0;
-        self.deck_keys(ui);
         let before = self.timeline.step;
+        self.debug_keys(ui);
+        self.deck_keys(ui);
         self.timeline.keys(ui, self.span());
+        let ticked = self.lesson_step();
         self.timeline.tick(ui, self.span());
+        if self.timeline.playing {
+            self.stop_at_breakpoints(ticked);
+        }
         self.keep_window();
         let want = self
             .theme
@@ -164,6 +169,8 @@ impl PixelstepApp {
             self.note_code();
             return;
         }
+        let flash = self.flash(ui);
+        let asked = self.asked_pixel();
         centre.show(ui, |ui| {
             let step = self.trace.steps.get(self.timeline.step);
             let pixels = self.trace.pixels_at(self.timeline.step);
@@ -182,6 +189,8 @@ impl PixelstepApp {
                 answering,
                 zoom: self.zoom,
                 ring: None,
+                asked,
+                flash,
                 full_view: true,
             };
             let events = canvas_ui(ui, lesson, pixels, last, step, options);
@@ -194,7 +203,11 @@ impl PixelstepApp {
             if let Some(at) = events.clicked {
                 self.answer(at);
             }
+            if let Some(pixel) = events.why {
+                self.why_pixel(pixel);
+            }
         });
+        self.why_ui(ui.ctx());
 
         self.sync_hash();
         self.note_code();
@@ -280,10 +293,19 @@ impl PixelstepApp {
         let screen = self.lesson().screen();
         let beside = !self.embed && matches!(layout.panels, Panels::Beside { .. });
         let shown = self.panels_shown(layout);
+        let bar = (!self.embed).then(|| self.debug_bar());
+        let touch = layout.target > 0.0;
         let zoom = &mut self.zoom;
         let mut toggled = false;
         let compact = layout.form == super::layout::Form::Phone;
         let short_zoom = layout.compact_steps;
+        let mut acted = None;
+        let mut after_steps = |ui: &mut Ui| {
+            if let Some(bar) = bar {
+                ui.separator();
+                acted = bar.ui(ui, touch);
+            }
+        };
         let mut more = |ui: &mut Ui| {
             zoom_controls(ui, zoom, screen, short_zoom);
             if beside {
@@ -293,16 +315,26 @@ impl PixelstepApp {
                 toggled = r.clicked();
             }
         };
-        self.timeline
-            .ui(ui, len, line, (compact, !layout.compact_steps), &mut more);
+        self.timeline.ui(
+            ui,
+            len,
+            line,
+            (compact, !layout.compact_steps),
+            &mut after_steps,
+            &mut more,
+        );
         if toggled {
             self.panels_open = Some(!shown);
+        }
+        if let Some(action) = acted {
+            self.debug_act(action);
         }
         if layout.key_hints {
             ui.label(
                 RichText::new(
-                    "Keys: → or PageDown next · ← or PageUp back · Space play · Home · End · \
-                     + − 0 zoom · L lecture mode · H listing · B blank · F full screen · Q quiz",
+                    "Keys: → next · ← back · Space play · Home · End · ↓ over · ↑ out · \
+                     Shift+→ ← breakpoints · + − 0 zoom · L lecture · H listing · B blank · \
+                     F full screen · Q quiz",
                 )
                 .weak()
                 .small(),
@@ -315,6 +347,8 @@ impl PixelstepApp {
     /// inputs of both.
     fn side_by_side_ui(&mut self, ui: &mut Ui) {
         let ring = self.code_ring();
+        let flash = self.flash(ui);
+        let asked = self.asked_pixel();
         let Some(c) = self.compare.as_mut() else {
             return;
         };
@@ -325,6 +359,8 @@ impl PixelstepApp {
             answering: false,
             zoom: self.zoom,
             ring,
+            asked,
+            flash,
             full_view: true,
         };
         let a = self.lessons[self.current].as_mut();
@@ -343,6 +379,7 @@ impl PixelstepApp {
         let b_title = format!("Right · {}", c.label());
         let trace = &self.trace;
         let (mut moved_a, mut moved_b) = (false, false);
+        let mut why_a = None;
         let (mut zoom_a, mut zoom_b) = (self.zoom, self.zoom);
         ui.columns(2, |cols| {
             cols[0].label(RichText::new(a_title).strong());
@@ -355,14 +392,17 @@ impl PixelstepApp {
                 trace.steps.get(sa),
                 options,
             );
-            (moved_a, zoom_a) = (events.changed, events.zoom);
+            (moved_a, zoom_a, why_a) = (events.changed, events.zoom, events.why);
             cols[1].label(RichText::new(b_title).strong());
             let last = c.trace.pixels_at(c.trace.len().saturating_sub(1));
             // A student's steps hold their own variables, which the lesson's marks do not
             // read: their canvas shows the pixels, the inputs and the handles.
             let step = c.trace.steps.get(sb).filter(|_| !c.student);
+            // (The flash marks the left-hand step's pixels.)
             let options = CanvasOptions {
                 full_view: !c.student,
+                flash: None,
+                asked: None,
                 ..options
             };
             let events = canvas_ui(
@@ -383,6 +423,10 @@ impl PixelstepApp {
         if moved_a || moved_b {
             self.rerun();
         }
+        if let Some(pixel) = why_a {
+            self.why_pixel(pixel);
+        }
+        self.why_ui(ui.ctx());
     }
 
     /// Keeps the page's hash and the app in step: opens a hash the user changed, and writes the
@@ -391,7 +435,9 @@ impl PixelstepApp {
         #[cfg(target_arch = "wasm32")]
         if let Some(page) = super::web::hash() {
             let page = page.trim_start_matches('#').to_owned();
-            if !page.is_empty() && page != self.hash {
+            // (The same link encoded otherwise is not a new link: opening it would put the
+            // view back to the link's step at every frame.)
+            if !page.is_empty() && !super::permalink::same_hash(&page, &self.hash) {
                 self.open_link(&page);
                 // A link that is the view already (lesson=dda-line while it is open) is still
                 // written back in full below.

@@ -151,9 +151,10 @@ impl PixelstepApp {
 
     /// The lesson's listing, and the listing of the lesson beside it (a student's code, where
     /// the editor is not `beside` it, read only with the step's line lit).
-    fn listings_ui(&self, ui: &mut Ui, editor_beside: bool) {
+    /// Returns the listing line whose number was clicked (a breakpoint set or cleared).
+    fn listings_ui(&self, ui: &mut Ui, editor_beside: bool) -> Option<u32> {
         let step = self.trace.steps.get(self.lesson_step());
-        listing_ui(ui, self.lesson(), step);
+        let toggled = listing_ui(ui, self.lesson(), step, Some(self.breakpoints()));
         if let Some(c) = self.compare.as_ref().filter(|c| c.student) {
             if let Some(code) = self.code_run_shown().filter(|_| !editor_beside) {
                 let line = c
@@ -166,7 +167,7 @@ impl PixelstepApp {
                 ui.label(RichText::new("Beside it: your code").strong());
                 ui.push_id("beside listing", |ui| code_listing_ui(ui, code, line));
             }
-            return;
+            return toggled;
         }
         if let Some(c) = &self.compare {
             let step = c.trace.steps.get(c.steps(self.timeline.step).1);
@@ -174,19 +175,34 @@ impl PixelstepApp {
             ui.separator();
             ui.label(RichText::new(format!("Beside it: {}", c.label())).strong());
             ui.push_id("beside listing", |ui| {
-                listing_ui(ui, c.lesson.as_ref(), step)
+                listing_ui(ui, c.lesson.as_ref(), step, None)
             });
         }
+        toggled
+    }
+
+    /// The listing (a click on a line's number sets or clears a breakpoint) and, under it, the
+    /// breakpoints with their conditions.
+    fn listing_and_breakpoints_ui(&mut self, ui: &mut Ui, editor_beside: bool) {
+        if let Some(line) = self.listings_ui(ui, editor_beside) {
+            self.toggle_breakpoint(line);
+        }
+        self.breakpoints_ui(ui);
     }
 
     /// The step's variables, and those of the lesson beside it.
     fn variables_ui(&self, ui: &mut Ui) {
-        vars_ui(ui, self.trace.steps.get(self.lesson_step()));
+        let k = self.lesson_step();
+        let before = k.checked_sub(1).and_then(|j| self.trace.steps.get(j));
+        vars_ui(ui, self.trace.steps.get(k), before);
         if let Some(c) = &self.compare {
-            let step = c.trace.steps.get(c.steps(self.timeline.step).1);
+            let k = c.steps(self.timeline.step).1;
+            let before = k.checked_sub(1).and_then(|j| c.trace.steps.get(j));
             ui.add_space(8.0);
             ui.label(RichText::new(format!("Beside it: {}", c.label())).strong());
-            ui.push_id("beside variables", |ui| vars_ui(ui, step));
+            ui.push_id("beside variables", |ui| {
+                vars_ui(ui, c.trace.steps.get(k), before)
+            });
         }
     }
 
@@ -233,7 +249,7 @@ impl PixelstepApp {
                 ui.add_space(8.0);
                 ui.separator();
             }
-            self.listings_ui(ui, self.your_code());
+            self.listing_and_breakpoints_ui(ui, self.your_code());
             ui.add_space(8.0);
             ui.label(RichText::new("Variables").strong());
             self.variables_ui(ui);
@@ -268,7 +284,7 @@ impl PixelstepApp {
             .max_height(below.max(80.0))
             .auto_shrink([false, true])
             .show(ui, |ui| match tab {
-                Tab::Listing => self.listings_ui(ui, false),
+                Tab::Listing => self.listing_and_breakpoints_ui(ui, false),
                 Tab::Code => self.your_code_ui(ui),
                 Tab::Variables => self.variables_ui(ui),
                 Tab::Notes => self.notes_ui(ui),

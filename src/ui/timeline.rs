@@ -141,16 +141,17 @@ impl Timeline {
         controls::note(ui, "Speed", speed);
     }
 
-    /// The controls: start, back, play/pause, next, end, the step and its line, the speed,
-    /// then `more`, wrapped onto as many rows as the width needs, and the slider under them
-    /// (`compact`, for a phone: short labels; `speed`: whether the speed is here, not in the
-    /// menu).
+    /// The controls: start, back, play/pause, next, end, then `after_steps` (the debugger's),
+    /// the step and its line, the speed, then `more`, wrapped onto as many rows as the width
+    /// needs, and the slider under them (`compact`, for a phone: short labels; `speed`:
+    /// whether the speed is here, not in the menu).
     pub fn ui(
         &mut self,
         ui: &mut Ui,
         len: usize,
         line: Option<u32>,
         (compact, speed): (bool, bool),
+        after_steps: &mut dyn FnMut(&mut Ui),
         more: &mut dyn FnMut(&mut Ui),
     ) {
         let last = Self::last(len);
@@ -192,6 +193,7 @@ impl Timeline {
             {
                 self.end(len);
             }
+            after_steps(ui);
             ui.separator();
             let label = match (line, compact) {
                 (Some(n), false) => format!("Step {} of {len} · line {n}", self.step + 1),

@@ -387,6 +387,25 @@ pub fn pixelstep_handles() -> Vec<f32> {
         .unwrap_or_default()
 }
 
+/// The debugger's state after the last frame, as JSON (see [`pixelstep_debug`]).
+static DEBUG: std::sync::Mutex<String> = std::sync::Mutex::new(String::new());
+
+/// Notes the debugger's state for [`pixelstep_debug`].
+pub fn note_debug(json: String) {
+    if let Ok(mut d) = DEBUG.lock() {
+        *d = json;
+    }
+}
+
+/// The debugger's state after the last frame, as JSON: the lesson `step` shown (from 0) and
+/// its `line`, the breakpoints as the link has them (`bp`), the steps that stop at them
+/// (`hits`), and the open list of the steps behind a pixel (`why`: its `pixel` and `steps`,
+/// each `[step, line, role]`), for the browser test.
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub fn pixelstep_debug() -> String {
+    DEBUG.lock().map(|d| d.clone()).unwrap_or_default()
+}
+
 /// Whether the page's device has a touch screen (its pointer can be a finger).
 pub fn touch_screen() -> bool {
     web_sys::window().is_some_and(|w| w.navigator().max_touch_points() > 0)
@@ -437,17 +456,23 @@ pub fn note_layout(ctx: &egui::Context, zoom: f32, step: usize, lecture: bool, e
         })
         .collect();
     let canvases: Vec<String> = drawn.canvases.iter().map(|&r| rect(r)).collect();
+    let places: Vec<String> = drawn
+        .places
+        .iter()
+        .map(|c| format!("{{\"name\":{},\"rect\":{}}}", quote(&c.name), rect(c.rect)))
+        .collect();
     let view = ctx.content_rect();
     let json = format!(
         "{{\"form\":\"{}\",\"touch\":{},\"lecture\":{lecture},\"embed\":{embed},\"zoom\":{zoom},\
          \"step\":{step},\"viewport\":[{:.1},{:.1}],\"canvases\":[{}],\"controls\":[{}],\
-         \"min_target\":{}}}",
+         \"places\":[{}],\"min_target\":{}}}",
         drawn.layout.form.name(),
         drawn.layout.target > 0.0,
         view.width() * css,
         view.height() * css,
         canvases.join(","),
         controls.join(","),
+        places.join(","),
         drawn.layout.target * css,
     );
     if let Ok(mut layout) = LAYOUT.lock() {
@@ -457,7 +482,8 @@ pub fn note_layout(ctx: &egui::Context, zoom: f32, step: usize, lecture: bool, e
 
 /// The last frame's layout, as JSON: `form` (`wide`, `narrow` or `phone`), `touch`, `lecture`,
 /// `embed`, the canvas `zoom` (1 is the whole grid), the `step` shown (from 0), the `viewport`
-/// `[w, h]`, the `canvases` and each control's `rect` as `[x, y, w, h]`, and `min_target`, the
+/// `[w, h]`, the `canvases` and each control's `rect` as `[x, y, w, h]`, the `places` the test
+/// finds by name (a grid's corner pixels, a listing line's number), and `min_target`, the
 /// smallest side a control promises (CSS pixels, from the page's canvas), for the browser test.
 #[wasm_bindgen::prelude::wasm_bindgen]
 pub fn pixelstep_layout() -> String {
