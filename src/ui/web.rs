@@ -387,14 +387,32 @@ pub fn pixelstep_handles() -> Vec<f32> {
         .unwrap_or_default()
 }
 
+/// A text (JSON) the app notes after each frame for the page to read through one of the
+/// `pixelstep_*` exports.
+struct Noted(std::sync::Mutex<String>);
+
+impl Noted {
+    const fn new() -> Self {
+        Self(std::sync::Mutex::new(String::new()))
+    }
+
+    fn set(&self, text: String) {
+        if let Ok(mut noted) = self.0.lock() {
+            *noted = text;
+        }
+    }
+
+    fn get(&self) -> String {
+        self.0.lock().map(|n| n.clone()).unwrap_or_default()
+    }
+}
+
 /// The debugger's state after the last frame, as JSON (see [`pixelstep_debug`]).
-static DEBUG: std::sync::Mutex<String> = std::sync::Mutex::new(String::new());
+static DEBUG: Noted = Noted::new();
 
 /// Notes the debugger's state for [`pixelstep_debug`].
 pub fn note_debug(json: String) {
-    if let Ok(mut d) = DEBUG.lock() {
-        *d = json;
-    }
+    DEBUG.set(json);
 }
 
 /// The debugger's state after the last frame, as JSON: the lesson `step` shown (from 0) and
@@ -403,7 +421,7 @@ pub fn note_debug(json: String) {
 /// each `[step, line, role]`), for the browser test.
 #[wasm_bindgen::prelude::wasm_bindgen]
 pub fn pixelstep_debug() -> String {
-    DEBUG.lock().map(|d| d.clone()).unwrap_or_default()
+    DEBUG.get()
 }
 
 /// Whether the page's device has a touch screen (its pointer can be a finger).
@@ -412,7 +430,7 @@ pub fn touch_screen() -> bool {
 }
 
 /// The last frame's layout as JSON, in CSS pixels (see [`pixelstep_layout`]).
-static LAYOUT: std::sync::Mutex<String> = std::sync::Mutex::new(String::new());
+static LAYOUT: Noted = Noted::new();
 
 /// Notes what the frame just drawn laid out: its form, the canvases, the shell's controls,
 /// the zoom and the step, for [`pixelstep_layout`].
@@ -475,9 +493,7 @@ pub fn note_layout(ctx: &egui::Context, zoom: f32, step: usize, lecture: bool, e
         places.join(","),
         drawn.layout.target * css,
     );
-    if let Ok(mut layout) = LAYOUT.lock() {
-        *layout = json;
-    }
+    LAYOUT.set(json);
 }
 
 /// The last frame's layout, as JSON: `form` (`wide`, `narrow` or `phone`), `touch`, `lecture`,
@@ -487,7 +503,7 @@ pub fn note_layout(ctx: &egui::Context, zoom: f32, step: usize, lecture: bool, e
 /// smallest side a control promises (CSS pixels, from the page's canvas), for the browser test.
 #[wasm_bindgen::prelude::wasm_bindgen]
 pub fn pixelstep_layout() -> String {
-    LAYOUT.lock().map(|l| l.clone()).unwrap_or_default()
+    LAYOUT.get()
 }
 
 /// Makes the page's canvas hold one pixel per device pixel when the browser reported its size
@@ -520,13 +536,11 @@ pub fn fix_canvas_backing(ctx: &egui::Context) {
 }
 
 /// Your code's state as JSON, as the last frame left it (see [`pixelstep_your_code`]).
-static YOUR_CODE: std::sync::Mutex<String> = std::sync::Mutex::new(String::new());
+static YOUR_CODE: Noted = Noted::new();
 
 /// Notes Your code's state for [`pixelstep_your_code`].
 pub fn note_your_code(json: String) {
-    if let Ok(mut state) = YOUR_CODE.lock() {
-        *state = json;
-    }
+    YOUR_CODE.set(json);
 }
 
 /// Your code's state, as JSON, for the browser test: `on`, `running`, the lesson's `code`, the
@@ -535,5 +549,5 @@ pub fn note_your_code(json: String) {
 /// shown.
 #[wasm_bindgen::prelude::wasm_bindgen]
 pub fn pixelstep_your_code() -> String {
-    YOUR_CODE.lock().map(|s| s.clone()).unwrap_or_default()
+    YOUR_CODE.get()
 }

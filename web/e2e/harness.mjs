@@ -94,6 +94,22 @@ export const inputsChange = (target, before, timeout) =>
   );
 
 /**
+ * Reads `read()` (an async function) until `test` passes on what it gives, every `every` ms for
+ * up to `timeout` ms, and resolves to that; throws, naming `what` and the last value read, on
+ * a timeout.
+ */
+export async function readUntil(read, test, what, timeout, every = 100) {
+  const t0 = Date.now();
+  let value = await read();
+  while (!test(value)) {
+    if (Date.now() - t0 > timeout) throw new Error(`timed out waiting for ${what}: ${JSON.stringify(value).slice(0, 400)}`);
+    await new Promise((resolve) => setTimeout(resolve, every));
+    value = await read();
+  }
+  return value;
+}
+
+/**
  * A test's alarm for a page's first problem: `fatal` rejects with the first `what` that `fail`
  * is called with (and is never an unhandled rejection), so that `waitReady` can stop early.
  */

@@ -12,7 +12,7 @@
 
 import path from 'node:path';
 import { chromium } from 'playwright-core';
-import { CHROMIUM, CHROMIUM_ARGS, SHOTS, check, checkProblems, run, serveDist, waitReady, watch } from './harness.mjs';
+import { CHROMIUM, CHROMIUM_ARGS, SHOTS, check, checkProblems, readUntil, run, serveDist, waitReady, watch } from './harness.mjs';
 
 const WAIT_MS = 10_000;
 
@@ -48,16 +48,7 @@ async function pixelAt(page, x, y) {
 }
 
 // Waits until the debugger's state passes `test`, and gives it.
-async function until(page, test, what) {
-  const t0 = Date.now();
-  let d = await debug(page);
-  while (!test(d)) {
-    if (Date.now() - t0 > WAIT_MS) throw new Error(`timed out waiting for ${what}: ${JSON.stringify(d).slice(0, 400)}`);
-    await page.waitForTimeout(50);
-    d = await debug(page);
-  }
-  return d;
-}
+const until = (page, test, what) => readUntil(() => debug(page), test, what, WAIT_MS, 50);
 
 async function main() {
   const served = await serveDist('stepping');

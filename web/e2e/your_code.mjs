@@ -14,7 +14,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
-import { CHROMIUM, CHROMIUM_ARGS, ROOT, SHOTS, check, checkProblems, ok, run, serveDist, waitReady, watch } from './harness.mjs';
+import { CHROMIUM, CHROMIUM_ARGS, ROOT, SHOTS, check, checkProblems, ok, readUntil, run, serveDist, waitReady, watch } from './harness.mjs';
 
 const RUN_TIMEOUT_MS = 30_000;
 const SOLUTION = fs.readFileSync(path.join(ROOT, 'src/student/solutions/dda-line.rhai'), 'utf8');
@@ -44,16 +44,7 @@ async function clickControl(page, name) {
 }
 
 // Waits until Your code's state passes `test`, and gives it.
-async function until(page, test, what) {
-  const t0 = Date.now();
-  let s = await yours(page);
-  while (!test(s)) {
-    if (Date.now() - t0 > RUN_TIMEOUT_MS) throw new Error(`timed out waiting for ${what}: ${JSON.stringify(s).slice(0, 300)}`);
-    await page.waitForTimeout(100);
-    s = await yours(page);
-  }
-  return s;
-}
+const until = (page, test, what) => readUntil(() => yours(page), test, what, RUN_TIMEOUT_MS);
 
 // Waits until the editor's code passes `test` (text typed and keys pressed can reach egui in
 // different frames, on different paths: each is waited for before the next).
