@@ -549,7 +549,12 @@ impl PixelstepApp {
             window.default_pos(at)
         };
         let list_height = if phone { 0.22 } else { 0.45 } * space.height();
+        let mut close = false;
         window.show(ctx, |ui| {
+            // A close button a finger can hit (the title bar's ✕ is small on a phone).
+            close = controls::button(ui, true, "Close")
+                .on_hover_text("Close this list (Escape)")
+                .clicked();
             if list.causes.is_empty() {
                 ui.label(format!(
                     "No step wrote pixel ({x}, {y}) or named it: the algorithm never came \
@@ -593,7 +598,7 @@ impl PixelstepApp {
         if let Some(k) = go {
             self.go_to_lesson_step(k);
         }
-        if !open {
+        if !open || close {
             self.debug.why = None;
         }
     }

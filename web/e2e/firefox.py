@@ -14,7 +14,8 @@ with many colours), steps with Right and Left and checks the link's step= follow
 that nothing was logged as an error (the page's console reaches geckodriver's log through
 `devtools.console.stdout.content`; uncaught errors also come through WebDriver BiDi).
 Then Your code: a student's script from a link runs in the script worker and its verdict comes
-back. Last, in a headless Firefox with `webgl.disabled`, the page must explain that WebGL is
+back; then stepping like a debugger: a breakpoint from a link is run to (Shift+Right), a span is
+stepped out of (Up) and a click on a pixel lists the steps behind it. Last, in a headless Firefox with `webgl.disabled`, the page must explain that WebGL is
 missing.
 Screenshots of a few lessons go to target/e2e/firefox-<id>.png.
 Env: PIXELSTEP_ROOT (project dir; default two levels up), PIXELSTEP_DIST (default $ROOT/dist),
@@ -109,12 +110,22 @@ def check(name, fn):
 
 
 # ---- static server -------------------------------------------------------------------------------
-# A module the test adds to the page: it copies Your code's state into the page's DOM, where
-# WebDriver reads it (a script WebDriver runs imports the app's module afresh, uninitialised).
+# A module the test adds to the page: it copies Your code's state, the debugger's and the layout
+# into the page's DOM, where WebDriver reads them (a script WebDriver runs imports the app's
+# module afresh, uninitialised).
 PROBE_JS = """
 const m = await import('./pixelstep.js');
-setInterval(() => { document.documentElement.dataset.yours = m.pixelstep_your_code(); }, 100);
+setInterval(() => {
+  const d = document.documentElement.dataset;
+  d.yours = m.pixelstep_your_code();
+  d.debug = m.pixelstep_debug();
+  d.layout = m.pixelstep_layout();
+}, 100);
 """
+
+# Adds the probe (PROBE_JS) to the page.
+ADD_PROBE_JS = ("const s = document.createElement('script'); s.type = 'module'; s.src = '/__probe.js';"
+                "document.head.appendChild(s);")
 
 
 class Handler(http.server.SimpleHTTPRequestHandler):
@@ -452,9 +463,7 @@ def your_code(driver, base, events):
     events.clear()
     driver.get(f"{base}/#lesson=dda-line&x1=17&yours=1&code={packed}")
     wait_for(lambda: driver.execute_script(READY_JS), READY_S, what="ready signals")
-    driver.execute_script(
-        "const s = document.createElement('script'); s.type = 'module'; s.src = '/__probe.js';"
-        "document.head.appendChild(s);")
+    driver.execute_script(ADD_PROBE_JS)
 
     def verdict():
         import json
@@ -470,6 +479,66 @@ def your_code(driver, base, events):
     check("your code: a student's broken DDA runs in the worker and its first difference comes back", differs)
     driver.save_screenshot(str(SHOTS / "firefox-yours.png"))
     check("your code: no errors in the console", lambda: not events.errors() or "; ".join(events.errors()[:3]))
+
+
+def probed(driver, name):
+    """What the probe copied last from `pixelstep_<name>` (a dict; empty before the first)."""
+    import json
+    text = driver.execute_script(f"return document.documentElement.dataset.{name} || '';")
+    return json.loads(text) if text and text.startswith("{") else {}
+
+
+def stepping(driver, base, events):
+    """Stepping like a debugger in Firefox: the triangle fill with a breakpoint on line 15 from
+    the link; Shift+Right runs to it, Up steps out of the span, a click on a pixel lists the
+    steps behind it."""
+    from selenium.webdriver.common.action_chains import ActionChains
+    from selenium.webdriver.common.by import By
+    from selenium.webdriver.common.keys import Keys
+
+    driver.get("about:blank")
+    events.clear()
+    driver.get(f"{base}/#lesson=triangle-fill&step=0&bp=15")
+    wait_for(lambda: driver.execute_script(READY_JS), READY_S, what="ready signals")
+    driver.execute_script(ADD_PROBE_JS)
+    wait_for(lambda: probed(driver, "debug").get("bp") == "15" or None, READY_S, what="the probe")
+    driver.execute_script("document.getElementById('pixelstep_canvas').focus();")
+
+    def debug_until(test, what):
+        return wait_for(lambda: (lambda d: d if test(d) else None)(probed(driver, "debug")), KEY_S, every=0.05, what=what)
+
+    def run_to():
+        ActionChains(driver).key_down(Keys.SHIFT).send_keys(Keys.ARROW_RIGHT).key_up(Keys.SHIFT).perform()
+        d = debug_until(lambda d: d.get("line") == 15, "line 15")
+        return d.get("step") == 9 or str(d)
+
+    def out():
+        ActionChains(driver).send_keys(Keys.ARROW_UP).perform()
+        d = debug_until(lambda d: d.get("line") == 6, "line 6")
+        return d.get("step") == 15 or str(d)
+
+    def why():
+        places = probed(driver, "layout").get("places", [])
+        first = next(p for p in places if p["name"] == "grid pixel 0 0")
+        last = next(p for p in places if p["name"].startswith("grid pixel ") and p is not first)
+        lx, ly = (int(v) for v in last["name"].split()[2:])
+        centre = lambda p: (p["rect"][0] + p["rect"][2] / 2, p["rect"][1] + p["rect"][3] / 2)
+        (ax, ay), (bx, by) = centre(first), centre(last)
+        x, y = ax + (bx - ax) * 8 / lx, ay + (by - ay) * 5 / ly
+        canvas = driver.find_element(By.ID, "pixelstep_canvas")
+        r = canvas.rect
+        ActionChains(driver).move_to_element_with_offset(
+            canvas, int(x - r["width"] / 2), int(y - r["height"] / 2)).click().perform()
+        d = debug_until(lambda d: (d.get("why") or {}).get("pixel") == [8, 5], "the list for pixel (8, 5)")
+        steps = d["why"]["steps"]
+        return any(role == "writes it" for _, _, role in steps) or str(steps)
+
+    check("stepping: Shift+Right runs to the breakpoint on line 15 (step 10)", run_to)
+    check("stepping: Up steps out of the span to the next row (step 16, line 6)", out)
+    check("stepping: a click on pixel (8, 5) lists the steps that wrote it", why)
+    time.sleep(0.5)  # (the list's window is laid out in a frame of its own before it shows)
+    driver.save_screenshot(str(SHOTS / "firefox-stepping.png"))
+    check("stepping: no errors in the console", lambda: not events.errors() or "; ".join(events.errors()[:3]))
 
 
 def without_webgl(base):
@@ -555,6 +624,10 @@ def main():
             your_code(driver, base, events)
         except Exception as e:  # noqa: BLE001
             ok("your code: in Firefox", False, f"{type(e).__name__}: {str(e).strip().splitlines()[0] if str(e).strip() else ''}")
+        try:
+            stepping(driver, base, events)
+        except Exception as e:  # noqa: BLE001
+            ok("stepping: in Firefox", False, f"{type(e).__name__}: {str(e).strip().splitlines()[0] if str(e).strip() else ''}")
         driver.quit()
         driver = None
         try:
