@@ -200,48 +200,51 @@ impl Breakpoints {
     /// The steps of `lesson`'s run (`trace`, on its current inputs) that stop at a breakpoint,
     /// in order.
     pub fn hits(&self, lesson: &dyn Lesson, trace: &Trace) -> Vec<usize> {
-        if self.is_empty() {
-            return Vec::new();
-        }
-        if !self.conditional() {
-            return (0..trace.len())
-                .filter(|&k| self.on(trace.steps[k].line).is_some())
-                .collect();
-        }
-        let mut out = Vec::new();
-        each_step(lesson, trace, |k, s, _| {
-            let bare = self.on(s.line).is_some_and(|b| b.condition.is_none());
-            if bare || self.stops(s) {
-                out.push(k);
-            }
-        });
-        out
+        self.run_through(lesson, trace).0
     }
 
     /// For each breakpoint with a condition, whether some step at its line has the variable it
     /// names: the conditions that name a variable its line never has, with the names it has.
     pub fn unknown_names(&self, lesson: &dyn Lesson, trace: &Trace) -> Vec<(u32, String)> {
+        self.run_through(lesson, trace).1
+    }
+
+    /// [`Self::hits`] and [`Self::unknown_names`] from one reading of the run's steps (a
+    /// condition needs every step's variables, which costs runs of the lesson).
+    pub fn run_through(
+        &self,
+        lesson: &dyn Lesson,
+        trace: &Trace,
+    ) -> (Vec<usize>, Vec<(u32, String)>) {
+        if !self.conditional() {
+            let hits = (0..trace.len())
+                .filter(|&k| self.on(trace.steps[k].line).is_some())
+                .collect();
+            return (hits, Vec::new());
+        }
         let conditional: Vec<&Breakpoint> =
             self.0.iter().filter(|b| b.condition.is_some()).collect();
-        if conditional.is_empty() {
-            return Vec::new();
-        }
+        let mut hits = Vec::new();
         let mut seen = vec![false; conditional.len()];
         let mut names: Vec<Vec<&'static str>> = vec![Vec::new(); conditional.len()];
-        each_step(lesson, trace, |_, s, _| {
-            for (k, b) in conditional.iter().enumerate() {
+        each_step(lesson, trace, |k, s, _| {
+            let bare = self.on(s.line).is_some_and(|b| b.condition.is_none());
+            if bare || self.stops(s) {
+                hits.push(k);
+            }
+            for (i, b) in conditional.iter().enumerate() {
                 if b.line == s.line {
                     let c = b.condition.as_ref().expect("filtered");
-                    seen[k] |= c.reads(s);
+                    seen[i] |= c.reads(s);
                     for (n, _) in s.vars.iter() {
-                        if !names[k].contains(n) {
-                            names[k].push(n);
+                        if !names[i].contains(n) {
+                            names[i].push(n);
                         }
                     }
                 }
             }
         });
-        conditional
+        let unknown = conditional
             .iter()
             .zip(seen)
             .zip(names)
@@ -258,7 +261,8 @@ impl Breakpoints {
                     format!("no step at line {} has '{}': {has}", b.line, c.name),
                 )
             })
-            .collect()
+            .collect();
+        (hits, unknown)
     }
 }
 

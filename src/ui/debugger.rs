@@ -236,8 +236,7 @@ impl PixelstepApp {
         if let Some(h) = self.debug.hits.as_ref().filter(|h| h.key == key) {
             return (h.steps.clone(), h.unknown.clone());
         }
-        let steps = bp.hits(self.lesson(), &self.trace);
-        let unknown = bp.unknown_names(self.lesson(), &self.trace);
+        let (steps, unknown) = bp.run_through(self.lesson(), &self.trace);
         self.debug.hits = Some(Hits {
             key,
             steps: steps.clone(),
