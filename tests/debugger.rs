@@ -214,3 +214,24 @@ fn a_slide_keeps_its_breakpoints() {
     h.run();
     assert_eq!(h.state().breakpoints().to_link(), "16");
 }
+
+#[test]
+fn a_refused_condition_stays_in_its_field_as_typed() {
+    let mut h = harness(PixelstepApp::new(Some("lesson=circle&step=0")));
+    h.state_mut().toggle_breakpoint(10);
+    h.run();
+    let at = place(&h, "condition 10");
+    click(&mut h, at);
+    h.event(egui::Event::Text("P >".to_owned()));
+    h.run();
+    h.key_press(Key::Enter);
+    h.run();
+    h.run();
+    assert_eq!(h.state().breakpoints().to_link(), "10", "not taken");
+    use egui_kittest::kittest::Queryable as _;
+    assert!(
+        h.query_all_by_value("P >").next().is_some(),
+        "what was typed is still in the field"
+    );
+    assert!(h.query_by_label_contains("no value").is_some());
+}

@@ -423,6 +423,8 @@ impl PixelstepApp {
                     .condition
                     .as_ref()
                     .map_or(String::new(), |c| c.text.clone());
+                // A condition that was refused stays in the field as typed, beside its reason.
+                let refused = self.debug.refused.contains_key(&b.line);
                 let text = self
                     .debug
                     .typing
@@ -442,7 +444,7 @@ impl PixelstepApp {
                     if *text != now {
                         take = Some((b.line, text.clone()));
                     }
-                } else if !r.has_focus() {
+                } else if !r.has_focus() && !refused {
                     *text = now;
                 }
             });
@@ -458,8 +460,9 @@ impl PixelstepApp {
             ui.colored_label(ui.visuals().warn_fg_color, format!("▲ line {line}: {e}"));
         }
         if let Some((line, text)) = take {
-            let _ = self.set_breakpoint_condition(line, &text);
-            self.debug.typing.remove(&line);
+            if self.set_breakpoint_condition(line, &text).is_ok() {
+                self.debug.typing.remove(&line);
+            }
         }
         if let Some(line) = remove {
             self.toggle_breakpoint(line);
