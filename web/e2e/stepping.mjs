@@ -143,8 +143,8 @@ async function main() {
     // The list open on other screens: a phone and a tablet (touch), a projector in lecture mode.
     for (const [name, size, touch, lecture] of [
       ['phone', { width: 390, height: 844 }, true, false],
-      ['tablet', { width: 1024, height: 768 }, true, false],
-      ['projector', { width: 1280, height: 720 }, false, true],
+      ['tablet', { width: 768, height: 1024 }, true, false],
+      ['projector', { width: 1024, height: 768 }, false, true],
     ]) {
       const ctx = await browser.newContext({ viewport: size, hasTouch: touch, isMobile: touch, deviceScaleFactor: touch ? 2 : 1 });
       const p = await ctx.newPage();
