@@ -166,7 +166,7 @@ impl PixelstepApp {
         if self.compare.is_some() {
             centre.show(ui, |ui| self.side_by_side_ui(ui));
             self.sync_hash();
-            self.note_code();
+            self.note_code(ui.ctx());
             return;
         }
         let flash = self.flash(ui);
@@ -210,7 +210,7 @@ impl PixelstepApp {
         self.why_ui(ui.ctx());
 
         self.sync_hash();
-        self.note_code();
+        self.note_code(ui.ctx());
     }
 
     /// How high the open tabs are, at most `most`: what the canvas leaves when it has the

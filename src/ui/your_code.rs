@@ -696,8 +696,11 @@ impl PixelstepApp {
         }
     }
 
-    /// Your code's state for the browser test (see `web::pixelstep_your_code`).
-    pub(super) fn note_code(&self) {
+    /// Your code's state for the browser test (see `web::pixelstep_your_code`); `ctx` says
+    /// whether a text field (the editor, when Your code is on) has the keyboard.
+    pub(super) fn note_code(&self, ctx: &egui::Context) {
+        #[cfg(not(target_arch = "wasm32"))]
+        let _ = ctx;
         #[cfg(target_arch = "wasm32")]
         {
             let id = self.lesson().id();
@@ -713,6 +716,7 @@ impl PixelstepApp {
             let state = serde_json::json!({
                 "on": self.yours.on,
                 "running": self.code_running(),
+                "typing": ctx.egui_wants_keyboard_input(),
                 "code": code,
                 "verdict": verdict,
                 "check": check,

@@ -46,6 +46,24 @@ async function clickControl(page, name) {
 // Waits until Your code's state passes `test`, and gives it.
 const until = (page, test, what) => readUntil(() => yours(page), test, what, RUN_TIMEOUT_MS);
 
+// Clicks into the editor until the app says a text field has the keyboard: a click on a page
+// that has just lost the keyboard elsewhere (a button, the worker's reply) can land before
+// egui gives the editor the focus, and what is typed then goes nowhere.
+async function focusEditor(page) {
+  let at = null;
+  for (let k = 0; k < 4; k++) {
+    at = await clickControl(page, 'Your code editor');
+    try {
+      await readUntil(() => yours(page), (s) => s.typing, 'the editor to take the keyboard', 2000);
+      if (k > 0) console.log(`  (the editor took the keyboard at click ${k + 1})`);
+      return at;
+    } catch {
+      // Clicked again, where the editor is now.
+    }
+  }
+  throw new Error(`the editor did not take the keyboard after 4 clicks (the last at ${at})`);
+}
+
 // Waits until the editor's code passes `test` (text typed and keys pressed can reach egui in
 // different frames, on different paths: each is waited for before the next).
 async function codeUntil(page, test, what) {
@@ -55,8 +73,7 @@ async function codeUntil(page, test, what) {
 // Replaces the editor's text by typing `code` into it, line by line (egui indents nothing
 // itself, so the lines go in as they are).
 async function typeCode(page, code) {
-  const at = await clickControl(page, 'Your code editor');
-  await page.mouse.click(at[0], at[1]);
+  await focusEditor(page);
   await page.keyboard.press('Control+A');
   await page.keyboard.press('Delete');
   await codeUntil(page, (c) => c === '', 'the editor to empty');
@@ -123,7 +140,7 @@ async function main() {
       // The cursor to the while line's `<`, and an `=` after it.
       const lines = SOLUTION.replace(/\n$/, '').split('\n');
       const row = lines.findIndex((l) => l.includes('while q[i] < end {'));
-      await clickControl(page, 'Your code editor');
+      await focusEditor(page);
       await page.keyboard.press('Control+End');
       // Up a row at a time (a long line wraps into rows) until the cursor is on that line: a
       // probe typed and taken back says where it is.
