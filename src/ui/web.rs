@@ -284,12 +284,33 @@ pub fn pixelstep_frame_ms(width: u32, height: u32) -> f64 {
 /// `f32`; 0 before the first frame).
 static LAST_FRAME_CPU_MS: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);
 
+/// The CPU times of the frames since the page last read them (milliseconds, oldest first; at
+/// most [`FRAME_LOG_LEN`]), for the speed figures.
+static FRAME_LOG: std::sync::Mutex<Vec<f32>> = std::sync::Mutex::new(Vec::new());
+const FRAME_LOG_LEN: usize = 1024;
+
 /// Notes the CPU time eframe measured for the last frame (seconds).
 pub fn note_frame_cpu(seconds: f32) {
     LAST_FRAME_CPU_MS.store(
         (seconds * 1000.0).to_bits(),
         std::sync::atomic::Ordering::Relaxed,
     );
+    if let Ok(mut log) = FRAME_LOG.lock() {
+        if log.len() < FRAME_LOG_LEN {
+            log.push(seconds * 1000.0);
+        }
+    }
+}
+
+/// The CPU time (milliseconds) of every frame since the last call, oldest first, as eframe
+/// measured it; the log starts empty again. A frame's time is noted at the start of the next
+/// frame, so the browser test reads it once a frame has followed the one it measures.
+#[wasm_bindgen::prelude::wasm_bindgen]
+pub fn pixelstep_frame_times() -> Vec<f32> {
+    FRAME_LOG
+        .lock()
+        .map(|mut log| std::mem::take(&mut *log))
+        .unwrap_or_default()
 }
 
 /// Milliseconds of CPU the app's last frame took (egui's layout, painting and tessellation,

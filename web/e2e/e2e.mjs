@@ -12,11 +12,10 @@ import zlib from 'node:zlib';
 import fs from 'node:fs';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
-import { CHROMIUM, CHROMIUM_ARGS, SHOTS, check, checkProblems, inputsChange, inputsOf, ok, run, serveDist, waitReady, watch } from './harness.mjs';
+import { CHROMIUM, CHROMIUM_ARGS, SHOTS, check, checkProblems, inputsChange, inputsOf, ok, run, serveDist, waitReady, watch, LESSONS } from './harness.mjs';
 
 const KEY_TIMEOUT_MS = 10_000;
 // Every lesson id (`pixelstep list`); the first one gets the keyboard walk-through.
-const LESSONS = ['ndc', 'dda-line', 'grid-walk', 'aa-line', 'triangle-fill', 'polygon-fill', 'perspective', 'forward-diff', 'implicit-curve', 'bresenham', 'circle', 'zbuffer', 'gouraud-phong', 'texture', 'fog', 'transparency', 'clipping', 'ray-generation', 'ray-plane', 'ray-sphere', 'ray-aabb', 'inverse-mapping', 'lighting', 'refract', 'raytrace', 'global-illumination', 'photon-map', 'sampling'];
 
 // Lessons where a click picks the pixel to follow (the grid's left part is their image there).
 const PICKS = ['raytrace', 'global-illumination', 'photon-map'];

@@ -31,6 +31,9 @@ export const CHROMIUM_ARGS = [
   // Playwright itself passes a fresh temporary --user-data-dir (it refuses one in args).
 ];
 
+// Every lesson id, in the registry's order (`src/lessons/mod.rs`, `all()`).
+export const LESSONS = ['ndc', 'dda-line', 'grid-walk', 'aa-line', 'triangle-fill', 'polygon-fill', 'perspective', 'forward-diff', 'implicit-curve', 'bresenham', 'circle', 'zbuffer', 'gouraud-phong', 'texture', 'fog', 'transparency', 'clipping', 'ray-generation', 'ray-plane', 'ray-sphere', 'ray-aabb', 'inverse-mapping', 'lighting', 'refract', 'raytrace', 'global-illumination', 'photon-map', 'sampling'];
+
 export const MIME = {
   '.html': 'text/html; charset=utf-8',
   '.js': 'text/javascript; charset=utf-8',

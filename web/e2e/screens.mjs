@@ -21,12 +21,10 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { chromium } from 'playwright-core';
-import { CHROMIUM, CHROMIUM_ARGS, MIME, ROOT, SHOTS, alarm, check, inputsChange, inputsOf, ok, run, serveDist, waitReady } from './harness.mjs';
+import { CHROMIUM, CHROMIUM_ARGS, MIME, ROOT, SHOTS, alarm, check, inputsChange, inputsOf, ok, run, serveDist, waitReady, LESSONS } from './harness.mjs';
 
 const OPEN_TIMEOUT_MS = 30_000;
 const KEY_TIMEOUT_MS = 10_000;
-// Every lesson id, as in e2e.mjs's LESSONS (checked below: the two lists must stay equal).
-const LESSONS = ['ndc', 'dda-line', 'grid-walk', 'aa-line', 'triangle-fill', 'polygon-fill', 'perspective', 'forward-diff', 'implicit-curve', 'bresenham', 'circle', 'zbuffer', 'gouraud-phong', 'texture', 'fog', 'transparency', 'clipping', 'ray-generation', 'ray-plane', 'ray-sphere', 'ray-aabb', 'inverse-mapping', 'lighting', 'refract', 'raytrace', 'global-illumination', 'photon-map', 'sampling'];
 // The lessons photographed at every size.
 const SHOT_LESSONS = ['dda-line', 'triangle-fill', 'raytrace'];
 
@@ -519,13 +517,6 @@ async function main() {
   });
   if (!served) return;
   const { server, base } = served;
-  await check('the lesson list is e2e.mjs\'s', () => {
-    const src = fs.readFileSync(path.join(ROOT, 'web', 'e2e', 'e2e.mjs'), 'utf8');
-    const m = /const LESSONS = (\[[^\]]*\]);/.exec(src);
-    if (!m) return 'no LESSONS list found in e2e.mjs';
-    const theirs = JSON.parse(m[1].replace(/'/g, '"'));
-    return JSON.stringify(theirs) === JSON.stringify(LESSONS) || `e2e.mjs has ${theirs.join(', ')}`;
-  });
   const pick = (env, all, key) => (process.env[env] ? all.filter((x) => process.env[env].split(',').includes(key(x))) : all);
   const sizes = pick('PIXELSTEP_SCREENS', SIZES, (s) => s.name);
   const lessons = pick('PIXELSTEP_SCREENS_LESSONS', LESSONS, (l) => l);
