@@ -200,6 +200,15 @@ pub trait Recorder {
         false
     }
 
+    /// Whether the recorder wants pixel `(x, y)` at all. A picture made a part at a time
+    /// (see `lessons::refine`) wants only its part's pixels, and an algorithm whose pixels
+    /// do not depend on one another skips the others without computing them. True by default;
+    /// algorithms that never ask compute every pixel, which is always right.
+    fn wants(&self, x: i64, y: i64) -> bool {
+        let _ = (x, y);
+        true
+    }
+
     /// False for recorders that never call `step`'s closure: algorithms then skip building
     /// their variables at all (see [`Vars`]). Once false it stays false for the rest of the
     /// run, so an algorithm may stop keeping its variables up to date then.

@@ -266,18 +266,28 @@ fn polygon_trace_carries_its_points_and_edge_tables() {
 fn every_lesson_is_listed_traced_and_toured_by_the_browser_test() {
     let out = pixelstep(&["list"]);
     let text = String::from_utf8(out.stdout).expect("utf-8");
-    let e2e = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/web/e2e/e2e.mjs"))
-        .expect("web/e2e/e2e.mjs");
-    let toured = e2e
+    // The browser tests' one list (web/e2e/harness.mjs), which they all tour.
+    let harness =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/web/e2e/harness.mjs"))
+            .expect("web/e2e/harness.mjs");
+    let toured = harness
         .lines()
-        .find(|l| l.starts_with("const LESSONS"))
-        .expect("e2e.mjs keeps a LESSONS list");
+        .find(|l| l.starts_with("export const LESSONS"))
+        .expect("harness.mjs keeps a LESSONS list");
+    let ids: Vec<String> = pixelstep::lessons::all()
+        .iter()
+        .map(|l| format!("'{}'", l.id()))
+        .collect();
+    assert!(
+        toured.contains(&format!("[{}]", ids.join(", "))),
+        "harness.mjs's LESSONS is not the registry's list, in its order: {toured}"
+    );
     for lesson in pixelstep::lessons::all() {
         let id = lesson.id();
         assert!(text.contains(id), "`pixelstep list` lacks {id}");
         assert!(
             toured.contains(&format!("'{id}'")),
-            "e2e.mjs's LESSONS lacks {id}"
+            "harness.mjs's LESSONS lacks {id}"
         );
         let out = pixelstep(&["trace", id]);
         assert!(out.status.success(), "trace {id} failed");

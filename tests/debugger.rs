@@ -8,10 +8,13 @@ use egui::{Key, Modifiers, Pos2};
 use egui_kittest::Harness;
 use pixelstep::lessons;
 use pixelstep::stepping::Nesting;
+use pixelstep::ui::canvas::RefineBudget;
 use pixelstep::ui::controls;
 use pixelstep::ui::PixelstepApp;
 
-fn harness(app: PixelstepApp) -> Harness<'static, PixelstepApp> {
+fn harness(mut app: PixelstepApp) -> Harness<'static, PixelstepApp> {
+    // Each frame settled: the full view made whole in the frame that asks for it.
+    app.refine = RefineBudget::Whole;
     let mut h = Harness::builder()
         .with_size(egui::vec2(1600.0, 900.0))
         .build_ui_state(|ui, app: &mut PixelstepApp| app.ui(ui), app);

@@ -137,3 +137,42 @@ fn bad_inputs_are_refused_and_picks_stay_on_the_image() {
         assert_eq!(l.pixel, (3, 10), "{bad:?}");
     }
 }
+
+/// The image's pixels are kept for the inputs they were made for (moving the chosen pixel does
+/// not make them again); whatever was made before, a trace is the one a fresh run gives.
+#[test]
+fn the_kept_image_is_the_one_the_inputs_make() {
+    // Each grid pixel's colour, in the order the trace writes them.
+    let pixels = |l: &GlobalIllumination| l.trace().pixels;
+    let mut a = GlobalIllumination::default();
+    let first = pixels(&a);
+    // The chosen pixel moved: the same image (the pixel's own steps come first, then the
+    // rest, so compare as sets of pixels).
+    a.set_param("px", "3").expect("px");
+    let moved = pixels(&a);
+    let sorted = |mut v: Vec<pixelstep::trace::Fragment>| {
+        v.sort_by_key(|f| (f.x, f.y));
+        v
+    };
+    assert_eq!(sorted(first.clone()), sorted(moved));
+    // Each input the image depends on makes it again: the trace is a fresh run's, whatever
+    // was kept before it.
+    for (name, value) in [
+        ("samples", "16"),
+        ("bounces", "2"),
+        ("seed", "5"),
+        ("distribution", "uniform"),
+    ] {
+        let mut b = GlobalIllumination::default();
+        b.set_param(name, value).expect("an input of the lesson");
+        let kept_before = pixels(&b);
+        assert_ne!(
+            sorted(kept_before.clone()),
+            sorted(first.clone()),
+            "{name}={value} changes the image"
+        );
+        // Back to the defaults, then to this input again: what is kept is right each time.
+        assert_eq!(pixels(&GlobalIllumination::default()), first);
+        assert_eq!(pixels(&b), kept_before, "{name}={value}");
+    }
+}

@@ -5,6 +5,7 @@
 
 use egui_kittest::Harness;
 use pixelstep::lessons;
+use pixelstep::ui::canvas::RefineBudget;
 use pixelstep::ui::controls::{self, Drawn};
 use pixelstep::ui::layout::Form;
 use pixelstep::ui::PixelstepApp;
@@ -103,6 +104,8 @@ fn open(screen: &Screen, link: &str) -> Harness<'static, PixelstepApp> {
     let mut app = PixelstepApp::new(Some(link));
     app.set_touch(screen.touch);
     app.set_lecture(screen.lecture);
+    // Each frame settled: the full view made whole in the frame that asks for it.
+    app.refine = RefineBudget::Whole;
     let mut h = Harness::builder()
         .with_size(egui::vec2(screen.size[0], screen.size[1]))
         .build_ui_state(|ui, app: &mut PixelstepApp| app.ui(ui), app);

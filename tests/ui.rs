@@ -5,9 +5,12 @@
 use egui::Key;
 use egui_kittest::kittest::{NodeT as _, Queryable as _};
 use egui_kittest::Harness;
+use pixelstep::ui::canvas::RefineBudget;
 use pixelstep::ui::PixelstepApp;
 
-fn harness(app: PixelstepApp) -> Harness<'static, PixelstepApp> {
+fn harness(mut app: PixelstepApp) -> Harness<'static, PixelstepApp> {
+    // Each frame settled: the full view made whole in the frame that asks for it.
+    app.refine = RefineBudget::Whole;
     let mut h = Harness::builder()
         .with_size(egui::vec2(1280.0, 800.0))
         .build_ui_state(|ui, app: &mut PixelstepApp| app.ui(ui), app);
@@ -693,4 +696,71 @@ fn stepping_never_moves_the_side_panel() {
             );
         }
     }
+}
+
+/// The texts painted in the last frame (the canvas's captions, which are not widgets).
+fn painted_texts(h: &Harness<'_, PixelstepApp>) -> Vec<String> {
+    h.output()
+        .shapes
+        .iter()
+        .filter_map(|c| match &c.shape {
+            egui::Shape::Text(t) => Some(t.galley.text().to_owned()),
+            _ => None,
+        })
+        .collect()
+}
+
+#[test]
+fn the_full_view_says_preview_until_it_is_refined_and_a_drag_starts_it_again() {
+    let mut app = PixelstepApp::new(Some("lesson=photon-map"));
+    // One of its 64 parts a frame: the same frames on any machine.
+    app.refine = RefineBudget::Parts(1);
+    let mut h = Harness::builder()
+        .with_size(egui::vec2(1280.0, 800.0))
+        .build_ui_state(|ui, app: &mut PixelstepApp| app.ui(ui), app);
+    let caption = |h: &Harness<'_, PixelstepApp>| {
+        painted_texts(h)
+            .into_iter()
+            .find(|t| t.contains("finer"))
+            .unwrap_or_default()
+    };
+    // Refined frame after frame (a frame may run its passes twice, so count up to twice).
+    let mut frames = 0;
+    let mut seen = Vec::new();
+    loop {
+        h.step();
+        frames += 1;
+        let now = caption(&h);
+        if !now.contains("preview") || frames > 200 {
+            break;
+        }
+        seen.push(now);
+    }
+    assert!(
+        (16..=64).contains(&frames),
+        "finished after {frames} frames: {seen:?}"
+    );
+    // The share said grows frame by frame, from a coarse start.
+    let shares: Vec<u32> = seen
+        .iter()
+        .filter_map(|t| {
+            t.split("(preview: ")
+                .nth(1)?
+                .split(' ')
+                .next()?
+                .parse()
+                .ok()
+        })
+        .collect();
+    assert_eq!(shares.len(), seen.len(), "{seen:?}");
+    assert!(shares[0] <= 15, "{seen:?}");
+    assert!(shares.windows(2).all(|s| s[0] < s[1]), "{seen:?}");
+    assert!(caption(&h).contains("8× finer"), "{:?}", caption(&h));
+    // Nothing left to refine: the app stops asking for frames.
+    h.run();
+    // The light moved: the picture is made again, a preview first.
+    h.state_mut().lesson_mut().drag(0, [30.0, 20.0]);
+    h.state_mut().rerun();
+    h.step();
+    assert!(caption(&h).contains("preview"), "{:?}", caption(&h));
 }

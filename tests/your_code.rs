@@ -6,11 +6,14 @@
 use egui_kittest::kittest::Queryable as _;
 use egui_kittest::Harness;
 use pixelstep::student::verdict::Verdict;
+use pixelstep::ui::canvas::RefineBudget;
 use pixelstep::ui::PixelstepApp;
 
 const SOLUTION: &str = include_str!("../src/student/solutions/dda-line.rhai");
 
-fn harness(app: PixelstepApp, size: (f32, f32)) -> Harness<'static, PixelstepApp> {
+fn harness(mut app: PixelstepApp, size: (f32, f32)) -> Harness<'static, PixelstepApp> {
+    // Each frame settled: the full view made whole in the frame that asks for it.
+    app.refine = RefineBudget::Whole;
     let mut h = Harness::builder()
         .with_size(egui::vec2(size.0, size.1))
         .build_ui_state(|ui, app: &mut PixelstepApp| app.ui(ui), app);

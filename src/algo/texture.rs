@@ -23,7 +23,7 @@ use glam::DVec3;
 
 use super::triangle::fragments;
 use super::{PVec, Screen};
-use crate::trace::{Fragment, Recorder, Value, Var};
+use crate::trace::{Fragment, Recorder, Value, Vars};
 
 /// A corner of the quad.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -358,22 +358,22 @@ pub fn texture<R: Recorder>(corners: [TexVertex; 4], opt: Options, screen: Scree
             if rec.is_full() {
                 return;
             }
-            let mut vars: Vec<Var> = vec![
-                ("pixel", Value::Pixel(x, y)),
-                (
-                    "p′",
-                    Value::Vector {
-                        labels: P_LABELS,
-                        values: q.0.into(),
-                    },
-                ),
-            ];
-            rec.step(1, || vars.clone());
+            if !rec.wants(x, y) {
+                continue;
+            }
+            // Built only for a recorder that keeps steps: the full view's pixels allocate nothing.
+            let mut vars = Vars::new(rec);
+            vars.add("pixel", || Value::Pixel(x, y));
+            vars.add("p′", || Value::Vector {
+                labels: P_LABELS,
+                values: q.0.into(),
+            });
+            rec.step(1, || vars.get());
             let b = q[2];
             let (u, v) = (q[3] / b, q[4] / b);
-            vars.push(("u", Value::Num(u)));
-            vars.push(("v", Value::Num(v)));
-            rec.step(2, || vars.clone());
+            vars.add("u", || Value::Num(u));
+            vars.add("v", || Value::Num(v));
+            rec.step(2, || vars.get());
             let du = [(g_u[0] - u * g_b[0]) / b, (g_u[1] - u * g_b[1]) / b];
             let dv = [(g_v[0] - v * g_b[0]) / b, (g_v[1] - v * g_b[1]) / b];
             let (rho, lambda) = level_of_detail(du, dv);
@@ -383,32 +383,25 @@ pub fn texture<R: Recorder>(corners: [TexVertex; 4], opt: Options, screen: Scree
             } else {
                 0.0
             };
-            vars.push((
-                "∂u",
-                Value::Vector {
-                    labels: UV,
-                    values: du.into(),
-                },
-            ));
-            vars.push((
-                "∂v",
-                Value::Vector {
-                    labels: UV,
-                    values: dv.into(),
-                },
-            ));
-            vars.push(("ρ (texels per pixel)", Value::Num(rho)));
-            vars.push(("λ = log₂ ρ", Value::Num(lambda)));
-            rec.step(3, || vars.clone());
+            vars.add("∂u", || Value::Vector {
+                labels: UV,
+                values: du.into(),
+            });
+            vars.add("∂v", || Value::Vector {
+                labels: UV,
+                values: dv.into(),
+            });
+            vars.add("ρ (texels per pixel)", || Value::Num(rho));
+            vars.add("λ = log₂ ρ", || Value::Num(lambda));
+            rec.step(3, || vars.get());
 
             // The texels read, wrapped into their level, with their weights: what the
             // lesson's panel outlines.
-            let taps = |vars: &mut Vec<Var>, level: usize, t: &Taps| {
-                vars.push((
-                    LEVEL_TEXELS[level],
-                    Value::Pixels(t.texels.iter().map(|p| (p[0], p[1])).collect()),
-                ));
-                vars.push((LEVEL_WEIGHTS[level], Value::Numbers(t.weights.to_vec())));
+            let taps = |vars: &mut Vars, level: usize, t: &Taps| {
+                vars.add(LEVEL_TEXELS[level], || {
+                    Value::Pixels(t.texels.iter().map(|p| (p[0], p[1])).collect())
+                });
+                vars.add(LEVEL_WEIGHTS[level], || Value::Numbers(t.weights.to_vec()));
             };
             let colour = if !image {
                 if opt.source == Source::NoiseFunction {
@@ -420,7 +413,7 @@ pub fn texture<R: Recorder>(corners: [TexVertex; 4], opt: Options, screen: Scree
                 match opt.filter {
                     Filter::Nearest => {
                         let (t, c) = chain.nearest(0, u, v);
-                        vars.push((NEAREST_TEXEL, Value::Pixel(t[0], t[1])));
+                        vars.add(NEAREST_TEXEL, || Value::Pixel(t[0], t[1]));
                         c
                     }
                     Filter::Bilinear => {
@@ -438,22 +431,22 @@ pub fn texture<R: Recorder>(corners: [TexVertex; 4], opt: Options, screen: Scree
                         taps(&mut vars, lo, &ta);
                         if hi != lo {
                             taps(&mut vars, hi, &tb);
-                            vars.push((LEVEL_BLEND[lo], Value::Numbers(vec![1.0 - f, f])));
+                            vars.add(LEVEL_BLEND[lo], || Value::Numbers(vec![1.0 - f, f]));
                         } else {
                             // At the top level: f = 0, the same level twice.
-                            vars.push((LEVEL_BLEND[4], Value::Numbers(vec![1.0])));
+                            vars.add(LEVEL_BLEND[4], || Value::Numbers(vec![1.0]));
                         }
                         std::array::from_fn(|k| a[k] * (1.0 - f) + c2[k] * f)
                     }
                 }
             };
-            vars.push(("texture colour", Value::rgb(colour)));
-            rec.step(4, || vars.clone());
+            vars.add("texture colour", || Value::rgb(colour));
+            rec.step(4, || vars.get());
 
             let shaded = match opt.bump {
                 Bump::Off => colour,
                 Bump::Gouraud => {
-                    vars.push(("n·l (corners, flat normal)", Value::Num(flat)));
+                    vars.add("n·l (corners, flat normal)", || Value::Num(flat));
                     colour.map(|c| (c * (0.25 + 0.75 * flat)).clamp(0.0, 1.0))
                 }
                 Bump::Phong => {
@@ -461,9 +454,9 @@ pub fn texture<R: Recorder>(corners: [TexVertex; 4], opt: Options, screen: Scree
                     let n =
                         DVec3::new(-BUMP_SCALE * slope[0], -BUMP_SCALE * slope[1], 1.0).normalize();
                     let (c, d) = lit(colour, n);
-                    vars.push(("h(u, v)", Value::Num(h)));
-                    vars.push(("n (bumped)", Value::xyz(n.to_array())));
-                    vars.push(("n·l", Value::Num(d)));
+                    vars.add("h(u, v)", || Value::Num(h));
+                    vars.add("n (bumped)", || Value::xyz(n.to_array()));
+                    vars.add("n·l", || Value::Num(d));
                     c
                 }
             };
@@ -472,13 +465,13 @@ pub fn texture<R: Recorder>(corners: [TexVertex; 4], opt: Options, screen: Scree
             } else {
                 shaded
             };
-            vars.push(("colour", Value::rgb(shown)));
+            vars.add("colour", || Value::rgb(shown));
             rec.plot(Fragment {
                 x,
                 y,
                 rgba: [shown[0], shown[1], shown[2], 1.0],
             });
-            rec.step(5, || vars.clone());
+            rec.step(5, || vars.get());
         }
     }
 }

@@ -198,7 +198,10 @@ macro_rules! depth_scene_methods {
         fn drag(&mut self, index: usize, to: [f64; 2]) {
             self.scene.drag(index, to);
         }
-        fn full_view(&self) -> Option<$crate::lessons::FullView> {
+        fn full_view_part(
+            &self,
+            _part: &$crate::lessons::refine::Part,
+        ) -> Option<$crate::lessons::FullView> {
             use $crate::lessons::depth_scene::DepthLesson;
             let draw = |scene, out: &mut _| {
                 Self {

@@ -7,6 +7,7 @@
 //! against the number of rays, with its standard error and a reference from many more rays.
 
 use super::params::{parse_choice, parse_int, set_xy, unknown_input};
+use super::refine::Part;
 use super::{
     chosen_pixel_handle, full_view_of, line, About, FullView, Lesson, ListingLine, Mark, Param,
     Role, Version,
@@ -185,13 +186,48 @@ impl GlobalIllumination {
         Some((s, all))
     }
 
+    /// The colour of pixel `(px, py)` of a `w × h` image: N rays' estimate at what it sees.
+    fn colour(&self, scene: &Scene, px: i64, py: i64, w: i64, h: i64) -> [f64; 3] {
+        Self::seen(scene, px, py, w, h).map_or(scene.sky, |s| {
+            estimate(scene, &s, self.count(), self.settings(), key(px, py, w))
+        })
+    }
+
+    /// Every pixel's colour on the grid (`W × H`, row by row from the bottom), kept for the
+    /// inputs it was made for: it does not depend on the chosen pixel, so moving that pixel
+    /// (the lesson's handle) costs only its own rays, not the whole image's again.
+    fn grid_colours(&self, scene: &Scene) -> std::rc::Rc<Vec<[f64; 3]>> {
+        type Made = Option<((usize, Settings), std::rc::Rc<Vec<[f64; 3]>>)>;
+        thread_local! {
+            static GRID: std::cell::RefCell<Made> = const { std::cell::RefCell::new(None) };
+        }
+        let inputs = (self.count(), self.settings());
+        GRID.with_borrow_mut(|made| {
+            if let Some((k, colours)) = made {
+                if *k == inputs {
+                    return colours.clone();
+                }
+            }
+            let colours: std::rc::Rc<Vec<[f64; 3]>> = std::rc::Rc::new(
+                (0..H)
+                    .flat_map(|py| (0..W).map(move |px| (px, py)))
+                    .map(|(px, py)| self.colour(scene, px, py, W, H))
+                    .collect(),
+            );
+            *made = Some((inputs, colours.clone()));
+            colours
+        })
+    }
+
     /// Every pixel of a `w × h` image, untraced.
     fn image(&self, w: i64, h: i64, skip: Option<(i64, i64)>, rec: &mut impl Recorder) {
         let scene = room_scene();
+        let grid = ((w, h) == (W, H)).then(|| self.grid_colours(&scene));
         super::each_pixel_but(w, h, skip, rec, |rec, px, py| {
-            let c = Self::seen(&scene, px, py, w, h).map_or(scene.sky, |s| {
-                estimate(&scene, &s, self.count(), self.settings(), key(px, py, w))
-            });
+            let c = match &grid {
+                Some(colours) => colours[(py * W + px) as usize],
+                None => self.colour(&scene, px, py, w, h),
+            };
             let shown = display(c);
             rec.step(9, || {
                 vec![("pixel", Value::Pixel(px, py)), ("colour", Value::rgb(c))]
@@ -558,12 +594,15 @@ impl Lesson for GlobalIllumination {
             "standard_error": last.and_then(|l| l.1),
         }))
     }
-    fn full_view(&self) -> Option<FullView> {
+    fn full_view_part(&self, part: &Part) -> Option<FullView> {
         let k = FULL_VIEW_FACTOR;
         let (w, h) = (W * k, H * k);
-        let mut out: Vec<Fragment> = Vec::new();
+        let mut out = part.pixels();
         self.image(w, h, None, &mut out);
-        Some(full_view_of(Screen::new(w, h), &out, [0.0; 3], k))
+        Some(full_view_of(Screen::new(w, h), &out.fragments, [0.0; 3], k))
+    }
+    fn full_view_refines(&self) -> bool {
+        true
     }
     chosen_pixel_handle!(W, H, pixel_within);
     fn backdrop(&self) -> bool {

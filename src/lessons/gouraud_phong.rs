@@ -275,7 +275,7 @@ impl Lesson for GouraudPhong {
         let round = |v: f64| (v * 1000.0).round() / 1000.0;
         self.light = [round(l[0]), round(l[1])];
     }
-    fn full_view(&self) -> Option<FullView> {
+    fn full_view_part(&self, _part: &super::refine::Part) -> Option<FullView> {
         let k = full_view_factor(self.screen());
         let mut big = self.clone();
         big.screen = Screen::new(self.screen.width * k, self.screen.height * k);

@@ -4,6 +4,7 @@
 use glam::DVec3;
 
 use super::params::{parse_choice, parse_color, parse_num_in, set_xy, unknown_input};
+use super::refine::Part;
 use super::{
     fixed, full_view_factor, full_view_of, line, screen_field, step_pixel_mark, About, FullView,
     Handle, Lesson, ListingLine, Mark, Param, Role, Version,
@@ -302,19 +303,11 @@ impl Lighting {
                 one(px, py, n, rec, true);
             }
         }
-        for py in 0..screen.height {
-            for px in 0..screen.width {
-                if rec.is_full() {
-                    return;
-                }
-                if Some((px, py)) == detail {
-                    continue;
-                }
-                if let Some(n) = self.normal_at([px as f64, py as f64], c, r) {
-                    one(px, py, n, rec, false);
-                }
+        super::each_pixel_but(screen.width, screen.height, detail, rec, |rec, px, py| {
+            if let Some(n) = self.normal_at([px as f64, py as f64], c, r) {
+                one(px, py, n, rec, false);
             }
-        }
+        });
     }
 }
 
@@ -506,12 +499,15 @@ impl Lesson for Lighting {
             }),
         })
     }
-    fn full_view(&self) -> Option<FullView> {
+    fn full_view_part(&self, part: &Part) -> Option<FullView> {
         let k = full_view_factor(self.screen());
         let big = Screen::new(self.screen.width * k, self.screen.height * k);
-        let mut out: Vec<Fragment> = Vec::new();
+        let mut out = part.pixels();
         self.render(big, k as f64, None, &mut out);
-        Some(full_view_of(big, &out, [1.0, 1.0, 1.0], k))
+        Some(full_view_of(big, &out.fragments, [1.0, 1.0, 1.0], k))
+    }
+    fn full_view_refines(&self) -> bool {
+        true
     }
     fn pick(&self) -> Option<usize> {
         Some(1)

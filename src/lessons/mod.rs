@@ -34,6 +34,7 @@ pub mod ray_inputs;
 pub mod ray_plane;
 pub mod ray_sphere;
 pub mod raytrace;
+pub mod refine;
 pub mod refract;
 pub mod sampling;
 pub mod texture;
@@ -70,8 +71,8 @@ pub struct FullView {
 }
 
 /// Every pixel of a `w × h` image, row by row from the bottom, but `skip` (the chosen pixel,
-/// whose steps came first): `each` is called with the recorder and the pixel until the
-/// recorder is full.
+/// whose steps came first) and those the recorder does not [want](crate::trace::Recorder::wants): `each` is
+/// called with the recorder and the pixel until the recorder is full.
 pub fn each_pixel_but<R: crate::trace::Recorder>(
     w: i64,
     h: i64,
@@ -84,7 +85,7 @@ pub fn each_pixel_but<R: crate::trace::Recorder>(
             if rec.is_full() {
                 return;
             }
-            if Some((px, py)) != skip {
+            if Some((px, py)) != skip && rec.wants(px, py) {
                 each(rec, px, py);
             }
         }
@@ -349,9 +350,26 @@ pub trait Lesson: Defaults {
     }
 
     /// The final picture at a finer resolution (the same scene, the same algorithm, untraced),
-    /// shown beside the grid; `None` where the grid itself is the picture.
+    /// shown beside the grid; `None` where the grid itself is the picture. It is
+    /// [`Self::full_view_part`] of every pixel.
     fn full_view(&self) -> Option<FullView> {
+        self.full_view_part(&refine::Part::WHOLE)
+    }
+
+    /// The full view with the pixels of `part` computed (the others may be left as the
+    /// background): what the app makes a part at a time when the lesson
+    /// [refines](Self::full_view_refines). A lesson that does not refine renders every pixel
+    /// whatever the part.
+    fn full_view_part(&self, part: &refine::Part) -> Option<FullView> {
+        let _ = part;
         None
+    }
+
+    /// Whether [`Self::full_view_part`] computes only the part's pixels, each as it would in
+    /// the whole picture (its pixels do not depend on one another), so that the app may show
+    /// the picture coarse first and refine it over frames ([`refine`]).
+    fn full_view_refines(&self) -> bool {
+        false
     }
 
     /// The words above the full view, which is `factor` times finer than the grid.

@@ -7,6 +7,7 @@
 use glam::DVec3;
 
 use super::params::{parse_choice, parse_int, parse_num, set_xy, unknown_input};
+use super::refine::Part;
 use super::{
     full_view_of, line, About, FullView, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
 };
@@ -182,7 +183,7 @@ impl PhotonMapLesson {
                 if rec.is_full() {
                     return;
                 }
-                if Some((px, py)) == skip {
+                if Some((px, py)) == skip || !rec.wants(px, py) {
                     continue;
                 }
                 let (c, d, _, rgb) = self.shade(map, floor_at(px, py, k));
@@ -478,17 +479,20 @@ impl Lesson for PhotonMapLesson {
             "in_shadow": blocked,
         }))
     }
-    fn full_view(&self) -> Option<FullView> {
+    fn full_view_part(&self, part: &Part) -> Option<FullView> {
         let k = 8;
         let (map, _) = self.map();
-        let mut out: Vec<Fragment> = Vec::new();
+        let mut out = part.pixels();
         self.floor(&map, k, None, &mut out);
         Some(full_view_of(
             Screen::new(SIDE * k, SIDE * k),
-            &out,
+            &out.fragments,
             [0.0; 3],
             k,
         ))
+    }
+    fn full_view_refines(&self) -> bool {
+        true
     }
     fn pick(&self) -> Option<usize> {
         Some(2)

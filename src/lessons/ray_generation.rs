@@ -4,6 +4,7 @@
 use glam::DVec3;
 
 use super::params::{parse_choice, parse_num, set_xy, unknown_input};
+use super::refine::Part;
 use super::{
     chosen_pixel_handle, fixed, full_view_factor, full_view_of, line, pixel_outline, screen_field,
     step_pixel_mark, About, FullView, Lesson, ListingLine, Mark, Param, Version,
@@ -281,12 +282,15 @@ impl Lesson for RayGeneration {
         self.render(self.screen(), self.pixel, &mut trace);
         trace
     }
-    fn full_view(&self) -> Option<FullView> {
+    fn full_view_part(&self, part: &Part) -> Option<FullView> {
         let k = full_view_factor(self.screen());
         let big = Screen::new(self.screen.width * k, self.screen.height * k);
-        let mut out: Vec<Fragment> = Vec::new();
+        let mut out = part.pixels();
         self.render(big, (-1, -1), &mut out);
-        Some(full_view_of(big, &out, UNDEFINED, k))
+        Some(full_view_of(big, &out.fragments, UNDEFINED, k))
+    }
+    fn full_view_refines(&self) -> bool {
+        true
     }
     chosen_pixel_handle!(screen, clamped_pixel);
     fn marks(&self, step: &Step) -> Vec<Mark> {

@@ -5,6 +5,7 @@
 use glam::DVec3;
 
 use super::params::{parse_choice, set_xy, unknown_input};
+use super::refine::Part;
 use super::{
     chosen_pixel_handle, fixed, full_view_factor, full_view_of, line, About, FullView, Lesson,
     ListingLine, Mark, Param, Role, Version,
@@ -287,12 +288,20 @@ impl Lesson for Raytrace {
             "rays": rays,
         }))
     }
-    fn full_view(&self) -> Option<FullView> {
+    fn full_view_part(&self, part: &Part) -> Option<FullView> {
         let k = full_view_factor(Screen::new(IMAGE_W, SCREEN_H));
         let (w, h) = (IMAGE_W * k, SCREEN_H * k);
-        let mut out: Vec<Fragment> = Vec::new();
+        let mut out = part.pixels();
         self.render(w, h, None, &mut out);
-        Some(full_view_of(Screen::new(w, h), &out, [1.0, 1.0, 1.0], k))
+        Some(full_view_of(
+            Screen::new(w, h),
+            &out.fragments,
+            [1.0, 1.0, 1.0],
+            k,
+        ))
+    }
+    fn full_view_refines(&self) -> bool {
+        true
     }
     chosen_pixel_handle!(IMAGE_W, SCREEN_H, clamped_pixel);
     fn backdrop(&self) -> bool {

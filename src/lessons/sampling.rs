@@ -2,6 +2,7 @@
 //! of the ray-traced scene, with the rays spent per pixel.
 
 use super::params::{parse_choice, parse_int, parse_num, set_xy, unknown_input};
+use super::refine::Part;
 use super::{
     chosen_pixel_handle, full_view_factor, full_view_of, line, pixel_outline, step_pixel_mark,
     About, FullView, Lesson, ListingLine, Mark, Param, Role, Version,
@@ -157,6 +158,18 @@ fn heat(rays: i64, most: i64) -> [f64; 3] {
 impl Sampling {
     /// Each pixel's colour and rays spent, row-major, for a `w × h` image.
     pub fn image(&self, w: i64, h: i64) -> Vec<([f64; 3], i64)> {
+        self.image_where(w, h, |_, _| true)
+    }
+
+    /// [`Self::image`] with only the pixels `wanted` traced where each pixel is its own (one
+    /// ray, or a supersampled pixel's rays); the others are left black with no rays.
+    /// Subsampling and adaptive sampling read their neighbours, so they trace every pixel.
+    fn image_where(
+        &self,
+        w: i64,
+        h: i64,
+        wanted: impl Fn(i64, i64) -> bool,
+    ) -> Vec<([f64; 3], i64)> {
         let scene = demo_scene();
         let cam = demo_camera();
         let at = |x: f64, y: f64| sample(&scene, &cam, x, y, w, h);
@@ -206,18 +219,19 @@ impl Sampling {
             }
             "super" => {
                 for y in 0..h {
-                    for x in 0..w {
+                    for x in (0..w).filter(|&x| wanted(x, y)) {
                         img[idx(x, y)] = (average(&jittered(x, y)), n * n);
                     }
                 }
             }
             _ => {
+                let every = self.method == "adaptive";
                 for y in 0..h {
-                    for x in 0..w {
+                    for x in (0..w).filter(|&x| every || wanted(x, y)) {
                         img[idx(x, y)] = (at(x as f64, y as f64), 1);
                     }
                 }
-                if self.method == "adaptive" {
+                if every {
                     let first: Vec<[f64; 3]> = img.iter().map(|p| p.0).collect();
                     for y in 0..h {
                         for x in 0..w {
@@ -327,7 +341,7 @@ impl Sampling {
     }
 
     fn render<R: Recorder>(&self, w: i64, h: i64, heat_map: bool, rec: &mut R) {
-        let img = self.image(w, h);
+        let img = self.image_where(w, h, |x, y| rec.wants(x, y));
         let most = img.iter().map(|p| p.1).max().unwrap_or(1);
         let line = match self.method {
             "adaptive" => 3,
@@ -338,6 +352,9 @@ impl Sampling {
             for x in 0..w {
                 if rec.is_full() {
                     return;
+                }
+                if !rec.wants(x, y) {
+                    continue;
                 }
                 let (c, rays) = img[(y * w + x) as usize];
                 spent += rays;
@@ -510,15 +527,24 @@ impl Lesson for Sampling {
     fn full_view_caption(&self, factor: i64) -> String {
         format!("one ray per pixel, {factor}× finer: the reference the samplings approximate")
     }
-    fn full_view(&self) -> Option<FullView> {
+    fn full_view_part(&self, part: &Part) -> Option<FullView> {
         let k = full_view_factor(self.screen());
         let one = Self {
             method: "one",
             ..self.clone()
         };
-        let mut out: Vec<Fragment> = Vec::new();
+        let mut out = part.pixels();
         one.render(W * k, H * k, false, &mut out);
-        Some(full_view_of(Screen::new(W * k, H * k), &out, [1.0; 3], k))
+        Some(full_view_of(
+            Screen::new(W * k, H * k),
+            &out.fragments,
+            [1.0; 3],
+            k,
+        ))
+    }
+    /// The reference is one ray a pixel, each pixel its own.
+    fn full_view_refines(&self) -> bool {
+        true
     }
     chosen_pixel_handle!(W, H, clamped_pixel);
     fn backdrop(&self) -> bool {

@@ -2,6 +2,7 @@
 //! the texel looked up, filtering and mip-mapping, procedural textures and bump mapping.
 
 use super::params::{parse_choice, parse_num, parse_numbers, unknown_input};
+use super::refine::Part;
 use super::{
     fixed, full_view_factor, full_view_of, line, screen_field, step_pixel_mark, upscale_corners,
     About, FullView, Handle, Lesson, ListingLine, Mark, Param, Role, Version,
@@ -11,7 +12,7 @@ use crate::algo::texture::{
     LEVEL_TEXELS, LEVEL_WEIGHTS, NEAREST_TEXEL, SIDE,
 };
 use crate::algo::Screen;
-use crate::trace::{fmt_num, Fragment, Step, Trace, Value};
+use crate::trace::{fmt_num, Step, Trace, Value};
 
 /// The listing, in the app's words.
 pub const LISTING: [ListingLine; 5] = [
@@ -345,14 +346,23 @@ impl Lesson for Texture {
         self.corners[index][0] = to[0].clamp(-1e6, 1e6);
         self.corners[index][1] = to[1].clamp(-1e6, 1e6);
     }
-    fn full_view(&self) -> Option<FullView> {
+    fn full_view_part(&self, part: &Part) -> Option<FullView> {
         let k = full_view_factor(self.screen());
         let mut big = self.clone();
         big.screen = Screen::new(self.screen.width * k, self.screen.height * k);
         upscale_corners(big.corners.iter_mut(), k);
-        let mut out: Vec<Fragment> = Vec::new();
+        let mut out = part.pixels();
         texture(big.quad(), big.options, big.screen(), &mut out);
-        Some(full_view_of(big.screen(), &out, [1.0, 1.0, 1.0], k))
+        Some(full_view_of(
+            big.screen(),
+            &out.fragments,
+            [1.0, 1.0, 1.0],
+            k,
+        ))
+    }
+    /// Each pixel's texel depends on that pixel alone (its uv and their derivatives).
+    fn full_view_refines(&self) -> bool {
+        true
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let mut marks = vec![Mark::Polyline {

@@ -79,6 +79,10 @@ pub struct PixelstepApp {
     pub(super) yours: super::your_code::YourCode,
     /// Breakpoints, and the steps behind a clicked pixel.
     pub(super) debug: super::debugger::Debugger,
+    /// How much of a frame the full view may take to refine: a few milliseconds in the app;
+    /// tests that want each frame settled set
+    /// [`RefineBudget::Whole`](super::canvas::RefineBudget::Whole).
+    pub refine: super::canvas::RefineBudget,
 }
 
 /// How much bigger everything is in lecture mode.
@@ -129,6 +133,7 @@ impl PixelstepApp {
             zoom: Zoom::FIT,
             yours: super::your_code::YourCode::default(),
             debug: super::debugger::Debugger::default(),
+            refine: super::canvas::RefineBudget::default(),
         };
         if let Some(hash) = hash.filter(|h| !h.trim_start_matches('#').is_empty()) {
             app.open_link(hash);

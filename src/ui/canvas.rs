@@ -7,43 +7,124 @@ use super::marks::{bbox, draw_mark, label_of_mark, padded, Palette, PendingLabel
 use super::view::keeps;
 pub use super::view::{View, Zoom, MAX_POINTS_PER_PIXEL};
 use crate::labels::{leader, place, Bbox, Label, Side};
-use crate::lessons::Lesson;
+use crate::lessons::refine::Refining;
+use crate::lessons::{FullView, Lesson};
 use crate::trace::{Fragment, Step};
 
 pub use crate::algo::clip_segment;
 
-/// The lesson's full view as a texture, made again only when the lesson's inputs change.
+/// How much of a frame the full view may spend refining (see [`crate::lessons::refine`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum RefineBudget {
+    /// The whole picture in the frame that asks for it (tests that want a settled frame).
+    Whole,
+    /// Parts until this many milliseconds of the frame have passed (one part at least).
+    Millis(f64),
+    /// This many parts a frame (tests of the refining itself: the same on any machine).
+    Parts(usize),
+}
+
+impl Default for RefineBudget {
+    /// A quarter of a 60 Hz frame, beside the rest of the frame's work.
+    fn default() -> Self {
+        Self::Millis(4.0)
+    }
+}
+
+/// A full view on its way to the screen: the inputs it is for, how far it has come, and its
+/// texture.
+#[derive(Default)]
+struct Shown {
+    key: String,
+    refining: Refining,
+    texture: Option<egui::TextureHandle>,
+}
+
+/// The full view's pixels as an image for a texture.
+fn full_view_image(v: &FullView) -> egui::ColorImage {
+    let c = |x: f64| (x.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
+    let bytes: Vec<u8> = v
+        .rgb
+        .iter()
+        .flat_map(|p| [c(p[0]), c(p[1]), c(p[2]), 255])
+        .collect();
+    egui::ColorImage::from_rgba_unmultiplied([v.width, v.height], &bytes)
+}
+
+/// The lesson's full view as a texture, its size and factor, and how much of it is made
+/// (`0..=1`; under 1 it is a preview). When the lesson's inputs change the picture is made
+/// again, a part at a time within `budget` each frame, coarse parts first; until it is
+/// finished the frame asks for the next one.
 fn full_view_texture(
     ui: &Ui,
     lesson: &dyn Lesson,
-) -> Option<(egui::TextureHandle, [usize; 2], i64)> {
+    budget: RefineBudget,
+) -> Option<(egui::TextureHandle, [usize; 2], i64, f64)> {
     let key = lesson.full_view_key();
-    // One cache per canvas: side by side, each keeps its own picture.
+    // One per canvas: side by side, each keeps its own picture. (Shared, not copied each
+    // frame: the picture can be a megabyte.)
     let id = ui.scope_id().with("pixelstep-full-view");
-    type Cached = (String, Option<(egui::TextureHandle, [usize; 2], i64)>);
-    if let Some((k, cached)) = ui.data(|d| d.get_temp::<Cached>(id)) {
-        if k == key {
-            return cached;
+    let slot = ui.data_mut(|d| {
+        d.get_temp_mut_or_default::<std::sync::Arc<std::sync::Mutex<Shown>>>(id)
+            .clone()
+    });
+    let Ok(mut shown) = slot.lock() else {
+        return None;
+    };
+    if shown.key != key {
+        *shown = Shown {
+            key,
+            // The texture stays until the new picture's first part replaces its pixels.
+            texture: shown.texture.take(),
+            ..Shown::default()
+        };
+    }
+    if !shown.refining.done() {
+        let start = super::clock::seconds();
+        let mut parts = 0;
+        while shown.refining.advance(lesson) {
+            parts += 1;
+            let more = match budget {
+                RefineBudget::Whole => true,
+                RefineBudget::Millis(ms) => (super::clock::seconds() - start) * 1e3 < ms,
+                RefineBudget::Parts(n) => parts < n,
+            };
+            if !more {
+                break;
+            }
+        }
+        let shown = &mut *shown;
+        if let Some(v) = shown.refining.view() {
+            let image = full_view_image(v);
+            match &mut shown.texture {
+                // The same texture, new pixels: no new texture each frame of a drag.
+                Some(t) if t.size() == [v.width, v.height] => {
+                    t.set(image, egui::TextureOptions::LINEAR);
+                }
+                t => {
+                    *t = Some(ui.ctx().load_texture(
+                        "full view",
+                        image,
+                        egui::TextureOptions::LINEAR,
+                    ));
+                }
+            }
+        } else {
+            shown.texture = None;
+        }
+        if !shown.refining.done() {
+            ui.ctx().request_repaint();
         }
     }
-    let made = lesson.full_view().and_then(|v| {
-        if v.width == 0 || v.height == 0 || v.rgb.len() != v.width * v.height {
-            return None;
-        }
-        let c = |x: f64| (x.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
-        let bytes: Vec<u8> = v
-            .rgb
-            .iter()
-            .flat_map(|p| [c(p[0]), c(p[1]), c(p[2]), 255])
-            .collect();
-        let image = egui::ColorImage::from_rgba_unmultiplied([v.width, v.height], &bytes);
-        let texture = ui
-            .ctx()
-            .load_texture("full view", image, egui::TextureOptions::LINEAR);
-        Some((texture, [v.width, v.height], v.factor))
-    });
-    ui.data_mut(|d| d.insert_temp::<Cached>(id, (key, made.clone())));
-    made
+    match (&shown.texture, shown.refining.view()) {
+        (Some(t), Some(v)) => Some((
+            t.clone(),
+            [v.width, v.height],
+            v.factor,
+            shown.refining.progress(),
+        )),
+        _ => None,
+    }
 }
 
 /// The full view, fitted into `area` with its `caption` above.
@@ -208,6 +289,8 @@ pub struct CanvasOptions {
     /// Whether the lesson's full view (its finished picture, finer) may be shown: not beside
     /// a student's run, whose picture is only the pixels it plotted.
     pub full_view: bool,
+    /// How much of each frame the full view may spend refining.
+    pub refine: RefineBudget,
 }
 
 /// What the user did on the canvas this frame.
@@ -248,6 +331,7 @@ pub fn canvas_ui(
         asked: asked_pixel,
         flash,
         full_view,
+        refine,
     } = options;
     let screen = lesson.screen();
     // Clicks pick, answer or ask why a pixel is as it is; zoomed in, a drag on the grid, away
@@ -270,11 +354,11 @@ pub fn canvas_ui(
         + 48.0;
     let mut wants_height = natural;
     let picture = if full_view {
-        full_view_texture(ui, lesson)
+        full_view_texture(ui, lesson, refine)
     } else {
         None
     };
-    if let Some((texture, size, factor)) = picture {
+    if let Some((texture, size, factor, made)) = picture {
         // The full view on top takes up to 0.3 of the height, at most 320 points.
         wants_height = (natural / 0.7).min(natural + 320.0);
         let r = response.rect;
@@ -299,7 +383,14 @@ pub fn canvas_ui(
                 egui::pos2(r.max.x - 10.0, below.min.y),
             )
         };
-        let caption = lesson.full_view_caption(factor);
+        let mut caption = lesson.full_view_caption(factor);
+        if made < 1.0 {
+            // Said, so that nobody reads the blocks as the algorithm's.
+            caption.push_str(&format!(
+                " (preview: {:.0} % of its pixels so far)",
+                (made * 100.0).floor()
+            ));
+        }
         draw_full_view(&painter, area, &texture, size, caption, ui.visuals());
     }
     let fit = View::fit(grid_area, screen.width, screen.height, lesson.margin());

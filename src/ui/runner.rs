@@ -10,21 +10,7 @@ use crate::student::{Input, Run};
 /// stuck inside one operation.
 pub const TIMEOUT: f64 = 15.0;
 
-/// Wall-clock seconds from some fixed moment (not egui's time, which tests simulate).
-fn seconds() -> f64 {
-    #[cfg(target_arch = "wasm32")]
-    {
-        js_sys::Date::now() / 1000.0
-    }
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        static START: std::sync::OnceLock<std::time::Instant> = std::sync::OnceLock::new();
-        START
-            .get_or_init(std::time::Instant::now)
-            .elapsed()
-            .as_secs_f64()
-    }
-}
+use super::clock::seconds;
 
 /// What came back.
 #[derive(Debug)]

@@ -192,6 +192,7 @@ impl PixelstepApp {
                 asked,
                 flash,
                 full_view: true,
+                refine: self.refine,
             };
             let events = canvas_ui(ui, lesson, pixels, last, step, options);
             self.zoom = events.zoom;
@@ -362,6 +363,7 @@ impl PixelstepApp {
             asked,
             flash,
             full_view: true,
+            refine: self.refine,
         };
         let a = self.lessons[self.current].as_mut();
         // A's values of the inputs that make B differ, so both headings say what differs.
@@ -401,6 +403,7 @@ impl PixelstepApp {
             // (The flash marks the left-hand step's pixels.)
             let options = CanvasOptions {
                 full_view: !c.student,
+                refine: self.refine,
                 flash: None,
                 asked: None,
                 ..options

@@ -48,9 +48,8 @@ async function dragFirst(page) {
   await page.mouse.down();
   await frame(page);
   for (let k = 1; k <= MOVES; k++) {
-    // Back and forth a few points at a time, as a student feels for a position.
-    const s = k <= MOVES / 2 ? k : MOVES - k + 1;
-    await page.mouse.move(x + 7 * s * dx, y + 4 * s * dy);
+    // A few points a frame, as a student moves a handle across the grid.
+    await page.mouse.move(x + 6 * k * dx, y + 4 * k * dy);
     await frame(page);
   }
   await page.mouse.up();
