@@ -12,6 +12,7 @@ import path from 'node:path';
 import { execFileSync } from 'node:child_process';
 import { fileURLToPath } from 'node:url';
 import { chromium } from './e2e/node_modules/playwright-core/index.mjs';
+import { firstFrame } from './e2e/harness.mjs';
 
 const HERE = path.dirname(fileURLToPath(import.meta.url));
 const ROOT = path.resolve(process.env.PIXELSTEP_ROOT || path.join(HERE, '..'));
@@ -94,15 +95,8 @@ async function main() {
       const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
       const page = await context.newPage();
       await page.goto(`${base}/#lesson=dda-line`, { waitUntil: 'commit' });
-      // The first full frame writes the view's hash (with its step); time it from navigation.
-      const ms = await page.evaluate(
-        () =>
-          new Promise((resolve) => {
-            const done = () => location.hash.includes('step=') && !document.getElementById('pixelstep_status');
-            const poll = () => (done() ? resolve(performance.now()) : requestAnimationFrame(poll));
-            poll();
-          }),
-      );
+      const ms = await firstFrame(page);
+      if (ms === null) throw new Error('the app drew no first frame within a minute');
       times.push(ms);
       await context.close();
     }

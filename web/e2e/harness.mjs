@@ -63,6 +63,21 @@ export const appStarted = () => {
   );
 };
 
+// Milliseconds from navigation to the app's first full frame (the one that writes the view's
+// hash with its step), in headless Chromium (web/budgets.mjs, web/e2e/speed.mjs); null when no
+// such frame comes within READY_TIMEOUT_MS (the check that the app starts then says why).
+export const firstFrame = (page) =>
+  page.evaluate(
+    (timeout) =>
+      new Promise((resolve) => {
+        const done = () => location.hash.includes('step=') && !document.getElementById('pixelstep_status');
+        const poll = () =>
+          done() ? resolve(performance.now()) : performance.now() > timeout ? resolve(null) : requestAnimationFrame(poll);
+        poll();
+      }),
+    READY_TIMEOUT_MS,
+  );
+
 /** How long the app may take to start (the wasm compiled, the first frame drawn). */
 export const READY_TIMEOUT_MS = 60_000;
 

@@ -1,8 +1,9 @@
 // Interactive speed in every lesson (issue 20), in headless Chromium: egui's CPU time per frame
 // (eframe's own measure: the app's logic, tessellation and painting) while a student drags the
 // lesson's first handle at its last step, and while they step with the arrow keys, at the
-// default inputs and (where the lesson takes a screen size) on a 512 × 512 screen. Prints a
-// table: median and worst of each. Figures, not pass/fail on time: these machines are shared.
+// default inputs and (where the lesson takes a screen size) on a 512 × 512 screen, and the time
+// from navigation to the lesson's first frame. Prints a table: median and worst of each.
+// Figures, not pass/fail on time: these machines are shared.
 // The checks are that each lesson opens, that the drag moved its input and that frames were
 // measured.
 //
@@ -12,7 +13,7 @@
 // Last line: "speed: N passed, M failed"; exit code 1 when M > 0.
 
 import { chromium } from 'playwright-core';
-import { CHROMIUM, CHROMIUM_ARGS, LESSONS, check, checkProblems, inputsOf, run, serveDist, waitReady, watch } from './harness.mjs';
+import { CHROMIUM, CHROMIUM_ARGS, LESSONS, check, checkProblems, firstFrame, inputsOf, run, serveDist, waitReady, watch } from './harness.mjs';
 
 const MOVES = 12;
 const STEPS = 12;
@@ -70,18 +71,21 @@ async function stepAround(page) {
   return frameTimes(page);
 }
 
-async function measure(context, base, id, extra, rows, label) {
+// Each lesson in a fresh browser context, so its first frame is timed with nothing cached.
+async function measure(browser, base, id, extra, rows, label) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
   const page = await context.newPage();
   const problems = watch(page, `${label}`);
   try {
-    await page.goto(`${base}/#lesson=${id}${extra}`, { waitUntil: 'load' });
+    await page.goto(`${base}/#lesson=${id}${extra}`, { waitUntil: 'commit' });
+    const first = await firstFrame(page);
     if (!(await check(`${label}: opens`, () => waitReady(page, problems)))) return;
     // A lesson of a fixed size leaves the size out of its link: nothing more to measure.
     if (extra.includes('width=') && !(await page.evaluate(() => /[#&]width=512(&|$)/.test(location.hash)))) return;
     await page.locator('#pixelstep_canvas').focus();
     await page.keyboard.press('End');
     await page.waitForFunction(() => !/[#&]step=0(&|$)/.test(location.hash), null, { timeout: KEY_TIMEOUT_MS }).catch(() => {});
-    const row = { label };
+    const row = { label, first };
     await check(`${label}: a drag of its first handle moves an input; its frames are measured`, async () => {
       const before = await inputsOf(page);
       const times = await dragFirst(page);
@@ -101,7 +105,7 @@ async function measure(context, base, id, extra, rows, label) {
     rows.push(row);
     checkProblems(label, problems);
   } finally {
-    await page.close();
+    await context.close();
   }
 }
 
@@ -115,23 +119,24 @@ async function main() {
   const t0 = Date.now();
   const rows = [];
   try {
-    const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
     for (const id of lessons) {
-      await measure(context, base, id, '', rows, id);
+      await measure(browser, base, id, '', rows, id);
     }
     // The largest screen a resizable lesson takes (the others ignore the size and say so in
     // their message, which is not a failure here).
     for (const id of lessons) {
-      await measure(context, base, id, '&width=512&height=512', rows, `${id} 512x512`);
+      await measure(browser, base, id, '&width=512&height=512', rows, `${id} 512x512`);
     }
   } finally {
     await browser.close();
     server.close();
   }
-  console.log('speed: egui CPU ms per frame in headless Chromium (median, worst)');
-  console.log(`speed: ${'lesson'.padEnd(34)} ${'drag'.padStart(13)} ${'step'.padStart(13)}`);
+  console.log('speed: egui CPU ms per frame in headless Chromium (median, worst), and ms from navigation to the first frame');
+  console.log(`speed: ${'lesson'.padEnd(34)} ${'drag'.padStart(13)} ${'step'.padStart(13)} ${'first'.padStart(6)}`);
   for (const r of rows) {
-    console.log(`speed: ${r.label.padEnd(34)} ${r.drag === null ? '   (no handle)' : fmt(r.drag)} ${fmt(r.step)}`);
+    console.log(
+      `speed: ${r.label.padEnd(34)} ${r.drag === null ? '   (no handle)' : fmt(r.drag)} ${fmt(r.step)} ${(r.first === null ? '–' : r.first.toFixed(0)).padStart(6)}`,
+    );
   }
   console.log(`speed: ${((Date.now() - t0) / 1000).toFixed(1)} s in the browser`);
 }
