@@ -53,6 +53,44 @@ fn every_lesson_round_trips_through_its_link() {
     }
 }
 
+/// The canvas keeps a lesson's marks until its inputs or the step change (`marks_of` in
+/// src/ui/canvas.rs): that is right only if the marks depend on nothing else. A lesson made
+/// again from its link draws the same marks at every step.
+#[test]
+fn a_lesson_made_again_from_its_inputs_draws_the_same_marks() {
+    let mut cases = moved_lessons();
+    for l in lessons::all() {
+        for seed in [3, 40] {
+            let mut l = lessons::by_id(l.id()).expect("registered");
+            l.practise(seed);
+            cases.push(l);
+        }
+    }
+    for lesson in cases {
+        let id = lesson.id();
+        let mut again = lessons::by_id(id).expect("registered");
+        let link = permalink::parse(&permalink::format(lesson.as_ref(), 0));
+        let refused = permalink::apply_params(&link, again.as_mut());
+        assert!(refused.is_empty(), "{id}: {refused:?}");
+        assert_eq!(
+            format!("{:?}", again.params()),
+            format!("{:?}", lesson.params()),
+            "{id}: the link holds its inputs exactly"
+        );
+        let (a, b) = (lesson.trace(), again.trace());
+        assert_eq!(a.len(), b.len(), "{id}");
+        // Every step of a short trace; a long one's at a stride, and its last.
+        let stride = (a.len() / 200).max(1);
+        for k in (0..a.len()).step_by(stride).chain([a.len() - 1]) {
+            assert_eq!(
+                lesson.marks(&a.steps[k]),
+                again.marks(&b.steps[k]),
+                "{id} step {k}"
+            );
+        }
+    }
+}
+
 #[test]
 fn a_link_without_view_fields_resets_them() {
     let mut app = PixelstepApp::new(Some("lesson=circle&theme=light&snap=1&embed=1"));

@@ -7,6 +7,7 @@ use super::marks::{bbox, draw_mark, label_of_mark, padded, Palette, PendingLabel
 use super::view::keeps;
 pub use super::view::{View, Zoom, MAX_POINTS_PER_PIXEL};
 use crate::labels::{leader, place, Bbox, Label, Side};
+use crate::lessons::marks::Mark;
 use crate::lessons::refine::Refining;
 use crate::lessons::{FullView, Lesson};
 use crate::trace::{Fragment, Step};
@@ -125,6 +126,25 @@ fn full_view_texture(
         )),
         _ => None,
     }
+}
+
+/// The lesson's marks at `step`, made again only when its inputs or the step change: some
+/// lessons' marks trace rays (`global-illumination`'s reference estimate is 4096 of them),
+/// which every frame would pay for though nothing moved. A lesson's marks depend on its inputs
+/// and the step alone (`tests/permalink.rs` checks this for every lesson).
+fn marks_of(ui: &Ui, lesson: &dyn Lesson, step: &Step) -> std::sync::Arc<Vec<Mark>> {
+    type Memo = Option<(String, std::sync::Arc<Vec<Mark>>)>;
+    let key = format!("{}{:?}{step:?}", lesson.id(), lesson.params());
+    // One per canvas, as the full view's.
+    let id = ui.scope_id().with("pixelstep-marks");
+    if let Some(Some((k, marks))) = ui.data(|d| d.get_temp::<Memo>(id)) {
+        if k == key {
+            return marks;
+        }
+    }
+    let marks = std::sync::Arc::new(lesson.marks(step));
+    ui.data_mut(|d| d.insert_temp::<Memo>(id, Some((key, marks.clone()))));
+    marks
 }
 
 /// The full view, fitted into `area` with its `caption` above.
@@ -615,13 +635,13 @@ pub fn canvas_ui(
     let wide = (view.scale * 0.08).clamp(2.0, 4.0) * thick;
     let mut mark_labels: Vec<PendingLabel> = Vec::new();
     if let Some(step) = step {
-        for mark in lesson.marks(step) {
-            draw_mark(&clipped, &view, &pal, wide, &mark);
+        for mark in marks_of(ui, lesson, step).iter() {
+            draw_mark(&clipped, &view, &pal, wide, mark);
             label_of_mark(
                 &clipped,
                 &view,
                 &pal,
-                &mark,
+                mark,
                 &mut mark_labels,
                 &mut obstacles,
             );
