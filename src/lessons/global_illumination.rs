@@ -97,6 +97,10 @@ const REFERENCE_RAYS: usize = 4096;
 /// The full view is this much finer than the grid.
 const FULL_VIEW_FACTOR: i64 = 4;
 
+/// The chosen pixel's point, its secondary rays and the reference estimate of its indirect
+/// light (none when the pixel sees nothing).
+type ChosenRays = Option<(Surface, Vec<Sample>, Option<f64>)>;
+
 /// The global-illumination lesson.
 #[derive(Clone, Debug, PartialEq)]
 pub struct GlobalIllumination {
@@ -201,21 +205,30 @@ impl GlobalIllumination {
         thread_local! {
             static GRID: std::cell::RefCell<Made> = const { std::cell::RefCell::new(None) };
         }
-        let inputs = (self.count(), self.settings());
-        GRID.with_borrow_mut(|made| {
-            if let Some((k, colours)) = made {
-                if *k == inputs {
-                    return colours.clone();
-                }
-            }
-            let colours: std::rc::Rc<Vec<[f64; 3]>> = std::rc::Rc::new(
+        super::remembered(&GRID, (self.count(), self.settings()), || {
+            std::rc::Rc::new(
                 (0..H)
                     .flat_map(|py| (0..W).map(move |px| (px, py)))
                     .map(|(px, py)| self.colour(scene, px, py, W, H))
                     .collect(),
-            );
-            *made = Some((inputs, colours.clone()));
-            colours
+            )
+        })
+    }
+
+    /// The chosen pixel's point, its secondary rays and the reference estimate, kept for the
+    /// inputs they were made for: the marks need them at every step (the reference alone is
+    /// [`REFERENCE_RAYS`] rays), and they do not change from one step to the next.
+    fn chosen_for_marks(&self, scene: &Scene) -> std::rc::Rc<ChosenRays> {
+        type Made = Option<(((i64, i64), usize, Settings), std::rc::Rc<ChosenRays>)>;
+        thread_local! {
+            static CHOSEN: std::cell::RefCell<Made> = const { std::cell::RefCell::new(None) };
+        }
+        let inputs = (self.pixel, self.count(), self.settings());
+        super::remembered(&CHOSEN, inputs, || {
+            std::rc::Rc::new(self.chosen(scene).map(|(s, all)| {
+                let reference = self.reference(scene, &s);
+                (s, all, reference)
+            }))
         })
     }
 
@@ -623,7 +636,8 @@ impl Lesson for GlobalIllumination {
             Mark::label([DISC[0] - 0.2, DISC[1] + DISC_R + 0.6], "b".into()),
         ]);
         let scene = room_scene();
-        let Some((s, all)) = self.chosen(&scene) else {
+        let chosen = self.chosen_for_marks(&scene);
+        let Some((_, all, reference)) = chosen.as_ref() else {
             return marks;
         };
         // Which sample the step is at: all of them once past the loop.
@@ -680,8 +694,7 @@ impl Lesson for GlobalIllumination {
                 marks.push(Mark::point(l, "light", Role::Boundary));
             }
         }
-        let reference = self.reference(&scene, &s);
-        marks.extend(self.plot_marks(&running(&all), upto, reference));
+        marks.extend(self.plot_marks(&running(all), upto, *reference));
         marks
     }
 }

@@ -70,6 +70,26 @@ pub struct FullView {
     pub factor: i64,
 }
 
+/// What `make` returns for `key`, made once and kept in `cell` (a thread-local slot of the
+/// caller's) until a call with another key: for work that depends on a few of a lesson's
+/// inputs and not on the step or the frame (a grid of ray-traced colours, a reference
+/// estimate), which the app would otherwise do again on every step or drag of another input.
+pub fn remembered<K: PartialEq, V: Clone>(
+    cell: &'static std::thread::LocalKey<std::cell::RefCell<Option<(K, V)>>>,
+    key: K,
+    make: impl FnOnce() -> V,
+) -> V {
+    if let Some(v) = cell.with_borrow(|made| match made {
+        Some((k, v)) if *k == key => Some(v.clone()),
+        _ => None,
+    }) {
+        return v;
+    }
+    let v = make();
+    cell.with_borrow_mut(|made| *made = Some((key, v.clone())));
+    v
+}
+
 /// Every pixel of a `w × h` image, row by row from the bottom, but `skip` (the chosen pixel,
 /// whose steps came first) and those the recorder does not [want](crate::trace::Recorder::wants): `each` is
 /// called with the recorder and the pixel until the recorder is full.

@@ -153,9 +153,27 @@ impl PhotonMapLesson {
         self.radius.parse().unwrap_or(0.2)
     }
 
-    fn map(&self) -> (PhotonMap, Vec<Flight>) {
-        let (photons, flights) = shoot(&self.setup(), self.photons as usize, self.seed);
-        (PhotonMap::new(photons, self.r()), flights)
+    /// The photons shot and their map, kept for the inputs they were made for: the trace, each
+    /// part of the full view and the marks at every step need them, and none of those changes
+    /// them (nor does the chosen pixel or what the floor shows).
+    fn map(&self) -> std::rc::Rc<(PhotonMap, Vec<Flight>)> {
+        type Inputs = ([f64; 2], [f64; 2], &'static str, &'static str, i64, i64);
+        type Made = Option<(Inputs, std::rc::Rc<(PhotonMap, Vec<Flight>)>)>;
+        thread_local! {
+            static MAP: std::cell::RefCell<Made> = const { std::cell::RefCell::new(None) };
+        }
+        let inputs = (
+            self.light,
+            self.centre,
+            self.ior,
+            self.radius,
+            self.photons,
+            self.seed,
+        );
+        super::remembered(&MAP, inputs, || {
+            let (photons, flights) = shoot(&self.setup(), self.photons as usize, self.seed);
+            std::rc::Rc::new((PhotonMap::new(photons, self.r()), flights))
+        })
     }
 
     /// A floor point's caustic and direct irradiance, whether it is in shadow, and the
@@ -458,16 +476,18 @@ impl Lesson for PhotonMapLesson {
         SIDE
     }
     fn record(&self, mut trace: Trace) -> Trace {
-        let (map, flights) = self.map();
-        self.photon_steps(&flights, &mut trace);
-        self.gather_steps(&map, &mut trace);
-        self.floor(&map, 1, Some(self.pixel), &mut trace);
+        let made = self.map();
+        let (map, flights) = &*made;
+        self.photon_steps(flights, &mut trace);
+        self.gather_steps(map, &mut trace);
+        self.floor(map, 1, Some(self.pixel), &mut trace);
         trace
     }
     fn result(&self) -> Option<serde_json::Value> {
-        let (map, flights) = self.map();
+        let made = self.map();
+        let (map, flights) = &*made;
         let at = floor_at(self.pixel.0, self.pixel.1, 1);
-        let (caustic, dir, blocked, _) = self.shade(&map, at);
+        let (caustic, dir, blocked, _) = self.shade(map, at);
         Some(serde_json::json!({
             "photons_shot": flights.len(),
             "photons_stored": map.photons().len(),
@@ -481,9 +501,9 @@ impl Lesson for PhotonMapLesson {
     }
     fn full_view_part(&self, part: &Part) -> Option<FullView> {
         let k = 8;
-        let (map, _) = self.map();
+        let made = self.map();
         let mut out = part.pixels();
-        self.floor(&map, k, None, &mut out);
+        self.floor(&made.0, k, None, &mut out);
         Some(full_view_of(
             Screen::new(SIDE * k, SIDE * k),
             &out.fragments,
@@ -570,7 +590,8 @@ impl Lesson for PhotonMapLesson {
             Mark::label([SIDE_X0, SIDE as f64 - 1.0], "side view (x →, y ↑)".into()),
             Mark::label([SIDE_X0 + 0.3, 0.6], "floor".into()),
         ];
-        let (map, flights) = self.map();
+        let made = self.map();
+        let (map, flights) = &*made;
         let shot = self.shot_at(step).min(flights.len());
         for f in &flights[..shot] {
             if let Some(at) = f.landed {
