@@ -9,7 +9,7 @@ pub use super::view::{View, Zoom, MAX_POINTS_PER_PIXEL};
 use crate::labels::{leader, place, Bbox, Label, Side};
 use crate::lessons::marks::Mark;
 use crate::lessons::refine::Refining;
-use crate::lessons::{FullView, Lesson};
+use crate::lessons::{FullView, Lesson, Param};
 use crate::trace::{Fragment, Step};
 
 pub use crate::algo::clip_segment;
@@ -133,17 +133,19 @@ fn full_view_texture(
 /// which every frame would pay for though nothing moved. A lesson's marks depend on its inputs
 /// and the step alone (`tests/permalink.rs` checks this for every lesson).
 fn marks_of(ui: &Ui, lesson: &dyn Lesson, step: &Step) -> std::sync::Arc<Vec<Mark>> {
-    type Memo = Option<(String, std::sync::Arc<Vec<Mark>>)>;
-    let key = format!("{}{:?}{step:?}", lesson.id(), lesson.params());
+    type Memo = Option<(&'static str, Vec<Param>, Step, std::sync::Arc<Vec<Mark>>)>;
+    let (id, params) = (lesson.id(), lesson.params());
     // One per canvas, as the full view's.
-    let id = ui.scope_id().with("pixelstep-marks");
-    if let Some(Some((k, marks))) = ui.data(|d| d.get_temp::<Memo>(id)) {
-        if k == key {
+    let slot = ui.scope_id().with("pixelstep-marks");
+    let kept = ui.data(|d| d.get_temp::<Memo>(slot)).flatten();
+    if let Some((i, p, s, marks)) = kept {
+        // (A NaN among the values is never equal to itself: such marks are made each frame.)
+        if i == id && p == params && s == *step {
             return marks;
         }
     }
     let marks = std::sync::Arc::new(lesson.marks(step));
-    ui.data_mut(|d| d.insert_temp::<Memo>(id, Some((key, marks.clone()))));
+    ui.data_mut(|d| d.insert_temp::<Memo>(slot, Some((id, params, step.clone(), marks.clone()))));
     marks
 }
 
