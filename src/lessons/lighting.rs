@@ -246,10 +246,11 @@ impl Lighting {
             Specular::CookTorrance { .. } => 12,
         };
         let one = |px: i64, py: i64, n: DVec3, rec: &mut R, detailed: bool| {
-            let g = Geometry::new(n, self.l(), DVec3::Z);
             let (la, ld, ls, colour) = self.terms(n);
-            let mut v: Vec<Var> = vec![("pixel", Value::Pixel(px, py)), ("n", Value::dvec3(n))];
+            let head: [Var; 2] = [("pixel", Value::Pixel(px, py)), ("n", Value::dvec3(n))];
             if detailed {
+                let g = Geometry::new(n, self.l(), DVec3::Z);
+                let mut v: Vec<Var> = head.to_vec();
                 v.push(("l", Value::dvec3(g.l)));
                 v.push(("e", Value::dvec3(g.e)));
                 rec.step(1, || v.clone());
@@ -282,14 +283,23 @@ impl Lighting {
                 if specular_line != 0 {
                     rec.step(specular_line, || v.clone());
                 }
+                v.push(("colour", Value::rgb(colour)));
+                // The step first: a pixel belongs to the step before it (the line that writes it).
+                rec.step(13, || v);
             } else {
-                v.push(("la", Value::Num(la)));
-                v.push(("ld", Value::Num(ld)));
-                v.push(("ls", Value::Num(ls)));
+                // Its variables made only if the recorder keeps them: most of a large screen's
+                // pixels are outside the app's window, and each drag records them all again.
+                rec.step(14, || {
+                    let mut v = head.to_vec();
+                    v.extend([
+                        ("la", Value::Num(la)),
+                        ("ld", Value::Num(ld)),
+                        ("ls", Value::Num(ls)),
+                        ("colour", Value::rgb(colour)),
+                    ]);
+                    v
+                });
             }
-            v.push(("colour", Value::rgb(colour)));
-            // The step first: a pixel belongs to the step before it (the line that writes it).
-            rec.step(if detailed { 13 } else { 14 }, || v.clone());
             rec.plot(Fragment {
                 x: px,
                 y: py,

@@ -129,52 +129,59 @@ impl RayGeneration {
         let (w, h) = (screen.width, screen.height);
         let pixel_at = |px: i64, py: i64, rec: &mut R, detail: bool| {
             let [x, y] = Camera::ndc(px, py, w, h);
-            let mut v: Vec<Var> = vec![
-                ("pixel", Value::Pixel(px, py)),
-                ("x (times W/H)", Value::Num(x)),
-                ("y", Value::Num(y)),
-            ];
-            if detail {
-                let mut head = vec![
-                    ("e", Value::dvec3(cam.eye)),
-                    ("f", Value::dvec3(cam.f)),
-                    ("u", Value::dvec3(cam.u)),
-                    ("r", Value::dvec3(cam.r)),
-                    ("θ (half the field of view)", Value::Num(self.theta)),
-                ];
-                head.append(&mut v);
-                v = head;
-                rec.step(1, || v.clone());
-            }
             let d = cam.direction(self.projection, x, y);
-            let colour = match d {
-                None => {
-                    v.push(("d", Value::Text("undefined: x² + y² > 1")));
-                    if detail {
-                        rec.step(3, || v.clone());
-                    }
-                    UNDEFINED
+            let shaded = d.map(|d| {
+                shade(Ray {
+                    origin: cam.eye,
+                    dir: d.normalize(),
+                })
+            });
+            let colour = shaded.as_ref().map_or(UNDEFINED, |s| s.rgb);
+            // The pixel's variables, up to d or on to what its ray hit: made only for a
+            // recorder that keeps them (most of a large screen's pixels are outside the
+            // app's window, and each drag records them all again).
+            let vars = |upto_d: bool, hit: bool| -> Vec<Var> {
+                let mut v: Vec<Var> = vec![
+                    ("pixel", Value::Pixel(px, py)),
+                    ("x (times W/H)", Value::Num(x)),
+                    ("y", Value::Num(y)),
+                ];
+                if upto_d {
+                    v.push(match d {
+                        None => ("d", Value::Text("undefined: x² + y² > 1")),
+                        Some(d) => ("d", Value::dvec3(d)),
+                    });
                 }
-                Some(d) => {
-                    v.push(("d", Value::dvec3(d)));
-                    if detail {
-                        rec.step(2, || v.clone());
-                        rec.step(3, || v.clone());
-                    }
-                    let ray = Ray {
-                        origin: cam.eye,
-                        dir: d.normalize(),
-                    };
-                    let s = shade(ray);
+                if let (true, Some(s)) = (hit, &shaded) {
                     v.push(("hit", Value::Text(s.object)));
                     v.push(("t", Value::Num(s.t)));
-                    if detail {
-                        rec.step(4, || v.clone());
-                    }
-                    s.rgb
                 }
+                v
             };
-            rec.step(if detail { 5 } else { 6 }, || v.clone());
+            if detail {
+                let with_camera = |v: Vec<Var>| -> Vec<Var> {
+                    let mut all = vec![
+                        ("e", Value::dvec3(cam.eye)),
+                        ("f", Value::dvec3(cam.f)),
+                        ("u", Value::dvec3(cam.u)),
+                        ("r", Value::dvec3(cam.r)),
+                        ("θ (half the field of view)", Value::Num(self.theta)),
+                    ];
+                    all.extend(v);
+                    all
+                };
+                rec.step(1, || with_camera(vars(false, false)));
+                if d.is_some() {
+                    rec.step(2, || with_camera(vars(true, false)));
+                    rec.step(3, || with_camera(vars(true, false)));
+                    rec.step(4, || with_camera(vars(true, true)));
+                } else {
+                    rec.step(3, || with_camera(vars(true, false)));
+                }
+                rec.step(5, || with_camera(vars(true, true)));
+            } else {
+                rec.step(6, || vars(true, true));
+            }
             rec.plot(Fragment {
                 x: px,
                 y: py,
