@@ -159,18 +159,21 @@ fn draw_full_view(
     visuals: &egui::Visuals,
 ) {
     let (w, h) = (size[0] as f32, size[1] as f32);
-    let scale = (area.width() / w).min((area.height() - 20.0) / h).max(0.05);
-    let rect = Rect::from_min_size(
-        area.min + Vec2::new(0.0, 20.0),
-        Vec2::new(w * scale, h * scale),
-    );
-    painter.text(
-        area.min,
-        Align2::LEFT_TOP,
+    // Wrapped to the area: on a phone the caption is wider than the screen, and its end (the
+    // preview's share made so far) must not be cut off.
+    let caption = painter.layout(
         caption,
         FontId::proportional(13.0),
         visuals.text_color(),
+        area.width().max(40.0),
     );
+    let top = caption.size().y + 4.0;
+    let scale = (area.width() / w).min((area.height() - top) / h).max(0.05);
+    let rect = Rect::from_min_size(
+        area.min + Vec2::new(0.0, top),
+        Vec2::new(w * scale, h * scale),
+    );
+    painter.galley(area.min, caption, visuals.text_color());
     painter.image(
         texture.id(),
         rect,
