@@ -49,8 +49,8 @@ KEY_S = 10
 VIEWPORT = (1280, 800)
 RIGHTS = 3
 
-# Every lesson id, as in e2e.mjs's LESSONS (checked below against it, and against
-# `pixelstep list` when a built binary is at hand).
+# Every lesson id, as in the browser tests' LESSONS (harness.mjs; checked below against it,
+# and against `pixelstep list` when a built binary is at hand).
 LESSONS = [
     "ndc", "dda-line", "grid-walk", "aa-line", "triangle-fill", "polygon-fill", "perspective",
     "forward-diff", "implicit-curve", "bresenham", "circle", "zbuffer", "gouraud-phong", "texture",
@@ -219,11 +219,12 @@ def sampled_colours(png, every=8):
 
 
 # ---- the lesson list -----------------------------------------------------------------------------
-def lessons_of_e2e():
-    text = (HERE / "e2e.mjs").read_text(encoding="utf-8")
-    m = re.search(r"const LESSONS = \[(.*?)\];", text, re.S)
+def lessons_of_harness():
+    """The lesson list the Chromium tests share (harness.mjs's LESSONS)."""
+    text = (HERE / "harness.mjs").read_text(encoding="utf-8")
+    m = re.search(r"export const LESSONS = \[(.*?)\];", text, re.S)
     if not m:
-        raise ValueError("no `const LESSONS = [...]` in e2e.mjs")
+        raise ValueError("no `export const LESSONS = [...]` in harness.mjs")
     return re.findall(r"'([^']+)'", m.group(1))
 
 
@@ -584,8 +585,8 @@ def main():
         return
     SHOTS.mkdir(parents=True, exist_ok=True)
 
-    check("lessons: the list is e2e.mjs's LESSONS",
-          lambda: (lessons_of_e2e() == LESSONS) or f"e2e.mjs has {lessons_of_e2e()}")
+    check("lessons: the list is harness.mjs's LESSONS",
+          lambda: (lessons_of_harness() == LESSONS) or f"harness.mjs has {lessons_of_harness()}")
     try:
         built = lessons_of_binary()
     except Exception as e:  # noqa: BLE001
