@@ -187,7 +187,57 @@ pub fn shoot(s: &Setup, n: usize, seed: i64) -> (Vec<Photon>, Vec<Flight>) {
 pub struct PhotonMap {
     photons: Vec<Photon>,
     cell: f64,
-    bins: std::collections::HashMap<(i64, i64), Vec<usize>>,
+    bins: Bins,
+}
+
+/// The photons' indices by cell.
+type Bins = std::collections::HashMap<(i64, i64), Vec<usize>, CellHash>;
+
+/// A hash for cell coordinates, quicker than the standard one (which resists inputs built to
+/// collide, of no concern here: a gather looks up many cells per pixel). Only looked up, never
+/// iterated, so the order it gives the map changes nothing.
+type CellHash = std::hash::BuildHasherDefault<CellHasher>;
+
+/// A multiply-rotate hash of whole words (as Firefox's and rustc's).
+#[derive(Default)]
+pub struct CellHasher(u64);
+
+impl std::hash::Hasher for CellHasher {
+    fn write(&mut self, bytes: &[u8]) {
+        for &b in bytes {
+            self.write_u64(u64::from(b));
+        }
+    }
+
+    fn write_u64(&mut self, n: u64) {
+        self.0 = (self.0.rotate_left(5) ^ n).wrapping_mul(0x51_7c_c1_b7_27_22_0a_95);
+    }
+
+    fn write_i64(&mut self, n: i64) {
+        self.write_u64(n as u64);
+    }
+
+    fn finish(&self) -> u64 {
+        self.0
+    }
+}
+
+/// Whether `(dx, dz)` is within `r` of the origin, exactly as `dx.hypot(dz) <= r` says, but
+/// mostly without the (slow) `hypot`: `r2` is `r * r`, and the squares decide wherever they
+/// are clearly apart, far beyond their rounding. Near the circle, and where squares could
+/// overflow or lose precision, `hypot` decides.
+fn inside(dx: f64, dz: f64, r: f64, r2: f64) -> bool {
+    const CLEAR: f64 = 1e-9;
+    if r2.is_normal() && r2 > 1e-290 {
+        let d2 = dx * dx + dz * dz;
+        if d2 < r2 * (1.0 - CLEAR) {
+            return true;
+        }
+        if d2 > r2 * (1.0 + CLEAR) {
+            return false;
+        }
+    }
+    dx.hypot(dz) <= r
 }
 
 impl PhotonMap {
@@ -198,8 +248,7 @@ impl PhotonMap {
         } else {
             1.0
         };
-        let mut bins: std::collections::HashMap<(i64, i64), Vec<usize>> =
-            std::collections::HashMap::new();
+        let mut bins = Bins::default();
         for (k, p) in photons.iter().enumerate() {
             bins.entry(Self::bin(p.at, cell)).or_default().push(k);
         }
@@ -222,36 +271,41 @@ impl PhotonMap {
     /// The photons within `r` of floor point `at` (`x`, `z`).
     pub fn within(&self, at: [f64; 2], r: f64) -> Vec<Photon> {
         let mut out = Vec::new();
+        self.each_within(at, r, |p| out.push(p));
+        out
+    }
+
+    /// Calls `f` with each photon within `r` of floor point `at`, in the order [`Self::within`]
+    /// lists them.
+    fn each_within(&self, at: [f64; 2], r: f64, mut f: impl FnMut(Photon)) {
         if !(r > 0.0 && r.is_finite() && at[0].is_finite() && at[1].is_finite()) {
-            return out;
+            return;
         }
+        let r2 = r * r;
+        let near = |p: &Photon| inside(p.at[0] - at[0], p.at[1] - at[1], r, r2);
         let reach = (r / self.cell).ceil() as i64;
         let (bx, bz) = Self::bin(at, self.cell);
         if reach > 64 {
             // A radius far bigger than the cells: look at every photon.
-            return self
-                .photons
-                .iter()
-                .filter(|p| (p.at[0] - at[0]).hypot(p.at[1] - at[1]) <= r)
-                .copied()
-                .collect();
+            self.photons.iter().filter(|p| near(p)).for_each(|&p| f(p));
+            return;
         }
         for i in bx - reach..=bx + reach {
             for j in bz - reach..=bz + reach {
                 for &k in self.bins.get(&(i, j)).map_or(&[][..], |v| v.as_slice()) {
                     let p = self.photons[k];
-                    if (p.at[0] - at[0]).hypot(p.at[1] - at[1]) <= r {
-                        out.push(p);
+                    if near(&p) {
+                        f(p);
                     }
                 }
             }
         }
-        out
     }
 
     /// The irradiance the photons within `r` of `at` estimate: `Σ Φ / (π r²)`.
     pub fn irradiance(&self, at: [f64; 2], r: f64) -> f64 {
-        let sum: f64 = self.within(at, r).iter().map(|p| p.power).sum();
+        let mut sum = 0.0;
+        self.each_within(at, r, |p| sum += p.power);
         sum / (std::f64::consts::PI * r * r)
     }
 }
@@ -278,6 +332,53 @@ pub fn direct(s: &Setup, at: [f64; 2]) -> (f64, bool) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_quick_test_of_distance_agrees_with_hypot() {
+        let h = |k: i64, c: i64| super::super::hash01(k, c, 7, 3);
+        let mut near_circle = 0;
+        for k in 0..200_000 {
+            // Radii across the scales a gather can be given, points anywhere from well inside
+            // to well outside, and many on the circle itself, within a few units in the last
+            // place.
+            let r = 10f64.powf(h(k, 0) * 600.0 - 300.0);
+            let angle = h(k, 1) * std::f64::consts::TAU;
+            let scale = if k % 2 == 0 {
+                1.0 + (h(k, 2) - 0.5) * 1e-15
+            } else {
+                h(k, 2) * 2.0
+            };
+            let (dx, dz) = (r * scale * angle.cos(), r * scale * angle.sin());
+            let r2 = r * r;
+            near_circle += usize::from((dx.hypot(dz) / r - 1.0).abs() < 1e-12);
+            assert_eq!(
+                inside(dx, dz, r, r2),
+                dx.hypot(dz) <= r,
+                "({dx}, {dz}) r {r}"
+            );
+        }
+        assert!(near_circle > 50_000, "{near_circle} points near the circle");
+        // No photon near: no light, and a plain 0 (a sum of nothing had printed as -0 in
+        // the trace and the result).
+        let map = PhotonMap::new(vec![], 0.2);
+        assert_eq!(map.irradiance([0.0, 0.0], 0.2).to_bits(), 0f64.to_bits());
+        for (dx, dz, r) in [
+            (0.0, 0.0, f64::MIN_POSITIVE),
+            (1e-310, 0.0, 2e-310),
+            (3e-310, 0.0, 2e-310),
+            (1e200, 1e200, 1e300),
+            (1e300, 1e300, 1e300),
+            (f64::MAX, f64::MAX, f64::MAX),
+            (3.0, 4.0, 5.0),
+            (3.0, 4.0, 5.0 - 1e-15),
+        ] {
+            assert_eq!(
+                inside(dx, dz, r, r * r),
+                dx.hypot(dz) <= r,
+                "({dx}, {dz}) r {r}"
+            );
+        }
+    }
 
     fn setup(ior: f64) -> Setup {
         Setup {
