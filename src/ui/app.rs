@@ -757,6 +757,7 @@ impl PixelstepApp {
 
 impl eframe::App for PixelstepApp {
     fn ui(&mut self, ui: &mut Ui, frame: &mut eframe::Frame) {
+        super::clock::frame_begins(ui.ctx(), frame.info().cpu_usage);
         #[cfg(target_arch = "wasm32")]
         if let Some(seconds) = frame.info().cpu_usage {
             super::web::note_frame_cpu(seconds);
@@ -765,8 +766,6 @@ impl eframe::App for PixelstepApp {
         super::web::clear_handles();
         #[cfg(target_arch = "wasm32")]
         super::web::fix_canvas_backing(ui.ctx());
-        #[cfg(not(target_arch = "wasm32"))]
-        let _ = frame;
         PixelstepApp::ui(self, ui);
         #[cfg(target_arch = "wasm32")]
         super::web::note_debug(self.debug_json());

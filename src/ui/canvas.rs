@@ -19,16 +19,20 @@ pub use crate::algo::clip_segment;
 pub enum RefineBudget {
     /// The whole picture in the frame that asks for it (tests that want a settled frame).
     Whole,
-    /// Parts until this many milliseconds of the frame have passed (one part at least).
+    /// Parts until the frame has likely taken this many milliseconds of CPU in all: what the
+    /// frame before spent on everything but refining is counted against it (see
+    /// [`super::clock::refine_allowance_ms`]). One part at least, so that the picture always
+    /// moves on: during a drag whose re-recording fills the frame, one part a frame.
     Millis(f64),
     /// This many parts a frame (tests of the refining itself: the same on any machine).
     Parts(usize),
 }
 
 impl Default for RefineBudget {
-    /// A quarter of a 60 Hz frame, beside the rest of the frame's work.
+    /// Seven milliseconds for the whole frame: under half of a 60 Hz frame, with room for the
+    /// browser's own work.
     fn default() -> Self {
-        Self::Millis(4.0)
+        Self::Millis(7.0)
     }
 }
 
@@ -82,18 +86,23 @@ fn full_view_texture(
     }
     if !shown.refining.done() {
         let start = super::clock::seconds();
+        let allowed = match budget {
+            RefineBudget::Millis(ms) => super::clock::refine_allowance_ms(ui.ctx(), ms),
+            _ => f64::INFINITY,
+        };
         let mut parts = 0;
         while shown.refining.advance(lesson) {
             parts += 1;
             let more = match budget {
                 RefineBudget::Whole => true,
-                RefineBudget::Millis(ms) => (super::clock::seconds() - start) * 1e3 < ms,
+                RefineBudget::Millis(_) => (super::clock::seconds() - start) * 1e3 < allowed,
                 RefineBudget::Parts(n) => parts < n,
             };
             if !more {
                 break;
             }
         }
+        super::clock::note_refining(ui.ctx(), (super::clock::seconds() - start) * 1e3);
         let shown = &mut *shown;
         if let Some(v) = shown.refining.view() {
             let image = full_view_image(v);
