@@ -209,6 +209,13 @@ pub trait Recorder {
         true
     }
 
+    /// False when no pixel of row `y` is [wanted](Self::wants), so that an algorithm may skip
+    /// the row whole. True by default.
+    fn wants_row(&self, y: i64) -> bool {
+        let _ = y;
+        true
+    }
+
     /// False for recorders that never call `step`'s closure: algorithms then skip building
     /// their variables at all (see [`Vars`]). Once false it stays false for the rest of the
     /// run, so an algorithm may stop keeping its variables up to date then.

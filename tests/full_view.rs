@@ -125,6 +125,7 @@ fn a_refined_picture_is_the_one_made_in_one_go_pixel_for_pixel() {
     assert_eq!(
         ids,
         [
+            "gouraud-phong",
             "texture",
             "ray-generation",
             "lighting",

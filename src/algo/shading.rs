@@ -20,7 +20,7 @@
 
 use glam::DVec3;
 
-use super::triangle::fragments;
+use super::triangle::fragments_of_rows;
 use super::{PVec, Screen};
 use crate::trace::{Fragment, Recorder, Value, Var};
 
@@ -185,9 +185,13 @@ pub fn gouraud<R: Recorder>(mesh: &[[Vertex; 3]], light: &Lighting, screen: Scre
             let c = lit.colour;
             corners[k] = PVec([v.at[0], v.at[1], c[0], c[1], c[2]]);
         }
-        for (x, y, q) in fragments(corners, screen) {
+        for (x, y, q) in fragments_of_rows(corners, screen, |y| rec.wants_row(y)) {
             if rec.is_full() {
                 return;
+            }
+            if !rec.wants(x, y) {
+                // A part of the full view: each pixel is its fragment's alone.
+                continue;
             }
             let c = [q[2], q[3], q[4]].map(|v| v.clamp(0.0, 1.0));
             rec.step(2, || {
@@ -214,9 +218,12 @@ pub fn phong<R: Recorder>(
 ) {
     for (t, tri) in mesh.iter().enumerate() {
         let corners = tri.map(|v| PVec([v.at[0], v.at[1], v.n.x, v.n.y, v.n.z]));
-        for (x, y, q) in fragments(corners, screen) {
+        for (x, y, q) in fragments_of_rows(corners, screen, |y| rec.wants_row(y)) {
             if rec.is_full() {
                 return;
+            }
+            if !rec.wants(x, y) {
+                continue;
             }
             let raw = DVec3::new(q[2], q[3], q[4]);
             let len = raw.length();
@@ -266,6 +273,7 @@ pub fn phong<R: Recorder>(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::algo::triangle::fragments;
 
     #[test]
     fn lighting_by_hand() {

@@ -151,13 +151,27 @@ impl<R: Recorder> Emit<5, R> for Plot {
     }
 }
 
-/// [`fragments`]' fragments go to a list, with their vectors.
-struct Collect<'a, const N: usize>(&'a mut Vec<(i64, i64, PVec<N>)>);
+/// [`fragments`]' fragments go to a list, with their vectors: those of the rows `.1` keeps.
+struct Collect<'a, const N: usize, K>(&'a mut Vec<(i64, i64, PVec<N>)>, K);
 
-impl<const N: usize, R> Emit<N, R> for Collect<'_, N> {
+impl<const N: usize, R, K: Fn(i64) -> bool> Emit<N, R> for Collect<'_, N, K> {
     #[inline]
     fn pixel(&mut self, _rec: &mut R, x: i64, y: i64, q: &PVec<N>) {
-        self.0.push((x, y, *q));
+        if (self.1)(y) {
+            self.0.push((x, y, *q));
+        }
+    }
+
+    fn span(&mut self, rec: &mut R, y: i64, x0: i64, x1: i64, q0: &PVec<N>, dp: &PVec<N>) {
+        if !(self.1)(y) {
+            // A row not kept is skipped whole: no walk.
+            return;
+        }
+        let mut q = *q0;
+        for x in x0..x1 {
+            self.pixel(rec, x, y, &q);
+            q = q + *dp;
+        }
     }
 }
 
@@ -263,8 +277,18 @@ pub fn triangle<R: Recorder>(p: [LinePoint; 3], tag: i64, screen: Screen, rec: &
 /// The fragments of triangle `p`, each with its interpolated vector, in the order Algorithm 1.2
 /// makes them: exactly the pixels [`triangle`] writes for the same corners, untraced.
 pub fn fragments<const N: usize>(p: [PVec<N>; 3], screen: Screen) -> Vec<(i64, i64, PVec<N>)> {
+    fragments_of_rows(p, screen, |_| true)
+}
+
+/// [`fragments`] on the rows `keep` says yes to: the same fragments there, in the same order,
+/// and the other rows' spans skipped without a walk (a part of a full view wants few rows).
+pub fn fragments_of_rows<const N: usize>(
+    p: [PVec<N>; 3],
+    screen: Screen,
+    keep: impl Fn(i64) -> bool,
+) -> Vec<(i64, i64, PVec<N>)> {
     let mut out = Vec::new();
-    fill(p, 0, screen, &[], &mut (), &mut Collect(&mut out));
+    fill(p, 0, screen, &[], &mut (), &mut Collect(&mut out, keep));
     out
 }
 

@@ -10,7 +10,7 @@ use super::{
 };
 use crate::algo::shading::{gouraud, phong, sphere_mesh, Lighting, Vertex};
 use crate::algo::Screen;
-use crate::trace::{Fragment, Step, Trace, Value};
+use crate::trace::{Step, Trace, Value};
 
 const HEAD: [ListingLine; 3] = [
     line(0, 0, "— left: Gouraud shading"),
@@ -275,12 +275,12 @@ impl Lesson for GouraudPhong {
         let round = |v: f64| (v * 1000.0).round() / 1000.0;
         self.light = [round(l[0]), round(l[1])];
     }
-    fn full_view_part(&self, _part: &super::refine::Part) -> Option<FullView> {
+    fn full_view_part(&self, part: &super::refine::Part) -> Option<FullView> {
         let k = full_view_factor(self.screen());
         let mut big = self.clone();
         big.screen = Screen::new(self.screen.width * k, self.screen.height * k);
         let light = big.lighting();
-        let mut out: Vec<Fragment> = Vec::new();
+        let mut out = part.pixels();
         gouraud(&big.mesh(0), &light, big.screen(), &mut out);
         phong(
             &big.mesh(1),
@@ -289,7 +289,17 @@ impl Lesson for GouraudPhong {
             big.screen(),
             &mut out,
         );
-        Some(full_view_of(big.screen(), &out, [1.0, 1.0, 1.0], k))
+        Some(full_view_of(
+            big.screen(),
+            &out.fragments,
+            [1.0, 1.0, 1.0],
+            k,
+        ))
+    }
+    fn full_view_refines(&self) -> bool {
+        // The two meshes do not overlap and nothing is depth-tested: a pixel is lit from its
+        // own interpolated values alone.
+        true
     }
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let (centres, r) = self.spheres();

@@ -53,6 +53,12 @@ impl Part {
         self.rows.contains(&y) && self.pass.is_none_or(|p| pass_of(x, y) == p)
     }
 
+    /// Whether any pixel of row `y` is in the part: a pass of stride `s` has pixels on the rows
+    /// that are multiples of `s` only (and on every one of them, some x being in the pass).
+    pub fn has_row(&self, y: i64) -> bool {
+        self.rows.contains(&y) && self.pass.is_none_or(|p| y.rem_euclid(STRIDES[p]) == 0)
+    }
+
     /// The parts of a picture `height` rows high, in the order they refine it; together they
     /// hold every pixel once.
     pub fn all(height: i64) -> Vec<Self> {
@@ -101,6 +107,10 @@ impl Recorder for PartPixels<'_> {
 
     fn wants(&self, x: i64, y: i64) -> bool {
         self.part.contains(x, y)
+    }
+
+    fn wants_row(&self, y: i64) -> bool {
+        self.part.has_row(y)
     }
 
     fn keeps_steps(&self) -> bool {
@@ -213,5 +223,22 @@ impl FullView {
     /// Whether the picture has a pixel and its pixels fill it.
     pub fn is_whole(&self) -> bool {
         self.width > 0 && self.height > 0 && self.rgb.len() == self.width * self.height
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_part_has_a_row_exactly_when_it_has_a_pixel_on_it() {
+        for height in [1, 7, 8, 24, 97] {
+            for part in Part::all(height).iter().chain([&Part::WHOLE]) {
+                for y in -9..height + 9 {
+                    let any = (-16..16).any(|x| part.contains(x, y));
+                    assert_eq!(part.has_row(y), any, "{part:?} row {y}");
+                }
+            }
+        }
     }
 }
