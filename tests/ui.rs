@@ -764,3 +764,36 @@ fn the_full_view_says_preview_until_it_is_refined_and_a_drag_starts_it_again() {
     h.step();
     assert!(caption(&h).contains("preview"), "{:?}", caption(&h));
 }
+
+#[test]
+fn each_drop_down_shows_its_own_name_before_its_value() {
+    // egui's own label sits on a box's right, where in the top bar it read as the next box's
+    // name: "Lesson [0.2] radius".
+    let mut h = harness(PixelstepApp::new(Some("#lesson=photon-map")));
+    h.run();
+    let texts = painted_texts(&h);
+    for shown in ["radius: 0.2", "index: 1.5", "show: both", "4 steps/s"] {
+        assert!(texts.iter().any(|t| t == shown), "{shown:?} not in {texts:?}");
+    }
+    for alone in ["radius", "index", "show", "Speed"] {
+        assert!(!texts.iter().any(|t| t == alone), "{alone:?} painted apart from its box");
+    }
+    let drawn = pixelstep::ui::controls::drawn(&h.ctx).expect("a frame drawn");
+    let picker = drawn
+        .controls
+        .iter()
+        .find(|c| c.name == "Lesson")
+        .expect("the picker")
+        .rect;
+    let name = h
+        .output()
+        .shapes
+        .iter()
+        .find_map(|c| match &c.shape {
+            egui::Shape::Text(t) if t.galley.text() == "Lesson" => Some(t.pos),
+            _ => None,
+        })
+        .expect("the picker's name");
+    assert!(name.x < picker.min.x, "{name:?} is not left of {picker:?}");
+    assert!((picker.min.y..picker.max.y).contains(&(name.y + 4.0)));
+}

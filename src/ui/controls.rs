@@ -151,6 +151,36 @@ fn min_size(ui: &Ui) -> Vec2 {
     Vec2::from(layout(ui.ctx()).min_size())
 }
 
+/// A drop-down with its name on its left, noted by that name. (egui puts a box's own label on
+/// its right, where in a row of drop-downs it reads as the next box's name: "Lesson [0.2]
+/// radius" said the radius was the lesson.) The two do not wrap apart, nor as one: for a box
+/// at the start of its row. Gives the box's response, and what `contents` gave while the box
+/// was open.
+pub fn combo<R>(
+    ui: &mut Ui,
+    name: &str,
+    combo: egui::ComboBox,
+    contents: impl FnOnce(&mut Ui) -> R,
+) -> egui::InnerResponse<Option<R>> {
+    ui.horizontal(|ui| {
+        let label = ui.label(name);
+        let mut shown = combo.show_ui(ui, contents);
+        shown.response = note(ui, name, shown.response.labelled_by(label.id));
+        shown
+    })
+    .inner
+}
+
+/// Gives a drop-down drawn without egui's label its `name` for screen readers, with `value`
+/// as what it shows.
+pub fn name_combo(response: &Response, name: &str, value: &str) {
+    response.widget_info(|| {
+        let mut info = egui::WidgetInfo::labeled(egui::Role::ComboBox, response.enabled(), name);
+        info.current_text_value = Some(value.to_owned());
+        info
+    });
+}
+
 /// A button, at least a finger wide on touch, noted.
 pub fn button(ui: &mut Ui, enabled: bool, text: &str) -> Response {
     let b = egui::Button::new(text).min_size(min_size(ui));

@@ -222,32 +222,31 @@ impl PixelstepApp {
         // The title cut short with "…" where it would be wider than the picker.
         let room = width - ui.spacing().icon_width - 2.0 * ui.spacing().button_padding.x;
         let shown = shorten(ui, &title, room);
-        let picker = egui::ComboBox::new("lesson", "Lesson")
+        let picker = egui::ComboBox::from_id_salt("lesson")
             .selected_text(RichText::new(shown).strong())
-            .width(width)
-            .show_ui(ui, |ui| {
-                let mut heading = "";
-                for (k, lesson) in self.lessons.iter().enumerate() {
-                    // The deepest booklet section that holds this lesson is its heading.
-                    let heading_here = SECTIONS
-                        .iter()
-                        .filter(|(s, _)| {
-                            lesson.section() == *s || lesson.section().starts_with(&format!("{s}."))
-                        })
-                        .max_by_key(|(s, _)| s.len())
-                        .map_or(("", ""), |&(s, name)| (s, name));
-                    if heading_here.0 != heading {
-                        heading = heading_here.0;
-                        let (number, name) = heading_here;
-                        ui.label(RichText::new(format!("§{number} {name}")).weak());
-                    }
-                    let text = format!("§{} {}", lesson.section(), lesson.title());
-                    if ui.selectable_label(k == self.current, text).clicked() {
-                        chosen = Some(k);
-                    }
+            .width(width);
+        controls::combo(ui, "Lesson", picker, |ui| {
+            let mut heading = "";
+            for (k, lesson) in self.lessons.iter().enumerate() {
+                // The deepest booklet section that holds this lesson is its heading.
+                let heading_here = SECTIONS
+                    .iter()
+                    .filter(|(s, _)| {
+                        lesson.section() == *s || lesson.section().starts_with(&format!("{s}."))
+                    })
+                    .max_by_key(|(s, _)| s.len())
+                    .map_or(("", ""), |&(s, name)| (s, name));
+                if heading_here.0 != heading {
+                    heading = heading_here.0;
+                    let (number, name) = heading_here;
+                    ui.label(RichText::new(format!("§{number} {name}")).weak());
                 }
-            });
-        controls::note(ui, "Lesson", picker.response);
+                let text = format!("§{} {}", lesson.section(), lesson.title());
+                if ui.selectable_label(k == self.current, text).clicked() {
+                    chosen = Some(k);
+                }
+            }
+        });
         if let Some(k) = chosen {
             if k != self.current {
                 self.select(k);
@@ -263,8 +262,11 @@ impl PixelstepApp {
             let ParamValue::Choice { value, options } = param.value else {
                 continue;
             };
-            let combo = egui::ComboBox::new(("choice", param.name), param.name)
-                .selected_text(value)
+            // The name inside the box, with its value: a name beside the box would have to
+            // wrap with it, and egui's own goes on the box's right, where it reads as the
+            // next box's.
+            let combo = egui::ComboBox::from_id_salt(("choice", param.name))
+                .selected_text(format!("{}: {value}", param.name))
                 .show_ui(ui, |ui| {
                     for &option in options {
                         if ui.selectable_label(option == value, option).clicked() && option != value
@@ -273,6 +275,7 @@ impl PixelstepApp {
                         }
                     }
                 });
+            controls::name_combo(&combo.response, param.name, value);
             controls::note(ui, param.name, combo.response);
         }
         let mut acted = false;

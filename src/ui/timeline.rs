@@ -129,7 +129,8 @@ impl Timeline {
 
     /// The playback speed, as a drop-down.
     pub fn speed_ui(&mut self, ui: &mut Ui) {
-        let speed = egui::ComboBox::new("speed", "Speed")
+        // "4 steps/s" names itself; a name beside it would be one more thing to wrap.
+        let speed = egui::ComboBox::from_id_salt("speed")
             .selected_text(format!("{} steps/s", self.speed))
             .show_ui(ui, |ui| {
                 for &s in SPEEDS {
@@ -138,6 +139,7 @@ impl Timeline {
             })
             .response
             .on_hover_text("Playback speed");
+        controls::name_combo(&speed, "Speed", &format!("{} steps/s", self.speed));
         controls::note(ui, "Speed", speed);
     }
 
