@@ -573,7 +573,7 @@ impl Lesson for PhotonMapLesson {
                     let c = top([s.centre.x, s.centre.z]);
                     [c[0] - 0.7 * r_px, c[1] - 0.85 * r_px]
                 },
-                text: "the sphere, from above".into(),
+                text: "sphere, from above".into(),
             },
             Mark::point(
                 top([s.light.x, s.light.z]),
@@ -587,7 +587,7 @@ impl Lesson for PhotonMapLesson {
                 Role::Ideal,
             ),
             Mark::circle(side(s.centre), s.radius * SIDE_SCALE, Role::Ideal),
-            Mark::label([SIDE_X0, SIDE as f64 - 1.0], "side view (x →, y ↑)".into()),
+            Mark::label([SIDE_X0, SIDE as f64 - 1.0], "side: x →, y ↑".into()),
             Mark::label([SIDE_X0 + 0.3, 0.6], "floor".into()),
         ];
         let made = self.map();
