@@ -773,10 +773,16 @@ fn each_drop_down_shows_its_own_name_before_its_value() {
     h.run();
     let texts = painted_texts(&h);
     for shown in ["radius: 0.2", "index: 1.5", "show: both", "4 steps/s"] {
-        assert!(texts.iter().any(|t| t == shown), "{shown:?} not in {texts:?}");
+        assert!(
+            texts.iter().any(|t| t == shown),
+            "{shown:?} not in {texts:?}"
+        );
     }
     for alone in ["radius", "index", "show", "Speed"] {
-        assert!(!texts.iter().any(|t| t == alone), "{alone:?} painted apart from its box");
+        assert!(
+            !texts.iter().any(|t| t == alone),
+            "{alone:?} painted apart from its box"
+        );
     }
     let drawn = pixelstep::ui::controls::drawn(&h.ctx).expect("a frame drawn");
     let picker = drawn

@@ -4,6 +4,7 @@
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, StrokeKind, Ui, Vec2};
 
 use super::marks::{bbox, draw_mark, label_of_mark, padded, Palette, PendingLabel, LABEL_PAD};
+use super::pixel_image::{Changed, PixelImage};
 use super::view::keeps;
 pub use super::view::{View, Zoom, MAX_POINTS_PER_PIXEL};
 use crate::labels::{leader, place, Bbox, Label, Side};
@@ -207,82 +208,83 @@ pub const TEXTURE_BELOW_SCALE: f32 = 6.0;
 /// With more pixels written than this they are drawn as one texture at any zoom.
 pub const TEXTURE_ABOVE_PIXELS: usize = 20_000;
 
-/// The pixels written so far (over the faint `backdrop`) as one texture the size of the
-/// screen, each write blended over the one before as the rectangles would be, and how many
-/// pixels were written more than once. Made again only when what it shows changes.
+/// The pixels written so far (over the rest of the trace's, faint, when `faint`) as one
+/// texture the size of the screen, and how many pixels were written more than once. The image
+/// is kept between frames (see [`PixelImage`]): a step remakes only the pixels it and the steps
+/// between wrote, and sends only their rectangle to the texture.
+///
+/// `pixels` is a prefix of `all` (the step shown, of the whole run), as the trace gives them.
+/// The image is for one list, told apart by where it is and how long it is, and by its first
+/// and last fragment: a new run is a new list.
 fn pixels_texture(
     ui: &Ui,
     screen: crate::algo::Screen,
     pixels: &[Fragment],
-    backdrop: &[Fragment],
+    all: &[Fragment],
+    faint: bool,
 ) -> (egui::TextureHandle, usize) {
-    let (w, h) = (screen.width.max(1) as usize, screen.height.max(1) as usize);
-    let key = (
-        pixels.as_ptr() as usize,
-        pixels.len(),
-        backdrop.as_ptr() as usize,
-        backdrop.len(),
-        w,
-        h,
-    );
-    let id = ui.scope_id().with("pixelstep-pixels");
-    type Cached = (
-        (usize, usize, usize, usize, usize, usize),
-        egui::TextureHandle,
-        usize,
-    );
-    if let Some((k, texture, twice)) = ui.data(|d| d.get_temp::<Cached>(id)) {
-        if k == key {
-            return (texture, twice);
-        }
-    }
-    let mut rgba = vec![[0.0_f32; 4]; w * h];
-    let mut count = vec![0_u16; w * h];
-    let mut put = |f: &Fragment, opacity: f32, counted: bool| {
-        if !screen.contains(f.x, f.y) {
-            return;
-        }
-        let k = (h - 1 - f.y as usize) * w + f.x as usize;
-        let a = f.rgba[3].clamp(0.0, 1.0) as f32 * opacity;
-        let slot = &mut rgba[k];
-        for (c, v) in slot.iter_mut().zip(f.rgba).take(3) {
-            *c = a * v.clamp(0.0, 1.0) as f32 + (1.0 - a) * *c;
-        }
-        slot[3] = a + (1.0 - a) * slot[3];
-        if counted {
-            count[k] = count[k].saturating_add(1);
-        }
+    let prefix = all.as_ptr() == pixels.as_ptr() && pixels.len() <= all.len();
+    let (all, n) = if prefix {
+        (all, pixels.len())
+    } else {
+        (pixels, pixels.len())
     };
-    for f in backdrop {
-        put(f, 0.5, false);
-    }
-    for f in pixels {
-        put(f, 1.0, true);
-    }
-    let twice = count.iter().filter(|&&n| n > 1).count();
-    let bytes: Vec<u8> = rgba
-        .iter()
-        .flat_map(|p| {
-            // Colours blended over nothing: undo the weight the blend gave them.
-            let a = p[3];
-            let c = |v: f32| {
-                let v = if a > 0.0 { v / a } else { 0.0 };
-                (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+    let list = (
+        all.as_ptr() as usize,
+        all.len(),
+        all.first().copied(),
+        all.last().copied(),
+        screen,
+        faint,
+    );
+    type Key = (
+        usize,
+        usize,
+        Option<Fragment>,
+        Option<Fragment>,
+        crate::algo::Screen,
+        bool,
+    );
+    type Kept = std::sync::Arc<std::sync::Mutex<Option<(Key, PixelImage, egui::TextureHandle)>>>;
+    let id = ui.scope_id().with("pixelstep-pixels");
+    let slot = ui.data_mut(|d| d.get_temp_mut_or_default::<Kept>(id).clone());
+    let mut kept = slot
+        .lock()
+        .unwrap_or_else(std::sync::PoisonError::into_inner);
+    let image_of = |image: &PixelImage, part: Changed| {
+        egui::ColorImage::from_rgba_unmultiplied(
+            [part.x1 - part.x0, part.y1 - part.y0],
+            &image.bytes(part),
+        )
+    };
+    match &mut *kept {
+        Some((key, image, texture)) if *key == list => {
+            if let Some(part) = image.show(screen, all, n) {
+                texture.set_partial(
+                    [part.x0, part.y0],
+                    image_of(image, part),
+                    egui::TextureOptions::NEAREST,
+                );
+            }
+        }
+        other => {
+            let image = PixelImage::new(screen, all, n, faint);
+            let whole = image_of(&image, image.whole());
+            let texture = match other.take() {
+                // The same texture, new pixels: no new texture at each run.
+                Some((_, old, mut t)) if old.size() == image.size() => {
+                    t.set(whole, egui::TextureOptions::NEAREST);
+                    t
+                }
+                _ => ui
+                    .ctx()
+                    .load_texture("pixels", whole, egui::TextureOptions::NEAREST),
             };
-            [
-                c(p[0]),
-                c(p[1]),
-                c(p[2]),
-                (a.clamp(0.0, 1.0) * 255.0 + 0.5) as u8,
-            ]
-        })
-        .collect();
-    let image = egui::ColorImage::from_rgba_unmultiplied([w, h], &bytes);
-    let texture = ui
-        .ctx()
-        .load_texture("pixels", image, egui::TextureOptions::NEAREST);
-    ui.data_mut(|d| d.insert_temp::<Cached>(id, (key, texture.clone(), twice)));
-    (texture, twice)
+            *other = Some((list, image, texture));
+        }
+    }
+    let (_, image, texture) = kept.as_ref().expect("made above");
+    (texture.clone(), image.twice())
 }
 
 /// "1 pixel", "2 pixels".
@@ -487,7 +489,7 @@ pub fn canvas_ui(
     let mut writes: std::collections::HashMap<(i64, i64), u32> = std::collections::HashMap::new();
     let mut overdrawn = 0;
     if as_texture {
-        let (texture, twice) = pixels_texture(ui, screen, pixels, backdrop);
+        let (texture, twice) = pixels_texture(ui, screen, pixels, last, lesson.backdrop());
         overdrawn = twice;
         painter.image(
             texture.id(),

@@ -12,6 +12,7 @@ mod marks;
 mod menus;
 pub mod panels;
 pub mod permalink;
+mod pixel_image;
 pub mod quiz;
 mod runner;
 mod shell;
