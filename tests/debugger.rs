@@ -238,3 +238,38 @@ fn a_refused_condition_stays_in_its_field_as_typed() {
     );
     assert!(h.query_by_label_contains("no value").is_some());
 }
+
+#[test]
+fn over_and_out_follow_the_run_after_an_input_changes() {
+    // The nesting is kept between frames: it must be the new run's once an input changes.
+    let mut h = harness(PixelstepApp::new(Some("#lesson=triangle-fill")));
+    h.key_press(Key::ArrowDown);
+    h.run();
+    for (x, y) in [("2", "1"), ("30", "1"), ("4", "2")] {
+        let app = h.state_mut();
+        app.lesson_mut().set_param("x1", x).expect("x1");
+        app.lesson_mut().set_param("y0", y).expect("y0");
+        app.rerun();
+        h.run();
+        for (key, go) in [(Key::ArrowDown, true), (Key::ArrowUp, false)] {
+            let here = h.state().lesson_step();
+            let l = h.state().lesson();
+            let full = lessons::by_id(l.id()).map(|mut m| {
+                for p in l.params() {
+                    m.set_param(p.name, &p.value.to_text())
+                        .expect("same inputs");
+                }
+                m.trace()
+            });
+            let n = Nesting::of(l.listing(), &full.expect("registered"));
+            let want = if go { n.over(here) } else { n.out(here) }.unwrap_or(here);
+            h.key_press(key);
+            h.run();
+            assert_eq!(
+                h.state().lesson_step(),
+                want,
+                "x1 = {x}, {key:?} from {here}"
+            );
+        }
+    }
+}

@@ -7,8 +7,6 @@
 //! ([`Recorder::level`](crate::trace::Recorder::level): a child ray sits inside the line that
 //! cast it).
 
-use std::collections::HashMap;
-
 use crate::lessons::ListingLine;
 use crate::trace::Trace;
 
@@ -44,9 +42,28 @@ fn is_loop(text: &str) -> bool {
         .any(|w| t.starts_with(w))
 }
 
+/// The shapes of a listing's numbered lines, by number: a list, not a map, as a trace asks for
+/// a line's shape at each of its (up to 100,000) steps, and the numbers are small.
+#[derive(Clone, Debug, Default, PartialEq)]
+struct Shapes(Vec<Option<Shape>>);
+
+impl Shapes {
+    fn get(&self, line: &u32) -> Option<&Shape> {
+        self.0.get(*line as usize).and_then(Option::as_ref)
+    }
+
+    fn insert(&mut self, line: u32, shape: Shape) {
+        let k = line as usize;
+        if self.0.len() <= k {
+            self.0.resize(k + 1, None);
+        }
+        self.0[k] = Some(shape);
+    }
+}
+
 /// The shape of every numbered line of `listing`, by number.
-fn shapes(listing: &[ListingLine]) -> HashMap<u32, Shape> {
-    let mut out = HashMap::new();
+fn shapes(listing: &[ListingLine]) -> Shapes {
+    let mut out = Shapes::default();
     for (k, l) in listing.iter().enumerate() {
         if l.number == 0 {
             continue;
@@ -98,7 +115,7 @@ pub struct Nesting {
     /// Each step's line.
     lines: Vec<u32>,
     /// The listing's lines by number.
-    shapes: HashMap<u32, Shape>,
+    shapes: Shapes,
 }
 
 impl Nesting {

@@ -57,6 +57,10 @@ pub struct Debugger {
     pub(super) why: Option<WhyList>,
     /// The lesson step shown last frame, and since when (egui's clock).
     shown: Option<(usize, f64)>,
+    /// The nesting of the run's steps, for the lesson's inputs and the trace's length it was
+    /// worked out for: the buttons ask for it every frame, and on a 512 × 512 screen working
+    /// it out goes through 100,000 steps.
+    nesting: std::cell::RefCell<Option<(String, std::sync::Arc<Nesting>)>>,
 }
 
 /// What the debugger's buttons can do at the step shown (worked out before the timeline is
@@ -282,9 +286,20 @@ impl PixelstepApp {
         }
     }
 
-    /// The nesting of the lesson's steps (for over and out).
-    fn nesting(&self) -> Nesting {
-        Nesting::of(self.lesson().listing(), &self.trace)
+    /// The nesting of the lesson's steps (for over and out). The same inputs give the same
+    /// steps whatever the trace's window, so it is kept until they change (or the trace ends
+    /// elsewhere: the quiz's trace, with every step's variables, may stop sooner).
+    fn nesting(&self) -> std::sync::Arc<Nesting> {
+        let key = format!("{}|{}", inputs_key(self), self.trace.len());
+        let mut kept = self.debug.nesting.borrow_mut();
+        match &*kept {
+            Some((k, n)) if *k == key => n.clone(),
+            _ => {
+                let n = std::sync::Arc::new(Nesting::of(self.lesson().listing(), &self.trace));
+                *kept = Some((key, n.clone()));
+                n
+            }
+        }
     }
 
     /// Step over: the next step at the same depth or shallower.
