@@ -277,7 +277,9 @@ impl GlobalIllumination {
             ("ro", Value::dvec3(ray.origin)),
             ("rd", Value::dvec3(ray.dir)),
         ];
-        let Some((s, all)) = self.chosen(&scene) else {
+        // The rays and the reference the marks show: made once for these inputs.
+        let made = self.chosen_for_marks(&scene);
+        let Some((s, all, reference)) = made.as_ref() else {
             v.push(("hit", Value::Text("nothing: out of the room")));
             rec.step(1, || v);
             rec.step(8, || vec![here.clone(), ("colour", Value::rgb(scene.sky))]);
@@ -305,8 +307,7 @@ impl GlobalIllumination {
                 ("direct", Value::rgb(dir)),
             ]
         });
-        let reference = self.reference(&scene, &s);
-        let run = running(&all);
+        let run = running(all);
         let mut sum = [0.0; 3];
         for (k, (smp, (mean, err))) in all.iter().zip(&run).enumerate() {
             if rec.is_full() {
