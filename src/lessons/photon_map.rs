@@ -361,8 +361,8 @@ const ABOUT: About = About {
          every photon aims at the glass sphere, so none is wasted on the open floor, \
          which the direct light (a shadow ray per point) already handles.",
         "Left, the floor from above (x →, z ↑), each pixel 0.2 wide, with every stored \
-         photon as a dot. Right, the side view: drag the light or the sphere. The first \
-         three photons are followed line by line; after them one step per photon.",
+         photon as a dot. Right, the side view (x →, y ↑): drag the light or the sphere. \
+         The first three photons are followed line by line; after them one step per photon.",
         "The direct light alone leaves a plain shadow (show = direct); the photons fill \
          it with the focused caustic (show = caustic). A bigger R is smoother but blurs \
          the caustic; fewer photons make it noisy. Index 1.0 bends nothing: the photons \
@@ -587,7 +587,7 @@ impl Lesson for PhotonMapLesson {
                 Role::Ideal,
             ),
             Mark::circle(side(s.centre), s.radius * SIDE_SCALE, Role::Ideal),
-            Mark::label([SIDE_X0, SIDE as f64 - 1.0], "side: x →, y ↑".into()),
+            Mark::label([SIDE_X0, SIDE as f64 - 1.0], "x →, y ↑".into()),
             Mark::label([SIDE_X0 + 0.3, 0.6], "floor".into()),
         ];
         let made = self.map();
