@@ -295,7 +295,7 @@ impl GlobalIllumination {
         v.push(("n", Value::dvec3(s.n)));
         v.push(("ρ", Value::rgb(s.albedo)));
         rec.step(1, || v);
-        let (dir, blocked) = direct(&scene, &s);
+        let (dir, blocked) = direct(&scene, s);
         let to_light = scene.light - s.hit.point;
         rec.step(2, || {
             vec![
@@ -368,7 +368,7 @@ impl GlobalIllumination {
                 ]
             });
         }
-        let colour = estimate(&scene, &s, self.count(), self.settings(), key(px, py, W));
+        let colour = estimate(&scene, s, self.count(), self.settings(), key(px, py, W));
         let shown = display(colour);
         rec.step(8, || {
             vec![
