@@ -14,6 +14,7 @@
 //! | [`inverse`] | §2.4 | inverse mapping: sphere longitude/latitude, triangle barycentrics |
 //! | [`lighting`] | §2.5 | ambient, diffuse and specular models, corrected |
 //! | [`rays`] | §2.3, Algorithm 2.1 | ray–plane, ray–sphere and ray–box intersection |
+//! | [`bvh`] | §2.1 | a bounding volume hierarchy over spheres: built, then traversed near child first |
 //! | [`raytrace`] | §2.6 | a recursive ray tracer: shadow, reflection and refraction rays |
 //! | [`refract`] | §2.6.3 | Snell's law and total internal reflection |
 //! | [`global`] | §2.6.4 | global illumination: diffuse bounces sampled by Lambert's cosine |
@@ -38,6 +39,7 @@
 
 pub mod aa_line;
 pub mod bresenham;
+pub mod bvh;
 pub mod camera;
 pub mod circle;
 pub mod dda_line;

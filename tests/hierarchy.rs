@@ -1,0 +1,236 @@
+//! §2.1's bounding volume hierarchy against brute force: the same hit (t and sphere) on many
+//! random scenes and rays, boxes that hold what is below them, no subtree skipped that holds a
+//! nearer hit, and primitive tests that grow like log N.
+
+use glam::DVec3;
+use pixelstep::algo::bvh::{brute_force, Aabb, Bvh, Kind, Sphere, Split};
+use pixelstep::algo::hash01;
+use pixelstep::algo::rays::Ray;
+use pixelstep::trace::{Recorder, Value, Var};
+
+/// `n` spheres in `[0, size]²`, radii up to `r_max`.
+fn scene(seed: i64, n: usize, size: f64, r_max: f64) -> Vec<Sphere> {
+    (0..n as i64)
+        .map(|i| Sphere {
+            x: hash01(seed, i, 1, 0) * size,
+            y: hash01(seed, i, 2, 0) * size,
+            r: r_max * (0.05 + 0.95 * hash01(seed, i, 3, 0)),
+        })
+        .collect()
+}
+
+fn ray(o: [f64; 2], d: [f64; 2]) -> Ray {
+    Ray {
+        origin: DVec3::new(o[0], o[1], 0.0),
+        dir: DVec3::new(d[0], d[1], 0.0),
+    }
+}
+
+/// A ray from anywhere around the scene: at random, or aimed to graze a sphere's edge (where a
+/// box computed carelessly would lose the hit), or along an axis (a zero slab direction).
+fn some_ray(seed: i64, k: i64, prims: &[Sphere], size: f64) -> Ray {
+    let h = |c: i64| hash01(seed, k, c, 9);
+    let o = [
+        h(1) * 1.6 * size - 0.3 * size,
+        h(2) * 1.6 * size - 0.3 * size,
+    ];
+    match k % 4 {
+        0 | 1 => {
+            let a = h(3) * std::f64::consts::TAU;
+            ray(o, [a.cos(), a.sin()])
+        }
+        2 if !prims.is_empty() => {
+            // Toward a point on a sphere's edge, seen from the origin: a tangent, nearly.
+            let s = prims[(h(4) * prims.len() as f64) as usize % prims.len()];
+            let (dx, dy) = (s.x - o[0], s.y - o[1]);
+            let d = dx.hypot(dy).max(1e-9);
+            let side = if h(5) < 0.5 { 1.0 } else { -1.0 };
+            let edge = [s.x - side * dy / d * s.r, s.y + side * dx / d * s.r];
+            ray(o, [edge[0] - o[0], edge[1] - o[1]])
+        }
+        _ => {
+            let dirs = [[1.0, 0.0], [-1.0, 0.0], [0.0, 1.0], [0.0, -2.5]];
+            ray(o, dirs[(h(6) * 4.0) as usize % 4])
+        }
+    }
+}
+
+#[test]
+fn the_hierarchy_finds_exactly_the_hit_brute_force_finds() {
+    let (mut cases, mut hits) = (0, 0);
+    for seed in 0..625 {
+        let n = 1 + (hash01(seed, 0, 0, 1) * 80.0) as usize;
+        // Crowded scenes too, where spheres overlap and hits tie.
+        let prims = scene(seed, n, 10.0, if seed % 3 == 0 { 3.0 } else { 0.8 });
+        for split in [Split::Median, Split::Sah] {
+            let leaf = 1 + (seed as usize % 4);
+            let bvh = Bvh::build(&prims, split, leaf, &mut ());
+            for k in 0..8 {
+                let r = some_ray(seed, k, &prims, 10.0);
+                let found = bvh.traverse(&prims, r, &mut ());
+                let want = brute_force(&prims, r);
+                assert_eq!(
+                    found.hit.map(|(t, i)| (t.to_bits(), i)),
+                    want.map(|(t, i)| (t.to_bits(), i)),
+                    "seed {seed} {split:?} ray {k}: {r:?}"
+                );
+                cases += 1;
+                hits += usize::from(want.is_some());
+            }
+        }
+    }
+    assert_eq!(cases, 10_000);
+    // Enough of them hit something for the comparison to mean something.
+    assert!(hits > 4_000, "{hits} of {cases} rays hit");
+}
+
+#[test]
+fn every_box_holds_what_is_below_it_and_every_sphere_is_in_one_leaf() {
+    for seed in 0..200 {
+        let n = 1 + (hash01(seed, 0, 0, 2) * 120.0) as usize;
+        let prims = scene(seed, n, 10.0, 1.5);
+        for split in [Split::Median, Split::Sah] {
+            let bvh = Bvh::build(&prims, split, 2, &mut ());
+            let mut seen = vec![0; n];
+            for node in &bvh.nodes {
+                match &node.kind {
+                    Kind::Leaf(ids) => {
+                        assert!(
+                            ids.len() <= 2
+                                || ids.iter().all(|&i| {
+                                    (prims[i].x, prims[i].y) == (prims[ids[0]].x, prims[ids[0]].y)
+                                })
+                        );
+                        for &i in ids {
+                            seen[i] += 1;
+                            assert!(node.bounds.holds(&Aabb::of_sphere(&prims[i])));
+                        }
+                    }
+                    Kind::Inner { left, right, .. } => {
+                        for c in [left, right] {
+                            assert!(node.bounds.holds(&bvh.nodes[*c].bounds));
+                            assert_eq!(bvh.nodes[*c].depth, node.depth + 1);
+                        }
+                    }
+                }
+            }
+            assert!(seen.iter().all(|&s| s == 1), "seed {seed}: {seen:?}");
+        }
+    }
+}
+
+/// What line 8 skipped: the node, and the best t when it did.
+#[derive(Default)]
+struct Skips(Vec<(usize, f64)>);
+
+impl Recorder for Skips {
+    fn step(&mut self, line: u32, vars: impl FnOnce() -> Vec<Var>) {
+        if line != 8 {
+            return;
+        }
+        let vars = vars();
+        let get = |name: &str| {
+            vars.iter()
+                .find(|(n, _)| *n == name)
+                .map(|(_, v)| v.clone())
+        };
+        let Some(Value::Int(node)) = get("node") else {
+            panic!("line 8 names no node: {vars:?}")
+        };
+        let Some(Value::Num(best)) = get("best t") else {
+            panic!("line 8 has no best t: {vars:?}")
+        };
+        self.0.push((node as usize, best));
+    }
+
+    fn plot(&mut self, _: pixelstep::trace::Fragment) {}
+}
+
+/// The primitives below node `n`.
+fn below(bvh: &Bvh, n: usize) -> Vec<usize> {
+    match &bvh.nodes[n].kind {
+        Kind::Leaf(ids) => ids.clone(),
+        Kind::Inner { left, right, .. } => {
+            let mut out = below(bvh, *left);
+            out.extend(below(bvh, *right));
+            out
+        }
+    }
+}
+
+#[test]
+fn no_subtree_is_skipped_that_holds_a_nearer_hit() {
+    let (mut skipped, mut beyond) = (0, 0);
+    for seed in 0..300 {
+        let prims = scene(seed, 60, 10.0, 0.7);
+        let bvh = Bvh::build(&prims, Split::Median, 2, &mut ());
+        for k in 0..6 {
+            let r = some_ray(seed, k, &prims, 10.0);
+            let mut skips = Skips::default();
+            bvh.traverse(&prims, r, &mut skips);
+            for (node, best) in skips.0 {
+                skipped += 1;
+                beyond += usize::from(best.is_finite());
+                for i in below(&bvh, node) {
+                    if let Some(t) = prims[i].hit(r) {
+                        assert!(
+                            t >= best,
+                            "seed {seed}: node {node} skipped, sphere {i} at {t} < {best}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+    // Enough skips looked at, many of them early exits (a hit already found).
+    assert!(
+        skipped > 5_000 && beyond > 1_000,
+        "{skipped} skips, {beyond} beyond a hit"
+    );
+}
+
+#[test]
+fn the_tests_grow_like_log_n() {
+    // Spheres spread evenly (radius shrinking as the scene fills), rays from all around. Brute
+    // force tests N spheres per ray; the hierarchy's node tests, per log₂ N, stay within a
+    // narrow band from N = 16 to 4096, and its sphere tests stay a handful.
+    let (mut nodes_per_log, mut report) = (Vec::new(), Vec::new());
+    let mut prim_tests = Vec::new();
+    for p in 4..=12 {
+        let n = 1usize << p;
+        let r = 0.3 * 10.0 / (n as f64).sqrt();
+        let (mut nodes, mut prims_tested) = (0, 0);
+        let rays = 400;
+        for seed in 0..4 {
+            let prims = scene(1000 + seed, n, 10.0, r);
+            let bvh = Bvh::build(&prims, Split::Median, 2, &mut ());
+            for k in 0..rays / 4 {
+                let ray = some_ray(7000 + seed, k * 4, &prims, 10.0);
+                let found = bvh.traverse(&prims, ray, &mut ());
+                nodes += found.node_tests;
+                prims_tested += found.primitive_tests;
+            }
+        }
+        let (nodes, prims_tested) = (
+            nodes as f64 / rays as f64,
+            prims_tested as f64 / rays as f64,
+        );
+        report.push(format!(
+            "N = {n}: {nodes:.1} node tests, {prims_tested:.1} sphere tests (brute force {n})"
+        ));
+        nodes_per_log.push(nodes / p as f64);
+        prim_tests.push(prims_tested);
+    }
+    let (lo, hi) = nodes_per_log
+        .iter()
+        .fold((f64::INFINITY, 0.0_f64), |(l, h), &v| (l.min(v), h.max(v)));
+    println!("{}", report.join("\n"));
+    assert!(
+        hi <= 1.5 * lo,
+        "node tests per log₂ N range {lo:.2}..{hi:.2}: {report:?}"
+    );
+    // They grow, about as log₂ N does from 4 to 12 (threefold), nowhere near N (256-fold).
+    let growth = nodes_per_log[8] * 12.0 / (nodes_per_log[0] * 4.0);
+    assert!((2.0..6.0).contains(&growth), "{growth:.2}: {report:?}");
+    assert!(prim_tests.iter().all(|&t| t < 8.0), "{report:?}");
+}
