@@ -1,10 +1,11 @@
-//! §2.1's bounding volume hierarchy against brute force: the same hit (t and sphere) on many
-//! random scenes and rays, boxes that hold what is below them, no subtree skipped that holds a
-//! nearer hit, and primitive tests that grow like log N.
+//! §2.1's hierarchies, a bounding volume hierarchy and a k-d tree, against brute force: the
+//! same hit (t and sphere) on many random scenes and rays, boxes and cells that hold what is
+//! below them, no subtree skipped that holds a nearer hit, and tests that grow like log N.
 
 use glam::DVec3;
 use pixelstep::algo::bvh::{brute_force, Aabb, Bvh, Kind, Sphere, Split};
 use pixelstep::algo::hash01;
+use pixelstep::algo::kdtree::{max_depth, KdKind, KdTree};
 use pixelstep::algo::rays::Ray;
 use pixelstep::trace::{Recorder, Value, Var};
 
@@ -56,27 +57,37 @@ fn some_ray(seed: i64, k: i64, prims: &[Sphere], size: f64) -> Ray {
 }
 
 #[test]
-fn the_hierarchy_finds_exactly_the_hit_brute_force_finds() {
+fn each_hierarchy_finds_exactly_the_hit_brute_force_finds() {
     let (mut cases, mut hits) = (0, 0);
     for seed in 0..625 {
         let n = 1 + (hash01(seed, 0, 0, 1) * 80.0) as usize;
         // Crowded scenes too, where spheres overlap and hits tie.
-        let prims = scene(seed, n, 10.0, if seed % 3 == 0 { 3.0 } else { 0.8 });
-        for split in [Split::Median, Split::Sah] {
-            let leaf = 1 + (seed as usize % 4);
-            let bvh = Bvh::build(&prims, split, leaf, &mut ());
-            for k in 0..8 {
-                let r = some_ray(seed, k, &prims, 10.0);
-                let found = bvh.traverse(&prims, r, &mut ());
-                let want = brute_force(&prims, r);
-                assert_eq!(
-                    found.hit.map(|(t, i)| (t.to_bits(), i)),
-                    want.map(|(t, i)| (t.to_bits(), i)),
-                    "seed {seed} {split:?} ray {k}: {r:?}"
-                );
-                cases += 1;
-                hits += usize::from(want.is_some());
+        let mut prims = scene(seed, n, 10.0, if seed % 3 == 0 { 3.0 } else { 0.8 });
+        if seed % 5 == 0 {
+            // Copies of earlier spheres, far down the list: hits that tie exactly, where the
+            // first of them is the one to find.
+            for i in (n / 2..n).step_by(2) {
+                prims[i] = prims[i - n / 2];
             }
+        }
+        let leaf = 1 + (seed as usize % 4);
+        let median = Bvh::build(&prims, Split::Median, leaf, &mut ());
+        let sah = Bvh::build(&prims, Split::Sah, leaf, &mut ());
+        let kd = KdTree::build(&prims, leaf, &mut ());
+        for k in 0..16 {
+            let r = some_ray(seed, k, &prims, 10.0);
+            let want = brute_force(&prims, r).map(|(t, i)| (t.to_bits(), i));
+            let found = [
+                ("median", median.traverse(&prims, r, &mut ())),
+                ("sah", sah.traverse(&prims, r, &mut ())),
+                ("k-d", kd.traverse(&prims, r, &mut ())),
+            ];
+            for (name, f) in found {
+                let got = f.hit.map(|(t, i)| (t.to_bits(), i));
+                assert_eq!(got, want, "seed {seed} {name} ray {k}: {r:?}");
+            }
+            cases += 1;
+            hits += usize::from(want.is_some());
         }
     }
     assert_eq!(cases, 10_000);
@@ -119,13 +130,13 @@ fn every_box_holds_what_is_below_it_and_every_sphere_is_in_one_leaf() {
     }
 }
 
-/// What line 8 skipped: the node, and the best t when it did.
-#[derive(Default)]
-struct Skips(Vec<(usize, f64)>);
+/// What the skipping line (the second field: 8 in the hierarchy, 6 in the k-d tree) skipped:
+/// the node, and the best t when it did.
+struct Skips(Vec<(usize, f64)>, u32);
 
 impl Recorder for Skips {
     fn step(&mut self, line: u32, vars: impl FnOnce() -> Vec<Var>) {
-        if line != 8 {
+        if line != self.1 {
             return;
         }
         let vars = vars();
@@ -135,10 +146,10 @@ impl Recorder for Skips {
                 .map(|(_, v)| v.clone())
         };
         let Some(Value::Int(node)) = get("node") else {
-            panic!("line 8 names no node: {vars:?}")
+            panic!("the skip names no node: {vars:?}")
         };
         let Some(Value::Num(best)) = get("best t") else {
-            panic!("line 8 has no best t: {vars:?}")
+            panic!("the skip has no best t: {vars:?}")
         };
         self.0.push((node as usize, best));
     }
@@ -166,7 +177,7 @@ fn no_subtree_is_skipped_that_holds_a_nearer_hit() {
         let bvh = Bvh::build(&prims, Split::Median, 2, &mut ());
         for k in 0..6 {
             let r = some_ray(seed, k, &prims, 10.0);
-            let mut skips = Skips::default();
+            let mut skips = Skips(Vec::new(), 8);
             bvh.traverse(&prims, r, &mut skips);
             for (node, best) in skips.0 {
                 skipped += 1;
@@ -233,4 +244,138 @@ fn the_tests_grow_like_log_n() {
     let growth = nodes_per_log[8] * 12.0 / (nodes_per_log[0] * 4.0);
     assert!((2.0..6.0).contains(&growth), "{growth:.2}: {report:?}");
     assert!(prim_tests.iter().all(|&t| t < 8.0), "{report:?}");
+}
+
+#[test]
+fn the_k_d_trees_cells_part_the_plane_and_list_every_sphere_reaching_in() {
+    for seed in 0..200 {
+        let n = 1 + (hash01(seed, 0, 0, 3) * 120.0) as usize;
+        let prims = scene(seed, n, 10.0, 1.5);
+        let kd = KdTree::build(&prims, 2, &mut ());
+        let mut listed = vec![false; n];
+        for node in &kd.nodes {
+            assert!(node.depth <= max_depth(n));
+            match &node.kind {
+                KdKind::Leaf(ids) => {
+                    for (i, p) in prims.iter().enumerate() {
+                        let b = Aabb::of_sphere(p);
+                        let (c, has) = (&node.cell, ids.contains(&i));
+                        let touches = (0..2).all(|k| b.min[k] <= c.max[k] && c.min[k] <= b.max[k]);
+                        let overlaps = (0..2).all(|k| b.min[k] < c.max[k] && c.min[k] < b.max[k]);
+                        // Listed only where its box reaches, and wherever its box reaches in.
+                        assert!(
+                            !has || touches,
+                            "seed {seed}: sphere {i} listed away from it"
+                        );
+                        assert!(
+                            has || !overlaps,
+                            "seed {seed}: sphere {i} missing from a leaf"
+                        );
+                        listed[i] |= has;
+                    }
+                }
+                &KdKind::Inner {
+                    axis,
+                    at,
+                    left,
+                    right,
+                } => {
+                    let (l, r) = (&kd.nodes[left].cell, &kd.nodes[right].cell);
+                    let mut lower = node.cell;
+                    lower.max[axis] = at;
+                    let mut upper = node.cell;
+                    upper.min[axis] = at;
+                    assert_eq!((*l, *r), (lower, upper), "seed {seed}");
+                }
+            }
+        }
+        assert!(listed.iter().all(|&l| l), "seed {seed}");
+    }
+}
+
+#[test]
+fn no_k_d_cell_is_skipped_that_holds_a_nearer_hit() {
+    let (mut skipped, mut checked) = (0, 0);
+    for seed in 0..300 {
+        let prims = scene(seed, 60, 10.0, 0.7);
+        let kd = KdTree::build(&prims, 2, &mut ());
+        let leaves_below = |n: usize| {
+            let mut out = Vec::new();
+            let mut todo = vec![n];
+            while let Some(m) = todo.pop() {
+                match &kd.nodes[m].kind {
+                    KdKind::Leaf(ids) => out.extend(ids.iter().copied()),
+                    KdKind::Inner { left, right, .. } => todo.extend([*left, *right]),
+                }
+            }
+            out
+        };
+        for k in 0..6 {
+            let r = some_ray(seed, k, &prims, 10.0);
+            let mut skips = Skips(Vec::new(), 6);
+            kd.traverse(&prims, r, &mut skips);
+            for (node, best) in skips.0 {
+                skipped += 1;
+                let cell = kd.nodes[node].cell;
+                for i in leaves_below(node) {
+                    let Some(t) = prims[i].hit(r).filter(|&t| t < best) else {
+                        continue;
+                    };
+                    // A nearer hit of a sphere in the skipped cell lies outside the cell (it
+                    // is found in another one): none inside, beyond rounding.
+                    checked += 1;
+                    let p = r.at(t);
+                    let inside = (0..2).all(|k| {
+                        let m = 1e-9 * (1.0 + p[k].abs());
+                        cell.min[k] + m < p[k] && p[k] < cell.max[k] - m
+                    });
+                    assert!(
+                        !inside,
+                        "seed {seed}: cell {node} skipped with sphere {i}'s hit {t} < {best} in it"
+                    );
+                }
+            }
+        }
+    }
+    assert!(
+        skipped > 1_000,
+        "{skipped} skips, {checked} nearer hits elsewhere"
+    );
+}
+
+#[test]
+fn the_k_d_trees_tests_grow_like_log_n() {
+    let (mut per_log, mut report) = (Vec::new(), Vec::new());
+    for p in 4..=12 {
+        let n = 1usize << p;
+        let r = 0.3 * 10.0 / (n as f64).sqrt();
+        let (mut nodes, mut tested) = (0, 0);
+        let rays = 400;
+        for seed in 0..4 {
+            let prims = scene(1000 + seed, n, 10.0, r);
+            let kd = KdTree::build(&prims, 2, &mut ());
+            for k in 0..rays / 4 {
+                let found =
+                    kd.traverse(&prims, some_ray(7000 + seed, k * 4, &prims, 10.0), &mut ());
+                nodes += found.node_tests;
+                tested += found.primitive_tests;
+            }
+        }
+        let (nodes, tested) = (nodes as f64 / rays as f64, tested as f64 / rays as f64);
+        report.push(format!(
+            "N = {n}: {nodes:.1} node tests, {tested:.1} sphere tests"
+        ));
+        per_log.push((nodes / p as f64, tested));
+    }
+    println!("{}", report.join("\n"));
+    let (lo, hi) = per_log
+        .iter()
+        .fold((f64::INFINITY, 0.0_f64), |(l, h), &(v, _)| {
+            (l.min(v), h.max(v))
+        });
+    assert!(
+        hi <= 1.5 * lo,
+        "node tests per log₂ N range {lo:.2}..{hi:.2}: {report:?}"
+    );
+    assert!(per_log.iter().all(|&(_, t)| t < 12.0), "{report:?}");
 }

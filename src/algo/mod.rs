@@ -15,6 +15,7 @@
 //! | [`lighting`] | §2.5 | ambient, diffuse and specular models, corrected |
 //! | [`rays`] | §2.3, Algorithm 2.1 | ray–plane, ray–sphere and ray–box intersection |
 //! | [`bvh`] | §2.1 | a bounding volume hierarchy over spheres: built, then traversed near child first |
+//! | [`kdtree`] | §2.1 | a k-d tree over spheres: median splits, cells traversed front to back |
 //! | [`raytrace`] | §2.6 | a recursive ray tracer: shadow, reflection and refraction rays |
 //! | [`refract`] | §2.6.3 | Snell's law and total internal reflection |
 //! | [`global`] | §2.6.4 | global illumination: diffuse bounces sampled by Lambert's cosine |
@@ -50,6 +51,7 @@ pub mod global;
 pub mod grid_walk;
 pub mod implicit;
 pub mod inverse;
+pub mod kdtree;
 pub mod lighting;
 pub mod perspective;
 pub mod photon;
