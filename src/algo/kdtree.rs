@@ -318,7 +318,7 @@ impl KdTree {
                         stack.push((far, t0, t1));
                         stack.push((near, t0, t1));
                         rec.step(11, || with(&stack, &found, vec![]));
-                    } else if !(t_split > 0.0) || t_split > t1 || d == 0.0 {
+                    } else if d == 0.0 || t_split <= 0.0 || t_split > t1 {
                         stack.push((near, t0, t1));
                         rec.step(9, || with(&stack, &found, vec![]));
                     } else if t_split < t0 {
