@@ -187,6 +187,51 @@ pub struct Found {
     pub primitive_tests: usize,
 }
 
+impl Found {
+    /// Nothing found, nothing tested.
+    pub const NONE: Self = Self {
+        hit: None,
+        node_tests: 0,
+        primitive_tests: 0,
+    };
+
+    /// The best `t` so far (∞ before any hit).
+    pub fn best(&self) -> f64 {
+        self.hit.map_or(f64::INFINITY, |h| h.0)
+    }
+
+    /// Tests sphere `i` (a leaf's line), keeping its hit when it is nearer than the best, or
+    /// as near with a lower index; gives its `t`, if it is hit.
+    pub fn test(&mut self, prims: &[Sphere], i: usize, ray: Ray) -> Option<f64> {
+        self.primitive_tests += 1;
+        let t = prims[i].hit(ray);
+        let better = t.is_some_and(|t| match self.hit {
+            None => true,
+            Some((b, j)) => t < b || (t == b && i < j),
+        });
+        if better {
+            self.hit = t.map(|t| (t, i));
+        }
+        t
+    }
+
+    /// The variables every traversal step ends with: `stack` (node indices), then `extra`,
+    /// then the best t, the hit and the counts.
+    pub fn vars(&self, stack: impl Iterator<Item = usize>, extra: Vec<Var>) -> Vec<Var> {
+        let mut v = vec![("stack", Value::Numbers(stack.map(|n| n as f64).collect()))];
+        v.extend(extra);
+        v.push(("best t", Value::Num(self.best())));
+        v.push((
+            "hit",
+            self.hit
+                .map_or(Value::Text("none"), |h| Value::Int(h.1 as i64)),
+        ));
+        v.push(("node tests", Value::Int(self.node_tests as i64)));
+        v.push(("primitive tests", Value::Int(self.primitive_tests as i64)));
+        v
+    }
+}
+
 /// The SAH cost of a node's traversal against one primitive test (line 3).
 pub const TRAVERSAL_COST: f64 = 1.0;
 
@@ -332,33 +377,14 @@ impl Bvh {
     /// The nearest hit of `ray` among `prims` (those the hierarchy was built over), by lines
     /// 5–11, recording each.
     pub fn traverse<R: Recorder>(&self, prims: &[Sphere], ray: Ray, rec: &mut R) -> Found {
-        let mut found = Found {
-            hit: None,
-            node_tests: 0,
-            primitive_tests: 0,
-        };
+        let mut found = Found::NONE;
         if self.nodes.is_empty() {
             rec.step(11, Vec::new);
             return found;
         }
         let mut stack = vec![0_usize];
-        let best_of = |f: &Found| f.hit.map_or(f64::INFINITY, |h| h.0);
-        let vars = |stack: &[usize], f: &Found, extra: Vec<Var>| {
-            let mut v = vec![(
-                "stack",
-                Value::Numbers(stack.iter().map(|&n| n as f64).collect()),
-            )];
-            v.extend(extra);
-            v.push(("best t", Value::Num(best_of(f))));
-            v.push((
-                "hit",
-                f.hit
-                    .map_or(Value::Text("none"), |h| Value::Int(h.1 as i64)),
-            ));
-            v.push(("node tests", Value::Int(f.node_tests as i64)));
-            v.push(("primitive tests", Value::Int(f.primitive_tests as i64)));
-            v
-        };
+        let vars =
+            |stack: &[usize], f: &Found, extra: Vec<Var>| f.vars(stack.iter().copied(), extra);
         rec.step(5, || vars(&stack, &found, vec![]));
         while let Some(n) = stack.pop() {
             if rec.is_full() {
@@ -374,7 +400,7 @@ impl Bvh {
                 None => ("[t_enter, t_exit]", Value::Text("missed")),
             };
             rec.step(7, || vars(&stack, &found, vec![here.clone(), span_var()]));
-            let best = best_of(&found);
+            let best = found.best();
             if !span.is_some_and(|(enter, _)| enter <= best) {
                 rec.step(8, || {
                     let why = if span.is_none() {
@@ -393,15 +419,7 @@ impl Bvh {
             match &node.kind {
                 Kind::Leaf(ids) => {
                     for &i in ids {
-                        found.primitive_tests += 1;
-                        let t = prims[i].hit(ray);
-                        let better = t.is_some_and(|t| match found.hit {
-                            None => true,
-                            Some((b, j)) => t < b || (t == b && i < j),
-                        });
-                        if better {
-                            found.hit = t.map(|t| (t, i));
-                        }
+                        let t = found.test(prims, i, ray);
                         rec.step(9, || {
                             vars(
                                 &stack,

@@ -204,27 +204,9 @@ impl KdTree {
     /// The nearest hit of `ray` among `prims` (those the tree was built over), by lines 4–12,
     /// recording each.
     pub fn traverse<R: Recorder>(&self, prims: &[Sphere], ray: Ray, rec: &mut R) -> Found {
-        let mut found = Found {
-            hit: None,
-            node_tests: 0,
-            primitive_tests: 0,
-        };
-        let best_of = |f: &Found| f.hit.map_or(f64::INFINITY, |h| h.0);
+        let mut found = Found::NONE;
         let vars = |stack: &[(usize, f64, f64)], f: &Found, extra: Vec<Var>| {
-            let mut v = vec![(
-                "stack",
-                Value::Numbers(stack.iter().map(|&(n, _, _)| n as f64).collect()),
-            )];
-            v.extend(extra);
-            v.push(("best t", Value::Num(best_of(f))));
-            v.push((
-                "hit",
-                f.hit
-                    .map_or(Value::Text("none"), |h| Value::Int(h.1 as i64)),
-            ));
-            v.push(("node tests", Value::Int(f.node_tests as i64)));
-            v.push(("primitive tests", Value::Int(f.primitive_tests as i64)));
-            v
+            f.vars(stack.iter().map(|&(n, _, _)| n), extra)
         };
         let root = self.nodes.first().and_then(|n| n.cell.interval(ray));
         let mut stack: Vec<(usize, f64, f64)> = root.map(|(a, b)| (0, a, b)).into_iter().collect();
@@ -251,7 +233,7 @@ impl KdTree {
                 vars(stack, f, v)
             };
             rec.step(5, || with(&stack, &found, vec![]));
-            if t0 > best_of(&found) {
+            if t0 > found.best() {
                 rec.step(6, || {
                     with(
                         &stack,
@@ -267,15 +249,7 @@ impl KdTree {
             match &self.nodes[n].kind {
                 KdKind::Leaf(ids) => {
                     for &i in ids {
-                        found.primitive_tests += 1;
-                        let t = prims[i].hit(ray);
-                        let better = t.is_some_and(|t| match found.hit {
-                            None => true,
-                            Some((b, j)) => t < b || (t == b && i < j),
-                        });
-                        if better {
-                            found.hit = t.map(|t| (t, i));
-                        }
+                        let t = found.test(prims, i, ray);
                         rec.step(7, || {
                             with(
                                 &stack,
