@@ -79,8 +79,12 @@ impl PixelImage {
             rgba: vec![0; width * height * 4],
             twice: 0,
         };
+        // A pixel no fragment lands on stays clear (all four bytes 0, as painting it would
+        // leave it): on a big screen most are, and painting each took a frame's share.
         for k in 0..width * height {
-            image.twice += usize::from(image.paint(all, k));
+            if image.starts[k + 1] > image.starts[k] {
+                image.twice += usize::from(image.paint(all, k));
+            }
         }
         image
     }
