@@ -216,8 +216,14 @@ impl Found {
     }
 
     /// The variables every traversal step ends with: `stack` (node indices), then `extra`,
-    /// then the best t, the hit and the counts.
-    pub fn vars(&self, stack: impl Iterator<Item = usize>, extra: Vec<Var>) -> Vec<Var> {
+    /// then the best t, the hit, the nodes visited and skipped so far, and the counts.
+    pub fn vars(
+        &self,
+        stack: impl Iterator<Item = usize>,
+        walk: &Walk,
+        extra: Vec<Var>,
+    ) -> Vec<Var> {
+        let list = |ids: &[usize]| Value::Numbers(ids.iter().map(|&n| n as f64).collect());
         let mut v = vec![("stack", Value::Numbers(stack.map(|n| n as f64).collect()))];
         v.extend(extra);
         v.push(("best t", Value::Num(self.best())));
@@ -226,10 +232,30 @@ impl Found {
             self.hit
                 .map_or(Value::Text("none"), |h| Value::Int(h.1 as i64)),
         ));
+        v.push(("visited", list(&walk.visited)));
+        v.push(("skipped", list(&walk.skipped)));
         v.push(("node tests", Value::Int(self.node_tests as i64)));
         v.push(("primitive tests", Value::Int(self.primitive_tests as i64)));
         v
     }
+
+    /// The last step's variables (line `line`): the hit, the counts, and brute force's count
+    /// beside them (`n`, every primitive tested once).
+    pub fn last_vars(&self, walk: &Walk, n: usize) -> Vec<Var> {
+        let mut v = self.vars(std::iter::empty(), walk, vec![]);
+        v.push(("brute force tests", Value::Int(n as i64)));
+        v
+    }
+}
+
+/// The nodes a traversal has been through so far, for the drawing: those it went into (their
+/// box or cell reached before the best hit), and those it skipped with all below them.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Walk {
+    /// Popped and gone into, in order.
+    pub visited: Vec<usize>,
+    /// Popped and skipped, in order.
+    pub skipped: Vec<usize>,
 }
 
 /// The SAH cost of a node's traversal against one primitive test (line 3).
@@ -378,30 +404,35 @@ impl Bvh {
     /// 5–11, recording each.
     pub fn traverse<R: Recorder>(&self, prims: &[Sphere], ray: Ray, rec: &mut R) -> Found {
         let mut found = Found::NONE;
+        let mut walk = Walk::default();
         if self.nodes.is_empty() {
-            rec.step(11, Vec::new);
+            rec.step(11, || found.last_vars(&walk, prims.len()));
             return found;
         }
         let mut stack = vec![0_usize];
-        let vars =
-            |stack: &[usize], f: &Found, extra: Vec<Var>| f.vars(stack.iter().copied(), extra);
-        rec.step(5, || vars(&stack, &found, vec![]));
+        let vars = |stack: &[usize], f: &Found, walk: &Walk, extra: Vec<Var>| {
+            f.vars(stack.iter().copied(), walk, extra)
+        };
+        rec.step(5, || vars(&stack, &found, &walk, vec![]));
         while let Some(n) = stack.pop() {
             if rec.is_full() {
                 break;
             }
             let node = &self.nodes[n];
             let here = ("node", Value::Int(n as i64));
-            rec.step(6, || vars(&stack, &found, vec![here.clone()]));
+            rec.step(6, || vars(&stack, &found, &walk, vec![here.clone()]));
             found.node_tests += 1;
             let span = node.bounds.interval(ray);
             let span_var = || match span {
                 Some((a, b)) => ("[t_enter, t_exit]", Value::Numbers(vec![a, b])),
                 None => ("[t_enter, t_exit]", Value::Text("missed")),
             };
-            rec.step(7, || vars(&stack, &found, vec![here.clone(), span_var()]));
+            rec.step(7, || {
+                vars(&stack, &found, &walk, vec![here.clone(), span_var()])
+            });
             let best = found.best();
             if !span.is_some_and(|(enter, _)| enter <= best) {
+                walk.skipped.push(n);
                 rec.step(8, || {
                     let why = if span.is_none() {
                         "the box is missed"
@@ -411,11 +442,13 @@ impl Bvh {
                     vars(
                         &stack,
                         &found,
-                        vec![here.clone(), span_var(), ("skipped", Value::Text(why))],
+                        &walk,
+                        vec![here.clone(), span_var(), ("why skipped", Value::Text(why))],
                     )
                 });
                 continue;
             }
+            walk.visited.push(n);
             match &node.kind {
                 Kind::Leaf(ids) => {
                     for &i in ids {
@@ -424,6 +457,7 @@ impl Bvh {
                             vars(
                                 &stack,
                                 &found,
+                                &walk,
                                 vec![
                                     here.clone(),
                                     ("prim", Value::Int(i as i64)),
@@ -447,6 +481,7 @@ impl Bvh {
                         vars(
                             &stack,
                             &found,
+                            &walk,
                             vec![
                                 here.clone(),
                                 ("near", Value::Int(near as i64)),
@@ -457,7 +492,7 @@ impl Bvh {
                 }
             }
         }
-        rec.step(11, || vars(&stack, &found, vec![]));
+        rec.step(11, || found.last_vars(&walk, prims.len()));
         found
     }
 }

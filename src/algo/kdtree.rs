@@ -34,7 +34,7 @@
 //! Building stops, too, when a split would leave every sphere on both sides, and below
 //! [`max_depth`]: spheres that all overlap cannot be told apart by any plane.
 
-use super::bvh::{Aabb, Found, Sphere};
+use super::bvh::{Aabb, Found, Sphere, Walk};
 use super::rays::Ray;
 use crate::trace::{Recorder, Value, Var};
 
@@ -205,8 +205,9 @@ impl KdTree {
     /// recording each.
     pub fn traverse<R: Recorder>(&self, prims: &[Sphere], ray: Ray, rec: &mut R) -> Found {
         let mut found = Found::NONE;
-        let vars = |stack: &[(usize, f64, f64)], f: &Found, extra: Vec<Var>| {
-            f.vars(stack.iter().map(|&(n, _, _)| n), extra)
+        let mut walk = Walk::default();
+        let vars = |stack: &[(usize, f64, f64)], f: &Found, walk: &Walk, extra: Vec<Var>| {
+            f.vars(stack.iter().map(|&(n, _, _)| n), walk, extra)
         };
         let root = self.nodes.first().and_then(|n| n.cell.interval(ray));
         let mut stack: Vec<(usize, f64, f64)> = root.map(|(a, b)| (0, a, b)).into_iter().collect();
@@ -215,7 +216,7 @@ impl KdTree {
                 Some((a, b)) => Value::Numbers(vec![a, b]),
                 None => Value::Text("the ray misses every cell"),
             };
-            vars(&stack, &found, vec![("[t_enter, t_exit]", span)])
+            vars(&stack, &found, &walk, vec![("[t_enter, t_exit]", span)])
         });
         while let Some((n, t0, t1)) = stack.pop() {
             if rec.is_full() {
@@ -226,26 +227,29 @@ impl KdTree {
                 v.push(("node", Value::Int(n as i64)));
                 v.push(("[t_enter, t_exit]", Value::Numbers(vec![t0, t1])));
             };
-            let with = |stack: &[(usize, f64, f64)], f: &Found, extra: Vec<Var>| {
+            let with = |stack: &[(usize, f64, f64)], f: &Found, walk: &Walk, extra: Vec<Var>| {
                 let mut v = Vec::new();
                 here(&mut v);
                 v.extend(extra);
-                vars(stack, f, v)
+                vars(stack, f, walk, v)
             };
-            rec.step(5, || with(&stack, &found, vec![]));
+            rec.step(5, || with(&stack, &found, &walk, vec![]));
             if t0 > found.best() {
+                walk.skipped.push(n);
                 rec.step(6, || {
                     with(
                         &stack,
                         &found,
+                        &walk,
                         vec![(
-                            "skipped",
+                            "why skipped",
                             Value::Text("its cell starts beyond the best hit"),
                         )],
                     )
                 });
                 continue;
             }
+            walk.visited.push(n);
             match &self.nodes[n].kind {
                 KdKind::Leaf(ids) => {
                     for &i in ids {
@@ -254,6 +258,7 @@ impl KdTree {
                             with(
                                 &stack,
                                 &found,
+                                &walk,
                                 vec![
                                     ("prim", Value::Int(i as i64)),
                                     ("t", t.map_or(Value::Text("miss"), Value::Num)),
@@ -280,6 +285,7 @@ impl KdTree {
                         with(
                             &stack,
                             &found,
+                            &walk,
                             vec![
                                 ("t_split", Value::Num(t_split)),
                                 ("near", Value::Int(near as i64)),
@@ -291,22 +297,22 @@ impl KdTree {
                         // Along the splitting line itself: both cells hold it.
                         stack.push((far, t0, t1));
                         stack.push((near, t0, t1));
-                        rec.step(11, || with(&stack, &found, vec![]));
+                        rec.step(11, || with(&stack, &found, &walk, vec![]));
                     } else if d == 0.0 || t_split <= 0.0 || t_split > t1 {
                         stack.push((near, t0, t1));
-                        rec.step(9, || with(&stack, &found, vec![]));
+                        rec.step(9, || with(&stack, &found, &walk, vec![]));
                     } else if t_split < t0 {
                         stack.push((far, t0, t1));
-                        rec.step(10, || with(&stack, &found, vec![]));
+                        rec.step(10, || with(&stack, &found, &walk, vec![]));
                     } else {
                         stack.push((far, t_split, t1));
                         stack.push((near, t0, t_split));
-                        rec.step(11, || with(&stack, &found, vec![]));
+                        rec.step(11, || with(&stack, &found, &walk, vec![]));
                     }
                 }
             }
         }
-        rec.step(12, || vars(&stack, &found, vec![]));
+        rec.step(12, || found.last_vars(&walk, prims.len()));
         found
     }
 }

@@ -141,6 +141,8 @@ pub fn fmt_value(value: &Value) -> String {
             every_digit(*v),
             fmt_num(v.floor() + 0.5)
         ),
+        // An empty list says so, rather than showing nothing after "stack =".
+        Value::Numbers(list) if list.is_empty() => "(empty)".to_owned(),
         Value::Numbers(list) => list
             .iter()
             .map(|v| fmt_num(*v))
