@@ -379,3 +379,230 @@ fn the_k_d_trees_tests_grow_like_log_n() {
     );
     assert!(per_log.iter().all(|&(_, t)| t < 12.0), "{report:?}");
 }
+
+// ——— The lesson `hierarchy` (§2.1) ———
+
+use pixelstep::lessons::hierarchy::scene as lesson_scene;
+use pixelstep::lessons::quiz::Question;
+use pixelstep::lessons::{self, Lesson, Mark, Role};
+use pixelstep::trace::{Step, Trace};
+
+/// The lesson with inputs `set` (name, value) over its defaults.
+fn lesson(set: &[(&str, String)]) -> Box<dyn Lesson> {
+    let mut l = lessons::by_id("hierarchy").expect("registered");
+    for (name, value) in set {
+        l.set_param(name, value)
+            .unwrap_or_else(|e| panic!("{name}={value}: {e}"));
+    }
+    l
+}
+
+const STRUCTURES: [[(&str, &str); 2]; 3] = [
+    [("structure", "bvh"), ("split", "median")],
+    [("structure", "bvh"), ("split", "sah")],
+    [("structure", "kd"), ("structure", "kd")],
+];
+
+fn var<'a>(step: &'a Step, name: &str) -> Option<&'a Value> {
+    step.var(name)
+}
+
+fn int(step: &Step, name: &str) -> Option<i64> {
+    match var(step, name) {
+        Some(Value::Int(v)) => Some(*v),
+        _ => None,
+    }
+}
+
+#[test]
+fn the_lesson_finds_brute_force_s_hit_and_says_so_in_its_result_and_last_step() {
+    let mut hits = 0;
+    for case in 0..240_i64 {
+        let count = 1 + (hash01(case, 1, 7, 0) * 300.0) as i64;
+        let seed = case * 7;
+        let leaf = 1 + (hash01(case, 2, 7, 0) * 4.0) as i64;
+        let o = [hash01(case, 3, 7, 0) * 23.0, hash01(case, 4, 7, 0) * 15.0];
+        let a = std::f64::consts::TAU * hash01(case, 5, 7, 0);
+        let d = [
+            (2.0 * a.cos() * 100.0).round() / 100.0,
+            (2.0 * a.sin() * 100.0).round() / 100.0,
+        ];
+        if d == [0.0, 0.0] {
+            continue;
+        }
+        let prims = lesson_scene(count, seed);
+        let want = brute_force(&prims, ray(o, d));
+        hits += usize::from(want.is_some());
+        for structure in STRUCTURES {
+            let mut set: Vec<(&str, String)> = structure
+                .iter()
+                .map(|(n, v)| (*n, (*v).to_owned()))
+                .collect();
+            set.extend([
+                ("count", count.to_string()),
+                ("seed", seed.to_string()),
+                ("leaf", leaf.to_string()),
+                ("ox", o[0].to_string()),
+                ("oy", o[1].to_string()),
+                ("dx", d[0].to_string()),
+                ("dy", d[1].to_string()),
+            ]);
+            let l = lesson(&set);
+            let result = l.result().expect("a result");
+            let what = format!("case {case}, {set:?}: {result}, brute force {want:?}");
+            assert_eq!(result["t"].as_f64(), want.map(|w| w.0), "{what}");
+            assert_eq!(
+                result["object"].as_u64(),
+                want.map(|w| w.1 as u64),
+                "{what}"
+            );
+            assert_eq!(result["brute_force_tests"].as_i64(), Some(count), "{what}");
+            let (nodes, prims_tested) = (
+                result["node_tests"].as_u64().expect("node tests"),
+                result["primitive_tests"].as_u64().expect("primitive tests"),
+            );
+            // A hit takes a node and a sphere test at least (the k-d tree's root cell is
+            // tried before any node is popped, and a ray that misses it pops none).
+            if want.is_some() {
+                assert!(nodes >= 1 && prims_tested >= 1, "{what}");
+            }
+            // The trace ends where the result does.
+            let trace = l.trace();
+            let last = trace.steps.last().expect("steps");
+            assert_eq!(
+                int(last, "hit").map(|h| h as usize),
+                want.map(|w| w.1),
+                "{what}"
+            );
+            assert_eq!(int(last, "brute force tests"), Some(count), "{what}");
+            assert_eq!(
+                int(last, "primitive tests"),
+                Some(prims_tested as i64),
+                "{what}"
+            );
+        }
+    }
+    assert!(hits > 100, "{hits} of 240 rays hit something");
+}
+
+/// Every popped node of a trace, in order, with the step that popped it (line `pop`).
+fn popped(trace: &Trace, pop: u32) -> Vec<(usize, i64)> {
+    (0..trace.len())
+        .filter(|&k| trace.steps[k].line == pop)
+        .filter_map(|k| int(&trace.steps[k], "node").map(|n| (k, n)))
+        .collect()
+}
+
+#[test]
+fn the_quiz_asks_which_child_comes_first_and_what_is_skipped_and_the_run_agrees() {
+    let (mut child, mut skip) = ([0; 2], [0; 2]);
+    for seed in 0..30_i64 {
+        for (s, structure) in STRUCTURES.iter().enumerate() {
+            let mut set: Vec<(&str, String)> = structure
+                .iter()
+                .map(|(n, v)| (*n, (*v).to_owned()))
+                .collect();
+            set.push(("seed", seed.to_string()));
+            set.push(("count", "24".to_owned()));
+            let l = lesson(&set);
+            let trace = l.trace();
+            let kd = s == 2;
+            let (pop, skip_line) = if kd { (5, 6) } else { (6, 8) };
+            let pops = popped(&trace, pop);
+            for k in 0..trace.len() {
+                let Some(Question::Choice {
+                    prompt,
+                    options,
+                    answer,
+                    why,
+                }) = l.question(&trace, k)
+                else {
+                    continue;
+                };
+                assert!(
+                    options.len() == 2 && answer < 2 && !why.is_empty(),
+                    "{prompt}"
+                );
+                if prompt.contains("visit first") {
+                    child[usize::from(kd)] += 1;
+                    // The node the answer names is the next one popped.
+                    let next = pops.iter().find(|(j, _)| *j > k).map(|(_, n)| *n);
+                    let named: i64 = options[answer]
+                        .trim_start_matches("node ")
+                        .split(' ')
+                        .next()
+                        .and_then(|n| n.parse().ok())
+                        .expect("a node number");
+                    assert_eq!(
+                        next,
+                        Some(named),
+                        "seed {seed}, step {k}: {prompt} {options:?}"
+                    );
+                } else {
+                    assert!(prompt.contains("skipped"), "{prompt}");
+                    skip[usize::from(kd)] += 1;
+                    let skipped = trace.steps[k].line == skip_line;
+                    assert_eq!(answer == 0, skipped, "seed {seed}, step {k}: {prompt}");
+                }
+            }
+        }
+    }
+    assert!(
+        child.iter().all(|&c| c > 30) && skip.iter().all(|&c| c > 30),
+        "{child:?} {skip:?}"
+    );
+}
+
+#[test]
+fn each_step_lights_its_own_node_and_the_nodes_it_names() {
+    for structure in STRUCTURES {
+        let set: Vec<(&str, String)> = structure
+            .iter()
+            .map(|(n, v)| (*n, (*v).to_owned()))
+            .collect();
+        let l = lesson(&set);
+        let trace = l.trace();
+        for (k, step) in trace.steps.iter().enumerate() {
+            let marks = l.marks(step);
+            let thick = marks
+                .iter()
+                .filter(|m| matches!(m, Mark::Polyline { role: Role::Focus, points } if points.len() == 5))
+                .count();
+            // The node's box or cell, thick, exactly when the step is about a node.
+            assert_eq!(
+                thick,
+                usize::from(int(step, "node").is_some()),
+                "{structure:?} step {k}"
+            );
+            let dots = marks
+                .iter()
+                .filter(|m| matches!(m, Mark::Dot { .. }))
+                .count();
+            assert!(dots >= 1, "{structure:?} step {k}: the tree is drawn");
+        }
+    }
+}
+
+#[test]
+fn the_lesson_refuses_a_ray_that_points_nowhere_and_inputs_out_of_range() {
+    let mut l = lesson(&[]);
+    let before = l.params();
+    assert!(l.set_param("dx", "0").is_ok());
+    assert!(l.set_param("dy", "0").is_err(), "rd = (0, 0)");
+    for (name, bad) in [
+        ("count", "0"),
+        ("count", "4097"),
+        ("leaf", "0"),
+        ("ox", "NaN"),
+        ("oy", "1e300"),
+        ("structure", "octree"),
+        ("split", "middle"),
+    ] {
+        assert!(l.set_param(name, bad).is_err(), "{name}={bad}");
+    }
+    assert_ne!(l.params(), before, "dx = 0 was taken");
+    assert_eq!(
+        int(l.trace().steps.last().expect("steps"), "brute force tests"),
+        Some(12)
+    );
+}

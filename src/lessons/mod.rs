@@ -17,6 +17,7 @@ pub mod forward_diff;
 pub mod global_illumination;
 pub mod gouraud_phong;
 pub mod grid_walk;
+pub mod hierarchy;
 pub mod implicit_curve;
 pub mod inverse_mapping;
 pub mod lighting;
@@ -507,6 +508,7 @@ pub fn all() -> Vec<Box<dyn Lesson>> {
         Box::new(fog::Fog::default()),
         Box::new(transparency::Transparency::default()),
         Box::new(clipping::Clipping::default()),
+        Box::new(hierarchy::Hierarchy::default()),
         Box::new(ray_generation::RayGeneration::default()),
         Box::new(ray_plane::RayPlane::default()),
         Box::new(ray_sphere::RaySphere::default()),
@@ -540,6 +542,7 @@ pub const SECTIONS: &[(&str, &str)] = &[
     ("1.7", "Fragment shading"),
     ("1.8", "Rasterization-time clipping"),
     ("2", "Ray tracing"),
+    ("2.1", "Spatial hierarchies"),
     ("2.2", "Primary rays"),
     ("2.3", "Rays and intersections"),
     ("2.4", "Inverse mapping"),

@@ -1,0 +1,1020 @@
+//! Lesson `hierarchy`: §2.1, a ray through a spatial hierarchy over spheres, seen from above
+//! in the plane z = 0: a bounding volume hierarchy (`structure=bvh`, split at the median or by
+//! the surface area heuristic) or a k-d tree (`structure=kd`), built step by step and then
+//! traversed, with the tree drawn beside the scene.
+//!
+//! §2.1 names hierarchies and gives no listing; the two listings are the app's own, and their
+//! arithmetic is [`crate::algo::bvh`] and [`crate::algo::kdtree`].
+
+use std::rc::Rc;
+
+use glam::DVec3;
+
+use super::params::{parse_choice, parse_int, parse_num_in, unknown_input};
+use super::quiz::Question;
+use super::{line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
+use crate::algo::bvh::{Aabb, Bvh, Found, Kind, Sphere, Split};
+use crate::algo::kdtree::{KdKind, KdTree};
+use crate::algo::rays::Ray;
+use crate::algo::{hash01, Screen};
+use crate::trace::{fmt_num, Step, Trace, Value};
+
+/// The hierarchy's listing (lines 1–4 build, 5–11 traverse).
+pub const BVH_LISTING: [ListingLine; 13] = [
+    line(0, 0, "Build(prims):"),
+    line(1, 1, "box ⇐ the bounds of the prims' boxes"),
+    line(
+        2,
+        1,
+        "if |prims| ≤ leaf size, or their centres all coincide: a leaf holding prims",
+    ),
+    line(
+        3,
+        1,
+        "else: axis, split ⇐ the longer side of the centres' bounds, at their median \
+         (split = sah: the cut of least cost C = 1 + (P_L·N_L + P_R·N_R) ÷ P)",
+    ),
+    line(
+        4,
+        2,
+        "left ⇐ Build(the prims whose centres come before the split); right ⇐ Build(the rest)",
+    ),
+    line(0, 0, "Traverse(ray):"),
+    line(5, 1, "stack ⇐ [root]; best ⇐ ∞; hit ⇐ none"),
+    line(6, 1, "while the stack is not empty: node ⇐ pop"),
+    line(
+        7,
+        2,
+        "[t_enter, t_exit] ⇐ where the ray ro + t·rd is in node's box, by slabs (§2.3.3)",
+    ),
+    line(
+        8,
+        2,
+        "if the box is missed, or t_enter > best: skip node and all below it",
+    ),
+    line(
+        9,
+        2,
+        "if node is a leaf: for each prim: t ⇐ ray–sphere (§2.3.2); if t < best: best ⇐ t, hit ⇐ prim",
+    ),
+    line(
+        10,
+        2,
+        "else: push the far child, then the near child (so the near one is popped first)",
+    ),
+    line(11, 1, "return hit and best"),
+];
+
+/// The k-d tree's listing (lines 1–3 build, 4–12 traverse).
+pub const KD_LISTING: [ListingLine; 14] = [
+    line(0, 0, "Build(cell, prims, depth):"),
+    line(
+        1,
+        1,
+        "if |prims| ≤ leaf size, depth is the deepest allowed, or no split parts them: a leaf \
+         holding prims",
+    ),
+    line(
+        2,
+        1,
+        "else: axis ⇐ the cell's longer side; split ⇐ the median of the prims' centres on it",
+    ),
+    line(
+        3,
+        2,
+        "left ⇐ Build(the cell below the split, the prims reaching below it); right ⇐ \
+         Build(the cell above it, the prims reaching above it)",
+    ),
+    line(0, 0, "Traverse(ray):"),
+    line(
+        4,
+        1,
+        "[t_enter, t_exit] ⇐ the ray in the root's cell; stack ⇐ [(root, t_enter, t_exit)]",
+    ),
+    line(
+        5,
+        1,
+        "while the stack is not empty: (node, t_enter, t_exit) ⇐ pop",
+    ),
+    line(
+        6,
+        2,
+        "if t_enter > best: skip node (a hit nearer than its cell is found)",
+    ),
+    line(
+        7,
+        2,
+        "if node is a leaf: for each prim: t ⇐ ray–sphere (§2.3.2); if t < best: best ⇐ t, hit ⇐ prim",
+    ),
+    line(
+        8,
+        2,
+        "else: t_split ⇐ (split − ro_axis) ÷ rd_axis; near ⇐ the child on ro's side",
+    ),
+    line(
+        9,
+        3,
+        "if the ray does not reach the split inside the cell: push (near, t_enter, t_exit)",
+    ),
+    line(
+        10,
+        3,
+        "else if it crosses the split before the cell: push (far, t_enter, t_exit)",
+    ),
+    line(
+        11,
+        3,
+        "else: push (far, t_split, t_exit), then (near, t_enter, t_split)",
+    ),
+    line(12, 1, "return hit and best"),
+];
+
+/// The scene's columns and rows (world units; one cell each).
+const SCENE_W: i64 = 24;
+const SCENE_H: i64 = 16;
+/// The tree's panel: from this x to the screen's right edge.
+const TREE_X0: f64 = SCENE_W as f64 + 1.0;
+/// The whole screen: the scene, a column between, the tree.
+const SCREEN_W: i64 = SCENE_W + 17;
+/// Where the root is drawn, and the lowest row the tree may use.
+const TREE_TOP: f64 = 13.2;
+const TREE_BOTTOM: f64 = 0.4;
+/// The most nodes one level of the drawn tree holds; deeper levels are left out.
+const LEVEL_MOST: usize = 32;
+/// The least room, in cells between neighbouring leaves, for every node to be numbered.
+const ROOM_TO_NUMBER: f64 = 1.5;
+
+/// Which hierarchy.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Structure {
+    /// A bounding volume hierarchy: groups of spheres in boxes that may overlap.
+    Bvh,
+    /// A k-d tree: cells split by lines, a sphere in every cell it reaches.
+    Kd,
+}
+
+impl Structure {
+    const NAMES: &'static [&'static str] = &["bvh", "kd"];
+    fn name(self) -> &'static str {
+        match self {
+            Self::Bvh => "bvh",
+            Self::Kd => "kd",
+        }
+    }
+    /// The listing's lines that skip a node, test a node, and choose the children.
+    fn lines(self) -> Lines {
+        match self {
+            Self::Bvh => Lines {
+                last_build: 4,
+                pop: 6,
+                tested: 7,
+                skip: 8,
+                children: 10,
+            },
+            Self::Kd => Lines {
+                last_build: 3,
+                pop: 5,
+                tested: 5,
+                skip: 6,
+                children: 8,
+            },
+        }
+    }
+}
+
+/// The listing lines the marks and the quiz read, by what they do.
+struct Lines {
+    last_build: u32,
+    pop: u32,
+    tested: u32,
+    skip: u32,
+    children: u32,
+}
+
+const SPLITS: &[&str] = &["median", "sah"];
+
+/// The lesson's inputs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Hierarchy {
+    /// Which hierarchy.
+    pub structure: Structure,
+    /// How the hierarchy splits a node's spheres (the k-d tree always at the median).
+    pub split: Split,
+    /// How many spheres.
+    pub count: i64,
+    /// The scene's seed.
+    pub seed: i64,
+    /// The most spheres a leaf holds.
+    pub leaf: i64,
+    /// The ray, in the plane z = 0.
+    pub ray: Ray,
+}
+
+impl Default for Hierarchy {
+    fn default() -> Self {
+        Self {
+            structure: Structure::Bvh,
+            split: Split::Median,
+            count: 12,
+            seed: 1,
+            leaf: 2,
+            ray: Ray {
+                origin: DVec3::new(0.5, 3.5, 0.0),
+                dir: DVec3::new(2.0, 0.35, 0.0),
+            },
+        }
+    }
+}
+
+/// The spheres of a scene: `count` of them, their centres on hundredths inside the scene, their
+/// radii shrinking as the scene fills so that a crowded scene stays a scene of separate things.
+pub fn scene(count: i64, seed: i64) -> Vec<Sphere> {
+    let n = count.max(1);
+    let (w, h) = (SCENE_W as f64, SCENE_H as f64);
+    let size = (0.55 * (w * h / n as f64).sqrt()).min(1.6);
+    let hundredths = |v: f64| (v * 100.0).round() / 100.0;
+    (0..n)
+        .map(|k| {
+            let u = |axis: i64| hash01(k, axis, 0x2_1b5, seed);
+            Sphere {
+                x: hundredths(1.0 + u(0) * (w - 3.0)),
+                y: hundredths(1.0 + u(1) * (h - 3.0)),
+                r: hundredths(size * (0.35 + 0.65 * u(2))).max(0.01),
+            }
+        })
+        .collect()
+}
+
+/// A node as the drawing sees it, whichever the structure.
+#[derive(Clone, Debug, PartialEq)]
+struct NodeView {
+    /// Its box (hierarchy) or cell (k-d tree).
+    bounds: Aabb,
+    depth: u32,
+    /// The children, lower side first.
+    children: Option<[usize; 2]>,
+    /// The split's axis and position.
+    split: Option<(usize, f64)>,
+}
+
+/// The structure built on the inputs (untraced), and its drawing's layout.
+#[derive(Debug)]
+struct Built {
+    prims: Vec<Sphere>,
+    tree: Tree,
+    nodes: Vec<NodeView>,
+    /// Where each node is drawn in the tree's panel (`None` below the drawn levels).
+    at: Vec<Option<[f64; 2]>>,
+    /// The deepest level drawn, and whether levels below it are left out.
+    drawn_depth: u32,
+    cut: bool,
+    /// Whether the leaves drawn are far enough apart to number every node.
+    roomy: bool,
+}
+
+#[derive(Debug)]
+enum Tree {
+    Bvh(Bvh),
+    Kd(KdTree),
+}
+
+impl Built {
+    fn new(lesson: &Hierarchy) -> Self {
+        let prims = scene(lesson.count, lesson.seed);
+        let leaf = lesson.leaf.max(1) as usize;
+        let (tree, nodes) = match lesson.structure {
+            Structure::Bvh => {
+                let bvh = Bvh::build(&prims, lesson.split, leaf, &mut ());
+                let nodes: Vec<NodeView> = bvh
+                    .nodes
+                    .iter()
+                    .map(|n| {
+                        let (children, split) = match n.kind {
+                            Kind::Leaf(_) => (None, None),
+                            Kind::Inner {
+                                left,
+                                right,
+                                axis,
+                                at,
+                            } => (Some([left, right]), Some((axis, at))),
+                        };
+                        NodeView {
+                            bounds: n.bounds,
+                            depth: n.depth,
+                            children,
+                            split,
+                        }
+                    })
+                    .collect();
+                (Tree::Bvh(bvh), nodes)
+            }
+            Structure::Kd => {
+                let kd = KdTree::build(&prims, leaf, &mut ());
+                let nodes: Vec<NodeView> = kd
+                    .nodes
+                    .iter()
+                    .map(|n| {
+                        let (children, split) = match n.kind {
+                            KdKind::Leaf(_) => (None, None),
+                            KdKind::Inner {
+                                axis,
+                                at,
+                                left,
+                                right,
+                            } => (Some([left, right]), Some((axis, at))),
+                        };
+                        NodeView {
+                            bounds: n.cell,
+                            depth: n.depth,
+                            children,
+                            split,
+                        }
+                    })
+                    .collect();
+                (Tree::Kd(kd), nodes)
+            }
+        };
+        let (at, drawn_depth, cut, gap) = layout(&nodes);
+        Self {
+            prims,
+            tree,
+            nodes,
+            at,
+            drawn_depth,
+            cut,
+            roomy: gap >= ROOM_TO_NUMBER,
+        }
+    }
+
+    fn traverse(&self, ray: Ray) -> Found {
+        match &self.tree {
+            Tree::Bvh(b) => b.traverse(&self.prims, ray, &mut ()),
+            Tree::Kd(k) => k.traverse(&self.prims, ray, &mut ()),
+        }
+    }
+
+    /// Node `n` and every node below it.
+    fn subtree(&self, n: usize) -> Vec<usize> {
+        let mut out = Vec::new();
+        let mut todo = vec![n];
+        while let Some(m) = todo.pop() {
+            if let Some(node) = self.nodes.get(m) {
+                out.push(m);
+                todo.extend(node.children.into_iter().flatten());
+            }
+        }
+        out
+    }
+}
+
+/// The tree's drawing: each node's place in the panel, the root at the top and each level
+/// below the one before, leaves spread evenly from left to right in order and a parent above
+/// the middle of its children; levels holding more than [`LEVEL_MOST`] nodes are left out.
+/// Gives the places, the deepest level drawn, whether deeper ones are left out, and the room
+/// between neighbouring leaves.
+fn layout(nodes: &[NodeView]) -> (Vec<Option<[f64; 2]>>, u32, bool, f64) {
+    let mut per_level: Vec<usize> = Vec::new();
+    for n in nodes {
+        let d = n.depth as usize;
+        if per_level.len() <= d {
+            per_level.resize(d + 1, 0);
+        }
+        per_level[d] += 1;
+    }
+    let deepest = per_level
+        .iter()
+        .take_while(|&&c| c <= LEVEL_MOST)
+        .count()
+        .saturating_sub(1) as u32;
+    let cut = per_level.len() > deepest as usize + 1;
+    // The drawing's leaves: real leaves and the nodes of the deepest level drawn, in order.
+    let mut slots = Vec::new();
+    let mut todo = vec![0_usize];
+    while let Some(n) = todo.pop() {
+        let Some(node) = nodes.get(n) else { continue };
+        match node.children {
+            Some([l, r]) if node.depth < deepest => {
+                todo.push(r);
+                todo.push(l);
+            }
+            _ => slots.push(n),
+        }
+    }
+    let mut at = vec![None; nodes.len()];
+    let width = SCREEN_W as f64 - 0.9 - TREE_X0;
+    let gap = width / slots.len().max(1) as f64;
+    let dy = ((TREE_TOP - TREE_BOTTOM) / f64::from(deepest.max(1))).min(3.0);
+    let y = |d: u32| TREE_TOP - f64::from(d) * dy;
+    for (k, &n) in slots.iter().enumerate() {
+        at[n] = Some([TREE_X0 + 0.2 + gap * (k as f64 + 0.5), y(nodes[n].depth)]);
+    }
+    // Parents after their children: nodes come parent first, so walk them backwards.
+    for n in (0..nodes.len()).rev() {
+        if at[n].is_some() || nodes[n].depth > deepest {
+            continue;
+        }
+        if let Some([l, r]) = nodes[n].children {
+            if let (Some(a), Some(b)) = (at[l], at[r]) {
+                at[n] = Some([0.5 * (a[0] + b[0]), y(nodes[n].depth)]);
+            }
+        }
+    }
+    (at, deepest, cut, gap)
+}
+
+thread_local! {
+    static BUILT: std::cell::RefCell<Option<(String, Rc<Built>)>> =
+        const { std::cell::RefCell::new(None) };
+}
+
+/// The lesson's fixed facts.
+const ABOUT: About = About {
+    id: "hierarchy",
+    section: "2.1",
+    title: "Spatial hierarchies: BVH and k-d tree",
+    resizable: false,
+    listed_by: &[],
+    versions: &[
+        Version {
+            caption: "§2.1 — a bounding volume hierarchy, built and traversed (the app's listing)",
+            listing: &BVH_LISTING,
+        },
+        Version {
+            caption: "§2.1 — a k-d tree, built and traversed (the app's listing)",
+            listing: &KD_LISTING,
+        },
+    ],
+    notes: &[
+        "§2.1 says a ray tracer's speed rests on its spatial hierarchy and names k-d trees, but \
+         gives no listing: these two are the app's own. The scene is spheres seen from above \
+         in the plane z = 0, so a sphere is a circle and a box is its x and y slabs.",
+        "The steps build the structure first, node by node (the current node's box or cell is \
+         thick, its split dashed), then send the ray through it. In the tree on the right the \
+         orange dot is this step's node, blue dots are on the stack, dark ones were visited, \
+         a cross marks a node skipped with everything below it, and pale ones are not reached.",
+        "Early exit: once a hit is found, a node whose interval starts beyond it (t_enter > \
+         best) cannot hold a nearer hit, so it is skipped whole. Popping the near child first \
+         makes that likely. The counts of node and sphere tests are beside brute force's, \
+         which tests every sphere.",
+        "A hierarchy's boxes may overlap, and each sphere is in one leaf; a k-d tree's cells \
+         do not overlap, and a sphere reaching across a split is in both cells, so it may be \
+         tested twice.",
+        "Equal hits (two spheres met at the same t) go to the lower index, as brute force \
+         finds them: the hierarchy skips only beyond the best hit, never at it.",
+    ],
+};
+
+impl Hierarchy {
+    /// The structure built on the current inputs, made once per scene and kept.
+    fn built(&self) -> Rc<Built> {
+        let key = format!(
+            "{}|{:?}|{}|{}|{}",
+            self.structure.name(),
+            self.split,
+            self.count,
+            self.seed,
+            self.leaf
+        );
+        super::remembered(&BUILT, key, || Rc::new(Built::new(self)))
+    }
+
+    /// The ray's part inside the scene, as `[t_in, t_out]`.
+    fn in_scene(&self) -> Option<(f64, f64)> {
+        let scene = Aabb {
+            min: [-0.5, -0.5],
+            max: [SCENE_W as f64 - 0.5, SCENE_H as f64 - 0.5],
+        };
+        scene.interval(self.ray)
+    }
+
+    fn along(&self, t: f64) -> [f64; 2] {
+        let (o, d) = (self.ray.origin, self.ray.dir);
+        [o.x + t * d.x, o.y + t * d.y]
+    }
+
+    /// The ray's marks: the half-line to the scene's edge, `rd` as an arrow, and `span` (an
+    /// interval of t) thick along it.
+    fn ray_marks(&self, span: Option<(f64, f64)>) -> Vec<Mark> {
+        let o = [self.ray.origin.x, self.ray.origin.y];
+        let mut marks = Vec::new();
+        if let Some((_, out)) = self.in_scene() {
+            marks.push(Mark::segment(o, self.along(out), Role::Extension));
+            if let Some((a, b)) = span {
+                let (a, b) = (a.max(0.0), b.min(out));
+                if a <= b {
+                    marks.push(Mark::segment(self.along(a), self.along(b), Role::Focus));
+                }
+            }
+        }
+        marks.push(Mark::arrow(o, self.along(1.0), "rd", Role::Increment));
+        marks
+    }
+}
+
+/// The corners of box `b`, closed.
+fn outline(b: &Aabb, role: Role) -> Mark {
+    let (a, c) = (b.min, b.max);
+    Mark::Polyline {
+        points: vec![
+            [a[0], a[1]],
+            [c[0], a[1]],
+            [c[0], c[1]],
+            [a[0], c[1]],
+            [a[0], a[1]],
+        ],
+        role,
+    }
+}
+
+/// A circle drawn as a thick polygon, for the sphere a step tests.
+fn thick_circle(s: &Sphere) -> Mark {
+    let points = (0..=32)
+        .map(|k| {
+            let a = std::f64::consts::TAU * f64::from(k) / 32.0;
+            [s.x + s.r * a.cos(), s.y + s.r * a.sin()]
+        })
+        .collect();
+    Mark::Polyline {
+        points,
+        role: Role::Focus,
+    }
+}
+
+/// Node ids held in a list variable of `step`.
+fn ids(step: &Step, name: &str) -> Vec<usize> {
+    match step.var(name) {
+        Some(Value::Numbers(v)) => v.iter().map(|&x| x as usize).collect(),
+        _ => Vec::new(),
+    }
+}
+
+fn int(step: &Step, name: &str) -> Option<usize> {
+    match step.var(name) {
+        Some(Value::Int(v)) => usize::try_from(*v).ok(),
+        _ => None,
+    }
+}
+
+fn pair(step: &Step, name: &str) -> Option<(f64, f64)> {
+    match step.var(name) {
+        Some(Value::Numbers(v)) if v.len() == 2 => Some((v[0], v[1])),
+        _ => None,
+    }
+}
+
+fn number(step: &Step, name: &str) -> Option<f64> {
+    match step.var(name) {
+        Some(Value::Num(v)) => Some(*v),
+        _ => None,
+    }
+}
+
+/// The colours of the tree's dots.
+const NOT_REACHED: [f64; 3] = [0.80, 0.80, 0.80];
+const VISITED: [f64; 3] = [0.25, 0.25, 0.25];
+const ON_STACK: [f64; 3] = [0.0, 0.447, 0.698];
+const CURRENT: [f64; 3] = [0.902, 0.624, 0.0];
+
+impl Lesson for Hierarchy {
+    fn about(&self) -> &'static About {
+        &ABOUT
+    }
+    fn version(&self) -> usize {
+        match self.structure {
+            Structure::Bvh => 0,
+            Structure::Kd => 1,
+        }
+    }
+    fn caption(&self) -> &'static str {
+        match (self.structure, self.split) {
+            (Structure::Bvh, Split::Sah) => {
+                "§2.1 — a bounding volume hierarchy split by the surface area heuristic (the app's listing)"
+            }
+            _ => self.about().version(self.version()).caption,
+        }
+    }
+    fn screen(&self) -> Screen {
+        Screen::new(SCREEN_W, SCENE_H)
+    }
+    fn grid_columns(&self) -> i64 {
+        SCENE_W
+    }
+    fn inputs(&self) -> Vec<Param> {
+        let mut p = vec![Param::choice(
+            "structure",
+            self.structure.name(),
+            Structure::NAMES,
+            "bvh: a bounding volume hierarchy (groups of spheres in boxes); kd: a k-d tree \
+             (the plane cut into cells)",
+        )];
+        if self.structure == Structure::Bvh {
+            p.push(Param::choice(
+                "split",
+                match self.split {
+                    Split::Median => "median",
+                    Split::Sah => "sah",
+                },
+                SPLITS,
+                "how a node's spheres are parted: at the median centre along the longer side, \
+                 or where the surface area heuristic's cost is least",
+            ));
+        }
+        p.extend([
+            Param::int("count", self.count, "1..4096", "how many spheres"),
+            Param::int("seed", self.seed, "0..1000000", "the scene's random seed"),
+            Param::int("leaf", self.leaf, "1..16", "the most spheres a leaf holds"),
+            Param::num("ox", self.ray.origin.x, "0..23", "x of the ray's origin ro"),
+            Param::num("oy", self.ray.origin.y, "0..15", "y of the ray's origin ro"),
+            Param::num(
+                "dx",
+                self.ray.dir.x,
+                "-100..100",
+                "x of the ray's direction rd (need not be unit length)",
+            ),
+            Param::num(
+                "dy",
+                self.ray.dir.y,
+                "-100..100",
+                "y of the ray's direction rd",
+            ),
+        ]);
+        p
+    }
+    fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
+        let mut next = self.clone();
+        let (w, h) = ((SCENE_W - 1) as f64, (SCENE_H - 1) as f64);
+        match name {
+            "structure" => {
+                next.structure = match parse_choice(name, text, Structure::NAMES)? {
+                    "kd" => Structure::Kd,
+                    _ => Structure::Bvh,
+                }
+            }
+            "split" => {
+                next.split = match parse_choice(name, text, SPLITS)? {
+                    "sah" => Split::Sah,
+                    _ => Split::Median,
+                }
+            }
+            "count" => next.count = parse_int(name, text, 1..=4096)?,
+            "seed" => next.seed = parse_int(name, text, 0..=1_000_000)?,
+            "leaf" => next.leaf = parse_int(name, text, 1..=16)?,
+            "ox" => next.ray.origin.x = parse_num_in(name, text, 0.0, w)?,
+            "oy" => next.ray.origin.y = parse_num_in(name, text, 0.0, h)?,
+            "dx" => next.ray.dir.x = parse_num_in(name, text, -100.0, 100.0)?,
+            "dy" => next.ray.dir.y = parse_num_in(name, text, -100.0, 100.0)?,
+            _ => return Err(unknown_input(name, &self.params())),
+        }
+        if next.ray.dir.x == 0.0 && next.ray.dir.y == 0.0 {
+            return Err(format!(
+                "{name}: rd would be (0, 0), which points nowhere; set the other component first"
+            ));
+        }
+        *self = next;
+        Ok(())
+    }
+    fn record(&self, mut trace: Trace) -> Trace {
+        let prims = scene(self.count, self.seed);
+        let leaf = self.leaf.max(1) as usize;
+        match self.structure {
+            Structure::Bvh => {
+                let bvh = Bvh::build(&prims, self.split, leaf, &mut trace);
+                bvh.traverse(&prims, self.ray, &mut trace);
+            }
+            Structure::Kd => {
+                let kd = KdTree::build(&prims, leaf, &mut trace);
+                kd.traverse(&prims, self.ray, &mut trace);
+            }
+        }
+        trace
+    }
+    fn result(&self) -> Option<serde_json::Value> {
+        let built = self.built();
+        let found = built.traverse(self.ray);
+        Some(serde_json::json!({
+            "t": found.hit.map(|h| h.0),
+            "object": found.hit.map(|h| h.1),
+            "node_tests": found.node_tests,
+            "primitive_tests": found.primitive_tests,
+            "brute_force_tests": built.prims.len(),
+        }))
+    }
+    fn handles(&self) -> Vec<Handle> {
+        let o = [self.ray.origin.x, self.ray.origin.y];
+        vec![
+            Handle::new("ro", o, [0.9, 0.15, 0.1]),
+            Handle::new("ro + rd", self.along(1.0), [0.902, 0.624, 0.0]),
+        ]
+    }
+    /// The origin stays in the scene; the tip of rd too, and never on the origin.
+    fn drag(&mut self, index: usize, to: [f64; 2]) {
+        if !(to[0].is_finite() && to[1].is_finite()) {
+            return;
+        }
+        let r = |v: f64, hi: i64| ((v * 100.0).round() / 100.0).clamp(0.0, (hi - 1) as f64);
+        let p = DVec3::new(r(to[0], SCENE_W), r(to[1], SCENE_H), 0.0);
+        match index {
+            0 => self.ray.origin = p,
+            1 => {
+                let d = p - self.ray.origin;
+                if d.length_squared() > 1e-6 {
+                    self.ray.dir = d;
+                }
+            }
+            _ => {}
+        }
+    }
+    fn input_marks(&self) -> Vec<Mark> {
+        let built = self.built();
+        let mut marks: Vec<Mark> = built
+            .prims
+            .iter()
+            .map(|s| Mark::circle([s.x, s.y], s.r, Role::Ideal))
+            .collect();
+        marks.extend(self.ray_marks(None));
+        marks
+    }
+    fn marks(&self, step: &Step) -> Vec<Mark> {
+        let built = self.built();
+        let lines = self.structure.lines();
+        let building = step.line <= lines.last_build;
+        let node = int(step, "node");
+        let stack = ids(step, "stack");
+        let visited = ids(step, "visited");
+        let skipped = ids(step, "skipped");
+        let below_skipped: Vec<usize> = skipped.iter().flat_map(|&n| built.subtree(n)).collect();
+        // Which nodes exist at this step: while building, those made so far (a node is made
+        // before its children, so their numbers are at most the current one).
+        let made = |n: usize| !building || node.is_some_and(|c| n <= c);
+        let drawn = |n: usize| built.nodes[n].depth <= built.drawn_depth;
+
+        let mut marks = vec![Mark::segment(
+            [TREE_X0 - 0.5, -0.5],
+            [TREE_X0 - 0.5, SCENE_H as f64 - 0.5],
+            Role::Ideal,
+        )];
+        // The spheres.
+        marks.extend(
+            built
+                .prims
+                .iter()
+                .map(|s| Mark::circle([s.x, s.y], s.r, Role::Ideal)),
+        );
+        // The boxes (hierarchy) or the splits (k-d tree) made so far, down to the drawn
+        // levels; the nodes the step names whatever their depth.
+        let named = |n: usize| Some(n) == node || stack.contains(&n) || skipped.contains(&n);
+        for (n, v) in built.nodes.iter().enumerate() {
+            if !made(n) || !(drawn(n) || named(n)) {
+                continue;
+            }
+            match self.structure {
+                Structure::Bvh => {
+                    let role = if stack.contains(&n) {
+                        Role::Boundary
+                    } else {
+                        Role::Extension
+                    };
+                    if Some(n) != node {
+                        marks.push(outline(&v.bounds, role));
+                    }
+                }
+                Structure::Kd => {
+                    if let (Some((axis, at)), true) = (v.split, !building || Some(n) != node) {
+                        let b = v.bounds;
+                        let (from, to) = if axis == 0 {
+                            ([at, b.min[1]], [at, b.max[1]])
+                        } else {
+                            ([b.min[0], at], [b.max[0], at])
+                        };
+                        marks.push(Mark::segment(from, to, Role::Ideal));
+                    }
+                    if stack.contains(&n) {
+                        marks.push(outline(&v.bounds, Role::Boundary));
+                    }
+                }
+            }
+        }
+        // Skipped nodes: a cross where the ray enters their box or cell, beyond the best hit
+        // (a box the ray misses has no such point; the tree shows it crossed out).
+        for &n in &skipped {
+            if let Some((enter, _)) = built.nodes.get(n).and_then(|v| v.bounds.interval(self.ray)) {
+                let word = if Some(n) == node { "skipped" } else { "" };
+                marks.push(Mark::point(self.along(enter), word, Role::Boundary));
+            }
+        }
+        // The current node: its box or cell thick, and while building its split dashed.
+        if let Some(v) = node.and_then(|n| built.nodes.get(n)) {
+            marks.push(outline(&v.bounds, Role::Focus));
+            if let (true, Some(at)) = (building, number(step, "split")) {
+                let axis = usize::from(matches!(step.var("axis"), Some(Value::Text("y"))));
+                let b = v.bounds;
+                let (from, to) = if axis == 0 {
+                    ([at, b.min[1]], [at, b.max[1]])
+                } else {
+                    ([b.min[0], at], [b.max[0], at])
+                };
+                marks.push(Mark::segment(from, to, Role::Boundary));
+                let mid = [0.5 * (from[0] + to[0]), 0.5 * (from[1] + to[1])];
+                marks.push(Mark::label(
+                    [mid[0] + 0.2, mid[1] + 0.25],
+                    format!(
+                        "split {} = {}",
+                        if axis == 0 { "x" } else { "y" },
+                        fmt_num(at)
+                    )
+                    .into(),
+                ));
+            }
+        }
+        // A leaf's spheres as it is made, and the sphere a step tests.
+        if building {
+            for i in ids(step, "leaf") {
+                if let Some(s) = built.prims.get(i) {
+                    marks.push(thick_circle(s));
+                }
+            }
+        } else if let Some(s) = int(step, "prim").and_then(|i| built.prims.get(i)) {
+            marks.push(thick_circle(s));
+        }
+        // The ray, its interval in the current node, and the best hit so far.
+        if !building {
+            marks.extend(self.ray_marks(pair(step, "[t_enter, t_exit]")));
+            if let (Some(best), Some(_)) = (number(step, "best t"), int(step, "hit")) {
+                if best.is_finite() {
+                    marks.push(Mark::point(self.along(best), "hit", Role::Current));
+                }
+            }
+        }
+        // The tree.
+        let title = match (self.structure, self.split) {
+            (Structure::Kd, _) => "k-d tree",
+            (Structure::Bvh, Split::Median) => "BVH (median)",
+            (Structure::Bvh, Split::Sah) => "BVH (SAH)",
+        };
+        marks.push(Mark::label([TREE_X0, SCENE_H as f64 - 1.0], title.into()));
+        for (n, v) in built.nodes.iter().enumerate() {
+            let (Some(p), Some([l, r])) = (built.at[n], v.children) else {
+                continue;
+            };
+            for c in [l, r] {
+                if let (Some(q), true) = (built.at[c], made(c)) {
+                    let role = if below_skipped.contains(&c) {
+                        Role::Extension
+                    } else {
+                        Role::Ideal
+                    };
+                    marks.push(Mark::segment(p, q, role));
+                }
+            }
+        }
+        // Every node numbered when there is room; else only those the variables name.
+        let numbered = built.roomy;
+        let near_far = [int(step, "near"), int(step, "far")];
+        for (n, p) in built.at.iter().enumerate() {
+            let Some(p) = *p else { continue };
+            if !made(n) {
+                continue;
+            }
+            let (rgb, radius) = if Some(n) == node {
+                (CURRENT, 0.42)
+            } else if stack.contains(&n) {
+                (ON_STACK, 0.3)
+            } else if visited.contains(&n) || (building && made(n)) {
+                (VISITED, 0.26)
+            } else {
+                (NOT_REACHED, 0.26)
+            };
+            marks.push(Mark::Dot { at: p, radius, rgb });
+            if skipped.contains(&n) {
+                let word = if Some(n) == node { "skipped" } else { "" };
+                marks.push(Mark::point(p, word, Role::Boundary));
+            }
+            if numbered || named(n) || near_far.contains(&Some(n)) {
+                marks.push(Mark::label([p[0] + 0.3, p[1] + 0.15], n.to_string().into()));
+            }
+        }
+        // A node deeper than the drawing: said in words under the title.
+        let under_title = [TREE_X0, SCENE_H as f64 - 1.7];
+        if let Some(n) = node.filter(|&n| built.at.get(n).is_some_and(Option::is_none)) {
+            marks.push(Mark::label(
+                under_title,
+                format!(
+                    "node {n} is at depth {}, below the levels drawn",
+                    built.nodes[n].depth
+                )
+                .into(),
+            ));
+        } else if built.cut {
+            marks.push(Mark::label(
+                under_title,
+                format!("levels below depth {} not drawn", built.drawn_depth).into(),
+            ));
+        }
+        marks
+    }
+    fn question(&self, trace: &Trace, k: usize) -> Option<Question> {
+        let step = trace.steps.get(k)?;
+        let before = trace.steps.get(k.checked_sub(1)?)?;
+        let lines = self.structure.lines();
+        if step.line == lines.children {
+            return self.child_question(trace, k);
+        }
+        // The skip: asked once a hit is found (before it, nothing is skipped for being far).
+        if before.line == lines.tested && step.line != lines.pop {
+            let n = int(before, "node")?;
+            let (enter, exit) = pair(before, "[t_enter, t_exit]")?;
+            let best = number(before, "best t").filter(|b| b.is_finite())?;
+            let skipped = step.line == lines.skip;
+            let what = match self.structure {
+                Structure::Bvh => "box",
+                Structure::Kd => "cell",
+            };
+            return Some(Question::Choice {
+                prompt: format!(
+                    "Step {}: node {n}'s {what} gives [t_enter, t_exit] = [{}, {}], and the \
+                     best hit so far is at t = {}. Is node {n} skipped, with all below it?",
+                    k + 1,
+                    fmt_num(enter),
+                    fmt_num(exit),
+                    fmt_num(best)
+                ),
+                options: vec![
+                    "Yes: skipped".to_owned(),
+                    "No: the ray goes into it".to_owned(),
+                ],
+                answer: usize::from(!skipped),
+                why: format!(
+                    "A node is skipped when its {what} starts beyond the best hit (t_enter > \
+                     best): nothing in it can be nearer. Here t_enter = {} {} best = {}.",
+                    fmt_num(enter),
+                    if skipped { ">" } else { "≤" },
+                    fmt_num(best)
+                ),
+            });
+        }
+        None
+    }
+}
+
+impl Hierarchy {
+    /// Before the step that chooses node `n`'s children: which is popped first. The answer is
+    /// the top of the stack once the children are pushed (the step itself for the hierarchy,
+    /// the one after it for the k-d tree, which may push one child only).
+    fn child_question(&self, trace: &Trace, k: usize) -> Option<Question> {
+        let step = trace.steps.get(k)?;
+        let n = int(step, "node")?;
+        let built = self.built();
+        let v = built.nodes.get(n)?;
+        let ([left, right], (axis, at)) = (v.children?, v.split?);
+        let pushed = match self.structure {
+            Structure::Bvh => step,
+            Structure::Kd => trace.steps.get(k + 1)?,
+        };
+        let first = *ids(pushed, "stack").last()?;
+        let answer = [left, right].iter().position(|&c| c == first)?;
+        let name = if axis == 0 { "x" } else { "y" };
+        let (o, d) = (self.ray.origin[axis], self.ray.dir[axis]);
+        let why = match (self.structure, pushed.line) {
+            (Structure::Bvh, _) => format!(
+                "The near child is the one on the side the ray comes from: rd_{name} = {} is {}, \
+                 so the child {} the split. It is pushed last, so it is popped first.",
+                fmt_num(d),
+                if d >= 0.0 { "≥ 0" } else { "< 0" },
+                if d >= 0.0 { "below" } else { "above" },
+            ),
+            (_, 9) => format!(
+                "The ray does not reach the split {name} = {} inside the cell, so only the \
+                 child on ro's side (ro_{name} = {}) is visited.",
+                fmt_num(at),
+                fmt_num(o)
+            ),
+            (_, 10) => format!(
+                "The ray crosses the split {name} = {} before it enters the cell, so only the \
+                 far child is visited.",
+                fmt_num(at)
+            ),
+            _ => format!(
+                "The near child is the cell on ro's side of the split (ro_{name} = {} against \
+                 {}): pushed last, it is popped first, and the far one after it.",
+                fmt_num(o),
+                fmt_num(at)
+            ),
+        };
+        Some(Question::Choice {
+            prompt: format!(
+                "Step {}: node {n} is split at {name} = {}, and rd = ({}, {}). Which child does \
+                 the ray visit first?",
+                k + 1,
+                fmt_num(at),
+                fmt_num(self.ray.dir.x),
+                fmt_num(self.ray.dir.y)
+            ),
+            options: vec![
+                format!("node {left} ({name} below the split)"),
+                format!("node {right} ({name} above it)"),
+            ],
+            answer,
+            why,
+        })
+    }
+}
