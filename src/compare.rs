@@ -256,6 +256,11 @@ pub const FEATURED: &[Featured] = &[
         a: ("clipping", &[("variant", "naive")]),
         b: ("clipping", &[("variant", "clipped")]),
     },
+    Featured {
+        label: "BVH vs k-d tree on one scene of 200 spheres (§2.1)",
+        a: ("hierarchy", &[("structure", "bvh"), ("count", "200")]),
+        b: ("hierarchy", &[("structure", "kd"), ("count", "200")]),
+    },
 ];
 
 /// The right-hand side of a side-by-side view: its lesson, what makes it differ, its trace and

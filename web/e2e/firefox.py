@@ -54,7 +54,7 @@ RIGHTS = 3
 LESSONS = [
     "ndc", "dda-line", "grid-walk", "aa-line", "triangle-fill", "polygon-fill", "perspective",
     "forward-diff", "implicit-curve", "bresenham", "circle", "zbuffer", "gouraud-phong", "texture",
-    "fog", "transparency", "clipping", "ray-generation", "ray-plane", "ray-sphere", "ray-aabb",
+    "fog", "transparency", "clipping", "hierarchy", "ray-generation", "ray-plane", "ray-sphere", "ray-aabb",
     "inverse-mapping", "lighting", "refract", "raytrace", "global-illumination", "photon-map",
     "sampling",
 ]

@@ -32,7 +32,7 @@ export const CHROMIUM_ARGS = [
 ];
 
 // Every lesson id, in the registry's order (`src/lessons/mod.rs`, `all()`).
-export const LESSONS = ['ndc', 'dda-line', 'grid-walk', 'aa-line', 'triangle-fill', 'polygon-fill', 'perspective', 'forward-diff', 'implicit-curve', 'bresenham', 'circle', 'zbuffer', 'gouraud-phong', 'texture', 'fog', 'transparency', 'clipping', 'ray-generation', 'ray-plane', 'ray-sphere', 'ray-aabb', 'inverse-mapping', 'lighting', 'refract', 'raytrace', 'global-illumination', 'photon-map', 'sampling'];
+export const LESSONS = ['ndc', 'dda-line', 'grid-walk', 'aa-line', 'triangle-fill', 'polygon-fill', 'perspective', 'forward-diff', 'implicit-curve', 'bresenham', 'circle', 'zbuffer', 'gouraud-phong', 'texture', 'fog', 'transparency', 'clipping', 'hierarchy', 'ray-generation', 'ray-plane', 'ray-sphere', 'ray-aabb', 'inverse-mapping', 'lighting', 'refract', 'raytrace', 'global-illumination', 'photon-map', 'sampling'];
 
 export const MIME = {
   '.html': 'text/html; charset=utf-8',
