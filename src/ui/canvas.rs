@@ -880,7 +880,9 @@ pub fn canvas_ui(
     // Where the pointer is, in device coordinates and as a pixel.
     if let Some(pointer) = response.hover_pos() {
         let [x, y] = view.to_device(pointer);
-        let on_grid = (lo[0]..hi[0]).contains(&x) && (lo[1]..hi[1]).contains(&y);
+        // Not over a panel the lesson draws beside its grid, where a "pixel" means nothing.
+        let grid_right = (lesson.grid_columns() as f64 - 0.5).min(hi[0]);
+        let on_grid = (lo[0]..grid_right).contains(&x) && (lo[1]..hi[1]).contains(&y);
         if on_grid && shown.contains(pointer) {
             let text = format!(
                 "({x:.2}, {y:.2}) · pixel ({}, {})",

@@ -227,7 +227,8 @@ impl PixelstepApp {
                 }
                 (None, None) => {
                     ui.label(
-                        "Step on: before each decision (a pixel, a sign, a table, a ray's hit) \
+                        "Step on: before each decision (a pixel, a sign, a table, a ray's hit, a \
+                         hierarchy's next node) \
                          you are asked what comes next.",
                     );
                 }
