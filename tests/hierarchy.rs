@@ -606,3 +606,41 @@ fn the_lesson_refuses_a_ray_that_points_nowhere_and_inputs_out_of_range() {
         Some(12)
     );
 }
+
+#[test]
+fn the_sah_step_lists_every_cut_s_cost_and_takes_the_least() {
+    let mut checked = 0;
+    for seed in 0..20_i64 {
+        let l = lesson(&[
+            ("split", "sah".to_owned()),
+            ("seed", seed.to_string()),
+            ("count", "20".to_owned()),
+        ]);
+        for step in l.trace().steps.iter().filter(|s| s.line == 3) {
+            let (Some(Value::Num(c)), Some(Value::Numbers(x)), Some(Value::Numbers(y))) = (
+                var(step, "cost C"),
+                var(step, "C by cut, x"),
+                var(step, "C by cut, y"),
+            ) else {
+                panic!("seed {seed}: a SAH step without its costs: {step:?}");
+            };
+            let n = int(step, "prims").expect("prims") as usize;
+            assert!(
+                x.len() == n - 1 && y.len() == n - 1,
+                "seed {seed}: {n} prims"
+            );
+            let least = x.iter().chain(y).copied().fold(f64::INFINITY, f64::min);
+            assert_eq!(*c, least, "seed {seed}");
+            // The chosen cut is where that cost is: `left` centres before it on its axis.
+            let on = if matches!(var(step, "axis"), Some(Value::Text("x"))) {
+                x
+            } else {
+                y
+            };
+            let left = int(step, "left").expect("left") as usize;
+            assert_eq!(on[left - 1], *c, "seed {seed}");
+            checked += 1;
+        }
+    }
+    assert!(checked > 100, "{checked}");
+}

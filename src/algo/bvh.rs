@@ -258,6 +258,9 @@ pub struct Walk {
     pub skipped: Vec<usize>,
 }
 
+/// The most primitives a node may hold for its step to list the SAH's cost of every cut.
+pub const SAH_COSTS_SHOWN: usize = 24;
+
 /// The SAH cost of a node's traversal against one primitive test (line 3).
 pub const TRAVERSAL_COST: f64 = 1.0;
 
@@ -360,7 +363,8 @@ impl Bvh {
             Split::Sah => {
                 let parent = bounds.perimeter();
                 let mut best: Option<(f64, usize, Vec<usize>, usize)> = None;
-                for axis in 0..2 {
+                let mut by_cut: [Vec<f64>; 2] = Default::default();
+                for (axis, by_cut) in by_cut.iter_mut().enumerate() {
                     let ordered = sorted(prims, ids, axis);
                     let costs = sah_costs(prims, &ordered, parent);
                     for (i, &c) in costs.iter().enumerate() {
@@ -368,9 +372,11 @@ impl Bvh {
                             best = Some((c, axis, ordered.clone(), i));
                         }
                     }
+                    // The cost of each cut, after the first 1, 2, … of the sorted centres.
+                    *by_cut = costs[1..ids.len()].to_vec();
                 }
                 let (c, axis, ordered, cut) = best.expect("two primitives or more");
-                (axis, ordered, cut, Some(c))
+                (axis, ordered, cut, Some((c, by_cut)))
             }
         };
         let centre = |i: usize| if axis == 0 { prims[i].x } else { prims[i].y };
@@ -382,9 +388,14 @@ impl Bvh {
                 ("left", Value::Int(cut as i64)),
                 ("right", Value::Int((ordered.len() - cut) as i64)),
             ];
-            if let Some(c) = cost {
-                v.push(("cost C", Value::Num(c)));
+            if let Some((c, by_cut)) = &cost {
+                v.push(("cost C", Value::Num(*c)));
                 v.push(("as a leaf", Value::Num(ids.len() as f64)));
+                // Every cut's cost, while the lists are short enough to read.
+                if ids.len() <= SAH_COSTS_SHOWN {
+                    v.push(("C by cut, x", Value::Numbers(by_cut[0].clone())));
+                    v.push(("C by cut, y", Value::Numbers(by_cut[1].clone())));
+                }
             }
             head(v)
         });

@@ -459,6 +459,11 @@ const ABOUT: About = About {
         "A hierarchy's boxes may overlap, and each sphere is in one leaf; a k-d tree's cells \
          do not overlap, and a sphere reaching across a split is in both cells, so it may be \
          tested twice.",
+        "With split = sah, line 3 weighs each cut by C = 1 + (P_L·N_L + P_R·N_R) ÷ P: one \
+         box test, then each side's sphere count times the chance a ray through the parent \
+         also crosses that side's box, which in the plane is the ratio of perimeters P. For a \
+         node of 24 spheres or fewer it lists C for every cut on x and on y (after the first \
+         1, 2, … centres in order) and takes the least; as a leaf the node would cost N.",
         "Equal hits (two spheres met at the same t) go to the lower index, as brute force \
          finds them: the hierarchy skips only beyond the best hit, never at it.",
     ],
