@@ -257,6 +257,18 @@ struct NodeView {
     split: Option<(usize, f64)>,
 }
 
+impl NodeView {
+    /// A node of `bounds` at `depth`; `inner` gives an inner node's children and split.
+    fn new(bounds: Aabb, depth: u32, inner: Option<([usize; 2], (usize, f64))>) -> Self {
+        Self {
+            bounds,
+            depth,
+            children: inner.map(|i| i.0),
+            split: inner.map(|i| i.1),
+        }
+    }
+}
+
 /// The structure built on the inputs (untraced), and its drawing's layout.
 #[derive(Debug)]
 struct Built {
@@ -282,55 +294,39 @@ impl Built {
     fn new(lesson: &Hierarchy) -> Self {
         let prims = scene(lesson.count, lesson.seed);
         let leaf = lesson.leaf.max(1) as usize;
-        let (tree, nodes) = match lesson.structure {
+        let (tree, nodes): (Tree, Vec<NodeView>) = match lesson.structure {
             Structure::Bvh => {
                 let bvh = Bvh::build(&prims, lesson.split, leaf, &mut ());
-                let nodes: Vec<NodeView> = bvh
-                    .nodes
-                    .iter()
-                    .map(|n| {
-                        let (children, split) = match n.kind {
-                            Kind::Leaf(_) => (None, None),
-                            Kind::Inner {
-                                left,
-                                right,
-                                axis,
-                                at,
-                            } => (Some([left, right]), Some((axis, at))),
-                        };
-                        NodeView {
-                            bounds: n.bounds,
-                            depth: n.depth,
-                            children,
-                            split,
-                        }
-                    })
-                    .collect();
+                let nodes = bvh.nodes.iter().map(|n| {
+                    let inner = match n.kind {
+                        Kind::Leaf(_) => None,
+                        Kind::Inner {
+                            left,
+                            right,
+                            axis,
+                            at,
+                        } => Some(([left, right], (axis, at))),
+                    };
+                    NodeView::new(n.bounds, n.depth, inner)
+                });
+                let nodes = nodes.collect();
                 (Tree::Bvh(bvh), nodes)
             }
             Structure::Kd => {
                 let kd = KdTree::build(&prims, leaf, &mut ());
-                let nodes: Vec<NodeView> = kd
-                    .nodes
-                    .iter()
-                    .map(|n| {
-                        let (children, split) = match n.kind {
-                            KdKind::Leaf(_) => (None, None),
-                            KdKind::Inner {
-                                axis,
-                                at,
-                                left,
-                                right,
-                            } => (Some([left, right]), Some((axis, at))),
-                        };
-                        NodeView {
-                            bounds: n.cell,
-                            depth: n.depth,
-                            children,
-                            split,
-                        }
-                    })
-                    .collect();
+                let nodes = kd.nodes.iter().map(|n| {
+                    let inner = match n.kind {
+                        KdKind::Leaf(_) => None,
+                        KdKind::Inner {
+                            axis,
+                            at,
+                            left,
+                            right,
+                        } => Some(([left, right], (axis, at))),
+                    };
+                    NodeView::new(n.cell, n.depth, inner)
+                });
+                let nodes = nodes.collect();
                 (Tree::Kd(kd), nodes)
             }
         };
