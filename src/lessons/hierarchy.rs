@@ -446,8 +446,9 @@ const ABOUT: About = About {
          in the plane z = 0, so a sphere is a circle and a box is its x and y slabs.",
         "The steps build the structure first, node by node (the current node's box or cell is \
          thick, its split dashed), then send the ray through it. In the tree on the right the \
-         orange dot is this step's node, blue dots are on the stack, dark ones were visited, \
-         a cross marks a node skipped with everything below it, and pale ones are not reached.",
+         orange dot is this step's node, blue dots are on the stack, green ones were visited \
+         (or, while building, made), a cross marks a node skipped with everything below it, \
+         and grey ones are not reached.",
         "Early exit: once a hit is found, a node whose interval starts beyond it (t_enter > \
          best) cannot hold a nearer hit, so it is skipped whole. Popping the near child first \
          makes that likely. The counts of node and sphere tests are beside brute force's, \
@@ -571,8 +572,10 @@ fn number(step: &Step, name: &str) -> Option<f64> {
 }
 
 /// The colours of the tree's dots.
-const NOT_REACHED: [f64; 3] = [0.80, 0.80, 0.80];
-const VISITED: [f64; 3] = [0.25, 0.25, 0.25];
+/// (Okabe and Ito's colours, told apart with either colour vision and on the light or the
+/// dark canvas; grey, the nodes not reached, recedes on both.)
+const NOT_REACHED: [f64; 3] = [0.6, 0.6, 0.6];
+const VISITED: [f64; 3] = [0.0, 0.620, 0.451];
 const ON_STACK: [f64; 3] = [0.0, 0.447, 0.698];
 const CURRENT: [f64; 3] = [0.902, 0.624, 0.0];
 
