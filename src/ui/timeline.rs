@@ -202,7 +202,12 @@ impl Timeline {
                 (Some(n), true) => format!("{}/{len} · line {n}", self.step + 1),
                 (None, _) => "No steps".to_owned(),
             };
-            ui.label(egui::RichText::new(label).strong().monospace());
+            // Whole, never broken across rows ("Step 1 of 2588 ·" above "line 1"): where the
+            // row has no room left it moves down as one.
+            ui.add(
+                egui::Label::new(egui::RichText::new(label).strong().monospace())
+                    .wrap_mode(egui::TextWrapMode::Extend),
+            );
             if speed {
                 ui.separator();
                 self.speed_ui(ui);
