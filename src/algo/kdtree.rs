@@ -20,6 +20,7 @@
 //!  9       if the ray never reaches the split in the cell: push (near, t_enter, t_exit)
 //! 10       else if it crosses the split before the cell: push (far, t_enter, t_exit)
 //! 11       else: push (far, t_split, t_exit), then (near, t_enter, t_split)
+//!            (a ray along the split itself: both, each with [t_enter, t_exit])
 //! 12   return hit and best
 //! ```
 //!
@@ -72,6 +73,16 @@ pub enum KdKind {
 pub struct KdTree {
     /// The nodes.
     pub nodes: Vec<KdNode>,
+}
+
+/// What line 8 shows of `t_split`: the number, or for a ray parallel to the split (`d = 0`,
+/// where the division gives ±∞ or, along the split itself, NaN) why there is none.
+fn t_split_var(o: f64, d: f64, at: f64, t_split: f64) -> Value {
+    match (d == 0.0, o == at) {
+        (false, _) => Value::Num(t_split),
+        (true, false) => Value::Text("none: the ray is parallel to the split"),
+        (true, true) => Value::Text("none: the ray runs along the split"),
+    }
 }
 
 /// The deepest a tree over `n` spheres goes: `8 + 1.3 log₂ n`, rounded down (the rule of
@@ -287,7 +298,7 @@ impl KdTree {
                             &found,
                             &walk,
                             vec![
-                                ("t_split", Value::Num(t_split)),
+                                ("t_split", t_split_var(o, d, at, t_split)),
                                 ("near", Value::Int(near as i64)),
                                 ("far", Value::Int(far as i64)),
                             ],

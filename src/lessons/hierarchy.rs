@@ -124,7 +124,8 @@ pub const KD_LISTING: [ListingLine; 14] = [
     line(
         11,
         3,
-        "else: push (far, t_split, t_exit), then (near, t_enter, t_split)",
+        "else: push (far, t_split, t_exit), then (near, t_enter, t_split); a ray along the \
+         split itself: both, each with (t_enter, t_exit)",
     ),
     line(12, 1, "return hit and best"),
 ];
