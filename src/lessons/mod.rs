@@ -542,7 +542,7 @@ pub const SECTIONS: &[(&str, &str)] = &[
     ("1.7", "Fragment shading"),
     ("1.8", "Rasterization-time clipping"),
     ("2", "Ray tracing"),
-    ("2.1", "Spatial hierarchies"),
+    ("2.1", "Introduction to ray tracing"),
     ("2.2", "Primary rays"),
     ("2.3", "Rays and intersections"),
     ("2.4", "Inverse mapping"),
