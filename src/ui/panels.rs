@@ -26,18 +26,19 @@ pub fn breakpoint_colour(ui: &Ui) -> Color32 {
     }
 }
 
-/// A listing line as shown: its number, ◆ if the app corrects it, its indent and text.
-fn line_text(l: &ListingLine) -> String {
+/// A listing line as shown, in two parts: its number, ◆ if the app corrects it, and its
+/// indent; then its text. The text is laid out on its own, so that a long line wraps under
+/// itself and not back under the number.
+fn line_parts(l: &ListingLine) -> (String, &'static str) {
     let number = if l.number == 0 {
         "   ".to_owned()
     } else {
         format!("{:>2}:", l.number)
     };
     let flag = if l.fix.is_some() { "◆" } else { " " };
-    format!(
-        "{number}{flag}{}{}",
-        "  ".repeat(usize::from(l.indent) + 1),
-        l.text
+    (
+        format!("{number}{flag}{}", "  ".repeat(usize::from(l.indent) + 1)),
+        l.text,
     )
 }
 
@@ -71,13 +72,14 @@ pub fn listing_ui(
                 rich
             }
         };
-        let text = line_text(l);
-        ui.horizontal(|ui| {
+        let (lead, text) = line_parts(l);
+        // Top-aligned: a wrapped line's number stays beside its first row.
+        ui.horizontal_top(|ui| {
             ui.spacing_mut().item_spacing.x = 0.0;
-            let body = match breaks {
+            let lead = match breaks {
                 Some(breaks) => {
                     // The number, in a margin wide enough for the breakpoint's dot.
-                    let (number, body) = text.split_at(3);
+                    let (number, lead) = lead.split_at(3);
                     let margin = style(RichText::new(format!("  {number}")).monospace());
                     if l.number == 0 {
                         ui.label(margin);
@@ -117,18 +119,21 @@ pub fn listing_ui(
                             toggled = Some(l.number);
                         }
                     }
-                    body.to_owned()
+                    lead.to_owned()
                 }
-                None => text.clone(),
+                None => lead,
             };
-            let rich = style(RichText::new(body).monospace());
-            // (A long line wraps at the panel's edge, as it did before the margin was there,
-            // rather than widen the panel.)
+            let lead = style(RichText::new(lead).monospace());
+            let rich = style(RichText::new(text).monospace());
+            // (A long line wraps at the panel's edge rather than widen the panel, each row
+            // starting where the text does.)
             if let Some(fix) = l.fix {
+                let sense = egui::Sense::click();
+                let flag = ui.add(egui::Label::new(lead).sense(sense));
                 let response = ui
-                    .add(egui::Label::new(rich).wrap().sense(egui::Sense::click()))
+                    .add(egui::Label::new(rich).wrap().sense(sense))
                     .on_hover_text(fix);
-                if response.clicked() {
+                if response.clicked() || flag.clicked() {
                     opened = if opened == Some(l.number) {
                         None
                     } else {
@@ -136,6 +141,7 @@ pub fn listing_ui(
                     };
                 }
             } else {
+                ui.label(lead);
                 ui.add(egui::Label::new(rich).wrap());
             }
         });
