@@ -208,6 +208,9 @@ pub struct Label {
     pub gap: f64,
     /// The box tried first.
     pub first: Bbox,
+    /// Whether it may be left out: then it takes its first box if that is free and inside
+    /// the bounds, or no box at all (it is never moved away from what it names).
+    pub optional: bool,
 }
 
 impl Label {
@@ -218,6 +221,7 @@ impl Label {
             size,
             gap,
             first: side_box(&anchor, size, gap, side),
+            optional: false,
         }
     }
 
@@ -228,6 +232,7 @@ impl Label {
             size,
             gap,
             first,
+            optional: false,
         }
     }
 
@@ -265,9 +270,17 @@ pub fn leader(label: &Label, placed: &Bbox) -> Option<([f64; 2], [f64; 2])> {
 }
 
 /// Places `labels` in order (see the module's rules) among `obstacles`, inside `bounds`, and
-/// returns each one's box, in the same order.
-pub fn place(labels: &[Label], obstacles: &[Bbox], bounds: Bbox) -> Vec<Bbox> {
+/// returns each one's box, in the same order: `None` for an optional label with no room at
+/// its first box. Optional labels also keep off `dots` (coloured dots, [`dot_box`]), which
+/// the others may cover (a cloud of photons would leave them no room).
+pub fn place(
+    labels: &[Label],
+    obstacles: &[Bbox],
+    dots: &[Bbox],
+    bounds: Bbox,
+) -> Vec<Option<Bbox>> {
     let mut placed: Vec<Bbox> = Vec::with_capacity(labels.len());
+    let mut out = Vec::with_capacity(labels.len());
     for label in labels {
         let cost = |b: &Bbox, placed: &[Bbox]| -> f64 {
             obstacles
@@ -276,6 +289,18 @@ pub fn place(labels: &[Label], obstacles: &[Bbox], bounds: Bbox) -> Vec<Bbox> {
                 .map(|o| b.overlap(o))
                 .sum::<f64>()
         };
+        if label.optional {
+            let b = label.first;
+            let fits = b.finite()
+                && b.inside(&bounds)
+                && cost(&b, &placed) == 0.0
+                && dots.iter().all(|d| b.overlap(d) == 0.0);
+            if fits {
+                placed.push(b);
+            }
+            out.push(fits.then_some(b));
+            continue;
+        }
         // A point under a handle: its sides are tried around the handle too.
         let centre = label.anchor.centre();
         let grown = Label {
@@ -316,8 +341,9 @@ pub fn place(labels: &[Label], obstacles: &[Bbox], bounds: Bbox) -> Vec<Bbox> {
             best.map_or_else(|| label.first.moved_into(&bounds), |(_, b)| b)
         });
         placed.push(chosen);
+        out.push(Some(chosen));
     }
-    placed
+    out
 }
 
 /// Room between a label's text and the edge of its backing, x and y, in the painter's units.
@@ -384,17 +410,34 @@ pub struct MarkLabel<'a> {
     /// What it names: an arrow's middle, a point's dot, free text's point.
     anchor: Bbox,
     first: First,
+    /// A tag's: left out where it does not fit (see [`Label::optional`]).
+    optional: bool,
 }
 
 impl MarkLabel<'_> {
     /// The label to place, its text measured `size` (with the backing's padding, [`PADDING`]).
     pub fn request(&self, size: [f64; 2]) -> Label {
         let anchor = self.anchor;
-        match self.first {
+        let label = match self.first {
             First::Centred(at) => Label::at(anchor, size, 6.0, Bbox::centred(at, size[0], size[1])),
             First::Beside(side) => Label::beside(anchor, size, 2.0, side),
             First::Right => Label::at(anchor, size, 2.0, side_box(&anchor, size, 0.0, Side::Right)),
+        };
+        Label {
+            optional: self.optional,
+            ..label
         }
+    }
+}
+
+/// The box of a [`Mark::Dot`] as drawn (`screen` maps device coordinates to the painter's,
+/// `scale` is one device unit there; a dot is drawn at least 2 across), which tags keep off.
+pub fn dot_box(mark: &Mark, screen: impl Fn([f64; 2]) -> [f64; 2], scale: f64) -> Option<Bbox> {
+    match *mark {
+        Mark::Dot { at, radius, .. } if finite(at) && radius.is_finite() => {
+            Some(Bbox::around(screen(at), (radius * scale).max(2.0)))
+        }
+        _ => None,
     }
 }
 
@@ -415,6 +458,7 @@ pub fn mark_label<'a>(
         tone,
         anchor,
         first,
+        optional: false,
     };
     match *mark {
         Mark::Arrow {
@@ -473,7 +517,7 @@ pub fn mark_label<'a>(
             let first = First::Beside(side);
             (Some(label(text, NAME_SIZE, tone, dot, first)), Some(dot))
         }
-        Mark::Label { at, ref text } => {
+        Mark::Label { at, ref text } | Mark::Tag { at, ref text } => {
             if text.is_empty() || !finite(at) {
                 return (None, None);
             }
@@ -482,10 +526,11 @@ pub fn mark_label<'a>(
                 return (None, None);
             }
             let anchor = Bbox::around(c, 0.0);
-            (
-                Some(label(text, TEXT_SIZE, Tone::Ink, anchor, First::Right)),
-                None,
-            )
+            let text = MarkLabel {
+                optional: matches!(mark, Mark::Tag { .. }),
+                ..label(text, TEXT_SIZE, Tone::Ink, anchor, First::Right)
+            };
+            (Some(text), None)
         }
         _ => (None, None),
     }
@@ -522,6 +567,59 @@ mod tests {
             2.0,
             Side::RightBelow,
         )
+    }
+
+    /// The boxes of labels none of which is optional: every one is placed.
+    fn place(labels: &[Label], obstacles: &[Bbox], bounds: Bbox) -> Vec<Bbox> {
+        super::place(labels, obstacles, &[], bounds)
+            .into_iter()
+            .map(|b| b.expect("a label that is not optional is always placed"))
+            .collect()
+    }
+
+    #[test]
+    fn an_optional_label_takes_its_first_box_or_none_and_never_moves() {
+        let tag = |x, y| Label {
+            optional: true,
+            ..label_at(x, y)
+        };
+        let first = Bbox::new(56.0, 56.0, 30.0, 12.0);
+        // Free: its first box, as a plain label would have.
+        assert_eq!(
+            super::place(&[tag(50.0, 50.0)], &[], &[], BOUNDS),
+            vec![Some(first)]
+        );
+        // Taken by a label placed before it, or covering an obstacle: left out, where a plain
+        // label would have moved.
+        let got = super::place(&[label_at(50.0, 50.0), tag(50.0, 50.0)], &[], &[], BOUNDS);
+        assert_eq!(got, vec![Some(first), None]);
+        let handle = Bbox::around([70.0, 62.0], 10.0);
+        assert_eq!(
+            super::place(&[tag(50.0, 50.0)], &[handle], &[], BOUNDS),
+            vec![None]
+        );
+        // Sticking out of the bounds: left out, not moved in.
+        assert_eq!(
+            super::place(&[tag(195.0, 50.0)], &[], &[], BOUNDS),
+            vec![None]
+        );
+        // One left out takes no room: the label after it gets that box.
+        let got = super::place(
+            &[tag(50.0, 50.0), label_at(50.0, 50.0)],
+            &[handle],
+            &[],
+            BOUNDS,
+        );
+        // (right-above, as it is alone: obstacles_are_avoided)
+        assert_eq!(got, vec![None, Some(Bbox::new(56.0, 32.0, 30.0, 12.0))]);
+        // A dot under its first box: left out; a plain label covers the dot as it may.
+        let dot = [Bbox::around([60.0, 62.0], 3.0)];
+        assert_eq!(
+            super::place(&[tag(50.0, 50.0)], &[], &dot, BOUNDS),
+            vec![None]
+        );
+        let plain = super::place(&[label_at(50.0, 50.0)], &[], &dot, BOUNDS);
+        assert_eq!(plain, vec![Some(first)]);
     }
 
     #[test]

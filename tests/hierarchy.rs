@@ -644,3 +644,74 @@ fn the_sah_step_lists_every_cut_s_cost_and_takes_the_least() {
     }
     assert!(checked > 100, "{checked}");
 }
+
+#[test]
+fn the_tree_s_numbers_sit_beside_their_own_dots_or_are_left_out() {
+    use pixelstep::export::label_boxes;
+    // The figure's boxes at a phone's cell size and a projector's: a node's number is drawn
+    // exactly where its tag asks (right of its dot), covering no dot, or not at all; it is
+    // never moved off to where it would seem to name a neighbour.
+    let l = lesson(&[]);
+    let trace = l.trace();
+    for cell in [8.0, 40.0] {
+        let (mut asked, mut drawn) = (0, 0);
+        let mut origin: Option<[f64; 2]> = None;
+        for k in (0..trace.len()).step_by(3) {
+            let marks = l.marks(&trace.steps[k]);
+            let tags: Vec<([f64; 2], String)> = marks
+                .iter()
+                .filter_map(|m| match m {
+                    Mark::Tag { at, text } => Some((*at, text.to_string())),
+                    _ => None,
+                })
+                .collect();
+            let dots: Vec<([f64; 2], f64)> = marks
+                .iter()
+                .filter_map(|m| match m {
+                    Mark::Dot { at, radius, .. } => Some((*at, *radius)),
+                    _ => None,
+                })
+                .collect();
+            asked += tags.len();
+            let boxes = label_boxes(l.as_ref(), &trace, k, cell);
+            let numbers = boxes
+                .labels
+                .iter()
+                .filter(|(t, _)| t.chars().all(|c| c.is_ascii_digit()));
+            for (text, b) in numbers {
+                drawn += 1;
+                let (at, _) = tags
+                    .iter()
+                    .find(|(_, t)| t == text)
+                    .unwrap_or_else(|| panic!("step {k}: number {text} is no node's tag"));
+                // The figure maps device (x, y) to (ox + x·cell, oy − y·cell); the box starts
+                // at its tag's point and is centred on it vertically.
+                let o = [b.x0 - at[0] * cell, 0.5 * (b.y0 + b.y1) + at[1] * cell];
+                let o0 = *origin.get_or_insert(o);
+                assert!(
+                    (o[0] - o0[0]).abs() < 1e-6 && (o[1] - o0[1]).abs() < 1e-6,
+                    "cell {cell} step {k}: number {text} at {b:?} moved from its tag {at:?}"
+                );
+                for &(p, r) in &dots {
+                    let c = [o0[0] + p[0] * cell, o0[1] - p[1] * cell];
+                    let r = (r * cell).max(2.0);
+                    let w = b.x1.min(c[0] + r) - b.x0.max(c[0] - r);
+                    let h = b.y1.min(c[1] + r) - b.y0.max(c[1] - r);
+                    assert!(
+                        w <= 0.5 || h <= 0.5,
+                        "cell {cell} step {k}: number {text} {b:?} covers the dot at {p:?}"
+                    );
+                }
+            }
+        }
+        println!("cell {cell}: {drawn} of {asked} numbers drawn");
+        assert!(asked > 100, "{asked}");
+        if cell < 10.0 {
+            // Crowded: some are left out.
+            assert!(drawn < asked, "cell {cell}: all {asked} drawn");
+        } else {
+            // Roomy: nearly all are drawn.
+            assert!(drawn * 10 >= asked * 9, "cell {cell}: {drawn} of {asked}");
+        }
+    }
+}

@@ -155,7 +155,7 @@ fn mark_texts(marks: &[Mark]) -> Vec<String> {
         .iter()
         .filter_map(|m| match m {
             Mark::Arrow { label, .. } | Mark::Point { label, .. } => Some((*label).to_owned()),
-            Mark::Label { text, .. } => Some(text.to_string()),
+            Mark::Label { text, .. } | Mark::Tag { text, .. } => Some(text.to_string()),
             _ => None,
         })
         .collect()

@@ -142,7 +142,7 @@ fn shown(lesson: &dyn Lesson, trace: &Trace, k: usize, step: &Step) -> Vec<Strin
     out.push(describe(lesson, trace, k));
     for m in lesson.marks(step) {
         match m {
-            Mark::Label { text, .. } => out.push(text.into_owned()),
+            Mark::Label { text, .. } | Mark::Tag { text, .. } => out.push(text.into_owned()),
             Mark::Point { label, .. } | Mark::Arrow { label, .. } => out.push(label.to_owned()),
             _ => {}
         }

@@ -398,7 +398,7 @@ fn draw_mark(p: &mut dyn Painter, f: &Frame, wide: f64, mark: &Mark) {
             }
         }
         // Drawn with the other labels, once placed.
-        Mark::Label { .. } => {}
+        Mark::Label { .. } | Mark::Tag { .. } => {}
         Mark::PixelOutline { x, y } => {
             let (px, py) = f.at([x as f64 - 0.5, y as f64 + 0.5]);
             p.rect_outline(

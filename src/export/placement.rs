@@ -7,7 +7,9 @@ use super::figure::{axis_numbers, handle_radius, marks_clip, overdrawn, point_ra
 use super::figure::{layout, Layout, AXIS_SIZE, PAD};
 use super::fonts::{label_ascent, text_metrics, text_width};
 use super::painter::{ink, Anchor, Painter, Pen, Rgb};
-use crate::labels::{finite, leader, mark_label, place, ArrowSide, Bbox, Label, Side, Tone};
+use crate::labels::{
+    dot_box, finite, leader, mark_label, place, ArrowSide, Bbox, Label, Side, Tone,
+};
 use crate::labels::{NAME_SIZE, PADDING};
 use crate::lessons::{Lesson, Mark};
 use crate::trace::{Fragment, Trace};
@@ -82,6 +84,8 @@ pub(super) fn place_labels(
     let pt = |p: (f64, f64)| [p.0, p.1];
     let mut labels: Vec<(Label, String, f64, Rgb)> = Vec::new();
     let mut obstacles: Vec<Bbox> = Vec::new();
+    // Coloured dots: tags keep off them.
+    let mut dots: Vec<Bbox> = Vec::new();
     // The axis numbers, measured as the raster figure draws them.
     let axes: Vec<(String, Bbox)> = axis_numbers(lesson.screen(), lesson.grid_columns(), f)
         .into_iter()
@@ -138,23 +142,27 @@ pub(super) fn place_labels(
         let shown = |p| clip.contains(p);
         let (label, dot) = mark_label(mark, screen, shown, point_radius(cell), ArrowSide::Right);
         obstacles.extend(dot);
+        dots.extend(dot_box(mark, screen, cell));
         if let Some(m) = label {
             let size = label_size(m.text, m.size);
             labels.push((m.request(size), m.text.to_owned(), m.size, rgb(m.tone)));
         }
     }
     let requests: Vec<Label> = labels.iter().map(|(r, ..)| *r).collect();
-    let boxes = place(&requests, &obstacles, bounds);
+    let boxes = place(&requests, &obstacles, &dots, bounds);
     Placed {
         labels: labels
             .into_iter()
             .zip(boxes)
-            .map(|((request, text, size, rgb), bbox)| PlacedLabel {
-                text,
-                size,
-                rgb,
-                bbox,
-                leader: leader(&request, &bbox),
+            // (A tag with no room beside its point is left out.)
+            .filter_map(|((request, text, size, rgb), bbox)| {
+                bbox.map(|bbox| PlacedLabel {
+                    text,
+                    size,
+                    rgb,
+                    bbox,
+                    leader: leader(&request, &bbox),
+                })
             })
             .collect(),
         handles: handle_boxes,

@@ -872,9 +872,12 @@ impl Lesson for Hierarchy {
                 }
             }
         }
-        // Every node numbered when there is room; else only those the variables name.
+        // Every node numbered when there is room; else only those the variables name. Each
+        // number is a tag, drawn only where it fits beside its dot (on a phone many do not):
+        // the step's node first, then the near and far child, the stack, the skipped, the rest.
         let numbered = built.roomy;
         let near_far = [int(step, "near"), int(step, "far")];
+        let mut tags: Vec<(u8, usize, [f64; 2])> = Vec::new();
         for (n, p) in built.at.iter().enumerate() {
             let Some(p) = *p else { continue };
             if !made(n) {
@@ -894,8 +897,19 @@ impl Lesson for Hierarchy {
                 let word = if Some(n) == node { "skipped" } else { "" };
                 marks.push(Mark::point(p, word, Role::Boundary));
             }
-            if numbered || named(n) || near_far.contains(&Some(n)) {
-                marks.push(Mark::label([p[0] + 0.3, p[1] + 0.15], n.to_string().into()));
+            let rank = if Some(n) == node {
+                0
+            } else if near_far.contains(&Some(n)) {
+                1
+            } else if stack.contains(&n) {
+                2
+            } else if skipped.contains(&n) {
+                3
+            } else {
+                4
+            };
+            if numbered || rank < 4 {
+                tags.push((rank, n, [p[0] + radius + 0.05, p[1] + 0.15]));
             }
         }
         // A node deeper than the drawing: said in words under the title.
@@ -915,6 +929,12 @@ impl Lesson for Hierarchy {
                 format!("levels below depth {} not drawn", built.drawn_depth).into(),
             ));
         }
+        // (Last, so that no caption gives way to a number.)
+        tags.sort_by_key(|&(rank, n, _)| (rank, n));
+        marks.extend(
+            tags.into_iter()
+                .map(|(_, n, at)| Mark::tag(at, n.to_string().into())),
+        );
         marks
     }
     fn question(&self, trace: &Trace, k: usize) -> Option<Question> {

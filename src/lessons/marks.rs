@@ -87,6 +87,15 @@ pub enum Mark {
         /// The words (a value, such as a corner's depth, when formatted at run time).
         text: std::borrow::Cow<'static, str>,
     },
+    /// A short name beside a point (a tree's node number), drawn left-aligned at `at` only
+    /// where it fits there: in a crowd it is left out rather than moved away, where it would
+    /// seem to name something else.
+    Tag {
+        /// Where, device coordinates.
+        at: [f64; 2],
+        /// The words.
+        text: std::borrow::Cow<'static, str>,
+    },
     /// A filled dot of a given colour (a sample and the light it brought back).
     Dot {
         /// Its centre.
@@ -134,6 +143,10 @@ impl Mark {
     /// A [`Mark::Label`] saying `text`, left-aligned at `at`.
     pub const fn label(at: [f64; 2], text: std::borrow::Cow<'static, str>) -> Self {
         Self::Label { at, text }
+    }
+    /// A [`Mark::Tag`] saying `text` at `at`, left out where there is no room for it.
+    pub const fn tag(at: [f64; 2], text: std::borrow::Cow<'static, str>) -> Self {
+        Self::Tag { at, text }
     }
 }
 

@@ -650,6 +650,7 @@ pub fn canvas_ui(
     let clipped = painter.with_clip_rect(painter.clip_rect().intersect(around));
     let wide = (view.scale * 0.08).clamp(2.0, 4.0) * thick;
     let mut mark_labels: Vec<PendingLabel> = Vec::new();
+    let mut dots = Vec::new();
     if let Some(step) = step {
         for mark in marks_of(ui, lesson, step).iter() {
             draw_mark(&clipped, &view, &pal, wide, mark);
@@ -660,6 +661,7 @@ pub fn canvas_ui(
                 mark,
                 &mut mark_labels,
                 &mut obstacles,
+                &mut dots,
             );
         }
     } else {
@@ -832,8 +834,10 @@ pub fn canvas_ui(
         .chain(mark_labels)
         .collect();
     let requests: Vec<Label> = pending.iter().map(|p| p.label).collect();
-    let boxes = place(&requests, &obstacles, bounds);
+    let boxes = place(&requests, &obstacles, &dots, bounds);
     for ((p, b), request) in pending.into_iter().zip(boxes).zip(&requests) {
+        // (A tag with no room beside its point is left out.)
+        let Some(b) = b else { continue };
         if let Some((from, to)) = leader(request, &b) {
             let at = |q: [f64; 2]| Pos2::new(q[0] as f32, q[1] as f32);
             painter.line_segment([at(from), at(to)], Stroke::new(1.0, p.color));

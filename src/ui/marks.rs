@@ -5,7 +5,7 @@ use egui::{Color32, FontId, Pos2, Rect, Shape, Stroke, StrokeKind, Vec2};
 
 use super::view::View;
 use crate::algo::clip_segment;
-use crate::labels::{mark_label, ArrowSide, Bbox, Label, Tone, PADDING};
+use crate::labels::{dot_box, mark_label, ArrowSide, Bbox, Label, Tone, PADDING};
 use crate::lessons::{Mark, Role};
 
 /// Colours for the marks, chosen from the Okabe–Ito palette (safe for colour-blind viewers).
@@ -103,7 +103,7 @@ pub(super) fn point_radius(view: &View) -> f32 {
 }
 
 /// The label `mark` carries (if it is shown), laid out, with the candidates the export uses
-/// ([`mark_label`]); a point's dot becomes an obstacle.
+/// ([`mark_label`]); a point's dot becomes an obstacle, a coloured dot one for tags.
 pub(super) fn label_of_mark(
     painter: &egui::Painter,
     view: &View,
@@ -111,6 +111,7 @@ pub(super) fn label_of_mark(
     mark: &Mark,
     labels: &mut Vec<PendingLabel>,
     obstacles: &mut Vec<Bbox>,
+    dots: &mut Vec<Bbox>,
 ) {
     let screen = |p: [f64; 2]| {
         let p = view.to_screen(p);
@@ -123,6 +124,7 @@ pub(super) fn label_of_mark(
     let radius = f64::from(point_radius(view));
     let (label, dot) = mark_label(mark, screen, shown, radius, ArrowSide::Left);
     obstacles.extend(dot);
+    dots.extend(dot_box(mark, screen, f64::from(view.scale)));
     let Some(label) = label else {
         return;
     };
@@ -269,7 +271,7 @@ pub(super) fn draw_mark(
             painter.circle_stroke(p, r, Stroke::new(1.0, pal.faint));
         }
         // Drawn with the other labels, once placed.
-        Mark::Label { .. } => {}
+        Mark::Label { .. } | Mark::Tag { .. } => {}
         Mark::PixelOutline { x, y } => {
             if !(inside([x as f64, y as f64])) {
                 return;
