@@ -137,8 +137,11 @@ const SCENE_H: i64 = 16;
 const TREE_X0: f64 = SCENE_W as f64 + 1.0;
 /// The whole screen: the scene, a column between, the tree.
 const SCREEN_W: i64 = SCENE_W + 17;
+/// Where the tree's title is drawn (its middle: on a phone its text is two rows high, and a
+/// title any higher would not fit under the grid's top edge and be moved over the root).
+const TITLE_Y: f64 = 14.6;
 /// Where the root is drawn, and the lowest row the tree may use.
-const TREE_TOP: f64 = 13.2;
+const TREE_TOP: f64 = 12.4;
 const TREE_BOTTOM: f64 = 0.4;
 /// The most nodes one level of the drawn tree holds; deeper levels are left out.
 const LEVEL_MOST: usize = 32;
@@ -856,7 +859,7 @@ impl Lesson for Hierarchy {
             (Structure::Bvh, Split::Median) => "BVH (median)",
             (Structure::Bvh, Split::Sah) => "BVH (SAH)",
         };
-        marks.push(Mark::label([TREE_X0, SCENE_H as f64 - 1.0], title.into()));
+        marks.push(Mark::label([TREE_X0, TITLE_Y], title.into()));
         for (n, v) in built.nodes.iter().enumerate() {
             let (Some(p), Some([l, r])) = (built.at[n], v.children) else {
                 continue;
@@ -913,15 +916,12 @@ impl Lesson for Hierarchy {
             }
         }
         // A node deeper than the drawing: said in words under the title.
-        let under_title = [TREE_X0, SCENE_H as f64 - 1.7];
+        let under_title = [TREE_X0, TITLE_Y - 0.7];
         if let Some(n) = node.filter(|&n| built.at.get(n).is_some_and(Option::is_none)) {
             marks.push(Mark::label(
                 under_title,
-                format!(
-                    "node {n} is at depth {}, below the levels drawn",
-                    built.nodes[n].depth
-                )
-                .into(),
+                // (Short: the panel is some 40 characters wide on a laptop.)
+                format!("node {n} (depth {}) is not drawn", built.nodes[n].depth).into(),
             ));
         } else if built.cut {
             marks.push(Mark::label(
