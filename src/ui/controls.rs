@@ -181,6 +181,53 @@ pub fn name_combo(response: &Response, name: &str, value: &str) {
     });
 }
 
+/// How wide `text` is in `style`'s font, on one line.
+pub fn text_width(ui: &Ui, text: &str, style: egui::TextStyle) -> f32 {
+    let job = egui::text::LayoutJob::simple_singleline(
+        text.to_owned(),
+        style.resolve(ui.style()),
+        egui::Color32::WHITE,
+    );
+    ui.fonts_mut(|f| f.layout_job(job)).size().x
+}
+
+/// How much of a row a [`button`] saying `text` takes, with the room after it.
+pub fn button_width(ui: &Ui, text: &str) -> f32 {
+    let padding = 2.0 * ui.spacing().button_padding.x;
+    (text_width(ui, text, egui::TextStyle::Button) + padding).max(min_size(ui).x)
+        + ui.spacing().item_spacing.x
+}
+
+/// In a wrapping row, starts the next row first unless `width` more fits on this one (and
+/// this one has something on it): a group of controls then moves down as one, where egui
+/// would wrap between any two of them ("−" at the end of a row, "Zoom: whole grid + Fit"
+/// under it). Whether the group starts a row (where a separator before it has no place).
+fn keep_together(ui: &mut Ui, width: f32) -> bool {
+    let whole = ui.max_rect().width() - 1.0;
+    let left = ui.available_size_before_wrap().x;
+    let starts = left >= whole || left < width;
+    if left < whole && left < width {
+        ui.end_row();
+    }
+    if starts {
+        // A row as high as its buttons from the start, so that a label first on it is
+        // centred on them as it is on the row above, not set along the row's top.
+        let high = min_size(ui).y.max(ui.spacing().interact_size.y);
+        ui.set_row_height(high);
+    }
+    starts
+}
+
+/// In a wrapping row, a separator and then a group of controls `width` wide, kept together
+/// ([`keep_together`]); where the group starts a row the separator is left out (at the start
+/// of a row it would stand alone, a stray tick under the first button).
+pub fn separated(ui: &mut Ui, width: f32) {
+    let separator = 6.0 + ui.spacing().item_spacing.x;
+    if !keep_together(ui, separator + width) {
+        ui.separator();
+    }
+}
+
 /// A button, at least a finger wide on touch, noted.
 pub fn button(ui: &mut Ui, enabled: bool, text: &str) -> Response {
     let b = egui::Button::new(text).min_size(min_size(ui));

@@ -348,14 +348,7 @@ impl PixelstepApp {
 
 /// `text` as it fits in `room` points in the button font, strong: whole, or cut short with "…".
 fn shorten(ui: &Ui, text: &str, room: f32) -> String {
-    let width = |t: &str| {
-        let job = egui::text::LayoutJob::simple_singleline(
-            t.to_owned(),
-            egui::TextStyle::Button.resolve(ui.style()),
-            egui::Color32::WHITE,
-        );
-        ui.fonts_mut(|f| f.layout_job(job)).size().x
-    };
+    let width = |t: &str| controls::text_width(ui, t, egui::TextStyle::Button);
     if width(text) <= room {
         return text.to_owned();
     }

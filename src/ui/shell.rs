@@ -303,14 +303,15 @@ impl PixelstepApp {
         let mut acted = None;
         let mut after_steps = |ui: &mut Ui| {
             if let Some(bar) = bar {
-                ui.separator();
+                // (Its buttons wrap as egui wraps them; the separator only between groups.)
+                controls::separated(ui, 0.0);
                 acted = bar.ui(ui, touch);
             }
         };
         let mut more = |ui: &mut Ui| {
             zoom_controls(ui, zoom, screen, short_zoom);
             if beside {
-                ui.separator();
+                controls::separated(ui, controls::button_width(ui, "Listing"));
                 let r = controls::toggle(ui, shown, "Listing")
                     .on_hover_text("Show or put away the listing and the variables (H)");
                 toggled = r.clicked();
@@ -459,13 +460,6 @@ impl PixelstepApp {
 /// The zoom controls, on the timeline's row: out, how far, in, and back to the whole grid of
 /// `screen` (`compact`: how far in fewer words).
 fn zoom_controls(ui: &mut Ui, zoom: &mut Zoom, screen: crate::algo::Screen, compact: bool) {
-    ui.separator();
-    if controls::button(ui, !zoom.is_fit(), "−")
-        .on_hover_text("Zoom out (−)")
-        .clicked()
-    {
-        *zoom = zoom.times(0.5, screen.width, screen.height);
-    }
     let tenths = (f64::from(zoom.factor) * 10.0).round() / 10.0;
     let label = match (zoom.is_fit(), compact) {
         (true, false) => "Zoom: whole grid".to_owned(),
@@ -473,8 +467,25 @@ fn zoom_controls(ui: &mut Ui, zoom: &mut Zoom, screen: crate::algo::Screen, comp
         (false, false) => format!("Zoom {}×", crate::trace::fmt_num(tenths)),
         (false, true) => format!("{}×", crate::trace::fmt_num(tenths)),
     };
-    ui.label(RichText::new(label).monospace())
-        .on_hover_text("The wheel or a pinch zooms about the pointer; drag the grid to pan");
+    // The buttons and how far, on one row.
+    let width = ["−", "+", "Fit"]
+        .iter()
+        .map(|t| controls::button_width(ui, t))
+        .sum::<f32>()
+        + controls::text_width(ui, &label, egui::TextStyle::Monospace)
+        + ui.spacing().item_spacing.x;
+    controls::separated(ui, width);
+    if controls::button(ui, !zoom.is_fit(), "−")
+        .on_hover_text("Zoom out (−)")
+        .clicked()
+    {
+        *zoom = zoom.times(0.5, screen.width, screen.height);
+    }
+    // (Whole: it is measured above as one line.)
+    ui.add(
+        egui::Label::new(RichText::new(label).monospace()).wrap_mode(egui::TextWrapMode::Extend),
+    )
+    .on_hover_text("The wheel or a pinch zooms about the pointer; drag the grid to pan");
     if controls::button(ui, true, "+")
         .on_hover_text("Zoom in (+)")
         .clicked()

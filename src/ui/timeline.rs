@@ -196,12 +196,13 @@ impl Timeline {
                 self.end(len);
             }
             after_steps(ui);
-            ui.separator();
             let label = match (line, compact) {
                 (Some(n), false) => format!("Step {} of {len} · line {n}", self.step + 1),
                 (Some(n), true) => format!("{}/{len} · line {n}", self.step + 1),
                 (None, _) => "No steps".to_owned(),
             };
+            let width = controls::text_width(ui, &label, egui::TextStyle::Monospace);
+            controls::separated(ui, width + ui.spacing().item_spacing.x);
             // Whole, never broken across rows ("Step 1 of 2588 ·" above "line 1"): where the
             // row has no room left it moves down as one.
             ui.add(
@@ -209,7 +210,10 @@ impl Timeline {
                     .wrap_mode(egui::TextWrapMode::Extend),
             );
             if speed {
-                ui.separator();
+                // The box: its text, the arrow (as wide as the text is high) and padding.
+                let text = format!("{} steps/s", self.speed);
+                let width = controls::button_width(ui, &text) + ui.spacing().icon_width;
+                controls::separated(ui, width);
                 self.speed_ui(ui);
             }
             more(ui);
