@@ -715,3 +715,33 @@ fn the_tree_s_numbers_sit_beside_their_own_dots_or_are_left_out() {
         }
     }
 }
+
+#[test]
+fn a_dragged_ray_direction_reads_in_hundredths() {
+    // ro (0.5, 3.5) and a tip dragged to (6.16, 6.97): rd = (5.66, 3.47), not the plain
+    // difference 3.4699999999999998 that the link and the inputs had shown. The same for the
+    // §2.3 ray lessons, which share the drag.
+    for id in ["hierarchy", "ray-sphere", "ray-aabb", "ray-plane"] {
+        let mut l = lessons::by_id(id).expect("registered");
+        l.drag(0, [0.5, 3.5]);
+        l.drag(1, [6.16, 6.97]);
+        let text = |name: &str| {
+            l.params()
+                .into_iter()
+                .find(|p| p.name == name)
+                .map(|p| p.value.to_text())
+        };
+        assert_eq!(text("dx").as_deref(), Some("5.66"), "{id}");
+        assert_eq!(text("dy").as_deref(), Some("3.47"), "{id}");
+    }
+    // The hierarchy keeps both ends in its scene.
+    let mut l = lesson(&[]);
+    l.drag(1, [1e9, f64::NAN]);
+    l.drag(0, [-50.0, 99.0]);
+    let origin: Vec<String> = ["ox", "oy"]
+        .iter()
+        .filter_map(|n| l.params().into_iter().find(|p| p.name == *n))
+        .map(|p| p.value.to_text())
+        .collect();
+    assert_eq!(origin, ["0", "15"]);
+}

@@ -12,6 +12,7 @@ use glam::DVec3;
 
 use super::params::{parse_choice, parse_int, parse_num_in, unknown_input};
 use super::quiz::Question;
+use super::ray_inputs::drag_ray;
 use super::{line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
 use crate::algo::bvh::{Aabb, Bvh, Found, Kind, Sphere, Split};
 use crate::algo::kdtree::{KdKind, KdTree};
@@ -716,21 +717,12 @@ impl Lesson for Hierarchy {
     }
     /// The origin stays in the scene; the tip of rd too, and never on the origin.
     fn drag(&mut self, index: usize, to: [f64; 2]) {
-        if !(to[0].is_finite() && to[1].is_finite()) {
-            return;
-        }
-        let r = |v: f64, hi: i64| ((v * 100.0).round() / 100.0).clamp(0.0, (hi - 1) as f64);
-        let p = DVec3::new(r(to[0], SCENE_W), r(to[1], SCENE_H), 0.0);
-        match index {
-            0 => self.ray.origin = p,
-            1 => {
-                let d = p - self.ray.origin;
-                if d.length_squared() > 1e-6 {
-                    self.ray.dir = d;
-                }
-            }
-            _ => {}
-        }
+        let (w, h) = ((SCENE_W - 1) as f64, (SCENE_H - 1) as f64);
+        drag_ray(
+            &mut self.ray,
+            index,
+            [to[0].clamp(0.0, w), to[1].clamp(0.0, h)],
+        );
     }
     fn input_marks(&self) -> Vec<Mark> {
         let built = self.built();

@@ -191,7 +191,7 @@ fn ray_handles(ray: &Ray) -> [Handle; 2] {
 }
 
 /// Moves the ray's handle `index` (0 origin, 1 the tip of `rd`, which keeps `rd ≠ 0`).
-fn drag_ray(ray: &mut Ray, index: usize, to: [f64; 2]) {
+pub(crate) fn drag_ray(ray: &mut Ray, index: usize, to: [f64; 2]) {
     match index {
         0 => {
             if let Some(p) = dragged(to, ray.origin.z) {
@@ -200,7 +200,11 @@ fn drag_ray(ray: &mut Ray, index: usize, to: [f64; 2]) {
         }
         1 => {
             if let Some(tip) = dragged(to, ray.origin.z + ray.dir.z) {
-                let d = tip - ray.origin;
+                // In hundredths, as the tip and the origin are: their plain difference can
+                // be 3.4699999999999998, and the link and the inputs would say so.
+                let r = |v: f64| (v * 100.0).round() / 100.0;
+                let o = ray.origin;
+                let d = DVec3::new(r(tip.x - o.x), r(tip.y - o.y), ray.dir.z);
                 if d.length_squared() > 1e-6 {
                     ray.dir = d;
                 }
