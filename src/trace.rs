@@ -30,13 +30,16 @@
 
 use serde_json::{json, Map, Value as Json};
 
+pub mod decision;
 pub mod format;
 pub mod fragment;
 pub mod pvec;
 pub mod value;
 
+pub use decision::{decision_sentence, Decision, Rule};
 pub use format::{
-    fmt_int, fmt_num, fmt_pixel, fmt_value, near_tie, tie_sentence, tie_var, NOISE, TIE,
+    fmt_int, fmt_num, fmt_pixel, fmt_value, near_tie, tie_or_decision_sentence, tie_sentence,
+    tie_var, NOISE, TIE,
 };
 pub use fragment::{fragment, line_point, Fragment, LinePoint, LINE_LABELS};
 pub use pvec::PVec;

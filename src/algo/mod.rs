@@ -9,6 +9,7 @@
 //! | [`grid_walk`] | §1.4.2 | every pixel the segment passes through |
 //! | [`aa_line`] | §1.4.2, exercise | an anti-aliased line, coverage from the grid walk's offsets |
 //! | [`triangle`] | §1.5, Algorithm 1.2 | the double-DDA triangle fill |
+//! | [`exact`] | — | the rasterizers' decisions made exactly: which side of an edge, which half |
 //! | [`zbuffer`] | §1.7 | depth buffering: the nearest fragment per pixel |
 //! | [`camera`] | §2.2 | primary rays: perspective, fish-eye, cylindrical |
 //! | [`inverse`] | §2.4 | inverse mapping: sphere longitude/latitude, triangle barycentrics |
@@ -37,6 +38,10 @@
 //! - Rounding is [`round_half_up`], `⌊v + ½⌋`, never banker's rounding.
 //! - Pixel squares are half-open, `[x − ½, x + ½) × [y − ½, y + ½)`, so that every point of the
 //!   plane lies in exactly one pixel.
+//! - Decisions are exact, shown values are the listing's: the rasterizers round, start and end
+//!   spans and place crossings by [`exact`]'s predicates on the inputs, while the variables show
+//!   the floats the listing computes; where those would have decided otherwise, the step
+//!   records a [`Decision`](crate::trace::Decision) and its sentence says so.
 
 pub mod aa_line;
 pub mod bresenham;
@@ -45,6 +50,7 @@ pub mod camera;
 pub mod circle;
 pub mod dda_line;
 pub mod depth_test;
+pub mod exact;
 pub mod fog;
 pub mod forward_diff;
 pub mod global;

@@ -22,7 +22,7 @@ pub fn tie_var(name: &'static str, v: f64) -> Option<Var> {
 
 /// `v` with every digit it has (the shortest text that reads back as `v`), its sign the minus
 /// sign − as everywhere else on screen.
-fn every_digit(v: f64) -> String {
+pub(crate) fn every_digit(v: f64) -> String {
     if v.is_sign_negative() && v != 0.0 {
         format!("−{:?}", -v)
     } else {
@@ -54,6 +54,16 @@ pub fn tie_sentence(name: &str, v: f64) -> String {
             "{what} is {all}, within 1e-9 above the half {half_text}: it rounds to {up}, as \
              exactly {half_text} would, but round-off the other way would have given {down}."
         )
+    }
+}
+
+/// What a step's sentence says of its variable `name` = `v`, when `v` is a rounding tie
+/// ([`Value::Tie`]) or an exact decision ([`Value::Decided`]); `None` for any other value.
+pub fn tie_or_decision_sentence(name: &str, v: &Value) -> Option<String> {
+    match v {
+        Value::Tie(t) => Some(tie_sentence(name, *t)),
+        Value::Decided(d) => Some(super::decision::decision_sentence(name, d)),
+        _ => None,
     }
 }
 
@@ -136,6 +146,7 @@ pub fn fmt_value(value: &Value) -> String {
             s
         }
         Value::Pixel(x, y) => fmt_pixel(*x, *y),
+        Value::Decided(d) => super::decision::fmt_decision(d),
         Value::Tie(v) => format!(
             "{} (within 1e-9 of {})",
             every_digit(*v),

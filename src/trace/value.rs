@@ -31,6 +31,10 @@ pub enum Value {
     /// (see [`near_tie`](super::near_tie)): shown with every digit it has, since round-off may
     /// have decided which way it went.
     Tie(f64),
+    /// A decision made exactly where the listing's floating-point value would have gone the
+    /// other way (or an exact half): see [`Decision`](super::Decision). Boxed: it is rare, and
+    /// keeps every other value small.
+    Decided(Box<super::Decision>),
     /// A table with named columns (an edge table), one `Vec` per row.
     Table {
         /// The columns' names.
@@ -164,6 +168,22 @@ impl Value {
             Self::Vector { labels, values } => labelled(labels, values),
             Self::Pixel(x, y) => json!([x, y]),
             Self::Tie(v) => num_json(*v),
+            Self::Decided(d) => {
+                let exact = match d.exact {
+                    std::cmp::Ordering::Less => "below",
+                    std::cmp::Ordering::Equal => "equal",
+                    std::cmp::Ordering::Greater => "above",
+                };
+                json!({
+                    "float": num_json(d.float),
+                    "boundary": num_json(d.boundary),
+                    "exact": exact,
+                    "exact_result": num_json(d.exact_result()),
+                    "float_result": num_json(d.float_result()),
+                    "exact_pixel": d.exact_pixel.map(|(x, y)| json!([x, y])),
+                    "float_pixel": d.float_pixel.map(|(x, y)| json!([x, y])),
+                })
+            }
             Self::Pixels(list) => Json::Array(list.iter().map(|(x, y)| json!([x, y])).collect()),
             Self::Numbers(list) => Json::Array(list.iter().map(|v| num_json(*v)).collect()),
             Self::Table { columns, rows } => {
