@@ -325,6 +325,8 @@ fn names_pixel(v: &Value, x: i64, y: i64) -> bool {
     match v {
         Value::Pixel(a, b) => (*a, *b) == (x, y),
         Value::Pixels(list) => list.contains(&(x, y)),
+        // A decision made exactly where floating point would have written it, or left it out.
+        Value::Decided(d) => [d.exact_pixel, d.float_pixel].contains(&Some((x, y))),
         _ => false,
     }
 }

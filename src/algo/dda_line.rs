@@ -22,8 +22,9 @@
 //!     0 1 2 3 4 5 6
 //! ```
 
+use super::exact::dda_pixel;
 use super::{round_half_up, to_pixel, Screen};
-use crate::trace::{PushSome, Recorder, Value, Var, LINE_LABELS};
+use crate::trace::{Decision, PushSome, Recorder, Value, Var, LINE_LABELS};
 
 /// A line point and the fragment it gives live on the trace model's floor (its
 /// [`Recorder::plot_span`] walks a span with them); here too, where the lines use them.
@@ -77,8 +78,12 @@ pub(crate) struct LineState {
     pub stop: Option<&'static str>,
     /// The naive DDA's count of fragments made and of those thrown away off the screen.
     pub counts: Option<(u64, u64)>,
-    /// The value the plot line rounded, when it lies within [`crate::trace::TIE`] of a half.
-    pub tie: Option<f64>,
+    /// The plot line's rounding, where the exact value is a half or the listing's float would
+    /// have rounded the other way ([`crate::algo::exact`]).
+    pub tie: Option<Decision>,
+    /// The grid walk's first and last row in a column, where the exact segment and the float
+    /// one reach different rows.
+    pub rows_exact: [Option<Decision>; 2],
 }
 
 fn vector(p: &LinePoint) -> Value {
@@ -111,7 +116,8 @@ impl LineState {
             + 2 * usize::from(self.lo_hi.is_some())
             + usize::from(self.pixels.is_some())
             + 2 * usize::from(self.counts.is_some())
-            + usize::from(self.tie.is_some());
+            + usize::from(self.tie.is_some())
+            + self.rows_exact.iter().flatten().count();
         let mut v: Vec<Var> = Vec::with_capacity(len);
         v.push_some("p1", self.p1.as_ref(), vector);
         v.push_some("p2", self.p2.as_ref(), vector);
@@ -143,10 +149,13 @@ impl LineState {
             v.push(("off the screen, thrown away", Value::Int(thrown as i64)));
         }
         v.push_some("stopped", self.stop, Value::Text);
-        v.extend(
-            self.tie
-                .and_then(|t| crate::trace::tie_var("q_j near a half", t)),
-        );
+        v.push_some("q_j, exactly", self.tie, |d| Value::Decided(Box::new(d)));
+        v.push_some("j(lo), exactly", self.rows_exact[0], |d| {
+            Value::Decided(Box::new(d))
+        });
+        v.push_some("j(hi), exactly", self.rows_exact[1], |d| {
+            Value::Decided(Box::new(d))
+        });
         debug_assert_eq!(v.len(), len, "the count above misses a variable");
         v
     }
@@ -258,7 +267,23 @@ pub const NAIVE_LIMIT: u64 = 1_000_000;
 /// Writes one pixel per whole `i` in `[max(⌈p1_i⌉, 0), min(p2_i, size_i))`, at
 /// `(⌊q_x + ½⌋, ⌊q_y + ½⌋)`, skipping those whose `j` is off the screen.
 pub fn dda_line<R: Recorder>(p1: LinePoint, p2: LinePoint, screen: Screen, rec: &mut R) {
-    dda(p1, p2, screen, Clip::Screen, false, rec);
+    dda(p1, p2, screen, Clip::Screen, false, Decide::Exactly, rec);
+}
+
+/// [`dda_line`] with line 16's rounding decided on the accumulated float `q_j` itself, as a
+/// plain floating-point DDA would: for the `bresenham` lesson's comparison, which shows where
+/// round-off sends `q_j` across a half.
+pub fn dda_line_in_floats<R: Recorder>(p1: LinePoint, p2: LinePoint, screen: Screen, rec: &mut R) {
+    dda(p1, p2, screen, Clip::Screen, false, Decide::InFloats, rec);
+}
+
+/// How line 16 rounds `q_j`.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Decide {
+    /// Exactly, for the line through the given end points ([`crate::algo::exact`]).
+    Exactly,
+    /// On the accumulated float, round-off and all.
+    InFloats,
 }
 
 /// Algorithm 1.1 with either clipping, recording how many fragments it makes and how many of
@@ -270,7 +295,7 @@ pub fn dda_line_with<R: Recorder>(
     clip: Clip,
     rec: &mut R,
 ) {
-    dda(p1, p2, screen, clip, true, rec);
+    dda(p1, p2, screen, clip, true, Decide::Exactly, rec);
 }
 
 fn dda<R: Recorder>(
@@ -279,6 +304,7 @@ fn dda<R: Recorder>(
     screen: Screen,
     clip: Clip,
     count: bool,
+    decide: Decide,
     rec: &mut R,
 ) {
     let mut st = LineState::default();
@@ -321,9 +347,17 @@ fn dda<R: Recorder>(
             rec.step(14, || st.vars());
             break;
         }
-        // Line 16 (line 15 is a comment: q_i is already whole, only q_j needs rounding).
-        let x = to_pixel(round_half_up(q[0]));
-        let y = to_pixel(round_half_up(q[1]));
+        // Line 16 (line 15 is a comment: q_i is already whole, only q_j needs rounding):
+        // q_j's rounding decided exactly for the line through the end points, where the
+        // accumulated q_j may have drifted across a half.
+        let ends = ([ax.p1[i], ax.p1[j]], [ax.p2[i], ax.p2[j]]);
+        let ((x, y), said) = match decide {
+            Decide::Exactly => dda_pixel(ends, i, (q[i], q[j]), rec.keeps_steps()),
+            Decide::InFloats => (
+                (to_pixel(round_half_up(q[0])), to_pixel(round_half_up(q[1]))),
+                None,
+            ),
+        };
         let on_screen = screen.contains(x, y);
         made += 1;
         thrown += u64::from(!on_screen);
@@ -334,7 +368,7 @@ fn dda<R: Recorder>(
         // pixel on the fast path).
         if rec.keeps_steps() {
             st.pixels = Some(vec![(x, y)]);
-            st.tie = Some(q[j]).filter(|&v| crate::trace::near_tie(v));
+            st.tie = said;
         }
         st.written = Some(if on_screen {
             "yes"
@@ -345,12 +379,6 @@ fn dda<R: Recorder>(
         if on_screen {
             rec.plot(fragment(x, y, &q));
         }
-        // (Beyond 2^52 every f64 is whole, and ±∞ has no nearest pixel.)
-        debug_assert!(
-            !q[j].is_finite()
-                || q[j].abs() >= 4_503_599_627_370_496.0
-                || (round_half_up(q[j]) - q[j]).abs() <= 0.5
-        );
 
         // Line 17: q_i stays a whole number, since dp_i = 1 exactly.
         q = q + ax.dp;

@@ -25,8 +25,9 @@
 //! ```
 
 use super::dda_line::{setup, start_at, LineState};
+use super::exact::{decision, last_below, round_at};
 use super::{round_half_up, to_pixel, Screen};
-use crate::trace::{fragment, LinePoint, Recorder};
+use crate::trace::{fragment, Decision, LinePoint, Recorder, Rule};
 
 /// Words for which rows a column's plot line wrote.
 const BOTH: &str = "⌊q_j⌋ and ⌈q_j⌉";
@@ -34,7 +35,7 @@ const ROUND: &str = "round(q_j)";
 const OTHER: &str = "the segment's one row here (q_j itself is on the extension)";
 
 /// The rows, first to last, that the values `j_lo + s·dq_j` for `s` in `[0, hi − lo)` fall in,
-/// with half-open rows `[Y − ½, Y + ½)`.
+/// with half-open rows `[Y − ½, Y + ½)`, as the floats `j_lo`, `j_hi` give them.
 fn rows_covered(j_lo: f64, j_hi: f64, dq_j: f64) -> (f64, f64) {
     if dq_j >= 0.0 {
         // [j_lo, j_hi): from the row holding j_lo to the row holding values just below j_hi.
@@ -43,6 +44,37 @@ fn rows_covered(j_lo: f64, j_hi: f64, dq_j: f64) -> (f64, f64) {
     } else {
         // (j_hi, j_lo]: from the row holding values just above j_hi to the row holding j_lo.
         (round_half_up(j_hi), round_half_up(j_lo))
+    }
+}
+
+/// [`rows_covered`] decided exactly for the segment on `line` (its ends as `(i, j)`) between
+/// `i = lo` and `i = hi`, refining the float rows `float`; with the decisions the floats would
+/// have made otherwise, for the first and the last row.
+fn rows_exactly(
+    line: ([f64; 2], [f64; 2]),
+    (lo, hi): (f64, f64),
+    (j_lo, j_hi): (f64, f64),
+    dq_j: f64,
+    float: (f64, f64),
+) -> ((f64, f64), [Option<Decision>; 2]) {
+    let (a, b) = line;
+    if dq_j >= 0.0 {
+        let first = round_at(a, b, lo, float.0);
+        let last = last_below(a, b, hi, ((j_hi + 0.5).ceil() - 1.0).max(first)).max(first);
+        let d0 = decision(Rule::Round, (a, b, lo), j_lo, first, float.0);
+        // A flat segment's last row is its first (the max above), whatever j_hi's rounding.
+        let d1 = if dq_j > 0.0 {
+            decision(Rule::Last, (a, b, hi), j_hi, last, float.1)
+        } else {
+            None
+        };
+        ((first, last), [d0, d1])
+    } else {
+        let first = round_at(a, b, hi, float.0);
+        let last = round_at(a, b, lo, float.1);
+        let d0 = decision(Rule::Round, (a, b, lo), j_lo, last, float.1);
+        let d1 = decision(Rule::Round, (a, b, hi), j_hi, first, float.0);
+        ((first, last), [d0, d1])
     }
 }
 
@@ -87,18 +119,47 @@ pub fn grid_walk<R: Recorder>(p1: LinePoint, p2: LinePoint, screen: Screen, rec:
         rec.step(16, || st.vars());
 
         // Line 17: does that part reach two rows?
+        // The rows are decided exactly for the segment (the floats j_lo, j_hi carry q_j's
+        // round-off, and a segment through a pixel corner lies exactly on a half).
         let j_lo = q[j] + (lo - q_i) * dq_j;
         let j_hi = q[j] + (hi - q_i) * dq_j;
-        let (first, last) = rows_covered(j_lo, j_hi, dq_j);
-        let two = last > first;
-        rec.step(17, || st.vars());
-
+        let float_rows = rows_covered(j_lo, j_hi, dq_j);
+        let line = ([ax.p1[i], ax.p1[j]], [ax.p2[i], ax.p2[j]]);
+        let ((first, last), mut decided) =
+            rows_exactly(line, (lo, hi), (j_lo, j_hi), dq_j, float_rows);
         let column = to_pixel(q_i);
+        let pixel = |row: f64| {
+            let r = to_pixel(row);
+            if i == 0 {
+                (column, r)
+            } else {
+                (r, column)
+            }
+        };
+        // The pixel each decision is about: the row at that end that one side reaches and
+        // the other does not (d0 decides the end at lo, d1 the end at hi).
+        let lo_is_first = dq_j >= 0.0;
+        for (d, low_row) in decided.iter_mut().zip([lo_is_first, !lo_is_first]) {
+            let Some(d) = d.as_mut().filter(|d| d.differs()) else {
+                continue;
+            };
+            let (e, f) = (d.exact_result(), d.float_result());
+            let r = if low_row { e.min(f) } else { e.max(f) };
+            if (first..=last).contains(&r) {
+                d.exact_pixel = Some(pixel(r));
+            } else {
+                d.float_pixel = Some(pixel(r));
+            }
+        }
+        let two = last > first;
+        st.rows_exact = decided;
+        rec.step(17, || st.vars());
+        st.rows_exact = [None; 2];
+
         let mut written = Vec::with_capacity(2);
         let mut row = first;
         while row <= last && written.len() < 3 {
-            let r = to_pixel(row);
-            written.push(if i == 0 { (column, r) } else { (r, column) });
+            written.push(pixel(row));
             row += 1.0;
         }
         let on_screen: Vec<bool> = written
@@ -107,7 +168,7 @@ pub fn grid_walk<R: Recorder>(p1: LinePoint, p2: LinePoint, screen: Screen, rec:
             .collect();
         let rows = if two {
             BOTH
-        } else if first == round_half_up(q[j]) {
+        } else if first == round_at(line.0, line.1, q_i, round_half_up(q[j])) {
             ROUND
         } else {
             OTHER

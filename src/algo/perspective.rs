@@ -14,8 +14,9 @@
 //! The stepping is Algorithm 1.1's on `p′`, with §1.8's clipping; each fragment gets the
 //! perspective-correct colour, and the trace also records the linear colour for comparison.
 
-use super::{round_half_up, to_pixel, PVec, Screen};
-use crate::trace::{Fragment, PushSome, Recorder, Value, Var};
+use super::exact::dda_pixel;
+use super::{PVec, Screen};
+use crate::trace::{Decision, Fragment, PushSome, Recorder, Value, Var};
 
 /// A homogeneous point with colour: `(x, y, w, r, g, b)`.
 pub type HPoint = PVec<6>;
@@ -60,8 +61,9 @@ struct State {
     recovered: Option<HPoint>,
     linear: Option<[f64; 3]>,
     pixel: Option<(i64, i64)>,
-    /// The value line 8 rounds, when it lies within [`crate::trace::TIE`] of a half.
-    tie: Option<f64>,
+    /// Line 8's rounding of q_j, where the exact value is a half or the float would have
+    /// rounded the other way ([`crate::algo::exact`]).
+    tie: Option<Decision>,
     stop: Option<&'static str>,
 }
 
@@ -92,10 +94,7 @@ impl State {
         });
         v.push_some("pixel", self.pixel, |(x, y)| Value::Pixel(x, y));
         v.push_some("stopped", self.stop, Value::Text);
-        v.extend(
-            self.tie
-                .and_then(|t| crate::trace::tie_var("q_j near a half", t)),
-        );
+        v.push_some("q_j, exactly", self.tie, |d| Value::Decided(Box::new(d)));
         v
     }
 }
@@ -162,12 +161,13 @@ pub fn perspective_line<R: Recorder>(e0: HPoint, e1: HPoint, screen: Screen, rec
         st.recovered = Some(back);
         st.linear = Some(std::array::from_fn(|k| c_lo[k] + t * (c_hi[k] - c_lo[k])));
         rec.step(7, || st.vars());
-        let (x, y) = (to_pixel(round_half_up(q[0])), to_pixel(round_half_up(q[1])));
+        // q_i is whole; q_j (x/w or y/w) is rounded exactly for the screen line p1′ → p2′,
+        // where the accumulated q_j may have drifted across a half.
+        let j = 1 - i;
+        let ends = ([p1[i], p1[j]], [p2[i], p2[j]]);
+        let ((x, y), said) = dda_pixel(ends, i, (q[i], q[j]), rec.keeps_steps());
         st.pixel = Some((x, y));
-        // q_i is whole; only q_j (x/w or y/w) can lie near a half.
-        st.tie = [q[0], q[1]]
-            .into_iter()
-            .find(|&v| crate::trace::near_tie(v));
+        st.tie = said;
         rec.step(8, || st.vars());
         st.tie = None;
         if screen.contains(x, y) {

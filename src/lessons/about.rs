@@ -16,6 +16,21 @@ pub struct ListingLine {
     pub fix: Option<&'static str>,
 }
 
+/// A listing line's ◆ words for a decision the app makes exactly (DESIGN: exact decisions,
+/// shown floats): `$what` says what the line decides and how, then one shared explanation,
+/// with why hardware rasterizers decide in fixed point.
+macro_rules! decided_exactly {
+    ($what:literal) => {
+        concat!(
+            $what,
+            " Decided exactly for the given inputs: the variables show the listing's floats, \
+             whose round-off can cross a half or a pixel centre, and the step then says so. \
+             Hardware rasterizers decide in fixed point for the same reason."
+        )
+    };
+}
+pub(crate) use decided_exactly;
+
 /// Shorthand for a listing line without a fix.
 pub const fn line(number: u32, indent: u8, text: &'static str) -> ListingLine {
     ListingLine {

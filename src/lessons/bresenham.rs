@@ -6,7 +6,7 @@ use super::{
     Param, Role, Version,
 };
 use crate::algo::bresenham::{bresenham, Variant, MAX_COORD};
-use crate::algo::dda_line::{dda_line, line_point};
+use crate::algo::dda_line::{dda_line_in_floats, line_point};
 use crate::algo::Screen;
 use crate::trace::{Fragment, Step, Trace, Value};
 
@@ -151,9 +151,10 @@ const ABOUT: About = About {
     notes: &[
         "On integer end points every q_j of the DDA is a fraction over Δy, kept exactly as \
          a + b/Δy: no floating point, so no round-off.",
-        "Rings (float = on) mark the pixels the float DDA of Algorithm 1.1 writes on the \
-         same input, and its q_j is in the variables; the two agree except where \
-         round-off nudges the float q_j across a half, and such a pixel is crossed out.",
+        "Rings (float = on) mark the pixels Algorithm 1.1 writes when it rounds its \
+         accumulated float q_j as it is, and that q_j is in the variables; the two agree \
+         except where round-off nudges q_j across a half, and such a pixel is crossed out. \
+         (The dda-line lesson decides each rounding exactly, and agrees with this one.)",
         "End points snap to pixel centres: this algorithm takes whole numbers only.",
     ],
 };
@@ -263,7 +264,7 @@ impl Bresenham {
     fn float_marks(&self) -> Vec<Mark> {
         let point = |p: (i64, i64)| line_point(p.0 as f64, p.1 as f64, [0.5; 3]);
         let mut float: Vec<Fragment> = Vec::new();
-        dda_line(point(self.p0), point(self.p1), self.screen(), &mut float);
+        dda_line_in_floats(point(self.p0), point(self.p1), self.screen(), &mut float);
         let mut exact: Vec<Fragment> = Vec::new();
         bresenham(self.p0, self.p1, self.variant, self.screen(), &mut exact);
         let exact: std::collections::HashSet<(i64, i64)> =

@@ -1,5 +1,6 @@
 //! Lesson `dda-line`: §1.4.1, Algorithm 1.1, the basic DDA.
 
+use super::about::decided_exactly;
 use super::line_inputs::{dda_marks, line_lesson, LineInputs};
 use super::{fixed, join, line, About, Lesson, ListingLine, Mark, Version};
 use crate::algo::dda_line::dda_line;
@@ -50,8 +51,11 @@ pub const LISTING: [ListingLine; 17] = join(
             16,
             1,
             "plotPixel(round(q_x), round(q_y), q colour)",
-            "round(v) is ⌊v + ½⌋ here: the booklet does not say, and banker's rounding would \
-         change which pixels are drawn (ERRATA 4b). Pixels off the screen in j are skipped.",
+            decided_exactly!(
+                "round(v) is ⌊v + ½⌋ here: the booklet does not say, and banker's rounding \
+                 would change which pixels are drawn (ERRATA 4b). Pixels off the screen in j \
+                 are skipped."
+            ),
         ),
         line(17, 1, "q ⇐ q + dp"),
     ],

@@ -1,5 +1,6 @@
 //! Lesson `grid-walk`: §1.4.2, DDA grid walking, corrected.
 
+use super::about::decided_exactly;
 use super::dda_line::SETUP;
 use super::line_inputs::{dda_marks, line_lesson, major_axis, xy, LineInputs};
 use super::{fixed, join, line, About, Lesson, ListingLine, Mark, Role, Version};
@@ -50,8 +51,12 @@ pub const LISTING: [ListingLine; 22] = join(
             17,
             1,
             "if [lo, hi) reaches two rows then",
-            "The booklet tests |offset| < ½: the crossing q_i + offset lies in the whole column. \
-         Corrected: it must lie in [lo, hi), the segment's part of the column.",
+            decided_exactly!(
+                "The booklet tests |offset| < ½: the crossing q_i + offset lies in the whole \
+                 column. Corrected: it must lie in [lo, hi), the segment's part of the column. \
+                 Which rows that part reaches (a segment through a pixel corner enters only \
+                 the pixel that holds the corner) is decided for the segment itself."
+            ),
         ),
         fixed(
             18,

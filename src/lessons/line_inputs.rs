@@ -155,6 +155,7 @@ pub fn dda_marks(inputs: &LineInputs, step: &Step) -> Vec<Mark> {
         }
         _ => {}
     }
+    marks.extend(super::decision_marks(step));
     marks
 }
 

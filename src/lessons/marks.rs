@@ -190,6 +190,25 @@ pub fn step_pixel_mark(step: &Step) -> Option<Mark> {
     }
 }
 
+/// For each decision the step made exactly where the listing's floats would have decided
+/// otherwise ([`crate::trace::Decision`]), a labelled point on the pixel concerned: "float: in"
+/// where the floats would also write it, "float: out" where they would leave it out.
+pub fn decision_marks(step: &Step) -> Vec<Mark> {
+    step.vars
+        .iter()
+        .filter_map(|(_, v)| match v {
+            crate::trace::Value::Decided(d) => Some(d),
+            _ => None,
+        })
+        .filter_map(|d| match (d.exact_pixel, d.float_pixel) {
+            (_, Some((x, y))) => Some(([x as f64, y as f64], "float: in")),
+            (Some((x, y)), None) => Some(([x as f64, y as f64], "float: out")),
+            (None, None) => None,
+        })
+        .map(|(at, label)| Mark::point(at, label, Role::Boundary))
+        .collect()
+}
+
 /// The first marks of a lesson with a panel beside its image: the chosen `pixel` outlined,
 /// and the line between the image's last column (`image_w − 1`) and the panel, `height` rows
 /// high.

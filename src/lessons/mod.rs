@@ -46,8 +46,8 @@ pub mod zbuffer;
 use crate::trace::{Step, Trace};
 pub use about::{fixed, join, line, About, ListingLine, Version};
 pub use marks::{
-    beside_panel_marks, depth_triangle_marks, pixel_handle, pixel_outline, step_pixel_mark, Handle,
-    Mark, Role,
+    beside_panel_marks, decision_marks, depth_triangle_marks, pixel_handle, pixel_outline,
+    step_pixel_mark, Handle, Mark, Role,
 };
 pub use params::{Param, ParamValue};
 
@@ -688,7 +688,9 @@ pub fn describe_step<'a>(
         .filter(|(_, v)| {
             !matches!(
                 v,
-                crate::trace::Value::Table { .. } | crate::trace::Value::Tie(_)
+                crate::trace::Value::Table { .. }
+                    | crate::trace::Value::Tie(_)
+                    | crate::trace::Value::Decided(_)
             )
         })
         .collect();
@@ -714,11 +716,12 @@ pub fn describe_step<'a>(
         )),
         many => out.push_str(&format!(" Writes {} pixels.", many.len())),
     }
-    // A rounding tie is always said: a student checking by hand would otherwise "find a bug".
+    // A rounding tie, and a decision floating point would have made otherwise, is always said:
+    // a student checking by hand would otherwise "find a bug".
     for (name, v) in step.vars.iter() {
-        if let crate::trace::Value::Tie(v) = v {
+        if let Some(said) = crate::trace::tie_or_decision_sentence(name, v) {
             out.push(' ');
-            out.push_str(&crate::trace::tie_sentence(name, *v));
+            out.push_str(&said);
         }
     }
     out
