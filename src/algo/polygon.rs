@@ -10,8 +10,19 @@
 //!   `yhi ≤ Y` leave it; the crossings are sorted again every row (edges can cross).
 //! - Each pair fills `⌈xa⌉ ≤ X < xb`, the half-open rule of DESIGN.md.
 
+use super::exact::{ceil_at, span_decisions};
 use super::Screen;
-use crate::trace::{Fragment, PushSome, Recorder, Value, Var};
+use crate::trace::{Decision, Fragment, PushSome, Recorder, Value, Var};
+
+/// An active edge's crossing on the current row: the listing's float x, and `⌈x⌉` decided
+/// exactly for the edge through its two vertices.
+#[derive(Clone, Copy)]
+struct Crossing {
+    x: f64,
+    ceil: f64,
+    /// The edge's ends as `(y, x)`, for the decision's record.
+    line: ([f64; 2], [f64; 2]),
+}
 
 /// The columns of an edge-table row: the edge's bottom and top y, its x at the current row
 /// (at `ylo` in the global table) and its slope `dx/dy`.
@@ -99,6 +110,8 @@ struct State {
     span: Option<(f64, f64)>,
     pixel: Option<(i64, i64)>,
     stop: Option<&'static str>,
+    /// The span's first and end pixel, where the exact crossings and the float ones differ.
+    decided: [Option<Decision>; 2],
 }
 
 impl State {
@@ -118,6 +131,12 @@ impl State {
         });
         v.push_some("pixel", self.pixel, |(x, y)| Value::Pixel(x, y));
         v.push_some("stopped", self.stop, Value::Text);
+        v.push_some("xa, exactly", self.decided[0], |d| {
+            Value::Decided(Box::new(d))
+        });
+        v.push_some("xb, exactly", self.decided[1], |d| {
+            Value::Decided(Box::new(d))
+        });
         v
     }
 }
@@ -177,21 +196,38 @@ pub fn polygon_fill<R: Recorder>(points: &[[f64; 2]], screen: Screen, rec: &mut 
         st.left = Some(before - aet.len());
         st.aet = Some(aet.clone());
         rec.step(5, || st.vars());
-        // Line 6: the crossings, sorted: an even number of them.
-        let mut xs: Vec<f64> = aet.iter().map(|e| e.x).collect();
-        xs.sort_by(f64::total_cmp);
+        // Line 6: the crossings, sorted: an even number of them. Each span's ends ⌈xa⌉ and
+        // ⌈xb⌉ are decided exactly for the edge (its x stepped row by row carries round-off,
+        // and a whole-number edge crosses rows exactly at pixel centres); sorting by them first
+        // keeps the pairs exact where two crossings lie within round-off of each other.
+        let mut xs: Vec<Crossing> = aet
+            .iter()
+            .map(|e| {
+                let (p, q) = (points[e.from], points[e.to]);
+                let line = ([p[1], p[0]], [q[1], q[0]]);
+                let ceil = ceil_at(line.0, line.1, y, e.x.ceil());
+                Crossing { x: e.x, ceil, line }
+            })
+            .collect();
+        xs.sort_by(|a, b| a.ceil.total_cmp(&b.ceil).then(a.x.total_cmp(&b.x)));
         debug_assert!(xs.len().is_multiple_of(2), "an even number of active edges");
-        st.crossings = Some(xs.clone());
+        st.crossings = Some(xs.iter().map(|c| c.x).collect());
         rec.step(6, || st.vars());
         // Lines 7–9: fill between pairs.
         let row = y as i64;
+        let width = screen.width as f64;
         for pair in xs.chunks_exact(2) {
             let (xa, xb) = (pair[0], pair[1]);
-            st.span = Some((xa, xb));
+            st.span = Some((xa.x, xb.x));
             st.pixel = None;
+            if rec.keeps_steps() {
+                let end = |c: &Crossing| (c.line, c.x, c.ceil);
+                st.decided = span_decisions([end(&xa), end(&xb)], y, width);
+            }
             rec.step(7, || st.vars());
-            let mut x = xa.ceil().max(0.0);
-            let stop = xb.min(screen.width as f64);
+            st.decided = [None; 2];
+            let mut x = xa.ceil.max(0.0);
+            let stop = xb.ceil.min(width);
             while x < stop {
                 if rec.is_full() {
                     break;

@@ -100,8 +100,19 @@ pub struct Vertex {
     pub n: DVec3,
 }
 
+/// `v` on the fixed-point grid of 2⁻²⁰ pixel the mesh's vertices sit on. Hardware rasterizers
+/// keep vertices in fixed point (commonly 1/256 pixel) so that the same shape decides the same
+/// way wherever it is drawn; here an offset from the centre on the grid, added to a centre that
+/// is a multiple of ½, is exact, so two meshes whole pixels apart are exact translations and
+/// cover the same pixels (and a vertex trigonometry puts at 10 + 1e-15 sits at 10).
+fn on_grid(v: f64) -> f64 {
+    const STEPS: f64 = 1_048_576.0; // 2²⁰
+    (v * STEPS).round() / STEPS
+}
+
 /// The visible hemisphere of a sphere of `radius` around device point `centre`: `rings`
-/// rings of `segments` vertices around the one facing the eye, as triangles.
+/// rings of `segments` vertices around the one facing the eye, as triangles, the vertices
+/// [`on_grid`] relative to the centre.
 pub fn sphere_mesh(
     centre: [f64; 2],
     radius: f64,
@@ -119,7 +130,10 @@ pub fn sphere_mesh(
             theta.cos(),
         );
         Vertex {
-            at: [centre[0] + radius * n.x, centre[1] + radius * n.y],
+            at: [
+                centre[0] + on_grid(radius * n.x),
+                centre[1] + on_grid(radius * n.y),
+            ],
             n,
         }
     };

@@ -21,8 +21,18 @@
 //!   0 # # # # .     (centres on the hypotenuse, a right edge, are left out)
 //! ```
 
+use super::exact::{ceil_at, span_decisions};
 use super::{PVec, Screen};
-use crate::trace::{fragment, LinePoint, PushSome, Recorder, Value, Var, LINE_LABELS};
+use crate::trace::{fragment, Decision, LinePoint, PushSome, Recorder, Value, Var, LINE_LABELS};
+
+/// An edge as its two end points in `(y, x)` order, the frame [`crate::algo::exact`] decides
+/// in when the edges are stepped in y.
+type EdgeYX = ([f64; 2], [f64; 2]);
+
+/// The edge `a → b` of any vector whose first two components are x and y, as [`EdgeYX`].
+fn edge_yx<const N: usize>(a: &PVec<N>, b: &PVec<N>) -> EdgeYX {
+    ([a[1], a[0]], [b[1], b[0]])
+}
 
 /// Every variable Algorithm 1.2 and its span DDA show.
 #[derive(Clone)]
@@ -38,6 +48,8 @@ struct State<const N: usize> {
     q: Option<PVec<N>>,
     pixel: Option<(i64, i64)>,
     note: Option<&'static str>,
+    /// The span's first and end pixel, where the exact edge and the float `l_x`, `r_x` differ.
+    decided: [Option<Decision>; 2],
 }
 
 const EDGE_NAMES: [(&str, &str); 3] = [("dqa", "qa"), ("dqc", "qc"), ("dqe", "qe")];
@@ -56,6 +68,7 @@ impl<const N: usize> State<N> {
             q: None,
             pixel: None,
             note: None,
+            decided: [None; 2],
         }
     }
 
@@ -75,7 +88,8 @@ impl<const N: usize> State<N> {
                 .filter(|p| p.is_some())
                 .count()
             + usize::from(self.pixel.is_some())
-            + usize::from(self.note.is_some());
+            + usize::from(self.note.is_some())
+            + self.decided.iter().flatten().count();
         let mut v = Vec::with_capacity(len);
         v.push_some("triangle", self.triangle, Value::Int);
         if let Some([pb, pm, pt]) = &self.sorted {
@@ -99,6 +113,12 @@ impl<const N: usize> State<N> {
         v.push_some("q", self.q.as_ref(), vector);
         v.push_some("pixel", self.pixel, |(x, y)| Value::Pixel(x, y));
         v.push_some("note", self.note, Value::Text);
+        v.push_some("l_x, exactly", self.decided[0], |d| {
+            Value::Decided(Box::new(d))
+        });
+        v.push_some("r_x, exactly", self.decided[1], |d| {
+            Value::Decided(Box::new(d))
+        });
         debug_assert_eq!(v.len(), len, "the count above misses a variable");
         v
     }
@@ -175,21 +195,27 @@ impl<const N: usize, R, K: Fn(i64) -> bool> Emit<N, R> for Collect<'_, N, K> {
     }
 }
 
-/// `⌈v⌉` as a pixel coordinate, for `v` in `(0, 2⁵²)`: without the library call.
-fn ceil_positive(v: f64) -> i64 {
-    let t = v as i64;
-    if (t as f64) < v {
-        t + 1
+/// Where the span on row `y` starts and ends, decided exactly: `⌈x⌉` of each edge at `y` (the
+/// least whole X at or right of it), the smaller first. The floats `l_x`, `r_x` stepped up
+/// the edges carry round-off, and a whole-number edge passes exactly through pixel centres.
+fn span_ends(edges: [EdgeYX; 2], y: f64, floats: [f64; 2]) -> [(f64, EdgeYX); 2] {
+    let [c1, c2] = [0, 1].map(|k| {
+        let (a, b) = edges[k];
+        (ceil_at(a, b, y, floats[k].ceil()), edges[k])
+    });
+    if c2.0 < c1.0 {
+        [c2, c1]
     } else {
-        t
+        [c1, c2]
     }
 }
 
-/// DDA-Line between the edge points `e1` and `e2` on one row: the pixels with
-/// `x_left ≤ X < x_right`, colours interpolated (lines 11–16).
+/// DDA-Line between the edge points `e1` and `e2` on one row (on the edges `edges`, in the
+/// same order): the pixels with `x_left ≤ X < x_right`, decided exactly, colours interpolated
+/// (lines 11–16).
 fn span<const N: usize, R: Recorder, E: Emit<N, R>>(
-    e1: PVec<N>,
-    e2: PVec<N>,
+    (e1, e2): (PVec<N>, PVec<N>),
+    edges: [EdgeYX; 2],
     screen: Screen,
     st: &mut State<N>,
     rec: &mut R,
@@ -205,24 +231,46 @@ fn span<const N: usize, R: Recorder, E: Emit<N, R>>(
         st.q = None;
         st.pixel = None;
     }
+    let row_y = l[1];
+    let floats = [l[0], r[0]];
+    let ends = span_ends(edges, row_y, [e1[0], e2[0]]);
+    let width = screen.width as f64;
+    // Exactly: the first pixel in, and the first one out, clipped to the screen (§1.8).
+    let start = ends[0].0.max(0.0);
+    let end = ends[1].0.min(width);
+    let decided = if keep {
+        let end = |k: usize| (ends[k].1, floats[k], ends[k].0);
+        span_decisions([end(0), end(1)], row_y, width)
+    } else {
+        [None; 2]
+    };
     let dx = r[0] - l[0];
-    if dx == 0.0 {
+    if dx == 0.0 && start >= end {
         st.note = Some("an empty span: l_x = r_x");
         rec.step(11, || st.vars());
         st.note = None;
         return;
     }
-    let dp = (r - l) / dx;
+    // (l_x = r_x in floating point, yet a centre lies exactly between the edges: the span's
+    // one pixel takes l's values.)
+    let dp = if dx == 0.0 {
+        let mut unit = PVec([0.0; N]);
+        unit.set(0, 1.0);
+        unit
+    } else {
+        (r - l) / dx
+    };
     if keep {
         st.span_dp = Some(dp);
     }
     rec.step(11, || st.vars());
-    let start = l[0].ceil().max(0.0);
     let dp0 = dp * (start - l[0]);
     if keep {
         st.span_dp0 = Some(dp0);
+        st.decided[0] = decided[0];
     }
     rec.step(12, || st.vars());
+    st.decided[0] = None;
     let mut q = l + dp0;
     q.set(0, start);
     q.set(1, l[1]);
@@ -230,22 +278,24 @@ fn span<const N: usize, R: Recorder, E: Emit<N, R>>(
         st.q = Some(q);
     }
     rec.step(13, || st.vars());
-    let end = r[0].min(screen.width as f64);
     let y = l[1] as i64;
     if !rec.records_steps() && dp[0] == 1.0 {
         // A recorder that records no steps gets the loop's pixels as one span. With dp_x = 1
         // exactly (dx is finite, so are l_x, r_x and end), q_x runs through the whole numbers
-        // start, start + 1, … while below end ≤ width: the pixels start..⌈end⌉, all on the
-        // screen if row y is.
+        // start, start + 1, … while below end ≤ width, itself whole: the pixels start..end,
+        // all on the screen if row y is.
         if start < end && (0..screen.height).contains(&y) {
-            emit.span(rec, y, start as i64, ceil_positive(end), &q, &dp);
+            emit.span(rec, y, start as i64, end as i64, &q, &dp);
         }
         return;
     }
+    // Where the float r_x would end the span elsewhere, the loop test at that column says so.
+    let end_said = decided[1].map(|d| d.exact_result().min(d.float_result()));
     loop {
         let looping = q[0] < end;
         if keep {
             st.looping = Some(looping);
+            st.decided[1] = decided[1].filter(|_| end_said == Some(q[0]));
         }
         rec.step(14, || st.vars());
         if !looping || rec.is_full() {
@@ -254,6 +304,7 @@ fn span<const N: usize, R: Recorder, E: Emit<N, R>>(
         let x = q[0] as i64;
         if keep {
             st.pixel = Some((x, y));
+            st.decided = [None; 2];
         }
         rec.step(15, || st.vars());
         if screen.contains(x, y) {
@@ -266,6 +317,7 @@ fn span<const N: usize, R: Recorder, E: Emit<N, R>>(
         rec.step(16, || st.vars());
     }
     st.looping = None;
+    st.decided = [None; 2];
 }
 
 /// Fills the triangle `p` by Algorithm 1.2 (corrected, with §1.8's clipping). `tag` numbers the
@@ -344,7 +396,8 @@ fn fill<const N: usize, R: Recorder, E: Emit<N, R>>(
                 break;
             }
             rec.step(5, || st.vars());
-            span(qa, qc, screen, &mut st, rec, emit);
+            let edges = [edge_yx(&pb, &pm), edge_yx(&pb, &pt)];
+            span((qa, qc), edges, screen, &mut st, rec, emit);
             qa = qa + dqa;
             qc = qc + dqc;
             if rec.keeps_steps() {
@@ -379,7 +432,8 @@ fn fill<const N: usize, R: Recorder, E: Emit<N, R>>(
             break;
         }
         rec.step(9, || st.vars());
-        span(qe, qc, screen, &mut st, rec, emit);
+        let edges = [edge_yx(&pm, &pt), edge_yx(&pb, &pt)];
+        span((qe, qc), edges, screen, &mut st, rec, emit);
         qe = qe + dqe;
         qc = qc + dqc;
         if rec.keeps_steps() {

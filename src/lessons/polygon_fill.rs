@@ -1,9 +1,10 @@
 //! Lesson `polygon-fill`: §1.5, the edge-table polygon fill (even-odd).
 
+use super::about::decided_exactly;
 use super::params::{parse_num, unknown_input};
 use super::{
-    fixed, line, screen_field, step_pixel_mark, About, Handle, Lesson, ListingLine, Mark, Param,
-    Role, Version,
+    decision_marks, fixed, line, screen_field, step_pixel_mark, About, Handle, Lesson, ListingLine,
+    Mark, Param, Role, Version,
 };
 use crate::algo::polygon::{polygon_fill, MAX_VERTICES};
 use crate::algo::Screen;
@@ -50,8 +51,11 @@ pub const LISTING: [ListingLine; 10] = [
         8,
         2,
         "plotPixel(X, Y) for ⌈xa⌉ ≤ X < min(xb, width)",
-        "The half-open span, as in Algorithm 1.2. Filling between pairs is the even-odd rule: \
-         where a self-intersecting polygon overlaps itself, it leaves a hole.",
+        decided_exactly!(
+            "The half-open span, as in Algorithm 1.2. Filling between pairs is the even-odd \
+             rule: where a self-intersecting polygon overlaps itself, it leaves a hole. \
+             ⌈xa⌉ and ⌈xb⌉ are decided for the edges through the vertices."
+        ),
     ),
     line(0, 1, "— a DDA in x, each x whole: nothing to round"),
     line(9, 1, "Y ⇐ Y + 1;  each active edge's x ⇐ x + dx/dy"),
@@ -207,6 +211,7 @@ impl Lesson for PolygonFill {
             }
         }
         marks.extend(step_pixel_mark(step));
+        marks.extend(decision_marks(step));
         marks
     }
     fn actions(&self) -> &'static [&'static str] {

@@ -1,10 +1,11 @@
 //! Lesson `triangle-fill`: §1.5, Algorithm 1.2, the double-DDA triangle fill.
 
+use super::about::decided_exactly;
 use super::line_inputs::{current_point_marks, xy};
 use super::params::{parse_choice, parse_color, parse_num, unknown_input};
 use super::{
-    fixed, line, screen_field, step_pixel_mark, About, Handle, Lesson, ListingLine, Mark, Param,
-    Role, Version,
+    decision_marks, fixed, line, screen_field, step_pixel_mark, About, Handle, Lesson, ListingLine,
+    Mark, Param, Role, Version,
 };
 use crate::algo::dda_line::line_point;
 use crate::algo::triangle::triangle;
@@ -65,9 +66,12 @@ pub const LISTING: [ListingLine; 18] = [
         14,
         1,
         "while q_x < min(r_x, width) do",
-        "Together with line 4's “<”: left and bottom edges are in, right and top edges out \
-         (ERRATA 6c). Triangles sharing an edge step it from the same end with the same \
-         arithmetic, so they never write a pixel twice nor leave a gap.",
+        decided_exactly!(
+            "Together with line 4's “<”: left and bottom edges are in, right and top edges \
+             out (ERRATA 6c), so triangles sharing an edge never write a pixel twice nor leave \
+             a gap. Where a span starts (⌈l_x⌉, line 12) and ends (here) is decided for the \
+             edges through the corners."
+        ),
     ),
     line(15, 2, "plotPixel(q_x, q_y, q colour)"),
     line(16, 2, "q ⇐ q + dp"),
@@ -296,6 +300,7 @@ impl Lesson for TriangleFill {
         }
         marks.extend(current_point_marks(step));
         marks.extend(step_pixel_mark(step));
+        marks.extend(decision_marks(step));
         marks
     }
 }
