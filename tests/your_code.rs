@@ -197,9 +197,10 @@ fn the_check_on_random_inputs_counts_and_opens_the_failing_input() {
 
     // Rounding half to even is caught on some practice input, shrunk, and opens.
     let bankers = SOLUTION.replace(
-        "plot(floor(q[0] + 0.5), floor(q[1] + 0.5), q[2], q[3], q[4]);",
-        "plot(round_half_even(q[0]), round_half_even(q[1]), q[2], q[3], q[4]);",
+        "let m = exact_round(a, b, q[i], floor(q[j] + 0.5));",
+        "let m = round_half_even(q[j]);",
     );
+    assert_ne!(bankers, SOLUTION);
     let bankers = format!(
         "fn round_half_even(v) {{ let f = floor(v); let d = v - f; \
          if d > 0.5 || (d == 0.5 && f % 2.0 != 0.0) {{ f + 1.0 }} else {{ f }} }}\n{bankers}"

@@ -93,6 +93,12 @@ pub const HELPERS: &[(&str, &str)] = &[
     ("normalize(a)", "a ÷ ‖a‖"),
     ("add(a, b), sub(a, b)", "a + b and a − b, component by component"),
     ("scale(a, k)", "each component of a times the number k"),
+    (
+        "orient(a, b, c)",
+        "for points [x, y]: 1 when c lies left of the line a → b (a, b, c turn counter-clockwise), \
+         −1 right of it, 0 exactly on it; the sign of (a − c) × (b − c), exact for any inputs \
+         (the same sum in floats can round to the wrong side), as the app decides its ties",
+    ),
 ];
 
 /// The variables a script of `lesson` starts with: each input under its command-line name

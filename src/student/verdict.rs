@@ -10,7 +10,7 @@
 
 use super::{contract, Produces, Run, ScriptError};
 use crate::lessons::Lesson;
-use crate::trace::{fmt_pixel, fmt_value, Fragment, Trace, Value};
+use crate::trace::{fmt_pixel, fmt_value, Fragment, Rule, Trace, Value};
 use serde_json::{json, Value as Json};
 use std::collections::HashMap;
 
@@ -335,15 +335,17 @@ fn first_difference(
         // (No difference at k: `first` never picks such a k.)
         _ => (String::new(), (0, 0)),
     };
-    // A rounding tie where the booklet's algorithm decides: the same maths in another order
-    // can round the other way, and a student checking by hand should know it.
-    let tie = reference
-        .steps
-        .get(lesson_step)
-        .and_then(|s| {
-            s.vars.iter().find_map(|(name, v)| match v {
-                Value::Tie(v) => Some(format!(" {}", crate::trace::tie_sentence(name, *v))),
-                _ => None,
+    // An exact decision about one of the two pixels, where the listing's floats would decide
+    // the other way (a script that follows the listing in floats differs just there); else a
+    // rounding tie where the booklet's algorithm decides: the same maths in another order can
+    // round the other way, and a student checking by hand should know it.
+    let concerned = [s, l];
+    let tie = exact_tie(reference, &concerned)
+        .or_else(|| {
+            reference.steps.get(lesson_step).and_then(|s| {
+                s.vars.iter().find_map(|(name, v)| {
+                    crate::trace::tie_or_decision_sentence(name, v).map(|t| format!(" {t}"))
+                })
             })
         })
         .unwrap_or_default();
@@ -353,6 +355,44 @@ fn first_difference(
         lesson_step,
         pixel: Some(pixel),
     }
+}
+
+/// What a verdict says where the first difference is about a pixel (one of `pixels`) that the
+/// booklet's algorithm decided exactly and the listing's floats would have decided otherwise:
+/// the tie, the exact value and the rule, and how to decide it exactly.
+fn exact_tie(reference: &Trace, pixels: &[Option<(i64, i64)>]) -> Option<String> {
+    let (name, d) = reference.steps.iter().find_map(|s| {
+        s.vars.iter().find_map(|(name, v)| match v {
+            Value::Decided(d)
+                if d.differs()
+                    && pixels
+                        .iter()
+                        .flatten()
+                        .any(|p| [d.exact_pixel, d.float_pixel].contains(&Some(*p))) =>
+            {
+                Some((*name, d))
+            }
+            _ => None,
+        })
+    })?;
+    let how = match d.rule {
+        Rule::Round | Rule::Last => {
+            "check the float's rounding against the line itself with orient, the exact \
+             side-of-line test among the helpers: with the end points a, b as [i, j] \
+             (a_i < b_i), the line's j at i = c lies below the half h exactly when \
+             orient(a, b, [c, h]) > 0 (the app's solution does just that)"
+        }
+        Rule::Start | Rule::End => {
+            "check ⌈x⌉ against the edge itself with orient, the exact side-of-line test among \
+             the helpers: for an edge from a up to b, the centre (X, Y) is at or right of it \
+             exactly when orient(a, b, [X, Y]) ≤ 0 (the app's solution does just that)"
+        }
+    };
+    Some(format!(
+        " This is an exact tie, decided by the rule: {} A script that follows the listing in \
+         floating point lands on the other side here; to decide it exactly, {how}.",
+        crate::trace::decision_sentence(name, d)
+    ))
 }
 
 /// " — at that point its q = (7, 3.52), …": up to three of the lesson's variables at `step`,
@@ -379,7 +419,12 @@ fn at_that_point(reference: &Trace, step: usize) -> String {
     let mut vars: Vec<(bool, &crate::trace::Var)> = s
         .vars
         .iter()
-        .filter(|(_, v)| !matches!(v, Value::Table { .. } | Value::Text(_) | Value::Tie(_)))
+        .filter(|(_, v)| {
+            !matches!(
+                v,
+                Value::Table { .. } | Value::Text(_) | Value::Tie(_) | Value::Decided(_)
+            )
+        })
         .filter(|(name, v)| changed(since, name, v))
         .map(|var| (!changed(before, var.0, &var.1), var))
         .collect();

@@ -401,3 +401,35 @@ fn forward_diff_round_half_away_from_zero_loses_a_row_0_tie() {
     );
     assert_eq!(d.pixel, Some((0, 0)));
 }
+
+#[test]
+fn triangle_fill_in_plain_floats_is_caught_at_a_centre_on_the_right_edge() {
+    // Corners (28, 8), (25, 29), (17, 9): the long edge (28, 8)–(25, 29) is at
+    // x = 28 − 3·7/21 = 27 on row 15 (and 26 on row 22), exactly on pixel (27, 15)'s centre, a
+    // right edge, so the pixel is out; r_x stepped up 7 rows is 27.000000000000004, so a script
+    // following the listing in floats writes it: the first difference.
+    let code = script("triangle-fill", "floats-as-listed");
+    let d = differs(
+        "triangle-fill",
+        &code,
+        &[
+            ("x0", "28"),
+            ("y0", "8"),
+            ("x1", "25"),
+            ("y1", "29"),
+            ("x2", "17"),
+            ("y2", "9"),
+            ("second", "off"),
+            ("width", "64"),
+            ("height", "64"),
+        ],
+        &[
+            "(27, 15)",
+            "This is an exact tie",
+            "r_x is exactly 27",
+            "a centre on a right edge is out",
+            "orient(a, b, [X, Y]) ≤ 0",
+        ],
+    );
+    assert_eq!(d.pixel, Some((27, 15)));
+}

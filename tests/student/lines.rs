@@ -375,3 +375,34 @@ fn circle_walking_past_the_diagonal_falls_behind() {
     );
     assert_eq!(d.pixel, Some((9, 15)));
 }
+
+#[test]
+fn dda_line_in_plain_floats_is_caught_at_an_exact_tie_and_told_how_to_decide_it() {
+    // (11, 33) → (8, 19) steps in y: at y = 26, q_x = 11 − 7·3/14 = 9.5 exactly, so
+    // ⌊9.5 + ½⌋ = 10; q_x summed as 8 + 3/14 + 3/14 + … is 9.499999999999995, which a script
+    // following the listing in floats rounds to 9.
+    let code = script("dda-line", "floats-as-listed");
+    let d = differs(
+        "dda-line",
+        &code,
+        &[
+            ("x0", "11"),
+            ("y0", "33"),
+            ("x1", "8"),
+            ("y1", "19"),
+            ("width", "64"),
+            ("height", "64"),
+        ],
+        &[
+            "plotted (9, 26)",
+            "plots (10, 26)",
+            "This is an exact tie",
+            "q_j is exactly 9.5, so ⌊q_j + ½⌋ gives 10",
+            "9.499999999999995",
+            "orient(a, b, [c, h]) > 0",
+        ],
+    );
+    assert_eq!(d.pixel, Some((9, 26)));
+    // Where no half lies on the line it agrees.
+    agrees("dda-line", &code, &[]);
+}

@@ -10,6 +10,11 @@ fn divide(v, k) {
     out
 }
 
+// A point's position [x, y], without its colour.
+fn xy(p) {
+    [p[0], p[1]]
+}
+
 // "Find dp and initial q" for the edge a → b (a the lower end), stepping in y (ERRATA 6a),
 // from the first whole row at or above a_y that is on the screen (§1.8).
 // [dp, q], or () for a flat edge (ERRATA 6b).
@@ -25,8 +30,29 @@ fn edge_start(a, b) {
     [dp, q]
 }
 
-// DDA-Line(e1, e2) along one row, stepping in x: lines 11-16.
-fn span(e1, e2, width) {
+// ceil of the edge's x at row y, decided exactly: the least whole X at or right of the edge
+// from a up to b (points [x, y], a_y < b_y). The x stepped up the edge row by row carries
+// round-off, and where the edge passes exactly through a pixel centre (whole-number corners
+// make that common) it can land on the wrong side: the float guess is checked with orient,
+// the exact side-of-line test (1: left of a -> b).
+fn exact_ceil(a, b, y, guess) {
+    let x = guess;
+    for k in 0..4 {
+        if orient(a, b, [x - 1.0, y]) <= 0 {
+            x -= 1.0; // x - 1 is at or right of the edge already
+        }
+    }
+    for k in 0..4 {
+        if orient(a, b, [x, y]) > 0 {
+            x += 1.0; // x is still left of the edge
+        }
+    }
+    x
+}
+
+// DDA-Line(e1, e2) along one row, stepping in x: lines 11-16. e1 lies on the edge edge1, e2 on
+// edge2, each [a, b] with a the lower end.
+fn span(e1, e2, edge1, edge2, width) {
     // 11: (l, r) <= the ends ordered by x;  dp <= (r - l) / (r_x - l_x)
     let l = e1;
     let r = e2;
@@ -34,20 +60,26 @@ fn span(e1, e2, width) {
         l = e2;
         r = e1;
     }
+    // The first pixel in and the first one out: ceil(l_x) and ceil(r_x), exactly.
+    let c1 = exact_ceil(edge1[0], edge1[1], l[1], ceiling(e1[0]));
+    let c2 = exact_ceil(edge2[0], edge2[1], l[1], ceiling(e2[0]));
+    let start = max(min(c1, c2), 0.0);
+    let end = min(max(c1, c2), width);
     let dx = r[0] - l[0];
-    if dx == 0.0 {
+    if dx == 0.0 && start >= end {
         return; // an empty span
     }
-    let dp = divide(sub(r, l), dx);
+    let dp = [1.0, 0.0, 0.0, 0.0, 0.0]; // (l_x = r_x in floats, yet a centre lies between)
+    if dx != 0.0 {
+        dp = divide(sub(r, l), dx);
+    }
     // 12: dp0 <= (max(ceil(l_x), 0) - l_x) dp
-    let start = max(ceiling(l[0]), 0.0);
     let dp0 = scale(dp, start - l[0]);
     // 13: q <= l + dp0
     let q = add(l, dp0);
     q[0] = start;
     q[1] = l[1];
     // 14: while q_x < min(r_x, width)
-    let end = min(r[0], width);
     while q[0] < end {
         // 15: plotPixel(q_x, q_y, q colour): q_x and q_y are whole, nothing to round
         plot(q[0], q[1], q[2], q[3], q[4]);
@@ -80,7 +112,7 @@ fn fill(p, width, height) {
         // 4: while qa_y < min(pm_y, height)
         while qa[1] < min(pm[1], height) {
             // 5: DDA-Line(qa, qc)
-            span(qa, qc, width);
+            span(qa, qc, [xy(pb), xy(pm)], [xy(pb), xy(pt)], width);
             // 6: (qa, qc) <= (qa + dqa, qc + dqc)
             qa = add(qa, dqa);
             qc = add(qc, dqc);
@@ -96,7 +128,7 @@ fn fill(p, width, height) {
     // 8: while qe_y < min(pt_y, height)
     while qe[1] < min(pt[1], height) {
         // 9: DDA-Line(qe, qc)
-        span(qe, qc, width);
+        span(qe, qc, [xy(pm), xy(pt)], [xy(pb), xy(pt)], width);
         // 10: (qe, qc) <= (qe + dqe, qc + dqc)
         qe = add(qe, dqe);
         qc = add(qc, dqc);

@@ -3,6 +3,26 @@
 // y and not its top y, horizontal edges are left out, rows start at ceil(ymin) (and §1.8: on
 // the screen), and each pair of crossings fills ceil(xa) <= X < xb: the even-odd rule.
 
+// ceil of the edge's x at row y, decided exactly: the least whole X at or right of the edge
+// from lo up to hi (points [x, y]). The x stepped row by row carries round-off, and where the
+// edge crosses a row exactly at a pixel centre (whole-number vertices make that common) it can
+// land on the wrong side: the float guess is checked with orient, the exact side-of-line test
+// (1: left of lo -> hi).
+fn exact_ceil(lo, hi, y, guess) {
+    let x = guess;
+    for k in 0..4 {
+        if orient(lo, hi, [x - 1.0, y]) <= 0 {
+            x -= 1.0; // x - 1 is at or right of the edge already
+        }
+    }
+    for k in 0..4 {
+        if orient(lo, hi, [x, y]) > 0 {
+            x += 1.0; // x is still left of the edge
+        }
+    }
+    x
+}
+
 // 1: the global edge table: every edge, from its bottom end.
 let n = points.len();
 let global = [];
@@ -21,6 +41,8 @@ for k in 0..n {
         yhi: hi[1],
         x: lo[0],
         dxdy: (hi[0] - lo[0]) / (hi[1] - lo[1]),
+        lo: lo,
+        hi: hi,
     });
 }
 if global.is_empty() {
@@ -57,10 +79,11 @@ while Y < min(ymax, height) {
         }
     }
     active = still;
-    // 6: the crossings: the active edges' x, sorted
+    // 6: the crossings, sorted; each kept as ceil(x), decided exactly, which is all the
+    // spans below need (X >= xa exactly when X >= ceil(xa), and X < xb when X < ceil(xb))
     let crossings = [];
     for e in active {
-        crossings.push(e.x);
+        crossings.push(exact_ceil(e.lo, e.hi, Y, ceiling(e.x)));
     }
     crossings.sort();
     // 7: each pair (xa, xb): 1st and 2nd, 3rd and 4th, ...
@@ -69,7 +92,7 @@ while Y < min(ymax, height) {
         let xa = crossings[k];
         let xb = crossings[k + 1];
         // 8: plotPixel(X, Y) for ceil(xa) <= X < min(xb, width)
-        let X = max(ceiling(xa), 0.0);
+        let X = max(xa, 0.0);
         while X < min(xb, width) {
             plot(X, Y);
             X += 1.0;
