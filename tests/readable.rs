@@ -6,7 +6,9 @@
 //! - no number on screen (variables, the sentence under the canvas, the canvas's labels) is
 //!   floating-point noise: a value below 1e-12 in magnitude reads 0;
 //! - wherever a value rounded to a pixel by ⌊v + ½⌋ lies within 1e-9 of a half, the step's
-//!   sentence says that it is a tie (and, when it is not exactly one, that round-off decided).
+//!   sentence says that it is a tie (and, when it is not exactly one, that round-off decided),
+//!   in the lessons that round the float itself (forward-diff, ndc); the lessons that decide
+//!   exactly say where the floats would have decided otherwise (tests/ties.rs).
 
 use pixelstep::lessons::{self, describe, Lesson, Mark, ParamValue};
 use pixelstep::trace::{fmt_value, Step, Trace, Value};
@@ -197,28 +199,15 @@ fn from_half(v: f64) -> f64 {
 /// The values step `s` of lesson `id` rounds to a pixel with ⌊v + ½⌋, read from its variables
 /// as the listing names them (the test's own reading, not the lesson's tie check).
 fn rounded_values(id: &str, s: &Step) -> Vec<f64> {
-    let component = |name: &str, k: usize| match s.var(name) {
-        Some(Value::Vector { values, .. }) => values.get(k).copied(),
-        _ => None,
-    };
-    let j = match s.var("j") {
-        Some(Value::Text("x")) => 0,
-        _ => 1,
-    };
     let num = |name: &str| match s.var(name) {
         Some(Value::Num(v)) => Some(*v),
         _ => None,
     };
+    // (dda-line, clipping and perspective round exactly: their steps say where the floats
+    // would round otherwise, which tests/ties.rs checks against whole-number arithmetic.)
     match (id, s.line) {
-        // Algorithm 1.1's line 16: plot (q_i, round(q_j)).
-        ("dda-line" | "clipping", 16) => component("q", j).into_iter().collect(),
         // §1.6.2's line 7: plot (x, round(y_0)).
         ("forward-diff", 7) => num("y0").into_iter().collect(),
-        // §1.6.1's line 8: the pixel of q's x/w, y/w.
-        ("perspective", 8) => [component("q", 0), component("q", 1)]
-            .into_iter()
-            .flatten()
-            .collect(),
         // §1.2's line 3: the pixel of (xs, ys).
         ("ndc", 3) => [num("xs"), num("ys")].into_iter().flatten().collect(),
         _ => Vec::new(),

@@ -136,3 +136,66 @@ fn without_renormalising_the_normals_are_short() {
         .fold(1.0, f64::min);
     assert!(shortest < 0.95, "{shortest}");
 }
+
+/// The pixels each sphere covers, left (Gouraud) and right (Phong), the right one moved left by
+/// half the screen, onto the left one.
+fn coverage(lesson: &dyn Lesson, half: i64) -> [Vec<(i64, i64)>; 2] {
+    let trace = lesson.trace();
+    let mut left: Vec<(i64, i64)> = Vec::new();
+    let mut right: Vec<(i64, i64)> = Vec::new();
+    for f in &trace.pixels {
+        if f.x < half {
+            left.push((f.x, f.y));
+        } else {
+            right.push((f.x - half, f.y));
+        }
+    }
+    for side in [&mut left, &mut right] {
+        side.sort_unstable();
+        side.dedup();
+    }
+    [left, right]
+}
+
+/// "One coarse sphere twice": both copies cover the same pixels, the Phong copy half the screen
+/// (22 columns at the defaults) right of the Gouraud one, on every mesh, screen and light the
+/// lesson takes. The vertices sit on a fixed-point grid from the centre, so the copies are exact
+/// translations, and the fill decides exactly (at the defaults a vertex lies exactly on row 10's
+/// centres: the copies had written 254 and 255 pixels).
+#[test]
+fn both_copies_cover_the_same_pixels_half_the_screen_apart() {
+    let mut checked = 0;
+    for (rings, segments) in [(3, 8), (1, 3), (2, 5), (4, 12), (6, 24), (12, 48), (5, 7)] {
+        for (width, height) in [(44, 22), (64, 32), (40, 30), (100, 40), (30, 10)] {
+            for (lx, ly) in [(-0.3, 0.4), (0.0, 0.0), (0.6, -0.5)] {
+                for renormalise in ["on", "off"] {
+                    let mut l = pixelstep::lessons::by_id("gouraud-phong").expect("registered");
+                    for (name, v) in [
+                        ("rings", rings.to_string()),
+                        ("segments", segments.to_string()),
+                        ("width", width.to_string()),
+                        ("height", height.to_string()),
+                        ("lx", lx.to_string()),
+                        ("ly", ly.to_string()),
+                        ("renormalise", renormalise.to_owned()),
+                    ] {
+                        l.set_param(name, &v).expect("accepted");
+                    }
+                    let [left, right] = coverage(l.as_ref(), width / 2);
+                    assert!(!left.is_empty());
+                    assert_eq!(
+                        left, right,
+                        "rings {rings}, segments {segments}, {width} × {height}: the copies differ"
+                    );
+                    checked += 1;
+                }
+            }
+        }
+    }
+    // The defaults, as the bug report counted them: 22 columns apart, (1, 10) and (23, 10) both.
+    let l = GouraudPhong::default();
+    let [left, right] = coverage(&l, 22);
+    assert_eq!(left, right);
+    assert!(left.contains(&(1, 10)));
+    assert_eq!(checked, 7 * 5 * 3 * 2);
+}
