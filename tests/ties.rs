@@ -115,9 +115,10 @@ fn dda_differs(trace: &Trace, k: usize) -> bool {
     exact != float
 }
 
-#[test]
-fn the_dda_says_where_the_accumulated_q_j_rounds_the_other_way() {
-    let mut g = Gen(31);
+/// Line lesson `id` on 300 random lines (whole, half and quarter in turn): how many steps
+/// differed.
+fn random_lines(id: &str, seed: u64, differs: fn(&Trace, usize) -> bool) -> usize {
+    let mut g = Gen(seed);
     let mut said = 0;
     for case in 0..300 {
         let kind = [1, 2, 4][case % 3];
@@ -125,8 +126,14 @@ fn the_dda_says_where_the_accumulated_q_j_rounds_the_other_way() {
             .map(|_| coordinate(&mut g, kind).to_string())
             .collect();
         let sets = [("x0", 0), ("y0", 1), ("x1", 2), ("y1", 3)].map(|(n, k)| (n, c[k].clone()));
-        said += check("dda-line", &sets, dda_differs);
+        said += check(id, &sets, differs);
     }
+    said
+}
+
+#[test]
+fn the_dda_says_where_the_accumulated_q_j_rounds_the_other_way() {
+    let said = random_lines("dda-line", 31, dda_differs);
     // The bug report's line: at y = 26, q_x is exactly 9.5.
     let sets =
         [("x0", "11"), ("y0", "33"), ("x1", "8"), ("y1", "19")].map(|(n, v)| (n, v.to_string()));
@@ -176,16 +183,7 @@ fn walk_differs(trace: &Trace, k: usize) -> bool {
 
 #[test]
 fn the_grid_walk_says_where_the_float_rows_differ_from_the_segments() {
-    let mut g = Gen(32);
-    let mut said = 0;
-    for case in 0..300 {
-        let kind = [1, 2, 4][case % 3];
-        let c: Vec<String> = (0..4)
-            .map(|_| coordinate(&mut g, kind).to_string())
-            .collect();
-        let sets = [("x0", 0), ("y0", 1), ("x1", 2), ("y1", 3)].map(|(n, k)| (n, c[k].clone()));
-        said += check("grid-walk", &sets, walk_differs);
-    }
+    let said = random_lines("grid-walk", 32, walk_differs);
     assert!(said > 10, "only {said} steps where floats would differ");
 }
 

@@ -196,36 +196,24 @@ mod tests {
 
     #[test]
     fn each_rule_gives_its_whole_number() {
-        let d = |rule, float, boundary, exact| Decision {
-            rule,
-            float,
-            boundary,
-            exact,
-            exact_pixel: None,
-            float_pixel: None,
-        };
-        let up = 26.000_000_000_000_004;
-        assert_eq!(
-            d(Rule::Start, up, 26.0, Ordering::Equal).exact_result(),
-            26.0
-        );
-        assert_eq!(
-            d(Rule::Start, up, 26.0, Ordering::Equal).float_result(),
-            27.0
-        );
-        assert_eq!(d(Rule::End, up, 26.0, Ordering::Less).exact_result(), 26.0);
-        let half = 21.499_999_999_999_996;
-        assert_eq!(
-            d(Rule::Last, half, 21.5, Ordering::Greater).exact_result(),
-            22.0
-        );
-        assert_eq!(
-            d(Rule::Last, half, 21.5, Ordering::Greater).float_result(),
-            21.0
-        );
-        assert_eq!(
-            d(Rule::Last, 21.5, 21.5, Ordering::Equal).exact_result(),
-            21.0
-        );
+        let (up, half) = (26.000_000_000_000_004, 21.499_999_999_999_996);
+        // (rule, float, boundary, exact against it) → (exact result, float result)
+        for (rule, float, boundary, exact, results) in [
+            (Rule::Start, up, 26.0, Ordering::Equal, (26.0, 27.0)),
+            (Rule::End, up, 26.0, Ordering::Less, (26.0, 27.0)),
+            (Rule::Last, half, 21.5, Ordering::Greater, (22.0, 21.0)),
+            (Rule::Last, 21.5, 21.5, Ordering::Equal, (21.0, 21.0)),
+            (Rule::Round, 9.5, 9.5, Ordering::Equal, (10.0, 10.0)),
+        ] {
+            let d = Decision {
+                rule,
+                float,
+                boundary,
+                exact,
+                exact_pixel: None,
+                float_pixel: None,
+            };
+            assert_eq!((d.exact_result(), d.float_result()), results, "{d:?}");
+        }
     }
 }

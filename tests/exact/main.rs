@@ -334,93 +334,96 @@ fn seed(name: &str) -> u64 {
 // ---------------------------------------------------------------------------------------------
 // Random cases, per algorithm.
 
-/// The DDA on `CASES` random lines of `kind`, the pixels and their order.
-fn dda_random(name: &'static str, kind: Kind) {
+/// `CASES` random cases of `kind`: `case` draws one from the generator and gives its
+/// description and the comparison of the app with the reference.
+fn random_cases(
+    name: &'static str,
+    mut case: impl FnMut(&mut Gen) -> (String, Option<(usize, String)>),
+) {
     let mut g = Gen(seed(name));
     let mut t = Tally::new(name);
     for _ in 0..CASES {
-        let [a, b] = g.points(kind);
-        t.check(
-            || format!("dda_line {} → {}", Show(a), Show(b)),
-            seq_diff(&app_dda(a, b, SCREEN), &ref_dda(a, b, SCREEN)),
-        );
+        let (what, diff) = case(&mut g);
+        t.check(|| what, diff);
     }
     t.finish();
+}
+
+/// The DDA on `CASES` random lines of `kind`, the pixels and their order.
+fn dda_random(name: &'static str, kind: Kind) {
+    random_cases(name, |g| {
+        let [a, b] = g.points(kind);
+        let what = format!("dda_line {} → {}", Show(a), Show(b));
+        (
+            what,
+            seq_diff(&app_dda(a, b, SCREEN), &ref_dda(a, b, SCREEN)),
+        )
+    });
 }
 
 /// The grid walk on `CASES` random lines of `kind`, as sets, no pixel twice.
 fn walk_random(name: &'static str, kind: Kind) {
-    let mut g = Gen(seed(name));
-    let mut t = Tally::new(name);
-    for _ in 0..CASES {
+    random_cases(name, |g| {
         let [a, b] = g.points(kind);
-        t.check(
-            || format!("grid_walk {} → {}", Show(a), Show(b)),
+        let what = format!("grid_walk {} → {}", Show(a), Show(b));
+        (
+            what,
             set_diff(&app_walk(a, b, SCREEN), &ref_walk(a, b, SCREEN)),
-        );
-    }
-    t.finish();
+        )
+    });
 }
 
 /// `triangle` on `CASES` random triangles of `kind`, as sets, no pixel twice.
 fn triangle_random(name: &'static str, kind: Kind) {
-    let mut g = Gen(seed(name));
-    let mut t = Tally::new(name);
-    for _ in 0..CASES {
+    random_cases(name, |g| {
         let p: [Pt; 3] = g.points(kind);
-        t.check(
-            || format!("triangle {}", show_all(&p)),
+        let what = format!("triangle {}", show_all(&p));
+        (
+            what,
             set_diff(&app_triangle(p, 1, SCREEN), &ref_triangle(p, SCREEN)),
-        );
-    }
-    t.finish();
+        )
+    });
 }
 
 /// `fragments` on `CASES` random triangles of `kind`, as sets, no pixel twice.
 fn fragments_random(name: &'static str, kind: Kind) {
-    let mut g = Gen(seed(name));
-    let mut t = Tally::new(name);
-    for _ in 0..CASES {
+    random_cases(name, |g| {
         let p: [Pt; 3] = g.points(kind);
-        t.check(
-            || format!("fragments {}", show_all(&p)),
+        let what = format!("fragments {}", show_all(&p));
+        (
+            what,
             set_diff(&app_fragments(p, SCREEN), &ref_triangle(p, SCREEN)),
-        );
-    }
-    t.finish();
+        )
+    });
 }
 
 /// `depth_fragments` on `CASES` random triangles of `kind` with fractional depths in [0, 1),
 /// as sets, no pixel twice.
 fn depth_random(name: &'static str, kind: Kind) {
-    let mut g = Gen(seed(name));
-    let mut t = Tally::new(name);
-    for _ in 0..CASES {
+    random_cases(name, |g| {
         let p: [Pt; 3] = g.points(kind);
         let z = [g.unit(), g.unit(), g.unit()];
-        t.check(
-            || format!("depth_fragments {} depths {z:?}", show_all(&p)),
+        let what = format!("depth_fragments {} depths {z:?}", show_all(&p));
+        (
+            what,
             set_diff(&app_depth(p, z, SCREEN), &ref_triangle(p, SCREEN)),
-        );
-    }
-    t.finish();
+        )
+    });
 }
 
 /// `polygon_fill` on `CASES` random polygons of 3–6 vertices (self-crossing allowed) of
 /// `kind`, as sets, no pixel twice.
 fn polygon_random(name: &'static str, kind: Kind) {
-    let mut g = Gen(seed(name));
-    let mut t = Tally::new(name);
-    for _ in 0..CASES {
+    random_cases(name, |g| {
         let n = 3 + g.below(4) as usize;
         let den = g.den(kind);
         let p: Vec<Pt> = (0..n).map(|_| g.point(kind, den)).collect();
-        t.check(
-            || format!("polygon_fill {}", show_all(&p)),
+        let what = format!("polygon_fill {}", show_all(&p));
+        (
+            what,
             set_diff(&app_polygon(&p, SCREEN), &ref_polygon(&p, SCREEN)),
-        );
-    }
-    t.finish();
+        )
+    });
 }
 
 /// Twice the signed area of `o, a, b`: positive when they turn counter-clockwise.
