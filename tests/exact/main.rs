@@ -512,6 +512,18 @@ per_kind!(shared_random: shared_edge_whole, shared_edge_half, shared_edge_quarte
 // ---------------------------------------------------------------------------------------------
 // The bug report's cases.
 
+/// Both the traced triangle and its fragments give exactly `want`.
+fn triangle_and_fragments_agree(p: [Pt; 3], want: &BTreeSet<Pixel>) {
+    let case = show_all(&p);
+    let traced = set_diff(&app_triangle(p, 1, SCREEN), want);
+    assert_agrees("triangle", &case, traced);
+    assert_agrees(
+        "fragments",
+        &case,
+        set_diff(&app_fragments(p, SCREEN), want),
+    );
+}
+
 /// Triangle (28, 8), (25, 29), (17, 9): rows 22 and 15 end exactly at x = 26 and x = 27 on its
 /// right edge, so (26, 22) and (27, 15) are out.
 #[test]
@@ -522,17 +534,7 @@ fn report_triangle_right_edge_centres_are_out() {
         assert!(!want.contains(&q), "the reference fills {q:?}");
     }
     assert!(want.contains(&(25, 22)) && want.contains(&(26, 15)));
-    let case = show_all(&p);
-    assert_agrees(
-        "triangle",
-        &case,
-        set_diff(&app_triangle(p, 1, SCREEN), &want),
-    );
-    assert_agrees(
-        "fragments",
-        &case,
-        set_diff(&app_fragments(p, SCREEN), &want),
-    );
+    triangle_and_fragments_agree(p, &want);
 }
 
 /// Triangle (7, 9), (13, 0), (12, 4): rows 6 and 3 start exactly at x = 9 and x = 11 on its
@@ -544,17 +546,7 @@ fn report_triangle_left_edge_centres_are_in() {
     for q in [(9, 6), (11, 3)] {
         assert!(want.contains(&q), "the reference leaves out {q:?}");
     }
-    let case = show_all(&p);
-    assert_agrees(
-        "triangle",
-        &case,
-        set_diff(&app_triangle(p, 1, SCREEN), &want),
-    );
-    assert_agrees(
-        "fragments",
-        &case,
-        set_diff(&app_fragments(p, SCREEN), &want),
-    );
+    triangle_and_fragments_agree(p, &want);
 }
 
 /// Polygon (29, 9), (28, 8), (25, 29), (17, 9), (23, 3): on row 22 the span is [22.2, 26),
