@@ -69,8 +69,7 @@ pub const LISTING: [ListingLine; 18] = [
         decided_exactly!(
             "Together with line 4's “<”: left and bottom edges are in, right and top edges \
              out (ERRATA 6c), so triangles sharing an edge never write a pixel twice nor leave \
-             a gap. Where a span starts (⌈l_x⌉, line 12) and ends (here) is decided for the \
-             edges through the corners."
+             a gap. ⌈l_x⌉ (line 12) and this end are found on the edges through the corners."
         ),
     ),
     line(15, 2, "plotPixel(q_x, q_y, q colour)"),
