@@ -197,8 +197,8 @@ fn the_check_on_random_inputs_counts_and_opens_the_failing_input() {
 
     // Rounding half to even is caught on some practice input, shrunk, and opens.
     let bankers = SOLUTION.replace(
-        "let m = exact_round(a, b, q[i], floor(q[j] + 0.5));",
-        "let m = round_half_even(q[j]);",
+        "p[j] = exact_round(a, b, q[i], m);",
+        "p[j] = round_half_even(q[j]);",
     );
     assert_ne!(bankers, SOLUTION);
     let bankers = format!(
