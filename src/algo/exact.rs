@@ -42,6 +42,24 @@ pub fn orient2d(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
     robust::orient2d(coord(a), coord(b), coord(c))
 }
 
+/// Whether the float `v`, computed from the line `a → b` by the listing's sums, lies so far from
+/// every `k + offset` (a half for `offset = ½`, a whole number for 0) that round-off cannot have
+/// carried it across one: then the float decision is the exact one, and the predicate is not
+/// needed. The margin, 10⁻⁶ of the inputs' magnitude, is millions of times the round-off that
+/// even a million steps of `q ⇐ q + dp` accumulate (about 10⁻¹⁶ of it a step).
+pub fn clear_of(v: f64, offset: f64, (a, b): ([f64; 2], [f64; 2])) -> bool {
+    let scale = 1.0_f64
+        .max(a[0].abs())
+        .max(a[1].abs())
+        .max(b[0].abs())
+        .max(b[1].abs())
+        .max(v.abs());
+    let d = v - offset;
+    let frac = d - d.floor();
+    let margin = 1e-6 * scale;
+    v.is_finite() && margin < 0.25 && frac > margin && frac < 1.0 - margin
+}
+
 /// The line through `a` and `b` (as `(i, j)`, `a_i ≠ b_i`) at `i = c`, against `j = h`: `Less`
 /// when the line passes below `h` there. `None` when the predicate cannot say (non-finite
 /// inputs, or products beyond f64's range).
@@ -195,6 +213,9 @@ pub fn dda_pixel(
 ) -> ((i64, i64), Option<Decision>) {
     let line = (ends.0, ends.1, q_i);
     let float_j = super::round_half_up(q_j);
+    if clear_of(q_j, 0.5, ends) {
+        return (pixel_at(i, q_i, float_j), None);
+    }
     let exact_j = round_at(ends.0, ends.1, q_i, float_j);
     let pixel = pixel_at(i, q_i, exact_j);
     let said = record

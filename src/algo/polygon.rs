@@ -10,7 +10,7 @@
 //!   `yhi ≤ Y` leave it; the crossings are sorted again every row (edges can cross).
 //! - Each pair fills `⌈xa⌉ ≤ X < xb`, the half-open rule of DESIGN.md.
 
-use super::exact::{ceil_at, span_decisions};
+use super::exact::{ceil_at, clear_of, span_decisions};
 use super::Screen;
 use crate::trace::{Decision, Fragment, PushSome, Recorder, Value, Var};
 
@@ -205,7 +205,11 @@ pub fn polygon_fill<R: Recorder>(points: &[[f64; 2]], screen: Screen, rec: &mut 
             .map(|e| {
                 let (p, q) = (points[e.from], points[e.to]);
                 let line = ([p[1], p[0]], [q[1], q[0]]);
-                let ceil = ceil_at(line.0, line.1, y, e.x.ceil());
+                let ceil = if clear_of(e.x, 0.0, line) {
+                    e.x.ceil()
+                } else {
+                    ceil_at(line.0, line.1, y, e.x.ceil())
+                };
                 Crossing { x: e.x, ceil, line }
             })
             .collect();

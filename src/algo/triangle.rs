@@ -21,7 +21,7 @@
 //!   0 # # # # .     (centres on the hypotenuse, a right edge, are left out)
 //! ```
 
-use super::exact::{ceil_at, span_decisions};
+use super::exact::{ceil_at, clear_of, span_decisions};
 use super::{PVec, Screen};
 use crate::trace::{fragment, Decision, LinePoint, PushSome, Recorder, Value, Var, LINE_LABELS};
 
@@ -201,7 +201,13 @@ impl<const N: usize, R, K: Fn(i64) -> bool> Emit<N, R> for Collect<'_, N, K> {
 fn span_ends(edges: [EdgeYX; 2], y: f64, floats: [f64; 2]) -> [(f64, EdgeYX); 2] {
     let [c1, c2] = [0, 1].map(|k| {
         let (a, b) = edges[k];
-        (ceil_at(a, b, y, floats[k].ceil()), edges[k])
+        let guess = floats[k].ceil();
+        let exact = if clear_of(floats[k], 0.0, edges[k]) {
+            guess
+        } else {
+            ceil_at(a, b, y, guess)
+        };
+        (exact, edges[k])
     });
     if c2.0 < c1.0 {
         [c2, c1]
