@@ -47,6 +47,7 @@ pub fn orient2d(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
 /// carried it across one: then the float decision is the exact one, and the predicate is not
 /// needed. The margin, 10⁻⁶ of the inputs' magnitude, is millions of times the round-off that
 /// even a million steps of `q ⇐ q + dp` accumulate (about 10⁻¹⁶ of it a step).
+#[inline]
 pub fn clear_of(v: f64, offset: f64, (a, b): ([f64; 2], [f64; 2])) -> bool {
     let scale = 1.0_f64
         .max(a[0].abs())
@@ -205,6 +206,7 @@ fn pixel_at(i: usize, q_i: f64, m: f64) -> (i64, i64) {
 /// the line through `ends` (as `(i, j)`, for stepping axis `i`): the pixel, and the
 /// [`Decision`] to record where the float `q_j` would have rounded the other way or the exact
 /// value is a half (built only when `record` asks: a recorder that keeps no steps needs none).
+#[inline]
 pub fn dda_pixel(
     ends: ([f64; 2], [f64; 2]),
     i: usize,
