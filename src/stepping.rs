@@ -321,7 +321,12 @@ impl Cause {
 }
 
 /// Whether `v` names pixel `(x, y)`.
-fn names_pixel(v: &Value, x: i64, y: i64) -> bool {
+/// Whether variable `name` = `v` names pixel `(x, y)`. A texel's indices are not a pixel's,
+/// though they are shown alike: a variable whose name says "texel" names none.
+fn names_pixel(name: &str, v: &Value, x: i64, y: i64) -> bool {
+    if name.contains("texel") {
+        return false;
+    }
     match v {
         Value::Pixel(a, b) => (*a, *b) == (x, y),
         Value::Pixels(list) => list.contains(&(x, y)),
@@ -332,7 +337,9 @@ fn names_pixel(v: &Value, x: i64, y: i64) -> bool {
 }
 
 /// Every step of `lesson`'s run (`trace`, on its current inputs) that wrote pixel `(x, y)` or
-/// whose variables name it, in order, each with its sentence.
+/// whose variables name it, in order, each with its sentence. (A lesson drops a pixel
+/// variable once its steps are about another pixel: tests/stepping.rs checks that none is
+/// left stale.)
 pub fn why(lesson: &dyn Lesson, trace: &Trace, x: i64, y: i64) -> Vec<Cause> {
     let text_of = |n: u32| {
         lesson
@@ -359,13 +366,15 @@ pub fn why(lesson: &dyn Lesson, trace: &Trace, x: i64, y: i64) -> Vec<Cause> {
         let names: Vec<&'static str> = s
             .vars
             .iter()
-            .filter(|(_, v)| names_pixel(v, x, y))
+            .filter(|(n, v)| names_pixel(n, v, x, y))
             .map(|(n, _)| *n)
             .collect();
         if !wrote && names.is_empty() {
             return;
         }
-        let sentence = lessons::describe_step(&text_of, k, trace.len(), s, before, written(k));
+        let says = lessons::says_of(lesson, s.line);
+        let sentence =
+            lessons::describe_step(&text_of, says, k, trace.len(), s, before, written(k));
         out.push(Cause {
             step: k,
             line: s.line,

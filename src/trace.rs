@@ -30,12 +30,14 @@
 
 use serde_json::{json, Map, Value as Json};
 
+pub mod clamp;
 pub mod decision;
 pub mod format;
 pub mod fragment;
 pub mod pvec;
 pub mod value;
 
+pub use clamp::Clamp;
 pub use decision::{decision_sentence, Decision, Rule};
 pub use format::{
     fmt_int, fmt_num, fmt_pixel, fmt_value, near_tie, tie_or_decision_sentence, tie_sentence,

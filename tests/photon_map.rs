@@ -57,7 +57,7 @@ fn the_shadow_is_dark_by_direct_light_and_filled_by_photons() {
     for (show, dark) in [("direct", true), ("caustic", false), ("both", false)] {
         l.set_param("show", show).expect("a valid input");
         let t = l.trace();
-        let step = t.steps.iter().find(|s| s.line == 8).expect("present");
+        let step = t.steps.iter().find(|s| s.line == 9).expect("present");
         let c = match step.var("colour").expect("present") {
             pixelstep::trace::Value::Vector { values, .. } => values.to_vec(),
             v => panic!("{v:?}"),
@@ -72,6 +72,39 @@ fn the_shadow_is_dark_by_direct_light_and_filled_by_photons() {
     assert!((e - 40.0 * to.normalize().y / to.length_squared()).abs() < 1e-12);
     let map = PhotonMap::new(shoot(&s, 2000, 1).0, 0.2);
     assert_eq!(map.within([2.2, 2.2], 0.2).len(), 0);
+}
+
+#[test]
+fn lines_8_and_9_show_what_their_formulas_give() {
+    // Line 8 is the radiance ρ/π·(direct + caustic), linear; line 9 encodes it for the screen:
+    // min(L, 1)^(1/2.2), tinted. Each shows its own value (the review found line 8 showing
+    // line 9's).
+    for index in ["1.0", "1.5"] {
+        let mut l = PhotonMapLesson::default();
+        l.set_param("index", index).expect("a valid input");
+        let t = l.trace();
+        let at = |line: u32| t.steps.iter().find(|s| s.line == line).expect("present");
+        let num = |line: u32, name: &str| match at(line).var(name) {
+            Some(pixelstep::trace::Value::Num(v)) => *v,
+            v => panic!("line {line} {name}: {v:?}"),
+        };
+        let (caustic, direct, rho) = (num(6, "caustic"), num(7, "direct"), num(8, "ρ"));
+        let radiance = num(8, "L");
+        let want = rho / std::f64::consts::PI * (direct + caustic);
+        assert!((radiance - want).abs() <= 1e-12, "{radiance} vs {want}");
+        let shown = match at(9).var("colour") {
+            Some(pixelstep::trace::Value::Vector { values, .. }) => values.to_vec(),
+            v => panic!("{v:?}"),
+        };
+        let v = radiance.min(1.0).powf(1.0 / 2.2);
+        for (got, tint) in shown.iter().zip([1.0, 0.97, 0.9]) {
+            assert!((got - v * tint).abs() <= 1e-12, "{got} vs {}", v * tint);
+        }
+        // The pixel it writes is line 9's colour.
+        let k = t.steps.iter().position(|s| s.line == 9).expect("present");
+        let f = t.pixels_at(k).last().expect("written");
+        assert_eq!(f.rgba[..3].to_vec(), shown);
+    }
 }
 
 #[test]

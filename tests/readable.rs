@@ -268,19 +268,57 @@ fn forward_differences_on_the_old_default_say_that_round_off_decided_column_15()
     }
 }
 
+/// [`runs`], and each of the lesson's actions (the ray lessons' presets) on its defaults.
+fn runs_and_presets(lesson: Box<dyn Lesson>, name: &str) -> Vec<(String, Box<dyn Lesson>, Trace)> {
+    let id = lesson.id();
+    let mut out = runs(lesson, name);
+    for &action in out[0].1.actions() {
+        let mut l = lessons::by_id(id).expect("registered");
+        if l.act(action) {
+            let t = l.trace();
+            out.push((format!("{name} (preset {action})"), l, t));
+        }
+    }
+    out
+}
+
 #[test]
-fn a_step_that_names_its_pixel_writes_that_pixel() {
-    // A step showing `pixel = (x, y)` that writes one pixel writes (x, y), not its neighbour:
-    // a pixel plotted before its step's record would be counted to the step before.
+fn each_pixel_is_written_by_its_own_step_at_a_line_that_writes() {
+    // Every pixel is written by a step at a line its listing marks as writing pixels (the
+    // plot, the blend, the "every other pixel" loop): a pixel plotted before its step's record
+    // would be counted to the step before, on another line ("f ⇐ fog factor" writing the
+    // colour the next line computes). And a step showing `pixel = (x, y)` that writes one pixel
+    // writes (x, y), not its neighbour.
     let mut checked = 0;
     let mut wrong = Vec::new();
+    let mut off_line = Vec::new();
     for (name, lesson) in variants() {
-        for (run, _lesson, trace) in runs(lesson, &name) {
+        for (run, lesson, trace) in runs_and_presets(lesson, &name) {
+            let writes = |line: u32| {
+                lesson
+                    .listing()
+                    .iter()
+                    .any(|l| l.number == line && l.writes)
+            };
             for (k, s) in trace.steps.iter().enumerate() {
+                let before = k.checked_sub(1).map_or(0, |j| trace.steps[j].pixels());
+                if s.pixels() > before && !writes(s.line) {
+                    let text = lesson
+                        .listing()
+                        .iter()
+                        .find(|l| l.number == s.line)
+                        .map_or("", |l| l.text);
+                    off_line.push(format!(
+                        "{run}: step {} writes {} pixel(s) at line {} («{text}»), which the \
+                         listing does not mark as writing",
+                        k + 1,
+                        s.pixels() - before,
+                        s.line
+                    ));
+                }
                 let Some(Value::Pixel(x, y)) = s.var("pixel") else {
                     continue;
                 };
-                let before = k.checked_sub(1).map_or(0, |j| trace.steps[j].pixels());
                 if let [f] = &trace.pixels[before.min(s.pixels())..s.pixels()] {
                     checked += 1;
                     if (f.x, f.y) != (*x, *y) {
@@ -294,6 +332,118 @@ fn a_step_that_names_its_pixel_writes_that_pixel() {
         }
     }
     wrong.dedup_by_key(|w| w.split(',').next().unwrap_or_default().to_owned());
+    off_line.dedup_by_key(|w| w.split(':').next().unwrap_or_default().to_owned());
+    assert!(off_line.is_empty(), "{}", off_line.join("\n"));
     assert!(wrong.is_empty(), "{}", wrong.join("\n"));
     assert!(checked > 1000, "only {checked} steps checked");
+}
+
+/// The numbers of a colour or vector variable, or of a number.
+fn numbers_of(v: &Value) -> Vec<f64> {
+    match v {
+        Value::Vector { values, .. } => values.iter().copied().collect(),
+        Value::Num(x) | Value::Tie(x) => vec![*x],
+        _ => Vec::new(),
+    }
+}
+
+/// A lesson's input `name` as numbers (`0.85,0.4,0.25`).
+fn input(lesson: &dyn Lesson, name: &str) -> Vec<f64> {
+    lesson
+        .params()
+        .iter()
+        .find(|p| p.name == name)
+        .map(|p| {
+            p.value
+                .to_text()
+                .split(',')
+                .filter_map(|t| t.trim().parse().ok())
+                .collect()
+        })
+        .unwrap_or_default()
+}
+
+/// What line's formula gives, before any clamp, for the steps whose formula a test can redo
+/// from the step's own variables and the lesson's inputs: gouraud-phong's ambient + diffuse +
+/// specular, lighting's c·(la + ld) + ls, fog's linear law (end − z) / (end − start).
+fn by_formula(lesson: &dyn Lesson, s: &Step) -> Option<(&'static str, Vec<f64>)> {
+    let num = |name: &str| s.var(name).map(numbers_of);
+    match lesson.id() {
+        "gouraud-phong" if s.line == 5 => {
+            let (a, d, sp) = (num("ambient")?, num("diffuse")?, num("specular")?);
+            Some(("colour", (0..3).map(|k| a[k] + d[k] + sp[0]).collect()))
+        }
+        "lighting" if s.line == 13 || s.line == 14 => {
+            let c = input(lesson, "colour");
+            let la = num("la")?[0];
+            let ld = num("ld (toon)").or_else(|| num("ld"))?[0];
+            let ls = num("ls")?[0];
+            Some(("colour", c.iter().map(|c| c * (la + ld) + ls).collect()))
+        }
+        "fog" if s.line == 5 && input(lesson, "start").len() == 1 => {
+            let law = lesson
+                .params()
+                .iter()
+                .find(|p| p.name == "law")?
+                .value
+                .to_text();
+            let (start, end) = (input(lesson, "start")[0], input(lesson, "end")[0]);
+            let z = num("z")?[0];
+            (law == "linear" && end > start).then(|| ("f", vec![(end - z) / (end - start)]))
+        }
+        _ => None,
+    }
+}
+
+#[test]
+fn a_clamp_is_said_wherever_it_changes_what_the_formula_gives() {
+    // A value shown clamped (a colour channel past 1, a fog factor past 1) without a word would
+    // read as a wrong sum to a student who adds the terms by hand: the step records the clamp,
+    // its sentence says it, and the clamped variable shows the clamped values.
+    let mut redone = 0;
+    let mut wrong = Vec::new();
+    for (name, lesson) in variants() {
+        for (run, lesson, trace) in runs(lesson, &name) {
+            for (k, s) in trace.steps.iter().enumerate() {
+                if !trace.shows(k) {
+                    continue;
+                }
+                let said = describe(lesson.as_ref(), &trace, k);
+                let clamps: Vec<&pixelstep::trace::Clamp> = s
+                    .vars
+                    .iter()
+                    .filter_map(|(_, v)| match v {
+                        Value::Clamped(c) => Some(&**c),
+                        _ => None,
+                    })
+                    .collect();
+                for c in &clamps {
+                    let shown = s.var(c.of).map(numbers_of).unwrap_or_default();
+                    if shown != c.clamped() || !said.contains("is clamped to") {
+                        wrong.push(format!(
+                            "{run}, step {}: the clamp of {} is not shown or not said: {said}",
+                            k + 1,
+                            c.of
+                        ));
+                    }
+                }
+                let Some((of, formula)) = by_formula(lesson.as_ref(), s) else {
+                    continue;
+                };
+                redone += 1;
+                let outside = formula.iter().any(|v| !(-1e-12..=1.0 + 1e-12).contains(v));
+                if outside && !clamps.iter().any(|c| c.of == of) {
+                    wrong.push(format!(
+                        "{run}, step {} (line {}): the formula gives {of} = {formula:?}, shown \
+                         clamped without a word: {said}",
+                        k + 1,
+                        s.line
+                    ));
+                }
+            }
+        }
+    }
+    wrong.dedup_by_key(|w| w.split(',').next().unwrap_or_default().to_owned());
+    assert!(wrong.is_empty(), "{}", wrong.join("\n"));
+    assert!(redone > 1000, "only {redone} steps' formulas redone");
 }

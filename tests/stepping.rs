@@ -202,7 +202,9 @@ fn brute_why(trace: &Trace, x: i64, y: i64) -> Vec<(usize, bool)> {
         let wrote = trace.pixels[from..s.pixels()]
             .iter()
             .any(|f| (f.x, f.y) == (x, y));
-        let named = s.vars.iter().any(|(_, v)| match v {
+        // (A texel's indices look like a pixel's but are not one.)
+        let named = s.vars.iter().any(|(name, v)| match v {
+            _ if name.contains("texel") => false,
             Value::Pixel(a, b) => (*a, *b) == (x, y),
             Value::Pixels(p) => p.contains(&(x, y)),
             _ => false,
@@ -268,6 +270,50 @@ fn a_scan_in_small_windows_sees_every_step_as_the_full_trace_has_it() {
         });
         assert_eq!(seen, full.len(), "{}", l.id());
     }
+}
+
+#[test]
+fn no_step_names_a_pixel_that_is_done_with() {
+    // "Why this pixel?" lists the steps that name a pixel. A step that still shows the pixel
+    // a step since the variable was set has written, when it writes nothing there itself (the
+    // span's q has moved on, the loop test after it), is not about that pixel: the lesson
+    // drops it. (A pixel met again later, a second triangle's fragment there, is set anew.)
+    let mut stale = Vec::new();
+    for l in every_input() {
+        let trace = l.trace();
+        let mut last_written = std::collections::HashMap::new();
+        let mut set_at = std::collections::HashMap::new();
+        for (k, s) in trace.steps.iter().enumerate() {
+            let from = k.checked_sub(1).map_or(0, |j| trace.steps[j].pixels());
+            let now: Vec<(i64, i64)> = trace.pixels[from..s.pixels()]
+                .iter()
+                .map(|f| (f.x, f.y))
+                .collect();
+            let prev = k.checked_sub(1).map(|j| &trace.steps[j]);
+            for (name, v) in &s.vars {
+                let Value::Pixel(x, y) = v else { continue };
+                if prev.and_then(|p| p.var(name)) != Some(v) {
+                    set_at.insert(*name, k);
+                }
+                let done = last_written
+                    .get(&(*x, *y))
+                    .is_some_and(|&w| w >= set_at[name]);
+                if done && !now.contains(&(*x, *y)) {
+                    stale.push(format!(
+                        "{} step {} (line {}): {name} = ({x}, {y}), written before",
+                        l.id(),
+                        k + 1,
+                        s.line
+                    ));
+                }
+            }
+            for p in now {
+                last_written.insert(p, k);
+            }
+        }
+    }
+    stale.dedup_by_key(|s| s.split(' ').next().unwrap_or_default().to_owned());
+    assert!(stale.is_empty(), "{}", stale.join("\n"));
 }
 
 /// The first step of `trace` that writes or names a pixel other than `pixel`.

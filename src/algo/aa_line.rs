@@ -154,23 +154,25 @@ pub fn aa_line<R: Recorder>(p1: LinePoint, p2: LinePoint, screen: Screen, rec: &
         rec.step(18, || st.vars());
 
         let column_px = to_pixel(q[i]);
-        let mut written = Vec::with_capacity(3);
-        for &(row, area) in &col.rows {
+        let pixel = |row: f64| {
             let r = to_pixel(row);
-            let (x, y) = if i == 0 {
+            if i == 0 {
                 (column_px, r)
             } else {
                 (r, column_px)
-            };
-            written.push((x, y));
+            }
+        };
+        st.line.pixels = Some(col.rows.iter().map(|&(row, _)| pixel(row)).collect());
+        rec.step(19, || st.vars());
+        // Line 19 writes them: its step first, so that the pixels are its own.
+        for &(row, area) in &col.rows {
+            let (x, y) = pixel(row);
             if screen.contains(x, y) {
                 let mut f = fragment(x, y, &q);
                 f.rgba[3] = area.clamp(0.0, 1.0);
                 rec.plot(f);
             }
         }
-        st.line.pixels = Some(written);
-        rec.step(19, || st.vars());
 
         q = q + ax.dp;
         st.line.q = Some(q);

@@ -180,6 +180,7 @@ pub fn bresenham<R: Recorder>(
         y += 1;
         q_j += dp_j;
         st.row = Some(y);
+        st.pixel = None;
         st.float = Some((q_j, (q_j + 0.5).floor() as i64));
         rec.step(7, || st.vars());
         match variant {

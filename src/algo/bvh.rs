@@ -333,8 +333,8 @@ impl Bvh {
                 ("node", Value::Int(me as i64)),
                 ("depth", Value::Int(i64::from(depth))),
                 ("prims", Value::Int(ids.len() as i64)),
-                ("box min", Value::Numbers(bounds.min.to_vec())),
-                ("box max", Value::Numbers(bounds.max.to_vec())),
+                ("box min", Value::xy(bounds.min)),
+                ("box max", Value::xy(bounds.max)),
             ];
             v.extend(extra);
             v

@@ -384,6 +384,9 @@ fn dda<R: Recorder>(
         q = q + ax.dp;
         st.q = Some(q);
         st.tie = None;
+        // q has moved on: the steps are no longer about the pixel just written.
+        st.pixels = None;
+        st.written = None;
         rec.step(17, || st.vars());
     }
 }

@@ -14,7 +14,7 @@
 use super::depth_test::{depth_fragments, plot_rgb, DepthBuffer, DepthTest};
 use super::zbuffer::DepthTriangle;
 use super::Screen;
-use crate::trace::{PushSome, Recorder, Value, Var};
+use crate::trace::{Clamp, PushSome, Recorder, Value, Var};
 
 /// How the fog thickens with depth.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -41,7 +41,18 @@ pub enum FogLaw {
 impl FogLaw {
     /// The share `f` of a fragment's own colour left at depth `z`, in `[0, 1]`.
     pub fn factor(self, z: f64) -> f64 {
-        let f = match self {
+        let f = self.formula(z);
+        if f.is_nan() {
+            1.0
+        } else {
+            f.clamp(0.0, 1.0)
+        }
+    }
+
+    /// The law's formula at depth `z`, before [`Self::factor`] clamps it to `[0, 1]`: linear
+    /// fog is above 1 nearer than `start` and below 0 past `end`.
+    pub fn formula(self, z: f64) -> f64 {
+        match self {
             Self::Linear { start, end } => {
                 if end > start {
                     (end - z) / (end - start)
@@ -53,11 +64,6 @@ impl FogLaw {
             }
             Self::Exp { density } => (-density * z).exp(),
             Self::Exp2 { density } => (-(density * z).powi(2)).exp(),
-        };
-        if f.is_nan() {
-            1.0
-        } else {
-            f.clamp(0.0, 1.0)
         }
     }
 }
@@ -71,6 +77,8 @@ pub fn blend(f: f64, own: [f64; 3], fog: [f64; 3]) -> [f64; 3] {
 struct State {
     at: DepthTest,
     f: Option<f64>,
+    /// The law's value where the clamp to `[0, 1]` changed it.
+    clamp: Option<Clamp>,
     own: Option<[f64; 3]>,
     result: Option<[f64; 3]>,
 }
@@ -81,6 +89,7 @@ impl State {
         v.push(("fog colour", Value::rgb(fog)));
         self.at.push_vars(&mut v);
         v.push_some("f", self.f, Value::Num);
+        v.push_some("f by the formula", self.clamp.clone(), Value::clamped);
         v.push_some("own colour", self.own, Value::rgb);
         v.push_some("colour[x, y]", self.result, Value::rgb);
         v
@@ -125,12 +134,13 @@ pub fn fog<R: Recorder>(
             depth.write(x, y, z);
             let f = law.factor(z);
             st.f = Some(f);
+            st.clamp = Clamp::num("f", law.formula(z), 0.0, 1.0);
             st.own = Some(t.rgb);
             rec.step(5, || st.vars(fog));
             let c = blend(f, t.rgb, fog);
             st.result = Some(c);
-            plot_rgb(rec, x, y, c);
             rec.step(6, || st.vars(fog));
+            plot_rgb(rec, x, y, c);
         }
     }
 }

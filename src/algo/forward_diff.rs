@@ -115,6 +115,7 @@ pub fn forward_diff<R: Recorder>(cubic: Cubic, xs: i64, xe: i64, screen: Screen,
         }
         x += 1;
         st.x = Some(x);
+        st.pixel = None;
         st.direct = None;
         st.tie = None;
         rec.step(8, || st.vars());

@@ -205,9 +205,11 @@ pub fn grid_walk<R: Recorder>(p1: LinePoint, p2: LinePoint, screen: Screen, rec:
             }
         }
 
-        // Line 22.
+        // Line 22: q moves on, and the steps are no longer about the pixels just written.
         q = q + ax.dp;
         st.q = Some(q);
+        st.pixels = None;
+        st.written = None;
         st.offset = None;
         st.booklet_two = None;
         st.lo_hi = None;

@@ -453,12 +453,15 @@ pub fn implicit_curve<R: Recorder>(curve: Curve, centre: (i64, i64), screen: Scr
     let start = (x, y);
     let first = abs(x + 1, y);
     let mut last = first;
-    if crosses && screen.contains(first.0, first.1) {
+    let plotted = crosses && screen.contains(first.0, first.1);
+    if plotted {
         st.pixel = Some(first);
-        rec.plot(fragment(first));
     }
     st.entry = Some(Edge::Bottom);
     rec.step(4, || st.vars());
+    if plotted {
+        rec.plot(fragment(first));
+    }
     if !crosses {
         return;
     }
@@ -505,14 +508,15 @@ pub fn implicit_curve<R: Recorder>(curve: Curve, centre: (i64, i64), screen: Scr
         let [a, b] = exit.ends();
         let k = if corners[a] <= 0 { a } else { b };
         let p = abs(x + CORNER[k].0, y + CORNER[k].1);
-        if p != last && p != first {
-            if screen.contains(p.0, p.1) {
-                rec.plot(fragment(p));
-            }
+        let plotted = p != last && p != first;
+        if plotted {
             last = p;
             st.pixel = Some(p);
         }
         rec.step(8, || st.vars());
+        if plotted && screen.contains(p.0, p.1) {
+            rec.plot(fragment(p));
+        }
 
         // Line 9: cross the exit edge.
         let (axis, up, name) = match exit {

@@ -7,7 +7,8 @@
 //!
 //! ```text
 //!    Build(cell, prims, depth):
-//!  1   if |prims| ≤ leaf size, or depth = the deepest allowed: a leaf holding prims
+//!  1   if |prims| ≤ leaf size, or depth = the deepest allowed (⌊8 + 1.3 log₂ N⌋ for N
+//!      spheres): a leaf holding prims
 //!  2   else: axis ⇐ the cell's longer side; split ⇐ the median of the prims' centres on it
 //!  3         left ⇐ Build(the cell below the split, the prims whose boxes reach below it)
 //!            right ⇐ Build(the cell above it, the prims whose boxes reach above it)
@@ -121,22 +122,22 @@ impl KdTree {
             let mut v = vec![
                 ("node", Value::Int(me as i64)),
                 ("depth", Value::Int(i64::from(depth))),
-                ("cell min", Value::Numbers(cell.min.to_vec())),
-                ("cell max", Value::Numbers(cell.max.to_vec())),
+                ("deepest allowed", Value::Int(i64::from(deepest))),
+                ("cell min", Value::xy(cell.min)),
+                ("cell max", Value::xy(cell.max)),
                 ("prims", Value::Int(ids.len() as i64)),
             ];
             v.extend(extra);
             v
         };
-        let leaf = |tree: &mut Self, ids: Vec<usize>, rec: &mut R| {
+        let leaf = |tree: &mut Self, ids: Vec<usize>, why: &'static str, rec: &mut R| {
             rec.step(1, || {
-                head(
-                    &ids,
-                    vec![(
-                        "leaf",
-                        Value::Numbers(ids.iter().map(|&i| i as f64).collect()),
-                    )],
-                )
+                // The leaf and why it is one next to the node's number: the sentence says them.
+                let mut v = head(&ids, Vec::new());
+                let prims = Value::Numbers(ids.iter().map(|&i| i as f64).collect());
+                v.insert(1, ("a leaf because", Value::Text(why)));
+                v.insert(2, ("leaf", prims));
+                v
             });
             tree.nodes.push(KdNode {
                 cell,
@@ -146,7 +147,14 @@ impl KdTree {
             me
         };
         if ids.len() <= leaf_size || depth >= deepest || rec.is_full() {
-            return leaf(self, ids, rec);
+            let why = if ids.len() <= leaf_size {
+                "|prims| ≤ leaf size"
+            } else if depth >= deepest {
+                "depth = the deepest allowed"
+            } else {
+                "the recording is full"
+            };
+            return leaf(self, ids, why, rec);
         }
         let extent = |k: usize| cell.max[k] - cell.min[k];
         let axis = usize::from(extent(1) > extent(0));
@@ -168,7 +176,8 @@ impl KdTree {
         let useless = below.len() == ids.len() && above.len() == ids.len();
         if useless || !(cell.min[axis] < at && at < cell.max[axis]) {
             // No plane through the median parts these spheres: a leaf, however many.
-            return leaf(self, ids, rec);
+            let why = "no split through the median parts them";
+            return leaf(self, ids, why, rec);
         }
         rec.step(2, || {
             head(

@@ -175,6 +175,7 @@ pub fn perspective_line<R: Recorder>(e0: HPoint, e1: HPoint, screen: Screen, rec
         }
         q = q + dp;
         st.q = Some(q);
+        st.pixel = None;
         rec.step(9, || st.vars());
     }
 }

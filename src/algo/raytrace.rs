@@ -208,6 +208,8 @@ pub struct Node {
     pub terms: Option<([f64; 3], bool)>,
     /// The colour this ray brings back.
     pub colour: [f64; 3],
+    /// That colour before each channel is clamped to `[0, 1]`.
+    pub unclamped: [f64; 3],
 }
 
 fn lerp(a: [f64; 3], b: [f64; 3], k: f64) -> [f64; 3] {
@@ -234,6 +236,7 @@ pub fn trace(
             object: "nothing",
             terms: None,
             colour: scene.sky,
+            unclamped: scene.sky,
         });
     }
     let Some(hit) = scene.nearest(ray) else {
@@ -276,6 +279,7 @@ pub fn trace(
             }),
             terms: None,
             colour: [0.0; 3],
+            unclamped: [0.0; 3],
         });
     }
     let base = match obj.material {
@@ -344,6 +348,7 @@ pub fn trace(
             _ => local,
         }
     };
+    let unclamped = colour;
     let colour = colour.map(|v| v.clamp(0.0, 1.0));
     if let (Some(t), Some(k)) = (tree.as_deref_mut(), index) {
         let node = &mut t[k];
@@ -351,6 +356,7 @@ pub fn trace(
         node.object = obj.name;
         node.terms = Some(terms);
         node.colour = colour;
+        node.unclamped = unclamped;
     }
     colour
 }

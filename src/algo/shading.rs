@@ -22,7 +22,7 @@ use glam::DVec3;
 
 use super::triangle::fragments_of_rows;
 use super::{PVec, Screen};
-use crate::trace::{Fragment, Recorder, Value, Var};
+use crate::trace::{Clamp, Fragment, PushSome, Recorder, Value, Var};
 
 /// A material and light, the inputs of the lighting model.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -58,6 +58,8 @@ pub struct Lit {
     pub specular: f64,
     /// The sum, clamped to `[0, 1]`.
     pub colour: [f64; 3],
+    /// The sum before the clamp.
+    pub sum: [f64; 3],
 }
 
 /// The eye direction: the view is orthographic along −z.
@@ -78,15 +80,16 @@ impl Lighting {
         } else {
             0.0
         };
-        let colour = std::array::from_fn(|k| (ambient[k] + diffuse[k] + specular).clamp(0.0, 1.0));
+        let sum: [f64; 3] = std::array::from_fn(|k| ambient[k] + diffuse[k] + specular);
         Lit {
+            colour: sum.map(|v| v.clamp(0.0, 1.0)),
+            sum,
             n_dot_l,
             r,
             r_dot_e,
             ambient,
             diffuse,
             specular,
-            colour,
         }
     }
 }
@@ -159,6 +162,11 @@ fn lit_vars(v: &mut Vec<Var>, lit: &Lit) {
     v.push(("diffuse", Value::rgb(lit.diffuse)));
     v.push(("specular", Value::Num(lit.specular)));
     v.push(("colour", Value::rgb(lit.colour)));
+    v.push_some(
+        "colour by the formula",
+        Clamp::rgb("colour", lit.sum),
+        Value::clamped,
+    );
 }
 
 fn plot<R: Recorder>(rec: &mut R, x: i64, y: i64, c: [f64; 3]) {

@@ -466,12 +466,12 @@ pub fn texture<R: Recorder>(corners: [TexVertex; 4], opt: Options, screen: Scree
                 shaded
             };
             vars.add("colour", || Value::rgb(shown));
+            rec.step(5, || vars.get());
             rec.plot(Fragment {
                 x,
                 y,
                 rgba: [shown[0], shown[1], shown[2], 1.0],
             });
-            rec.step(5, || vars.get());
         }
     }
 }

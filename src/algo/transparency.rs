@@ -140,13 +140,16 @@ pub fn transparency<R: Recorder>(
             st.fragment(s.name, x, y, z);
             st.at.stored = Some(depth.at(x, y));
             rec.step(2, || st.vars());
-            if depth.test(x, y, z, &mut st.at) {
+            let nearer = depth.test(x, y, z, &mut st.at);
+            if nearer {
                 depth.write(x, y, z);
                 colour[depth.index(x, y)] = s.rgb;
                 st.result = Some(s.rgb);
-                plot_rgb(rec, x, y, s.rgb);
             }
             rec.step(3, || st.vars());
+            if nearer {
+                plot_rgb(rec, x, y, s.rgb);
+            }
         }
     }
 
@@ -185,8 +188,8 @@ pub fn transparency<R: Recorder>(
                 continue;
             }
             let c = st.blend(s, &mut colour[k]);
-            plot_rgb(rec, x, y, c);
             rec.step(6, || st.vars());
+            plot_rgb(rec, x, y, c);
         }
     }
     if method != Method::PerPixel {
@@ -225,8 +228,8 @@ pub fn transparency<R: Recorder>(
                 st.blend(s, &mut colour[k]);
                 rec.step(9, || st.vars());
             }
-            plot_rgb(rec, x, y, colour[k]);
             rec.step(10, || st.vars());
+            plot_rgb(rec, x, y, colour[k]);
             st.at.z = None;
         }
     }

@@ -319,6 +319,8 @@ fn span<const N: usize, R: Recorder, E: Emit<N, R>>(
         q = q + dp;
         if keep {
             st.q = Some(q);
+            // Written: q has moved on, and the steps are no longer about that pixel.
+            st.pixel = None;
         }
         rec.step(16, || st.vars());
     }

@@ -100,8 +100,8 @@ pub fn zbuffer<R: Recorder>(
                 depth.write(x, y, z);
                 st.written += 1;
                 st.outcome = Some("written");
-                plot_rgb(rec, x, y, shown_rgb(show, z, t.rgb));
                 rec.step(5, || st.vars(order));
+                plot_rgb(rec, x, y, shown_rgb(show, z, t.rgb));
             } else {
                 st.discarded += 1;
                 st.outcome = Some("discarded");

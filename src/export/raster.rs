@@ -98,10 +98,15 @@ impl Painter for Raster {
     }
     fn segments(&mut self, segments: &[[(f64, f64); 2]], pen: Pen) {
         let s = self.scale;
+        // Segments that join go on as one contour, so that a dashed curve stays dashed.
         let mut path = tiny_skia::PathBuilder::new();
+        let mut end = None;
         for [a, b] in segments {
-            path.move_to(a.0 as f32 * s, a.1 as f32 * s);
+            if end != Some(*a) {
+                path.move_to(a.0 as f32 * s, a.1 as f32 * s);
+            }
             path.line_to(b.0 as f32 * s, b.1 as f32 * s);
+            end = Some(*b);
         }
         if let Some(path) = path.finish() {
             self.stroke(&path, pen);

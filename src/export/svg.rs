@@ -77,9 +77,15 @@ impl Painter for Svg {
         if segments.is_empty() {
             return;
         }
+        // Segments that join go on as one subpath, so that a dashed curve stays dashed.
         let mut d = String::new();
+        let mut end = None;
         for [a, b] in segments {
-            let _ = write!(d, "M{:.2} {:.2}L{:.2} {:.2}", a.0, a.1, b.0, b.1);
+            if end != Some(*a) {
+                let _ = write!(d, "M{:.2} {:.2}", a.0, a.1);
+            }
+            let _ = write!(d, "L{:.2} {:.2}", b.0, b.1);
+            end = Some(*b);
         }
         let _ = writeln!(
             self.out,

@@ -14,6 +14,31 @@ pub struct ListingLine {
     pub text: &'static str,
     /// Where this line differs from (or adds to) the booklet, what changed and why.
     pub fix: Option<&'static str>,
+    /// Whether this line writes pixels (plots, fills, shades a pixel): only a step at such a
+    /// line may write one, so that the step credited with a pixel is the line that wrote it.
+    pub writes: bool,
+    /// The variables this line computes, which its steps' sentences say first whether or not
+    /// they changed (a sphere test's `t = miss`, the same as the last one's, is still its
+    /// outcome); none for most lines, whose sentences say what changed.
+    pub says: &'static [&'static str],
+}
+
+impl ListingLine {
+    /// This line, marked as one that writes pixels.
+    pub const fn writes(self) -> Self {
+        Self {
+            writes: true,
+            ..self
+        }
+    }
+
+    /// This line, with the variables its steps' sentences say first.
+    pub const fn says(self, names: &'static [&'static str]) -> Self {
+        Self {
+            says: names,
+            ..self
+        }
+    }
 }
 
 /// A listing line's ◆ words for a decision the app makes exactly (DESIGN: exact decisions,
@@ -38,6 +63,8 @@ pub const fn line(number: u32, indent: u8, text: &'static str) -> ListingLine {
         indent,
         text,
         fix: None,
+        writes: false,
+        says: &[],
     }
 }
 
@@ -48,6 +75,8 @@ pub const fn fixed(number: u32, indent: u8, text: &'static str, fix: &'static st
         indent,
         text,
         fix: Some(fix),
+        writes: false,
+        says: &[],
     }
 }
 

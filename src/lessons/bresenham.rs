@@ -44,7 +44,7 @@ const WALK: [ListingLine; 3] = [
         "plotPixel(a + [2b ≥ Δy], y)       — round(a + b/Δy)",
         "round(a + b/Δy) is a + 1 exactly when b/Δy ≥ ½, i.e. 2b ≥ Δy: halves round up, \
          as ⌊v + ½⌋ does in the float DDA.",
-    ),
+    ).writes(),
 ];
 
 /// Listing 1: quotient and remainder once, then one carry per row.

@@ -39,7 +39,8 @@ const WALK: [ListingLine; 8] = [
         "plot the eight points (±x, ±y), (±y, ±x)",
         "Points on the axes and the diagonals are their own mirror images, so they are \
          written two to four times (ERRATA 18): mind it when blending or XOR-drawing.",
-    ),
+    )
+    .writes(),
     line(7, 1, "increment y"),
     line(8, 1, "add Py to P"),
     line(9, 1, "add Pyy to Py"),

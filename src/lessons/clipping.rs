@@ -35,7 +35,8 @@ pub const NAIVE: [ListingLine; 17] = join(
             "plotPixel(round(q_x), round(q_y), q colour)",
             "Every fragment is made; those off the screen are thrown away here, after the work \
              of making them (counted in the variables).",
-        ),
+        )
+        .writes(),
         line(17, 1, "q ⇐ q + dp"),
     ],
 );

@@ -56,7 +56,8 @@ pub const LISTING: [ListingLine; 17] = join(
                  would change which pixels are drawn (ERRATA 4b). Pixels off the screen in j \
                  are skipped."
             ),
-        ),
+        )
+        .writes(),
         line(17, 1, "q ⇐ q + dp"),
     ],
 );

@@ -16,7 +16,7 @@ pub const LISTING: [ListingLine; 7] = [
     line(3, 1, "for each fragment (x, y, z) of it do"),
     line(4, 2, "if z < depth[x, y] then"),
     line(5, 3, "f ⇐ fog factor at z     — 1 clear, 0 fog"),
-    line(6, 3, "colour ⇐ f·own + (1 − f)·fog;  depth[x, y] ⇐ z"),
+    line(6, 3, "colour ⇐ f·own + (1 − f)·fog;  depth[x, y] ⇐ z").writes(),
     line(7, 2, "else discard it"),
 ];
 

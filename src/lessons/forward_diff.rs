@@ -40,7 +40,8 @@ pub const LISTING: [ListingLine; 11] = [
         "plot (x, round(y_0))",
         "One pixel per column: wherever the curve is steeper than 1 (|y′| > 1) it leaves \
          gaps — that is this algorithm, which steps in x only.",
-    ),
+    )
+    .writes(),
     line(8, 1, "x ⇐ x + 1"),
     line(9, 1, "y_0 ⇐ y_0 + y′_0"),
     line(10, 1, "y′_0 ⇐ y′_0 + y″_0"),

@@ -52,8 +52,8 @@ pub const COSINE: [ListingLine; 9] = [
         1,
         "indirect ⇐ ρ · mean(L1 … Li); standard error ⇐ s / √i",
     ),
-    line(8, 0, "colour ⇐ direct + indirect"),
-    line(9, 0, "every other pixel: the same, with N rays of its own"),
+    line(8, 0, "colour ⇐ direct + indirect").writes(),
+    line(9, 0, "every other pixel: the same, with N rays of its own").writes(),
 ];
 
 /// The listing with uniformly drawn directions.

@@ -19,12 +19,13 @@ const HEAD: [ListingLine; 3] = [
         2,
         0,
         "for each fragment: colour ⇐ the corners' colours, blended",
-    ),
+    )
+    .writes(),
 ];
 
 const TAIL: [ListingLine; 2] = [
     line(4, 1, "r ⇐ 2(n·l)n − l           — l and e are constant"),
-    line(5, 1, "colour ⇐ ka·m + kd·⌊n·l⌋₊·m + ks·⌊r·e⌋₊^s"),
+    line(5, 1, "colour ⇐ ka·m + kd·⌊n·l⌋₊·m + ks·⌊r·e⌋₊^s").writes(),
 ];
 
 /// With the interpolated normal renormalised (right).

@@ -64,8 +64,9 @@ pub const LISTING: [ListingLine; 22] = join(
             "plotPixel(⌊q_x⌋, ⌊q_y⌋, q colour)",
             "The booklet prints a stray ')' after ⌊q_x⌋ (ERRATA 5). q_i is a whole number, \
          so this line and the next write the pixels below and above the row boundary.",
-        ),
-        line(19, 2, "plotPixel(⌈q_x⌉, ⌈q_y⌉, q colour)"),
+        )
+        .writes(),
+        line(19, 2, "plotPixel(⌈q_x⌉, ⌈q_y⌉, q colour)").writes(),
         line(20, 1, "else"),
         fixed(
             21,
@@ -73,7 +74,8 @@ pub const LISTING: [ListingLine; 22] = join(
             "plotPixel(the row [lo, hi) lies in, q colour)",
             "That row is round(q_j), except in an end column where q_j, at the column's centre, \
          is on the line's extension and the segment stays in the other row.",
-        ),
+        )
+        .writes(),
         line(22, 1, "q ⇐ q + dp"),
     ],
 );

@@ -21,7 +21,7 @@ use crate::algo::{hash01, Screen};
 use crate::trace::{fmt_num, Step, Trace, Value};
 
 /// The hierarchy's listing (lines 1–4 build, 5–11 traverse).
-pub const BVH_LISTING: [ListingLine; 13] = [
+pub const BVH_LISTING: [ListingLine; 14] = [
     line(0, 0, "Build(prims):"),
     line(1, 1, "box ⇐ the bounds of the prims' boxes"),
     line(
@@ -57,14 +57,24 @@ pub const BVH_LISTING: [ListingLine; 13] = [
         9,
         2,
         "if node is a leaf: for each prim: t ⇐ ray–sphere (§2.3.2); if t < best: best ⇐ t, hit ⇐ prim",
-    ),
+    )
+    .says(SPHERE_TEST),
     line(
         10,
         2,
         "else: push the far child, then the near child (so the near one is popped first)",
     ),
+    line(
+        0,
+        3,
+        "— near: the child a ray along rd meets first if it meets both: the lower one if rd ≥ 0 \
+         on the split axis",
+    ),
     line(11, 1, "return hit and best"),
 ];
+
+/// What a sphere test's sentence says, whether or not it changed: its outcome.
+const SPHERE_TEST: &[&str] = &["prim", "t", "best t", "hit"];
 
 /// The k-d tree's listing (lines 1–3 build, 4–12 traverse).
 pub const KD_LISTING: [ListingLine; 14] = [
@@ -72,8 +82,8 @@ pub const KD_LISTING: [ListingLine; 14] = [
     line(
         1,
         1,
-        "if |prims| ≤ leaf size, depth is the deepest allowed, or no split parts them: a leaf \
-         holding prims",
+        "if |prims| ≤ leaf size, depth = the deepest allowed (⌊8 + 1.3 log₂ N⌋, N the spheres), \
+         or no split parts them: a leaf holding prims",
     ),
     line(
         2,
@@ -106,7 +116,8 @@ pub const KD_LISTING: [ListingLine; 14] = [
         7,
         2,
         "if node is a leaf: for each prim: t ⇐ ray–sphere (§2.3.2); if t < best: best ⇐ t, hit ⇐ prim",
-    ),
+    )
+    .says(SPHERE_TEST),
     line(
         8,
         2,
@@ -461,7 +472,8 @@ const ABOUT: About = About {
         "A hierarchy's boxes may overlap, and each sphere is in one leaf; a k-d tree's cells \
          do not overlap, and a sphere reaching across a split is in both cells, so it may be \
          tested twice.",
-        "With split = sah, line 3 weighs each cut by C = 1 + (P_L·N_L + P_R·N_R) ÷ P: one \
+        "With split = sah (the hierarchy's choice; the k-d tree always splits at the median), \
+         line 3 weighs each cut by C = 1 + (P_L·N_L + P_R·N_R) ÷ P: one \
          box test, then each side's sphere count times the chance a ray through the parent \
          also crosses that side's box, which in the plane is the ratio of perimeters P. For a \
          node of 24 spheres or fewer it lists C for every cut on x and on y (after the first \
@@ -993,8 +1005,10 @@ impl Hierarchy {
         let (o, d) = (self.ray.origin[axis], self.ray.dir[axis]);
         let why = match (self.structure, pushed.line) {
             (Structure::Bvh, _) => format!(
-                "The near child is the one on the side the ray comes from: rd_{name} = {} is {}, \
-                 so the child {} the split. It is pushed last, so it is popped first.",
+                "Near, in line 10, is the child that a ray heading along rd meets first if it \
+                 meets both, whichever side it starts on: rd_{name} = {} is {}, so the child {} \
+                 the split. It is pushed last, so it is popped first; if the ray misses its box \
+                 (or it lies behind the ray), line 8 skips it.",
                 fmt_num(d),
                 if d >= 0.0 { "≥ 0" } else { "< 0" },
                 if d >= 0.0 { "below" } else { "above" },

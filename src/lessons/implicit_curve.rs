@@ -32,7 +32,8 @@ pub const LISTING: [ListingLine; 10] = [
         4,
         0,
         "f > 0 ≥ f + fx: plot centre + (x + 1, y), enter the cell above",
-    ),
+    )
+    .writes(),
     line(0, 0, "repeat"),
     line(5, 1, "corners ⇐ f, f + fx, f + fy, f + fx + fy + fxy"),
     fixed(
@@ -48,7 +49,8 @@ pub const LISTING: [ListingLine; 10] = [
         8,
         1,
         "plot the exit's inside end (f ≤ 0), unless just plotted",
-    ),
+    )
+    .writes(),
     fixed(
         9,
         1,

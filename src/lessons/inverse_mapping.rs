@@ -11,7 +11,7 @@ use super::{
 };
 use crate::algo::inverse::{sphere_point, Barycentric, PlaneTriangle};
 use crate::algo::Screen;
-use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
+use crate::trace::{Clamp, Fragment, PushSome, Recorder, Step, Trace, Value, Var};
 
 /// §2.4.1.
 pub const SPHERE: [ListingLine; 6] = [
@@ -24,8 +24,8 @@ pub const SPHERE: [ListingLine; 6] = [
         "y is up, so this is asin(n_y) (ERRATA 28: correct as printed).",
     ),
     line(4, 0, "u, v ⇐ lon ÷ 2π + ½, lat ÷ π + ½;  texel at (u, v)"),
-    line(5, 0, "plot the texel's colour"),
-    line(6, 0, "every other pixel of the sphere: the same"),
+    line(5, 0, "plot the texel's colour").writes(),
+    line(6, 0, "every other pixel of the sphere: the same").writes(),
 ];
 
 /// §2.4.2.
@@ -57,7 +57,7 @@ pub const TRIANGLE: [ListingLine; 7] = [
          of that edge's edge function), not from the rounded b.",
     ),
     line(6, 0, "colour ⇐ b0 c0 + b1 c1 + b2 c2"),
-    line(7, 0, "every pixel of the triangle: the same"),
+    line(7, 0, "every pixel of the triangle: the same").writes(),
 ];
 
 const SHAPES: &[&str] = &["triangle", "sphere"];
@@ -220,10 +220,13 @@ impl InverseMapping {
         let mix = |w: [f64; 3]| -> [f64; 3] {
             std::array::from_fn(|k| (0..3).map(|i| w[i] * CORNER_RGB[i][k]).sum::<f64>())
         };
-        v.push((
-            "colour",
-            Value::rgb(mix([b0, b1, b2]).map(|c| c.clamp(0.0, 1.0))),
-        ));
+        let colour = mix([b0, b1, b2]);
+        v.push(("colour", Value::rgb(colour.map(|c| c.clamp(0.0, 1.0)))));
+        v.push_some(
+            "colour by the formula",
+            Clamp::rgb("colour", colour),
+            Value::clamped,
+        );
         rec.step(6, || v.clone());
         // Line 7 writes every pixel of the triangle: its step first, as a pixel belongs to the
         // step before it.

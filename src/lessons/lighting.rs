@@ -13,7 +13,7 @@ use crate::algo::lighting::{
     diffuse, gaussian_as_printed, minnaert_as_printed, specular, Diffuse, Geometry, Specular,
 };
 use crate::algo::Screen;
-use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
+use crate::trace::{Clamp, Fragment, PushSome, Recorder, Step, Trace, Value, Var};
 
 /// The explorer's listing: one line per model, the chosen ones lit.
 pub const LISTING: [ListingLine; 15] = [
@@ -91,13 +91,14 @@ pub const LISTING: [ListingLine; 15] = [
     fixed(
         13,
         0,
-        "colour ⇐ m·(la + ld) + ls         — white light",
+        "colour ⇐ c·(la + ld) + ls         — white light; c the input colour",
         "The booklet's sum over the lights of the material colours ma, md, ms times each light's \
          colour lc and its terms la, ld, ls (channel by channel), for one white light (lc = 1), \
-         with ma = md = m, the input colour, and ms = 1, a white highlight; each channel is \
-         then clamped to [0, 1] for display.",
-    ),
-    line(14, 0, "every other pixel of the sphere: the same"),
+         with ma = md = c, the input colour, and ms = 1, a white highlight; each channel is \
+         then clamped to [0, 1] for display (the step says so where that changes one).",
+    )
+    .writes(),
+    line(14, 0, "every other pixel of the sphere: the same").writes(),
 ];
 
 const DIFFUSES: &[&str] = &["lambert", "minnaert", "oren-nayar"];
@@ -213,10 +214,13 @@ impl Lighting {
             ld = if ld > self.cutoff { 1.0 } else { 0.0 };
         }
         let ls = specular(sm, &g);
-        let colour = self
-            .colour
-            .map(|c| (c * (self.ambient + ld) + ls).clamp(0.0, 1.0));
+        let colour = self.sum(ld, ls).map(|c| c.clamp(0.0, 1.0));
         (self.ambient, ld, ls, colour)
+    }
+
+    /// Line 13's sum c·(la + ld) + ls, before each channel is clamped to `[0, 1]`.
+    fn sum(&self, ld: f64, ls: f64) -> [f64; 3] {
+        self.colour.map(|c| c * (self.ambient + ld) + ls)
     }
 
     fn render<R: Recorder>(
@@ -284,6 +288,11 @@ impl Lighting {
                     rec.step(specular_line, || v.clone());
                 }
                 v.push(("colour", Value::rgb(colour)));
+                v.push_some(
+                    "colour by the formula",
+                    Clamp::rgb("colour", self.sum(ld, ls)),
+                    Value::clamped,
+                );
                 // The step first: a pixel belongs to the step before it (the line that writes it).
                 rec.step(13, || v);
             } else {
@@ -297,6 +306,11 @@ impl Lighting {
                         ("ls", Value::Num(ls)),
                         ("colour", Value::rgb(colour)),
                     ]);
+                    v.push_some(
+                        "colour by the formula",
+                        Clamp::rgb("colour", self.sum(ld, ls)),
+                        Value::clamped,
+                    );
                     v
                 });
             }
@@ -387,7 +401,8 @@ impl Lesson for Lighting {
                 "the toon cutoff: ld ⇐ 1 if ld > cutoff, else 0",
             ));
         }
-        let m = "the surface's roughness m";
+        let m = "m, how tight the highlight is: a larger m gives a smaller, sharper highlight \
+                 (a smoother surface; m multiplies the squared angle or tangent)";
         match self.specular {
             "phong" | "blinn-phong" => p.push(num(
                 "hardness",

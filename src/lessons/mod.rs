@@ -649,7 +649,41 @@ fn line_head<'a>(
 /// canvas and for screen readers): where the listing is, the step's first variables, and the
 /// pixels it wrote.
 pub fn describe(lesson: &dyn Lesson, trace: &crate::trace::Trace, k: usize) -> String {
-    describe_in(&listing_text(lesson), trace, k)
+    let Some(step) = trace.steps.get(k) else {
+        return describe_in(&listing_text(lesson), trace, k);
+    };
+    let prev = k.checked_sub(1).and_then(|j| trace.steps.get(j));
+    let says = says_of(lesson, step.line);
+    describe_step(
+        &listing_text(lesson),
+        says,
+        k,
+        trace.len(),
+        step,
+        prev,
+        written_by(trace, k),
+    )
+}
+
+/// The variables that line `number` of `lesson`'s listing says first (see
+/// [`ListingLine::says`]).
+pub fn says_of(lesson: &dyn Lesson, number: u32) -> &'static [&'static str] {
+    lesson
+        .listing()
+        .iter()
+        .find(|l| l.number == number)
+        .map_or(&[], |l| l.says)
+}
+
+/// The fragments step `k` of `trace` wrote.
+pub fn written_by(trace: &crate::trace::Trace, k: usize) -> &[crate::trace::Fragment] {
+    let Some(step) = trace.steps.get(k) else {
+        return &[];
+    };
+    let prev = k.checked_sub(1).and_then(|j| trace.steps.get(j));
+    let before = prev.map_or(0, |s| s.pixels());
+    let end = step.pixels().min(trace.pixels.len());
+    &trace.pixels[before.min(end)..end]
 }
 
 /// [`describe`] for a trace of any listing (a student's own code): `text_of` gives line `n`'s
@@ -663,16 +697,22 @@ pub fn describe_in<'a>(
         return "Nothing to step through: this run recorded no steps.".to_owned();
     };
     let prev = k.checked_sub(1).and_then(|j| trace.steps.get(j));
-    let before = prev.map_or(0, |s| s.pixels());
-    let end = step.pixels().min(trace.pixels.len());
-    let written = &trace.pixels[before.min(end)..end];
-    describe_step(text_of, k, trace.len(), step, prev, written)
+    describe_step(
+        text_of,
+        &[],
+        k,
+        trace.len(),
+        step,
+        prev,
+        written_by(trace, k),
+    )
 }
 
 /// [`describe_in`] from the pieces of one step: step `k` of `len`, the step before it
-/// (`prev`) and the fragments the step wrote.
+/// (`prev`), the fragments the step wrote, and the variables its line says first (`says`).
 pub fn describe_step<'a>(
     text_of: &dyn Fn(u32) -> &'a str,
+    says: &[&str],
     k: usize,
     len: usize,
     step: &crate::trace::Step,
@@ -691,10 +731,17 @@ pub fn describe_step<'a>(
                 crate::trace::Value::Table { .. }
                     | crate::trace::Value::Tie(_)
                     | crate::trace::Value::Decided(_)
+                    | crate::trace::Value::Clamped(_)
             )
         })
         .collect();
-    order.sort_by_key(|(name, _)| !changed.contains(name));
+    // The line's own results first, in its order; then what changed; then the rest.
+    order.sort_by_key(|(name, _)| {
+        (
+            says.iter().position(|s| s == name).unwrap_or(says.len()),
+            !changed.contains(name),
+        )
+    });
     let vars: Vec<String> = order
         .into_iter()
         .take(4)

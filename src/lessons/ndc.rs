@@ -71,7 +71,8 @@ const MAP: [ListingLine; 4] = [
         "plot it if it is on the screen",
         "Added: the booklet only maps coordinates. The app plots the pixel to show where the \
          point lands, if that pixel exists: 0 ≤ x < W and 0 ≤ y < H.",
-    ),
+    )
+    .writes(),
 ];
 
 /// The listing with pixel centres at integers (the app's and Chapter 1's convention).

@@ -58,7 +58,8 @@ pub const LISTING: [ListingLine; 9] = [
         "round(v) is ⌊v + ½⌋ here: the booklet does not say, and banker's rounding would \
          change which pixels are drawn (ERRATA 4b). Pixels off the screen in j are skipped, \
          and each colour channel is clamped to [0, 1].",
-    ),
+    )
+    .writes(),
     line(9, 1, "q ⇐ q + dp"),
 ];
 

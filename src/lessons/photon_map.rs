@@ -16,7 +16,7 @@ use crate::algo::Screen;
 use crate::trace::{Fragment, Recorder, Step, Trace, Value};
 
 /// The listing, in the app's words.
-pub const LISTING: [ListingLine; 9] = [
+pub const LISTING: [ListingLine; 10] = [
     line(
         1,
         0,
@@ -44,8 +44,18 @@ pub const LISTING: [ListingLine; 9] = [
         1,
         "direct ⇐ I cos θ / d², or 0 in the sphere's shadow (a shadow ray)",
     ),
-    line(8, 1, "colour ⇐ ρ/π · (direct + caustic)"),
-    line(9, 0, "every other photon, every other pixel: the same"),
+    line(
+        8,
+        1,
+        "L ⇐ ρ/π · (direct + caustic)     — the floor's radiance, linear",
+    ),
+    line(
+        9,
+        1,
+        "colour ⇐ min(L, 1)^(1/2.2) · the floor's tint (1, 0.97, 0.9)     — encoded for the screen",
+    )
+    .writes(),
+    line(10, 0, "every other photon, every other pixel: the same").writes(),
 ];
 
 /// The floor's pixels: `SIDE` × `SIDE`, each `CELL` wide, centred on the origin.
@@ -133,9 +143,13 @@ fn side_inverse(d: [f64; 2]) -> [f64; 2] {
     ]
 }
 
+/// The floor's tint, applied after the display's encoding (line 9).
+const TINT: [f64; 3] = [1.0, 0.97, 0.9];
+
+/// Line 9: the radiance `l` as the screen shows it, clamped to 1, γ-encoded (1/2.2) and tinted.
 fn display(l: f64) -> [f64; 3] {
     let v = l.clamp(0.0, 1.0).powf(1.0 / 2.2);
-    [v, v * 0.97, v * 0.9]
+    TINT.map(|t| v * t)
 }
 
 impl PhotonMapLesson {
@@ -176,9 +190,9 @@ impl PhotonMapLesson {
         })
     }
 
-    /// A floor point's caustic and direct irradiance, whether it is in shadow, and the
-    /// colour shown.
-    fn shade(&self, map: &PhotonMap, at: [f64; 2]) -> (f64, f64, bool, [f64; 3]) {
+    /// A floor point's caustic and direct irradiance, whether it is in shadow, its radiance
+    /// L (line 8) and the colour shown (line 9).
+    fn shade(&self, map: &PhotonMap, at: [f64; 2]) -> (f64, f64, bool, f64, [f64; 3]) {
         let caustic = map.irradiance(at, self.r());
         let (dir, blocked) = direct(&self.setup(), at);
         let e = match self.show {
@@ -186,12 +200,8 @@ impl PhotonMapLesson {
             "direct" => dir,
             _ => dir + caustic,
         };
-        (
-            caustic,
-            dir,
-            blocked,
-            display(ALBEDO / std::f64::consts::PI * e),
-        )
+        let radiance = ALBEDO / std::f64::consts::PI * e;
+        (caustic, dir, blocked, radiance, display(radiance))
     }
 
     fn floor<R: Recorder>(&self, map: &PhotonMap, k: i64, skip: Option<(i64, i64)>, rec: &mut R) {
@@ -204,8 +214,8 @@ impl PhotonMapLesson {
                 if Some((px, py)) == skip || !rec.wants(px, py) {
                     continue;
                 }
-                let (c, d, _, rgb) = self.shade(map, floor_at(px, py, k));
-                rec.step(9, || {
+                let (c, d, _, _, rgb) = self.shade(map, floor_at(px, py, k));
+                rec.step(10, || {
                     vec![
                         ("pixel", Value::Pixel(px, py)),
                         ("caustic", Value::Num(c)),
@@ -296,7 +306,7 @@ impl PhotonMapLesson {
         let at = floor_at(px, py, 1);
         let near = map.within(at, self.r());
         let sum: f64 = near.iter().map(|p| p.power).sum();
-        let (caustic, dir, blocked, rgb) = self.shade(map, at);
+        let (caustic, dir, blocked, radiance, rgb) = self.shade(map, at);
         rec.step(5, || {
             vec![
                 ("pixel", Value::Pixel(px, py)),
@@ -325,6 +335,13 @@ impl PhotonMapLesson {
             vec![
                 ("ρ", Value::Num(ALBEDO)),
                 ("shows", Value::Text(self.show)),
+                ("L", Value::Num(radiance)),
+            ]
+        });
+        rec.step(9, || {
+            vec![
+                ("L", Value::Num(radiance)),
+                ("min(L, 1)", Value::Num(radiance.clamp(0.0, 1.0))),
                 ("colour", Value::rgb(rgb)),
             ]
         });
@@ -366,7 +383,9 @@ const ABOUT: About = About {
         "The direct light alone leaves a plain shadow (show = direct); the photons fill \
          it with the focused caustic (show = caustic). A bigger R is smoother but blurs \
          the caustic; fewer photons make it noisy. Index 1.0 bends nothing: the photons \
-         then give back exactly the light the shadow removed.",
+         then carry the light the shadow removed, so the shadow fills back in, on average: \
+         each pixel only within the noise of the few dozen photons it gathers, and the \
+         disc's edge shows, blurred over R.",
         "Glass here transmits every photon (no Fresnel reflection). The light shines \
          with intensity I = 40 in every direction; each photon carries I·Ω / N.",
     ],
@@ -487,7 +506,7 @@ impl Lesson for PhotonMapLesson {
         let made = self.map();
         let (map, flights) = &*made;
         let at = floor_at(self.pixel.0, self.pixel.1, 1);
-        let (caustic, dir, blocked, _) = self.shade(map, at);
+        let (caustic, dir, blocked, _, _) = self.shade(map, at);
         Some(serde_json::json!({
             "photons_shot": flights.len(),
             "photons_stored": map.photons().len(),
@@ -649,7 +668,7 @@ impl Lesson for PhotonMapLesson {
             }
         }
         // Gathering: the chosen pixel's circle of radius R and the photons in it.
-        if (5..=8).contains(&step.line) {
+        if (5..=9).contains(&step.line) {
             let at = floor_at(self.pixel.0, self.pixel.1, 1);
             let r_gather = self.r() / CELL;
             marks.push(Mark::circle(

@@ -56,7 +56,8 @@ pub const LISTING: [ListingLine; 10] = [
              rule: where a self-intersecting polygon overlaps itself, it leaves a hole. \
              ⌈xa⌉ and ⌈xb⌉ are decided for the edges through the vertices."
         ),
-    ),
+    )
+    .writes(),
     line(0, 1, "— a DDA in x, each x whole: nothing to round"),
     line(9, 1, "Y ⇐ Y + 1;  each active edge's x ⇐ x + dx/dy"),
 ];

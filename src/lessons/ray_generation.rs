@@ -23,9 +23,9 @@ const HEAD: ListingLine = fixed(
 );
 const TAIL: [ListingLine; 4] = [
     line(4, 0, "ray ⇐ (e, d ÷ ‖d‖);  find its nearest hit"),
-    line(5, 0, "plot the hit's colour (the sky if none)"),
+    line(5, 0, "plot the hit's colour (the sky if none)").writes(),
     line(0, 0, ""),
-    line(6, 0, "every other pixel: the same"),
+    line(6, 0, "every other pixel: the same").writes(),
 ];
 
 /// Perspective.

@@ -15,7 +15,7 @@ use crate::algo::raytrace::{
     demo_camera, demo_scene, room_camera, room_scene, trace, Kind, Node, Scene, Shape,
 };
 use crate::algo::Screen;
-use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
+use crate::trace::{Clamp, Fragment, PushSome, Recorder, Step, Trace, Value, Var};
 
 /// The listing, in the app's words.
 pub const LISTING: [ListingLine; 7] = [
@@ -47,8 +47,8 @@ pub const LISTING: [ListingLine; 7] = [
          n1 is the medium the ray is in, and past the critical angle the ray reflects \
          (ERRATA 41).",
     ),
-    line(6, 0, "colour ⇐ local, mixed with what the child rays bring"),
-    line(7, 0, "every other pixel: the same"),
+    line(6, 0, "colour ⇐ local, mixed with what the child rays bring").writes(),
+    line(7, 0, "every other pixel: the same").writes(),
 ];
 
 const OFFSETS: &[&str] = &["on", "off"];
@@ -159,11 +159,16 @@ impl Raytrace {
             }
             rec.level(0);
             rec.step(6, || {
-                vec![
+                let mut v = vec![
                     ("pixel", Value::Pixel(px, py)),
                     ("rays in its tree", Value::Int(nodes.len() as i64)),
                     ("colour", Value::rgb(colour)),
-                ]
+                ];
+                let root = nodes
+                    .first()
+                    .and_then(|n| Clamp::rgb("colour", n.unclamped));
+                v.push_some("colour by the formula", root, Value::clamped);
+                v
             });
             plot(rec, px, py, colour);
         }
@@ -200,6 +205,11 @@ fn node_vars(k: usize, node: &Node) -> Vec<Var> {
     }
     if node.kind != Kind::Shadow {
         v.push(("colour back", Value::rgb(node.colour)));
+        v.push_some(
+            "colour back by the formula",
+            Clamp::rgb("colour back", node.unclamped),
+            Value::clamped,
+        );
     }
     v
 }

@@ -14,29 +14,38 @@ use crate::trace::{Fragment, Recorder, Step, Trace, Value};
 
 /// The first steps, shared: the chosen pixel's own rays.
 const FIRST: ListingLine = line(1, 0, "the chosen pixel first: each of its rays, one by one");
+/// One ray through each pixel's centre, shared by one ray per pixel and importance sampling.
+const ONE_RAY: ListingLine = line(2, 0, "for each pixel: one ray through its centre").writes();
 
 /// One ray per pixel.
-pub const ONE: [ListingLine; 3] = [
-    FIRST,
-    line(2, 0, "for each pixel: one ray through its centre"),
-    line(3, 0, "rays spent ⇐ W·H"),
-];
+pub const ONE: [ListingLine; 3] = [FIRST, ONE_RAY, line(3, 0, "rays spent ⇐ W·H")];
 
 /// Sub-sampling.
-pub const SUB: [ListingLine; 5] = [
+pub const SUB: [ListingLine; 6] = [
     FIRST,
     line(
         2,
         0,
         "for every k-th pixel in x and y: one ray through its centre",
-    ),
+    )
+    .writes(),
     line(
         3,
         0,
-        "for each other pixel: blend its four traced neighbours",
+        "for each other pixel: blend the four traced pixels around it",
+    )
+    .writes(),
+    line(
+        0,
+        1,
+        "— bilinearly, by its distance to each; past the last traced",
     ),
-    line(0, 1, "— bilinearly, by its distance to each"),
-    line(4, 0, "rays spent ⇐ (⌈W/k⌉ + 1)(⌈H/k⌉ + 1) or fewer"),
+    line(
+        0,
+        1,
+        "  column (or row) that column's (or row's) colours carry on",
+    ),
+    line(4, 0, "rays spent ⇐ ⌈W/k⌉·⌈H/k⌉"),
 ];
 
 /// Super-sampling.
@@ -47,14 +56,14 @@ pub const SUPER: [ListingLine; 4] = [
         0,
         "for each pixel: n × n rays, one jittered in each cell",
     ),
-    line(3, 1, "colour ⇐ their average"),
+    line(3, 1, "colour ⇐ their average").writes(),
     line(4, 0, "rays spent ⇐ n²·W·H"),
 ];
 
 /// Image-space importance sampling.
 pub const ADAPTIVE: [ListingLine; 6] = [
     FIRST,
-    line(2, 0, "for each pixel: one ray through its centre"),
+    ONE_RAY,
     line(
         3,
         0,
@@ -64,7 +73,8 @@ pub const ADAPTIVE: [ListingLine; 6] = [
         4,
         1,
         "if so: n × n jittered rays more, colour ⇐ the average of all",
-    ),
+    )
+    .writes(),
     line(0, 1, "— boring areas keep their one ray"),
     line(5, 0, "rays spent ⇐ W·H + n²·(pixels that differ)"),
 ];
@@ -158,18 +168,20 @@ fn heat(rays: i64, most: i64) -> [f64; 3] {
 impl Sampling {
     /// Each pixel's colour and rays spent, row-major, for a `w × h` image.
     pub fn image(&self, w: i64, h: i64) -> Vec<([f64; 3], i64)> {
-        self.image_where(w, h, |_, _| true)
+        self.image_where(w, h, |_, _| true).0
     }
 
     /// [`Self::image`] with only the pixels `wanted` traced where each pixel is its own (one
     /// ray, or a supersampled pixel's rays); the others are left black with no rays.
     /// Subsampling and adaptive sampling read their neighbours, so they trace every pixel.
+    /// Adaptive sampling also gives each pixel's first, one-ray colour (line 2), before its
+    /// extra rays (line 4); the other methods give no first colours.
     fn image_where(
         &self,
         w: i64,
         h: i64,
         wanted: impl Fn(i64, i64) -> bool,
-    ) -> Vec<([f64; 3], i64)> {
+    ) -> (Vec<([f64; 3], i64)>, Vec<[f64; 3]>) {
         let scene = demo_scene();
         let cam = demo_camera();
         let at = |x: f64, y: f64| sample(&scene, &cam, x, y, w, h);
@@ -182,6 +194,7 @@ impl Sampling {
                 .collect()
         };
         let mut img = vec![([0.0; 3], 0_i64); (w * h) as usize];
+        let mut first = Vec::new();
         match self.method {
             "sub" => {
                 let k = self.k.max(1);
@@ -232,7 +245,7 @@ impl Sampling {
                     }
                 }
                 if every {
-                    let first: Vec<[f64; 3]> = img.iter().map(|p| p.0).collect();
+                    first = img.iter().map(|p| p.0).collect();
                     for y in 0..h {
                         for x in 0..w {
                             if differs_from_a_neighbour(x, y, w, h, self.threshold, |a, b| {
@@ -247,7 +260,7 @@ impl Sampling {
                 }
             }
         }
-        img
+        (img, first)
     }
 
     /// How many rays pixel `(px, py)` of the lesson's image costs, found without rendering
@@ -340,44 +353,92 @@ impl Sampling {
         }
     }
 
+    /// The image pixel by pixel, in the listing's order: sub-sampling traces its lattice
+    /// (line 2) before it blends the rest (line 3), importance sampling traces every pixel
+    /// once (line 2) before it looks for differences (lines 3 and 4); the last line counts.
     fn render<R: Recorder>(&self, w: i64, h: i64, heat_map: bool, rec: &mut R) {
-        let img = self.image_where(w, h, |x, y| rec.wants(x, y));
+        let (img, first) = self.image_where(w, h, |x, y| rec.wants(x, y));
         let most = img.iter().map(|p| p.1).max().unwrap_or(1);
-        let line = match self.method {
-            "adaptive" => 3,
-            _ => 2,
+        let passes: &[Pass] = match self.method {
+            "sub" => &[Pass::Lattice, Pass::Blend],
+            "adaptive" => &[Pass::OneRay, Pass::Differ],
+            "super" => &[Pass::Average],
+            _ => &[Pass::OneRay],
         };
         let mut spent = 0;
-        for y in 0..h {
-            for x in 0..w {
-                if rec.is_full() {
-                    return;
+        for &pass in passes {
+            for y in 0..h {
+                for x in 0..w {
+                    if rec.is_full() {
+                        return;
+                    }
+                    if !rec.wants(x, y) {
+                        continue;
+                    }
+                    let k = (y * w + x) as usize;
+                    let (c, rays) = img[k];
+                    let (line, colour, here) = match pass {
+                        Pass::Lattice if rays == 0 => continue,
+                        Pass::Blend if rays > 0 => continue,
+                        Pass::Lattice | Pass::Blend => (pass.line(), c, rays),
+                        Pass::Average => {
+                            // Line 2 traces the pixel's rays, line 3 averages what they saw.
+                            spent += rays;
+                            rec.step(2, || {
+                                vec![
+                                    ("pixel", Value::Pixel(x, y)),
+                                    ("rays here", Value::Int(rays)),
+                                    ("rays so far", Value::Int(spent)),
+                                ]
+                            });
+                            (pass.line(), c, 0)
+                        }
+                        // Importance sampling: the first ray, then the extra ones where needed.
+                        Pass::OneRay => {
+                            (pass.line(), first.get(k).copied().unwrap_or(c), rays.min(1))
+                        }
+                        Pass::Differ => {
+                            let differs = rays > 1;
+                            rec.step(3, || {
+                                vec![
+                                    ("pixel", Value::Pixel(x, y)),
+                                    ("differs from a neighbour", Value::Bool(differs)),
+                                    ("rays so far", Value::Int(spent)),
+                                ]
+                            });
+                            if !differs {
+                                continue;
+                            }
+                            (pass.line(), c, rays - 1)
+                        }
+                    };
+                    spent += here;
+                    let shown = match (heat_map, pass) {
+                        (true, Pass::OneRay) => heat(1, most),
+                        (true, _) => heat(rays, most),
+                        (false, _) => colour,
+                    };
+                    // The step first: the pixel it writes belongs to it.
+                    rec.step(line, || {
+                        vec![
+                            ("pixel", Value::Pixel(x, y)),
+                            (
+                                match pass {
+                                    Pass::Differ => "rays added",
+                                    _ => "rays here",
+                                },
+                                Value::Int(if pass == Pass::Average { rays } else { here }),
+                            ),
+                            ("colour", Value::rgb(colour)),
+                            ("rays so far", Value::Int(spent)),
+                        ]
+                    });
+                    rec.plot(Fragment {
+                        x,
+                        y,
+                        rgba: [shown[0], shown[1], shown[2], 1.0],
+                    });
                 }
-                if !rec.wants(x, y) {
-                    continue;
-                }
-                let (c, rays) = img[(y * w + x) as usize];
-                spent += rays;
-                let shown = if heat_map { heat(rays, most) } else { c };
-                let l = match (self.method, rays) {
-                    ("sub", 0) | ("super", _) => 3,
-                    ("adaptive", r) if r > 1 => 4,
-                    _ => line,
-                };
-                // The step first: the pixel it writes belongs to it.
-                rec.step(l, || {
-                    vec![
-                        ("pixel", Value::Pixel(x, y)),
-                        ("rays here", Value::Int(rays)),
-                        ("colour", Value::rgb(c)),
-                        ("rays so far", Value::Int(spent)),
-                    ]
-                });
-                rec.plot(Fragment {
-                    x,
-                    y,
-                    rgba: [shown[0], shown[1], shown[2], 1.0],
-                });
             }
         }
         let last = self.listing().last().map_or(1, |l| l.number);
@@ -388,6 +449,32 @@ impl Sampling {
                 ("ratio", Value::Num(spent as f64 / (w * h) as f64)),
             ]
         });
+    }
+}
+
+/// One pass of [`Sampling::render`] over the image.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Pass {
+    /// One ray through each pixel's centre (line 2).
+    OneRay,
+    /// Sub-sampling's traced lattice (line 2).
+    Lattice,
+    /// Sub-sampling's blended pixels (line 3).
+    Blend,
+    /// Super-sampling's averages (line 3).
+    Average,
+    /// Importance sampling: differs from a neighbour (line 3), and if so more rays (line 4).
+    Differ,
+}
+
+impl Pass {
+    /// The listing line that writes this pass's pixels.
+    fn line(self) -> u32 {
+        match self {
+            Self::OneRay | Self::Lattice => 2,
+            Self::Blend | Self::Average => 3,
+            Self::Differ => 4,
+        }
     }
 }
 

@@ -50,7 +50,7 @@ pub const LISTING: [ListingLine; 5] = [
          the texels read, wrapped, and their weights. Procedural textures compute the colour \
          from (u, v) instead.",
     ),
-    line(5, 1, "light it (bump map) and plot the colour"),
+    line(5, 1, "light it (bump map) and plot the colour").writes(),
 ];
 
 const INTERPS: &[&str] = &["perspective", "linear"];

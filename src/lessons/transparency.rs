@@ -16,7 +16,7 @@ const OPAQUE: [ListingLine; 3] = [
         0,
         "for each fragment (x, y, z) of the opaque triangles do",
     ),
-    line(3, 1, "if z < depth[x, y]: colour ⇐ its colour, depth ⇐ z"),
+    line(3, 1, "if z < depth[x, y]: colour ⇐ its colour, depth ⇐ z").writes(),
 ];
 
 const BLEND: [ListingLine; 3] = [
@@ -28,7 +28,8 @@ const BLEND: [ListingLine; 3] = [
         "src is the fragment's colour, dst the colour already there. Depth is tested against \
          the opaque picture but not written, so a transparent surface never hides another \
          transparent one: their order alone decides the blend.",
-    ),
+    )
+    .writes(),
     line(7, 1, "else discard it            — hidden"),
 ];
 
@@ -76,7 +77,7 @@ pub const PER_PIXEL: [ListingLine; 10] = join(
         line(7, 1, "else discard it            — hidden"),
         line(8, 0, "for each pixel with a list: sort it far to near"),
         line(9, 1, "colour ⇐ α·src + (1 − α)·colour, each in turn"),
-        line(10, 1, "write colour[x, y]"),
+        line(10, 1, "write colour[x, y]").writes(),
     ],
 );
 

@@ -72,7 +72,7 @@ pub const LISTING: [ListingLine; 18] = [
              a gap. ⌈l_x⌉ (line 12) and this end are found on the edges through the corners."
         ),
     ),
-    line(15, 2, "plotPixel(q_x, q_y, q colour)"),
+    line(15, 2, "plotPixel(q_x, q_y, q colour)").writes(),
     line(16, 2, "q ⇐ q + dp"),
     line(0, 1, "— q_x and q_y are whole here: no rounding at all"),
 ];

@@ -20,7 +20,7 @@ pub const LISTING: [ListingLine; 7] = [
          linear interpolation on the screen is exact; depth is not divided back (ERRATA 8).",
     ),
     line(4, 2, "if z < depth[x, y] then     — nearer?"),
-    line(5, 3, "colour[x, y] ⇐ its colour;  depth[x, y] ⇐ z"),
+    line(5, 3, "colour[x, y] ⇐ its colour;  depth[x, y] ⇐ z").writes(),
     line(6, 2, "else discard it"),
     line(7, 0, "show the colour buffer (or the depth buffer)"),
 ];

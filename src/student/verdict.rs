@@ -422,7 +422,11 @@ fn at_that_point(reference: &Trace, step: usize) -> String {
         .filter(|(_, v)| {
             !matches!(
                 v,
-                Value::Table { .. } | Value::Text(_) | Value::Tie(_) | Value::Decided(_)
+                Value::Table { .. }
+                    | Value::Text(_)
+                    | Value::Tie(_)
+                    | Value::Decided(_)
+                    | Value::Clamped(_)
             )
         })
         .filter(|(name, v)| changed(since, name, v))

@@ -58,11 +58,13 @@ pub fn tie_sentence(name: &str, v: f64) -> String {
 }
 
 /// What a step's sentence says of its variable `name` = `v`, when `v` is a rounding tie
-/// ([`Value::Tie`]) or an exact decision ([`Value::Decided`]); `None` for any other value.
+/// ([`Value::Tie`]), an exact decision ([`Value::Decided`]) or a clamp ([`Value::Clamped`]);
+/// `None` for any other value.
 pub fn tie_or_decision_sentence(name: &str, v: &Value) -> Option<String> {
     match v {
         Value::Tie(t) => Some(tie_sentence(name, *t)),
         Value::Decided(d) => Some(super::decision::decision_sentence(name, d)),
+        Value::Clamped(c) => Some(super::clamp::clamp_sentence(c)),
         _ => None,
     }
 }
@@ -147,6 +149,7 @@ pub fn fmt_value(value: &Value) -> String {
         }
         Value::Pixel(x, y) => fmt_pixel(*x, *y),
         Value::Decided(d) => super::decision::fmt_decision(d),
+        Value::Clamped(c) => super::clamp::fmt_clamp(c),
         Value::Tie(v) => format!(
             "{} (within 1e-9 of {})",
             every_digit(*v),

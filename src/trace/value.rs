@@ -35,6 +35,9 @@ pub enum Value {
     /// other way (or an exact half): see [`Decision`](super::Decision). Boxed: it is rare, and
     /// keeps every other value small.
     Decided(Box<super::Decision>),
+    /// What a clamp did to the variable beside it, recorded only where it changed it (see
+    /// [`Clamp`](super::Clamp)). Boxed, as [`Value::Decided`] is.
+    Clamped(Box<super::Clamp>),
     /// A table with named columns (an edge table), one `Vec` per row.
     Table {
         /// The columns' names.
@@ -133,10 +136,20 @@ impl std::fmt::Debug for Components {
 
 /// The component names of a 3-vector.
 pub const XYZ: &[&str] = &["x", "y", "z"];
+/// The component names of a point in the plane.
+pub const XY: &[&str] = &["x", "y"];
 /// The component names of a colour.
 pub const RGB: &[&str] = &["r", "g", "b"];
 
 impl Value {
+    /// A point in the plane, shown `(x, y)`.
+    pub fn xy(p: [f64; 2]) -> Self {
+        Self::Vector {
+            labels: XY,
+            values: p.into(),
+        }
+    }
+
     /// A 3-vector, components named x, y, z.
     pub fn xyz(v: [f64; 3]) -> Self {
         Self::Vector {
@@ -148,6 +161,11 @@ impl Value {
     /// A 3-vector from glam, components named x, y, z.
     pub fn dvec3(v: glam::DVec3) -> Self {
         Self::xyz(v.to_array())
+    }
+
+    /// What a clamp did, for the variable beside it.
+    pub fn clamped(c: super::Clamp) -> Self {
+        Self::Clamped(Box::new(c))
     }
 
     /// A colour, components named r, g, b.
@@ -184,6 +202,12 @@ impl Value {
                     "float_pixel": d.float_pixel.map(|(x, y)| json!([x, y])),
                 })
             }
+            Self::Clamped(c) => json!({
+                "of": c.of,
+                "before": c.raw.iter().map(|v| num_json(*v)).collect::<Vec<_>>(),
+                "after": c.clamped().iter().map(|v| num_json(*v)).collect::<Vec<_>>(),
+                "range": [num_json(c.lo), num_json(c.hi)],
+            }),
             Self::Pixels(list) => Json::Array(list.iter().map(|(x, y)| json!([x, y])).collect()),
             Self::Numbers(list) => Json::Array(list.iter().map(|v| num_json(*v)).collect()),
             Self::Table { columns, rows } => {

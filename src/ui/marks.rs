@@ -138,6 +138,38 @@ pub(super) fn label_of_mark(
     });
 }
 
+/// A line through `path` (screen points) in the style of `role`: dashed for an extension or a
+/// boundary, thick for the focus, plain ink otherwise.
+fn stroke_path(painter: &egui::Painter, path: &[egui::Pos2], role: Role, pal: &Palette, wide: f32) {
+    match role {
+        Role::Extension => {
+            painter.extend(Shape::dashed_line(
+                path,
+                Stroke::new(1.0, pal.dot),
+                6.0,
+                5.0,
+            ));
+        }
+        Role::Boundary => {
+            painter.extend(Shape::dashed_line(
+                path,
+                Stroke::new(2.0, pal.boundary),
+                5.0,
+                4.0,
+            ));
+        }
+        Role::Focus => {
+            painter.add(Shape::line(
+                path.to_vec(),
+                Stroke::new(wide * 3.0, pal.focus),
+            ));
+        }
+        _ => {
+            painter.add(Shape::line(path.to_vec(), Stroke::new(wide, pal.ink)));
+        }
+    }
+}
+
 pub(super) fn draw_mark(
     painter: &egui::Painter,
     view: &View,
@@ -149,44 +181,27 @@ pub(super) fn draw_mark(
     let room = 1.0 + view.margin;
     let (lo, hi) = ([lo[0] - room, lo[1] - room], [hi[0] + room, hi[1] + room]);
     let inside = |p: [f64; 2]| (lo[0]..=hi[0]).contains(&p[0]) && (lo[1]..=hi[1]).contains(&p[1]);
+    // Lines are clipped to what is shown too, so that zoomed in a dashed line is dashed only
+    // where it can be seen.
+    let shown = view.visible();
+    let (s0, s1) = (
+        view.to_device(shown.left_bottom()),
+        view.to_device(shown.right_top()),
+    );
+    let line_box = (
+        [lo[0].max(s0[0] - 1.0), lo[1].max(s0[1] - 1.0)],
+        [hi[0].min(s1[0] + 1.0), hi[1].min(s1[1] + 1.0)],
+    );
     match *mark {
         Mark::Segment { from, to, role } => {
-            // Clipped to what is shown too, so that zoomed in a dashed line is dashed only
-            // where it can be seen.
-            let shown = view.visible();
-            let (s0, s1) = (
-                view.to_device(shown.left_bottom()),
-                view.to_device(shown.right_top()),
-            );
-            let lo = [lo[0].max(s0[0] - 1.0), lo[1].max(s0[1] - 1.0)];
-            let hi = [hi[0].min(s1[0] + 1.0), hi[1].min(s1[1] + 1.0)];
-            let Some((a, b)) = clip_segment(from, to, lo, hi) else {
-                return;
-            };
-            let (a, b) = (view.to_screen(a), view.to_screen(b));
-            match role {
-                Role::Extension => {
-                    painter.extend(Shape::dashed_line(
-                        &[a, b],
-                        Stroke::new(1.0, pal.dot),
-                        6.0,
-                        5.0,
-                    ));
-                }
-                Role::Boundary => {
-                    painter.extend(Shape::dashed_line(
-                        &[a, b],
-                        Stroke::new(2.0, pal.boundary),
-                        5.0,
-                        4.0,
-                    ));
-                }
-                Role::Focus => {
-                    painter.line_segment([a, b], Stroke::new(wide * 3.0, pal.focus));
-                }
-                _ => {
-                    painter.line_segment([a, b], Stroke::new(wide, pal.ink));
-                }
+            if let Some((a, b)) = clip_segment(from, to, line_box.0, line_box.1) {
+                stroke_path(
+                    painter,
+                    &[view.to_screen(a), view.to_screen(b)],
+                    role,
+                    pal,
+                    wide,
+                );
             }
         }
         Mark::Arrow { from, to, role, .. } => {
@@ -225,13 +240,21 @@ pub(super) fn draw_mark(
             }
         }
         Mark::Polyline { ref points, role } => {
+            // One path per run of visible segments, so that a dashed curve is dashed along its
+            // length (drawn a segment at a time, its many short segments looked solid).
+            let mut runs: Vec<Vec<[f64; 2]>> = Vec::new();
             for pair in points.windows(2) {
-                let segment = Mark::Segment {
-                    from: pair[0],
-                    to: pair[1],
-                    role,
+                let Some((a, b)) = clip_segment(pair[0], pair[1], line_box.0, line_box.1) else {
+                    continue;
                 };
-                draw_mark(painter, view, pal, wide, &segment);
+                match runs.last_mut() {
+                    Some(run) if run.last() == Some(&a) => run.push(b),
+                    _ => runs.push(vec![a, b]),
+                }
+            }
+            for run in runs {
+                let path: Vec<egui::Pos2> = run.into_iter().map(|p| view.to_screen(p)).collect();
+                stroke_path(painter, &path, role, pal, wide);
             }
         }
         Mark::Circle {
