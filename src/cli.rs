@@ -17,7 +17,7 @@ pixelstep — step through the booklet's rasterization and ray-tracing algorithm
 usage:
   pixelstep                                   open the app in a window
   pixelstep open '<permalink>'                open the window on a permalink's view,
-                                              e.g. 'lesson=zbuffer&order=CBA&step=40'
+                                              e.g. 'lesson=zbuffer&order=CBA&at=41'
   pixelstep list                              the lesson ids with their booklet sections
   pixelstep params <lesson-id> [--markdown]   the lesson's inputs: name, kind, range or
                                               choices, default and meaning (a Markdown
@@ -33,7 +33,8 @@ usage:
   pixelstep render <lesson-id> [--set name=value]... [--step N] [--cell PX] [--scale S]
                  --out FILE.svg|FILE.png      one step as a figure: SVG, or PNG (PX units per
                                               pixel, default 24; S image pixels per unit for a
-                                              PNG, 0.25..8, default 2; N past the end is the
+                                              PNG, 0.25..8, default 2; N counts from 1, as
+                                              the screen and why do; past the end is the
                                               last step)
   pixelstep check <lesson-id> <file.rhai> [--set name=value]... [--random N] [--seed S] [--json]
                                               a student's script (Rhai) against the lesson's
@@ -403,11 +404,16 @@ fn render(args: &[String]) -> Result<Command, String> {
     let (mut step, mut cell, mut scale, mut out) = (None, 24.0, 2.0, None);
     for (name, value) in options {
         match name.as_str() {
+            // Counted from 1, as the screen's "Step N of M" and `why` count.
             "step" => {
                 step = Some(
                     value
                         .parse::<usize>()
-                        .map_err(|_| format!("--step {value}: expected a whole number ≥ 0"))?,
+                        .ok()
+                        .and_then(|n| n.checked_sub(1))
+                        .ok_or_else(|| {
+                            format!("--step {value}: expected a step number, counted from 1")
+                        })?,
                 )
             }
             "cell" => cell = number_in("cell", &value, 2.0, 200.0)?,

@@ -96,6 +96,15 @@ fn render_writes_a_figure_and_refuses_bad_arguments() {
     assert_eq!(path, "fig.svg");
     assert!(contents.starts_with(b"<svg"));
     assert!(note.contains("circle step"), "{note}");
+    // Steps count from 1, as on the screen and in `why`: --step 5 is the screen's "Step 5".
+    let Ok(Command::Write { contents, note, .. }) = run(&args(&[
+        "render", "circle", "--set", "r=5", "--step", "5", "--out", "fig.svg",
+    ])) else {
+        panic!("render should succeed");
+    };
+    assert!(note.contains("circle step 5 of"), "{note}");
+    let svg = String::from_utf8(contents).expect("text");
+    assert!(svg.contains("Step 5 of"), "the caption is the screen's");
     for bad in [
         &["render"][..],
         &["render", "nope", "--out", "a.svg"],
@@ -105,6 +114,7 @@ fn render_writes_a_figure_and_refuses_bad_arguments() {
         &["render", "circle", "--scale", "inf", "--out", "a.png"],
         &["render", "circle", "--out"],
         &["render", "circle", "--step", "-1", "--out", "a.svg"],
+        &["render", "circle", "--step", "0", "--out", "a.svg"],
         &["render", "circle", "--cell", "NaN", "--out", "a.svg"],
         &["render", "circle", "--cell", "1e9", "--out", "a.svg"],
         &["render", "circle", "--set", "r=NaN", "--out", "a.svg"],

@@ -102,6 +102,27 @@ fn a_link_without_view_fields_resets_them() {
 }
 
 #[test]
+fn a_step_past_the_end_is_said_as_the_screen_counts() {
+    // aa-line has 121 steps, "Step 121 of 121" the last: the message counts from 1 too, for
+    // a link's at=200 and an old link's step=121 (from 0, the screen's 122) alike.
+    for (link, said) in [
+        (
+            "lesson=aa-line&at=200",
+            "step 200 is past the last step, 121",
+        ),
+        (
+            "lesson=aa-line&step=121",
+            "step 122 is past the last step, 121",
+        ),
+    ] {
+        let app = PixelstepApp::new(Some(link));
+        let m = app.message().expect("a message");
+        assert!(m.contains(said), "{link}: {m}");
+        assert!(app.permalink().ends_with("&at=121"), "{}", app.permalink());
+    }
+}
+
+#[test]
 fn bad_view_fields_are_named_and_ignored() {
     let app = PixelstepApp::new(Some(
         "lesson=dda-line&theme=purple&snap=maybe&speed=3&embed=2&step=1",
@@ -111,7 +132,8 @@ fn bad_view_fields_are_named_and_ignored() {
         assert!(m.contains(bad), "{m}");
     }
     assert_eq!(app.theme(), None);
-    assert!(app.permalink().ends_with("&step=1"), "{}", app.permalink());
+    // The old link's step=1 (from 0) is the screen's step 2, written at=2.
+    assert!(app.permalink().ends_with("&at=2"), "{}", app.permalink());
 }
 
 /// A valid link, then mangled: characters dropped, doubled, swapped for troublesome ones,

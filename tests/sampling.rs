@@ -90,3 +90,87 @@ fn the_same_seed_gives_the_same_image() {
     assert_eq!(a.pixels, b.pixels);
     assert_ne!(a.pixels, c.pixels);
 }
+
+/// The trace's steps at listing lines, in order, and the last step's variable `name`.
+fn lines_and_last(l: &Sampling, name: &str) -> (Vec<u32>, i64) {
+    let t = l.trace();
+    let last = match t.steps.last().and_then(|s| s.var(name)) {
+        Some(pixelstep::trace::Value::Int(n)) => *n,
+        v => panic!("{name}: {v:?}"),
+    };
+    (t.steps.iter().map(|s| s.line).collect(), last)
+}
+
+#[test]
+fn sub_sampling_spends_what_line_4_says_and_traces_before_it_blends() {
+    for k in 1..=6_i64 {
+        let l = with(&[("method", "sub"), ("k", &k.to_string())]);
+        let (lines, spent) = lines_and_last(&l, "rays spent");
+        // ⌈W/k⌉·⌈H/k⌉: the columns and rows 0, k, 2k, … below W and H.
+        let want = ((W + k - 1) / k) * ((H + k - 1) / k);
+        assert_eq!(spent, want, "k = {k}");
+        assert_eq!(spent, rays(&l), "k = {k}");
+        // Line 2 for every traced pixel before line 3 blends any (the blend reads them).
+        let first_blend = lines.iter().position(|&n| n == 3).unwrap_or(lines.len());
+        assert!(
+            !lines[first_blend..].contains(&2),
+            "k = {k}: line 2 after line 3"
+        );
+        assert_eq!(
+            lines.iter().filter(|&&n| n == 2).count() as i64,
+            want,
+            "k = {k}"
+        );
+    }
+}
+
+#[test]
+fn a_blended_pixel_is_what_line_3_says() {
+    // Bilinear between the four traced pixels around it; past the last traced column (or
+    // row), that column's (or row's) colours carry on.
+    let k = 4;
+    let img = with(&[("method", "sub"), ("k", "4")]).image(W, H);
+    let at = |x: i64, y: i64| img[(y * W + x) as usize].0;
+    let last = |n: i64| ((n - 1) / k) * k;
+    for y in 0..H {
+        for x in 0..W {
+            if x % k == 0 && y % k == 0 {
+                continue;
+            }
+            let (x0, y0) = ((x / k) * k, (y / k) * k);
+            let (x1, y1) = ((x0 + k).min(last(W)), (y0 + k).min(last(H)));
+            let fx = if x1 == x0 {
+                0.0
+            } else {
+                (x - x0) as f64 / k as f64
+            };
+            let fy = if y1 == y0 {
+                0.0
+            } else {
+                (y - y0) as f64 / k as f64
+            };
+            for ch in 0..3 {
+                let b = at(x0, y0)[ch] * (1.0 - fx) + at(x1, y0)[ch] * fx;
+                let t = at(x0, y1)[ch] * (1.0 - fx) + at(x1, y1)[ch] * fx;
+                let want = b * (1.0 - fy) + t * fy;
+                assert!((at(x, y)[ch] - want).abs() < 1e-12, "({x}, {y})");
+            }
+        }
+    }
+}
+
+#[test]
+fn importance_sampling_lights_every_line_in_the_listings_order() {
+    // Line 2 gives every pixel its one ray first; then lines 3 (does it differ?) and 4 (more
+    // rays where it does), pixel by pixel.
+    let l = with(&[("method", "adaptive")]);
+    let (lines, spent) = lines_and_last(&l, "rays spent");
+    let detail = lines.iter().take_while(|&&n| n == 1).count();
+    let body = &lines[detail..lines.len() - 1];
+    let ones = body.iter().take_while(|&&n| n == 2).count();
+    assert_eq!(ones as i64, W * H);
+    assert!(body[ones..].iter().all(|&n| n == 3 || n == 4));
+    assert_eq!(body.iter().filter(|&&n| n == 3).count() as i64, W * H);
+    assert!(body.contains(&4));
+    assert_eq!(spent, rays(&l));
+}

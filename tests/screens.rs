@@ -219,7 +219,7 @@ fn turning_the_phone_keeps_the_step_the_inputs_and_the_zoom() {
     let phone = &SCREENS[0];
     let mut h = open(phone, "lesson=dda-line&x0=2&y0=3&step=5&zoom=2,8,6");
     let before = h.state().permalink();
-    assert!(before.contains("step=5"), "{before}");
+    assert!(before.contains("at=6"), "{before}");
     assert_eq!(drawn(&h).layout.form, Form::Phone);
     for size in [[844.0, 390.0], [1024.0, 768.0], [390.0, 844.0]] {
         h.set_size(egui::vec2(size[0], size[1]));

@@ -20,7 +20,14 @@ pub const LISTING: [ListingLine; 20] = join(
              columns are covered too (ERRATA 5); max(…, 0) is §1.8's clipping.",
         ),
         line(13, 0, "q ⇐ p1 + dp0"),
-        line(14, 0, "while q_i < min(p2_i + ½, size_i) do"),
+        fixed(
+            14,
+            0,
+            "while q_i < min(p2_i + ½, size_i) do",
+            "Algorithm 1.1's line 14 stops before p2_i; this one goes on through the column \
+             that holds p2, which is covered over the segment's part of it (line 16), as the \
+             first column is.",
+        ),
         fixed(
             15,
             1,

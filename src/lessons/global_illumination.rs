@@ -403,8 +403,9 @@ impl GlobalIllumination {
             },
             Mark::label(
                 [PLOT_X[0], PLOT_Y[1] + 1.7],
-                "indirect vs rays (log)".into(),
+                "indirect vs rays (rays on a log scale)".into(),
             ),
+            Mark::label([PLOT_X[0] - 1.0, PLOT_Y[0] + 0.3], "0".into()),
             Mark::label([PLOT_X[0] - 0.2, PLOT_Y[0] - 0.8], "1".into()),
             Mark::label([PLOT_X[1] - 1.2, PLOT_Y[0] - 0.8], format!("{n}").into()),
         ];

@@ -23,7 +23,8 @@ pub const LISTING: [ListingLine; 10] = [
     fixed(
         3,
         1,
-        "decrement x: fx −= fxx, then f −= fx (highest first)",
+        "decrement x: each x-difference −= the next higher one, highest first (… fx −= fxx, \
+         then f −= fx)",
         "To decrement, subtract in decreasing order, so each difference is already the one \
          at the new point. The booklet's example of this rule prints \"fxy += fxyy before \
          fx += fxy\"; for a decrement it must be fxy −= fxyy before fx −= fxy (ERRATA 13).",

@@ -7,12 +7,12 @@ use super::params::{parse_choice, parse_num, set_xy, unknown_input};
 use super::refine::Part;
 use super::{
     chosen_pixel_handle, fixed, full_view_factor, full_view_of, line, pixel_outline, screen_field,
-    step_pixel_mark, About, FullView, Lesson, ListingLine, Mark, Param, Version,
+    step_pixel_mark, About, FullView, Lesson, ListingLine, Mark, Param, Role, Version,
 };
 use crate::algo::camera::{shade, Camera, Projection};
 use crate::algo::rays::Ray;
 use crate::algo::Screen;
-use crate::trace::{Fragment, Recorder, Step, Trace, Value, Var};
+use crate::trace::{fmt_num, Fragment, Recorder, Step, Trace, Value, Var};
 
 const HEAD: ListingLine = fixed(
     1,
@@ -36,8 +36,10 @@ pub const PERSPECTIVE: [ListingLine; 7] = super::join(
             2,
             0,
             "d ⇐ f cos θ + (x r + y u) sin θ",
-            "θ is half the field of view: at x = 1 the ray is θ from f. Scaled, this is \
-             f + tan θ (x r + y u), a pinhole camera (ERRATA 22).",
+            "θ is half the field of view up and down: at y = 1, the top edge, the ray is θ from \
+             f. Across, x runs to W/H after line 1, so the view's half-width is atan(W/H·tan θ) \
+             (37.6° at θ = 30° on a 4:3 screen). Scaled, this is f + tan θ (x r + y u), a \
+             pinhole camera (ERRATA 22).",
         ),
         line(3, 0, "— every pixel has a ray"),
     ],
@@ -68,9 +70,12 @@ pub const CYLINDRICAL: [ListingLine; 7] = super::join(
             2,
             0,
             "d ⇐ y tan θ u + cos(xθ) f + sin(xθ) r",
-            "The booklet uses x itself as the angle, fixing the view at 2 radians (about 115°) \
-             across; scaling by θ makes θ the half field of view, as for perspective (ERRATA \
-             24).",
+            "The booklet's y u + cos(x) f + sin(x) r takes x itself as the angle, fixing the \
+             view at 2 radians (about 115°) across, and y as the height, fixing it at 45° above \
+             and below. Here the angle is xθ and the height y·tan θ, so that θ is half the field \
+             of view up and down, as for perspective: the top row looks θ above the horizon. \
+             Across, x runs to W/H after line 1, so the view is 2θ·W/H wide (80° at θ = 30° on \
+             a 4:3 screen) (ERRATA 24).",
         ),
         line(3, 0, "— every pixel has a ray"),
     ],
@@ -165,7 +170,7 @@ impl RayGeneration {
                         ("f", Value::dvec3(cam.f)),
                         ("u", Value::dvec3(cam.u)),
                         ("r", Value::dvec3(cam.r)),
-                        ("θ (half the field of view)", Value::Num(self.theta)),
+                        ("θ (half the view, up and down; °)", Value::Num(self.theta)),
                     ];
                     all.extend(v);
                     all
@@ -225,8 +230,10 @@ const ABOUT: About = About {
          rest fill in the image.",
         "Perspective keeps straight lines straight; fish-eye fits 180° into the unit disc \
          and bends them; cylindrical bends only horizontal lines, like a panorama.",
-        "θ is half the field of view, in degrees (fish-eye ignores it: it always sees \
-         180° across the disc).",
+        "θ is half the field of view up and down, in degrees (fish-eye ignores it: it always \
+         sees 180° across the disc). While the chosen pixel's ray is followed, the grid shows \
+         the camera frame as the image sees it: f through the centre, r and u, and the ray \
+         through the pixel, then what it hits.",
     ],
 };
 impl Lesson for RayGeneration {
@@ -245,7 +252,7 @@ impl Lesson for RayGeneration {
                 "theta",
                 self.theta,
                 "1..85",
-                "θ, half the field of view, in degrees",
+                "θ, half the field of view up and down, in degrees",
             ),
             Param::int(
                 "px",
@@ -303,6 +310,40 @@ impl Lesson for RayGeneration {
     fn marks(&self, step: &Step) -> Vec<Mark> {
         let mut marks = vec![pixel_outline(self.pixel)];
         marks.extend(step_pixel_mark(step));
+        // While the chosen pixel's ray is followed (lines 1–5): the camera frame as the image
+        // sees it (f through the centre, r to the right, u up), the ray through the pixel's
+        // centre from there, and what it hits.
+        if step.line <= 5 {
+            let (w, h) = (self.screen.width as f64, self.screen.height as f64);
+            let centre = [(w - 1.0) / 2.0, (h - 1.0) / 2.0];
+            let arm = (w.min(h) / 4.0).max(1.0);
+            marks.push(Mark::point(centre, "f", Role::Current));
+            marks.push(Mark::arrow(
+                centre,
+                [centre[0] + arm, centre[1]],
+                "r",
+                Role::Increment,
+            ));
+            marks.push(Mark::arrow(
+                centre,
+                [centre[0], centre[1] + arm],
+                "u",
+                Role::Increment,
+            ));
+            let at = [self.pixel.0 as f64, self.pixel.1 as f64];
+            if step.line >= 2 && matches!(step.var("d"), Some(Value::Vector { .. })) {
+                marks.push(Mark::arrow(centre, at, "ray", Role::StartOffset));
+            }
+            if let (Some(Value::Text(hit)), Some(Value::Num(t))) = (step.var("hit"), step.var("t"))
+            {
+                let text = if t.is_finite() {
+                    format!("hits {hit}, t = {}", fmt_num(*t))
+                } else {
+                    format!("hits {hit}")
+                };
+                marks.push(Mark::label([at[0] + 0.6, at[1] + 0.6], text.into()));
+            }
+        }
         marks
     }
 }

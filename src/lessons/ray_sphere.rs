@@ -184,7 +184,8 @@ impl Target for Sphere {
     fn marks_over(&self, ray: &Ray, step: &Step, _reach: f64) -> Vec<Mark> {
         let c = [self.c.x, self.c.y];
         let along = |t: f64| [ray.origin.x + t * ray.dir.x, ray.origin.y + t * ray.dir.y];
-        let mut marks = vec![Mark::point(c, "c", Role::Current)];
+        // (Its handle already says "c".)
+        let mut marks = vec![Mark::point(c, "", Role::Current)];
         if let Some(p) = xy(step, "closest point") {
             marks.push(Mark::segment(c, p, Role::Boundary));
             marks.push(Mark::point(p, "ro + tc·rd", Role::Boundary));

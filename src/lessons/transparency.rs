@@ -7,7 +7,7 @@ use super::depth_scene::{
 use super::params::{parse_choice, parse_num, unknown_input};
 use super::{fixed, join, line, About, Lesson, ListingLine, Mark, Param, Version};
 use crate::algo::transparency::{mean_depth, transparency, Method, Surface, BACKGROUND};
-use crate::trace::{Recorder, Step};
+use crate::trace::{Recorder, Step, Value};
 
 const OPAQUE: [ListingLine; 3] = [
     line(1, 0, "every pixel: depth ⇐ ∞, colour ⇐ white"),
@@ -275,11 +275,18 @@ impl Lesson for Transparency {
         let surfaces = self.surfaces();
         // O, R, G, B: the wall is the backdrop, not an input.
         let triangles = surfaces.iter().skip(1).map(|s| (s.name, s.corners));
-        marks(step, triangles, |name, c, current| {
+        let mut out = marks(step, triangles, |name, c, current| {
             vec![
                 outline(c, current),
                 centroid_label(c, format!("{} z {:.2}", &name[..1], mean_depth(c))),
             ]
-        })
+        });
+        // The wall's outline too (thick while its fragments are drawn), unlabelled: it is
+        // named in the notes, and its own label would sit on the others'.
+        if let Some(wall) = surfaces.first() {
+            let current = matches!(step.var("triangle"), Some(Value::Text(t)) if *t == wall.name);
+            out.push(outline(&wall.corners, current));
+        }
+        out
     }
 }

@@ -101,6 +101,39 @@ pub const HELPERS: &[(&str, &str)] = &[
     ),
 ];
 
+/// What the starter says above the listing it copies: the booklet's, or the booklet's as the
+/// app corrects it (the ERRATA its lines cite), ◆ marking each line that differs.
+fn listing_heading(listing: &[crate::lessons::ListingLine]) -> String {
+    let mut errata: Vec<&str> = Vec::new();
+    for fix in listing.iter().filter_map(|l| l.fix) {
+        for (k, _) in fix.match_indices("ERRATA ") {
+            let n = fix[k + 7..]
+                .split(|c: char| !c.is_ascii_alphanumeric())
+                .next()
+                .unwrap_or_default();
+            if !n.is_empty() && !errata.contains(&n) {
+                errata.push(n);
+            }
+        }
+    }
+    // In the ERRATA's order: 4a, 4b, 4c, 5, 13.
+    errata.sort_by_key(|n| {
+        let digits = n.len() - n.trim_start_matches(|c: char| c.is_ascii_digit()).len();
+        (
+            n[..digits].parse::<u32>().unwrap_or(u32::MAX),
+            n[digits..].to_owned(),
+        )
+    });
+    match (listing.iter().any(|l| l.fix.is_some()), errata.is_empty()) {
+        (false, _) => "The booklet's listing:".to_owned(),
+        (true, true) => "The listing, ◆ where the app adds to or changes the booklet's:".to_owned(),
+        (true, false) => format!(
+            "The booklet's listing as corrected here (ERRATA {}), ◆ where it differs:",
+            errata.join(", ")
+        ),
+    }
+}
+
 /// The variables a script of `lesson` starts with: each input under its command-line name
 /// (`--set` names), numbers as floats, whole numbers as integers, a colour as `[r, g, b]`, a
 /// polygon's vertices as `[[x, y], …]`, a choice as its word.
@@ -233,14 +266,25 @@ pub fn starter(lesson: &dyn Lesson) -> String {
             "// End with: ls, the specular term of the model `specular` names (0 for \"none\"), or ()\n// where the pixel is off the sphere: lines 8 to 12 below, each 0 where n·l <= 0.\n"
         }
     });
-    out.push_str("// Helpers: dot, cross, length, normalize, add, sub, scale; floor, ceiling, abs, sqrt, min, max.\n");
-    out.push_str("//\n// The booklet's listing:\n");
+    // The helpers' names from their one list (plot is in the line above).
+    let helpers: Vec<&str> = HELPERS
+        .iter()
+        .flat_map(|(signature, _)| signature.split("), "))
+        .filter_map(|call| call.split('(').next())
+        .filter(|name| *name != "plot")
+        .collect();
+    out.push_str(&format!(
+        "// Helpers: {}; floor, ceiling, abs, sqrt, min, max.\n",
+        helpers.join(", ")
+    ));
+    out.push_str(&format!("//\n// {}\n", listing_heading(lesson.listing())));
     for l in lesson.listing() {
         let indent = "  ".repeat(l.indent as usize);
+        let mark = if l.fix.is_some() { "◆" } else { " " };
         if l.number == 0 {
-            out.push_str(&format!("//      {indent}{}\n", l.text));
+            out.push_str(&format!("//     {mark}{indent}{}\n", l.text));
         } else {
-            out.push_str(&format!("// {:>3}  {indent}{}\n", l.number, l.text));
+            out.push_str(&format!("// {:>3} {mark}{indent}{}\n", l.number, l.text));
         }
     }
     out.push('\n');

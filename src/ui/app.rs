@@ -742,7 +742,12 @@ impl PixelstepApp {
         if let Some(step) = link.step.filter(|_| !waits) {
             let last = self.span().saturating_sub(1);
             if step > last {
-                problems.push(format!("step {step} is past the last step, {last}"));
+                // Said as the screen counts: from 1.
+                problems.push(format!(
+                    "step {} is past the last step, {}",
+                    step + 1,
+                    last + 1
+                ));
             }
             self.timeline.step = step.min(last);
         }

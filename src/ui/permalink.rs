@@ -1,8 +1,12 @@
-//! The URL hash: `lesson=dda-line&x0=1.5&y0=2.25&…&step=3`.
+//! The URL hash: `lesson=dda-line&x0=1.5&y0=2.25&…&at=4`.
 //!
 //! The app writes it after every change, so a copied address reopens the same view, and reads
 //! it at start (and when it changes). Garbage falls back to defaults field by field, and the
 //! fields that were ignored are named in a message.
+//!
+//! Steps count from 1 everywhere a person reads them, as the screen's "Step 4 of 57" does:
+//! `at=4` opens step 4. Links written before `at` carried `step=3` for the same view (counted
+//! from 0); they are still read so.
 
 use crate::lessons::Lesson;
 
@@ -13,7 +17,8 @@ pub struct Link {
     pub lesson: Option<String>,
     /// `name=value` pairs for the lesson's inputs, in order.
     pub params: Vec<(String, String)>,
-    /// The step, if one was given and is a whole number.
+    /// The step, counted from 0 (`at=4` and the older `step=3` both give 3), if one was given
+    /// and is a whole number.
     pub step: Option<usize>,
     /// Fields that could not be read at all (not `name=value`, or a bad step).
     pub ignored: Vec<String>,
@@ -32,6 +37,7 @@ pub const VIEW_FIELDS: &[&str] = &[
 /// [`Link::ignored`].
 pub fn parse(hash: &str) -> Link {
     let mut link = Link::default();
+    let mut at = false;
     let body = hash.strip_prefix('#').unwrap_or(hash);
     for field in body.split('&').filter(|f| !f.is_empty()) {
         let field = decode(field);
@@ -41,8 +47,19 @@ pub fn parse(hash: &str) -> Link {
         };
         match name {
             "lesson" => link.lesson = Some(value.to_owned()),
+            // Written by the app since steps count from 1 in links too; it wins over `step`.
+            "at" => match value.parse::<usize>() {
+                Ok(s) if s >= 1 => {
+                    link.step = Some(s - 1);
+                    at = true;
+                }
+                Ok(_) => link.ignored.push("at=0 (steps count from 1)".to_owned()),
+                Err(_) => link.ignored.push(format!("at={value}")),
+            },
+            // Older links: the step counted from 0.
             "step" => match value.parse::<usize>() {
-                Ok(s) => link.step = Some(s),
+                Ok(s) if !at => link.step = Some(s),
+                Ok(_) => {}
                 Err(_) => link.ignored.push(format!("step={value}")),
             },
             // `vs.name=value`: an input of the lesson shown beside this one.
@@ -80,7 +97,8 @@ pub fn title(link: &str) -> String {
     title
 }
 
-/// The hash for `lesson` with its current inputs at `step` (without the leading `#`).
+/// The hash for `lesson` with its current inputs at `step` (counted from 0; the link says
+/// `at=step + 1`, as the screen does), without the leading `#`.
 pub fn format(lesson: &dyn Lesson, step: usize) -> String {
     let mut out = format!("lesson={}", lesson.id());
     for p in lesson.params() {
@@ -89,7 +107,7 @@ pub fn format(lesson: &dyn Lesson, step: usize) -> String {
         out.push('=');
         out.push_str(&p.value.to_text());
     }
-    out.push_str(&format!("&step={step}"));
+    out.push_str(&format!("&at={}", step + 1));
     out
 }
 
@@ -183,12 +201,27 @@ mod tests {
         let mut lesson = lessons::by_id("grid-walk").expect("registered");
         lesson.set_param("x0", "3.25").expect("valid");
         let hash = format(lesson.as_ref(), 7);
+        assert!(hash.ends_with("&at=8"), "{hash}");
         let link = parse(&format!("#{hash}"));
         assert_eq!(link.lesson.as_deref(), Some("grid-walk"));
         assert_eq!(link.step, Some(7));
         let mut fresh = lessons::by_id("grid-walk").expect("registered");
         assert!(apply_params(&link, fresh.as_mut()).is_empty());
         assert_eq!(fresh.params(), lesson.params());
+    }
+
+    #[test]
+    fn links_count_steps_as_the_screen_does_and_old_links_still_open() {
+        // The screen's "Step 8": `at=8` now, `step=7` in a link written before.
+        assert_eq!(parse("lesson=circle&at=8").step, Some(7));
+        assert_eq!(parse("lesson=circle&step=7").step, Some(7));
+        assert_eq!(parse("lesson=circle&step=3&at=8").step, Some(7));
+        assert_eq!(parse("lesson=circle&at=8&step=3").step, Some(7));
+        let zero = parse("lesson=circle&at=0");
+        assert_eq!(zero.step, None);
+        assert_eq!(zero.ignored, vec!["at=0 (steps count from 1)".to_owned()]);
+        assert_eq!(title("lesson=circle&at=8"), "circle, step 8");
+        assert_eq!(title("lesson=circle&step=7"), "circle, step 8");
     }
 
     #[test]

@@ -676,12 +676,19 @@ impl PixelstepApp {
                 );
             }
             Some(f) => {
+                let agreed = match report.agreed {
+                    0 => "The first random input differs".to_owned(),
+                    1 => format!(
+                        "Agreed on the first random input; input {} differs",
+                        f.index + 1
+                    ),
+                    n => format!(
+                        "Agreed on the first {n} random inputs; input {} differs",
+                        f.index + 1
+                    ),
+                };
                 let text = format!(
-                    "Agreed on {} of {} random inputs; input {} differs. Made as small as it \
-                     could be ({} tried): {}",
-                    report.agreed,
-                    report.tried,
-                    f.index + 1,
+                    "{agreed}. Made as small as it could be ({} tried): {}",
                     f.tries,
                     f.verdict.sentence()
                 );

@@ -27,9 +27,11 @@ const PICKS = ['raytrace', 'global-illumination', 'photon-map'];
 // ---- page helpers -------------------------------------------------------------------------------
 const hashParam = (page, key) =>
   page.evaluate((k) => new URLSearchParams(location.hash.slice(1)).get(k), key);
+// The step the app's link shows, counted from 0 as the tests count (the link says `at=`,
+// counted from 1 as the screen is).
 const stepOf = async (page) => {
-  const s = await hashParam(page, 'step');
-  return s === null ? NaN : Number(s);
+  const s = await hashParam(page, 'at');
+  return s === null ? NaN : Number(s) - 1;
 };
 
 // Open the top bar's Export menu (where it sits for dda-line at 1280 px), click its item at
@@ -50,8 +52,8 @@ async function pressAndWait(page, key) {
   await page.keyboard.press(key);
   await page.waitForFunction(
     (b) => {
-      const s = new URLSearchParams(location.hash.slice(1)).get('step');
-      return s !== null && Number(s) !== b;
+      const s = new URLSearchParams(location.hash.slice(1)).get('at');
+      return s !== null && Number(s) - 1 !== b;
     },
     before,
     { timeout: KEY_TIMEOUT_MS, polling: 50 },
@@ -224,7 +226,7 @@ async function main() {
       const problems = watch(page, 'dda-line');
       const url = `${base}/#lesson=dda-line&x0=1.5&y0=2.25&x1=17.5&y1=9&step=0`;
       await page.goto(url, { waitUntil: 'load' });
-      const ready = await check('dda-line: app starts (init done, canvas sized, hash has step=)', async () => {
+      const ready = await check('dda-line: app starts (init done, canvas sized, hash has at=)', async () => {
         await waitReady(page, problems);
         const w = await page.evaluate(() => { const c = document.getElementById("pixelstep_canvas"); return `${c.width}x${c.height}`; });
         console.log(`  e2e: ready after ${Date.now() - t0} ms, canvas buffer ${w}, hash ${await page.evaluate(() => location.hash)}`);
@@ -314,7 +316,7 @@ async function main() {
       if (await check('embed: app starts', () => waitReady(page, problems))) {
         await check('embed: the link keeps embed=1, theme=dark and step 5', async () => {
           const h = await page.evaluate(() => location.hash);
-          return (/[#&]embed=1/.test(h) && /[#&]theme=dark/.test(h) && /[#&]step=5(&|$)/.test(h)) || h;
+          return (/[#&]embed=1/.test(h) && /[#&]theme=dark/.test(h) && /[#&]at=6(&|$)/.test(h)) || h;
         });
       }
       await page.screenshot({ path: path.join(SHOTS, 'embed.png') });
@@ -369,7 +371,7 @@ async function main() {
           await page.keyboard.press('l');
           await page.waitForFunction(() => !/[#&]lecture=1/.test(location.hash), null, { timeout: KEY_TIMEOUT_MS });
           const h = await page.evaluate(() => location.hash);
-          return /[#&]step=9(&|$)/.test(h) || h;
+          return /[#&]at=10(&|$)/.test(h) || h;
         });
       }
       checkProblems('lecture', problems);
@@ -394,7 +396,7 @@ async function main() {
           const median = sorted[Math.floor(sorted.length / 2)];
           console.log(`  e2e: large grid: 512x512 triangle-fill, jumping between its first and last step: egui frame CPU median ${median.toFixed(1)} ms, worst ${sorted[sorted.length - 1].toFixed(1)} ms`);
           const h = await page.evaluate(() => location.hash);
-          return (Number.isFinite(median) && median > 0 && /[#&]step=0(&|$)/.test(h)) || `median ${median}, ${h}`;
+          return (Number.isFinite(median) && median > 0 && /[#&]at=1(&|$)/.test(h)) || `median ${median}, ${h}`;
         });
       }
       await page.screenshot({ path: path.join(SHOTS, 'large-grid.png') });
@@ -409,7 +411,7 @@ async function main() {
         // At the last step, so that the pixels panned over are the whole triangle.
         await focusCanvas(page);
         await page.keyboard.press('End');
-        await page.waitForFunction(() => !/[#&]step=0(&|$)/.test(location.hash), null, { timeout: KEY_TIMEOUT_MS });
+        await page.waitForFunction(() => !/[#&]at=1(&|$)/.test(location.hash), null, { timeout: KEY_TIMEOUT_MS });
         await page.mouse.move(300, 400);
         for (let k = 0; k < 8; k++) {
           await page.mouse.wheel(0, -100);
@@ -484,7 +486,7 @@ async function main() {
         await check('compare: End keeps vs=circle in the link and reaches the last position', async () => {
           await focusCanvas(page);
           await page.keyboard.press('End');
-          await page.waitForFunction(() => !/[#&]step=0(&|$)/.test(location.hash), null, { timeout: KEY_TIMEOUT_MS });
+          await page.waitForFunction(() => !/[#&]at=1(&|$)/.test(location.hash), null, { timeout: KEY_TIMEOUT_MS });
           const h = await page.evaluate(() => location.hash);
           return (/[#&]vs=circle(&|$)/.test(h) && /[#&]vs\.listing=corrected(&|$)/.test(h)) || h;
         });
@@ -503,7 +505,7 @@ async function main() {
       const page = await context.newPage();
       const problems = watch(page, id);
       await page.goto(`${base}/#lesson=${id}`, { waitUntil: 'load' });
-      const ready = await check(`${id}: app starts (init done, canvas sized, hash has step=)`, () => waitReady(page, problems));
+      const ready = await check(`${id}: app starts (init done, canvas sized, hash has at=)`, () => waitReady(page, problems));
       if (ready) {
         await check(`${id}: hash says lesson=${id}`, async () => {
           const l = await hashParam(page, 'lesson');
@@ -512,7 +514,7 @@ async function main() {
         await page.locator('#pixelstep_canvas').focus();
         await page.keyboard.press('End');
         await check(`${id}: End reaches a later step`, async () => {
-          await page.waitForFunction(() => /[#&]step=[1-9]/.test(location.hash), null, { timeout: KEY_TIMEOUT_MS });
+          await page.waitForFunction(() => /[#&]at=([2-9]|[1-9][0-9])/.test(location.hash), null, { timeout: KEY_TIMEOUT_MS });
           return true;
         });
         if (PICKS.includes(id)) {

@@ -10,7 +10,7 @@ it draws the app.
 
 Serves dist/ itself on 127.0.0.1 (a free port). For every lesson it opens `#lesson=<id>`, waits
 for the app's ready signals (those of e2e.mjs), checks that the canvas is drawn (a screenshot
-with many colours), steps with Right and Left and checks the link's step= follows, and checks
+with many colours), steps with Right and Left and checks the link's at= follows, and checks
 that nothing was logged as an error (the page's console reaches geckodriver's log through
 `devtools.console.stdout.content`; uncaught errors also come through WebDriver BiDi).
 Then Your code: a student's script from a link runs in the script worker and its verdict comes
@@ -300,10 +300,10 @@ def wait_for(fn, timeout, every=0.1, what="condition"):
 
 READY_JS = """
 const c = document.getElementById('pixelstep_canvas');
-return location.hash.includes('step=') && !document.getElementById('pixelstep_status') &&
+return /[#&]at=/.test(location.hash) && !document.getElementById('pixelstep_status') &&
   c !== null && !(c.width === 300 && c.height === 150);
 """
-STEP_JS = "const s = new URLSearchParams(location.hash.slice(1)).get('step'); return s === null ? null : Number(s);"
+STEP_JS = "const s = new URLSearchParams(location.hash.slice(1)).get('at'); return s === null ? null : Number(s) - 1;"
 PARAM_JS = "return new URLSearchParams(location.hash.slice(1)).get(arguments[0]);"
 STATUS_JS = "const s = document.getElementById('pixelstep_status'); return s ? s.innerText : null;"
 
@@ -385,7 +385,7 @@ def tour_lesson(driver, base, lesson, first, log, events):
         print(f"  firefox: {lesson} ready after {time.monotonic() - t0:.1f} s", flush=True)
         return None
 
-    if not check(f"{lesson}: app starts (status gone, canvas sized, hash has step=)", ready):
+    if not check(f"{lesson}: app starts (status gone, canvas sized, hash has at=)", ready):
         path = SHOTS / f"firefox-{lesson}-failed.png"
         driver.save_screenshot(str(path))
         print(f"  firefox: screenshot of the failure in {path}", flush=True)

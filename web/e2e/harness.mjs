@@ -49,14 +49,14 @@ export const MIME = {
 
 // ---- the app ---------------------------------------------------------------------------------
 /**
- * True in the page once the app has started: its link written (with `step=`), the loading text
+ * True in the page once the app has started: its link written (with `at=`, the step), the loading text
  * gone and the canvas sized for a first frame. For `page.waitForFunction` (it runs in the page,
  * so it uses nothing from here).
  */
 export const appStarted = () => {
   const c = document.getElementById('pixelstep_canvas');
   return (
-    location.hash.includes('step=') &&
+    /[#&]at=/.test(location.hash) &&
     !document.getElementById('pixelstep_status') &&
     c !== null &&
     !(c.width === 300 && c.height === 150)
@@ -70,7 +70,7 @@ export const firstFrame = (page) =>
   page.evaluate(
     (timeout) =>
       new Promise((resolve) => {
-        const done = () => location.hash.includes('step=') && !document.getElementById('pixelstep_status');
+        const done = () => /[#&]at=/.test(location.hash) && !document.getElementById('pixelstep_status');
         const poll = () =>
           done() ? resolve(performance.now()) : performance.now() > timeout ? resolve(null) : requestAnimationFrame(poll);
         poll();
@@ -95,7 +95,7 @@ export async function waitReady(target, problems = null) {
 export const inputsOf = (target) =>
   target.evaluate(() => {
     const q = new URLSearchParams(location.hash.slice(1));
-    q.delete('step');
+    q.delete('at');
     return q.toString();
   });
 
@@ -104,7 +104,7 @@ export const inputsChange = (target, before, timeout) =>
   target.waitForFunction(
     (b) => {
       const q = new URLSearchParams(location.hash.slice(1));
-      q.delete('step');
+      q.delete('at');
       return q.toString() !== b;
     },
     before,

@@ -207,7 +207,7 @@ async function main() {
         const page = await context.newPage();
         const seen = watch(page, 'WebGL on');
         await page.goto(`${base}/#lesson=circle&step=3`, { waitUntil: 'load' });
-        await check('WebGL on: the app starts (status gone, canvas sized, hash has step=)', async () => { await waitReady(page); });
+        await check('WebGL on: the app starts (status gone, canvas sized, hash has at=)', async () => { await waitReady(page); });
         ok('WebGL on: the wasm was requested', wasmAsked(seen), seen.requests.join(' '));
         ok('WebGL on: no uncaught page errors', seen.pageErrors.length === 0, seen.pageErrors.join(' | '));
         ok('WebGL on: no console errors', seen.consoleErrors.length === 0, seen.consoleErrors.join(' | '));

@@ -159,7 +159,9 @@ async function settle(target, tries = 15) {
   for (let i = 0; i < tries; i++) {
     await frames(target, 1);
     cur = await snapshot(target);
-    const hashStep = new URLSearchParams(cur.hash.slice(1)).get('step');
+    // The link counts from 1 (`at=`), the layout from 0.
+    const at = new URLSearchParams(cur.hash.slice(1)).get('at');
+    const hashStep = at === null ? null : String(Number(at) - 1);
     const agrees = !cur.layout || cur.layout.unparsed || String(cur.layout.step) === hashStep;
     if (prev && agrees && JSON.stringify(cur) === JSON.stringify(prev)) return cur;
     prev = cur;
@@ -177,7 +179,7 @@ async function openLesson(target, id, extra, problems) {
     target.waitForFunction(
       (lesson) => {
         const q = new URLSearchParams(location.hash.slice(1));
-        return q.get('lesson') === lesson && q.has('step');
+        return q.get('lesson') === lesson && q.has('at');
       },
       id,
       { timeout: OPEN_TIMEOUT_MS, polling: 50 },
@@ -344,12 +346,12 @@ async function touchTests(page, context, size, problems, formsBySize) {
 
   await check(`${tag}: a tap on Next advances the step by exactly 1`, async () => {
     const before = snap.layout?.step;
-    const hashBefore = Number(await hashParam(page, 'step'));
+    const hashBefore = Number(await hashParam(page, 'at'));
     const c = await tap(snap, 'Next');
-    await page.waitForFunction((b) => Number(new URLSearchParams(location.hash.slice(1)).get('step')) !== b, hashBefore, { timeout: KEY_TIMEOUT_MS });
+    await page.waitForFunction((b) => Number(new URLSearchParams(location.hash.slice(1)).get('at')) !== b, hashBefore, { timeout: KEY_TIMEOUT_MS });
     await page.waitForTimeout(300);
     snap = await settle(page);
-    const hashAfter = Number(await hashParam(page, 'step'));
+    const hashAfter = Number(await hashParam(page, 'at'));
     const after = snap.layout?.step;
     return (after === before + 1 && hashAfter === hashBefore + 1) || `"${c.name}": layout step ${before} -> ${after}, hash step ${hashBefore} -> ${hashAfter}`;
   });
@@ -357,7 +359,7 @@ async function touchTests(page, context, size, problems, formsBySize) {
   await check(`${tag}: a second tap on Next advances it again`, async () => {
     const before = snap.layout?.step;
     await tap(snap, 'Next');
-    await page.waitForFunction((b) => Number(new URLSearchParams(location.hash.slice(1)).get('step')) === b + 1, before, { timeout: KEY_TIMEOUT_MS });
+    await page.waitForFunction((b) => Number(new URLSearchParams(location.hash.slice(1)).get('at')) === b + 2, before, { timeout: KEY_TIMEOUT_MS });
     snap = await settle(page);
     return snap.layout?.step === before + 1 || `layout step ${before} -> ${snap.layout?.step}`;
   });
@@ -399,7 +401,7 @@ async function touchTests(page, context, size, problems, formsBySize) {
 
   if (size.rotate) {
     // Turned sideways and back: the re-layout keeps the step, the inputs and the zoom.
-    const state = async () => ({ step: snap.layout?.step, hashStep: await hashParam(page, 'step'), inputs: await inputsOf(page), zoom: snap.layout?.zoom });
+    const state = async () => ({ step: snap.layout?.step, hashStep: await hashParam(page, 'at'), inputs: await inputsOf(page), zoom: snap.layout?.zoom });
     const before = await state();
     for (const [w, h, name] of [[size.h, size.w, 'sideways'], [size.w, size.h, 'upright again']]) {
       await check(`${tag}: turned ${name} (${w} x ${h}) it keeps the step, the inputs and the zoom; the form follows`, async () => {

@@ -84,7 +84,7 @@ async function measure(browser, base, id, extra, rows, label) {
     if (extra.includes('width=') && !(await page.evaluate(() => /[#&]width=512(&|$)/.test(location.hash)))) return;
     await page.locator('#pixelstep_canvas').focus();
     await page.keyboard.press('End');
-    await page.waitForFunction(() => !/[#&]step=0(&|$)/.test(location.hash), null, { timeout: KEY_TIMEOUT_MS }).catch(() => {});
+    await page.waitForFunction(() => !/[#&]at=1(&|$)/.test(location.hash), null, { timeout: KEY_TIMEOUT_MS }).catch(() => {});
     const row = { label, first };
     await check(`${label}: a drag of its first handle moves an input; its frames are measured`, async () => {
       const before = await inputsOf(page);
