@@ -346,6 +346,20 @@ pub fn place(
     out
 }
 
+/// The side a handle's name is tried first on (painter's coordinates, y down): right below
+/// it, or, for a handle whose name must keep off a point (`away`), on the side away from it.
+pub fn handle_side(at: [f64; 2], away: Option<[f64; 2]>) -> Side {
+    match away {
+        None => Side::RightBelow,
+        Some(a) => match (a[0] > at[0], a[1] > at[1]) {
+            (true, true) => Side::LeftAbove,
+            (true, false) => Side::LeftBelow,
+            (false, true) => Side::RightAbove,
+            (false, false) => Side::RightBelow,
+        },
+    }
+}
+
 /// Room between a label's text and the edge of its backing, x and y, in the painter's units.
 pub const PADDING: [f64; 2] = [2.0, 1.0];
 
@@ -441,8 +455,8 @@ pub fn dot_box(mark: &Mark, screen: impl Fn([f64; 2]) -> [f64; 2], scale: f64) -
     }
 }
 
-/// The label `mark` carries, if it has one and it is shown, and a point's dot (an obstacle to
-/// every label), for either painter: `screen` maps device coordinates to the painter's,
+/// The label `mark` carries, if it has one and it is shown, and what no label may cover (a
+/// point's dot; an outlined pixel and the half cell around it), for either painter: `screen` maps device coordinates to the painter's,
 /// `shown` says whether a painter's point is on what is shown of the grid, `dot` is a point
 /// mark's radius there, and `side` is the side of an arrow its label is tried first on.
 pub fn mark_label<'a>(
@@ -531,6 +545,22 @@ pub fn mark_label<'a>(
                 ..label(text, TEXT_SIZE, Tone::Ink, anchor, First::Right)
             };
             (Some(text), None)
+        }
+        // The pixel the step works on, and half a cell around it (where its short arrows start: a
+        // fragment's n, l and r): no label may sit on it.
+        Mark::PixelOutline { x, y } => {
+            let (x, y) = (x as f64, y as f64);
+            let [a, b] = [screen([x - 1.0, y - 1.0]), screen([x + 1.0, y + 1.0])];
+            let area = Bbox {
+                x0: a[0].min(b[0]),
+                y0: a[1].min(b[1]),
+                x1: a[0].max(b[0]),
+                y1: a[1].max(b[1]),
+            };
+            (
+                None,
+                (area.finite() && shown(area.centre())).then_some(area),
+            )
         }
         _ => (None, None),
     }

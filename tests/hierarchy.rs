@@ -647,14 +647,22 @@ fn the_sah_step_lists_every_cut_s_cost_and_takes_the_least() {
 
 #[test]
 fn the_tree_s_numbers_sit_beside_their_own_dots_or_are_left_out() {
-    use pixelstep::export::label_boxes;
     // The figure's boxes at a phone's cell size and a projector's: a node's number is drawn
     // exactly where its tag asks (right of its dot), covering no dot, or not at all; it is
-    // never moved off to where it would seem to name a neighbour.
-    let l = lesson(&[]);
+    // never moved off to where it would seem to name a neighbour. A node the step or its
+    // variables name is numbered at every size: a label, moved off with a leader line only
+    // where its place is taken.
+    for structure in ["bvh", "kd"] {
+        let l = lesson(&[("structure", structure.to_owned())]);
+        tree_numbers(l.as_ref(), structure);
+    }
+}
+
+fn tree_numbers(l: &dyn Lesson, structure: &str) {
+    use pixelstep::export::label_boxes;
     let trace = l.trace();
     for cell in [8.0, 40.0] {
-        let (mut asked, mut drawn) = (0, 0);
+        let (mut asked, mut drawn, mut named_seen) = (0, 0, 0);
         let mut origin: Option<[f64; 2]> = None;
         for k in (0..trace.len()).step_by(3) {
             let marks = l.marks(&trace.steps[k]);
@@ -672,13 +680,33 @@ fn the_tree_s_numbers_sit_beside_their_own_dots_or_are_left_out() {
                     _ => None,
                 })
                 .collect();
+            let named: Vec<String> = marks
+                .iter()
+                .filter_map(|m| match m {
+                    Mark::Label { text, .. } if text.chars().all(|c| c.is_ascii_digit()) => {
+                        Some(text.to_string())
+                    }
+                    _ => None,
+                })
+                .collect();
             asked += tags.len();
-            let boxes = label_boxes(l.as_ref(), &trace, k, cell);
-            let numbers = boxes
+            named_seen += named.len();
+            let boxes = label_boxes(l, &trace, k, cell);
+            let numbers: Vec<&(String, pixelstep::labels::Bbox)> = boxes
                 .labels
                 .iter()
-                .filter(|(t, _)| t.chars().all(|c| c.is_ascii_digit()));
+                .filter(|(t, _)| t.chars().all(|c| c.is_ascii_digit()))
+                .collect();
+            for n in &named {
+                assert!(
+                    numbers.iter().any(|(t, _)| t == n),
+                    "{structure} cell {cell} step {k}: node {n} is named but not numbered"
+                );
+            }
             for (text, b) in numbers {
+                if named.contains(text) {
+                    continue;
+                }
                 drawn += 1;
                 let (at, _) = tags
                     .iter()
@@ -688,6 +716,7 @@ fn the_tree_s_numbers_sit_beside_their_own_dots_or_are_left_out() {
                 // at its tag's point and is centred on it vertically.
                 let o = [b.x0 - at[0] * cell, 0.5 * (b.y0 + b.y1) + at[1] * cell];
                 let o0 = *origin.get_or_insert(o);
+                let b = *b;
                 assert!(
                     (o[0] - o0[0]).abs() < 1e-6 && (o[1] - o0[1]).abs() < 1e-6,
                     "cell {cell} step {k}: number {text} at {b:?} moved from its tag {at:?}"
@@ -704,7 +733,15 @@ fn the_tree_s_numbers_sit_beside_their_own_dots_or_are_left_out() {
                 }
             }
         }
-        println!("cell {cell}: {drawn} of {asked} numbers drawn");
+        println!(
+            "{structure} cell {cell}: {named_seen} named numbers, all drawn; {drawn} of {asked} \
+             others"
+        );
+        assert!(named_seen > 50, "{structure}: {named_seen}");
+        if structure == "kd" {
+            // Too many cells to number them all: only the named ones are.
+            continue;
+        }
         assert!(asked > 100, "{asked}");
         if cell < 10.0 {
             // Crowded: some are left out.

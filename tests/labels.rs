@@ -1,6 +1,8 @@
-//! Labels never cover each other, a handle or an axis number, and are never cut by the figure's
-//! edge: for every lesson, at its first and last step, on its defaults and after random drags
-//! (`practise`), with the boxes the figure export places (its own text metrics).
+//! Labels never cover each other, a handle, an axis number or the step's pixel (and the half
+//! cell around it, where its arrows start), and are never cut by the figure's edge: for every
+//! lesson, at its first and last step, on its defaults and after random drags (`practise`), with
+//! the boxes the figure export places (its own text metrics); and at the steps the review found
+//! a label on what the step draws, at a phone's, a desktop's and a projector's cell sizes.
 
 use pixelstep::export::{label_boxes, LabelBoxes};
 use pixelstep::labels::Bbox;
@@ -43,6 +45,13 @@ fn problems(what: &str, boxes: &LabelBoxes) -> Vec<String> {
             if overlap(b, c) {
                 out.push(format!(
                     "{what}: \"{text}\" {b:?} covers handle {name} {c:?}"
+                ));
+            }
+        }
+        for c in &boxes.kept_clear {
+            if overlap(b, c) {
+                out.push(format!(
+                    "{what}: \"{text}\" {b:?} covers the step's pixel {c:?}"
                 ));
             }
         }
@@ -195,4 +204,38 @@ fn the_svg_draws_each_label_once_with_a_halo() {
         "{} vs {xy:?}",
         hits[0]
     );
+}
+
+#[test]
+fn the_labels_the_review_found_on_the_subject_keep_off_it() {
+    // gouraud-phong step 585: "light (right)" lay on the fragment and its n, l, r arrows;
+    // sampling's first steps: the chosen pixel's rays; lighting: "light" on the highlight.
+    let mut found = Vec::new();
+    for (id, set, steps) in [
+        ("gouraud-phong", &[][..], &[584_usize, 583][..]),
+        ("sampling", &[("method", "super")][..], &[0, 4][..]),
+        ("lighting", &[][..], &[0, 12][..]),
+        ("implicit-curve", &[][..], &[29, 362][..]),
+    ] {
+        let mut lesson = lessons::by_id(id).expect("registered");
+        for (k, v) in set {
+            lesson.set_param(k, v).expect("valid");
+        }
+        let trace = lesson.trace();
+        for &step in steps {
+            for cell in [8.0, 24.0, 40.0] {
+                let boxes = label_boxes(lesson.as_ref(), &trace, step, cell);
+                assert!(
+                    !boxes.kept_clear.is_empty() || id == "implicit-curve",
+                    "{id} step {}: no step pixel",
+                    step + 1
+                );
+                found.extend(problems(
+                    &format!("{id} step {} cell {cell}", step + 1),
+                    &boxes,
+                ));
+            }
+        }
+    }
+    assert_no_problems(&found);
 }

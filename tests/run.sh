@@ -8,8 +8,8 @@
 # headless Chromium, students' code (Your code) in headless Chromium, stepping like a debugger in
 # headless Chromium, the page without WebGL (headless Chromium with WebGL off), the screen
 # matrix (headless Chromium), a tour of every lesson in Firefox ESR under Xvfb (WebDriver), and
-# the speed figures: each lesson's drag, step and first frame (headless Chromium), and the web
-# budgets (printed, not pass/fail on time).
+# the web budgets (printed, not pass/fail on time). The speed figures (each lesson's drag, step
+# and first frame) are their own command, `bash web/speed.sh`: figures, not checks.
 #
 #   bash tests/run.sh
 set -euo pipefail
@@ -60,9 +60,6 @@ node web/e2e/screens.mjs
 
 phase "Firefox tour (Firefox ESR under Xvfb, WebDriver)"
 xvfb-run -a -s "-screen 0 1400x900x24" web/e2e/.venv/bin/python web/e2e/firefox.py
-
-phase "interactive speed: each lesson's drag, step and first frame (headless Chromium; figures, not pass/fail on time)"
-node web/e2e/speed.mjs
 
 phase "web budgets (figures, not pass/fail on time)"
 SKIP_BUILD=1 bash web/budgets.sh

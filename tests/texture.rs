@@ -364,16 +364,8 @@ fn the_panel_outlines_the_texels_read_at_the_level_it_shows() {
                 labels.iter().any(|t| t.starts_with(&title)),
                 "{filter}: {labels:?}"
             );
-            if reads.len() == 2 {
-                let other = if std::ptr::eq(shown, &reads[0]) {
-                    &reads[1]
-                } else {
-                    &reads[0]
-                };
-                let o = 16 >> other.level;
-                let named = format!("also level {} ({o}×{o}), weight", other.level);
-                assert!(labels.iter().any(|t| t.starts_with(&named)), "{labels:?}");
-            }
+            // (The other level's weight is in the variables, not on the canvas: a second label
+            // had no room above the panel on a projector.)
             // One outline per texel read, 2ᵏ cells a side, where the texel is in the panel
             // (its lower-left cell at (33, 3)).
             let mut outlines: Vec<(i64, i64)> = marks

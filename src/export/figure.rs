@@ -182,12 +182,23 @@ pub(super) fn paint(lesson: &dyn Lesson, trace: &Trace, l: &Layout, p: &mut dyn 
             continue;
         }
         let (x, y) = f.at(handle.at);
-        p.circle(
-            (x, y),
-            radius,
-            Some(rgb8(handle.rgb)),
-            Some(Pen::solid(ink::INK, 2.0)),
-        );
+        if handle.hollow {
+            // A ring in its colour, ink either side: what is inside the pixel shows.
+            p.circle((x, y), radius, None, Some(Pen::solid(ink::INK, 5.0)));
+            p.circle(
+                (x, y),
+                radius,
+                None,
+                Some(Pen::solid(rgb8(handle.rgb), 3.0)),
+            );
+        } else {
+            p.circle(
+                (x, y),
+                radius,
+                Some(rgb8(handle.rgb)),
+                Some(Pen::solid(ink::INK, 2.0)),
+            );
+        }
     }
     // Every label over everything else, each on a backing (or halo) so that it reads on any
     // pixel's colour.
@@ -285,7 +296,9 @@ pub(super) fn point_radius(cell: f64) -> f64 {
     (cell * 0.14).clamp(4.0, 8.0)
 }
 
-fn pen_of(role: Role, wide: f64) -> Pen {
+/// The pen of a line of `role`; the focus is three times `wide` but at most a third of a cell
+/// (`cell`), as on the canvas.
+fn pen_of(role: Role, wide: f64, cell: f64) -> Pen {
     let (rgb, dash) = match role {
         Role::Extension => (ink::DOT, Some([6.0, 5.0])),
         Role::Boundary => (ink::BOUNDARY, Some([5.0, 4.0])),
@@ -297,7 +310,7 @@ fn pen_of(role: Role, wide: f64) -> Pen {
     let width = match role {
         Role::Extension => 1.0,
         Role::Boundary => 2.0,
-        Role::Focus => wide * 3.0,
+        Role::Focus => (wide * 3.0).min((cell / 3.0).max(1.5)),
         _ => wide,
     };
     Pen {
@@ -312,7 +325,7 @@ fn draw_mark(p: &mut dyn Painter, f: &Frame, wide: f64, mark: &Mark) {
     match *mark {
         Mark::Segment { from, to, role } => {
             if finite(from) && finite(to) {
-                p.segments(&[[f.at(from), f.at(to)]], pen_of(role, wide));
+                p.segments(&[[f.at(from), f.at(to)]], pen_of(role, wide, f.cell));
             }
         }
         Mark::Arrow { from, to, role, .. } => {
@@ -365,7 +378,7 @@ fn draw_mark(p: &mut dyn Painter, f: &Frame, wide: f64, mark: &Mark) {
                 .filter(|w| finite(w[0]) && finite(w[1]))
                 .map(|w| [f.at(w[0]), f.at(w[1])])
                 .collect();
-            p.segments(&segments, pen_of(role, wide));
+            p.segments(&segments, pen_of(role, wide, f.cell));
         }
         Mark::Circle {
             center,

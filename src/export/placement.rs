@@ -8,7 +8,7 @@ use super::figure::{layout, Layout, AXIS_SIZE, PAD};
 use super::fonts::{label_ascent, text_metrics, text_width};
 use super::painter::{ink, Anchor, Painter, Pen, Rgb};
 use crate::labels::{
-    dot_box, finite, leader, mark_label, place, ArrowSide, Bbox, Label, Side, Tone,
+    dot_box, finite, handle_side, leader, mark_label, place, ArrowSide, Bbox, Label, Tone,
 };
 use crate::labels::{NAME_SIZE, PADDING};
 use crate::lessons::{Lesson, Mark};
@@ -52,6 +52,8 @@ pub(super) struct Placed {
     labels: Vec<PlacedLabel>,
     handles: Vec<(String, Bbox)>,
     axes: Vec<(String, Bbox)>,
+    /// The step's pixel and the half cell around it (see [`crate::labels::mark_label`]).
+    kept_clear: Vec<Bbox>,
     bounds: Bbox,
 }
 
@@ -112,8 +114,9 @@ pub(super) fn place_labels(
         obstacles.push(circle);
         if !h.name.is_empty() && bounds.contains(c) {
             let size = label_size(h.name, NAME_SIZE);
+            let side = handle_side(c, h.away_from.map(|a| pt(f.at(a))));
             labels.push((
-                Label::beside(circle, size, 2.0, Side::RightBelow),
+                Label::beside(circle, size, 2.0, side),
                 h.name.to_owned(),
                 NAME_SIZE,
                 ink::INK,
@@ -136,12 +139,16 @@ pub(super) fn place_labels(
             ));
         }
     }
-    // The marks' labels, and the points' dots as obstacles.
+    // The marks' labels, and the points' dots and the step's pixel as obstacles.
+    let mut kept_clear = Vec::new();
     for mark in marks {
         let screen = |p| pt(f.at(p));
         let shown = |p| clip.contains(p);
         let (label, dot) = mark_label(mark, screen, shown, point_radius(cell), ArrowSide::Right);
         obstacles.extend(dot);
+        if matches!(mark, Mark::PixelOutline { .. }) {
+            kept_clear.extend(dot);
+        }
         dots.extend(dot_box(mark, screen, cell));
         if let Some(m) = label {
             let size = label_size(m.text, m.size);
@@ -167,6 +174,7 @@ pub(super) fn place_labels(
             .collect(),
         handles: handle_boxes,
         axes,
+        kept_clear,
         bounds,
     }
 }
@@ -204,6 +212,9 @@ pub struct LabelBoxes {
     pub handles: Vec<(String, Bbox)>,
     /// Each axis number and its box.
     pub axes: Vec<(String, Bbox)>,
+    /// What no label may cover besides: each outlined pixel (the step's) and the half cell
+    /// around it, where its arrows start.
+    pub kept_clear: Vec<Bbox>,
     /// Where labels may go: the figure above its caption.
     pub bounds: Bbox,
 }
@@ -232,6 +243,7 @@ pub fn label_boxes(lesson: &dyn Lesson, trace: &Trace, step: usize, cell: f64) -
             .collect(),
         handles: placed.handles,
         axes: placed.axes,
+        kept_clear: placed.kept_clear,
         bounds: placed.bounds,
     }
 }

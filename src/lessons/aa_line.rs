@@ -38,7 +38,7 @@ pub const LISTING: [ListingLine; 20] = join(
         ),
         line(16, 1, "lo ⇐ max(q_i − ½, p1_i);  hi ⇐ min(q_i + ½, p2_i)"),
         line(17, 1, "pieces ⇐ [lo, hi), cut at q_i + offset if inside"),
-        line(18, 1, "per piece: ⌊y⌋ gets len·(1 − f), ⌊y⌋ + 1 gets len·f"),
+        line(18, 1, "per piece: ⌊y⌋ gets len·(1 − f), ⌊y⌋ + 1 gets len·f").says(&["coverage"]),
         line(19, 1, "plotPixel(each row, q colour, alpha = coverage)").writes(),
         line(20, 1, "q ⇐ q + dp"),
     ],

@@ -260,6 +260,9 @@ impl Lesson for GouraudPhong {
                 name,
                 at: [c[0] + r * self.light[0], c[1] + r * self.light[1]],
                 rgb: [0.941, 0.894, 0.259],
+                hollow: false,
+                // (Its name away from the centre: the highlight lies between them.)
+                away_from: Some(*c),
             })
             .collect()
     }
@@ -314,17 +317,35 @@ impl Lesson for GouraudPhong {
             _ => None,
         };
         for (which, name) in [(0, "Gouraud"), (1, "Phong")] {
-            for (t, tri) in self.mesh(which).iter().enumerate() {
-                let pts: Vec<[f64; 2]> = [0, 1, 2, 0].iter().map(|&k| tri[k].at).collect();
-                let current = shading == Some(name) && triangle == Some(t);
-                marks.push(Mark::Polyline {
-                    points: pts,
-                    role: if current {
-                        Role::Focus
-                    } else {
-                        Role::Extension
-                    },
-                });
+            // Each edge of the mesh once, dashed (drawn once per triangle, a shared edge's two
+            // dash patterns filled each other in, and edges read solid or dashed at random);
+            // the current triangle thick over them.
+            let mesh = self.mesh(which);
+            let mut edges: Vec<([f64; 2], [f64; 2])> = Vec::new();
+            for tri in &mesh {
+                for k in 0..3 {
+                    let (a, b) = (tri[k].at, tri[(k + 1) % 3].at);
+                    if !edges
+                        .iter()
+                        .any(|&(p, q)| (p, q) == (a, b) || (p, q) == (b, a))
+                    {
+                        edges.push((a, b));
+                    }
+                }
+            }
+            marks.extend(
+                edges
+                    .into_iter()
+                    .map(|(a, b)| Mark::segment(a, b, Role::Extension)),
+            );
+            for (t, tri) in mesh.iter().enumerate() {
+                if shading == Some(name) && triangle == Some(t) {
+                    let points = [0, 1, 2, 0].iter().map(|&k| tri[k].at).collect();
+                    marks.push(Mark::Polyline {
+                        points,
+                        role: Role::Focus,
+                    });
+                }
             }
             let c = centres[which];
             marks.push(Mark::label([c[0] - 2.0, c[1] + r + 0.7], name.into()));

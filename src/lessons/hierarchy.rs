@@ -879,9 +879,11 @@ impl Lesson for Hierarchy {
                 }
             }
         }
-        // Every node numbered when there is room; else only those the variables name. Each
-        // number is a tag, drawn only where it fits beside its dot (on a phone many do not):
-        // the step's node first, then the near and far child, the stack, the skipped, the rest.
+        // Every node numbered when there is room; else only those the variables name. A node
+        // the step or its variables name (the step's node, the near and far child, the stack,
+        // the skipped, the visited, in that order) is always numbered, moved off with a
+        // leader line where its place is taken; any other number is a tag, drawn only where it
+        // fits beside its dot (on a phone many do not).
         let numbered = built.roomy;
         let near_far = [int(step, "near"), int(step, "far")];
         let mut tags: Vec<(u8, usize, [f64; 2])> = Vec::new();
@@ -900,9 +902,10 @@ impl Lesson for Hierarchy {
                 (NOT_REACHED, 0.26)
             };
             marks.push(Mark::Dot { at: p, radius, rgb });
+            // A cross, without the word: beside a crowd of numbers, "skipped" read as naming
+            // the neighbour's (the sentence and the variables say which node it is).
             if skipped.contains(&n) {
-                let word = if Some(n) == node { "skipped" } else { "" };
-                marks.push(Mark::point(p, word, Role::Boundary));
+                marks.push(Mark::point(p, "", Role::Boundary));
             }
             let rank = if Some(n) == node {
                 0
@@ -912,10 +915,12 @@ impl Lesson for Hierarchy {
                 2
             } else if skipped.contains(&n) {
                 3
-            } else {
+            } else if visited.contains(&n) {
                 4
+            } else {
+                5
             };
-            if numbered || rank < 4 {
+            if numbered || rank < 5 {
                 tags.push((rank, n, [p[0] + radius + 0.05, p[1] + 0.15]));
             }
         }
@@ -935,10 +940,13 @@ impl Lesson for Hierarchy {
         }
         // (Last, so that no caption gives way to a number.)
         tags.sort_by_key(|&(rank, n, _)| (rank, n));
-        marks.extend(
-            tags.into_iter()
-                .map(|(_, n, at)| Mark::tag(at, n.to_string().into())),
-        );
+        marks.extend(tags.into_iter().map(|(rank, n, at)| {
+            if rank < 5 {
+                Mark::label(at, n.to_string().into())
+            } else {
+                Mark::tag(at, n.to_string().into())
+            }
+        }));
         marks
     }
     fn question(&self, trace: &Trace, k: usize) -> Option<Question> {

@@ -264,10 +264,11 @@ impl Lesson for ImplicitCurve {
         let orange = [0.902, 0.624, 0.0];
         let mut h = vec![Handle::new("centre", [cx, cy], grey)];
         match self.curve {
-            "circle" | "squircle" => h.push(Handle::new("r", [cx + self.r as f64, cy], orange)),
+            // The size handles sit on the curve's pixels: rings, so that those show.
+            "circle" | "squircle" => h.push(Handle::ring("r", [cx + self.r as f64, cy], orange)),
             "cassini" => {
                 let reach = (self.a as f64).hypot(self.c as f64);
-                h.push(Handle::new("a", [cx + reach, cy], orange));
+                h.push(Handle::ring("a", [cx + reach, cy], orange));
                 h.push(Handle::new(
                     "focus (c, 0)",
                     [cx + self.c as f64, cy],
@@ -275,8 +276,8 @@ impl Lesson for ImplicitCurve {
                 ));
             }
             _ => {
-                h.push(Handle::new("a", [cx + self.a as f64, cy], orange));
-                h.push(Handle::new("b", [cx, cy + self.b as f64], orange));
+                h.push(Handle::ring("a", [cx + self.a as f64, cy], orange));
+                h.push(Handle::ring("b", [cx, cy + self.b as f64], orange));
             }
         }
         h

@@ -393,6 +393,8 @@ impl Lesson for InverseMapping {
                 name,
                 at: [c.x, c.y],
                 rgb,
+                hollow: false,
+                away_from: None,
             })
             .collect();
         h.push(Handle::new(

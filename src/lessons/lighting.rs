@@ -540,12 +540,17 @@ impl Lesson for Lighting {
     fn handles(&self) -> Vec<Handle> {
         let (c, r) = self.sphere();
         vec![
-            Handle::new(
-                "light",
-                [c[0] + r * self.light[0], c[1] + r * self.light[1]],
-                [0.941, 0.894, 0.259],
-            ),
-            Handle::new(
+            Handle {
+                // (Its name away from the centre: the highlight lies between them.)
+                away_from: Some(c),
+                ..Handle::new(
+                    "light",
+                    [c[0] + r * self.light[0], c[1] + r * self.light[1]],
+                    [0.941, 0.894, 0.259],
+                )
+            },
+            // A ring: the chosen pixel's own colour shows through it.
+            Handle::ring(
                 "pixel",
                 [self.pixel.0 as f64, self.pixel.1 as f64],
                 [0.8, 0.475, 0.655],
@@ -622,7 +627,8 @@ impl Lesson for Lighting {
         marks.push(Mark::label([x0 - 1.2, y0 + (y1 - y0) / top], "1".into()));
         marks.push(Mark::label(
             [x0, y1 + 1.0],
-            format!("terms along row {} (left rim → right rim)", self.pixel.1).into(),
+            // (Short: on a phone a longer title ran across the sphere; the notes say rim to rim.)
+            format!("terms along row {}", self.pixel.1).into(),
         ));
         if half > 0.0 {
             let mut curves: [Vec<[f64; 2]>; 4] = Default::default();

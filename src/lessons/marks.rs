@@ -159,18 +159,39 @@ pub struct Handle {
     pub at: [f64; 2],
     /// Its colour (an end point's colour), each channel in `[0, 1]`.
     pub rgb: [f64; 3],
+    /// Drawn as a ring, not a disc: a chosen pixel's handle, which must not hide what the step
+    /// draws inside the pixel (its jittered rays).
+    pub hollow: bool,
+    /// A point (device coordinates) its name is placed away from, where right below the
+    /// handle would sit on what it points at (the light's name on the highlight).
+    pub away_from: Option<[f64; 2]>,
 }
 
 impl Handle {
     /// The handle `name` at `at`, drawn in `rgb`.
     pub const fn new(name: &'static str, at: [f64; 2], rgb: [f64; 3]) -> Self {
-        Self { name, at, rgb }
+        Self {
+            name,
+            at,
+            rgb,
+            hollow: false,
+            away_from: None,
+        }
+    }
+
+    /// The handle `name` at `at`, drawn as a ring in `rgb`: for a handle on pixels the lesson
+    /// writes or draws in (a chosen pixel, a point on the curve).
+    pub const fn ring(name: &'static str, at: [f64; 2], rgb: [f64; 3]) -> Self {
+        Self {
+            hollow: true,
+            ..Self::new(name, at, rgb)
+        }
     }
 }
 
 /// The handle of a lesson's chosen pixel (the one whose rays or estimate are stepped first).
 pub fn pixel_handle(pixel: (i64, i64)) -> Handle {
-    Handle::new(
+    Handle::ring(
         "pixel",
         [pixel.0 as f64, pixel.1 as f64],
         [0.941, 0.894, 0.259],

@@ -722,17 +722,17 @@ pub fn describe_step<'a>(
     let mut out = line_head(text_of, k, len, step);
     // What this step changed comes first (q moving, P updated), then the rest in order.
     let changed = crate::trace::changed(prev, step);
+    // (A table is said only where the line says it is its result, and then only a table of
+    // two columns, row by row: line 18's coverage of each row.)
     let mut order: Vec<&crate::trace::Var> = step
         .vars
         .iter()
-        .filter(|(_, v)| {
-            !matches!(
-                v,
-                crate::trace::Value::Table { .. }
-                    | crate::trace::Value::Tie(_)
-                    | crate::trace::Value::Decided(_)
-                    | crate::trace::Value::Clamped(_)
-            )
+        .filter(|(name, v)| match v {
+            crate::trace::Value::Table { columns, .. } => columns.len() == 2 && says.contains(name),
+            crate::trace::Value::Tie(_)
+            | crate::trace::Value::Decided(_)
+            | crate::trace::Value::Clamped(_) => false,
+            _ => true,
         })
         .collect();
     // The line's own results first, in its order; then what changed; then the rest.
@@ -745,9 +745,29 @@ pub fn describe_step<'a>(
     let vars: Vec<String> = order
         .into_iter()
         .take(4)
-        .map(|(name, v)| {
-            let v = crate::trace::fmt_value(v).replace('\n', " ");
-            format!("{name} = {v}")
+        .map(|(name, v)| match v {
+            crate::trace::Value::Table { columns, rows } => {
+                let rows: Vec<String> = rows
+                    .iter()
+                    .map(|r| {
+                        let cell = |k: usize| {
+                            r.get(k)
+                                .map_or(String::new(), |v| crate::trace::fmt_num(*v))
+                        };
+                        format!("{}: {}", cell(0), cell(1))
+                    })
+                    .collect();
+                format!(
+                    "{name} ({}: {}) = {}",
+                    columns[0],
+                    columns[1],
+                    rows.join(", ")
+                )
+            }
+            v => {
+                let v = crate::trace::fmt_value(v).replace('\n', " ");
+                format!("{name} = {v}")
+            }
         })
         .collect();
     if !vars.is_empty() {

@@ -372,6 +372,8 @@ impl Lesson for Ndc {
                 self.to_device(self.p[1], s.height),
             ],
             rgb: POINT_RGB[0],
+            hollow: false,
+            away_from: None,
         }]
     }
     fn drag(&mut self, index: usize, to: [f64; 2]) {

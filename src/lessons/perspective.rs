@@ -187,6 +187,8 @@ impl Lesson for Perspective {
                 name,
                 at: self.screen_at(k),
                 rgb: self.c[k],
+                hollow: false,
+                away_from: None,
             })
             .collect()
     }

@@ -378,8 +378,10 @@ const ABOUT: About = About {
          every photon aims at the glass sphere, so none is wasted on the open floor, \
          which the direct light (a shadow ray per point) already handles.",
         "Left, the floor from above (x →, z ↑), each pixel 0.2 wide, with every stored \
-         photon as a dot. Right, the side view (x →, y ↑): drag the light or the sphere. \
-         The first three photons are followed line by line; after them one step per photon.",
+         photon as a dot while they are shot (from line 5 on, only those the chosen pixel \
+         gathers, so that the caustic shows). Right, the side view (x →, y ↑): drag the \
+         light or the sphere. The first three photons are followed line by line; after them \
+         one step per photon.",
         "The direct light alone leaves a plain shadow (show = direct); the photons fill \
          it with the focused caustic (show = caustic). A bigger R is smoother but blurs \
          the caustic; fewer photons make it noisy. Index 1.0 bends nothing: the photons \
@@ -612,7 +614,10 @@ impl Lesson for PhotonMapLesson {
         let made = self.map();
         let (map, flights) = &*made;
         let shot = self.shot_at(step).min(flights.len());
-        for f in &flights[..shot] {
+        // Every stored photon while they are shot; from the gathering on (line 5), only those
+        // the chosen pixel gathers (below), so that the floor's colours, the caustic, show.
+        let stored = if step.line < 5 { shot } else { 0 };
+        for f in &flights[..stored] {
             if let Some(at) = f.landed {
                 marks.push(Mark::Dot {
                     at: top(at),

@@ -166,6 +166,8 @@ impl Lesson for PolygonFill {
                 name: NAMES.get(k).copied().unwrap_or("v"),
                 at,
                 rgb: [0.0, 0.620, 0.451],
+                hollow: false,
+                away_from: None,
             })
             .collect()
     }

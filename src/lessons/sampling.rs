@@ -21,7 +21,7 @@ const ONE_RAY: ListingLine = line(2, 0, "for each pixel: one ray through its cen
 pub const ONE: [ListingLine; 3] = [FIRST, ONE_RAY, line(3, 0, "rays spent ⇐ W·H")];
 
 /// Sub-sampling.
-pub const SUB: [ListingLine; 6] = [
+pub const SUB: [ListingLine; 5] = [
     FIRST,
     line(
         2,
@@ -38,12 +38,8 @@ pub const SUB: [ListingLine; 6] = [
     line(
         0,
         1,
-        "— bilinearly, by its distance to each; past the last traced",
-    ),
-    line(
-        0,
-        1,
-        "  column (or row) that column's (or row's) colours carry on",
+        "— bilinearly, by its distance to each; past the last traced column (or row), that \
+         column's (or row's) colours carry on",
     ),
     line(4, 0, "rays spent ⇐ ⌈W/k⌉·⌈H/k⌉"),
 ];
@@ -165,6 +161,9 @@ fn heat(rays: i64, most: i64) -> [f64; 3] {
     ]
 }
 
+/// Each pixel's first, one-ray colour, row-major (importance sampling's line 2).
+type FirstColours = Vec<[f64; 3]>;
+
 impl Sampling {
     /// Each pixel's colour and rays spent, row-major, for a `w × h` image.
     pub fn image(&self, w: i64, h: i64) -> Vec<([f64; 3], i64)> {
@@ -181,7 +180,7 @@ impl Sampling {
         w: i64,
         h: i64,
         wanted: impl Fn(i64, i64) -> bool,
-    ) -> (Vec<([f64; 3], i64)>, Vec<[f64; 3]>) {
+    ) -> (Vec<([f64; 3], i64)>, FirstColours) {
         let scene = demo_scene();
         let cam = demo_camera();
         let at = |x: f64, y: f64| sample(&scene, &cam, x, y, w, h);

@@ -209,7 +209,7 @@ const ABOUT: About = About {
          each pixel spans several texels (ρ > 1). The right-hand panel is the texture \
          itself, one cell per texel of level 0, at a level the current fragment reads, \
          with the texels read there outlined; mipmap reads two levels, and the panel \
-         shows the one with the larger weight and names the other.",
+         shows the one with the larger weight; the variables give both levels' weights.",
         "filter = nearest or bilinear samples level 0 only and shimmers in the distance; \
          mipmap averages the right amount away. overlay = on colours each fragment by \
          its level: orange 0, yellow-orange 1, yellow 2, green 3, blue 4.",
@@ -336,6 +336,8 @@ impl Lesson for Texture {
                 name,
                 at: [c[0], c[1]],
                 rgb: [0.8, 0.475, 0.655],
+                hollow: false,
+                away_from: None,
             })
             .collect()
     }
@@ -426,6 +428,8 @@ impl Lesson for Texture {
                     "texels"
                 }
             ),
+            // The other level's weight is in the variables: a second label, above this one,
+            // had no room there on a projector's large text and was moved onto the texture.
             (Some(k), _) => format!(
                 "texture {}, weight {}",
                 size(level),
@@ -437,17 +441,6 @@ impl Lesson for Texture {
             title.into(),
         ));
         if let Some(k) = shown {
-            for (_, other) in reads.iter().enumerate().filter(|&(m, _)| m != k) {
-                marks.push(Mark::Label {
-                    at: [px - 0.5, py + SIDE as f64 + 1.15],
-                    text: format!(
-                        "also {}, weight {} (not shown)",
-                        size(other.level),
-                        fmt_num(other.weight)
-                    )
-                    .into(),
-                });
-            }
             // The texels read: a block of 2ᵏ × 2ᵏ cells each at level k (already wrapped).
             let s = scale as i64;
             for &(ti, tj) in &reads[k].texels {

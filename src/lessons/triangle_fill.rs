@@ -270,6 +270,8 @@ impl Lesson for TriangleFill {
                 name,
                 at: self.p[k],
                 rgb: self.c[k],
+                hollow: false,
+                away_from: None,
             })
             .collect()
     }

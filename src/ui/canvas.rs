@@ -7,7 +7,7 @@ use super::marks::{bbox, draw_mark, label_of_mark, padded, Palette, PendingLabel
 use super::pixel_image::{Changed, PixelImage};
 use super::view::keeps;
 pub use super::view::{View, Zoom, MAX_POINTS_PER_PIXEL};
-use crate::labels::{leader, place, Bbox, Label, Side};
+use crate::labels::{handle_side, leader, place, Bbox, Label};
 use crate::lessons::marks::Mark;
 use crate::lessons::refine::Refining;
 use crate::lessons::{FullView, Lesson, Param};
@@ -787,12 +787,15 @@ pub fn canvas_ui(
         }
         let c = |v: f64| (v.clamp(0.0, 1.0) * 255.0) as u8;
         let fill = Color32::from_rgb(c(handle.rgb[0]), c(handle.rgb[1]), c(handle.rgb[2]));
-        painter.circle_filled(center, radius, fill);
-        painter.circle_stroke(
-            center,
-            radius,
-            Stroke::new(if hot { 3.5 } else { 2.0 }, pal.ink),
-        );
+        let ink = Stroke::new(if hot { 3.5 } else { 2.0 }, pal.ink);
+        if handle.hollow {
+            // A ring in its colour, ink either side: what is inside the pixel shows.
+            painter.circle_stroke(center, radius, Stroke::new(ink.width + 3.0, pal.ink));
+            painter.circle_stroke(center, radius, Stroke::new(3.0, fill));
+        } else {
+            painter.circle_filled(center, radius, fill);
+            painter.circle_stroke(center, radius, ink);
+        }
         // The circle (with its thickest outline) is an obstacle; its name goes right below
         // it, as the export puts it.
         let circle = Bbox::around(
@@ -804,8 +807,13 @@ pub fn canvas_ui(
             let galley =
                 painter.layout_no_wrap(handle.name.to_owned(), FontId::proportional(15.0), pal.ink);
             let size = padded(galley.size());
+            let away = handle.away_from.map(|a| {
+                let a = view.to_screen(a);
+                [f64::from(a.x), f64::from(a.y)]
+            });
+            let at = [f64::from(center.x), f64::from(center.y)];
             handle_labels.push(PendingLabel {
-                label: Label::beside(circle, size, 2.0, Side::RightBelow),
+                label: Label::beside(circle, size, 2.0, handle_side(at, away)),
                 galley,
                 color: pal.ink,
             });

@@ -140,7 +140,17 @@ pub(super) fn label_of_mark(
 
 /// A line through `path` (screen points) in the style of `role`: dashed for an extension or a
 /// boundary, thick for the focus, plain ink otherwise.
-fn stroke_path(painter: &egui::Painter, path: &[egui::Pos2], role: Role, pal: &Palette, wide: f32) {
+///
+/// The focus is three times `wide`, but at most a third of a cell (`cell`, in points): on small
+/// cells (a projector's lecture text, a texture's texels) a thicker line hid what it outlined.
+fn stroke_path(
+    painter: &egui::Painter,
+    path: &[egui::Pos2],
+    role: Role,
+    pal: &Palette,
+    wide: f32,
+    cell: f32,
+) {
     match role {
         Role::Extension => {
             painter.extend(Shape::dashed_line(
@@ -161,7 +171,7 @@ fn stroke_path(painter: &egui::Painter, path: &[egui::Pos2], role: Role, pal: &P
         Role::Focus => {
             painter.add(Shape::line(
                 path.to_vec(),
-                Stroke::new(wide * 3.0, pal.focus),
+                Stroke::new((wide * 3.0).min((cell / 3.0).max(1.5)), pal.focus),
             ));
         }
         _ => {
@@ -201,6 +211,7 @@ pub(super) fn draw_mark(
                     role,
                     pal,
                     wide,
+                    view.scale,
                 );
             }
         }
@@ -254,7 +265,7 @@ pub(super) fn draw_mark(
             }
             for run in runs {
                 let path: Vec<egui::Pos2> = run.into_iter().map(|p| view.to_screen(p)).collect();
-                stroke_path(painter, &path, role, pal, wide);
+                stroke_path(painter, &path, role, pal, wide, view.scale);
             }
         }
         Mark::Circle {

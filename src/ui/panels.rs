@@ -58,6 +58,7 @@ pub fn listing_ui(
     let opened_id = ui.make_persistent_id(("◆ opened", lesson.id()));
     let mut opened: Option<u32> = ui.data(|d| d.get_temp(opened_id));
     let mut toggled = None;
+    let mut lit_rect = None;
     for l in lesson.listing() {
         let is_current = l.number != 0 && Some(l.number) == current;
         let style = |rich: RichText| {
@@ -74,7 +75,7 @@ pub fn listing_ui(
         };
         let (lead, text) = line_parts(l);
         // Top-aligned: a wrapped line's number stays beside its first row.
-        ui.horizontal_top(|ui| {
+        let row = ui.horizontal_top(|ui| {
             ui.spacing_mut().item_spacing.x = 0.0;
             let lead = match breaks {
                 Some(breaks) => {
@@ -145,6 +146,15 @@ pub fn listing_ui(
                 ui.add(egui::Label::new(rich).wrap());
             }
         });
+        if is_current {
+            lit_rect = Some(row.response.rect);
+        }
+    }
+    // When the step moves to another line, that line is scrolled into view (in a listing
+    // taller than its panel), and only then: a listing scrolled by hand stays where it is.
+    let lit_id = ui.make_persistent_id(("lit line", lesson.id()));
+    if ui.data(|d| d.get_temp::<Option<u32>>(lit_id)) != Some(current) {
+        scroll_into_view(ui, lit_rect, lit_id, current);
     }
     ui.data_mut(|d| {
         if let Some(n) = opened {
@@ -228,8 +238,11 @@ pub fn vars_ui(ui: &mut Ui, step: Option<&Step>, before: Option<&Step>) {
     };
     let changed = crate::trace::changed(before, step);
     let lit = lit(ui);
-    // A value wider than the panel scrolls sideways here rather than widening the panel: the
-    // panel's width, and so the grid's scale, must not change from one step to the next.
+    // A long value wraps within the panel (a cut one would read as another value: p′ without
+    // its v/w); only a table wider than the panel scrolls sideways. The panel's width, and so
+    // the grid's scale, must not change from one step to the next.
+    let width = ui.available_width();
+    let mut changed_rows: Option<egui::Rect> = None;
     egui::ScrollArea::horizontal()
         .id_salt("vars scroll")
         .show(ui, |ui| {
@@ -237,6 +250,7 @@ pub fn vars_ui(ui: &mut Ui, step: Option<&Step>, before: Option<&Step>) {
                 .num_columns(2)
                 .striped(true)
                 .spacing([12.0, 3.0])
+                .max_col_width((width * 0.62).max(120.0))
                 .show(ui, |ui| {
                     for (name, value) in &step.vars {
                         let is_changed = changed.contains(name);
@@ -244,7 +258,12 @@ pub fn vars_ui(ui: &mut Ui, step: Option<&Step>, before: Option<&Step>) {
                         if is_changed {
                             label = label.background_color(lit);
                         }
-                        ui.label(label).on_hover_text(if is_changed {
+                        let row = ui.label(label);
+                        if is_changed {
+                            changed_rows =
+                                Some(changed_rows.map_or(row.rect, |r| r.union(row.rect)));
+                        }
+                        row.on_hover_text(if is_changed {
                             "This step changed it"
                         } else {
                             "As the step before left it"
@@ -252,9 +271,9 @@ pub fn vars_ui(ui: &mut Ui, step: Option<&Step>, before: Option<&Step>) {
                         if let Value::Table { columns, rows } = value {
                             table_ui(ui, name, columns, rows);
                         } else if is_changed {
-                            ui.horizontal(|ui| {
+                            ui.horizontal_wrapped(|ui| {
                                 let now = RichText::new(fmt_value(value)).monospace().strong();
-                                ui.label(now.background_color(lit));
+                                ui.add(egui::Label::new(now.background_color(lit)).wrap());
                                 // (On the first step everything is new: saying so
                                 // on every row would only be noise.)
                                 let was = match before.and_then(|b| b.var(name)) {
@@ -268,12 +287,48 @@ pub fn vars_ui(ui: &mut Ui, step: Option<&Step>, before: Option<&Step>) {
                                 }
                             });
                         } else {
-                            ui.label(RichText::new(fmt_value(value)).monospace());
+                            let text = RichText::new(fmt_value(value)).monospace();
+                            ui.add(egui::Label::new(text).wrap());
                         }
                         ui.end_row();
                     }
                 });
         });
+    // When the step changes, what it changed is scrolled into view (in a panel too short for
+    // every variable), and only then: variables scrolled by hand stay where they are.
+    let key = (step.line, step.pixels(), changed.clone());
+    let key_id = ui.make_persistent_id("vars shown for");
+    let shown_for: Option<(u32, usize, Vec<&'static str>)> = ui.data(|d| d.get_temp(key_id));
+    if shown_for.as_ref() != Some(&key) {
+        scroll_into_view(ui, changed_rows, key_id, key);
+    }
+}
+
+/// Scrolls `rect` into view in the scroll area around `ui`, frame after frame until it is in
+/// view (the layout of the first frames may still move it; a rect taller than the view is
+/// tried a few times only); then notes `key` under `id`, so that it is not scrolled to again
+/// until the key changes.
+fn scroll_into_view<K: Clone + Send + Sync + 'static>(
+    ui: &mut Ui,
+    rect: Option<egui::Rect>,
+    id: egui::Id,
+    key: K,
+) {
+    let tries_id = id.with("tries");
+    let tries: u8 = ui.data(|d| d.get_temp(tries_id)).unwrap_or(0);
+    match rect {
+        Some(rect) if !ui.clip_rect().contains_rect(rect) && tries < 2 => {
+            // At once, not animated: the next frame sees it in view.
+            ui.scroll_to_rect_animation(rect, None, egui::style::ScrollAnimation::none());
+            ui.data_mut(|d| d.insert_temp(tries_id, tries + 1));
+        }
+        _ => {
+            ui.data_mut(|d| {
+                d.insert_temp(id, key);
+                d.insert_temp(tries_id, 0_u8);
+            });
+        }
+    }
 }
 
 #[cfg(test)]

@@ -206,6 +206,29 @@ impl PixelstepApp {
         }
     }
 
+    /// About how tall the step's variables are (and those of the lesson beside it): a row
+    /// each, a long value's wrapped rows, a table's rows, and the headings.
+    fn variables_height(&self, ui: &Ui) -> f32 {
+        let row = ui.text_style_height(&egui::TextStyle::Monospace) + 5.0;
+        let chars = (ui.available_width() * 0.62 / (row * 0.5)).max(8.0) as usize;
+        let rows = |step: Option<&crate::trace::Step>| -> usize {
+            step.map_or(1, |s| {
+                s.vars
+                    .iter()
+                    .map(|(_, v)| match v {
+                        crate::trace::Value::Table { rows, .. } => rows.len() + 1,
+                        v => crate::trace::fmt_value(v).chars().count() / chars + 1,
+                    })
+                    .sum()
+            })
+        };
+        let mut n = rows(self.trace.steps.get(self.lesson_step()));
+        if let Some(c) = &self.compare {
+            n += 2 + rows(c.trace.steps.get(c.steps(self.timeline.step).1));
+        }
+        n as f32 * row + 30.0
+    }
+
     /// The trace's cap when it was reached, and the lesson's notes.
     fn notes_ui(&self, ui: &mut Ui) {
         if self.trace.capped {
@@ -234,7 +257,9 @@ impl PixelstepApp {
     /// The panel beside the canvas: the lesson's title, its inputs (folded), the listing, the
     /// variables and the notes, scrolled.
     pub(super) fn side_ui(&mut self, ui: &mut Ui) {
+        let full = ui.available_height();
         egui::ScrollArea::vertical().show(ui, |ui| {
+            let top = ui.min_rect().top();
             let lesson = self.lesson();
             ui.heading(format!("§{} {}", lesson.section(), lesson.title()));
             if self.layout(ui).compact_bar || !self.field_params().is_empty() {
@@ -249,10 +274,32 @@ impl PixelstepApp {
                 ui.add_space(8.0);
                 ui.separator();
             }
-            self.listing_and_breakpoints_ui(ui, self.your_code());
+            // Where the listing and the variables do not both fit, each scrolls on its own
+            // (the listing to its lit line, the variables to what the step changed), so that
+            // what the step computed is in view without scrolling; the notes come after.
+            let used = ui.min_rect().bottom() - top;
+            let room = (full - used - 48.0).max(160.0);
+            let vars = self.variables_height(ui);
+            let listing_room = if vars < room * 0.45 {
+                room - vars
+            } else {
+                room * 0.55
+            };
+            let listing = egui::ScrollArea::vertical()
+                .id_salt("listing scroll")
+                .max_height(listing_room)
+                .auto_shrink([false, true])
+                .show(ui, |ui| {
+                    self.listing_and_breakpoints_ui(ui, self.your_code())
+                });
             ui.add_space(8.0);
             ui.label(RichText::new("Variables").strong());
-            self.variables_ui(ui);
+            let vars_room = (room - listing.inner_rect.height()).max(room * 0.4);
+            egui::ScrollArea::vertical()
+                .id_salt("variables scroll")
+                .max_height(vars_room)
+                .auto_shrink([false, true])
+                .show(ui, |ui| self.variables_ui(ui));
             ui.add_space(8.0);
             ui.label(RichText::new("Notes").strong());
             self.notes_ui(ui);
