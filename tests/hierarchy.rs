@@ -538,6 +538,15 @@ fn the_quiz_asks_which_child_comes_first_and_what_is_skipped_and_the_run_agrees(
                         Some(named),
                         "seed {seed}, step {k}: {prompt} {options:?}"
                     );
+                    // The hierarchy's "near" is by the direction alone: the reason must not
+                    // say it is the side the ray comes from (false for a ray starting past
+                    // the split), and it names line 10, where "near" is defined.
+                    if !kd {
+                        assert!(
+                            why.contains("meets first") && !why.contains("comes from"),
+                            "{why}"
+                        );
+                    }
                 } else {
                     assert!(prompt.contains("skipped"), "{prompt}");
                     skip[usize::from(kd)] += 1;

@@ -154,7 +154,8 @@ pub fn listing_ui(
     // taller than its panel), and only then: a listing scrolled by hand stays where it is.
     let lit_id = ui.make_persistent_id(("lit line", lesson.id()));
     if ui.data(|d| d.get_temp::<Option<u32>>(lit_id)) != Some(current) {
-        scroll_into_view(ui, lit_rect, lit_id, current);
+        // (Centred: the panel's height may still change a little as the variables settle.)
+        scroll_into_view(ui, lit_rect, egui::Align::Center, lit_id, current);
     }
     ui.data_mut(|d| {
         if let Some(n) = opened {
@@ -300,17 +301,18 @@ pub fn vars_ui(ui: &mut Ui, step: Option<&Step>, before: Option<&Step>) {
     let key_id = ui.make_persistent_id("vars shown for");
     let shown_for: Option<(u32, usize, Vec<&'static str>)> = ui.data(|d| d.get_temp(key_id));
     if shown_for.as_ref() != Some(&key) {
-        scroll_into_view(ui, changed_rows, key_id, key);
+        scroll_into_view(ui, changed_rows, egui::Align::Min, key_id, key);
     }
 }
 
-/// Scrolls `rect` into view in the scroll area around `ui`, frame after frame until it is in
-/// view (the layout of the first frames may still move it; a rect taller than the view is
-/// tried a few times only); then notes `key` under `id`, so that it is not scrolled to again
-/// until the key changes.
+/// Scrolls `rect` into view (placed by `align`) in the scroll area around `ui`, at once, and
+/// again the next frame if it is still not in view (the first frames' layout may still move
+/// it); then notes `key` under `id`, so that it is not scrolled to again until the key
+/// changes (a listing or variables scrolled by hand stay where they are).
 fn scroll_into_view<K: Clone + Send + Sync + 'static>(
     ui: &mut Ui,
     rect: Option<egui::Rect>,
+    align: egui::Align,
     id: egui::Id,
     key: K,
 ) {
@@ -319,7 +321,7 @@ fn scroll_into_view<K: Clone + Send + Sync + 'static>(
     match rect {
         Some(rect) if !ui.clip_rect().contains_rect(rect) && tries < 2 => {
             // At once, not animated: the next frame sees it in view.
-            ui.scroll_to_rect_animation(rect, None, egui::style::ScrollAnimation::none());
+            ui.scroll_to_rect_animation(rect, Some(align), egui::style::ScrollAnimation::none());
             ui.data_mut(|d| d.insert_temp(tries_id, tries + 1));
         }
         _ => {

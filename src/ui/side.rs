@@ -285,16 +285,21 @@ impl PixelstepApp {
             } else {
                 room * 0.55
             };
-            let listing = egui::ScrollArea::vertical()
+            egui::ScrollArea::vertical()
                 .id_salt("listing scroll")
                 .max_height(listing_room)
                 .auto_shrink([false, true])
                 .show(ui, |ui| {
-                    self.listing_and_breakpoints_ui(ui, self.your_code())
+                    if let Some(line) = self.listings_ui(ui, self.your_code()) {
+                        self.toggle_breakpoint(line);
+                    }
                 });
+            // The breakpoints and their conditions stay in view under it.
+            self.breakpoints_ui(ui);
             ui.add_space(8.0);
             ui.label(RichText::new("Variables").strong());
-            let vars_room = (room - listing.inner_rect.height()).max(room * 0.4);
+            let taken = ui.min_rect().bottom() - top - used;
+            let vars_room = (room - taken).max(room * 0.4);
             egui::ScrollArea::vertical()
                 .id_salt("variables scroll")
                 .max_height(vars_room)

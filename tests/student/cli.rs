@@ -142,6 +142,28 @@ fn the_starter_names_every_input_and_runs_and_the_solution_is_the_apps_own() {
                 p.name
             );
         }
+        // Every helper is named; a corrected listing says so, with its ERRATA, and ◆ marks
+        // each line that differs (as the app's listing does).
+        // (plot only where the script plots.)
+        for (signature, _) in pixelstep::student::HELPERS.iter().skip(2) {
+            let name = signature.split('(').next().unwrap_or_default();
+            assert!(starter.contains(name), "{}: helper {name} unnamed", c.id);
+        }
+        let fixed = lesson.listing().iter().filter(|l| l.fix.is_some()).count();
+        assert_eq!(starter.matches('◆').count() > fixed, fixed > 0, "{}", c.id);
+        if lesson
+            .listing()
+            .iter()
+            .any(|l| l.fix.is_some_and(|f| f.contains("ERRATA")))
+        {
+            assert!(starter.contains("as corrected here (ERRATA "), "{}", c.id);
+        } else {
+            assert!(
+                !starter.contains("The booklet's listing:") || fixed == 0,
+                "{}",
+                c.id
+            );
+        }
         // All comments: it runs, and plots nothing.
         let run = super::run(lesson.as_ref(), &starter);
         assert_eq!(run.error, None, "{}", c.id);

@@ -102,14 +102,16 @@ async function main() {
     });
 
     let writer = null;
-    await check('a click on a pixel lists the steps that wrote it and named it', async () => {
+    // (Triangle-fill's pixel (8, 5) is named by the step that writes it only: the steps after it,
+    // where q has moved on, no longer show it.)
+    await check('a click on a pixel lists the steps that wrote it or name it', async () => {
       const [x, y] = await pixelAt(page, 8, 5);
       const t0 = performance.now();
       await page.mouse.click(x, y);
       const d = await until(page, (d) => d.why && d.why.pixel[0] === 8 && d.why.pixel[1] === 5, 'the list for (8, 5)');
       console.log(`  stepping: the list for pixel (8, 5) of triangle-fill shown ${(performance.now() - t0).toFixed(0)} ms after the click`);
       writer = d.why.steps.find((s) => s[2] === 'writes it');
-      return (writer && d.why.steps.length >= 2) || JSON.stringify(d.why);
+      return (writer && d.why.steps.every((s) => s[2] === 'writes it' || s[2].startsWith('names it'))) || JSON.stringify(d.why);
     });
     await page.screenshot({ path: path.join(SHOTS, 'stepping-desktop.png') });
 
