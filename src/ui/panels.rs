@@ -153,10 +153,8 @@ pub fn listing_ui(
     // When the step moves to another line, that line is scrolled into view (in a listing
     // taller than its panel), and only then: a listing scrolled by hand stays where it is.
     let lit_id = ui.make_persistent_id(("lit line", lesson.id()));
-    if ui.data(|d| d.get_temp::<Option<u32>>(lit_id)) != Some(current) {
-        // (Centred: the panel's height may still change a little as the variables settle.)
-        scroll_into_view(ui, lit_rect, egui::Align::Center, lit_id, current);
-    }
+    // (Centred: the panel's height may still change a little as the variables settle.)
+    scroll_into_view(ui, lit_rect, egui::Align::Center, lit_id, current);
     ui.data_mut(|d| {
         if let Some(n) = opened {
             d.insert_temp(opened_id, n);
@@ -299,38 +297,41 @@ pub fn vars_ui(ui: &mut Ui, step: Option<&Step>, before: Option<&Step>) {
     // every variable), and only then: variables scrolled by hand stay where they are.
     let key = (step.line, step.pixels(), changed.clone());
     let key_id = ui.make_persistent_id("vars shown for");
-    let shown_for: Option<(u32, usize, Vec<&'static str>)> = ui.data(|d| d.get_temp(key_id));
-    if shown_for.as_ref() != Some(&key) {
-        scroll_into_view(ui, changed_rows, egui::Align::Min, key_id, key);
-    }
+    scroll_into_view(ui, changed_rows, egui::Align::Min, key_id, key);
 }
 
-/// Scrolls `rect` into view (placed by `align`) in the scroll area around `ui`, at once, and
-/// again the next frame if it is still not in view (the first frames' layout may still move
-/// it); then notes `key` under `id`, so that it is not scrolled to again until the key
-/// changes (a listing or variables scrolled by hand stay where they are).
-fn scroll_into_view<K: Clone + Send + Sync + 'static>(
+/// Scrolls `rect` into view (placed by `align`) in the scroll area around `ui`, once for each
+/// new `key` (the step's line, what it changed), on the first of the frames just after it
+/// (half a second's worth: the first frames' layout may still move it) that finds it out of
+/// view; then leaves it, so that a listing or variables scrolled by hand stay where they are.
+/// No repaint is asked for: a scroll that moves something repaints by itself.
+fn scroll_into_view<K: Clone + PartialEq + Send + Sync + 'static>(
     ui: &mut Ui,
     rect: Option<egui::Rect>,
     align: egui::Align,
     id: egui::Id,
     key: K,
 ) {
-    let tries_id = id.with("tries");
-    let tries: u8 = ui.data(|d| d.get_temp(tries_id)).unwrap_or(0);
-    match rect {
-        Some(rect) if !ui.clip_rect().contains_rect(rect) && tries < 2 => {
-            // At once, not animated: the next frame sees it in view.
-            ui.scroll_to_rect_animation(rect, Some(align), egui::style::ScrollAnimation::none());
-            ui.data_mut(|d| d.insert_temp(tries_id, tries + 1));
-        }
+    let pass = ui.ctx().cumulative_pass_nr();
+    let since = match ui.data(|d| d.get_temp::<(K, u64)>(id)) {
+        Some((shown, since)) if shown == key => since,
         _ => {
-            ui.data_mut(|d| {
-                d.insert_temp(id, key);
-                d.insert_temp(tries_id, 0_u8);
-            });
+            ui.data_mut(|d| d.insert_temp(id, (key, pass)));
+            pass
         }
+    };
+    let Some(rect) = rect else { return };
+    if pass.saturating_sub(since) > 30 || ui.clip_rect().contains_rect(rect) {
+        return;
     }
+    // Asked once for each key: the frames after it only catch a layout that moved it out of
+    // view after the key came (the first frames of a page).
+    let asked_id = id.with("asked");
+    if ui.data(|d| d.get_temp::<u64>(asked_id)) == Some(since) {
+        return;
+    }
+    ui.scroll_to_rect_animation(rect, Some(align), egui::style::ScrollAnimation::none());
+    ui.data_mut(|d| d.insert_temp(asked_id, since));
 }
 
 #[cfg(test)]
