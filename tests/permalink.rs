@@ -1,3 +1,4 @@
+#![cfg(feature = "app")]
 //! Permalinks: every lesson's view survives the trip through its hash, and no hash, however
 //! mangled, makes the app panic or lose its defaults.
 

@@ -10,18 +10,58 @@
 # matrix (headless Chromium), a tour of every lesson in Firefox ESR under Xvfb (WebDriver), and
 # the web budgets (printed, not pass/fail on time). The speed figures (each lesson's drag, step
 # and first frame) are their own command, `bash web/speed.sh`: figures, not checks.
+# At the end (or where a phase fails) it prints each phase's time.
 #
-#   bash tests/run.sh
+#   bash tests/run.sh           # everything, as CI runs it
+#   bash tests/run.sh --quick   # the edit loop: format, clippy (native), and the core's and the
+#                               # lessons' tests without egui or the script engine
 set -euo pipefail
+quick=0
+case "${1:-}" in
+  --quick) quick=1 ;;
+  "") ;;
+  *) echo "usage: bash tests/run.sh [--quick]" >&2; exit 2 ;;
+esac
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 export XDG_RUNTIME_DIR="${XDG_RUNTIME_DIR:-/tmp/pixelstep-runtime}"
 mkdir -p "$XDG_RUNTIME_DIR" && chmod 700 "$XDG_RUNTIME_DIR"
 # One clean build: incremental data would only take disk (about 1 GB) and time.
 export CARGO_INCREMENTAL="${CARGO_INCREMENTAL:-0}"
 start=$SECONDS
-phase() { echo; echo "=== $* ($((SECONDS - start)) s so far)"; }
+# Each phase's name and the second it began, for the table at the end.
+names=()
+began=()
+phase() {
+  echo
+  echo "=== $* ($((SECONDS - start)) s so far)"
+  names+=("$*")
+  began+=("$SECONDS")
+}
+times() {
+  local status=$?
+  echo
+  echo "=== phase times (s)"
+  local k end
+  for k in "${!names[@]}"; do
+    end=${began[$((k + 1))]:-$SECONDS}
+    printf '%6d  %s\n' "$((end - began[k]))" "${names[k]}"
+  done
+  printf '%6d  total%s\n' "$((SECONDS - start))" "$([[ $status == 0 ]] || echo ", stopped by a failure in the last phase")"
+}
+trap times EXIT
 disk() { echo "disk: $(df -h --output=avail . | tail -1 | tr -d ' ') free here; target/ $(du -sh target 2>/dev/null | cut -f1)"; }
 disk
+
+if [[ $quick == 1 ]]; then
+  phase "format"
+  cargo fmt --all -- --check
+  phase "clippy: native, all targets"
+  cargo clippy --all-targets --locked -- -D warnings
+  phase "cargo test: the core and the lessons (without egui and the script engine)"
+  cargo test --locked --no-default-features --lib --tests
+  phase "quick checks passed (the full run: bash tests/run.sh)"
+  exit 0
+fi
 
 phase "set-up"
 bash web/setup.sh --browser --firefox
