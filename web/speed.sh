@@ -8,9 +8,5 @@
 #
 #   bash web/speed.sh
 set -euo pipefail
-WEB_DIR="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-if [[ "${SKIP_BUILD:-0}" != 1 ]]; then
-  bash "$WEB_DIR/build.sh"
-fi
-bash "$WEB_DIR/setup.sh" --browser >/dev/null
+source "$(dirname "${BASH_SOURCE[0]}")/ready.sh"
 node "$WEB_DIR/e2e/speed.mjs"
