@@ -266,29 +266,20 @@ fn polygon_trace_carries_its_points_and_edge_tables() {
 fn every_lesson_is_listed_traced_and_toured_by_the_browser_test() {
     let out = pixelstep(&["list"]);
     let text = String::from_utf8(out.stdout).expect("utf-8");
-    // The browser tests' one list (web/e2e/harness.mjs), which they all tour.
-    let harness =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/web/e2e/harness.mjs"))
-            .expect("web/e2e/harness.mjs");
-    let toured = harness
+    // The browser tests tour what `pixelstep list` names first on each line (harness.mjs and
+    // firefox.py ask it): the registry's lessons, in its order.
+    let listed: Vec<&str> = text
         .lines()
-        .find(|l| l.starts_with("export const LESSONS"))
-        .expect("harness.mjs keeps a LESSONS list");
-    let ids: Vec<String> = pixelstep::lessons::all()
-        .iter()
-        .map(|l| format!("'{}'", l.id()))
+        .filter_map(|l| l.split_whitespace().next())
         .collect();
-    assert!(
-        toured.contains(&format!("[{}]", ids.join(", "))),
-        "harness.mjs's LESSONS is not the registry's list, in its order: {toured}"
+    let ids: Vec<&str> = pixelstep::lessons::all().iter().map(|l| l.id()).collect();
+    assert_eq!(
+        listed, ids,
+        "`pixelstep list`'s first column is the registry's ids"
     );
     for lesson in pixelstep::lessons::all() {
         let id = lesson.id();
         assert!(text.contains(id), "`pixelstep list` lacks {id}");
-        assert!(
-            toured.contains(&format!("'{id}'")),
-            "harness.mjs's LESSONS lacks {id}"
-        );
         let out = pixelstep(&["trace", id]);
         assert!(out.status.success(), "trace {id} failed");
         let doc = json(&out);

@@ -49,15 +49,16 @@ KEY_S = 10
 VIEWPORT = (1280, 800)
 RIGHTS = 3
 
-# Every lesson id, as in the browser tests' LESSONS (harness.mjs; checked below against it,
-# and against `pixelstep list` when a built binary is at hand).
-LESSONS = [
-    "ndc", "dda-line", "grid-walk", "aa-line", "triangle-fill", "polygon-fill", "perspective",
-    "forward-diff", "implicit-curve", "bresenham", "circle", "zbuffer", "gouraud-phong", "texture",
-    "fog", "transparency", "clipping", "hierarchy", "ray-generation", "ray-plane", "ray-sphere", "ray-aabb",
-    "inverse-mapping", "lighting", "refract", "raytrace", "global-illumination", "photon-map",
-    "sampling",
-]
+# Every lesson id, in the registry's order, from `pixelstep list`: the browser tests' one
+# source (harness.mjs asks the same way; cargo builds the binary first if it is not built).
+def lessons_of_the_app():
+    out = subprocess.run(
+        ["cargo", "run", "--quiet", "--locked", "--bin", "pixelstep", "--", "list"],
+        cwd=ROOT, capture_output=True, text=True, timeout=1800, check=True,
+    )
+    return [line.split()[0] for line in out.stdout.splitlines() if line.strip()]
+
+
 SCREENSHOTS = {"dda-line", "triangle-fill", "raytrace"}
 
 # geckodriver's log holds Firefox's stdout: the page's console (devtools.console.stdout.content:
@@ -216,26 +217,6 @@ def sampled_colours(png, every=8):
                 seen.add(bytes(line[i:i + 3]))
         prev = line
     return len(seen), width, height
-
-
-# ---- the lesson list -----------------------------------------------------------------------------
-def lessons_of_harness():
-    """The lesson list the Chromium tests share (harness.mjs's LESSONS)."""
-    text = (HERE / "harness.mjs").read_text(encoding="utf-8")
-    m = re.search(r"export const LESSONS = \[(.*?)\];", text, re.S)
-    if not m:
-        raise ValueError("no `export const LESSONS = [...]` in harness.mjs")
-    return re.findall(r"'([^']+)'", m.group(1))
-
-
-def lessons_of_binary():
-    """`pixelstep list` of a binary already built (no build here), or None."""
-    for profile in ("debug", "release"):
-        exe = ROOT / "target" / profile / "pixelstep"
-        if exe.is_file() and os.access(exe, os.X_OK):
-            out = subprocess.run([str(exe), "list"], capture_output=True, text=True, timeout=30, check=True)
-            return exe, [line.split()[0] for line in out.stdout.splitlines() if line.strip()]
-    return None
 
 
 # ---- the browser ---------------------------------------------------------------------------------
@@ -585,18 +566,8 @@ def main():
         return
     SHOTS.mkdir(parents=True, exist_ok=True)
 
-    check("lessons: the list is harness.mjs's LESSONS",
-          lambda: (lessons_of_harness() == LESSONS) or f"harness.mjs has {lessons_of_harness()}")
-    try:
-        built = lessons_of_binary()
-    except Exception as e:  # noqa: BLE001
-        built = None
-        ok("lessons: `pixelstep list` runs", False, str(e))
-    if built:
-        exe, ids = built
-        check(f"lessons: the list is `{exe.relative_to(ROOT)} list`'s", lambda: ids == LESSONS or f"pixelstep list: {ids}")
-    else:
-        print("  firefox: no built pixelstep binary in target/: the list is checked against e2e.mjs only", flush=True)
+    lessons = lessons_of_the_app()
+    ok("lessons: `pixelstep list` names them", len(lessons) > 1, str(lessons))
 
     server = start_server()
     base = f"http://127.0.0.1:{server.server_address[1]}"
@@ -616,7 +587,7 @@ def main():
         webgl = driver.execute_script("return [!!document.createElement('canvas').getContext('webgl2')];")
         print(f"  firefox: about:blank webgl2 {webgl}", flush=True)
         only = [x for x in os.environ.get("PIXELSTEP_LESSONS", "").split(",") if x]
-        for n, lesson in enumerate(only or LESSONS):
+        for n, lesson in enumerate(only or lessons):
             try:
                 tour_lesson(driver, base, lesson, n == 0, log, events)
             except Exception as e:  # noqa: BLE001

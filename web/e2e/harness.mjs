@@ -4,6 +4,7 @@
 // Env: PIXELSTEP_ROOT (project dir; default two levels up), PIXELSTEP_DIST (default $ROOT/dist),
 // CHROMIUM (default /usr/bin/chromium).
 
+import { execFileSync } from 'node:child_process';
 import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
@@ -31,8 +32,18 @@ export const CHROMIUM_ARGS = [
   // Playwright itself passes a fresh temporary --user-data-dir (it refuses one in args).
 ];
 
-// Every lesson id, in the registry's order (`src/lessons/mod.rs`, `all()`).
-export const LESSONS = ['ndc', 'dda-line', 'grid-walk', 'aa-line', 'triangle-fill', 'polygon-fill', 'perspective', 'forward-diff', 'implicit-curve', 'bresenham', 'circle', 'zbuffer', 'gouraud-phong', 'texture', 'fog', 'transparency', 'clipping', 'hierarchy', 'ray-generation', 'ray-plane', 'ray-sphere', 'ray-aabb', 'inverse-mapping', 'lighting', 'refract', 'raytrace', 'global-illumination', 'photon-map', 'sampling'];
+// Every lesson id, in the registry's order, from the one list (`src/lessons/mod.rs`, `all()`),
+// as `pixelstep list` prints it (the native binary; cargo builds it first if it is not built,
+// and the test command has built it for `cargo test`). firefox.py asks the same way.
+export const LESSONS = execFileSync('cargo', ['run', '--quiet', '--locked', '--bin', 'pixelstep', '--', 'list'], {
+  cwd: ROOT,
+  encoding: 'utf8',
+  stdio: ['ignore', 'pipe', 'inherit'],
+})
+  .split('\n')
+  .map((line) => line.trim().split(/\s+/)[0])
+  .filter(Boolean);
+if (LESSONS.length < 2) throw new Error(`pixelstep list gave no lessons: ${JSON.stringify(LESSONS)}`);
 
 export const MIME = {
   '.html': 'text/html; charset=utf-8',
