@@ -3,7 +3,7 @@
 //! A lesson is UI-free on purpose: it describes what the canvas shows as plain [`Mark`]s in
 //! device coordinates, so the egui canvas, the command line and the tests all see the same
 //! lesson. The registry [`all`] is sorted by booklet section; a lesson's id is its permalink
-//! anchor and its test name.
+//! anchor and its test name. Adding a lesson: the checklist in [`registry`].
 
 pub mod aa_line;
 pub mod about;
@@ -37,11 +37,14 @@ pub mod ray_sphere;
 pub mod raytrace;
 pub mod refine;
 pub mod refract;
+pub mod registry;
 pub mod sampling;
 pub mod texture;
 pub mod transparency;
 pub mod triangle_fill;
 pub mod zbuffer;
+
+pub use registry::{all, by_id, SECTIONS};
 
 use crate::trace::{Step, Trace};
 pub use about::{fixed, join, line, About, ListingLine, Version};
@@ -488,69 +491,10 @@ pub trait Lesson: Defaults {
     }
 }
 
-/// Every lesson, sorted by booklet section, each with its default inputs.
-pub fn all() -> Vec<Box<dyn Lesson>> {
-    vec![
-        Box::new(ndc::Ndc::default()),
-        Box::new(dda_line::DdaLine::default()),
-        Box::new(grid_walk::GridWalk::default()),
-        Box::new(aa_line::AaLine::default()),
-        Box::new(triangle_fill::TriangleFill::default()),
-        Box::new(polygon_fill::PolygonFill::default()),
-        Box::new(perspective::Perspective::default()),
-        Box::new(forward_diff::ForwardDiff::default()),
-        Box::new(implicit_curve::ImplicitCurve::default()),
-        Box::new(bresenham::Bresenham::default()),
-        Box::new(circle::Circle::default()),
-        Box::new(zbuffer::ZBuffer::default()),
-        Box::new(gouraud_phong::GouraudPhong::default()),
-        Box::new(texture::Texture::default()),
-        Box::new(fog::Fog::default()),
-        Box::new(transparency::Transparency::default()),
-        Box::new(clipping::Clipping::default()),
-        Box::new(hierarchy::Hierarchy::default()),
-        Box::new(ray_generation::RayGeneration::default()),
-        Box::new(ray_plane::RayPlane::default()),
-        Box::new(ray_sphere::RaySphere::default()),
-        Box::new(ray_aabb::RayAabb::default()),
-        Box::new(inverse_mapping::InverseMapping::default()),
-        Box::new(lighting::Lighting::default()),
-        Box::new(refract::Refract::default()),
-        Box::new(raytrace::Raytrace::default()),
-        Box::new(global_illumination::GlobalIllumination::default()),
-        Box::new(photon_map::PhotonMapLesson::default()),
-        Box::new(sampling::Sampling::default()),
-    ]
-}
-
 /// A number in `[0, 1)` for practice input `k`, coordinate `axis`, from `seed`.
 pub fn practice_draw(seed: u32, k: i64, axis: i64) -> f64 {
     crate::algo::hash01(k, axis, 0x5eed, i64::from(seed))
 }
-
-/// The lesson with id `id`, with its default inputs.
-pub fn by_id(id: &str) -> Option<Box<dyn Lesson>> {
-    all().into_iter().find(|l| l.id() == id)
-}
-
-/// The chapters and sections of the booklet, for the lesson picker's headings.
-pub const SECTIONS: &[(&str, &str)] = &[
-    ("1", "Rasterization"),
-    ("1.4", "Rasterizing a line segment"),
-    ("1.5", "Polygon contents"),
-    ("1.6", "Extensions of DDA"),
-    ("1.7", "Fragment shading"),
-    ("1.8", "Rasterization-time clipping"),
-    ("2", "Ray tracing"),
-    ("2.1", "Introduction to ray tracing"),
-    ("2.2", "Primary rays"),
-    ("2.3", "Rays and intersections"),
-    ("2.4", "Inverse mapping"),
-    ("2.5", "Direct illumination"),
-    ("2.6", "Shadows, reflection, refraction"),
-    ("2.7", "Photon mapping"),
-    ("2.8", "Sampling"),
-];
 
 /// The trace of `lesson` as the command line's JSON document.
 pub fn trace_json(lesson: &dyn Lesson, trace: &Trace) -> serde_json::Value {
