@@ -16,7 +16,7 @@ pub use condition::Condition;
 pub use depth::Nesting;
 
 use crate::lessons::{self, Lesson};
-use crate::trace::{Fragment, Step, Trace, Value};
+use crate::trace::{Step, Trace, Value};
 
 /// How many steps' variables [`each_step`] holds at once.
 const SCAN_WINDOW: usize = 16_384;
@@ -341,25 +341,8 @@ fn names_pixel(name: &str, v: &Value, x: i64, y: i64) -> bool {
 /// variable once its steps are about another pixel: tests/stepping.rs checks that none is
 /// left stale.)
 pub fn why(lesson: &dyn Lesson, trace: &Trace, x: i64, y: i64) -> Vec<Cause> {
-    let text_of = |n: u32| {
-        lesson
-            .listing()
-            .iter()
-            .find(|l| l.number == n)
-            .map_or("", |l| l.text)
-    };
-    let written = |k: usize| -> &[Fragment] {
-        let before = k
-            .checked_sub(1)
-            .and_then(|j| trace.steps.get(j))
-            .map_or(0, Step::pixels);
-        let end = trace
-            .steps
-            .get(k)
-            .map_or(0, Step::pixels)
-            .min(trace.pixels.len());
-        &trace.pixels[before.min(end)..end]
-    };
+    let text_of = lessons::listing_text(lesson);
+    let written = |k: usize| lessons::written_by(trace, k);
     let mut out = Vec::new();
     each_step(lesson, trace, |k, s, before| {
         let wrote = written(k).iter().any(|f| (f.x, f.y) == (x, y));

@@ -321,14 +321,19 @@ impl Lesson for GouraudPhong {
             // dash patterns filled each other in, and edges read solid or dashed at random);
             // the current triangle thick over them.
             let mesh = self.mesh(which);
+            // (Marks are made every frame: a set of the ends' bits, not a search of a list.)
+            let bits = |p: [f64; 2]| p.map(f64::to_bits);
+            let mut seen = std::collections::HashSet::new();
             let mut edges: Vec<([f64; 2], [f64; 2])> = Vec::new();
             for tri in &mesh {
                 for k in 0..3 {
                     let (a, b) = (tri[k].at, tri[(k + 1) % 3].at);
-                    if !edges
-                        .iter()
-                        .any(|&(p, q)| (p, q) == (a, b) || (p, q) == (b, a))
-                    {
+                    let key = if bits(a) <= bits(b) {
+                        (bits(a), bits(b))
+                    } else {
+                        (bits(b), bits(a))
+                    };
+                    if seen.insert(key) {
                         edges.push((a, b));
                     }
                 }

@@ -544,7 +544,7 @@ pub fn describe_line(lesson: &dyn Lesson, trace: &crate::trace::Trace, k: usize)
 }
 
 /// The text of each line of `lesson`'s listing, by its number ("" for none).
-fn listing_text(lesson: &dyn Lesson) -> impl Fn(u32) -> &'static str + '_ {
+pub fn listing_text(lesson: &dyn Lesson) -> impl Fn(u32) -> &'static str + '_ {
     |number| {
         lesson
             .listing()

@@ -151,23 +151,17 @@ fn stroke_path(
     wide: f32,
     cell: f32,
 ) {
+    // The dashed roles: stroke, dash and gap.
+    let dashed = match role {
+        Role::Extension => Some((Stroke::new(1.0, pal.dot), 6.0, 5.0)),
+        Role::Boundary => Some((Stroke::new(2.0, pal.boundary), 5.0, 4.0)),
+        _ => None,
+    };
+    if let Some((stroke, dash, gap)) = dashed {
+        painter.extend(Shape::dashed_line(path, stroke, dash, gap));
+        return;
+    }
     match role {
-        Role::Extension => {
-            painter.extend(Shape::dashed_line(
-                path,
-                Stroke::new(1.0, pal.dot),
-                6.0,
-                5.0,
-            ));
-        }
-        Role::Boundary => {
-            painter.extend(Shape::dashed_line(
-                path,
-                Stroke::new(2.0, pal.boundary),
-                5.0,
-                4.0,
-            ));
-        }
         Role::Focus => {
             painter.add(Shape::line(
                 path.to_vec(),
