@@ -1,5 +1,5 @@
 #![cfg(feature = "app")]
-//! The app ships Ubuntu Light and a subset of Hack (`web/fonts/subset.sh`): every character the
+//! The app ships subsets of Ubuntu Light and Hack (`web/fonts/subset.sh`): every character the
 //! sources put on screen must be in one of them, or it would show as a box.
 
 use skrifa::MetadataProvider as _;
@@ -30,7 +30,8 @@ fn characters_used() -> std::collections::BTreeSet<char> {
 #[test]
 fn every_character_the_app_shows_is_in_its_fonts() {
     let hack = skrifa::FontRef::new(pixelstep::ui::fonts::HACK_SUBSET).expect("the subset");
-    let ubuntu = skrifa::FontRef::new(epaint_default_fonts::UBUNTU_LIGHT).expect("Ubuntu");
+    let ubuntu =
+        skrifa::FontRef::new(pixelstep::ui::fonts::UBUNTU_LIGHT_SUBSET).expect("the subset");
     let used = characters_used();
     assert!(used.len() > 50, "{} characters", used.len());
     let missing: String = used
@@ -49,4 +50,16 @@ fn every_character_the_app_shows_is_in_its_fonts() {
             "{c} is not in the Hack subset"
         );
     }
+    // What people type (exercise files, notes, students' names): Latin-1, Latin Extended-A,
+    // the Greek letters and the general punctuation are in the proportional face.
+    let typed = (0x20..0x7f)
+        .chain(0xa1..0x180)
+        .chain((0x391..0x3aa).filter(|&c| c != 0x3a2))
+        .chain(0x3b1..0x3ca)
+        .chain([0x2013, 0x2014, 0x2018, 0x2019, 0x201c, 0x201d, 0x2026]);
+    let cut: String = typed
+        .filter_map(char::from_u32)
+        .filter(|&c| ubuntu.charmap().map(c).is_none())
+        .collect();
+    assert!(cut.is_empty(), "not in the Ubuntu subset: {cut}");
 }
