@@ -116,7 +116,9 @@ fn main() {
                 eframe::WebOptions::default(),
                 Box::new(move |cc| {
                     pixelstep::ui::web::repaint_on_hash_change(&cc.egui_ctx);
-                    Ok(Box::new(pixelstep::ui::PixelstepApp::new(hash.as_deref())))
+                    let app = pixelstep::ui::PixelstepApp::new(hash.as_deref());
+                    pixelstep::ui::clock::mark_once("app");
+                    Ok(Box::new(app))
                 }),
             )
             .await;

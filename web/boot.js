@@ -109,15 +109,38 @@ function whenDrawn() {
   });
 }
 
+// The wasm compiled as it downloads (served as application/wasm), or after it has, where the
+// server sends another type.
+async function compile(url) {
+  const response = fetch(url);
+  try {
+    return await WebAssembly.compileStreaming(response);
+  } catch (e) {
+    const r = await response;
+    if (!r.ok) throw new Error(`could not load ${url.pathname}: HTTP ${r.status}`);
+    if (r.headers.get('content-type') === 'application/wasm') throw e;
+    return WebAssembly.compile(await r.arrayBuffer());
+  }
+}
+
 async function start() {
   if (webglVersion() === 0) {
     console.error('pixelstep cannot start: this browser has no WebGL (neither webgl2 nor webgl)');
     showNoWebGL();
     return;
   }
+  // The start's phases, as performance marks (web/budgets.mjs reads them): the JavaScript
+  // glue loaded, the wasm compiled while it streams in (its fetch is in the resource timing),
+  // instantiated and started; the app marks its first update and boot.js the first frame.
+  performance.mark('pixelstep:boot');
   const { default: init } = await import('./pixelstep.js');
-  await init();
+  performance.mark('pixelstep:glue');
+  const module = await compile(new URL('pixelstep_bg.wasm', import.meta.url));
+  performance.mark('pixelstep:compiled');
+  await init({ module_or_path: module });
+  performance.mark('pixelstep:instantiated');
   if (await whenDrawn()) {
+    performance.mark('pixelstep:first-frame');
     status.remove();
   } else {
     // The app wrote why it failed (class "status error"): keep it, as an alert.

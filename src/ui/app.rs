@@ -771,7 +771,11 @@ impl eframe::App for PixelstepApp {
         super::web::clear_handles();
         #[cfg(target_arch = "wasm32")]
         super::web::fix_canvas_backing(ui.ctx());
+        let fonts_were_ready = self.fonts_ready;
         PixelstepApp::ui(self, ui);
+        if fonts_were_ready {
+            super::clock::mark_once("laid-out");
+        }
         #[cfg(target_arch = "wasm32")]
         super::web::note_debug(self.debug_json());
         #[cfg(target_arch = "wasm32")]

@@ -21,6 +21,31 @@ pub fn seconds() -> f64 {
     }
 }
 
+/// Marks the first time the page's start reaches `name` on the browser's performance timeline
+/// (as `pixelstep:name`), for `web/budgets.mjs` to time the start's phases by; later calls
+/// with the same name, and every call natively, do nothing.
+pub fn mark_once(name: &'static str) {
+    #[cfg(target_arch = "wasm32")]
+    {
+        thread_local! {
+            static MARKED: std::cell::RefCell<Vec<&'static str>> =
+                const { std::cell::RefCell::new(Vec::new()) };
+        }
+        let first = MARKED.with_borrow_mut(|m| {
+            let first = !m.contains(&name);
+            if first {
+                m.push(name);
+            }
+            first
+        });
+        if let (true, Some(p)) = (first, web_sys::window().and_then(|w| w.performance())) {
+            let _ = p.mark(&format!("pixelstep:{name}"));
+        }
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    let _ = name;
+}
+
 /// What the frames spend, kept between them so that the full view's refining can take what
 /// the rest of a frame leaves ([`refine_allowance_ms`]).
 #[derive(Clone, Copy, Debug, Default)]

@@ -2,7 +2,7 @@
 
 pub mod app;
 pub mod canvas;
-mod clock;
+pub mod clock;
 pub mod controls;
 mod debugger;
 pub mod fonts;

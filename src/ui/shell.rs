@@ -42,11 +42,14 @@ impl PixelstepApp {
     pub fn ui(&mut self, ui: &mut Ui) {
         if !self.fonts_ready {
             // One empty frame, so that no text is laid out before the fonts that can draw it.
+            super::clock::mark_once("first-pass");
             super::fonts::install(ui.ctx());
             self.fonts_ready = true;
             ui.ctx().request_repaint();
             return;
         }
+        // The first pass with the app's fonts: egui has built them (and the atlas) by now.
+        super::clock::mark_once("fonts");
         self.poll_code(ui.ctx());
         self.view_keys(ui);
         if self.blank {
