@@ -8,7 +8,8 @@
 # headless Chromium, students' code (Your code) in headless Chromium, stepping like a debugger in
 # headless Chromium, the page without WebGL (headless Chromium with WebGL off), the screen
 # matrix (headless Chromium), a tour of every lesson in Firefox ESR under Xvfb (WebDriver), and
-# the web budgets (printed, not pass/fail on time). The speed figures (each lesson's drag, step
+# the web budgets (the main wasm fails above its ceiling; the first frame is a figure, never
+# pass/fail on time). The vendored crates are checked against crates.io's (vendor/check.sh). The speed figures (each lesson's drag, step
 # and first frame) are their own command, `bash web/speed.sh`: figures, not checks.
 # At the end (or where a phase fails) it prints each phase's time.
 #
@@ -55,6 +56,8 @@ disk
 if [[ $quick == 1 ]]; then
   phase "format"
   cargo fmt --all -- --check
+  phase "vendored crates: each is crates.io's release plus its diff (vendor/check.sh)"
+  bash vendor/check.sh
   phase "clippy: native, all targets"
   cargo clippy --all-targets --locked -- -D warnings
   phase "cargo test: the core and the lessons (without egui and the script engine)"
@@ -68,6 +71,9 @@ bash web/setup.sh --browser --firefox
 
 phase "format"
 cargo fmt --all -- --check
+
+phase "vendored crates: each is crates.io's release plus its diff (vendor/check.sh)"
+bash vendor/check.sh
 
 phase "clippy: native, all targets"
 cargo clippy --all-targets --locked -- -D warnings
@@ -101,7 +107,7 @@ node web/e2e/screens.mjs
 phase "Firefox tour (Firefox ESR under Xvfb, WebDriver)"
 xvfb-run -a -s "-screen 0 1400x900x24" web/e2e/.venv/bin/python web/e2e/firefox.py
 
-phase "web budgets (figures, not pass/fail on time)"
+phase "web budgets (the main wasm's ceiling; the first frame a figure, not pass/fail on time)"
 SKIP_BUILD=1 bash web/budgets.sh
 
 phase "all tests passed"

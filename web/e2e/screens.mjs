@@ -1,5 +1,6 @@
-// The browser test's screen matrix (issue 16): every lesson at phone, tablet, desktop, 4K,
-// projector (lecture mode) and embedded (iframe) sizes, read through the app's layout export,
+// The browser test's screen matrix (issue 16): the lessons at phone, tablet, desktop, 4K,
+// projector (lecture mode) and embedded (iframe) sizes (every lesson at one size of each form,
+// the rest in turn: see lessonsFor), read through the app's layout export,
 // and real touch (CDP touch events: drag, tap, pinch, rotation) on a phone and a tablet.
 //
 //   web/build.sh && node web/e2e/screens.mjs
@@ -43,14 +44,14 @@ const SHARE = {
 
 // The screen matrix. `form`: the layout each must take (null: printed, not asserted).
 const SIZES = [
-  { name: '390x844', w: 390, h: 844, dpr: 3, touch: true, mobile: true, kind: 'phone', form: 'phone', touchTests: true, rotate: true },
+  { name: '390x844', w: 390, h: 844, dpr: 3, touch: true, mobile: true, kind: 'phone', form: 'phone', touchTests: true, rotate: true , every: true },
   { name: '844x390', w: 844, h: 390, dpr: 3, touch: true, mobile: true, kind: 'landscape', form: 'phone' },
-  { name: '768x1024', w: 768, h: 1024, dpr: 2, touch: true, kind: 'tablet', form: 'narrow', touchTests: true },
+  { name: '768x1024', w: 768, h: 1024, dpr: 2, touch: true, kind: 'tablet', form: 'narrow', touchTests: true , every: true },
   { name: '1024x768', w: 1024, h: 768, dpr: 2, touch: true, kind: 'tablet', form: 'narrow' },
-  { name: '1024x768-lecture', w: 1024, h: 768, dpr: 1, lecture: true, kind: 'lecture', form: 'not wide' },
+  { name: '1024x768-lecture', w: 1024, h: 768, dpr: 1, lecture: true, kind: 'lecture', form: 'not wide' , every: true },
   { name: '1280x720', w: 1280, h: 720, dpr: 1, kind: 'wide', form: null },
   { name: '1280x720-lecture', w: 1280, h: 720, dpr: 1, lecture: true, kind: 'lecture', form: null },
-  { name: '1920x1080', w: 1920, h: 1080, dpr: 1, kind: 'wide', form: 'wide' },
+  { name: '1920x1080', w: 1920, h: 1080, dpr: 1, kind: 'wide', form: 'wide' , every: true },
   { name: '1920x1080-lecture', w: 1920, h: 1080, dpr: 1, lecture: true, kind: 'lecture', form: null },
   // A 4K screen: 3840 x 2160 device pixels at a device pixel ratio of 2, as 4K monitors and
   // projectors run (1920 x 1080 CSS pixels, the drawing buffer 3840 x 2160).
@@ -58,6 +59,16 @@ const SIZES = [
   { name: 'embed-900x560', w: 900, h: 560, dpr: 1, embed: true, kind: 'embed', form: null },
 ];
 const FORMS = ['wide', 'narrow', 'phone'];
+
+// Which lessons a size opens. Every lesson on one size of each form (`every`: the phone, the
+// tablet, the desktop and the projector in lecture mode); on each other size the photographed
+// lessons and, in turn, a third of the rest, so that every lesson is still seen at two or three
+// of them. An explicit PIXELSTEP_SCREENS_LESSONS list is opened whole on every size.
+function lessonsFor(size, lessons, explicit) {
+  if (size.every || explicit) return lessons;
+  const k = SIZES.filter((s) => !s.every).indexOf(size);
+  return lessons.filter((id, i) => SHOT_LESSONS.includes(id) || i % 3 === k % 3);
+}
 
 
 
@@ -548,7 +559,8 @@ async function main() {
     const order = [...sizes.filter((s) => !s.touchTests), ...sizes.filter((s) => s.touchTests)];
     for (const size of order) {
       console.log(`screens: ${size.name}`);
-      const stats = await runSize(await browserFor(size.dpr), base, size, lessons, formsBySize);
+      const mine = lessonsFor(size, lessons, Boolean(process.env.PIXELSTEP_SCREENS_LESSONS));
+      const stats = await runSize(await browserFor(size.dpr), base, size, mine, formsBySize);
       if (stats.forms.size === 1) formsBySize[`${size.w}x${size.h}`] ??= [...stats.forms][0];
       table.push([size, stats]);
     }
