@@ -12,7 +12,7 @@
 //! with the bundled fonts' metrics, the same boxes for the SVG and the picture ([`label_boxes`]
 //! gives them to the tests), and drawn last on a backing (the SVG: a halo) (`placement`).
 //!
-//! Colours are the canvas's light theme (the Okabe–Ito palette of `ui/canvas.rs`).
+//! Colours are the canvas's light theme (the Okabe–Ito palette of `ui/marks.rs`).
 
 mod figure;
 mod fonts;

@@ -55,7 +55,7 @@ fn every_lesson_round_trips_through_its_link() {
 }
 
 /// The canvas keeps a lesson's marks until its inputs or the step change (`marks_of` in
-/// src/ui/canvas.rs): that is right only if the marks depend on nothing else. A lesson made
+/// src/ui/canvas/mod.rs): that is right only if the marks depend on nothing else. A lesson made
 /// again from its link draws the same marks at every step.
 #[test]
 fn a_lesson_made_again_from_its_inputs_draws_the_same_marks() {

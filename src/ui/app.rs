@@ -513,7 +513,7 @@ impl PixelstepApp {
             self.set_quiz(!self.quiz.on);
         }
         if pressed(ui, egui::Key::F) {
-            toggle_fullscreen(ui);
+            super::shell::toggle_fullscreen(ui);
         }
         // + (or =) zooms the canvas in, − out, 0 back to the whole grid.
         let count = |ui: &mut Ui, key| {
@@ -787,18 +787,4 @@ impl eframe::App for PixelstepApp {
             self.embed,
         );
     }
-}
-
-/// Full screen on or off: the window natively, the page on the web.
-pub(super) fn toggle_fullscreen(ui: &Ui) {
-    #[cfg(target_arch = "wasm32")]
-    super::web::toggle_fullscreen();
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        let on = ui.ctx().input(|i| i.viewport().fullscreen.unwrap_or(false));
-        ui.ctx()
-            .send_viewport_cmd(egui::ViewportCommand::Fullscreen(!on));
-    }
-    #[cfg(target_arch = "wasm32")]
-    let _ = ui;
 }

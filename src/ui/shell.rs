@@ -502,3 +502,17 @@ fn zoom_controls(ui: &mut Ui, zoom: &mut Zoom, screen: crate::algo::Screen, comp
         *zoom = Zoom::FIT;
     }
 }
+
+/// Full screen on or off: the window natively, the page on the web.
+pub(super) fn toggle_fullscreen(ui: &Ui) {
+    #[cfg(target_arch = "wasm32")]
+    super::web::toggle_fullscreen();
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let on = ui.ctx().input(|i| i.viewport().fullscreen.unwrap_or(false));
+        ui.ctx()
+            .send_viewport_cmd(egui::ViewportCommand::Fullscreen(!on));
+    }
+    #[cfg(target_arch = "wasm32")]
+    let _ = ui;
+}

@@ -6,7 +6,12 @@
 //! §2.1 names hierarchies and gives no listing; the two listings are the app's own, and their
 //! arithmetic is [`crate::algo::bvh`] and [`crate::algo::kdtree`].
 
+mod built;
+mod quiz;
+
 use std::rc::Rc;
+
+use built::{Built, BUILT};
 
 use glam::DVec3;
 
@@ -14,8 +19,8 @@ use super::params::{parse_choice, parse_int, parse_num_in, unknown_input};
 use super::quiz::Question;
 use super::ray_inputs::drag_ray;
 use super::{line, About, Handle, Lesson, ListingLine, Mark, Param, Role, Version};
-use crate::algo::bvh::{Aabb, Bvh, Found, Kind, Sphere, Split};
-use crate::algo::kdtree::{KdKind, KdTree};
+use crate::algo::bvh::{Aabb, Bvh, Sphere, Split};
+use crate::algo::kdtree::KdTree;
 use crate::algo::rays::Ray;
 use crate::algo::{hash01, Screen};
 use crate::trace::{fmt_num, Step, Trace, Value};
@@ -259,184 +264,6 @@ pub fn scene(count: i64, seed: i64) -> Vec<Sphere> {
             }
         })
         .collect()
-}
-
-/// A node as the drawing sees it, whichever the structure.
-#[derive(Clone, Debug, PartialEq)]
-struct NodeView {
-    /// Its box (hierarchy) or cell (k-d tree).
-    bounds: Aabb,
-    depth: u32,
-    /// The children, lower side first.
-    children: Option<[usize; 2]>,
-    /// The split's axis and position.
-    split: Option<(usize, f64)>,
-}
-
-impl NodeView {
-    /// A node of `bounds` at `depth`; `inner` gives an inner node's children and split.
-    fn new(bounds: Aabb, depth: u32, inner: Option<([usize; 2], (usize, f64))>) -> Self {
-        Self {
-            bounds,
-            depth,
-            children: inner.map(|i| i.0),
-            split: inner.map(|i| i.1),
-        }
-    }
-}
-
-/// The structure built on the inputs (untraced), and its drawing's layout.
-#[derive(Debug)]
-struct Built {
-    prims: Vec<Sphere>,
-    tree: Tree,
-    nodes: Vec<NodeView>,
-    /// Where each node is drawn in the tree's panel (`None` below the drawn levels).
-    at: Vec<Option<[f64; 2]>>,
-    /// The deepest level drawn, and whether levels below it are left out.
-    drawn_depth: u32,
-    cut: bool,
-    /// Whether the leaves drawn are far enough apart to number every node.
-    roomy: bool,
-}
-
-#[derive(Debug)]
-enum Tree {
-    Bvh(Bvh),
-    Kd(KdTree),
-}
-
-impl Built {
-    fn new(lesson: &Hierarchy) -> Self {
-        let prims = scene(lesson.count, lesson.seed);
-        let leaf = lesson.leaf.max(1) as usize;
-        let (tree, nodes): (Tree, Vec<NodeView>) = match lesson.structure {
-            Structure::Bvh => {
-                let bvh = Bvh::build(&prims, lesson.split, leaf, &mut ());
-                let nodes = bvh.nodes.iter().map(|n| {
-                    let inner = match n.kind {
-                        Kind::Leaf(_) => None,
-                        Kind::Inner {
-                            left,
-                            right,
-                            axis,
-                            at,
-                        } => Some(([left, right], (axis, at))),
-                    };
-                    NodeView::new(n.bounds, n.depth, inner)
-                });
-                let nodes = nodes.collect();
-                (Tree::Bvh(bvh), nodes)
-            }
-            Structure::Kd => {
-                let kd = KdTree::build(&prims, leaf, &mut ());
-                let nodes = kd.nodes.iter().map(|n| {
-                    let inner = match n.kind {
-                        KdKind::Leaf(_) => None,
-                        KdKind::Inner {
-                            axis,
-                            at,
-                            left,
-                            right,
-                        } => Some(([left, right], (axis, at))),
-                    };
-                    NodeView::new(n.cell, n.depth, inner)
-                });
-                let nodes = nodes.collect();
-                (Tree::Kd(kd), nodes)
-            }
-        };
-        let (at, drawn_depth, cut, gap) = layout(&nodes);
-        Self {
-            prims,
-            tree,
-            nodes,
-            at,
-            drawn_depth,
-            cut,
-            roomy: gap >= ROOM_TO_NUMBER,
-        }
-    }
-
-    fn traverse(&self, ray: Ray) -> Found {
-        match &self.tree {
-            Tree::Bvh(b) => b.traverse(&self.prims, ray, &mut ()),
-            Tree::Kd(k) => k.traverse(&self.prims, ray, &mut ()),
-        }
-    }
-
-    /// Node `n` and every node below it.
-    fn subtree(&self, n: usize) -> Vec<usize> {
-        let mut out = Vec::new();
-        let mut todo = vec![n];
-        while let Some(m) = todo.pop() {
-            if let Some(node) = self.nodes.get(m) {
-                out.push(m);
-                todo.extend(node.children.into_iter().flatten());
-            }
-        }
-        out
-    }
-}
-
-/// The tree's drawing: each node's place in the panel, the root at the top and each level
-/// below the one before, leaves spread evenly from left to right in order and a parent above
-/// the middle of its children; levels holding more than [`LEVEL_MOST`] nodes are left out.
-/// Gives the places, the deepest level drawn, whether deeper ones are left out, and the room
-/// between neighbouring leaves.
-fn layout(nodes: &[NodeView]) -> (Vec<Option<[f64; 2]>>, u32, bool, f64) {
-    let mut per_level: Vec<usize> = Vec::new();
-    for n in nodes {
-        let d = n.depth as usize;
-        if per_level.len() <= d {
-            per_level.resize(d + 1, 0);
-        }
-        per_level[d] += 1;
-    }
-    let deepest = per_level
-        .iter()
-        .take_while(|&&c| c <= LEVEL_MOST)
-        .count()
-        .saturating_sub(1) as u32;
-    let cut = per_level.len() > deepest as usize + 1;
-    // The drawing's leaves: real leaves and the nodes of the deepest level drawn, in order.
-    let mut slots = Vec::new();
-    let mut todo = vec![0_usize];
-    while let Some(n) = todo.pop() {
-        let Some(node) = nodes.get(n) else { continue };
-        match node.children {
-            Some([l, r]) if node.depth < deepest => {
-                todo.push(r);
-                todo.push(l);
-            }
-            _ => slots.push(n),
-        }
-    }
-    let mut at = vec![None; nodes.len()];
-    let width = SCREEN_W as f64 - 0.9 - TREE_X0;
-    let gap = width / slots.len().max(1) as f64;
-    let dy = ((TREE_TOP - TREE_BOTTOM) / f64::from(deepest.max(1))).min(3.0);
-    let y = |d: u32| TREE_TOP - f64::from(d) * dy;
-    for (k, &n) in slots.iter().enumerate() {
-        at[n] = Some([TREE_X0 + 0.2 + gap * (k as f64 + 0.5), y(nodes[n].depth)]);
-    }
-    // Parents after their children: nodes come parent first, so walk them backwards.
-    for n in (0..nodes.len()).rev() {
-        if at[n].is_some() || nodes[n].depth > deepest {
-            continue;
-        }
-        if let Some([l, r]) = nodes[n].children {
-            if let (Some(a), Some(b)) = (at[l], at[r]) {
-                at[n] = Some([0.5 * (a[0] + b[0]), y(nodes[n].depth)]);
-            }
-        }
-    }
-    (at, deepest, cut, gap)
-}
-
-thread_local! {
-    static BUILT: std::cell::RefCell<Option<(String, Rc<Built>)>> =
-        const { std::cell::RefCell::new(None) };
 }
 
 /// The lesson's fixed facts.
@@ -950,110 +777,6 @@ impl Lesson for Hierarchy {
         marks
     }
     fn question(&self, trace: &Trace, k: usize) -> Option<Question> {
-        let step = trace.steps.get(k)?;
-        let before = trace.steps.get(k.checked_sub(1)?)?;
-        let lines = self.structure.lines();
-        if step.line == lines.children {
-            return self.child_question(trace, k);
-        }
-        // The skip: asked once a hit is found (before it, nothing is skipped for being far).
-        if before.line == lines.tested && step.line != lines.pop {
-            let n = int(before, "node")?;
-            let (enter, exit) = pair(before, "[t_enter, t_exit]")?;
-            let best = number(before, "best t").filter(|b| b.is_finite())?;
-            let skipped = step.line == lines.skip;
-            let what = match self.structure {
-                Structure::Bvh => "box",
-                Structure::Kd => "cell",
-            };
-            return Some(Question::Choice {
-                prompt: format!(
-                    "Step {}: node {n}'s {what} gives [t_enter, t_exit] = [{}, {}], and the \
-                     best hit so far is at t = {}. Is node {n} skipped, with all below it?",
-                    k + 1,
-                    fmt_num(enter),
-                    fmt_num(exit),
-                    fmt_num(best)
-                ),
-                options: vec![
-                    "Yes: skipped".to_owned(),
-                    "No: the ray goes into it".to_owned(),
-                ],
-                answer: usize::from(!skipped),
-                why: format!(
-                    "A node is skipped when its {what} starts beyond the best hit (t_enter > \
-                     best): nothing in it can be nearer. Here t_enter = {} {} best = {}.",
-                    fmt_num(enter),
-                    if skipped { ">" } else { "≤" },
-                    fmt_num(best)
-                ),
-            });
-        }
-        None
-    }
-}
-
-impl Hierarchy {
-    /// Before the step that chooses node `n`'s children: which is popped first. The answer is
-    /// the top of the stack once the children are pushed (the step itself for the hierarchy,
-    /// the one after it for the k-d tree, which may push one child only).
-    fn child_question(&self, trace: &Trace, k: usize) -> Option<Question> {
-        let step = trace.steps.get(k)?;
-        let n = int(step, "node")?;
-        let built = self.built();
-        let v = built.nodes.get(n)?;
-        let ([left, right], (axis, at)) = (v.children?, v.split?);
-        let pushed = match self.structure {
-            Structure::Bvh => step,
-            Structure::Kd => trace.steps.get(k + 1)?,
-        };
-        let first = *ids(pushed, "stack").last()?;
-        let answer = [left, right].iter().position(|&c| c == first)?;
-        let name = if axis == 0 { "x" } else { "y" };
-        let (o, d) = (self.ray.origin[axis], self.ray.dir[axis]);
-        let why = match (self.structure, pushed.line) {
-            (Structure::Bvh, _) => format!(
-                "Near, in line 10, is the child that a ray heading along rd meets first if it \
-                 meets both, whichever side it starts on: rd_{name} = {} is {}, so the child {} \
-                 the split. It is pushed last, so it is popped first; if the ray misses its box \
-                 (or it lies behind the ray), line 8 skips it.",
-                fmt_num(d),
-                if d >= 0.0 { "≥ 0" } else { "< 0" },
-                if d >= 0.0 { "below" } else { "above" },
-            ),
-            (_, 9) => format!(
-                "The ray does not reach the split {name} = {} inside the cell, so only the \
-                 child on ro's side (ro_{name} = {}) is visited.",
-                fmt_num(at),
-                fmt_num(o)
-            ),
-            (_, 10) => format!(
-                "The ray crosses the split {name} = {} before it enters the cell, so only the \
-                 far child is visited.",
-                fmt_num(at)
-            ),
-            _ => format!(
-                "The near child is the cell on ro's side of the split (ro_{name} = {} against \
-                 {}): pushed last, it is popped first, and the far one after it.",
-                fmt_num(o),
-                fmt_num(at)
-            ),
-        };
-        Some(Question::Choice {
-            prompt: format!(
-                "Step {}: node {n} is split at {name} = {}, and rd = ({}, {}). Which child does \
-                 the ray visit first?",
-                k + 1,
-                fmt_num(at),
-                fmt_num(self.ray.dir.x),
-                fmt_num(self.ray.dir.y)
-            ),
-            options: vec![
-                format!("node {left} ({name} below the split)"),
-                format!("node {right} ({name} above it)"),
-            ],
-            answer,
-            why,
-        })
+        self.quiz(trace, k)
     }
 }

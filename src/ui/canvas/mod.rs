@@ -4,139 +4,22 @@
 use egui::{Align2, Color32, FontId, Pos2, Rect, Sense, Stroke, StrokeKind, Ui, Vec2};
 
 use super::marks::{bbox, draw_mark, label_of_mark, padded, Palette, PendingLabel, LABEL_PAD};
-use super::pixel_image::{Changed, PixelImage};
 use super::view::keeps;
 pub use super::view::{View, Zoom, MAX_POINTS_PER_PIXEL};
 use crate::labels::{handle_side, leader, place, Bbox, Label};
 use crate::lessons::marks::Mark;
-use crate::lessons::refine::Refining;
-use crate::lessons::{FullView, Lesson, Param};
+use crate::lessons::{Lesson, Param};
 use crate::trace::{Fragment, Step};
 
 pub use crate::algo::clip_segment;
 
-/// How much of a frame the full view may spend refining (see [`crate::lessons::refine`]).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum RefineBudget {
-    /// The whole picture in the frame that asks for it (tests that want a settled frame).
-    Whole,
-    /// Parts until the frame has likely taken this many milliseconds of CPU in all: what the
-    /// frame before spent on everything but refining is counted against it (see
-    /// [`super::clock::refine_allowance_ms`]). One part at least, so that the picture always
-    /// moves on: during a drag whose re-recording fills the frame, one part a frame.
-    Millis(f64),
-    /// This many parts a frame (tests of the refining itself: the same on any machine).
-    Parts(usize),
-}
+mod full_view;
+mod pixels;
 
-impl Default for RefineBudget {
-    /// Seven milliseconds for the whole frame: under half of a 60 Hz frame, with room for the
-    /// browser's own work.
-    fn default() -> Self {
-        Self::Millis(7.0)
-    }
-}
-
-/// A full view on its way to the screen: the inputs it is for, how far it has come, and its
-/// texture.
-#[derive(Default)]
-struct Shown {
-    key: String,
-    refining: Refining,
-    texture: Option<egui::TextureHandle>,
-}
-
-/// The full view's pixels as an image for a texture.
-fn full_view_image(v: &FullView) -> egui::ColorImage {
-    let c = |x: f64| (x.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
-    let bytes: Vec<u8> = v
-        .rgb
-        .iter()
-        .flat_map(|p| [c(p[0]), c(p[1]), c(p[2]), 255])
-        .collect();
-    egui::ColorImage::from_rgba_unmultiplied([v.width, v.height], &bytes)
-}
-
-/// The lesson's full view as a texture, its size and factor, and how much of it is made
-/// (`0..=1`; under 1 it is a preview). When the lesson's inputs change the picture is made
-/// again, a part at a time within `budget` each frame, coarse parts first; until it is
-/// finished the frame asks for the next one.
-fn full_view_texture(
-    ui: &Ui,
-    lesson: &dyn Lesson,
-    budget: RefineBudget,
-) -> Option<(egui::TextureHandle, [usize; 2], i64, f64)> {
-    let key = lesson.full_view_key();
-    // One per canvas: side by side, each keeps its own picture. (Shared, not copied each
-    // frame: the picture can be a megabyte.)
-    let id = ui.scope_id().with("pixelstep-full-view");
-    let slot = ui.data_mut(|d| {
-        d.get_temp_mut_or_default::<std::sync::Arc<std::sync::Mutex<Shown>>>(id)
-            .clone()
-    });
-    let Ok(mut shown) = slot.lock() else {
-        return None;
-    };
-    if shown.key != key {
-        *shown = Shown {
-            key,
-            // The texture stays until the new picture's first part replaces its pixels.
-            texture: shown.texture.take(),
-            ..Shown::default()
-        };
-    }
-    if !shown.refining.done() {
-        let start = super::clock::seconds();
-        let allowed = match budget {
-            RefineBudget::Millis(ms) => super::clock::refine_allowance_ms(ui.ctx(), ms),
-            _ => f64::INFINITY,
-        };
-        let mut parts = 0;
-        while shown.refining.advance(lesson) {
-            parts += 1;
-            let more = match budget {
-                RefineBudget::Whole => true,
-                RefineBudget::Millis(_) => (super::clock::seconds() - start) * 1e3 < allowed,
-                RefineBudget::Parts(n) => parts < n,
-            };
-            if !more {
-                break;
-            }
-        }
-        super::clock::note_refining(ui.ctx(), (super::clock::seconds() - start) * 1e3);
-        let shown = &mut *shown;
-        if let Some(v) = shown.refining.view() {
-            let image = full_view_image(v);
-            match &mut shown.texture {
-                // The same texture, new pixels: no new texture each frame of a drag.
-                Some(t) if t.size() == [v.width, v.height] => {
-                    t.set(image, egui::TextureOptions::LINEAR);
-                }
-                t => {
-                    *t = Some(ui.ctx().load_texture(
-                        "full view",
-                        image,
-                        egui::TextureOptions::LINEAR,
-                    ));
-                }
-            }
-        } else {
-            shown.texture = None;
-        }
-        if !shown.refining.done() {
-            ui.ctx().request_repaint();
-        }
-    }
-    match (&shown.texture, shown.refining.view()) {
-        (Some(t), Some(v)) => Some((
-            t.clone(),
-            [v.width, v.height],
-            v.factor,
-            shown.refining.progress(),
-        )),
-        _ => None,
-    }
-}
+pub use full_view::RefineBudget;
+use full_view::{draw_full_view, full_view_texture};
+use pixels::{fragment_color, pixels_count, pixels_texture};
+pub use pixels::{TEXTURE_ABOVE_PIXELS, TEXTURE_BELOW_SCALE};
 
 /// The lesson's marks at `step`, made again only when its inputs or the step change: some
 /// lessons' marks trace rays (`global-illumination`'s reference estimate is 4096 of them),
@@ -157,143 +40,6 @@ fn marks_of(ui: &Ui, lesson: &dyn Lesson, step: &Step) -> std::sync::Arc<Vec<Mar
     let marks = std::sync::Arc::new(lesson.marks(step));
     ui.data_mut(|d| d.insert_temp::<Memo>(slot, Some((id, params, step.clone(), marks.clone()))));
     marks
-}
-
-/// The full view, fitted into `area` with its `caption` above.
-fn draw_full_view(
-    painter: &egui::Painter,
-    area: Rect,
-    texture: &egui::TextureHandle,
-    size: [usize; 2],
-    caption: String,
-    visuals: &egui::Visuals,
-) {
-    let (w, h) = (size[0] as f32, size[1] as f32);
-    // Wrapped to the area: on a phone the caption is wider than the screen, and its end (the
-    // preview's share made so far) must not be cut off.
-    let caption = painter.layout(
-        caption,
-        FontId::proportional(13.0),
-        visuals.text_color(),
-        area.width().max(40.0),
-    );
-    let top = caption.size().y + 4.0;
-    let scale = (area.width() / w).min((area.height() - top) / h).max(0.05);
-    let rect = Rect::from_min_size(
-        area.min + Vec2::new(0.0, top),
-        Vec2::new(w * scale, h * scale),
-    );
-    painter.galley(area.min, caption, visuals.text_color());
-    painter.image(
-        texture.id(),
-        rect,
-        Rect::from_min_max(egui::pos2(0.0, 0.0), egui::pos2(1.0, 1.0)),
-        Color32::WHITE,
-    );
-    painter.rect_stroke(
-        rect,
-        0.0,
-        Stroke::new(1.0, visuals.weak_text_color()),
-        StrokeKind::Outside,
-    );
-}
-
-fn fragment_color(f: &Fragment) -> Color32 {
-    let c = |v: f64| (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8;
-    Color32::from_rgba_unmultiplied(c(f.rgba[0]), c(f.rgba[1]), c(f.rgba[2]), c(f.rgba[3]))
-}
-
-/// Below this many screen points per pixel the written pixels are drawn as one texture.
-pub const TEXTURE_BELOW_SCALE: f32 = 6.0;
-/// With more pixels written than this they are drawn as one texture at any zoom.
-pub const TEXTURE_ABOVE_PIXELS: usize = 20_000;
-
-/// The pixels written so far (over the rest of the trace's, faint, when `faint`) as one
-/// texture the size of the screen, and how many pixels were written more than once. The image
-/// is kept between frames (see [`PixelImage`]): a step remakes only the pixels it and the steps
-/// between wrote, and sends only their rectangle to the texture.
-///
-/// `pixels` is a prefix of `all` (the step shown, of the whole run), as the trace gives them.
-/// The image is for one list, told apart by where it is and how long it is, and by its first
-/// and last fragment: a new run is a new list.
-fn pixels_texture(
-    ui: &Ui,
-    screen: crate::algo::Screen,
-    pixels: &[Fragment],
-    all: &[Fragment],
-    faint: bool,
-) -> (egui::TextureHandle, usize) {
-    let prefix = all.as_ptr() == pixels.as_ptr() && pixels.len() <= all.len();
-    let (all, n) = if prefix {
-        (all, pixels.len())
-    } else {
-        (pixels, pixels.len())
-    };
-    let list = (
-        all.as_ptr() as usize,
-        all.len(),
-        all.first().copied(),
-        all.last().copied(),
-        screen,
-        faint,
-    );
-    type Key = (
-        usize,
-        usize,
-        Option<Fragment>,
-        Option<Fragment>,
-        crate::algo::Screen,
-        bool,
-    );
-    type Kept = std::sync::Arc<std::sync::Mutex<Option<(Key, PixelImage, egui::TextureHandle)>>>;
-    let id = ui.scope_id().with("pixelstep-pixels");
-    let slot = ui.data_mut(|d| d.get_temp_mut_or_default::<Kept>(id).clone());
-    let mut kept = slot
-        .lock()
-        .unwrap_or_else(std::sync::PoisonError::into_inner);
-    let image_of = |image: &PixelImage, part: Changed| {
-        egui::ColorImage::from_rgba_unmultiplied(
-            [part.x1 - part.x0, part.y1 - part.y0],
-            &image.bytes(part),
-        )
-    };
-    match &mut *kept {
-        Some((key, image, texture)) if *key == list => {
-            if let Some(part) = image.show(screen, all, n) {
-                texture.set_partial(
-                    [part.x0, part.y0],
-                    image_of(image, part),
-                    egui::TextureOptions::NEAREST,
-                );
-            }
-        }
-        other => {
-            let image = PixelImage::new(screen, all, n, faint);
-            let whole = image_of(&image, image.whole());
-            let texture = match other.take() {
-                // The same texture, new pixels: no new texture at each run.
-                Some((_, old, mut t)) if old.size() == image.size() => {
-                    t.set(whole, egui::TextureOptions::NEAREST);
-                    t
-                }
-                _ => ui
-                    .ctx()
-                    .load_texture("pixels", whole, egui::TextureOptions::NEAREST),
-            };
-            *other = Some((list, image, texture));
-        }
-    }
-    let (_, image, texture) = kept.as_ref().expect("made above");
-    (texture.clone(), image.twice())
-}
-
-/// "1 pixel", "2 pixels".
-fn pixels_count(n: usize) -> String {
-    if n == 1 {
-        "1 pixel".to_owned()
-    } else {
-        format!("{n} pixels")
-    }
 }
 
 /// Spacing of axis labels: every `n` pixels so that labels stay at least `min_px` apart.
