@@ -30,7 +30,7 @@ const DIST = path.resolve(process.env.PIXELSTEP_DIST || path.join(ROOT, 'dist'))
 const CHROMIUM = process.env.CHROMIUM || '/usr/bin/chromium';
 // The main wasm's ceiling, gzip -9: the check fails above it. Issue 33's aim is 1,200,000;
 // the ceiling comes down to it as the module does, and never goes up.
-const WASM_CEILING_GZIP = 1_470_000;
+const WASM_CEILING_GZIP = 1_420_000;
 const WASM_AIM_GZIP = 1_200_000;
 const AIM_GZIP = 1_500_000;
 const LOADS = 9;

@@ -125,6 +125,10 @@ def demangle(name):
 
 def crate_of(name):
     n = name.lstrip("<&*").removeprefix("mut ").removeprefix("dyn ").lstrip("(<&*")
+    # `<T as Trait>`, `<[T] as Trait>`, `<u8 as Trait>`: a type of no crate's path; the trait's.
+    m = re.match(r"([^<>:]*?) as ([A-Za-z_][A-Za-z0-9_]*)::", n)
+    if m and "::" not in m.group(1):
+        return m.group(2)
     m = re.match(r"[A-Za-z_][A-Za-z0-9_]*", n)
     if not m:
         return "(other)"

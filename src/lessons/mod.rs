@@ -28,6 +28,7 @@ pub mod params;
 pub mod perspective;
 pub mod photon_map;
 pub mod polygon_fill;
+mod provided;
 pub mod quiz;
 pub mod ray_aabb;
 pub mod ray_generation;
@@ -241,23 +242,33 @@ impl<T: Default> Defaults for T {
     }
 }
 
+/// Any lesson as a trait object: the trait's provided methods hand themselves to one body
+/// written for `&dyn Lesson` (in `provided.rs`) rather than being compiled once for each
+/// lesson type (in the web module those copies weighed about 80 kB).
+pub trait AsLesson {
+    /// `self` as a lesson.
+    fn as_lesson(&self) -> &dyn Lesson;
+    /// `self` as a lesson, to change.
+    fn as_lesson_mut(&mut self) -> &mut dyn Lesson;
+}
+
+impl<T: Lesson> AsLesson for T {
+    fn as_lesson(&self) -> &dyn Lesson {
+        self
+    }
+    fn as_lesson_mut(&mut self) -> &mut dyn Lesson {
+        self
+    }
+}
+
 /// A lesson: a booklet section the student can step through.
-pub trait Lesson: Defaults {
+pub trait Lesson: Defaults + AsLesson {
     /// The lesson's fixed facts: id, section, title, listings and notes.
     fn about(&self) -> &'static About;
     /// Which of [`About::versions`] the current inputs show (a variant's listing): by default,
     /// the one the values of [`About::listed_by`] pick.
     fn version(&self) -> usize {
-        let params = self.params();
-        let (mut version, mut place) = (0, 1);
-        for name in self.about().listed_by {
-            let chosen = params.iter().find(|p| p.name == *name).map(|p| &p.value);
-            if let Some(ParamValue::Choice { value, options }) = chosen {
-                version += place * options.iter().position(|o| o == value).unwrap_or(0);
-                place *= options.len();
-            }
-        }
-        version
+        provided::version(self.as_lesson())
     }
 
     /// The id used on the command line and in permalinks (`dda-line`).
@@ -274,11 +285,11 @@ pub trait Lesson: Defaults {
     }
     /// The listing's caption (`Algorithm 1.1 — basic DDA`), for the current inputs.
     fn caption(&self) -> &'static str {
-        self.about().version(self.version()).caption
+        provided::caption(self.as_lesson())
     }
     /// The listing, lines in order, for the current inputs.
     fn listing(&self) -> &'static [ListingLine] {
-        self.about().version(self.version()).listing
+        provided::listing(self.as_lesson())
     }
     /// Short notes on the conventions and corrections this lesson follows, in order.
     fn notes(&self) -> &'static [&'static str] {
@@ -290,22 +301,12 @@ pub trait Lesson: Defaults {
     /// them ([`About::resizable`]). A scaffold that owns the screen's size as well (the line,
     /// ray and depth-tested lessons') gives the whole list itself.
     fn params(&self) -> Vec<Param> {
-        let mut params = self.inputs();
-        if self.about().resizable {
-            let screen = self.screen();
-            params.extend(params::screen_params(screen.width, screen.height));
-        }
-        params
+        provided::params(self.as_lesson())
     }
     /// Sets input `name` from its text form (the screen's size through [`Self::size_mut`], the
     /// lesson's own through [`Self::set_input`]); on error the lesson is unchanged.
     fn set_param(&mut self, name: &str, text: &str) -> Result<(), String> {
-        if let Some((width, height)) = self.size_mut() {
-            if let Some(done) = params::set_screen(name, text, width, height) {
-                return done;
-            }
-        }
-        self.set_input(name, text)
+        provided::set_param(self.as_lesson_mut(), name, text)
     }
     /// The lesson's own inputs, in a fixed order, with their current values.
     fn inputs(&self) -> Vec<Param> {
@@ -315,7 +316,7 @@ pub trait Lesson: Defaults {
     /// unchanged.
     fn set_input(&mut self, name: &str, text: &str) -> Result<(), String> {
         let _ = text;
-        Err(params::unknown_input(name, &self.params()))
+        Err(params::unknown_input(name, &self.as_lesson().params()))
     }
     /// The screen's width and height, for a [resizable](About::resizable) lesson.
     fn size_mut(&mut self) -> Option<(&mut i64, &mut i64)> {
@@ -334,21 +335,19 @@ pub trait Lesson: Defaults {
 
     /// Runs the algorithm on the current inputs, keeping every step's variables.
     fn trace(&self) -> Trace {
-        at_least_one_step(self.listing(), self.record(Trace::default()))
+        provided::trace_around(self.as_lesson(), None)
     }
 
     /// Runs the algorithm on the current inputs, keeping the variables of the steps around
     /// step `k` only (as the app shows one step at a time; see [`Trace::around`]).
     fn trace_around(&self, k: usize) -> Trace {
-        at_least_one_step(self.listing(), self.record(Trace::around(k)))
+        provided::trace_around(self.as_lesson(), Some(k))
     }
 
     /// Moves the window of `trace` (recorded by [`Self::trace_around`] on the same inputs) to
     /// step `k` if `k` has left it, running only as far as the new window's end.
     fn show_step(&self, trace: &mut Trace, k: usize) {
-        if !trace.shows(k) {
-            trace.refill(self.record(Trace::part(Trace::around(k).keep)));
-        }
+        provided::show_step(self.as_lesson(), trace, k);
     }
 
     /// The draggable inputs.
@@ -361,10 +360,7 @@ pub trait Lesson: Defaults {
     /// (beside a student's run of their own code): by default the segment between the first
     /// two handles (a line's end points).
     fn input_marks(&self) -> Vec<Mark> {
-        match self.handles().as_slice() {
-            [a, b, ..] => vec![Mark::segment(a.at, b.at, Role::Ideal)],
-            _ => Vec::new(),
-        }
+        provided::input_marks(self.as_lesson())
     }
 
     /// What the run computes, for the command line's `"result"` (a ray's `{"t": …}`); `None`
@@ -405,15 +401,7 @@ pub trait Lesson: Defaults {
     /// every input but the chosen pixel (`px`, `py`), which a lesson only inspects and never
     /// draws into its full view, so that picking a pixel does not render the picture again.
     fn full_view_key(&self) -> String {
-        std::iter::once(self.id().to_owned())
-            .chain(
-                self.params()
-                    .iter()
-                    .filter(|p| !matches!(p.name, "px" | "py"))
-                    .map(|p| format!("{}={}", p.name, p.value.to_text())),
-            )
-            .collect::<Vec<_>>()
-            .join("&")
+        provided::full_view_key(self.as_lesson())
     }
 
     /// Whether the canvas shows the finished picture faintly under the pixels written so far
@@ -461,23 +449,15 @@ pub trait Lesson: Defaults {
     /// side) on a quarter-pixel lattice. The lesson's own drag rules keep every input valid,
     /// and whole-number inputs land on whole numbers.
     fn practise(&mut self, seed: u32) {
-        self.reset();
-        self.scatter(seed);
+        let lesson = self.as_lesson_mut();
+        lesson.reset();
+        lesson.scatter(seed);
     }
 
     /// [`Self::practise`]'s random drags from the current inputs rather than the defaults (a
     /// variant chosen, a screen resized), the same for the same `seed`.
     fn scatter(&mut self, seed: u32) {
-        let screen = self.screen();
-        let (w, h) = (screen.width.max(1) as f64, screen.height.max(1) as f64);
-        for i in 0..self.handles().len() {
-            let at = |axis: i64, size: f64| {
-                let u = practice_draw(seed, i as i64, axis);
-                let v = (0.1 + 0.8 * u) * (size - 1.0);
-                (v * 4.0).floor() / 4.0
-            };
-            self.drag(i, [at(0, w), at(1, h)]);
-        }
+        provided::scatter(self.as_lesson_mut(), seed);
     }
 
     /// Buttons the lesson offers beside its inputs (such as "Add vertex").
